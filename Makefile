@@ -1,0 +1,76 @@
+# wheelhouse - manoeuvring documents from the ABS Guide's model.
+#
+#   make            build build/wheelhouse
+#   make run        install missing packages (as root), build, run the main job
+#   make test       the whole suite, then again under ASan+UBSan
+#   make bench      timings and solver counts of the sample's manoeuvres
+#   make install    PREFIX=/usr/local DESTDIR=
+#   make clean
+
+CC      ?= gcc
+PREFIX  ?= /usr/local
+BUILD   ?= build
+
+WARN    := -Wall -Wextra -Wpedantic -Werror -Wshadow -Wstrict-prototypes \
+           -Wmissing-prototypes -Wno-unused-parameter
+OPT     ?= -O2 -g
+CFLAGS_ALL = -std=c17 -D_POSIX_C_SOURCE=200809L $(WARN) $(OPT) -Isrc \
+           $(shell pkg-config --cflags yaml-0.1 libcjson 2>/dev/null) $(CFLAGS)
+LIBS    := $(shell pkg-config --libs yaml-0.1 libcjson 2>/dev/null) \
+           -lsundials_cvode -lsundials_kinsol -lsundials_nvecserial \
+           -lsundials_sunmatrixdense -lsundials_sunlinsoldense -lm
+TESTLIBS := $(shell pkg-config --libs cmocka 2>/dev/null)
+
+LIB_SRC  := $(sort $(filter-out src/cli/main.c,$(wildcard src/*/*.c)))
+LIB_OBJ  := $(LIB_SRC:src/%.c=$(BUILD)/obj/%.o)
+MAIN_OBJ := $(BUILD)/obj/cli/main.o
+UNIT_SRC := $(sort $(wildcard tests/unit/test_*.c tests/accept/test_*.c))
+UNIT_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(UNIT_SRC))
+
+.PHONY: all deps run test test-build bench install clean
+
+all: $(BUILD)/wheelhouse
+
+deps:
+	@sh scripts/deps.sh
+
+$(BUILD)/obj/%.o: src/%.c $(wildcard src/*/*.h)
+	@mkdir -p $(dir $@)
+	@echo "  CC      $@"
+	@$(CC) $(CFLAGS_ALL) -c $< -o $@
+
+$(BUILD)/wheelhouse: $(MAIN_OBJ) $(LIB_OBJ)
+	@echo "  LINK    $@"
+	@$(CC) $(CFLAGS_ALL) $(LDFLAGS) -o $@ $^ $(LIBS)
+
+$(BUILD)/tests/%: tests/%.c $(LIB_OBJ) $(wildcard tests/*.h)
+	@mkdir -p $(dir $@)
+	@echo "  LINK    $@"
+	@$(CC) $(CFLAGS_ALL) -Itests $(LDFLAGS) -o $@ $< $(LIB_OBJ) $(LIBS) $(TESTLIBS)
+
+test-build: $(BUILD)/wheelhouse $(UNIT_BIN)
+
+# The main job: simulate the bundled sample into output/.
+run: deps
+	@$(MAKE) --no-print-directory all
+	$(BUILD)/wheelhouse simulate samples/abs-vlcc.yaml -o output/abs-vlcc
+
+# Plain build, then the same suite with AddressSanitizer and UBSan.
+test: deps
+	@$(MAKE) --no-print-directory test-build
+	@$(MAKE) --no-print-directory BUILD=build/asan \
+		OPT="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" \
+		LDFLAGS="-fsanitize=address,undefined" test-build
+	@sh tests/run.sh build build/asan
+
+bench: deps
+	@$(MAKE) --no-print-directory all
+	$(BUILD)/wheelhouse bench samples/abs-vlcc.yaml
+
+install: $(BUILD)/wheelhouse
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/wheelhouse/samples
+	install -m 755 $(BUILD)/wheelhouse $(DESTDIR)$(PREFIX)/bin/wheelhouse
+	install -m 644 samples/*.yaml $(DESTDIR)$(PREFIX)/share/wheelhouse/samples/
+
+clean:
+	rm -rf build

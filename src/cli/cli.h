@@ -1,0 +1,41 @@
+/*
+ * cli.h - the subcommands of wheelhouse and the results files they write.
+ *
+ * main.c only dispatches; everything a test should reach lives in the
+ * other files of this folder and is declared here.
+ */
+#ifndef CLI_CLI_H
+#define CLI_CLI_H
+
+#include "sim/sim.h"
+
+/* The simulation of a whole vessel: one sim_result per condition. */
+typedef struct cli_sim {
+	vsl_vessel *v;
+	hyd_model *models;
+	sim_result *results;
+	int n;
+} cli_sim;
+
+/* Load `path` and build every condition's model.  Returns 0, or an exit
+ * code (65 bad data, 66 missing file) with messages printed. */
+int cli_load(const char *path, vsl_vessel **out);
+/* Simulate every condition.  0, or 70 with messages printed. */
+int cli_simulate_all(vsl_vessel *v, cli_sim *s);
+void cli_sim_free(cli_sim *s);
+
+/* results.json text (caller frees). */
+char *cli_results_json(const cli_sim *s);
+/* One run's time history as CSV with a described header (caller frees). */
+char *cli_run_csv(const vsl_vessel *v, const vsl_condition *c,
+		  const sim_run *run);
+/* File-system friendly name: lower case, [a-z0-9._-]. */
+void cli_slug(const char *in, char *out, size_t n);
+
+/* Subcommands: each returns an exit code. */
+int cli_cmd_simulate(int argc, char **argv);
+int cli_cmd_bench(int argc, char **argv);
+int cli_cmd_help(int argc, char **argv);
+void cli_usage(FILE *f);
+
+#endif

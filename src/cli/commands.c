@@ -1,0 +1,261 @@
+/*
+ * commands.c - the subcommands: simulate, bench, help.
+ *
+ * Every command loads and checks all its input before it writes anything,
+ * and writes all its files through one wh_out set, so a failed run leaves
+ * the previous outputs as they were.
+ */
+#include "cli/cli.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+typedef struct cmd_help {
+	const char *name, *usage, *text;
+} cmd_help;
+
+static const cmd_help helps[] = {
+	{"simulate", "wheelhouse simulate SHIP.yaml -o DIR",
+	 "Simulate every standard manoeuvre of every loading condition with the\n"
+	 "Guide's model and write DIR/results.json and one CSV time history per\n"
+	 "manoeuvre under DIR/<condition>/.  Files are replaced atomically.\n"
+	 "Exit 65 on bad input (nothing is written), 70 on a solver failure.\n"},
+	{"bench", "wheelhouse bench SHIP.yaml",
+	 "Run the manoeuvre set of every condition and print, per manoeuvre,\n"
+	 "wall time, CVODE steps, right-hand-side and root evaluations.\n"},
+	{"help", "wheelhouse help [SUBCOMMAND]",
+	 "Show the usage of wheelhouse or of one subcommand.\n"},
+};
+#define N_HELPS (int)(sizeof helps / sizeof helps[0])
+
+void cli_usage(FILE *f)
+{
+	fprintf(f, "usage: wheelhouse [--version] [--help] SUBCOMMAND [ARGS]\n\n"
+		   "Manoeuvring documents after IMO MSC.137(76), A.601(15) and the\n"
+		   "ABS Guide for Vessel Maneuverability.\n\nsubcommands:\n");
+	for (int i = 0; i < N_HELPS; i++)
+		fprintf(f, "  %s\n", helps[i].usage);
+	fprintf(f, "\n'wheelhouse help SUBCOMMAND' tells more.\n");
+}
+
+int cli_cmd_help(int argc, char **argv)
+{
+	if (argc < 2) {
+		cli_usage(stdout);
+		return WH_EXIT_OK;
+	}
+	for (int i = 0; i < N_HELPS; i++)
+		if (!strcmp(argv[1], helps[i].name)) {
+			printf("usage: %s\n\n%s", helps[i].usage, helps[i].text);
+			return WH_EXIT_OK;
+		}
+	wh_error("no subcommand '%s' (see 'wheelhouse --help')", argv[1]);
+	return WH_EXIT_USAGE;
+}
+
+int cli_load(const char *path, vsl_vessel **out)
+{
+	*out = NULL;
+	struct stat st;
+	if (stat(path, &st) != 0) {
+		wh_error("cannot read '%s': %s", path, strerror(errno));
+		return WH_EXIT_NOINPUT;
+	}
+	wh_diag d;
+	wh_diag_init(&d);
+	vsl_vessel *v = vsl_load(path, &d);
+	if (v) {
+		/* the model checks coefficient names and the mass matrix */
+		for (int i = 0; i < v->n_conditions; i++) {
+			hyd_model m;
+			if (hyd_build(v, &v->conditions[i], &m, &d) == 0)
+				hyd_free(&m);
+		}
+	}
+	wh_diag_print(&d, stderr);
+	int bad = d.errors > 0 || !v;
+	wh_diag_free(&d);
+	if (bad) {
+		vsl_free(v);
+		return WH_EXIT_DATA;
+	}
+	*out = v;
+	return WH_EXIT_OK;
+}
+
+int cli_simulate_all(vsl_vessel *v, cli_sim *s)
+{
+	memset(s, 0, sizeof *s);
+	s->v = v;
+	s->models = wh_xcalloc((size_t)v->n_conditions, sizeof *s->models);
+	s->results = wh_xcalloc((size_t)v->n_conditions, sizeof *s->results);
+	wh_diag d;
+	wh_diag_init(&d);
+	int rc = WH_EXIT_OK;
+	for (int i = 0; i < v->n_conditions && rc == WH_EXIT_OK; i++) {
+		const vsl_condition *c = &v->conditions[i];
+		if (hyd_build(v, c, &s->models[i], &d) < 0) {
+			rc = WH_EXIT_DATA;
+			break;
+		}
+		s->n = i + 1;
+		sim_ctx x;
+		if (sim_ctx_init(&x, v, c, &s->models[i], &d) < 0) {
+			rc = WH_EXIT_SOFTWARE;
+			break;
+		}
+		if (sim_condition(&x, &s->results[i]) < 0)
+			rc = WH_EXIT_SOFTWARE;
+		sim_ctx_free(&x);
+	}
+	wh_diag_print(&d, stderr);
+	wh_diag_free(&d);
+	return rc;
+}
+
+void cli_sim_free(cli_sim *s)
+{
+	for (int i = 0; i < s->n; i++) {
+		sim_result_free(&s->results[i]);
+		hyd_free(&s->models[i]);
+	}
+	free(s->results);
+	free(s->models);
+	memset(s, 0, sizeof *s);
+}
+
+/* Parse "SHIP.yaml -o DIR"; 0 or 64. */
+static int parse_args(int argc, char **argv, const char **ship,
+		      const char **dir, int need_dir)
+{
+	*ship = NULL;
+	*dir = NULL;
+	for (int i = 1; i < argc; i++) {
+		if (!strcmp(argv[i], "-o") || !strcmp(argv[i], "--output")) {
+			if (++i == argc) {
+				wh_error("%s needs a directory", argv[i - 1]);
+				return WH_EXIT_USAGE;
+			}
+			*dir = argv[i];
+		} else if (argv[i][0] == '-' && argv[i][1]) {
+			wh_error("%s: unknown option '%s'", argv[0], argv[i]);
+			return WH_EXIT_USAGE;
+		} else if (!*ship) {
+			*ship = argv[i];
+		} else {
+			wh_error("%s: one vessel file only (got '%s' too)", argv[0],
+				 argv[i]);
+			return WH_EXIT_USAGE;
+		}
+	}
+	if (!*ship || (need_dir && !*dir)) {
+		for (int i = 0; i < N_HELPS; i++)
+			if (!strcmp(argv[0], helps[i].name))
+				fprintf(stderr, "usage: %s\n", helps[i].usage);
+		return WH_EXIT_USAGE;
+	}
+	return 0;
+}
+
+static int queue(wh_out *o, const char *dir, const char *sub,
+		 const char *file, char *text, wh_diag *d)
+{
+	char path[4096];
+	if (sub)
+		snprintf(path, sizeof path, "%s/%s", dir, sub);
+	else
+		snprintf(path, sizeof path, "%s", dir);
+	if (wh_mkdirs(path, d) < 0) {
+		free(text);
+		return -1;
+	}
+	size_t n = strlen(path);
+	snprintf(path + n, sizeof path - n, "/%s", file);
+	int rc = wh_out_add(o, path, text, strlen(text), d);
+	free(text);
+	return rc;
+}
+
+int cli_cmd_simulate(int argc, char **argv)
+{
+	const char *ship, *dir;
+	int rc = parse_args(argc, argv, &ship, &dir, 1);
+	if (rc)
+		return rc;
+	vsl_vessel *v;
+	if ((rc = cli_load(ship, &v)))
+		return rc;
+	cli_sim s;
+	rc = cli_simulate_all(v, &s);
+	if (rc == WH_EXIT_OK) {
+		wh_diag d;
+		wh_diag_init(&d);
+		wh_out o;
+		wh_out_init(&o);
+		int bad = queue(&o, dir, NULL, "results.json",
+				cli_results_json(&s), &d);
+		for (int i = 0; i < s.n && !bad; i++) {
+			char sub[128];
+			cli_slug(s.results[i].cond->name, sub, sizeof sub);
+			for (int k = 0; k < s.results[i].n_runs && !bad; k++) {
+				const sim_run *run = &s.results[i].runs[k];
+				char file[160];
+				cli_slug(run->name, file, sizeof file - 4);
+				strcat(file, ".csv");
+				bad = queue(&o, dir, sub, file,
+					    cli_run_csv(v, s.results[i].cond, run), &d);
+			}
+		}
+		if (bad || wh_out_commit(&o, &d) < 0) {
+			wh_out_abort(&o);
+			rc = WH_EXIT_CANTCREAT;
+		}
+		wh_diag_print(&d, stderr);
+		wh_diag_free(&d);
+	}
+	cli_sim_free(&s);
+	vsl_free(v);
+	return rc;
+}
+
+int cli_cmd_bench(int argc, char **argv)
+{
+	const char *ship, *dir;
+	int rc = parse_args(argc, argv, &ship, &dir, 0);
+	if (rc)
+		return rc;
+	vsl_vessel *v;
+	if ((rc = cli_load(ship, &v)))
+		return rc;
+	cli_sim s;
+	rc = cli_simulate_all(v, &s);
+	if (rc == WH_EXIT_OK) {
+		printf("%-34s %10s %8s %9s %8s %7s\n", "manoeuvre", "wall_ms",
+		       "steps", "rhs_evals", "g_evals", "reinit");
+		for (int i = 0; i < s.n; i++) {
+			const sim_result *r = &s.results[i];
+			double total = 0;
+			long steps = 0, rhs = 0;
+			printf("condition \"%s\"\n", r->cond->name);
+			for (int k = 0; k < r->n_runs; k++) {
+				const sim_stats *st = &r->runs[k].stats;
+				printf("  %-32s %10.2f %8ld %9ld %8ld %7ld\n",
+				       r->runs[k].name, 1e3 * st->wall_s, st->steps,
+				       st->rhs_evals, st->root_evals, st->reinits);
+				total += st->wall_s;
+				steps += st->steps;
+				rhs += st->rhs_evals;
+			}
+			printf("  %-32s %10.2f %8ld %9ld   (target < 50 ms)\n",
+			       "all manoeuvres", 1e3 * total, steps, rhs);
+			printf("  %-32s %10d points\n", "steady-turn curve (KINSOL)",
+			       r->curve.n);
+		}
+	}
+	cli_sim_free(&s);
+	vsl_free(v);
+	return rc;
+}

@@ -1,0 +1,344 @@
+/*
+ * results.c - results.json and the per-manoeuvre CSV time histories.
+ *
+ * results.json holds, per loading condition, the figures measure/ takes
+ * from each simulated trajectory, under the names README.md documents.
+ * Units are in the key names; angles in degrees (helm: + = starboard).
+ * A figure that could not be measured is null, never NaN.  Numbers are
+ * rounded to the precision a document can use, so the file is stable
+ * across machines.
+ */
+#include "cli/cli.h"
+
+#include <cjson/cJSON.h>
+#include <ctype.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void num(cJSON *o, const char *key, double x, int decimals)
+{
+	if (!isfinite(x)) {
+		cJSON_AddNullToObject(o, key);
+		return;
+	}
+	double k = pow(10, decimals);
+	double v = round(x * k) / k;
+	cJSON_AddNumberToObject(o, key, v == 0 ? 0 : v);
+}
+
+static cJSON *arr_item(double x, int decimals)
+{
+	if (!isfinite(x))
+		return cJSON_CreateNull();
+	double k = pow(10, decimals);
+	double v = round(x * k) / k;
+	return cJSON_CreateNumber(v == 0 ? 0 : v);
+}
+
+static const char *heading_keys[4] = {"90", "180", "270", "360"};
+
+static cJSON *turning_json(const sim_run *run, double L)
+{
+	meas_turning f;
+	cJSON *o = cJSON_CreateObject();
+	if (meas_turning_circle(&run->traj, &f) < 0) {
+		cJSON_AddStringToObject(o, "error", "the turn did not reach 180 deg");
+		return o;
+	}
+	num(o, "advance_m", f.advance_m, 2);
+	num(o, "transfer_m", f.transfer_m, 2);
+	num(o, "tactical_diameter_m", f.tactical_diameter_m, 2);
+	num(o, "steady_diameter_m", f.steady_diameter_m, 2);
+	num(o, "steady_speed_kn", wh_mps2kn(f.steady_speed_mps), 3);
+	cJSON *t = cJSON_AddObjectToObject(o, "time_to_heading_s");
+	cJSON *s = cJSON_AddObjectToObject(o, "speed_at_heading_kn");
+	for (int k = 0; k < 4; k++) {
+		num(t, heading_keys[k], f.time_to_heading_s[k], 2);
+		num(s, heading_keys[k], wh_mps2kn(f.speed_at_heading_mps[k]), 3);
+	}
+	num(o, "final_yaw_rate_rad_s", f.final_yaw_rate_rad_s, 7);
+	num(o, "peak_yaw_rate_rad_s", f.peak_yaw_rate_rad_s, 7);
+	cJSON *l = cJSON_AddObjectToObject(o, "in_ship_lengths");
+	num(l, "advance", f.advance_m / L, 3);
+	num(l, "transfer", f.transfer_m / L, 3);
+	num(l, "tactical_diameter", f.tactical_diameter_m / L, 3);
+	num(l, "steady_diameter", f.steady_diameter_m / L, 3);
+	return o;
+}
+
+static void executes_json(cJSON *o, const meas_traj *t)
+{
+	cJSON *a = cJSON_AddArrayToObject(o, "execute_times_s");
+	double t0 = t->n_execute ? t->execute_s[0] : 0;
+	for (int i = 0; i < t->n_execute; i++)
+		cJSON_AddItemToArray(a, arr_item(t->execute_s[i] - t0, 2));
+}
+
+static cJSON *zigzag_json(const sim_run *run, double L)
+{
+	meas_zigzag_fig f;
+	cJSON *o = cJSON_CreateObject();
+	meas_zigzag(&run->traj, run->param_rad, &f);
+	executes_json(o, &run->traj);
+	num(o, "first_overshoot_deg", wh_rad2deg(f.first_overshoot_rad), 3);
+	num(o, "second_overshoot_deg", wh_rad2deg(f.second_overshoot_rad), 3);
+	num(o, "distance_to_execute_m", f.distance_to_execute_m, 2);
+	num(o, "initial_turning_time_s", f.initial_turning_time_s, 2);
+	num(o, "time_to_check_yaw_s", f.time_to_check_yaw_s, 2);
+	cJSON *l = cJSON_AddObjectToObject(o, "in_ship_lengths");
+	num(l, "distance_to_execute", f.distance_to_execute_m / L, 3);
+	return o;
+}
+
+static cJSON *pullout_json(const sim_run *run)
+{
+	cJSON *o = cJSON_CreateObject();
+	executes_json(o, &run->traj);
+	num(o, "residual_yaw_rate_rad_s", meas_final_yaw_rate(&run->traj, 300), 7);
+	return o;
+}
+
+static cJSON *stop_json(const sim_run *run, double L)
+{
+	meas_stop_fig f;
+	cJSON *o = cJSON_CreateObject();
+	if (meas_stop(&run->traj, &f) < 0) {
+		f.head_reach_m = f.track_reach_m = f.lateral_deviation_m = NAN;
+		f.time_to_stop_s = NAN;
+	}
+	num(o, "head_reach_m", f.head_reach_m, 2);
+	num(o, "track_reach_m", f.track_reach_m, 2);
+	num(o, "lateral_deviation_m", f.lateral_deviation_m, 2);
+	num(o, "time_to_stop_s", f.time_to_stop_s, 2);
+	num(o, "approach_speed_kn",
+	    wh_mps2kn(hypot(run->traj.s[0].u_mps, run->traj.s[0].v_mps)), 3);
+	num(o, "approach_rpm", run->traj.s[0].rpm, 2);
+	cJSON *l = cJSON_AddObjectToObject(o, "in_ship_lengths");
+	num(l, "head_reach", f.head_reach_m / L, 3);
+	num(l, "track_reach", f.track_reach_m / L, 3);
+	num(l, "lateral_deviation", f.lateral_deviation_m / L, 3);
+	return o;
+}
+
+static cJSON *williamson_json(const sim_run *run)
+{
+	meas_williamson_fig f;
+	cJSON *o = cJSON_CreateObject();
+	if (meas_williamson(&run->traj, &f) < 0)
+		cJSON_AddStringToObject(o, "error",
+					"the ship did not settle on the reciprocal course");
+	executes_json(o, &run->traj);
+	num(o, "time_to_reciprocal_s", f.time_to_reciprocal_s, 2);
+	num(o, "lateral_offset_m", f.lateral_offset_m, 2);
+	num(o, "max_excursion_m", f.max_excursion_m, 2);
+	num(o, "return_distance_m", f.return_distance_m, 2);
+	return o;
+}
+
+static cJSON *spiral_points_json(const sim_run *run, meas_spiral_point *pts,
+				 int *n)
+{
+	*n = meas_spiral_points(&run->traj, pts, 64);
+	cJSON *a = cJSON_CreateArray();
+	for (int i = 0; i < *n; i++) {
+		cJSON *p = cJSON_CreateObject();
+		num(p, "rudder_deg", wh_rad2deg(pts[i].helm_rad), 3);
+		num(p, "yaw_rate_rad_s", pts[i].r_rad_s, 7);
+		cJSON_AddBoolToObject(p, "steady", pts[i].steady);
+		cJSON_AddItemToArray(a, p);
+	}
+	return a;
+}
+
+static cJSON *spiral_json(const sim_result *r)
+{
+	const sim_curve *c = &r->curve;
+	cJSON *o = cJSON_CreateObject();
+	cJSON_AddBoolToObject(o, "stable", c->stable);
+	num(o, "loop_width_deg", wh_rad2deg(c->loop_width_rad), 3);
+	num(o, "loop_height_rad_s", c->loop_height_rad_s, 7);
+	cJSON_AddStringToObject(o, "definition",
+				"steady-turn curve by KINSOL: width between the "
+				"folds of r(rudder); height between the stable "
+				"branches at the rudder angle midway between them");
+	cJSON *folds = cJSON_AddArrayToObject(o, "folds");
+	for (int i = 0; i < c->n_folds; i++) {
+		cJSON *f = cJSON_CreateObject();
+		num(f, "rudder_deg", wh_rad2deg(c->fold_helm_rad[i]), 3);
+		num(f, "yaw_rate_rad_s", c->fold_r_rad_s[i], 7);
+		cJSON_AddItemToArray(folds, f);
+	}
+	cJSON *curve = cJSON_AddArrayToObject(o, "steady_curve");
+	for (int i = 0; i < c->n; i++) {
+		cJSON *p = cJSON_CreateObject();
+		num(p, "rudder_deg", wh_rad2deg(c->p[i].helm_rad), 4);
+		num(p, "yaw_rate_rad_s", c->p[i].r_rad_s, 7);
+		num(p, "speed_kn", wh_mps2kn(hypot(c->p[i].u_mps, c->p[i].v_mps)),
+		    3);
+		cJSON_AddBoolToObject(p, "stable", c->p[i].stable);
+		cJSON_AddItemToArray(curve, p);
+	}
+	/* the direct spiral, simulated as a trial would run it */
+	cJSON *direct = cJSON_AddObjectToObject(o, "direct");
+	meas_spiral_point all[128];
+	int n_all = 0;
+	for (int s = 0; s < 2; s++) {
+		const sim_run *run = sim_find(r, s ? "spiral_port" : "spiral_starboard");
+		if (!run)
+			continue;
+		int n;
+		cJSON_AddItemToObject(direct, s ? "port" : "starboard",
+				      spiral_points_json(run, all + n_all, &n));
+		n_all += n;
+	}
+	meas_loop loop;
+	meas_spiral_loop(all, n_all, &loop);
+	cJSON_AddBoolToObject(direct, "stable", loop.stable);
+	num(direct, "loop_width_deg", wh_rad2deg(loop.width_rad), 3);
+	num(direct, "loop_height_rad_s", loop.height_rad_s, 7);
+	return o;
+}
+
+static cJSON *condition_json(const cli_sim *s, int i)
+{
+	const sim_result *r = &s->results[i];
+	const vsl_condition *c = r->cond;
+	double L = s->v->lpp_m;
+	cJSON *o = cJSON_CreateObject();
+	cJSON_AddStringToObject(o, "name", c->name);
+	cJSON_AddStringToObject(o, "data", c->trial ? "trial" : "estimated");
+	num(o, "test_speed_kn", wh_mps2kn(c->test_speed_mps), 3);
+	num(o, "test_rpm", r->test_rpm, 2);
+	num(o, "neutral_rudder_deg", wh_rad2deg(r->neutral_helm_rad), 3);
+	num(o, "approach_drift_deg",
+	    wh_rad2deg(atan2(-r->approach.v_mps, r->approach.u_mps)), 4);
+	cJSON *m = cJSON_AddObjectToObject(o, "manoeuvres");
+	cJSON *stopping = NULL, *env = NULL;
+	for (int k = 0; k < r->n_runs; k++) {
+		const sim_run *run = &r->runs[k];
+		switch (run->kind) {
+		case SIM_TURNING:
+			cJSON_AddItemToObject(m, run->name, turning_json(run, L));
+			break;
+		case SIM_ZIGZAG:
+			cJSON_AddItemToObject(m, run->name, zigzag_json(run, L));
+			break;
+		case SIM_PULLOUT:
+			cJSON_AddItemToObject(m, run->name, pullout_json(run));
+			break;
+		case SIM_SPIRAL:
+			break; /* with the steady-turn curve below */
+		case SIM_CRASH_STOP:
+			cJSON_AddItemToObject(m, run->name, stop_json(run, L));
+			break;
+		case SIM_STOPPING:
+			if (!stopping)
+				stopping = cJSON_AddObjectToObject(m, "stopping");
+			cJSON_AddItemToObject(stopping, strchr(run->name, '/') + 1,
+					      stop_json(run, L));
+			break;
+		case SIM_ENVELOPE: {
+			if (!env)
+				env = cJSON_AddArrayToObject(
+					cJSON_AddObjectToObject(m, "stopping_envelope"),
+					"points");
+			meas_stop_fig f;
+			cJSON *p = cJSON_CreateObject();
+			num(p, "rudder_deg", wh_rad2deg(run->param_rad), 3);
+			if (meas_stop(&run->traj, &f) < 0)
+				f.x_m = f.y_m = f.time_to_stop_s = NAN;
+			num(p, "x_m", f.x_m, 2);
+			num(p, "y_m", f.y_m, 2);
+			num(p, "time_to_stop_s", f.time_to_stop_s, 2);
+			cJSON_AddItemToArray(env, p);
+			break;
+		}
+		case SIM_WILLIAMSON:
+			cJSON_AddItemToObject(m, run->name, williamson_json(run));
+			break;
+		}
+	}
+	cJSON_AddItemToObject(m, "spiral", spiral_json(r));
+	return o;
+}
+
+char *cli_results_json(const cli_sim *s)
+{
+	cJSON *root = cJSON_CreateObject();
+	cJSON_AddStringToObject(root, "generator", "wheelhouse " WH_VERSION);
+	cJSON *v = cJSON_AddObjectToObject(root, "vessel");
+	cJSON_AddStringToObject(v, "name", s->v->name);
+	cJSON_AddStringToObject(v, "file", s->v->path);
+	num(v, "lpp_m", s->v->lpp_m, 3);
+	cJSON *mo = cJSON_AddObjectToObject(root, "model");
+	cJSON_AddStringToObject(mo, "equations",
+				"ABS Guide (A1.1)-(A1.3), Cauchy form (A1.10)");
+	cJSON_AddStringToObject(mo, "integrator",
+				"SUNDIALS CVODE, Adams-Moulton, fixed-point "
+				"iteration, rtol 1e-8, max step 10 s");
+	cJSON_AddStringToObject(mo, "frame",
+				"x north, y east, heading clockwise; x_m/y_m of "
+				"stopping points: ahead / to starboard of the "
+				"execute point");
+	cJSON *conds = cJSON_AddArrayToObject(root, "conditions");
+	for (int i = 0; i < s->n; i++)
+		cJSON_AddItemToArray(conds, condition_json(s, i));
+	char *text = cJSON_Print(root);
+	cJSON_Delete(root);
+	size_t n = strlen(text);
+	char *out = wh_xmalloc(n + 2);
+	memcpy(out, text, n);
+	out[n] = '\n';
+	out[n + 1] = 0;
+	cJSON_free(text);
+	return out;
+}
+
+void cli_slug(const char *in, char *out, size_t n)
+{
+	size_t k = 0;
+	for (; *in && k + 1 < n; in++) {
+		unsigned char ch = (unsigned char)*in;
+		if (isalnum(ch) || ch == '.' || ch == '_')
+			out[k++] = (char)tolower(ch);
+		else if (k && out[k - 1] != '-')
+			out[k++] = '-';
+	}
+	while (k && out[k - 1] == '-')
+		k--;
+	out[k] = 0;
+}
+
+char *cli_run_csv(const vsl_vessel *v, const vsl_condition *c,
+		  const sim_run *run)
+{
+	wh_buf b = {0};
+	const meas_traj *t = &run->traj;
+	wh_buf_printf(&b, "# wheelhouse %s time history\n", WH_VERSION);
+	wh_buf_printf(&b, "# vessel: \"%s\"; condition: \"%s\"; manoeuvre: %s\n",
+		      v->name, c->name, run->name);
+	wh_buf_printf(&b, "# frame: x north, y east (m, origin at the start of "
+			  "the approach); heading clockwise from north\n");
+	wh_buf_printf(&b, "# columns: t_s time (s); x_m, y_m position of the "
+			  "centre of gravity (m); heading_deg (deg, continuous); "
+			  "u_mps surge, v_mps sway (+ starboard) (m/s); r_rad_s "
+			  "yaw rate (+ starboard) (rad/s); rudder_deg helm angle "
+			  "(deg, + starboard); rpm shaft speed (1/min); "
+			  "speed_kn speed through the water (kn)\n");
+	wh_buf_printf(&b, "# execute times (s):");
+	for (int i = 0; i < t->n_execute; i++)
+		wh_buf_printf(&b, " %.3f", t->execute_s[i]);
+	wh_buf_printf(&b, "\n");
+	wh_buf_printf(&b, "t_s,x_m,y_m,heading_deg,u_mps,v_mps,r_rad_s,"
+			  "rudder_deg,rpm,speed_kn\n");
+	for (int i = 0; i < t->n; i++) {
+		const meas_sample *s = &t->s[i];
+		wh_buf_printf(&b, "%.3f,%.3f,%.3f,%.4f,%.5f,%.5f,%.7f,%.4f,%.3f,%.4f\n",
+			      s->t_s, s->x_m, s->y_m, wh_rad2deg(s->psi_rad),
+			      s->u_mps, s->v_mps, s->r_rad_s,
+			      wh_rad2deg(s->helm_rad), s->rpm,
+			      wh_mps2kn(hypot(s->u_mps, s->v_mps)));
+	}
+	return b.data;
+}

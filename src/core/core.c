@@ -1,0 +1,682 @@
+/*
+ * core.c - diagnostics, units, atomic file output and small maths.
+ *
+ * This file is the floor every other module stands on.  It collects
+ * messages (wh_diag) so that loaders and solvers never print, turns the
+ * quantities a naval architect writes ("15 kn", "7 min", "8.0 m2") into SI,
+ * and writes output files so that a run either replaces all of them or none:
+ * each file goes to a temporary beside its final name and is renamed into
+ * place only when every file of the run has been written and synced.  It
+ * knows nothing about ships.
+ *
+ * Message layout.  A collected message is one line of wh_diag.text:
+ *
+ *     [file:][line:[col:]] [warning: ]message\n
+ *
+ * Positions that are 0 are left out, and so is the file when it is NULL.
+ * Warnings carry their "warning: " marker after the position, inside the
+ * stored text, so the text reads the same in a test as on a terminal and
+ * wh_diag_print() only has to put "wheelhouse: " in front of each line:
+ *
+ *     wheelhouse: samples/x.yaml:12:5: rudder.area must be > 0 (got -3)
+ *     wheelhouse: samples/x.yaml:21:3: warning: particulars.displacement ...
+ *
+ * Numbers are read and written in the C locale.  wheelhouse never calls
+ * setlocale(), so strtod() and printf() already use "C"; should a library
+ * switch LC_NUMERIC anyway, the number routines here notice a decimal point
+ * other than '.' and switch the calling thread to the C locale (uselocale)
+ * for the one conversion.
+ *
+ * Invariants:
+ *   C1. wh_diag.text and wh_buf.data, once allocated, are NUL-terminated and
+ *       len < cap.
+ *   C2. wh_out: temp_paths[i] exists on disk (a complete, synced file) for
+ *       every i < n, and final_paths[] holds no duplicates.
+ *   C3. After wh_out_commit() or wh_out_abort() the set is empty (n == 0,
+ *       nothing allocated), so calling either again is harmless.
+ */
+#include "core/core.h"
+
+#include <assert.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <locale.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+/* ---- memory ------------------------------------------------------------ */
+
+void *wh_xmalloc(size_t n)
+{
+	void *p = malloc(n ? n : 1);
+	if (!p)
+		wh_die(WH_EXIT_SOFTWARE, "out of memory (%zu bytes)", n);
+	return p;
+}
+
+void *wh_xcalloc(size_t n, size_t size)
+{
+	void *p = calloc(n ? n : 1, size ? size : 1);
+	if (!p)
+		wh_die(WH_EXIT_SOFTWARE, "out of memory (%zu x %zu bytes)", n,
+		       size);
+	return p;
+}
+
+void *wh_xrealloc(void *p, size_t n)
+{
+	void *q = realloc(p, n ? n : 1);
+	if (!q)
+		wh_die(WH_EXIT_SOFTWARE, "out of memory (%zu bytes)", n);
+	return q;
+}
+
+char *wh_xstrdup(const char *s)
+{
+	size_t n = strlen(s) + 1;
+	return memcpy(wh_xmalloc(n), s, n);
+}
+
+/* ---- growable text ----------------------------------------------------- */
+
+/* Make room for `more` bytes plus the terminating NUL (C1). */
+static void grow(char **data, size_t len, size_t *cap, size_t more)
+{
+	size_t need = len + more + 1;
+	if (need <= *cap)
+		return;
+	size_t c = *cap ? *cap : 128;
+	while (c < need)
+		c *= 2;
+	*data = wh_xrealloc(*data, c);
+	*cap = c;
+}
+
+/* Append printf output to a (data, len, cap) string. */
+static void vappend(char **data, size_t *len, size_t *cap, const char *fmt,
+		    va_list ap)
+{
+	va_list aq;
+	va_copy(aq, ap);
+	int n = vsnprintf(NULL, 0, fmt, aq);
+	va_end(aq);
+	if (n < 0)
+		wh_die(WH_EXIT_SOFTWARE, "bad format string '%s'", fmt);
+	grow(data, *len, cap, (size_t)n);
+	vsnprintf(*data + *len, (size_t)n + 1, fmt, ap);
+	*len += (size_t)n;
+}
+
+static void append(char **data, size_t *len, size_t *cap, const char *fmt,
+		   ...) __attribute__((format(printf, 4, 5)));
+static void append(char **data, size_t *len, size_t *cap, const char *fmt,
+		   ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	vappend(data, len, cap, fmt, ap);
+	va_end(ap);
+}
+
+void wh_buf_printf(wh_buf *b, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	vappend(&b->data, &b->len, &b->cap, fmt, ap);
+	va_end(ap);
+}
+
+void wh_buf_add(wh_buf *b, const char *s, size_t n)
+{
+	grow(&b->data, b->len, &b->cap, n);
+	memcpy(b->data + b->len, s, n);
+	b->len += n;
+	b->data[b->len] = '\0';
+}
+
+void wh_buf_free(wh_buf *b)
+{
+	free(b->data);
+	b->data = NULL;
+	b->len = b->cap = 0;
+}
+
+/* ---- diagnostics ------------------------------------------------------- */
+
+void wh_diag_init(wh_diag *d)
+{
+	memset(d, 0, sizeof *d);
+}
+
+void wh_diag_free(wh_diag *d)
+{
+	free(d->text);
+	wh_diag_init(d);
+}
+
+/* Append one message; see the layout at the top of the file. */
+static void diag_add(wh_diag *d, const char *file, int line, int col,
+		     int warning, const char *fmt, va_list ap)
+{
+	if (!d) { /* no collector: say it now rather than lose it */
+		fprintf(stderr, "wheelhouse: %s", warning ? "warning: " : "");
+		vfprintf(stderr, fmt, ap);
+		fputc('\n', stderr);
+		return;
+	}
+	if (file)
+		append(&d->text, &d->len, &d->cap, "%s:", file);
+	if (line > 0)
+		append(&d->text, &d->len, &d->cap, "%d:", line);
+	if (line > 0 && col > 0)
+		append(&d->text, &d->len, &d->cap, "%d:", col);
+	if (file || line > 0)
+		append(&d->text, &d->len, &d->cap, " ");
+	if (warning)
+		append(&d->text, &d->len, &d->cap, "warning: ");
+	vappend(&d->text, &d->len, &d->cap, fmt, ap);
+	append(&d->text, &d->len, &d->cap, "\n");
+	if (warning)
+		d->warnings++;
+	else
+		d->errors++;
+}
+
+void wh_diag_error(wh_diag *d, const char *file, int line, int col,
+		   const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	diag_add(d, file, line, col, 0, fmt, ap);
+	va_end(ap);
+}
+
+void wh_diag_warn(wh_diag *d, const char *file, int line, int col,
+		  const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	diag_add(d, file, line, col, 1, fmt, ap);
+	va_end(ap);
+}
+
+void wh_diag_print(const wh_diag *d, FILE *f)
+{
+	const char *p = d->text;
+	if (!p)
+		return;
+	while (*p) {
+		const char *nl = strchr(p, '\n');
+		size_t n = nl ? (size_t)(nl - p) : strlen(p);
+		fprintf(f, "wheelhouse: %.*s\n", (int)n, p);
+		p += n + (nl != NULL);
+	}
+}
+
+static void vreport(const char *kind, const char *fmt, va_list ap)
+{
+	fprintf(stderr, "wheelhouse: %s", kind);
+	vfprintf(stderr, fmt, ap);
+	fputc('\n', stderr);
+}
+
+void wh_error(const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	vreport("", fmt, ap);
+	va_end(ap);
+}
+
+void wh_warn(const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	vreport("warning: ", fmt, ap);
+	va_end(ap);
+}
+
+void wh_die(int code, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	vreport("", fmt, ap);
+	va_end(ap);
+	exit(code);
+}
+
+/* ---- C locale for numbers ---------------------------------------------- */
+
+/* The calling thread's locale, switched to "C" only if it is not. */
+typedef struct c_numeric {
+	locale_t c, saved;
+} c_numeric;
+
+static void c_numeric_enter(c_numeric *s)
+{
+	const char *dp = localeconv()->decimal_point;
+	s->c = (locale_t)0;
+	if (dp[0] == '.' && dp[1] == '\0')
+		return;
+	s->c = newlocale(LC_ALL_MASK, "C", (locale_t)0);
+	if (s->c)
+		s->saved = uselocale(s->c);
+}
+
+static void c_numeric_leave(c_numeric *s)
+{
+	if (!s->c)
+		return;
+	uselocale(s->saved);
+	freelocale(s->c);
+}
+
+/* ---- units ------------------------------------------------------------- */
+
+/* One accepted unit spelling and its size in SI. */
+typedef struct unit {
+	wh_dim dim;
+	const char *name;
+	double si;
+} unit;
+
+static const unit units[] = {
+	{WH_DIM_LENGTH, "m", 1.0},
+	{WH_DIM_LENGTH, "ft", 0.3048},
+	{WH_DIM_LENGTH, "cable", WH_CABLE_M},
+	{WH_DIM_LENGTH, "nmi", 1852.0},
+	{WH_DIM_AREA, "m2", 1.0},
+	{WH_DIM_AREA, "m^2", 1.0},
+	{WH_DIM_AREA, "m\xc2\xb2", 1.0}, /* m² */
+	{WH_DIM_SPEED, "kn", WH_KN_MPS},
+	{WH_DIM_SPEED, "m/s", 1.0},
+	{WH_DIM_ANGLE, "deg", WH_DEG_RAD},
+	{WH_DIM_ANGLE, "\xc2\xb0", WH_DEG_RAD}, /* ° */
+	{WH_DIM_ANGLE, "rad", 1.0},
+	{WH_DIM_RATE, "deg/s", WH_DEG_RAD},
+	{WH_DIM_RATE, "\xc2\xb0/s", WH_DEG_RAD},
+	{WH_DIM_RATE, "rad/s", 1.0},
+	{WH_DIM_RATE, "deg/min", WH_DEG_RAD / 60.0},
+	{WH_DIM_TIME, "s", 1.0},
+	{WH_DIM_TIME, "min", 60.0},
+	{WH_DIM_TIME, "h", 3600.0},
+	{WH_DIM_MASS, "t", 1000.0},
+	{WH_DIM_MASS, "kg", 1.0},
+	{WH_DIM_ROTATION, "rpm", 1.0},
+	{WH_DIM_POWER, "W", 1.0},
+	{WH_DIM_POWER, "kW", 1e3},
+	{WH_DIM_POWER, "MW", 1e6},
+};
+
+/* What a dimension is called in messages, and the units to suggest. */
+static const struct {
+	const char *what;
+	const char *use;
+} dim_names[] = {
+	[WH_DIM_NONE] = {"a pure number", "no unit"},
+	[WH_DIM_LENGTH] = {"a length", "m, ft, cable or nmi"},
+	[WH_DIM_AREA] = {"an area", "m2"},
+	[WH_DIM_SPEED] = {"a speed", "kn or m/s"},
+	[WH_DIM_ANGLE] = {"an angle", "deg or rad"},
+	[WH_DIM_RATE] = {"an angular rate", "deg/s, deg/min or rad/s"},
+	[WH_DIM_TIME] = {"a time", "s, min or h"},
+	[WH_DIM_MASS] = {"a mass", "t or kg"},
+	[WH_DIM_ROTATION] = {"a shaft speed", "rpm"},
+	[WH_DIM_POWER] = {"a power", "kW, MW or W"},
+};
+
+static const unit *find_unit(const char *name, size_t n, int any_dim,
+			     wh_dim dim)
+{
+	for (size_t i = 0; i < sizeof units / sizeof units[0]; i++)
+		if ((any_dim || units[i].dim == dim) &&
+		    strlen(units[i].name) == n &&
+		    memcmp(units[i].name, name, n) == 0)
+			return &units[i];
+	return NULL;
+}
+
+static int is_digit(char c) { return c >= '0' && c <= '9'; }
+static int is_space(char c) { return c == ' ' || c == '\t'; }
+
+/*
+ * Length of the decimal number at s: [+-] digits [. digits] [e [+-] digits]
+ * with at least one digit in the mantissa; 0 if there is none.  Hex floats,
+ * "inf" and "nan", which strtod would take, are not numbers here.
+ */
+static size_t scan_number(const char *s)
+{
+	size_t i = 0, digits = 0;
+	if (s[i] == '+' || s[i] == '-')
+		i++;
+	for (; is_digit(s[i]); i++)
+		digits++;
+	if (s[i] == '.')
+		for (i++; is_digit(s[i]); i++)
+			digits++;
+	if (!digits)
+		return 0;
+	if (s[i] == 'e' || s[i] == 'E') {
+		size_t j = i + 1;
+		if (s[j] == '+' || s[j] == '-')
+			j++;
+		if (is_digit(s[j])) {
+			while (is_digit(s[j]))
+				j++;
+			i = j;
+		}
+	}
+	return i;
+}
+
+/* Does s spell a YAML or C infinity or NaN (".inf", "-Infinity", "nan")? */
+static int is_nonfinite_word(const char *s)
+{
+	static const char *const words[] = {"inf", "infinity", "nan"};
+	if (*s == '+' || *s == '-')
+		s++;
+	if (*s == '.')
+		s++;
+	for (size_t i = 0; i < 3; i++) {
+		size_t n = strlen(words[i]);
+		if (strncasecmp(s, words[i], n) == 0 &&
+		    (s[n] == '\0' || is_space(s[n])))
+			return 1;
+	}
+	return 0;
+}
+
+/* strtod of exactly n bytes of a scanned number, in the C locale. */
+static double to_double(const char *s, size_t n)
+{
+	char tmp[128];
+	if (n >= sizeof tmp)
+		return HUGE_VAL; /* 127 digits: not a measurement */
+	memcpy(tmp, s, n);
+	tmp[n] = '\0';
+	c_numeric loc;
+	c_numeric_enter(&loc);
+	double x = strtod(tmp, NULL);
+	c_numeric_leave(&loc);
+	return x;
+}
+
+/* The SI factor for a unit written after the number (or the default). */
+static int unit_factor(const char *u, size_t n, wh_dim dim,
+		       const char *default_unit, double *factor, char *why,
+		       size_t why_len)
+{
+	const char *what = dim_names[dim].what, *use = dim_names[dim].use;
+	if (n == 0 && dim == WH_DIM_NONE) {
+		*factor = 1.0;
+		return 0;
+	}
+	if (n == 0 && !default_unit) {
+		*factor = 1.0; /* bare number: already SI */
+		return 0;
+	}
+	if (n == 0) {
+		u = default_unit;
+		n = strlen(u);
+	}
+	if (dim == WH_DIM_NONE) {
+		snprintf(why, why_len, "this value takes no unit (got '%.*s')",
+			 (int)n, u);
+		return -1;
+	}
+	const unit *k = find_unit(u, n, 0, dim);
+	if (k) {
+		*factor = k->si;
+		return 0;
+	}
+	const unit *other = find_unit(u, n, 1, dim);
+	if (u[0] == ',' && n > 1 && is_digit(u[1]))
+		snprintf(why, why_len, "use a decimal point, not a comma");
+	else if (other)
+		snprintf(why, why_len, "'%.*s' is for %s, not %s (use %s)",
+			 (int)n, u, dim_names[other->dim].what, what, use);
+	else
+		snprintf(why, why_len, "unknown unit '%.*s' for %s (use %s)",
+			 (int)n, u, what, use);
+	return -1;
+}
+
+int wh_parse_quantity(const char *text, wh_dim dim, const char *default_unit,
+		      double *si_out, char *why, size_t why_len)
+{
+	char spare[8];
+	if (!why || why_len == 0) {
+		why = spare;
+		why_len = sizeof spare;
+	}
+	why[0] = '\0';
+	assert((unsigned)dim < sizeof dim_names / sizeof dim_names[0]);
+	const char *p = text;
+	while (is_space(*p))
+		p++;
+	if (*p == '\0') {
+		snprintf(why, why_len, "no value");
+		return -1;
+	}
+	size_t n = scan_number(p);
+	if (n == 0) {
+		if (is_nonfinite_word(p))
+			snprintf(why, why_len, "not a finite number");
+		else
+			snprintf(why, why_len, "'%.40s' is not a number", p);
+		return -1;
+	}
+	double x = to_double(p, n);
+	const char *u = p + n;
+	while (is_space(*u))
+		u++;
+	size_t un = strlen(u);
+	while (un > 0 && is_space(u[un - 1]))
+		un--;
+	double factor;
+	if (unit_factor(u, un, dim, default_unit, &factor, why, why_len))
+		return -1;
+	x *= factor;
+	if (!isfinite(x)) {
+		snprintf(why, why_len, "not a finite number");
+		return -1;
+	}
+	*si_out = x;
+	return 0;
+}
+
+/* ---- atomic output ----------------------------------------------------- */
+
+void wh_out_init(wh_out *o)
+{
+	memset(o, 0, sizeof *o);
+}
+
+/* Create one directory; an existing directory is fine. */
+static int mkdir_one(const char *p, wh_diag *d)
+{
+	struct stat st;
+	if (mkdir(p, 0777) == 0)
+		return 0;
+	int e = errno;
+	if (e == EEXIST && stat(p, &st) == 0) {
+		if (S_ISDIR(st.st_mode))
+			return 0;
+		wh_diag_error(d, NULL, 0, 0, "cannot create directory '%s': "
+			      "it exists and is not a directory", p);
+		return -1;
+	}
+	wh_diag_error(d, NULL, 0, 0, "cannot create directory '%s': %s", p,
+		      strerror(e));
+	return -1;
+}
+
+int wh_mkdirs(const char *dir, wh_diag *d)
+{
+	if (!dir || !*dir) {
+		wh_diag_error(d, NULL, 0, 0, "cannot create a directory with "
+			      "an empty name");
+		return -1;
+	}
+	char *p = wh_xstrdup(dir);
+	int rc = 0;
+	for (char *s = p + 1; *s && rc == 0; s++) {
+		if (*s != '/' || s[-1] == '/')
+			continue;
+		*s = '\0';
+		rc = mkdir_one(p, d);
+		*s = '/';
+	}
+	if (rc == 0)
+		rc = mkdir_one(p, d);
+	free(p);
+	return rc;
+}
+
+/* write(2) all of it, through short writes and signals. */
+static int write_all(int fd, const char *data, size_t n)
+{
+	while (n > 0) {
+		ssize_t w = write(fd, data, n);
+		if (w < 0 && errno == EINTR)
+			continue;
+		if (w < 0)
+			return -1;
+		data += w;
+		n -= (size_t)w;
+	}
+	return 0;
+}
+
+/* The permissions a newly created file would get (mkstemp gives 0600). */
+static mode_t file_mode(void)
+{
+	mode_t mask = umask(0);
+	umask(mask);
+	return 0666 & ~mask;
+}
+
+/* Write `data` to a fresh temporary beside `path`; its name in *tmp_out. */
+static int write_temp(const char *path, const void *data, size_t n,
+		      char **tmp_out, wh_diag *d)
+{
+	size_t len = strlen(path);
+	char *tmp = wh_xmalloc(len + sizeof ".tmp.XXXXXX");
+	memcpy(tmp, path, len);
+	memcpy(tmp + len, ".tmp.XXXXXX", sizeof ".tmp.XXXXXX");
+	int fd = mkstemp(tmp);
+	if (fd < 0) {
+		wh_diag_error(d, NULL, 0, 0, "cannot write '%s': %s", path,
+			      strerror(errno));
+		free(tmp);
+		return -1;
+	}
+	int bad = fchmod(fd, file_mode()) != 0 || write_all(fd, data, n) != 0
+		  || fsync(fd) != 0;
+	int e = errno;
+	if (close(fd) != 0 && !bad) {
+		bad = 1;
+		e = errno;
+	}
+	if (bad) {
+		wh_diag_error(d, NULL, 0, 0, "cannot write '%s': %s", path,
+			      strerror(e));
+		unlink(tmp);
+		free(tmp);
+		return -1;
+	}
+	*tmp_out = tmp;
+	return 0;
+}
+
+int wh_out_add(wh_out *o, const char *path, const void *data, size_t n,
+	       wh_diag *d)
+{
+	char *tmp;
+	if (write_temp(path, data, n, &tmp, d))
+		return -1;
+	for (size_t i = 0; i < o->n; i++)
+		if (strcmp(o->final_paths[i], path) == 0) { /* C2: replace */
+			unlink(o->temp_paths[i]);
+			free(o->temp_paths[i]);
+			o->temp_paths[i] = tmp;
+			return 0;
+		}
+	if (o->n == o->cap) {
+		o->cap = o->cap ? 2 * o->cap : 8;
+		o->final_paths = wh_xrealloc(o->final_paths,
+					     o->cap * sizeof(char *));
+		o->temp_paths = wh_xrealloc(o->temp_paths,
+					    o->cap * sizeof(char *));
+	}
+	o->final_paths[o->n] = wh_xstrdup(path);
+	o->temp_paths[o->n] = tmp;
+	o->n++;
+	return 0;
+}
+
+/* Free everything and leave the set empty (C3). Removes temps from `from`. */
+static void out_clear(wh_out *o, size_t from)
+{
+	for (size_t i = 0; i < o->n; i++) {
+		if (i >= from)
+			unlink(o->temp_paths[i]);
+		free(o->temp_paths[i]);
+		free(o->final_paths[i]);
+	}
+	free(o->temp_paths);
+	free(o->final_paths);
+	wh_out_init(o);
+}
+
+int wh_out_commit(wh_out *o, wh_diag *d)
+{
+	for (size_t i = 0; i < o->n; i++) {
+		if (rename(o->temp_paths[i], o->final_paths[i]) == 0)
+			continue;
+		wh_diag_error(d, NULL, 0, 0, "cannot replace '%s': %s "
+			      "(%zu of %zu files were written)",
+			      o->final_paths[i], strerror(errno), i, o->n);
+		out_clear(o, i);
+		return -1;
+	}
+	out_clear(o, o->n);
+	return 0;
+}
+
+void wh_out_abort(wh_out *o)
+{
+	out_clear(o, 0);
+}
+
+/* ---- small maths ------------------------------------------------------- */
+
+double wh_wrap_pi(double a_rad)
+{
+	if (!isfinite(a_rad))
+		return NAN;
+	double a = fmod(a_rad + WH_PI, 2.0 * WH_PI);
+	if (a <= 0.0)
+		a += 2.0 * WH_PI;
+	return a - WH_PI;
+}
+
+void wh_fmt_fixed(char *out, size_t n, double x, int decimals)
+{
+	if (n == 0)
+		return;
+	c_numeric loc;
+	c_numeric_enter(&loc);
+	snprintf(out, n, "%.*f", decimals < 0 ? 0 : decimals, x);
+	c_numeric_leave(&loc);
+	if (out[0] != '-')
+		return;
+	for (const char *p = out + 1; *p; p++)
+		if (*p != '0' && *p != '.')
+			return;
+	memmove(out, out + 1, strlen(out)); /* "-0.00" is "0.00" */
+}

@@ -1,0 +1,377 @@
+/*
+ * measure.c - figures of a manoeuvre from its Trajectory, the same for a
+ * simulation and a sea trial.
+ *
+ * Definitions (Guide Section 2 and Section 1/4; IMO MSC.137(76)):
+ *   advance        distance along the approach heading from the execute
+ *                  to where the heading has changed by 90 deg
+ *   transfer       distance across it at the same point
+ *   tactical diam. distance across it where the heading has changed 180 deg
+ *   steady diam.   mean distance between positions 180 deg of heading apart
+ *                  over the last full turn (needs >= 720 deg of turn)
+ *   overshoot      heading excursion beyond the switch angle after a
+ *                  rudder reversal, to the next heading peak (r = 0)
+ *   head reach     distance along the approach heading from the execute to
+ *                  dead in water (u = 0); track reach by (A1.14)
+ */
+#include "measure/measure.h"
+
+#include "core/core.h"
+
+#include <assert.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+void meas_traj_init(meas_traj *t, const char *name)
+{
+	memset(t, 0, sizeof *t);
+	snprintf(t->name, sizeof t->name, "%s", name ? name : "");
+}
+
+void meas_traj_free(meas_traj *t)
+{
+	free(t->s);
+	t->s = NULL;
+	t->n = t->cap = 0;
+}
+
+void meas_traj_push(meas_traj *t, const meas_sample *s)
+{
+	if (t->n == t->cap) {
+		t->cap = t->cap ? 2 * t->cap : 1024;
+		t->s = wh_xrealloc(t->s, (size_t)t->cap * sizeof *t->s);
+	}
+	t->s[t->n++] = *s;
+}
+
+void meas_traj_add_execute(meas_traj *t, double t_s)
+{
+	if (t->n_execute < MEAS_MAX_EXECUTES)
+		t->execute_s[t->n_execute++] = t_s;
+}
+
+/* Index i with s[i].t <= t < s[i+1].t, clamped to [0, n-2]. */
+static int seg(const meas_traj *t, double ts)
+{
+	int lo = 0, hi = t->n - 1;
+	if (ts <= t->s[0].t_s)
+		return 0;
+	if (ts >= t->s[hi].t_s)
+		return hi - 1;
+	while (hi - lo > 1) {
+		int mid = (lo + hi) / 2;
+		if (t->s[mid].t_s <= ts)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	return lo;
+}
+
+meas_sample meas_at(const meas_traj *t, double ts)
+{
+	assert(t->n >= 2); /* T1 */
+	int i = seg(t, ts);
+	const meas_sample *a = &t->s[i], *b = &t->s[i + 1];
+	double f = (ts - a->t_s) / (b->t_s - a->t_s);
+	f = wh_clamp(f, 0, 1);
+#define LERP(field) (a->field + f * (b->field - a->field))
+	meas_sample s = {LERP(t_s),     LERP(x_m),     LERP(y_m),
+			 LERP(psi_rad), LERP(u_mps),   LERP(v_mps),
+			 LERP(r_rad_s), LERP(helm_rad), LERP(rpm)};
+#undef LERP
+	return s;
+}
+
+double meas_path_length(const meas_traj *t, double t0, double t1)
+{
+	if (t1 <= t0)
+		return 0;
+	meas_sample p = meas_at(t, t0);
+	double len = 0;
+	for (int i = seg(t, t0) + 1; i < t->n && t->s[i].t_s < t1; i++) {
+		len += hypot(t->s[i].x_m - p.x_m, t->s[i].y_m - p.y_m); /* (A1.14) */
+		p = t->s[i];
+	}
+	meas_sample e = meas_at(t, t1);
+	return len + hypot(e.x_m - p.x_m, e.y_m - p.y_m);
+}
+
+double meas_time_heading_change(const meas_traj *t, double t_from,
+				double sign, double dpsi)
+{
+	double psi0 = meas_at(t, t_from).psi_rad;
+	double prev_t = t_from, prev = 0;
+	for (int i = seg(t, t_from) + 1; i < t->n; i++) {
+		double cur = sign * (t->s[i].psi_rad - psi0);
+		if (cur >= dpsi) {
+			double f = (dpsi - prev) / (cur - prev);
+			return prev_t + f * (t->s[i].t_s - prev_t);
+		}
+		prev = cur;
+		prev_t = t->s[i].t_s;
+	}
+	return NAN;
+}
+
+void meas_point_track(const meas_traj *t, double xb, double *x, double *y)
+{
+	for (int i = 0; i < t->n; i++) {
+		x[i] = t->s[i].x_m + xb * cos(t->s[i].psi_rad);
+		y[i] = t->s[i].y_m + xb * sin(t->s[i].psi_rad);
+	}
+}
+
+/* Position of sample s relative to the execute point e, in the frame of
+ * the approach heading: along (ahead) and across (to starboard). */
+static void rel(const meas_sample *e, const meas_sample *s, double *along,
+		double *across)
+{
+	double dx = s->x_m - e->x_m, dy = s->y_m - e->y_m;
+	double c = cos(e->psi_rad), sn = sin(e->psi_rad);
+	*along = dx * c + dy * sn;
+	*across = -dx * sn + dy * c;
+}
+
+static double execute_time(const meas_traj *t)
+{
+	return t->n_execute ? t->execute_s[0] : t->s[0].t_s;
+}
+
+/* Turning side from the heading change at the end (+1 starboard). */
+static double turn_side(const meas_traj *t, double t0)
+{
+	double d = t->s[t->n - 1].psi_rad - meas_at(t, t0).psi_rad;
+	return d >= 0 ? 1 : -1;
+}
+
+int meas_turning_circle(const meas_traj *t, meas_turning *o)
+{
+	memset(o, 0, sizeof *o);
+	double t0 = execute_time(t);
+	meas_sample e = meas_at(t, t0);
+	o->side = turn_side(t, t0);
+	for (int k = 0; k < 4; k++) {
+		double th = meas_time_heading_change(t, t0, o->side,
+						     (k + 1) * 0.5 * WH_PI);
+		o->time_to_heading_s[k] = th - t0;
+		if (isfinite(th)) {
+			meas_sample s = meas_at(t, th);
+			o->speed_at_heading_mps[k] = hypot(s.u_mps, s.v_mps);
+		} else {
+			o->speed_at_heading_mps[k] = NAN;
+		}
+	}
+	double t90 = t0 + o->time_to_heading_s[0];
+	double t180 = t0 + o->time_to_heading_s[1];
+	if (!isfinite(t180))
+		return -1;
+	double along, across;
+	meas_sample s90 = meas_at(t, t90), s180 = meas_at(t, t180);
+	rel(&e, &s90, &along, &across);
+	o->advance_m = along;
+	o->transfer_m = across * o->side;
+	rel(&e, &s180, &along, &across);
+	o->tactical_diameter_m = across * o->side;
+
+	/* peak and final yaw rate */
+	for (int i = 0; i < t->n; i++)
+		if (t->s[i].t_s >= t0 &&
+		    fabs(t->s[i].r_rad_s) > fabs(o->peak_yaw_rate_rad_s))
+			o->peak_yaw_rate_rad_s = t->s[i].r_rad_s;
+	o->final_yaw_rate_rad_s = t->s[t->n - 1].r_rad_s;
+
+	/* steady figures over the last full turn */
+	double total = o->side * (t->s[t->n - 1].psi_rad - e.psi_rad);
+	o->steady_diameter_m = o->steady_speed_mps = NAN;
+	if (total < 4 * WH_PI - 1e-6)
+		return 0;
+	double start = total - 2 * WH_PI, sum = 0;
+	int n = 0;
+	for (int k = 0; k < 8; k++) {
+		double a = start + k * WH_PI / 8;
+		double ta = meas_time_heading_change(t, t0, o->side, a);
+		double tb = meas_time_heading_change(t, t0, o->side, a + WH_PI);
+		if (!isfinite(ta) || !isfinite(tb))
+			continue;
+		meas_sample sa = meas_at(t, ta), sb = meas_at(t, tb);
+		sum += hypot(sa.x_m - sb.x_m, sa.y_m - sb.y_m);
+		n++;
+	}
+	if (n)
+		o->steady_diameter_m = sum / n;
+	double ts = meas_time_heading_change(t, t0, o->side, start);
+	double te = t->s[t->n - 1].t_s;
+	if (isfinite(ts) && te > ts)
+		o->steady_speed_mps = meas_path_length(t, ts, te) / (te - ts);
+	return 0;
+}
+
+/* Heading relative to psi0 at the first heading peak (r changes sign)
+ * after time ta; *tp gets its time.  NAN when none. */
+static double next_peak(const meas_traj *t, double ta, double psi0,
+			double *tp)
+{
+	int i = seg(t, ta) + 1;
+	for (; i + 1 < t->n; i++) {
+		double r0 = t->s[i].r_rad_s, r1 = t->s[i + 1].r_rad_s;
+		if (r0 == 0 || (r0 > 0) != (r1 > 0)) {
+			double f = r0 == 0 ? 0 : r0 / (r0 - r1);
+			double tt = t->s[i].t_s + f * (t->s[i + 1].t_s - t->s[i].t_s);
+			*tp = tt;
+			return meas_at(t, tt).psi_rad - psi0;
+		}
+	}
+	*tp = NAN;
+	return NAN;
+}
+
+int meas_zigzag(const meas_traj *t, double sw, meas_zigzag_fig *o)
+{
+	memset(o, 0, sizeof *o);
+	o->switch_rad = sw;
+	double t0 = execute_time(t);
+	meas_sample e = meas_at(t, t0);
+	o->n_execute = t->n_execute;
+	for (int i = 0; i < t->n_execute; i++)
+		o->execute_s[i] = t->execute_s[i] - t0;
+	o->side = wh_sign(meas_at(t, t0 + 1e-3).helm_rad -
+			  meas_at(t, t0 - 1e-3).helm_rad);
+	if (o->side == 0)
+		o->side = 1;
+	o->first_overshoot_rad = o->second_overshoot_rad = NAN;
+	o->initial_turning_time_s = o->time_to_check_yaw_s = NAN;
+	o->distance_to_execute_m = NAN;
+	if (t->n_execute < 2)
+		return -1;
+	double t1 = t->execute_s[1];
+	o->initial_turning_time_s = t1 - t0;
+	o->distance_to_execute_m = meas_path_length(t, t0, t1);
+	double tp;
+	double p1 = next_peak(t, t1, e.psi_rad, &tp);
+	o->first_overshoot_rad = o->side * p1 - sw;
+	o->time_to_check_yaw_s = tp - t1;
+	if (t->n_execute < 3)
+		return -1;
+	double p2 = next_peak(t, t->execute_s[2], e.psi_rad, &tp);
+	o->second_overshoot_rad = -o->side * p2 - sw;
+	return isfinite(o->second_overshoot_rad) ? 0 : -1;
+}
+
+double meas_final_yaw_rate(const meas_traj *t, double window)
+{
+	double te = t->s[t->n - 1].t_s, sum = 0, w = 0;
+	for (int i = t->n - 1; i > 0 && t->s[i].t_s > te - window; i--) {
+		double dt = t->s[i].t_s - t->s[i - 1].t_s;
+		sum += 0.5 * (t->s[i].r_rad_s + t->s[i - 1].r_rad_s) * dt;
+		w += dt;
+	}
+	return w > 0 ? sum / w : t->s[t->n - 1].r_rad_s;
+}
+
+int meas_spiral_points(const meas_traj *t, meas_spiral_point *pts, int max)
+{
+	int n = 0;
+	for (int k = 0; k < t->n_execute && n < max; k++) {
+		double ta = t->execute_s[k];
+		double tb = k + 1 < t->n_execute ? t->execute_s[k + 1]
+						  : t->s[t->n - 1].t_s;
+		if (tb <= ta)
+			continue;
+		double hold = tb - ta;
+		/* steady yaw rate: the mean over the last tenth of the hold,
+		 * steady when the first and second halves of it agree */
+		double w = fmax(0.1 * hold, 1.0);
+		meas_sample end = meas_at(t, tb);
+		double r_a = meas_at(t, tb - w).r_rad_s, r_m = meas_at(t, tb - w / 2).r_rad_s;
+		pts[n].helm_rad = end.helm_rad;
+		pts[n].r_rad_s = (r_a + 2 * r_m + end.r_rad_s) / 4;
+		pts[n].steady = fabs(end.r_rad_s - r_a) <
+				0.02 * fabs(pts[n].r_rad_s) + 2e-6;
+		n++;
+	}
+	return n;
+}
+
+void meas_spiral_loop(const meas_spiral_point *p, int n, meas_loop *o)
+{
+	/* On each branch, find where the steady yaw rate's sign went against
+	 * the side the branch started on: the reversal lies between the last
+	 * point that kept the sign and the first that lost it. */
+	memset(o, 0, sizeof *o);
+	o->stable = 1;
+	double rev[2] = {NAN, NAN}; /* reversal helm of the +r and -r branch */
+	double keep_r[2] = {NAN, NAN};
+	for (int i = 0; i + 1 < n; i++) {
+		double s = wh_sign(p[i].r_rad_s);
+		if (s == 0 || wh_sign(p[i + 1].r_rad_s) == s)
+			continue;
+		/* the rudder must have moved against the turn to reverse it */
+		if ((p[i + 1].helm_rad - p[i].helm_rad) * s >= 0)
+			continue;
+		int b = s > 0 ? 0 : 1;
+		rev[b] = 0.5 * (p[i].helm_rad + p[i + 1].helm_rad);
+		keep_r[b] = p[i].r_rad_s;
+	}
+	if (isfinite(rev[0]) && isfinite(rev[1]) && rev[0] < rev[1]) {
+		o->stable = 0;
+		o->width_rad = rev[1] - rev[0];
+		o->height_rad_s = keep_r[0] - keep_r[1];
+	}
+}
+
+int meas_stop(const meas_traj *t, meas_stop_fig *o)
+{
+	memset(o, 0, sizeof *o);
+	double t0 = execute_time(t);
+	meas_sample e = meas_at(t, t0);
+	int i = seg(t, t0) + 1;
+	for (; i < t->n; i++)
+		if (t->s[i].u_mps <= 0)
+			break;
+	if (i >= t->n)
+		return -1;
+	const meas_sample *a = &t->s[i - 1], *b = &t->s[i];
+	double f = a->u_mps / (a->u_mps - b->u_mps);
+	double ts = a->t_s + f * (b->t_s - a->t_s);
+	meas_sample s = meas_at(t, ts);
+	o->time_to_stop_s = ts - t0;
+	rel(&e, &s, &o->head_reach_m, &o->lateral_deviation_m);
+	o->track_reach_m = meas_path_length(t, t0, ts);
+	o->x_m = o->head_reach_m;
+	o->y_m = o->lateral_deviation_m;
+	return 0;
+}
+
+int meas_williamson(const meas_traj *t, meas_williamson_fig *o)
+{
+	memset(o, 0, sizeof *o);
+	double t0 = execute_time(t);
+	meas_sample e = meas_at(t, t0);
+	meas_sample end = t->s[t->n - 1];
+	double recip_err = fabs(fabs(end.psi_rad - e.psi_rad) - WH_PI);
+	o->time_to_reciprocal_s = NAN;
+	if (recip_err > 2 * WH_DEG_RAD)
+		return -1;
+	/* the last time the heading was more than 1 deg off the reciprocal */
+	double tr = t0;
+	for (int i = 0; i < t->n; i++) {
+		double err = fabs(fabs(t->s[i].psi_rad - e.psi_rad) - WH_PI);
+		if (t->s[i].t_s >= t0 && err > WH_DEG_RAD)
+			tr = t->s[i].t_s;
+	}
+	o->time_to_reciprocal_s = tr - t0;
+	double along, across;
+	for (int i = 0; i < t->n; i++) {
+		if (t->s[i].t_s < t0)
+			continue;
+		rel(&e, &t->s[i], &along, &across);
+		if (fabs(across) > fabs(o->max_excursion_m))
+			o->max_excursion_m = across;
+	}
+	rel(&e, &end, &along, &across);
+	o->lateral_offset_m = across;
+	o->return_distance_m = along;
+	return 0;
+}

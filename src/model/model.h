@@ -1,0 +1,138 @@
+/*
+ * model.h - the Guide's mathematical model of manoeuvring (Appendix 1 and
+ * Appendix 3 section 4): hull, rudder and propeller forces as a generic
+ * sum of prime-system terms, the thrust-resistance balance (A3.55), the
+ * engine rpm schedule of a crash stop (Appendix 1 section 3.8) and the
+ * commanded speed u_c from rpm.
+ *
+ * Term grammar (README.md "Coefficient names"): a name is the force letter
+ * X, Y or N followed by factors:
+ *     v, r, d      v, r, delta (rudder angle, radians, model sign)
+ *     a<v|r|d>     the absolute value of the factor that follows (Yvav: v|v|)
+ *     eta          (eta - 1)                   (Yveta: v (eta - 1))
+ *     e            eta = u_c / u, repeatable   (Xddee: delta^2 eta^2)
+ *     star         the propeller's constant    (Ystar, Ystareta)
+ * or an added mass: Xudot, Yvdot, Yrdot, Nvdot, Nrdot (and Xvdot ... for
+ * coupled models).  A term multiplies rho/2 L^(2+nr+[N]) u^(2-nv-nr) and its
+ * factors, nv and nr counting v and r factors (NOTES.md 1); added masses
+ * scale as rho/2 L^(3+[rdot]+[N]).
+ *
+ * Sign conventions: inside the model, delta follows Appendix 3 Figure 6
+ * (ITTC): positive delta gives N'_delta * delta < 0, a turn to port.  The
+ * interface speaks helm (positive = starboard helm, turns to starboard):
+ * hyd_rhs() converts once, delta_rad = -helm_rad.
+ *
+ * Singularities: once eta = u_c/u is multiplied out a term may keep a
+ * negative power of u (v|v|(eta-1) = v|v|(u_c-u)/u).  Such a power divides
+ * by max(|u|, HYD_U_FLOOR_MPS) instead of u: finite, continuous, documented.
+ */
+#ifndef HYD_MODEL_H
+#define HYD_MODEL_H
+
+#include "vessel/vessel.h"
+
+#define HYD_RHO_KG_M3 1025.0    /* sea water, NOTES.md 3 */
+#define HYD_U_FLOOR_MPS 0.1     /* divisor floor for negative powers of u */
+#define HYD_MAX_FACTORS 6
+
+typedef enum hyd_eq { HYD_X = 0, HYD_Y = 1, HYD_N = 2 } hyd_eq;
+
+typedef enum hyd_var { HYD_V, HYD_R, HYD_D } hyd_var;
+
+typedef enum hyd_accel {
+	HYD_ACC_NONE = -1, HYD_ACC_U = 0, HYD_ACC_V = 1, HYD_ACC_R = 2
+} hyd_acc;
+
+/* One parsed coefficient name. */
+typedef struct hyd_term {
+	hyd_eq eq;
+	hyd_acc accel;            /* added-mass term when != HYD_ACC_NONE */
+	int n_factors;
+	hyd_var var[HYD_MAX_FACTORS];
+	int absval[HYD_MAX_FACTORS];
+	int eta_minus_one;        /* 1: times (eta - 1) */
+	int eta_power;            /* times eta^k */
+	int star;                 /* the propeller constant */
+	int nv, nr;               /* counts for the scaling rule */
+	int l_power;              /* power of L in the scaling */
+	int u_power;              /* power of u before eta is multiplied out */
+	double coef;              /* prime value */
+	double scale;             /* rho/2 * L^l_power, SI */
+} hyd_term;
+
+/*
+ * Parse `name` into *t (coef and scale are left 0).  Returns 0, or -1 with a
+ * message in why ("'Yvx': unknown factor 'x' ...").
+ */
+int hyd_term_parse(const char *name, hyd_term *t, char *why, size_t why_len);
+
+typedef struct hyd_tr_set {
+	double eta_min; /* -INFINITY for the last set */
+	double a, b, c;
+} hyd_tr_set;
+
+/* The model of one loading condition, ready for the integrator. */
+typedef struct hyd_model {
+	double L_m, mass_kg, x_cg_m, iz_kg_m2;
+	double rho;
+	hyd_term *terms;
+	int n_terms;
+	hyd_tr_set *tr;
+	int n_tr;
+	int tr_zero;          /* index of the set holding eta = 0 */
+	double m_inv[3][3];   /* inverse of the (rigid + added) mass matrix */
+	double rudder_rate_rad_s, max_helm_rad;
+	/* commanded speed from rpm (see hyd_uc_from_rpm) */
+	double ahead_rpm[16], ahead_mps[16];
+	int n_ahead;          /* table points incl. (0, 0), rpm ascending */
+	double astern_mps_per_rpm;
+	double ncr_rpm;
+} hyd_model;
+
+/* Build the model of condition `c`; errors (unknown coefficient names,
+ * singular mass matrix ...) go to *d with file:line:col.  0 ok, -1 not. */
+int hyd_build(const vsl_vessel *v, const vsl_condition *c, hyd_model *m,
+	      wh_diag *d);
+void hyd_free(hyd_model *m);
+
+/* Velocities in the ship-fixed frame. */
+typedef struct hyd_state {
+	double u_mps, v_mps, r_rad_s;
+} hyd_state;
+
+/* Hull+rudder+propeller forces (X, Y in N; N in N m), without inertia. */
+void hyd_forces(const hyd_model *m, hyd_state s, double helm_rad,
+		double uc_mps, double f[3]);
+/* (A3.55) with the u <= 0 extension, in N. */
+double hyd_thrust_resistance(const hyd_model *m, double u_mps, double uc_mps);
+/* Accelerations (A1.10): udot, vdot, rdot. */
+void hyd_accel(const hyd_model *m, hyd_state s, double helm_rad,
+	       double uc_mps, double acc[3]);
+
+/* Commanded speed for shaft speed rpm: ahead, the engine-order table of the
+ * condition interpolated through (0,0) (extrapolated with the top ratio);
+ * astern, proportional to rpm with the ratio at NCR (Appendix 1 3.8). */
+double hyd_uc_from_rpm(const hyd_model *m, double rpm);
+/* Inverse for rpm >= 0: the rpm whose commanded speed is uc_mps >= 0. */
+double hyd_rpm_for_uc(const hyd_model *m, double uc_mps);
+
+/*
+ * The rpm schedule of a crash stop (Appendix 1 3.8, NOTES.md 3), piecewise
+ * linear in time since the order: rpm0 held for the reaction delay; linear
+ * run-down to 0 rpm, reached at time_to_stop scaled by rpm0/NCR; camshaft
+ * reversal at 0 rpm; linear build-up to -reverse_rpm in
+ * time_to_full_reverse; then held.
+ */
+#define HYD_SCHED_MAX 6
+typedef struct hyd_schedule {
+	int n;
+	double t_s[HYD_SCHED_MAX];
+	double rpm[HYD_SCHED_MAX];
+} hyd_schedule;
+
+void hyd_crash_schedule(const vsl_vessel *v, double rpm0, hyd_schedule *s);
+/* A constant schedule (rpm held). */
+void hyd_const_schedule(double rpm, hyd_schedule *s);
+double hyd_schedule_rpm(const hyd_schedule *s, double t_s);
+
+#endif

@@ -1,0 +1,62 @@
+/*
+ * integ.h - internal to sim/: the integrator a manoeuvre drives.
+ *
+ * A manoeuvre fills an integ: an initial state, roots (up to
+ * INTEG_MAX_ROOTS) with on_root, an optional timer with on_timer, an end
+ * time.  Callbacks change inputs only through integ_helm, integ_autopilot
+ * and integ_engine, which ask for the CVodeReInit that follows.
+ */
+#ifndef SIM_INTEG_H
+#define SIM_INTEG_H
+
+#include "sim/sim.h"
+
+enum { IY_U, IY_V, IY_R, IY_PSI, IY_X, IY_Y, IY_HELM, IY_N };
+
+#define INTEG_MAX_ROOTS 4
+#define INTEG_MAX_SAMPLES 2000000 /* per manoeuvre: far above any real one */
+
+typedef struct integ integ;
+struct integ {
+	const sim_ctx *x;
+	const hyd_model *m;
+	sim_run *run;
+
+	/* inputs */
+	double helm_cmd;
+	int gear_moving;
+	double gear_dir;
+	int autopilot;
+	double ap_target_psi, ap_kp, ap_kd;
+	hyd_schedule sched;
+	double t_sched0_s;
+
+	/* the manoeuvre */
+	int nroots;
+	void (*roots)(integ *g, double t, const double *y, double *gout);
+	/* a root crossed (dir +1 rising, -1 falling); return 1 to stop */
+	int (*on_root)(integ *g, int which, int dir, double t, double *y);
+	double t_timer_s; /* INFINITY: none; on_timer may set the next one */
+	int (*on_timer)(integ *g, double t, double *y);
+	double t_end_s;
+	void *user;
+
+	/* run state */
+	double dt_out_s;
+	int need_reinit;
+	int stop;
+	double y_end[IY_N];
+	char solver_msg[256];
+};
+
+void integ_init(integ *g, const sim_ctx *x, sim_run *run);
+int integ_run(integ *g, const double *y0);
+void integ_derivs(const integ *g, double t, const double *y, double *dy);
+void integ_push(integ *g, double t, const double *y);
+double integ_rpm(const integ *g, double t);
+void integ_helm(integ *g, double t, const double *y, double helm_rad,
+		int execute);
+void integ_autopilot(integ *g, double t, double target_psi, int execute);
+void integ_engine(integ *g, double t, const hyd_schedule *s);
+
+#endif

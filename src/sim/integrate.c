@@ -1,0 +1,327 @@
+/*
+ * integrate.c - the CVODE integrator shared by every manoeuvre.
+ *
+ * A manoeuvre is a controller: timers and root functions that change the
+ * rudder order or the engine schedule.  This file owns the state vector,
+ * the steering gear and the engine schedule, samples the Trajectory and
+ * restarts CVODE (CVodeReInit) after every input discontinuity, in the
+ * manner of the SUNDIALS example cvDisc_dns.c.
+ *
+ * State vector y: u, v, r, psi, x, y, helm (see IY_*).
+ *
+ * Steering gear: the helm moves at the full rudder rate toward its order
+ * and stops there (a root on helm - order ends the motion exactly), as the
+ * Guide's "constant rate 0.04 rad/s to the commanded angle".  Under the
+ * autopilot (Williamson's last phase) the order changes continuously and
+ * the gear follows it with a 1 s lag, rate-limited.
+ *
+ * Invariants:
+ *   I1. while gear_moving, gear_dir = sign(helm_cmd - helm) and root 0 is
+ *       helm - helm_cmd; otherwise root 0 is the constant 1.
+ *   I2. every sample pushed has t greater than the previous one.
+ */
+#include "sim/integ.h"
+
+#include <assert.h>
+#include <math.h>
+#include <string.h>
+#include <time.h>
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#define RTOL 1e-8
+#define MAX_STEP_S 10.0 /* no step may jump a root function through two zeros */
+#define AP_LAG_S 1.0
+
+static double now_s(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+double integ_rpm(const integ *g, double t)
+{
+	return hyd_schedule_rpm(&g->sched, t - g->t_sched0_s);
+}
+
+static double autopilot_cmd(const integ *g, const double *y)
+{
+	double e = g->ap_target_psi - y[IY_PSI];
+	double cmd = g->ap_kp * e - g->ap_kd * y[IY_R];
+	return wh_clamp(cmd, -g->m->max_helm_rad, g->m->max_helm_rad);
+}
+
+static double gear_rate(const integ *g, const double *y)
+{
+	double rate = g->m->rudder_rate_rad_s;
+	if (g->autopilot)
+		return wh_clamp((autopilot_cmd(g, y) - y[IY_HELM]) / AP_LAG_S,
+				-rate, rate);
+	return g->gear_moving ? g->gear_dir * rate : 0.0;
+}
+
+void integ_derivs(const integ *g, double t, const double *y, double *dy)
+{
+	hyd_state s = {y[IY_U], y[IY_V], y[IY_R]};
+	double uc = hyd_uc_from_rpm(g->m, integ_rpm(g, t));
+	double acc[3];
+	hyd_accel(g->m, s, y[IY_HELM], uc, acc);
+	double c = cos(y[IY_PSI]), sn = sin(y[IY_PSI]);
+	dy[IY_U] = acc[0];
+	dy[IY_V] = acc[1];
+	dy[IY_R] = acc[2];
+	dy[IY_PSI] = y[IY_R];                        /* (A1.11) */
+	dy[IY_X] = y[IY_U] * c - y[IY_V] * sn;       /* (A1.12) */
+	dy[IY_Y] = y[IY_U] * sn + y[IY_V] * c;
+	dy[IY_HELM] = gear_rate(g, y);
+}
+
+static int rhs(sunrealtype t, N_Vector yv, N_Vector ydot, void *ud)
+{
+	integ *g = ud;
+	integ_derivs(g, t, N_VGetArrayPointer(yv), N_VGetArrayPointer(ydot));
+	return 0;
+}
+
+static int roots(sunrealtype t, N_Vector yv, sunrealtype *gout, void *ud)
+{
+	integ *g = ud;
+	const double *y = N_VGetArrayPointer(yv);
+	gout[0] = g->gear_moving ? y[IY_HELM] - g->helm_cmd : 1.0; /* I1 */
+	if (g->nroots)
+		g->roots(g, t, y, gout + 1);
+	return 0;
+}
+
+static void errh(int code, const char *module, const char *fn, char *msg,
+		 void *ud)
+{
+	integ *g = ud;
+	if (code < 0)
+		snprintf(g->solver_msg, sizeof g->solver_msg, "%s: %s", fn, msg);
+}
+
+void integ_push(integ *g, double t, const double *y)
+{
+	meas_traj *tr = &g->run->traj;
+	if (tr->n && t <= tr->s[tr->n - 1].t_s + 1e-9) /* I2 */
+		return;
+	meas_sample s = {.t_s = t,
+			 .x_m = y[IY_X],
+			 .y_m = y[IY_Y],
+			 .psi_rad = y[IY_PSI],
+			 .u_mps = y[IY_U],
+			 .v_mps = y[IY_V],
+			 .r_rad_s = y[IY_R],
+			 .helm_rad = y[IY_HELM],
+			 .rpm = integ_rpm(g, t)};
+	meas_traj_push(tr, &s);
+}
+
+void integ_helm(integ *g, double t, const double *y, double helm_rad,
+		int execute)
+{
+	double mx = g->m->max_helm_rad;
+	g->helm_cmd = wh_clamp(helm_rad, -mx, mx);
+	g->autopilot = 0;
+	double diff = g->helm_cmd - y[IY_HELM];
+	g->gear_moving = fabs(diff) > 1e-12;
+	g->gear_dir = diff > 0 ? 1.0 : -1.0;
+	if (execute)
+		meas_traj_add_execute(&g->run->traj, t);
+	g->need_reinit = 1;
+}
+
+void integ_autopilot(integ *g, double t, double target_psi, int execute)
+{
+	g->autopilot = 1;
+	g->gear_moving = 0;
+	g->ap_target_psi = target_psi;
+	if (execute)
+		meas_traj_add_execute(&g->run->traj, t);
+	g->need_reinit = 1;
+}
+
+void integ_engine(integ *g, double t, const hyd_schedule *s)
+{
+	g->sched = *s;
+	g->t_sched0_s = t;
+	g->need_reinit = 1;
+}
+
+/* The next engine-schedule breakpoint after t, or INFINITY. */
+static double next_breakpoint(const integ *g, double t)
+{
+	for (int i = 0; i < g->sched.n; i++) {
+		double tb = g->t_sched0_s + g->sched.t_s[i];
+		if (tb > t + 1e-9)
+			return tb;
+	}
+	return INFINITY;
+}
+
+static void add_stats(integ *g, void *mem)
+{
+	long n;
+	CVodeGetNumSteps(mem, &n);
+	g->run->stats.steps += n;
+	CVodeGetNumRhsEvals(mem, &n);
+	g->run->stats.rhs_evals += n;
+	CVodeGetNumGEvals(mem, &n);
+	g->run->stats.root_evals += n;
+}
+
+static int fail(integ *g, double t, const char *what)
+{
+	wh_diag_error(g->x->d, NULL, 0, 0,
+		      "%s: condition \"%s\": %s at t = %.1f s%s%s",
+		      g->run->name, g->x->c->name, what, t,
+		      g->solver_msg[0] ? ": " : "", g->solver_msg);
+	return -1;
+}
+
+static int all_finite(const double *y)
+{
+	for (int i = 0; i < IY_N; i++)
+		if (!isfinite(y[i]))
+			return 0;
+	return 1;
+}
+
+/*
+ * The motion has left any range the model was fitted for (a diverging
+ * model, or coefficients with a wrong sign): non-dimensional yaw rate
+ * r L / U above 5 (a hard-over turn is below 1), or a speed over twice the
+ * approach speed.  Stop with a message rather than spin for hours.
+ */
+static const char *out_of_range(const integ *g, const double *y)
+{
+	double U = fmax(g->x->c->test_speed_mps, 1.0);
+	if (fabs(y[IY_R]) * g->m->L_m / U > 5)
+		return "the yaw rate left the model's range (r L / U > 5)";
+	if (fabs(y[IY_U]) > 2 * U || fabs(y[IY_V]) > 2 * U)
+		return "the speed left the model's range (over twice the test speed)";
+	if (g->run->traj.n > INTEG_MAX_SAMPLES)
+		return "too many output samples";
+	return NULL;
+}
+
+static double atol_of[IY_N] = {1e-6, 1e-6, 1e-9, 1e-9, 1e-4, 1e-4, 1e-9};
+
+int integ_run(integ *g, const double *y_init)
+{
+	SUNContext ctx = g->x->sunctx;
+	N_Vector y = N_VNew_Serial(IY_N, ctx);
+	N_Vector atol = N_VNew_Serial(IY_N, ctx);
+	double *yd = N_VGetArrayPointer(y);
+	memcpy(yd, y_init, sizeof(double) * IY_N);
+	memcpy(N_VGetArrayPointer(atol), atol_of, sizeof atol_of);
+	void *mem = CVodeCreate(CV_ADAMS, ctx);
+	SUNNonlinearSolver nls = SUNNonlinSol_FixedPoint(y, 0, ctx);
+	int rc = 0;
+	double t = 0, t0_wall = now_s();
+	g->solver_msg[0] = 0;
+
+	if (!mem || !nls || CVodeInit(mem, rhs, 0.0, y) != CV_SUCCESS ||
+	    CVodeSVtolerances(mem, RTOL, atol) != CV_SUCCESS ||
+	    CVodeSetUserData(mem, g) != CV_SUCCESS ||
+	    CVodeSetErrHandlerFn(mem, errh, g) != CV_SUCCESS ||
+	    CVodeSetNonlinearSolver(mem, nls) != CV_SUCCESS ||
+	    CVodeSetMaxNumSteps(mem, 200000) != CV_SUCCESS ||
+	    CVodeSetMaxStep(mem, MAX_STEP_S) != CV_SUCCESS ||
+	    CVodeRootInit(mem, 1 + g->nroots, roots) != CV_SUCCESS) {
+		rc = fail(g, 0, "set-up");
+		goto out;
+	}
+	integ_push(g, 0, yd);
+	if (g->t_timer_s <= 0 && g->on_timer) { /* no approach run */
+		g->t_timer_s = INFINITY;
+		g->stop = g->on_timer(g, 0, yd);
+		if (g->need_reinit && CVodeReInit(mem, 0, y) != CV_SUCCESS) {
+			rc = fail(g, 0, "CVodeReInit");
+			goto out;
+		}
+		g->need_reinit = 0;
+	}
+	double dt = g->dt_out_s;
+	double next_out = dt;
+	int rootsfound[1 + INTEG_MAX_ROOTS];
+	while (!g->stop) {
+		double tstop = fmin(g->t_end_s, fmin(g->t_timer_s,
+						      next_breakpoint(g, t)));
+		if (tstop <= t + 1e-9)
+			tstop = t + 1e-6;
+		CVodeSetStopTime(mem, tstop);
+		double tout = fmin(next_out, tstop);
+		int flag = CVode(mem, tout, y, &t, CV_NORMAL);
+		const char *why = flag < 0 ? "CVode"
+				  : !all_finite(yd) ? "non-finite state"
+						    : out_of_range(g, yd);
+		if (why) {
+			rc = fail(g, t, why);
+			break;
+		}
+		if (flag == CV_ROOT_RETURN) {
+			integ_push(g, t, yd);
+			CVodeGetRootInfo(mem, rootsfound);
+			if (rootsfound[0] && g->gear_moving) {
+				yd[IY_HELM] = g->helm_cmd;
+				g->gear_moving = 0;
+				g->need_reinit = 1;
+			}
+			for (int i = 0; i < g->nroots; i++)
+				if (rootsfound[1 + i] && g->on_root(g, i, rootsfound[1 + i],
+								  t, yd))
+					g->stop = 1;
+		} else {
+			if (t >= next_out - 1e-9) {
+				integ_push(g, t, yd);
+				while (next_out <= t + 1e-9)
+					next_out += dt;
+			}
+			if (t >= tstop - 1e-9) {
+				integ_push(g, t, yd);
+				g->need_reinit = 1; /* a breakpoint, timer or the end */
+				if (t >= g->t_timer_s - 1e-9) {
+					g->t_timer_s = INFINITY;
+					if (g->on_timer && g->on_timer(g, t, yd))
+						g->stop = 1;
+				}
+				if (t >= g->t_end_s - 1e-9)
+					g->stop = 1;
+			}
+		}
+		if (g->need_reinit && !g->stop) {
+			add_stats(g, mem);
+			g->run->stats.reinits++;
+			if (CVodeReInit(mem, t, y) != CV_SUCCESS) {
+				rc = fail(g, t, "CVodeReInit");
+				break;
+			}
+			g->need_reinit = 0;
+		}
+	}
+	add_stats(g, mem);
+out:
+	g->run->stats.wall_s += now_s() - t0_wall;
+	memcpy(g->y_end, yd, sizeof g->y_end);
+	CVodeFree(&mem);
+	SUNNonlinSolFree(nls);
+	N_VDestroy(atol);
+	N_VDestroy(y);
+	return rc;
+}
+
+void integ_init(integ *g, const sim_ctx *x, sim_run *run)
+{
+	memset(g, 0, sizeof *g);
+	g->x = x;
+	g->m = x->m;
+	g->run = run;
+	g->dt_out_s = x->v->sim.output_interval_s;
+	g->t_timer_s = INFINITY;
+	g->t_end_s = INFINITY;
+}

@@ -1,0 +1,536 @@
+/*
+ * manoeuvres.c - the standard manoeuvres of the Guide (Section 2 and
+ * Appendix 1 section 3) as controllers of the integrator.
+ *
+ * Each one: straight-line equilibrium at its approach speed (KINSOL), a
+ * straight approach of vessel->sim.approach_s, then the execute (recorded as
+ * the trajectory's first execute time), then its own rudder and engine
+ * orders.  Helm angles are absolute (from midships), positive = starboard.
+ */
+#include "sim/integ.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <sundials/sundials_context.h>
+
+#define TURN_LIMIT_RAD (3 * 2 * WH_PI) /* three full turns: >= 720 deg */
+#define STEADY_CHECK_S 60.0
+#define MIN_HOLD_S 600.0
+#define MAX_HOLD_S 3600.0
+#define MAX_AFTER_S 14400.0 /* a manoeuvre that has not ended by then has failed */
+
+/* Common start: equilibrium at uc, state vector, integrator. */
+static int start(const sim_ctx *x, double uc, sim_run *run, integ *g,
+		 double y0[IY_N], void *user)
+{
+	sim_steady eq;
+	if (sim_equilibrium(x, uc, 0, NULL, &eq) < 0) {
+		wh_diag_error(x->d, NULL, 0, 0,
+			      "%s: condition \"%s\": no straight-line equilibrium "
+			      "at %.2f kn",
+			      run->name, x->c->name, wh_mps2kn(uc));
+		return -1;
+	}
+	meas_traj_init(&run->traj, run->name);
+	integ_init(g, x, run);
+	double y[IY_N] = {eq.u_mps, eq.v_mps, 0, 0, 0, 0, eq.helm_rad};
+	memcpy(y0, y, sizeof y);
+	g->helm_cmd = eq.helm_rad;
+	hyd_const_schedule(hyd_rpm_for_uc(x->m, uc), &g->sched);
+	g->t_timer_s = x->v->sim.approach_s;
+	g->user = user;
+	return 0;
+}
+
+static void name_run(sim_run *run, const char *fmt, const char *a, double b)
+{
+	memset(run, 0, sizeof *run);
+	snprintf(run->name, sizeof run->name, fmt, a, b);
+}
+
+static const char *side_name(double side)
+{
+	return side > 0 ? "starboard" : "port";
+}
+
+/* ---- turning circle ---------------------------------------------------- */
+
+typedef struct turn_d {
+	double side, psi0;
+	int executed;
+} turn_d;
+
+static void turn_roots(integ *g, double t, const double *y, double *gout)
+{
+	const turn_d *d = g->user;
+	double dpsi = y[IY_PSI] - d->psi0;
+	gout[0] = d->executed ? sin(2 * dpsi) : 1;      /* every 90 deg */
+	gout[1] = d->executed ? d->side * dpsi - TURN_LIMIT_RAD : -1;
+}
+
+static int turn_root(integ *g, int which, int dir, double t, double *y)
+{
+	return which == 1;
+}
+
+static int turn_timer(integ *g, double t, double *y)
+{
+	turn_d *d = g->user;
+	d->psi0 = y[IY_PSI];
+	d->executed = 1;
+	integ_helm(g, t, y, d->side * g->m->max_helm_rad, 1);
+	return 0;
+}
+
+int sim_turning(const sim_ctx *x, double side, sim_run *run)
+{
+	name_run(run, "turning_%s", side_name(side), 0);
+	run->kind = SIM_TURNING;
+	run->side = side;
+	integ g;
+	double y0[IY_N];
+	turn_d d = {.side = side};
+	if (start(x, x->c->test_speed_mps, run, &g, y0, &d) < 0)
+		return -1;
+	g.nroots = 2;
+	g.roots = turn_roots;
+	g.on_root = turn_root;
+	g.on_timer = turn_timer;
+	g.t_end_s = x->v->sim.approach_s + MAX_AFTER_S;
+	return integ_run(&g, y0);
+}
+
+/* ---- zig-zag ---------------------------------------------------------- */
+
+typedef struct zz_d {
+	double side, angle, psi0, target;
+	int executed, switches;
+} zz_d;
+
+static void zz_roots(integ *g, double t, const double *y, double *gout)
+{
+	const zz_d *d = g->user;
+	gout[0] = d->executed ? (y[IY_PSI] - d->psi0) - d->target : 1;
+	gout[1] = d->executed ? y[IY_R] : 1; /* heading peaks: overshoots */
+}
+
+static int zz_root(integ *g, int which, int dir, double t, double *y)
+{
+	zz_d *d = g->user;
+	if (which == 0) {
+		d->switches++;
+		d->target = -d->target;
+		integ_helm(g, t, y, wh_sign(d->target) * d->angle, 1);
+		return 0;
+	}
+	/* stop at the heading peak after the fourth rudder reversal */
+	return d->switches >= 4;
+}
+
+static int zz_timer(integ *g, double t, double *y)
+{
+	zz_d *d = g->user;
+	d->psi0 = y[IY_PSI];
+	d->executed = 1;
+	d->target = d->side * d->angle;
+	integ_helm(g, t, y, d->side * d->angle, 1);
+	return 0;
+}
+
+int sim_zigzag(const sim_ctx *x, double side, double angle, sim_run *run)
+{
+	memset(run, 0, sizeof *run);
+	snprintf(run->name, sizeof run->name, "zigzag_%.0f_%s",
+		 wh_rad2deg(angle), side_name(side));
+	run->kind = SIM_ZIGZAG;
+	run->side = side;
+	run->param_rad = angle;
+	integ g;
+	double y0[IY_N];
+	zz_d d = {.side = side, .angle = angle};
+	if (start(x, x->c->test_speed_mps, run, &g, y0, &d) < 0)
+		return -1;
+	g.nroots = 2;
+	g.roots = zz_roots;
+	g.on_root = zz_root;
+	g.on_timer = zz_timer;
+	g.t_end_s = x->v->sim.approach_s + MAX_AFTER_S;
+	return integ_run(&g, y0);
+}
+
+/* ---- holds until steady: pull-out and the default spiral ---------------- */
+
+/* Has r settled since the last check?  Stores r for the next one. */
+static int settled(double *r_prev, double r, double tol)
+{
+	int ok = fabs(r - *r_prev) < tol;
+	*r_prev = r;
+	return ok;
+}
+
+typedef struct po_d {
+	double side, r_prev, t_stage;
+	int stage;
+} po_d;
+
+static int po_timer(integ *g, double t, double *y)
+{
+	po_d *d = g->user;
+	double held = t - d->t_stage;
+	int steady = settled(&d->r_prev, y[IY_R], 2e-7);
+	g->t_timer_s = t + STEADY_CHECK_S;
+	switch (d->stage) {
+	case 0:
+		integ_helm(g, t, y, d->side * g->m->max_helm_rad, 1);
+		break;
+	case 1:
+		if ((!steady || held < MIN_HOLD_S) && held < MAX_HOLD_S)
+			return 0;
+		integ_helm(g, t, y, 0.0, 1); /* midships */
+		break;
+	default:
+		return (steady && held >= MIN_HOLD_S) || held >= 2 * MAX_HOLD_S;
+	}
+	d->stage++;
+	d->t_stage = t;
+	return 0;
+}
+
+int sim_pullout(const sim_ctx *x, double side, sim_run *run)
+{
+	name_run(run, "pullout_%s", side_name(side), 0);
+	run->kind = SIM_PULLOUT;
+	run->side = side;
+	integ g;
+	double y0[IY_N];
+	po_d d = {.side = side};
+	if (start(x, x->c->test_speed_mps, run, &g, y0, &d) < 0)
+		return -1;
+	g.on_timer = po_timer;
+	g.t_end_s = x->v->sim.approach_s + 4 * MAX_AFTER_S;
+	return integ_run(&g, y0);
+}
+
+/* ---- direct spiral ----------------------------------------------------- */
+
+/* The default sequence (side-relative helm, deg): coarse from hard over to
+ * 5, then fine through midships until the turn has reversed. */
+static const double spiral_default_deg[] = {35, 25, 15, 10, 5, 3, 2, 1, 0};
+#define SPIRAL_FINE_DEG 0.5
+
+typedef struct sp_d {
+	double side, t_exec, r_prev, t_stage, h_now;
+	const vsl_spiral_step *steps;
+	int n_steps, k, reversed_for;
+} sp_d;
+
+static double default_helm(const integ *g, int k)
+{
+	int n = (int)(sizeof spiral_default_deg / sizeof spiral_default_deg[0]);
+	double mx = wh_rad2deg(g->m->max_helm_rad);
+	double h = k < n ? spiral_default_deg[k] : -(k - n + 1) * SPIRAL_FINE_DEG;
+	return wh_deg2rad(fmin(h, mx));
+}
+
+static int sp_timer_given(integ *g, double t, double *y)
+{
+	sp_d *d = g->user;
+	if (d->k == 0) /* the first hold starts at the execute */
+		d->t_exec = t - d->steps[0].t_s;
+	integ_helm(g, t, y, d->side * d->steps[d->k].helm_rad, 1);
+	d->k++;
+	if (d->k < d->n_steps)
+		g->t_timer_s = d->t_exec + d->steps[d->k].t_s;
+	else
+		g->t_end_s = t + MAX_HOLD_S;
+	return 0;
+}
+
+static int sp_timer_default(integ *g, double t, double *y)
+{
+	sp_d *d = g->user;
+	g->t_timer_s = t + STEADY_CHECK_S;
+	double held = t - d->t_stage;
+	int steady = settled(&d->r_prev, y[IY_R], 2e-7);
+	if (d->k > 0) {
+		if ((!steady || held < MIN_HOLD_S) && held < MAX_HOLD_S)
+			return 0;
+		/* reversed: the turn now follows the rudder's other side */
+		if (y[IY_R] * d->side < 0 && ++d->reversed_for >= 2)
+			return 1;
+		if (d->h_now <= -g->m->max_helm_rad + 1e-9)
+			return 1;
+	}
+	d->h_now = default_helm(g, d->k++);
+	integ_helm(g, t, y, d->side * d->h_now, 1);
+	d->t_stage = t;
+	return 0;
+}
+
+int sim_spiral(const sim_ctx *x, double side, const vsl_spiral_step *steps,
+	       int n_steps, sim_run *run)
+{
+	name_run(run, "spiral_%s", side_name(side), 0);
+	run->kind = SIM_SPIRAL;
+	run->side = side;
+	integ g;
+	double y0[IY_N];
+	sp_d d = {.side = side, .steps = steps, .n_steps = n_steps};
+	if (start(x, x->c->test_speed_mps, run, &g, y0, &d) < 0)
+		return -1;
+	g.on_timer = n_steps > 0 ? sp_timer_given : sp_timer_default;
+	g.t_end_s = x->v->sim.approach_s + 40 * MAX_HOLD_S;
+	return integ_run(&g, y0);
+}
+
+/* ---- stopping ---------------------------------------------------------- */
+
+typedef struct st_d {
+	double rpm0, helm;
+	int executed;
+} st_d;
+
+static void st_roots(integ *g, double t, const double *y, double *gout)
+{
+	const st_d *d = g->user;
+	gout[0] = d->executed ? y[IY_U] : 1; /* dead in water: u through 0 */
+}
+
+static int st_root(integ *g, int which, int dir, double t, double *y)
+{
+	return 1;
+}
+
+static int st_timer(integ *g, double t, double *y)
+{
+	st_d *d = g->user;
+	hyd_schedule s;
+	hyd_crash_schedule(g->x->v, d->rpm0, &s);
+	integ_engine(g, t, &s);
+	integ_helm(g, t, y, d->helm, 1);
+	d->executed = 1;
+	return 0;
+}
+
+int sim_stop(const sim_ctx *x, double rpm0, double helm, sim_run *run)
+{
+	if (!run->name[0])
+		snprintf(run->name, sizeof run->name, "crash_stop");
+	run->kind = SIM_CRASH_STOP;
+	run->param_rad = helm;
+	integ g;
+	double y0[IY_N];
+	st_d d = {.rpm0 = rpm0, .helm = helm};
+	if (start(x, hyd_uc_from_rpm(x->m, rpm0), run, &g, y0, &d) < 0)
+		return -1;
+	g.nroots = 1;
+	g.roots = st_roots;
+	g.on_root = st_root;
+	g.on_timer = st_timer;
+	g.t_end_s = x->v->sim.approach_s + MAX_AFTER_S;
+	return integ_run(&g, y0);
+}
+
+/* ---- Williamson turn --------------------------------------------------- */
+
+#define WILLIAMSON_FIRST_RAD (60 * WH_DEG_RAD)  /* counter-rudder at 60 deg */
+#define WILLIAMSON_SHORT_RAD (20 * WH_DEG_RAD)  /* midships 20 deg short */
+
+typedef struct wm_d {
+	double side, psi0, t_stage;
+	int phase; /* 0 approach, 1 first rudder, 2 counter-rudder, 3 steady */
+} wm_d;
+
+static void wm_roots(integ *g, double t, const double *y, double *gout)
+{
+	const wm_d *d = g->user;
+	double turned = d->side * (y[IY_PSI] - d->psi0);
+	gout[0] = d->phase == 1 ? turned - WILLIAMSON_FIRST_RAD : 1;
+	gout[1] = d->phase == 2 ? turned + (WH_PI - WILLIAMSON_SHORT_RAD) : 1;
+}
+
+static int wm_root(integ *g, int which, int dir, double t, double *y)
+{
+	wm_d *d = g->user;
+	if (which == 0 && d->phase == 1) {
+		integ_helm(g, t, y, -d->side * g->m->max_helm_rad, 1);
+		d->phase = 2;
+	} else if (which == 1 && d->phase == 2) {
+		/* steer the reciprocal course (the autopilot takes over) */
+		integ_autopilot(g, t, d->psi0 - d->side * WH_PI, 1);
+		d->phase = 3;
+		d->t_stage = t;
+		g->t_timer_s = t + 30;
+	}
+	return 0;
+}
+
+static int wm_timer(integ *g, double t, double *y)
+{
+	wm_d *d = g->user;
+	if (d->phase == 0) {
+		d->psi0 = y[IY_PSI];
+		d->phase = 1;
+		integ_helm(g, t, y, d->side * g->m->max_helm_rad, 1);
+		return 0;
+	}
+	g->t_timer_s = t + 30;
+	double err = fabs(y[IY_PSI] - g->ap_target_psi);
+	int settled_course = err < 0.5 * WH_DEG_RAD &&
+			     fabs(y[IY_R]) < 1e-4 && t - d->t_stage > 120;
+	return settled_course || t - d->t_stage > MAX_HOLD_S;
+}
+
+int sim_williamson(const sim_ctx *x, double side, sim_run *run)
+{
+	name_run(run, "williamson_%s", side_name(side), 0);
+	run->kind = SIM_WILLIAMSON;
+	run->side = side;
+	integ g;
+	double y0[IY_N];
+	wm_d d = {.side = side};
+	if (start(x, x->c->test_speed_mps, run, &g, y0, &d) < 0)
+		return -1;
+	/* PD course keeping: 2 deg of helm per deg of error, yaw damping with
+	 * a time constant of L/U. */
+	g.ap_kp = 2.0;
+	g.ap_kd = 2.0 * x->m->L_m / x->c->test_speed_mps;
+	g.nroots = 2;
+	g.roots = wm_roots;
+	g.on_root = wm_root;
+	g.on_timer = wm_timer;
+	g.t_end_s = x->v->sim.approach_s + MAX_AFTER_S;
+	return integ_run(&g, y0);
+}
+
+/* ---- the whole set ----------------------------------------------------- */
+
+static sim_run *next_run(sim_result *r, int *cap)
+{
+	if (r->n_runs == *cap) {
+		*cap = *cap ? 2 * *cap : 32;
+		r->runs = wh_xrealloc(r->runs, (size_t)*cap * sizeof *r->runs);
+	}
+	sim_run *run = &r->runs[r->n_runs++];
+	memset(run, 0, sizeof *run);
+	return run;
+}
+
+int sim_condition(const sim_ctx *x, sim_result *r)
+{
+	memset(r, 0, sizeof *r);
+	r->cond = x->c;
+	const vsl_vessel *v = x->v;
+	double uc = x->c->test_speed_mps;
+	r->test_rpm = hyd_rpm_for_uc(x->m, uc);
+	sim_steady eq;
+	if (sim_equilibrium(x, uc, 0, NULL, &eq) < 0) {
+		wh_diag_error(x->d, NULL, 0, 0,
+			      "condition \"%s\": no straight-line equilibrium at "
+			      "the test speed %.2f kn",
+			      x->c->name, wh_mps2kn(uc));
+		return -1;
+	}
+	r->approach = (hyd_state){eq.u_mps, eq.v_mps, 0};
+	r->neutral_helm_rad = eq.helm_rad;
+	int cap = 0, rc = 0;
+	/* both sides of each; the first failure ends the set */
+	for (int s = 0; s < 12 && !rc; s++) {
+		double side = s % 2 == 0 ? 1 : -1;
+		sim_run *run = next_run(r, &cap);
+		switch (s / 2) {
+		case 0: rc = sim_turning(x, side, run); break;
+		case 1: rc = sim_zigzag(x, side, wh_deg2rad(10), run); break;
+		case 2: rc = sim_zigzag(x, side, wh_deg2rad(20), run); break;
+		case 3: rc = sim_pullout(x, side, run); break;
+		case 4:
+			rc = sim_spiral(x, side, v->sim.spiral, v->sim.n_spiral, run);
+			break;
+		default: rc = sim_williamson(x, side, run); break;
+		}
+	}
+	if (!rc) {
+		sim_run *cs = next_run(r, &cap);
+		snprintf(cs->name, sizeof cs->name, "crash_stop");
+		rc = sim_stop(x, r->test_rpm, 0.0, cs);
+	}
+	for (int i = 0; i < v->n_orders && !rc; i++) {
+		const vsl_engine_order *o = &v->orders[i];
+		double sp = vsl_order_speed_mps(o, x->c);
+		if (o->rpm <= 0 || !(sp > 0))
+			continue;
+		sim_run *run = next_run(r, &cap);
+		snprintf(run->name, sizeof run->name, "stopping/%s", o->name);
+		rc = sim_stop(x, o->rpm, 0.0, run);
+		run->kind = SIM_STOPPING;
+	}
+	double mx = x->m->max_helm_rad, step = v->sim.envelope_step_rad;
+	int n_env = (int)floor(2 * mx / step + 1e-9) + 1;
+	for (int i = 0; i < n_env && !rc; i++) {
+		double h = -mx + i * step;
+		if (i == n_env - 1)
+			h = mx;
+		sim_run *run = next_run(r, &cap);
+		double hd = wh_rad2deg(h);
+		if (fabs(hd) < 1e-9)
+			snprintf(run->name, sizeof run->name, "envelope_midships");
+		else
+			snprintf(run->name, sizeof run->name, "envelope_%s_%g",
+				 side_name(hd), fabs(hd));
+		rc = sim_stop(x, r->test_rpm, h, run);
+		run->kind = SIM_ENVELOPE;
+	}
+	if (!rc && sim_steady_curve(x, uc, &r->curve) < 0) {
+		wh_diag_error(x->d, NULL, 0, 0,
+			      "condition \"%s\": the steady-turn curve did not "
+			      "converge",
+			      x->c->name);
+		rc = -1;
+	}
+	return rc ? -1 : 0;
+}
+
+void sim_result_free(sim_result *r)
+{
+	for (int i = 0; i < r->n_runs; i++)
+		meas_traj_free(&r->runs[i].traj);
+	free(r->runs);
+	free(r->curve.p);
+	memset(r, 0, sizeof *r);
+}
+
+const sim_run *sim_find(const sim_result *r, const char *name)
+{
+	for (int i = 0; i < r->n_runs; i++)
+		if (!strcmp(r->runs[i].name, name))
+			return &r->runs[i];
+	return NULL;
+}
+
+/* ---- context ------------------------------------------------------------ */
+
+int sim_ctx_init(sim_ctx *x, const vsl_vessel *v, const vsl_condition *c,
+		 const hyd_model *m, wh_diag *d)
+{
+	x->v = v;
+	x->c = c;
+	x->m = m;
+	x->d = d;
+	SUNContext ctx;
+	if (SUNContext_Create(NULL, &ctx) != 0) {
+		wh_diag_error(d, NULL, 0, 0, "cannot create a SUNDIALS context");
+		return -1;
+	}
+	x->sunctx = ctx;
+	return 0;
+}
+
+void sim_ctx_free(sim_ctx *x)
+{
+	SUNContext ctx = x->sunctx;
+	if (ctx)
+		SUNContext_Free(&ctx);
+	x->sunctx = NULL;
+}

@@ -1,0 +1,120 @@
+/*
+ * sim.h - integration of the model with SUNDIALS CVODE, the standard
+ * manoeuvres as controllers, and steady states with KINSOL.
+ *
+ * Every manoeuvre starts from the straight-line equilibrium at its approach
+ * speed (the rudder angle for neutral effect, found by KINSOL), runs
+ * straight for the approach time, and is measured from the execute.
+ *
+ * Integrator (README.md "Numerics"): CVODE, Adams-Moulton with the
+ * fixed-point nonlinear solver (the 3-DOF ship model is not stiff),
+ * rtol 1e-8 and atol scaled to each state; events by CVodeRootInit;
+ * CVodeReInit at every input discontinuity (rudder order, rudder reaching
+ * its order, engine schedule breakpoints).  Output every
+ * vessel->sim.output_interval_s plus every event point.
+ */
+#ifndef SIM_SIM_H
+#define SIM_SIM_H
+
+#include "measure/measure.h"
+#include "model/model.h"
+
+typedef struct sim_stats {
+	long steps, rhs_evals, root_evals, reinits;
+	double wall_s;
+} sim_stats;
+
+/* Kinds of manoeuvre, each run to one side (or none). */
+typedef enum sim_kind {
+	SIM_TURNING,
+	SIM_ZIGZAG,
+	SIM_PULLOUT,
+	SIM_SPIRAL,
+	SIM_CRASH_STOP,
+	SIM_STOPPING,   /* from an engine order */
+	SIM_ENVELOPE,   /* crash stop with the rudder held at an angle */
+	SIM_WILLIAMSON
+} sim_kind;
+
+typedef struct sim_run {
+	char name[64];       /* "turning_starboard", "stopping/half ahead" ... */
+	sim_kind kind;
+	double side;         /* +1 starboard, -1 port, 0 none */
+	double param_rad;    /* zig-zag angle, envelope helm */
+	meas_traj traj;
+	sim_stats stats;
+} sim_run;
+
+/* A point of the steady-turn curve: the ship turning steadily at r. */
+typedef struct sim_steady {
+	double r_rad_s, helm_rad, u_mps, v_mps;
+	int stable;          /* all eigenvalues with negative real part */
+} sim_steady;
+
+typedef struct sim_curve {
+	sim_steady *p;
+	int n;
+	int n_folds;
+	double fold_helm_rad[4]; /* where d(helm)/dr changes sign */
+	double fold_r_rad_s[4];
+	int stable;              /* straight-line stable: no folds */
+	double loop_width_rad;   /* fold to fold */
+	double loop_height_rad_s;/* between the stable branches at the centre */
+} sim_curve;
+
+/* Everything simulated for one loading condition. */
+typedef struct sim_result {
+	const vsl_condition *cond;
+	double test_rpm;
+	hyd_state approach;       /* equilibrium at test speed */
+	double neutral_helm_rad;  /* rudder angle for neutral effect */
+	sim_run *runs;
+	int n_runs;
+	sim_curve curve;
+} sim_result;
+
+/* A simulation context for one condition. */
+typedef struct sim_ctx {
+	const vsl_vessel *v;
+	const vsl_condition *c;
+	const hyd_model *m;
+	void *sunctx;         /* SUNContext */
+	wh_diag *d;
+} sim_ctx;
+
+int sim_ctx_init(sim_ctx *x, const vsl_vessel *v, const vsl_condition *c,
+		 const hyd_model *m, wh_diag *d);
+void sim_ctx_free(sim_ctx *x);
+
+/*
+ * Straight-line or steady-turn equilibrium at commanded speed uc_mps:
+ * solves udot = vdot = rdot = 0 for (u, v, helm) at the given yaw rate
+ * (KINSOL).  `guess` seeds the solve (NULL: u = uc, v = 0, helm = 0).
+ * 0 ok, -1 no convergence.
+ */
+int sim_equilibrium(const sim_ctx *x, double uc_mps, double r_rad_s,
+		    const sim_steady *guess, sim_steady *out);
+/* Stability of the steady state (Routh-Hurwitz on the 3x3 Jacobian). */
+int sim_steady_stable(const hyd_model *m, const sim_steady *s, double uc_mps);
+/* The whole steady-turn curve by continuation in r, both branches. */
+int sim_steady_curve(const sim_ctx *x, double uc_mps, sim_curve *out);
+
+/* Single manoeuvres (all return 0, or -1 with a message naming the
+ * manoeuvre and time in x->d; solver failures are exit 70). */
+int sim_turning(const sim_ctx *x, double side, sim_run *out);
+int sim_zigzag(const sim_ctx *x, double side, double angle_rad, sim_run *out);
+int sim_pullout(const sim_ctx *x, double side, sim_run *out);
+/* Direct spiral to one side; steps NULL: the default sequence. */
+int sim_spiral(const sim_ctx *x, double side, const vsl_spiral_step *steps,
+	       int n_steps, sim_run *out);
+/* Crash stop from commanded rpm0 (at its own equilibrium), rudder ordered
+ * to helm_rad at the execute. */
+int sim_stop(const sim_ctx *x, double rpm0, double helm_rad, sim_run *out);
+int sim_williamson(const sim_ctx *x, double side, sim_run *out);
+
+/* All standard manoeuvres of condition c.  0, or -1 (message in d). */
+int sim_condition(const sim_ctx *x, sim_result *out);
+void sim_result_free(sim_result *r);
+const sim_run *sim_find(const sim_result *r, const char *name);
+
+#endif

@@ -1,0 +1,186 @@
+/*
+ * vessel.h - the Vessel data model and its YAML loader.
+ *
+ * A vessel file describes one ship: identity, particulars, rudder, engine,
+ * engine orders and one or more loading conditions with their hydrodynamic
+ * coefficients.  The loader (libyaml document API) checks every value and
+ * reports each problem as "file:line:col: key: message"; a file with any
+ * error yields no Vessel.
+ *
+ * All values are SI inside (m, m^2, m/s, rad, rad/s, s, kg); rpm stay rpm.
+ * Rudder angles here are helm angles: positive = starboard helm.
+ *
+ * Invariants of a loaded vessel (the loader guarantees them, later modules
+ * assert them):
+ *   V1. lpp_m, breadth_m, design_draft_m, displacement_kg > 0; 0 < cb <= 1.
+ *   V2. 0 < rudder.max_angle_rad <= pi/2 and rudder.rate_rad_s > 0.
+ *   V3. n_conditions >= 1 and conditions[0] is the one named "full load".
+ *   V4. every condition has test_speed_mps > 0 and >= 1 thrust-resistance
+ *       set; sets are sorted by eta_min descending and the last one has
+ *       has_eta_min == 0 (it covers everything below).
+ *   V5. engine orders are sorted by rpm descending; at least one has rpm > 0.
+ */
+#ifndef VSL_VESSEL_H
+#define VSL_VESSEL_H
+
+#include "core/core.h"
+
+typedef enum vsl_ship_type {
+	VSL_SHIP_CARGO,          /* "cargo" */
+	VSL_SHIP_FERRY,          /* "passenger_car_ferry" */
+	VSL_SHIP_GAS_CARRIER,    /* "gas_carrier" */
+	VSL_SHIP_PRODUCT_TANKER, /* "product_tanker" */
+	VSL_SHIP_VLCC            /* "vlcc" */
+} vsl_ship_type;
+
+typedef enum vsl_engine_type {
+	VSL_ENGINE_DIESEL,       /* "diesel" */
+	VSL_ENGINE_STEAM_TURBINE /* "steam_turbine" */
+} vsl_engine_type;
+
+typedef enum vsl_stern_type {
+	VSL_STERN_CLOSED = 1, /* ST = 1 (Section 1 Figure 3) */
+	VSL_STERN_OPEN = 2    /* ST = 2 */
+} vsl_stern_type;
+
+typedef enum vsl_speed_column {
+	VSL_SPEEDS_LOADED, /* the condition reads engine_orders[].speed_loaded */
+	VSL_SPEEDS_BALLAST /* ... speed_ballast */
+} vsl_speed_column;
+
+/* Where a value stood in the file (1-based; 0 = not from the file). */
+typedef struct vsl_mark {
+	int line, col;
+} vsl_mark;
+
+/* One hydrodynamic coefficient as written; its meaning is model/'s job. */
+typedef struct vsl_coef {
+	char name[32];
+	double value; /* non-dimensional, prime system */
+	vsl_mark mark;
+} vsl_coef;
+
+/* One thrust-resistance set of (A3.55): applies for eta >= eta_min. */
+typedef struct vsl_tr_set {
+	int has_eta_min; /* 0 for the last set: applies below all others */
+	double eta_min;
+	double a, b, c;
+	vsl_mark mark;
+} vsl_tr_set;
+
+typedef struct vsl_engine_order {
+	char name[48];      /* "full sea", "half ahead", "slow astern" ... */
+	double rpm;         /* signed: astern negative */
+	double pitch;       /* controllable pitch, ratio; NAN when not given */
+	double speed_loaded_mps;  /* signed; NAN when not given */
+	double speed_ballast_mps; /* signed; NAN when not given */
+	vsl_mark mark;
+} vsl_engine_order;
+
+/* A rudder-angle hold of a direct spiral: hold helm_rad from t_s on. */
+typedef struct vsl_spiral_step {
+	double t_s;
+	double helm_rad;
+} vsl_spiral_step;
+
+typedef struct vsl_condition {
+	char name[48];          /* "full load", "ballast", ... */
+	vsl_speed_column speeds;
+	int trial;              /* 1: drafts/data from trials, 0: estimated */
+	double draft_fwd_m, draft_aft_m;
+	double displacement_kg;
+	double x_cg_m;          /* + forward of midships */
+	double k_zz_m;          /* radius of gyration in yaw */
+	double test_speed_mps;  /* approach speed of every manoeuvre */
+	char source[128];       /* where the coefficients come from */
+	vsl_coef *coefs;
+	int n_coefs;
+	vsl_tr_set *tr_sets;
+	int n_tr_sets;
+	vsl_mark mark;
+} vsl_condition;
+
+typedef struct vsl_vessel {
+	char *path; /* the file it was read from, for messages */
+
+	/* identity */
+	char name[64];
+	char call_sign[16];
+	char imo_number[16]; /* 7 digits, check digit verified; "" if none */
+	vsl_ship_type type;
+
+	/* particulars (design full load) */
+	double lpp_m, loa_m; /* loa_m NAN when not given */
+	double breadth_m;
+	double design_draft_m;
+	double cb;
+	double displacement_kg;
+	double x_cg_m;
+	double k_zz_m;
+	double bow_profile_area_m2; /* A_B: may be negative (Section 1/4) */
+	vsl_stern_type stern;
+
+	struct {
+		char type[48];
+		int count;
+		double area_m2, chord_m, span_m;
+		double max_angle_rad;
+		double rate_rad_s;
+	} rudder;
+
+	struct {
+		int count;
+		int controllable_pitch;
+		int right_handed; /* 1 right-handed (clockwise from aft) */
+	} propellers;
+
+	struct {
+		vsl_engine_type type;
+		double mcr_rpm, ncr_rpm, reverse_rpm;
+		double mcr_power_w;          /* NAN when not given */
+		double time_to_stop_s;       /* order to 0 rpm (Table 1) */
+		double time_to_full_reverse_s; /* 0 rpm to full reverse */
+		double camshaft_reversal_s;
+		double reaction_delay_s;
+	} engine;
+
+	vsl_engine_order *orders;
+	int n_orders;
+
+	vsl_condition *conditions;
+	int n_conditions;
+
+	struct {
+		double output_interval_s; /* default 1 s */
+		double approach_s;        /* straight run before execute: 60 s */
+		double envelope_step_rad; /* stopping envelope rudder step: 5 deg */
+		vsl_spiral_step *spiral; /* NULL: the default Dieudonne sequence */
+		int n_spiral;
+	} sim;
+} vsl_vessel;
+
+/*
+ * Load and validate `path`.  On success returns a vessel (free with
+ * vsl_free) and d->errors == 0; on failure returns NULL with every problem
+ * in *d.  Warnings (values outside the usual range) may come with success.
+ */
+vsl_vessel *vsl_load(const char *path, wh_diag *d);
+/* The same from text already in memory; `path` is used in messages only. */
+vsl_vessel *vsl_load_text(const char *path, const char *text, size_t len,
+			  wh_diag *d);
+void vsl_free(vsl_vessel *v);
+
+/* Find a condition by name, NULL if none. */
+const vsl_condition *vsl_condition_by_name(const vsl_vessel *v,
+					   const char *name);
+/* Speed of engine order `o` for condition `c` (NAN when the table lacks it). */
+double vsl_order_speed_mps(const vsl_engine_order *o, const vsl_condition *c);
+
+/* Name of an enum value as the file spells it. */
+const char *vsl_ship_type_name(vsl_ship_type t);
+const char *vsl_engine_type_name(vsl_engine_type t);
+
+/* IMO number check digit (7 digits). 1 valid, 0 not. */
+int vsl_imo_valid(const char *digits);
+
+#endif

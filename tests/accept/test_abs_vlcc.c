@@ -1,0 +1,237 @@
+/*
+ * test_abs_vlcc.c - acceptance: the Guide's Appendix 1 sample VLCC
+ * reproduces Tables 5 to 10 (starboard side) within the tolerances of
+ * NOTES.md section 4.  Every expected number below is the Guide's printed
+ * value; where Table 11 and Tables 5-10 disagree, either passes.
+ */
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "sim/sim.h"
+
+static vsl_vessel *vessel;
+static hyd_model model;
+static sim_ctx ctx;
+static wh_diag diag;
+static double L;
+
+static int setup(void **state)
+{
+	wh_diag_init(&diag);
+	vessel = vsl_load("samples/abs-vlcc.yaml", &diag);
+	if (!vessel) {
+		wh_diag_print(&diag, stderr);
+		return -1;
+	}
+	if (hyd_build(vessel, &vessel->conditions[0], &model, &diag) < 0)
+		return -1;
+	L = vessel->lpp_m;
+	return sim_ctx_init(&ctx, vessel, &vessel->conditions[0], &model, &diag);
+}
+
+static int teardown(void **state)
+{
+	sim_ctx_free(&ctx);
+	hyd_free(&model);
+	vsl_free(vessel);
+	wh_diag_free(&diag);
+	return 0;
+}
+
+/* |got - want| <= tol_frac * want, with a readable failure */
+static void near_frac(const char *what, double got, double want, double frac)
+{
+	double tol = fabs(want) * frac;
+	if (!(fabs(got - want) <= tol)) {
+		print_error("%s: got %.4f, Guide %.4f (tolerance %.4f)\n", what, got,
+			    want, tol);
+		fail();
+	}
+}
+
+static void near_abs(const char *what, double got, double want, double tol)
+{
+	if (!(fabs(got - want) <= tol)) {
+		print_error("%s: got %.4f, Guide %.4f (tolerance %.4f)\n", what, got,
+			    want, tol);
+		fail();
+	}
+}
+
+/* Either of two printed values passes. */
+static void near_either(const char *what, double got, double a, double b,
+			double frac_of_a)
+{
+	double tol = fabs(a) * frac_of_a;
+	if (fabs(got - a) <= tol || fabs(got - b) <= tol)
+		return;
+	print_error("%s: got %.4f, Guide %.4f or %.4f (tolerance %.4f)\n", what,
+		    got, a, b, tol);
+	fail();
+}
+
+static void test_neutral_rudder(void **state)
+{
+	sim_steady eq;
+	assert_int_equal(sim_equilibrium(&ctx, vessel->conditions[0].test_speed_mps,
+					 0, NULL, &eq),
+			 0);
+	/* NOTES.md 3: the propeller bias needs about 0.87 deg of rudder. */
+	near_abs("neutral rudder, deg", wh_rad2deg(eq.helm_rad), 0.87, 0.05);
+}
+
+static void test_turning_table5(void **state)
+{
+	sim_run run;
+	assert_int_equal(sim_turning(&ctx, 1, &run), 0);
+	meas_turning f;
+	assert_int_equal(meas_turning_circle(&run.traj, &f), 0);
+	near_frac("time to 90 deg, s", f.time_to_heading_s[0], 173, 0.03);
+	near_frac("time to 180 deg, s", f.time_to_heading_s[1], 409, 0.03);
+	near_frac("tactical diameter / L", f.tactical_diameter_m / L, 2.79, 0.03);
+	near_abs("advance / L", f.advance_m / L, 2.77, 0.05 * 2.77);
+	near_frac("steady speed, kn", wh_mps2kn(f.steady_speed_mps), 5.33, 0.03);
+	near_frac("steady diameter / L", f.steady_diameter_m / L, 2.73, 0.03);
+	meas_traj_free(&run.traj);
+}
+
+static void zigzag_case(double angle_deg, double t1, double t2, double os1a,
+			double os1b, double os2a, double os2b, double dist_a,
+			double dist_b)
+{
+	sim_run run;
+	assert_int_equal(sim_zigzag(&ctx, 1, wh_deg2rad(angle_deg), &run), 0);
+	meas_zigzag_fig f;
+	assert_int_equal(meas_zigzag(&run.traj, wh_deg2rad(angle_deg), &f), 0);
+	near_frac("heading reaches the switch angle, s", f.execute_s[1], t1, 0.03);
+	near_frac("heading reaches minus the switch angle, s", f.execute_s[2], t2,
+		  0.03);
+	double o1 = wh_rad2deg(f.first_overshoot_rad);
+	double o2 = wh_rad2deg(f.second_overshoot_rad);
+	if (!(fabs(o1 - os1a) <= 1.0 || fabs(o1 - os1b) <= 1.0)) {
+		print_error("first overshoot %.2f deg, Guide %.2f / %.2f\n", o1, os1a,
+			    os1b);
+		fail();
+	}
+	if (!(fabs(o2 - os2a) <= 1.5 || fabs(o2 - os2b) <= 1.5)) {
+		print_error("second overshoot %.2f deg, Guide %.2f / %.2f\n", o2,
+			    os2a, os2b);
+		fail();
+	}
+	if (dist_a > 0)
+		near_either("distance to execute / L", f.distance_to_execute_m / L,
+			    dist_a, dist_b, 0.03);
+	meas_traj_free(&run.traj);
+}
+
+static void test_zigzag10_table6(void **state)
+{
+	zigzag_case(10, 74.1, 318.7, 11.1, 11.07, 32.2, 32.4, 1.62, 1.59);
+}
+
+static void test_zigzag20_table7(void **state)
+{
+	zigzag_case(20, 77.3, 325.1, 17.38, 17.32, 20.0, 20.0, 0, 0);
+}
+
+static void test_pullout_table8(void **state)
+{
+	sim_run run;
+	assert_int_equal(sim_pullout(&ctx, 1, &run), 0);
+	near_frac("residual yaw rate, rad/s", meas_final_yaw_rate(&run.traj, 300),
+		  0.0038, 0.10);
+	meas_traj_free(&run.traj);
+}
+
+/* Table 9: the Guide's own schedule; which holds keep the turn. */
+static void spiral_side(double side, double last_keep, double first_lose)
+{
+	const double t[7] = {0, 1200, 2400, 3800, 5200, 7200, 10600};
+	const double h[7] = {35, 20, 10, 5, 0, last_keep, first_lose};
+	vsl_spiral_step steps[7];
+	for (int i = 0; i < 7; i++)
+		steps[i] = (vsl_spiral_step){t[i], wh_deg2rad(h[i])};
+	sim_run run;
+	assert_int_equal(sim_spiral(&ctx, side, steps, 7, &run), 0);
+	meas_spiral_point p[16];
+	int n = meas_spiral_points(&run.traj, p, 16);
+	assert_int_equal(n, 7);
+	for (int i = 0; i < 6; i++)
+		if (!(p[i].r_rad_s * side > 0)) {
+			print_error("hold %d (%.2f deg): the turn should persist, r = %g\n",
+				    i + 1, h[i], p[i].r_rad_s);
+			fail();
+		}
+	if (!(p[6].r_rad_s * side < 0)) {
+		print_error("hold 7 (%.2f deg): the turn should reverse, r = %g\n",
+			    h[6], p[6].r_rad_s);
+		fail();
+	}
+	meas_traj_free(&run.traj);
+}
+
+static void test_spiral_table9_starboard(void **state)
+{
+	spiral_side(1, -2.25, -2.75);
+}
+
+static void test_spiral_table9_port(void **state)
+{
+	spiral_side(-1, -4.0, -4.5);
+}
+
+static void test_stopping_table10(void **state)
+{
+	sim_run run = {.name = "crash_stop"};
+	double rpm = hyd_rpm_for_uc(&model, vessel->conditions[0].test_speed_mps);
+	near_abs("rpm at test speed", rpm, 87, 1e-6); /* Table 1: NCR */
+	assert_int_equal(sim_stop(&ctx, rpm, 0.0, &run), 0);
+	meas_stop_fig f;
+	assert_int_equal(meas_stop(&run.traj, &f), 0);
+	near_frac("time to dead in water, s", f.time_to_stop_s, 678, 0.03);
+	near_either("head reach / L", f.head_reach_m / L, 7.42, 7.64, 0.04);
+	near_either("track reach / L", f.track_reach_m / L, 9.97, 9.92, 0.03);
+	near_frac("lateral deviation / L", fabs(f.lateral_deviation_m) / L, 3.77,
+		  0.10);
+	meas_traj_free(&run.traj);
+}
+
+static void test_steady_curve_loop(void **state)
+{
+	sim_curve c;
+	assert_int_equal(
+		sim_steady_curve(&ctx, vessel->conditions[0].test_speed_mps, &c), 0);
+	/* NOTES.md 4: folds near +4.3 and -2.5 deg of helm (model -4.3/+2.5)
+	 * and stable zero-rudder yaw rates near -0.0043 and +0.0038 rad/s. */
+	assert_false(c.stable);
+	assert_int_equal(c.n_folds, 2);
+	double a = wh_rad2deg(fmin(c.fold_helm_rad[0], c.fold_helm_rad[1]));
+	double b = wh_rad2deg(fmax(c.fold_helm_rad[0], c.fold_helm_rad[1]));
+	near_abs("fold, port side of the loop, deg", a, -2.5, 0.3);
+	near_abs("fold, starboard side of the loop, deg", b, 4.3, 0.3);
+	free(c.p);
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_neutral_rudder),
+		cmocka_unit_test(test_turning_table5),
+		cmocka_unit_test(test_zigzag10_table6),
+		cmocka_unit_test(test_zigzag20_table7),
+		cmocka_unit_test(test_pullout_table8),
+		cmocka_unit_test(test_spiral_table9_starboard),
+		cmocka_unit_test(test_spiral_table9_port),
+		cmocka_unit_test(test_stopping_table10),
+		cmocka_unit_test(test_steady_curve_loop),
+	};
+	return cmocka_run_group_tests_name("abs_vlcc_appendix1", tests, setup,
+					   teardown);
+}

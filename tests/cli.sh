@@ -1,0 +1,88 @@
+#!/bin/sh
+# cli.sh - the command line as a user meets it: help and version, exit
+# codes, the files `simulate` writes, atomic replacement, determinism.
+# usage: sh tests/cli.sh path/to/wheelhouse
+set -u
+bin=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+n=0
+bad=0
+
+ok() { n=$((n + 1)); echo "ok $n - $1"; }
+no() { n=$((n + 1)); bad=$((bad + 1)); echo "not ok $n - $1"; }
+check() { # description, then a command that must succeed
+	d=$1
+	shift
+	if "$@" >/dev/null 2>&1; then ok "$d"; else no "$d"; fi
+}
+status_is() { # description, expected status, command...
+	d=$1
+	want=$2
+	shift 2
+	"$@" >"$tmp/out" 2>"$tmp/err"
+	got=$?
+	if [ "$got" -eq "$want" ]; then ok "$d"; else no "$d (status $got, want $want)"; fi
+}
+
+status_is "--version exits 0" 0 "$bin" --version
+check "--version names the program" grep -q '^wheelhouse [0-9]' "$tmp/out"
+status_is "--help exits 0" 0 "$bin" --help
+check "--help lists simulate" grep -q 'simulate' "$tmp/out"
+status_is "help simulate exits 0" 0 "$bin" help simulate
+check "help simulate gives the usage" grep -q 'usage: wheelhouse simulate' "$tmp/out"
+status_is "help of an unknown subcommand is a usage error" 64 "$bin" help frobnicate
+status_is "no subcommand is a usage error" 64 "$bin"
+status_is "an unknown subcommand is a usage error" 64 "$bin" frobnicate
+status_is "simulate without -o is a usage error" 64 "$bin" simulate samples/abs-vlcc.yaml
+status_is "an unknown option is a usage error" 64 "$bin" simulate samples/abs-vlcc.yaml -o "$tmp/x" --fast
+status_is "a missing vessel file exits 66" 66 "$bin" simulate "$tmp/none.yaml" -o "$tmp/x"
+check "a missing file is named" grep -q "none.yaml" "$tmp/err"
+check "nothing written for a missing file" test ! -e "$tmp/x"
+
+status_is "simulate the sample" 0 "$bin" simulate samples/abs-vlcc.yaml -o "$tmp/a"
+r=$tmp/a/results.json
+check "results.json written" test -s "$r"
+for key in '"neutral_rudder_deg"' '"turning_starboard"' '"turning_port"' \
+	'"advance_m"' '"transfer_m"' '"tactical_diameter_m"' '"steady_diameter_m"' \
+	'"steady_speed_kn"' '"time_to_heading_s"' '"speed_at_heading_kn"' \
+	'"zigzag_10_starboard"' '"zigzag_10_port"' '"zigzag_20_starboard"' \
+	'"zigzag_20_port"' '"execute_times_s"' '"first_overshoot_deg"' \
+	'"second_overshoot_deg"' '"distance_to_execute_m"' '"pullout_starboard"' \
+	'"pullout_port"' '"residual_yaw_rate_rad_s"' '"spiral"' '"stable"' \
+	'"loop_width_deg"' '"loop_height_rad_s"' '"crash_stop"' '"head_reach_m"' \
+	'"track_reach_m"' '"lateral_deviation_m"' '"time_to_stop_s"' '"stopping"' \
+	'"full sea"' '"stopping_envelope"' '"points"' '"x_m"' '"y_m"' \
+	'"williamson_starboard"' '"williamson_port"' '"270"' '"360"'; do
+	check "results.json has $key" grep -q "$key" "$r"
+done
+check "results.json has no NaN or inf" sh -c "! grep -qiE 'nan|inf' '$r'"
+c=$tmp/a/full-load/turning_starboard.csv
+check "a CSV per manoeuvre" test -s "$c"
+check "the CSV header names every column with its unit" grep -q '^# columns: t_s time (s)' "$c"
+check "the CSV has its column line" grep -q '^t_s,x_m,y_m,heading_deg,u_mps,v_mps,r_rad_s,rudder_deg,rpm,speed_kn$' "$c"
+check "the CSV records the execute times" grep -q '^# execute times (s): 60.000' "$c"
+check "stopping from each engine order has a CSV" test -s "$tmp/a/full-load/stopping-half-ahead.csv"
+
+status_is "simulate again" 0 "$bin" simulate samples/abs-vlcc.yaml -o "$tmp/b"
+check "same input, same results.json" cmp -s "$tmp/a/results.json" "$tmp/b/results.json"
+check "same input, same CSV" cmp -s "$c" "$tmp/b/full-load/turning_starboard.csv"
+
+# a bad file must not touch the outputs of a good run
+cp "$r" "$tmp/good.json"
+sed 's/^  lpp: 349.8 m/  lpp: -349.8 m/' samples/abs-vlcc.yaml >"$tmp/bad.yaml"
+status_is "a bad vessel file exits 65" 65 "$bin" simulate "$tmp/bad.yaml" -o "$tmp/a"
+check "the earlier results are intact" cmp -s "$r" "$tmp/good.json"
+check "no temporary files are left" sh -c "[ -z \"\$(find '$tmp/a' -name '*.tmp.*')\" ]"
+
+# a model that blows up is a solver failure, exit 70, and writes nothing
+sed 's/^      Nr: .*/      Nr:        0.9/' samples/abs-vlcc.yaml >"$tmp/div.yaml"
+status_is "a diverging model exits 70" 70 "$bin" simulate "$tmp/div.yaml" -o "$tmp/d"
+check "the solver failure names a manoeuvre and a time" grep -qE '(turning|zigzag|crash|pullout|spiral|williamson|straight).*(t = |equilibrium)' "$tmp/err"
+check "nothing written after a solver failure" test ! -e "$tmp/d/results.json"
+
+status_is "bench runs" 0 "$bin" bench samples/abs-vlcc.yaml
+check "bench reports steps per manoeuvre" grep -q 'turning_starboard' "$tmp/out"
+
+echo "cli: $((n - bad)) passed, $bad failed"
+[ "$bad" -eq 0 ]

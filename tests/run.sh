@@ -1,0 +1,70 @@
+#!/bin/sh
+# run.sh - run the whole suite once per build folder given (the plain build
+# and the ASan+UBSan one): cmocka unit and acceptance tests, the bad-input
+# corpus, the command-line checks.  Ends with one line "N passed, N failed".
+set -u
+passed=0
+failed=0
+log=$(mktemp)
+trap 'rm -f "$log"' EXIT
+
+count() { # $1 = label; reads a cmocka run's output in $log, its status in $2
+	p=$(sed -n 's/^\[  PASSED  \] \([0-9]*\) test.*/\1/p' "$log" | tail -1)
+	f=$(sed -n 's/^\[  FAILED  \] \([0-9]*\) test.*/\1/p' "$log" | tail -1)
+	p=${p:-0}
+	f=${f:-0}
+	if [ "$2" -ne 0 ] && [ "$f" -eq 0 ]; then
+		f=1 # crashed or a sanitizer stopped it
+		tail -20 "$log"
+	fi
+	[ "$f" -gt 0 ] && grep -E '^\[  (FAILED|  ERROR ) \]|error|got' "$log" | head -20
+	echo "$1: $p passed, $f failed"
+	passed=$((passed + p))
+	failed=$((failed + f))
+}
+
+for build in "$@"; do
+	echo "== $build"
+	for t in "$build"/tests/unit/test_* "$build"/tests/accept/test_*; do
+		[ -x "$t" ] || continue
+		CMOCKA_MESSAGE_OUTPUT=stdout "$t" >"$log" 2>&1
+		count "$(basename "$t")" $?
+	done
+	sh tests/bad/check.sh "$build/wheelhouse" >"$log" 2>&1
+	st=$?
+	grep '^not ok' "$log"
+	line=$(grep '^bad: ' "$log" | tail -1)
+	echo "${line:-bad: no summary (status $st)}"
+	p=$(echo "$line" | sed -n 's/^bad: \([0-9]*\) passed, \([0-9]*\) failed.*/\1/p')
+	f=$(echo "$line" | sed -n 's/^bad: \([0-9]*\) passed, \([0-9]*\) failed.*/\2/p')
+	[ -z "$p" ] && p=0 && f=1
+	passed=$((passed + p))
+	failed=$((failed + f))
+	sh tests/cli.sh "$build/wheelhouse" >"$log" 2>&1
+	st=$?
+	grep '^not ok' "$log"
+	line=$(grep '^cli: ' "$log" | tail -1)
+	echo "${line:-cli: no summary (status $st)}"
+	p=$(echo "$line" | sed -n 's/^cli: \([0-9]*\) passed, \([0-9]*\) failed.*/\1/p')
+	f=$(echo "$line" | sed -n 's/^cli: \([0-9]*\) passed, \([0-9]*\) failed.*/\2/p')
+	[ -z "$p" ] && p=0 && f=1
+	passed=$((passed + p))
+	failed=$((failed + f))
+done
+# the main job, valgrind-clean (plain build only: ASan and valgrind do not mix)
+if command -v valgrind >/dev/null 2>&1 && [ -x "$1/wheelhouse" ]; then
+	out=$(mktemp -d)
+	if valgrind -q --error-exitcode=9 --leak-check=full \
+		--errors-for-leak-kinds=definite,indirect \
+		"$1/wheelhouse" simulate samples/abs-vlcc.yaml -o "$out" >"$log" 2>&1; then
+		echo "valgrind: 1 passed, 0 failed"
+		passed=$((passed + 1))
+	else
+		tail -30 "$log"
+		echo "valgrind: 0 passed, 1 failed"
+		failed=$((failed + 1))
+	fi
+	rm -rf "$out"
+fi
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ] && [ "$passed" -gt 0 ]

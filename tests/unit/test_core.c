@@ -1,0 +1,612 @@
+/*
+ * test_core.c - unit tests of core/: diagnostics, units, atomic output,
+ * buffers and small maths.
+ *
+ * The unit tests go through every dimension wh_parse_quantity() knows, each
+ * with its default unit, every accepted spelling and the refusals a user
+ * will meet (unknown unit, a unit of the wrong dimension, NaN, infinities,
+ * junk).  The atomic-output tests run in a fresh mkdtemp() directory under
+ * /tmp and check the promise of wh_out: commit replaces, abort and a failed
+ * commit leave the old files as they were, and no temporary is left behind.
+ */
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <dirent.h>
+#include <locale.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "core/core.h"
+
+/* ---- helpers ----------------------------------------------------------- */
+
+/* Parse and expect success with value `si` (relative tolerance 1e-12). */
+static void ok_qty(const char *text, wh_dim dim, const char *unit, double si)
+{
+	char why[128] = "untouched";
+	double x = -12345.0;
+	int rc = wh_parse_quantity(text, dim, unit, &x, why, sizeof why);
+	if (rc != 0)
+		print_error("'%s': %s\n", text, why);
+	assert_int_equal(rc, 0);
+	assert_true(fabs(x - si) <= 1e-12 * fabs(si) + 1e-300);
+}
+
+/* Parse and expect failure with `msg` in the reason; *out untouched. */
+static void bad_qty(const char *text, wh_dim dim, const char *unit,
+		    const char *msg)
+{
+	char why[128] = "";
+	double x = 42.0;
+	int rc = wh_parse_quantity(text, dim, unit, &x, why, sizeof why);
+	if (rc == 0 || !strstr(why, msg))
+		print_error("'%s': rc %d, why '%s', wanted '%s'\n", text, rc,
+			    why, msg);
+	assert_int_equal(rc, -1);
+	assert_non_null(strstr(why, msg));
+	assert_true(x == 42.0);
+}
+
+static char *slurp(const char *path)
+{
+	FILE *f = fopen(path, "rb");
+	if (!f)
+		return NULL;
+	static char buf[4096];
+	size_t n = fread(buf, 1, sizeof buf - 1, f);
+	fclose(f);
+	buf[n] = '\0';
+	return buf;
+}
+
+static void spit(const char *path, const char *text)
+{
+	FILE *f = fopen(path, "wb");
+	assert_non_null(f);
+	fputs(text, f);
+	assert_int_equal(fclose(f), 0);
+}
+
+/* Number of directory entries other than . and .. */
+static int count_entries(const char *dir)
+{
+	DIR *d = opendir(dir);
+	struct dirent *e;
+	int n = 0;
+	assert_non_null(d);
+	while ((e = readdir(d)))
+		n += strcmp(e->d_name, ".") && strcmp(e->d_name, "..");
+	closedir(d);
+	return n;
+}
+
+static void rm_rf(const char *path)
+{
+	char cmd[512];
+	snprintf(cmd, sizeof cmd, "rm -rf '%s'", path);
+	assert_int_equal(system(cmd), 0);
+}
+
+/* A fresh directory under /tmp for one test, in *state. */
+static int tmpdir_setup(void **state)
+{
+	char *dir = strdup("/tmp/wh-test-core.XXXXXX");
+	if (!dir || !mkdtemp(dir))
+		return -1;
+	*state = dir;
+	return 0;
+}
+
+static int tmpdir_teardown(void **state)
+{
+	rm_rf(*state);
+	free(*state);
+	return 0;
+}
+
+/* ---- diagnostics ------------------------------------------------------- */
+
+static void test_diag_positions(void **state)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	wh_diag_error(&d, "x.yaml", 12, 5, "rudder.area must be > 0 (got %d)",
+		      -3);
+	wh_diag_error(&d, "x.yaml", 7, 0, "line only");
+	wh_diag_error(&d, "x.yaml", 0, 0, "file only");
+	wh_diag_error(&d, NULL, 3, 4, "no file");
+	wh_diag_error(&d, NULL, 0, 0, "cannot read '%s'", "a.yaml");
+	wh_diag_warn(&d, "x.yaml", 21, 3, "far off");
+	assert_string_equal(d.text,
+			    "x.yaml:12:5: rudder.area must be > 0 (got -3)\n"
+			    "x.yaml:7: line only\n"
+			    "x.yaml: file only\n"
+			    "3:4: no file\n"
+			    "cannot read 'a.yaml'\n"
+			    "x.yaml:21:3: warning: far off\n");
+	assert_int_equal(d.errors, 5);
+	assert_int_equal(d.warnings, 1);
+	wh_diag_free(&d);
+	assert_null(d.text);
+	assert_int_equal(d.errors, 0);
+}
+
+static void test_diag_print(void **state)
+{
+	wh_diag d;
+	FILE *f = tmpfile();
+	char out[512];
+	assert_non_null(f);
+	wh_diag_init(&d);
+	wh_diag_print(&d, f); /* nothing collected: nothing printed */
+	wh_diag_error(&d, "s.yaml", 1, 2, "first");
+	wh_diag_warn(&d, NULL, 0, 0, "second");
+	wh_diag_print(&d, f);
+	rewind(f);
+	size_t n = fread(out, 1, sizeof out - 1, f);
+	out[n] = '\0';
+	fclose(f);
+	assert_string_equal(out, "wheelhouse: s.yaml:1:2: first\n"
+				 "wheelhouse: warning: second\n");
+	wh_diag_free(&d);
+}
+
+static void test_diag_grows(void **state)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	for (int i = 0; i < 2000; i++)
+		wh_diag_error(&d, "f", i + 1, 1, "message number %d", i);
+	assert_int_equal(d.errors, 2000);
+	assert_non_null(strstr(d.text, "f:2000:1: message number 1999\n"));
+	assert_int_equal(strlen(d.text), d.len);
+	wh_diag_free(&d);
+}
+
+/* ---- buffers and memory ------------------------------------------------ */
+
+static void test_buf(void **state)
+{
+	wh_buf b = {0};
+	wh_buf_printf(&b, "t,x,%s\n", "y");
+	wh_buf_add(&b, "1,2,3\n", 6);
+	assert_string_equal(b.data, "t,x,y\n1,2,3\n");
+	assert_int_equal(b.len, 12);
+	for (int i = 0; i < 10000; i++)
+		wh_buf_printf(&b, "%d;", i);
+	assert_int_equal(strlen(b.data), b.len);
+	assert_non_null(strstr(b.data, ";9999;"));
+	wh_buf_free(&b);
+	assert_null(b.data);
+	wh_buf_add(&b, "", 0); /* an empty add still leaves a string */
+	assert_string_equal(b.data, "");
+	wh_buf_free(&b);
+}
+
+static void test_xalloc(void **state)
+{
+	char *s = wh_xstrdup("full sea");
+	assert_string_equal(s, "full sea");
+	s = wh_xrealloc(s, 64);
+	strcat(s, " ahead");
+	assert_string_equal(s, "full sea ahead");
+	free(s);
+	int *z = wh_xcalloc(16, sizeof *z);
+	for (int i = 0; i < 16; i++)
+		assert_int_equal(z[i], 0);
+	free(z);
+	free(wh_xmalloc(0)); /* never NULL */
+}
+
+/* ---- units ------------------------------------------------------------- */
+
+static void test_units_length(void **state)
+{
+	ok_qty("349.8", WH_DIM_LENGTH, "m", 349.8);
+	ok_qty("349.8 m", WH_DIM_LENGTH, "m", 349.8);
+	ok_qty("100 ft", WH_DIM_LENGTH, "m", 30.48);
+	ok_qty("2 cable", WH_DIM_LENGTH, "m", 370.4);
+	ok_qty("1.5 nmi", WH_DIM_LENGTH, "m", 2778.0);
+	ok_qty("3", WH_DIM_LENGTH, "cable", 555.6);     /* default cables */
+	ok_qty("-0.5 m", WH_DIM_LENGTH, "m", -0.5);
+	ok_qty("12", WH_DIM_LENGTH, NULL, 12.0);        /* no default: SI */
+	bad_qty("15 kn", WH_DIM_LENGTH, "m",
+		"'kn' is for a speed, not a length (use m, ft, cable or nmi)");
+	bad_qty("3 cables", WH_DIM_LENGTH, "m", "unknown unit 'cables'");
+}
+
+static void test_units_area_speed(void **state)
+{
+	ok_qty("164.8 m2", WH_DIM_AREA, "m2", 164.8);
+	ok_qty("164.8 m^2", WH_DIM_AREA, "m2", 164.8);
+	ok_qty("164.8 m\xc2\xb2", WH_DIM_AREA, "m2", 164.8);
+	ok_qty("-8", WH_DIM_AREA, "m2", -8.0);
+	bad_qty("8 m", WH_DIM_AREA, "m2", "'m' is for a length, not an area");
+	ok_qty("15", WH_DIM_SPEED, "kn", 15 * 1852.0 / 3600.0);
+	ok_qty("15 kn", WH_DIM_SPEED, "kn", 7.716666666666667);
+	ok_qty("7.7 m/s", WH_DIM_SPEED, "kn", 7.7);
+	ok_qty("-3.2 kn", WH_DIM_SPEED, "kn", -3.2 * WH_KN_MPS);
+	bad_qty("15 knots", WH_DIM_SPEED, "kn",
+		"unknown unit 'knots' for a speed (use kn or m/s)");
+	bad_qty("15 m", WH_DIM_SPEED, "kn",
+		"'m' is for a length, not a speed (use kn or m/s)");
+}
+
+static void test_units_angle_rate(void **state)
+{
+	ok_qty("35", WH_DIM_ANGLE, "deg", 35 * WH_PI / 180);
+	ok_qty("35 deg", WH_DIM_ANGLE, "deg", 35 * WH_PI / 180);
+	ok_qty("35\xc2\xb0", WH_DIM_ANGLE, "deg", 35 * WH_PI / 180);
+	ok_qty("35 \xc2\xb0", WH_DIM_ANGLE, "deg", 35 * WH_PI / 180);
+	ok_qty("0.6 rad", WH_DIM_ANGLE, "deg", 0.6);
+	ok_qty("-2.25", WH_DIM_ANGLE, "deg", -2.25 * WH_PI / 180);
+	ok_qty("0.04 rad/s", WH_DIM_RATE, "deg/s", 0.04);
+	ok_qty("2.3", WH_DIM_RATE, "deg/s", 2.3 * WH_PI / 180);
+	ok_qty("2.3 deg/s", WH_DIM_RATE, "deg/s", 2.3 * WH_PI / 180);
+	ok_qty("2.3 \xc2\xb0/s", WH_DIM_RATE, "deg/s", 2.3 * WH_PI / 180);
+	ok_qty("60 deg/min", WH_DIM_RATE, "deg/s", WH_PI / 180);
+	bad_qty("2.3 deg", WH_DIM_RATE, "deg/s",
+		"'deg' is for an angle, not an angular rate");
+	bad_qty("1 rad/min", WH_DIM_RATE, "deg/s", "unknown unit 'rad/min'");
+}
+
+static void test_units_time_mass_misc(void **state)
+{
+	ok_qty("7 min", WH_DIM_TIME, "s", 420.0);
+	ok_qty("10", WH_DIM_TIME, "s", 10.0);
+	ok_qty("1.5 h", WH_DIM_TIME, "s", 5400.0);
+	ok_qty("0 s", WH_DIM_TIME, "s", 0.0);
+	ok_qty("355600 t", WH_DIM_MASS, "t", 355600e3);
+	ok_qty("355600", WH_DIM_MASS, "t", 355600e3);
+	ok_qty("1500 kg", WH_DIM_MASS, "t", 1500.0);
+	ok_qty("87", WH_DIM_ROTATION, "rpm", 87.0);
+	ok_qty("-65 rpm", WH_DIM_ROTATION, "rpm", -65.0);
+	ok_qty("25000", WH_DIM_POWER, "kW", 25e6);
+	ok_qty("25 MW", WH_DIM_POWER, "kW", 25e6);
+	ok_qty("500 W", WH_DIM_POWER, "kW", 500.0);
+	bad_qty("36000 hp", WH_DIM_POWER, "kW",
+		"unknown unit 'hp' for a power (use kW, MW or W)");
+	bad_qty("5 sec", WH_DIM_TIME, "s", "unknown unit 'sec'");
+	bad_qty("5 kg", WH_DIM_TIME, "s", "'kg' is for a mass, not a time");
+	bad_qty("87 rps", WH_DIM_ROTATION, "rpm", "unknown unit 'rps'");
+}
+
+static void test_units_pure_number(void **state)
+{
+	ok_qty("0.875", WH_DIM_NONE, NULL, 0.875);
+	ok_qty("-0.00086", WH_DIM_NONE, NULL, -0.00086);
+	ok_qty("4e-7", WH_DIM_NONE, NULL, 4e-7);
+	ok_qty("+1.5E+3", WH_DIM_NONE, NULL, 1500.0);
+	ok_qty(".5", WH_DIM_NONE, NULL, 0.5);
+	ok_qty("5.", WH_DIM_NONE, NULL, 5.0);
+	ok_qty("1e-400", WH_DIM_NONE, NULL, 0.0); /* underflow is zero */
+	bad_qty("0.875 m", WH_DIM_NONE, NULL, "takes no unit (got 'm')");
+	bad_qty("1 %", WH_DIM_NONE, NULL, "takes no unit");
+}
+
+static void test_units_spacing(void **state)
+{
+	ok_qty("15kn", WH_DIM_SPEED, "kn", 15 * WH_KN_MPS);
+	ok_qty("  15   kn  ", WH_DIM_SPEED, "kn", 15 * WH_KN_MPS);
+	ok_qty("\t7\tmin", WH_DIM_TIME, "s", 420.0);
+	bad_qty("15 kn x", WH_DIM_SPEED, "kn", "unknown unit 'kn x'");
+	bad_qty("15 KN", WH_DIM_SPEED, "kn", "unknown unit 'KN'");
+}
+
+static void test_units_refused(void **state)
+{
+	bad_qty("", WH_DIM_LENGTH, "m", "no value");
+	bad_qty("   ", WH_DIM_LENGTH, "m", "no value");
+	bad_qty("abc", WH_DIM_LENGTH, "m", "'abc' is not a number");
+	bad_qty("m", WH_DIM_LENGTH, "m", "is not a number");
+	bad_qty("-", WH_DIM_NONE, NULL, "is not a number");
+	bad_qty(".", WH_DIM_NONE, NULL, "is not a number");
+	bad_qty("nan", WH_DIM_NONE, NULL, "not a finite number");
+	bad_qty("NaN", WH_DIM_LENGTH, "m", "not a finite number");
+	bad_qty(".nan", WH_DIM_LENGTH, "m", "not a finite number");
+	bad_qty(".inf", WH_DIM_LENGTH, "m", "not a finite number");
+	bad_qty("-.Inf", WH_DIM_LENGTH, "m", "not a finite number");
+	bad_qty("inf m", WH_DIM_LENGTH, "m", "not a finite number");
+	bad_qty("Infinity", WH_DIM_NONE, NULL, "not a finite number");
+	bad_qty("1e999", WH_DIM_NONE, NULL, "not a finite number");
+	bad_qty("1e308 t", WH_DIM_MASS, "t", "not a finite number");
+	bad_qty("349,8 m", WH_DIM_LENGTH, "m",
+		"use a decimal point, not a comma");
+	bad_qty("0x10", WH_DIM_NONE, NULL, "takes no unit (got 'x10')");
+	bad_qty("0x10", WH_DIM_LENGTH, "m", "unknown unit 'x10'");
+	bad_qty("1e", WH_DIM_LENGTH, "m", "unknown unit 'e'");
+}
+
+static void test_units_short_why(void **state)
+{
+	char why[8];
+	double x = 0;
+	assert_int_equal(wh_parse_quantity("15 knots", WH_DIM_SPEED, "kn", &x,
+					   why, sizeof why), -1);
+	assert_int_equal(strlen(why), sizeof why - 1); /* cut, terminated */
+	assert_int_equal(wh_parse_quantity("15 knots", WH_DIM_SPEED, "kn", &x,
+					   NULL, 0), -1);
+	assert_int_equal(wh_parse_quantity("15", WH_DIM_SPEED, "kn", &x,
+					   NULL, 0), 0);
+	assert_true(fabs(x - 15 * WH_KN_MPS) < 1e-12);
+}
+
+/* Only runs where a comma-decimal locale is installed. */
+static void test_units_foreign_locale(void **state)
+{
+	static const char *const names[] = {"de_DE.UTF-8", "de_DE.utf8",
+					    "fr_FR.UTF-8", "nl_NL.UTF-8"};
+	const char *got = NULL;
+	char out[32];
+	for (size_t i = 0; i < 4 && !got; i++)
+		got = setlocale(LC_NUMERIC, names[i]);
+	if (!got || localeconv()->decimal_point[0] != ',') {
+		setlocale(LC_NUMERIC, "C");
+		skip();
+	}
+	ok_qty("349.8 m", WH_DIM_LENGTH, "m", 349.8);
+	wh_fmt_fixed(out, sizeof out, 2.5, 2);
+	setlocale(LC_NUMERIC, "C");
+	assert_string_equal(out, "2.50");
+}
+
+/* ---- atomic output ----------------------------------------------------- */
+
+static void test_out_commit_replaces(void **state)
+{
+	const char *dir = *state;
+	char a[512], b[512];
+	wh_out o;
+	wh_diag d;
+	snprintf(a, sizeof a, "%s/poster.svg", dir);
+	snprintf(b, sizeof b, "%s/track.csv", dir);
+	spit(a, "old poster");
+	wh_diag_init(&d);
+	wh_out_init(&o);
+	assert_int_equal(wh_out_add(&o, a, "new poster", 10, &d), 0);
+	assert_int_equal(wh_out_add(&o, b, "t,x\n0,0\n", 8, &d), 0);
+	/* nothing final changes before the commit */
+	assert_string_equal(slurp(a), "old poster");
+	assert_null(slurp(b));
+	assert_int_equal(count_entries(dir), 3); /* poster + two temps */
+	assert_int_equal(wh_out_commit(&o, &d), 0);
+	assert_string_equal(slurp(a), "new poster");
+	assert_string_equal(slurp(b), "t,x\n0,0\n");
+	assert_int_equal(count_entries(dir), 2); /* no temporaries left */
+	assert_int_equal(o.n, 0);
+	wh_out_abort(&o); /* harmless after a commit (C3) */
+	assert_int_equal(d.errors, 0);
+	wh_diag_free(&d);
+}
+
+static void test_out_abort_keeps_old(void **state)
+{
+	const char *dir = *state;
+	char a[512], b[512];
+	wh_out o;
+	wh_diag d;
+	snprintf(a, sizeof a, "%s/report.pdf", dir);
+	snprintf(b, sizeof b, "%s/new.png", dir);
+	spit(a, "old report");
+	wh_diag_init(&d);
+	wh_out_init(&o);
+	assert_int_equal(wh_out_add(&o, a, "half a report", 13, &d), 0);
+	assert_int_equal(wh_out_add(&o, b, "png", 3, &d), 0);
+	wh_out_abort(&o);
+	assert_string_equal(slurp(a), "old report");
+	assert_null(slurp(b));
+	assert_int_equal(count_entries(dir), 1);
+	wh_out_abort(&o); /* twice is harmless */
+	wh_diag_free(&d);
+}
+
+static void test_out_same_path_twice(void **state)
+{
+	const char *dir = *state;
+	char a[512];
+	wh_out o;
+	wh_diag d;
+	snprintf(a, sizeof a, "%s/x.txt", dir);
+	wh_diag_init(&d);
+	wh_out_init(&o);
+	assert_int_equal(wh_out_add(&o, a, "first", 5, &d), 0);
+	assert_int_equal(wh_out_add(&o, a, "second", 6, &d), 0);
+	assert_int_equal(o.n, 1);
+	assert_int_equal(wh_out_commit(&o, &d), 0);
+	assert_string_equal(slurp(a), "second");
+	assert_int_equal(count_entries(dir), 1);
+	wh_diag_free(&d);
+}
+
+static void test_out_mode_follows_umask(void **state)
+{
+	const char *dir = *state;
+	char a[512];
+	struct stat st;
+	wh_out o;
+	wh_diag d;
+	mode_t old = umask(022);
+	snprintf(a, sizeof a, "%s/card.pdf", dir);
+	wh_diag_init(&d);
+	wh_out_init(&o);
+	assert_int_equal(wh_out_add(&o, a, "%PDF", 4, &d), 0);
+	assert_int_equal(wh_out_commit(&o, &d), 0);
+	umask(old);
+	assert_int_equal(stat(a, &st), 0);
+	assert_int_equal(st.st_mode & 0777, 0644);
+	wh_diag_free(&d);
+}
+
+static void test_out_add_fails(void **state)
+{
+	const char *dir = *state;
+	char a[512];
+	wh_out o;
+	wh_diag d;
+	snprintf(a, sizeof a, "%s/no/such/dir/x.png", dir);
+	wh_diag_init(&d);
+	wh_out_init(&o);
+	assert_int_equal(wh_out_add(&o, a, "x", 1, &d), -1);
+	assert_int_equal(d.errors, 1);
+	assert_non_null(strstr(d.text, "cannot write '"));
+	assert_non_null(strstr(d.text, "/no/such/dir/x.png': No such file"));
+	assert_int_equal(o.n, 0);
+	wh_out_abort(&o);
+	assert_int_equal(count_entries(dir), 0);
+	wh_diag_free(&d);
+}
+
+/* A rename that fails (onto a directory) leaves no temporaries behind. */
+static void test_out_commit_fails(void **state)
+{
+	const char *dir = *state;
+	char a[512], b[512], c[512];
+	wh_out o;
+	wh_diag d;
+	snprintf(a, sizeof a, "%s/a.txt", dir);
+	snprintf(b, sizeof b, "%s/b", dir);
+	snprintf(c, sizeof c, "%s/c.txt", dir);
+	assert_int_equal(mkdir(b, 0777), 0);
+	spit(c, "old c");
+	wh_diag_init(&d);
+	wh_out_init(&o);
+	assert_int_equal(wh_out_add(&o, a, "new a", 5, &d), 0);
+	assert_int_equal(wh_out_add(&o, b, "new b", 5, &d), 0);
+	assert_int_equal(wh_out_add(&o, c, "new c", 5, &d), 0);
+	assert_int_equal(wh_out_commit(&o, &d), -1);
+	assert_int_equal(d.errors, 1);
+	assert_non_null(strstr(d.text, "cannot replace '"));
+	assert_non_null(strstr(d.text, "/b': Is a directory (1 of 3 files "
+				       "were written)"));
+	assert_string_equal(slurp(c), "old c");
+	assert_int_equal(count_entries(dir), 3); /* a.txt, b/, c.txt */
+	assert_int_equal(o.n, 0);
+	wh_diag_free(&d);
+}
+
+static void test_mkdirs(void **state)
+{
+	const char *dir = *state;
+	char p[512], f[512];
+	struct stat st;
+	wh_diag d;
+	wh_diag_init(&d);
+	snprintf(p, sizeof p, "%s/out//abs-vlcc/figures/", dir);
+	assert_int_equal(wh_mkdirs(p, &d), 0);
+	assert_int_equal(wh_mkdirs(p, &d), 0); /* existing is fine */
+	snprintf(p, sizeof p, "%s/out/abs-vlcc/figures", dir);
+	assert_int_equal(stat(p, &st), 0);
+	assert_true(S_ISDIR(st.st_mode));
+	assert_int_equal(d.errors, 0);
+	snprintf(f, sizeof f, "%s/file", dir);
+	spit(f, "x");
+	snprintf(p, sizeof p, "%s/file/sub", dir);
+	/* the component that is in the way is the one named */
+	assert_int_equal(wh_mkdirs(p, &d), -1);
+	assert_non_null(strstr(d.text, "/file': it exists and is not a "
+				       "directory\n"));
+	assert_int_equal(wh_mkdirs(f, &d), -1);
+	assert_int_equal(wh_mkdirs("", &d), -1);
+	assert_int_equal(d.errors, 3);
+	wh_diag_free(&d);
+}
+
+/* ---- small maths ------------------------------------------------------- */
+
+static void test_wrap_pi(void **state)
+{
+	assert_true(fabs(wh_wrap_pi(0.0)) < 1e-15);
+	assert_true(fabs(wh_wrap_pi(WH_PI) - WH_PI) < 1e-15);
+	assert_true(fabs(wh_wrap_pi(-WH_PI) - WH_PI) < 1e-15); /* (-pi, pi] */
+	assert_true(fabs(wh_wrap_pi(3 * WH_PI / 2) + WH_PI / 2) < 1e-12);
+	assert_true(fabs(wh_wrap_pi(-3 * WH_PI / 2) - WH_PI / 2) < 1e-12);
+	assert_true(fabs(wh_wrap_pi(7 * WH_PI + 0.1) - (-WH_PI + 0.1)) < 1e-12);
+	assert_true(fabs(wh_wrap_pi(-20.0) - (-20.0 + 6 * WH_PI)) < 1e-12);
+	assert_true(fabs(wh_wrap_pi(wh_deg2rad(370)) - wh_deg2rad(10)) < 1e-12);
+	for (double a = -50; a < 50; a += 0.37) {
+		double w = wh_wrap_pi(a);
+		assert_true(w > -WH_PI && w <= WH_PI);
+		assert_true(fabs(sin(w) - sin(a)) < 1e-9);
+		assert_true(fabs(cos(w) - cos(a)) < 1e-9);
+	}
+	assert_true(isnan(wh_wrap_pi(NAN)));
+	assert_true(isnan(wh_wrap_pi(INFINITY)));
+}
+
+static void test_fmt_fixed(void **state)
+{
+	char s[32];
+	wh_fmt_fixed(s, sizeof s, 2.789, 2);
+	assert_string_equal(s, "2.79");
+	wh_fmt_fixed(s, sizeof s, -0.0, 1);
+	assert_string_equal(s, "0.0");
+	wh_fmt_fixed(s, sizeof s, -0.004, 2);
+	assert_string_equal(s, "0.00");
+	wh_fmt_fixed(s, sizeof s, -0.4, 0);
+	assert_string_equal(s, "0");
+	wh_fmt_fixed(s, sizeof s, -0.006, 2);
+	assert_string_equal(s, "-0.01");
+	wh_fmt_fixed(s, sizeof s, -12.5, 1);
+	assert_string_equal(s, "-12.5");
+	wh_fmt_fixed(s, sizeof s, 678.0, 0);
+	assert_string_equal(s, "678");
+	wh_fmt_fixed(s, sizeof s, 1.0, -3); /* negative decimals: as 0 */
+	assert_string_equal(s, "1");
+	wh_fmt_fixed(s, 4, 1234.5, 1); /* cut to fit, still terminated */
+	assert_string_equal(s, "123");
+}
+
+static void test_conversions(void **state)
+{
+	assert_true(fabs(wh_kn2mps(15) - 7.716666666666667) < 1e-12);
+	assert_true(fabs(wh_mps2kn(wh_kn2mps(5.33)) - 5.33) < 1e-12);
+	assert_true(fabs(wh_rad2deg(wh_deg2rad(35)) - 35) < 1e-12);
+	assert_true(wh_clamp(5, 0, 3) == 3 && wh_clamp(-1, 0, 3) == 0);
+	assert_true(wh_sign(-2) == -1 && wh_sign(0) == 0 && wh_sign(3) == 1);
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_diag_positions),
+		cmocka_unit_test(test_diag_print),
+		cmocka_unit_test(test_diag_grows),
+		cmocka_unit_test(test_buf),
+		cmocka_unit_test(test_xalloc),
+		cmocka_unit_test(test_units_length),
+		cmocka_unit_test(test_units_area_speed),
+		cmocka_unit_test(test_units_angle_rate),
+		cmocka_unit_test(test_units_time_mass_misc),
+		cmocka_unit_test(test_units_pure_number),
+		cmocka_unit_test(test_units_spacing),
+		cmocka_unit_test(test_units_refused),
+		cmocka_unit_test(test_units_short_why),
+		cmocka_unit_test(test_units_foreign_locale),
+		cmocka_unit_test_setup_teardown(test_out_commit_replaces,
+						tmpdir_setup, tmpdir_teardown),
+		cmocka_unit_test_setup_teardown(test_out_abort_keeps_old,
+						tmpdir_setup, tmpdir_teardown),
+		cmocka_unit_test_setup_teardown(test_out_same_path_twice,
+						tmpdir_setup, tmpdir_teardown),
+		cmocka_unit_test_setup_teardown(test_out_mode_follows_umask,
+						tmpdir_setup, tmpdir_teardown),
+		cmocka_unit_test_setup_teardown(test_out_add_fails,
+						tmpdir_setup, tmpdir_teardown),
+		cmocka_unit_test_setup_teardown(test_out_commit_fails,
+						tmpdir_setup, tmpdir_teardown),
+		cmocka_unit_test_setup_teardown(test_mkdirs, tmpdir_setup,
+						tmpdir_teardown),
+		cmocka_unit_test(test_wrap_pi),
+		cmocka_unit_test(test_fmt_fixed),
+		cmocka_unit_test(test_conversions),
+	};
+	return cmocka_run_group_tests_name("core", tests, NULL, NULL);
+}
