@@ -276,7 +276,7 @@ char *cli_results_json(const cli_sim *s)
 				"ABS Guide (A1.1)-(A1.3), Cauchy form (A1.10)");
 	cJSON_AddStringToObject(mo, "integrator",
 				"SUNDIALS CVODE, Adams-Moulton, fixed-point "
-				"iteration, rtol 1e-8, max step 10 s");
+				"iteration, rtol 1e-7, max step 0.25 L/U");
 	cJSON_AddStringToObject(mo, "frame",
 				"x north, y east, heading clockwise; x_m/y_m of "
 				"stopping points: ahead / to starboard of the "

@@ -39,6 +39,7 @@ struct integ {
 	double t_timer_s; /* INFINITY: none; on_timer may set the next one */
 	int (*on_timer)(integ *g, double t, double *y);
 	double t_end_s;
+	double max_step_s; /* integ_init's default guards heading roots */
 	void *user;
 
 	/* run state */

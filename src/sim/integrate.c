@@ -31,8 +31,7 @@
 #include <nvector/nvector_serial.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
-#define RTOL 1e-8
-#define MAX_STEP_S 10.0 /* no step may jump a root function through two zeros */
+#define RTOL 1e-7
 #define AP_LAG_S 1.0
 
 static double now_s(void)
@@ -163,6 +162,14 @@ static double next_breakpoint(const integ *g, double t)
 	return INFINITY;
 }
 
+static int is_breakpoint(const integ *g, double t)
+{
+	for (int i = 0; i < g->sched.n; i++)
+		if (fabs(g->t_sched0_s + g->sched.t_s[i] - t) < 1e-9)
+			return 1;
+	return 0;
+}
+
 static void add_stats(integ *g, void *mem)
 {
 	long n;
@@ -221,6 +228,7 @@ int integ_run(integ *g, const double *y_init)
 	memcpy(N_VGetArrayPointer(atol), atol_of, sizeof atol_of);
 	void *mem = CVodeCreate(CV_ADAMS, ctx);
 	SUNNonlinearSolver nls = SUNNonlinSol_FixedPoint(y, 0, ctx);
+	N_Vector yo = NULL;
 	int rc = 0;
 	double t = 0, t0_wall = now_s();
 	g->solver_msg[0] = 0;
@@ -231,7 +239,7 @@ int integ_run(integ *g, const double *y_init)
 	    CVodeSetErrHandlerFn(mem, errh, g) != CV_SUCCESS ||
 	    CVodeSetNonlinearSolver(mem, nls) != CV_SUCCESS ||
 	    CVodeSetMaxNumSteps(mem, 200000) != CV_SUCCESS ||
-	    CVodeSetMaxStep(mem, MAX_STEP_S) != CV_SUCCESS ||
+	    CVodeSetMaxStep(mem, g->max_step_s) != CV_SUCCESS ||
 	    CVodeRootInit(mem, 1 + g->nroots, roots) != CV_SUCCESS) {
 		rc = fail(g, 0, "set-up");
 		goto out;
@@ -246,8 +254,11 @@ int integ_run(integ *g, const double *y_init)
 		}
 		g->need_reinit = 0;
 	}
+	/* One step at a time; the fixed-interval samples a step passes are
+	 * interpolated from CVODE's own polynomial (CVodeGetDky). */
 	double dt = g->dt_out_s;
-	double next_out = dt;
+	long k_out = 1;
+	yo = N_VClone(y);
 	int rootsfound[1 + INTEG_MAX_ROOTS];
 	while (!g->stop) {
 		double tstop = fmin(g->t_end_s, fmin(g->t_timer_s,
@@ -255,14 +266,24 @@ int integ_run(integ *g, const double *y_init)
 		if (tstop <= t + 1e-9)
 			tstop = t + 1e-6;
 		CVodeSetStopTime(mem, tstop);
-		double tout = fmin(next_out, tstop);
-		int flag = CVode(mem, tout, y, &t, CV_NORMAL);
+		int flag = CVode(mem, tstop, y, &t, CV_ONE_STEP);
 		const char *why = flag < 0 ? "CVode"
 				  : !all_finite(yd) ? "non-finite state"
 						    : out_of_range(g, yd);
 		if (why) {
 			rc = fail(g, t, why);
 			break;
+		}
+		for (; k_out * dt < t - 1e-9; k_out++) {
+			if (CVodeGetDky(mem, k_out * dt, 0, yo) != CV_SUCCESS) {
+				rc = fail(g, k_out * dt, "CVodeGetDky");
+				goto out;
+			}
+			integ_push(g, k_out * dt, N_VGetArrayPointer(yo));
+		}
+		if (fabs(k_out * dt - t) <= 1e-9) {
+			integ_push(g, t, yd);
+			k_out++;
 		}
 		if (flag == CV_ROOT_RETURN) {
 			integ_push(g, t, yd);
@@ -276,23 +297,19 @@ int integ_run(integ *g, const double *y_init)
 				if (rootsfound[1 + i] && g->on_root(g, i, rootsfound[1 + i],
 								  t, yd))
 					g->stop = 1;
-		} else {
-			if (t >= next_out - 1e-9) {
-				integ_push(g, t, yd);
-				while (next_out <= t + 1e-9)
-					next_out += dt;
-			}
-			if (t >= tstop - 1e-9) {
-				integ_push(g, t, yd);
-				g->need_reinit = 1; /* a breakpoint, timer or the end */
-				if (t >= g->t_timer_s - 1e-9) {
-					g->t_timer_s = INFINITY;
-					if (g->on_timer && g->on_timer(g, t, yd))
-						g->stop = 1;
-				}
-				if (t >= g->t_end_s - 1e-9)
+		} else if (t >= tstop - 1e-9) {
+			integ_push(g, t, yd);
+			/* an engine breakpoint is a kink in u_c: restart there;
+			 * a timer restarts only if it changed an input */
+			if (is_breakpoint(g, t))
+				g->need_reinit = 1;
+			if (t >= g->t_timer_s - 1e-9) {
+				g->t_timer_s = INFINITY;
+				if (g->on_timer && g->on_timer(g, t, yd))
 					g->stop = 1;
 			}
+			if (t >= g->t_end_s - 1e-9)
+				g->stop = 1;
 		}
 		if (g->need_reinit && !g->stop) {
 			add_stats(g, mem);
@@ -306,6 +323,8 @@ int integ_run(integ *g, const double *y_init)
 	}
 	add_stats(g, mem);
 out:
+	if (yo)
+		N_VDestroy(yo);
 	g->run->stats.wall_s += now_s() - t0_wall;
 	memcpy(g->y_end, yd, sizeof g->y_end);
 	CVodeFree(&mem);
@@ -324,4 +343,8 @@ void integ_init(integ *g, const sim_ctx *x, sim_run *run)
 	g->dt_out_s = x->v->sim.output_interval_s;
 	g->t_timer_s = INFINITY;
 	g->t_end_s = INFINITY;
+	/* A quarter of the time the ship takes to run its own length: even at
+	 * r L / U = 1 the heading moves 0.25 rad in a step, so no heading root
+	 * (zeros 90 deg apart at the closest) is stepped over. */
+	g->max_step_s = 0.25 * x->m->L_m / fmax(x->c->test_speed_mps, 0.5);
 }

@@ -209,6 +209,7 @@ int sim_pullout(const sim_ctx *x, double side, sim_run *run)
 	if (start(x, x->c->test_speed_mps, run, &g, y0, &d) < 0)
 		return -1;
 	g.on_timer = po_timer;
+	g.max_step_s *= 20; /* no roots but the rudder's: let steady turns stride */
 	g.t_end_s = x->v->sim.approach_s + 4 * MAX_AFTER_S;
 	return integ_run(&g, y0);
 }
@@ -281,6 +282,7 @@ int sim_spiral(const sim_ctx *x, double side, const vsl_spiral_step *steps,
 	if (start(x, x->c->test_speed_mps, run, &g, y0, &d) < 0)
 		return -1;
 	g.on_timer = n_steps > 0 ? sp_timer_given : sp_timer_default;
+	g.max_step_s *= 20; /* no roots but the rudder's */
 	g.t_end_s = x->v->sim.approach_s + 40 * MAX_HOLD_S;
 	return integ_run(&g, y0);
 }

@@ -8,7 +8,7 @@
  *
  * Integrator (README.md "Numerics"): CVODE, Adams-Moulton with the
  * fixed-point nonlinear solver (the 3-DOF ship model is not stiff),
- * rtol 1e-8 and atol scaled to each state; events by CVodeRootInit;
+ * rtol 1e-7 and atol scaled to each state; events by CVodeRootInit;
  * CVodeReInit at every input discontinuity (rudder order, rudder reaching
  * its order, engine schedule breakpoints).  Output every
  * vessel->sim.output_interval_s plus every event point.
