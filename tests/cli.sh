@@ -60,7 +60,7 @@ check "results.json has no NaN or inf" sh -c "! grep -qiE 'nan|inf' '$r'"
 c=$tmp/a/full-load/turning_starboard.csv
 check "a CSV per manoeuvre" test -s "$c"
 check "the CSV header names every column with its unit" grep -q '^# columns: t_s time (s)' "$c"
-check "the CSV has its column line" grep -q '^t_s,x_m,y_m,heading_deg,u_mps,v_mps,r_rad_s,rudder_deg,rpm,speed_kn$' "$c"
+check "the CSV has its column line" grep -q '^t_s,x_m,y_m,heading_deg,u_mps,v_mps,r_rad_s,rudder_deg,rpm,speed_kn,x_bow_m,y_bow_m,x_stern_m,y_stern_m$' "$c"
 check "the CSV records the execute times" grep -q '^# execute times (s): 60.000' "$c"
 check "stopping from each engine order has a CSV" test -s "$tmp/a/full-load/stopping-half-ahead.csv"
 

@@ -310,6 +310,18 @@ void cli_slug(const char *in, char *out, size_t n)
 	out[k] = 0;
 }
 
+/* One number with `dec` decimals and its separator; "-0.000" is "0.000". */
+static void csv_field(wh_buf *b, double x, int dec, char sep)
+{
+	char tmp[64];
+	int n = snprintf(tmp, sizeof tmp - 1, "%.*f", dec, x);
+	const char *p = tmp;
+	if (tmp[0] == '-' && strspn(tmp + 1, "0.") == (size_t)(n - 1))
+		p++, n--;
+	wh_buf_add(b, p, (size_t)n);
+	wh_buf_add(b, &sep, 1);
+}
+
 char *cli_run_csv(const vsl_vessel *v, const vsl_condition *c,
 		  const sim_run *run)
 {
@@ -325,20 +337,31 @@ char *cli_run_csv(const vsl_vessel *v, const vsl_condition *c,
 			  "u_mps surge, v_mps sway (+ starboard) (m/s); r_rad_s "
 			  "yaw rate (+ starboard) (rad/s); rudder_deg helm angle "
 			  "(deg, + starboard); rpm shaft speed (1/min); "
-			  "speed_kn speed through the water (kn)\n");
+			  "speed_kn speed through the water (kn); x_bow_m, "
+			  "y_bow_m, x_stern_m, y_stern_m the ends of the hull "
+			  "(m)\n");
 	wh_buf_printf(&b, "# execute times (s):");
 	for (int i = 0; i < t->n_execute; i++)
 		wh_buf_printf(&b, " %.3f", t->execute_s[i]);
 	wh_buf_printf(&b, "\n");
 	wh_buf_printf(&b, "t_s,x_m,y_m,heading_deg,u_mps,v_mps,r_rad_s,"
-			  "rudder_deg,rpm,speed_kn\n");
+			  "rudder_deg,rpm,speed_kn,x_bow_m,y_bow_m,x_stern_m,"
+			  "y_stern_m\n");
+	double *xb = wh_xcalloc((size_t)t->n * 4, sizeof *xb);
+	double *yb = xb + t->n, *xs = yb + t->n, *ys = xs + t->n;
+	meas_point_track(t, vsl_end_from_cg_m(v, c, 1), xb, yb);
+	meas_point_track(t, vsl_end_from_cg_m(v, c, -1), xs, ys);
 	for (int i = 0; i < t->n; i++) {
 		const meas_sample *s = &t->s[i];
-		wh_buf_printf(&b, "%.3f,%.3f,%.3f,%.4f,%.5f,%.5f,%.7f,%.4f,%.3f,%.4f\n",
-			      s->t_s, s->x_m, s->y_m, wh_rad2deg(s->psi_rad),
-			      s->u_mps, s->v_mps, s->r_rad_s,
-			      wh_rad2deg(s->helm_rad), s->rpm,
-			      wh_mps2kn(hypot(s->u_mps, s->v_mps)));
+		double row[14] = {s->t_s, s->x_m, s->y_m, wh_rad2deg(s->psi_rad),
+				  s->u_mps, s->v_mps, s->r_rad_s,
+				  wh_rad2deg(s->helm_rad), s->rpm,
+				  wh_mps2kn(hypot(s->u_mps, s->v_mps)), xb[i], yb[i],
+				  xs[i], ys[i]};
+		static const int dec[14] = {3, 3, 3, 4, 5, 5, 7, 4, 3, 4, 3, 3, 3, 3};
+		for (int k = 0; k < 14; k++)
+			csv_field(&b, row[k], dec[k], k == 13 ? '\n' : ',');
 	}
+	free(xb);
 	return b.data;
 }

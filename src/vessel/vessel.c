@@ -1397,3 +1397,10 @@ int vsl_imo_valid(const char *digits)
 		sum += (digits[i] - '0') * (7 - i);
 	return sum % 10 == digits[6] - '0';
 }
+
+double vsl_end_from_cg_m(const vsl_vessel *v, const vsl_condition *c,
+			 double sign)
+{
+	double half = isfinite(v->loa_m) ? 0.5 * v->loa_m : 0.5 * v->lpp_m;
+	return sign * half - c->x_cg_m;
+}

@@ -176,6 +176,12 @@ const vsl_condition *vsl_condition_by_name(const vsl_vessel *v,
 /* Speed of engine order `o` for condition `c` (NAN when the table lacks it). */
 double vsl_order_speed_mps(const vsl_engine_order *o, const vsl_condition *c);
 
+/* Distance of the bow (sign +1) or stern (-1) end of the hull from the
+ * centre of gravity of condition c, along the centreline: LOA/2 from
+ * midships (Lpp/2 without an LOA), less x_cg; negative aft. */
+double vsl_end_from_cg_m(const vsl_vessel *v, const vsl_condition *c,
+			 double sign);
+
 /* Name of an enum value as the file spells it. */
 const char *vsl_ship_type_name(vsl_ship_type t);
 const char *vsl_engine_type_name(vsl_engine_type t);
