@@ -81,6 +81,20 @@ status_is "a diverging model exits 70" 70 "$bin" simulate "$tmp/div.yaml" -o "$t
 check "the solver failure names a manoeuvre and a time" grep -qE '(turning|zigzag|crash|pullout|spiral|williamson|straight).*(t = |equilibrium)' "$tmp/err"
 check "nothing written after a solver failure" test ! -e "$tmp/d/results.json"
 
+# a second loading condition: its own directory, its own speed column
+{
+	cat samples/abs-vlcc.yaml
+	sed -n '/^  - name: full load/,$p' samples/abs-vlcc.yaml |
+		sed 's/name: full load/name: ballast/; s/displacement: 355600 t/displacement: 200000 t/;
+		     s/test_speed: 15 kn/test_speed: 16 kn/; s/draft_fwd: 19.4 m/draft_fwd: 9.0 m/;
+		     s/draft_aft: 19.4 m/draft_aft: 11.5 m/'
+} >"$tmp/two.yaml"
+status_is "simulate two loading conditions" 0 "$bin" simulate "$tmp/two.yaml" -o "$tmp/two"
+check "the ballast condition is in results.json" grep -qE '"name":[[:space:]]*"ballast"' "$tmp/two/results.json"
+check "ballast runs at NCR through its own speed column (16 kn at 87 rpm)" \
+	sh -c "[ \$(grep -cE '\"test_rpm\":[[:space:]]*87,' '$tmp/two/results.json') -eq 2 ]"
+check "the ballast condition has its CSVs" test -s "$tmp/two/ballast/turning_port.csv"
+
 status_is "bench runs" 0 "$bin" bench samples/abs-vlcc.yaml
 check "bench reports steps per manoeuvre" grep -q 'turning_starboard' "$tmp/out"
 

@@ -296,13 +296,16 @@ int meas_spiral_points(const meas_traj *t, meas_spiral_point *pts, int max)
 
 void meas_spiral_loop(const meas_spiral_point *p, int n, meas_loop *o)
 {
-	/* On each branch, find where the steady yaw rate's sign went against
-	 * the side the branch started on: the reversal lies between the last
-	 * point that kept the sign and the first that lost it. */
+	/* On each branch, the reversal lies between the last hold that kept
+	 * the branch's sign of turn and the first that lost it.  There is a
+	 * loop when the starboard branch kept turning to starboard at a
+	 * rudder angle below one at which the port branch still turned to
+	 * port: then both turns were steady at the same rudder angle (r is
+	 * monotonic in the rudder angle on each branch).  A loop narrower than
+	 * the rudder steps cannot be seen and reads as stable. */
 	memset(o, 0, sizeof *o);
 	o->stable = 1;
-	double rev[2] = {NAN, NAN}; /* reversal helm of the +r and -r branch */
-	double keep_r[2] = {NAN, NAN};
+	double keep[2] = {NAN, NAN}, lose[2] = {NAN, NAN}, keep_r[2] = {0, 0};
 	for (int i = 0; i + 1 < n; i++) {
 		double s = wh_sign(p[i].r_rad_s);
 		if (s == 0 || wh_sign(p[i + 1].r_rad_s) == s)
@@ -311,12 +314,13 @@ void meas_spiral_loop(const meas_spiral_point *p, int n, meas_loop *o)
 		if ((p[i + 1].helm_rad - p[i].helm_rad) * s >= 0)
 			continue;
 		int b = s > 0 ? 0 : 1;
-		rev[b] = 0.5 * (p[i].helm_rad + p[i + 1].helm_rad);
+		keep[b] = p[i].helm_rad;
+		lose[b] = p[i + 1].helm_rad;
 		keep_r[b] = p[i].r_rad_s;
 	}
-	if (isfinite(rev[0]) && isfinite(rev[1]) && rev[0] < rev[1]) {
+	if (isfinite(keep[0]) && isfinite(keep[1]) && keep[0] < keep[1]) {
 		o->stable = 0;
-		o->width_rad = rev[1] - rev[0];
+		o->width_rad = 0.5 * (keep[1] + lose[1]) - 0.5 * (keep[0] + lose[0]);
 		o->height_rad_s = keep_r[0] - keep_r[1];
 	}
 }

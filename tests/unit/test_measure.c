@@ -217,6 +217,15 @@ static void test_spiral_loop_from_points(void **state)
 	meas_spiral_loop(q, 3, &l);
 	assert_true(l.stable);
 	assert_true(l.width_rad == 0);
+	/* a stable ship with a propeller bias: both branches reverse between
+	 * the same two steps, the port one after holding 0.5 deg */
+	meas_spiral_point b[] = {
+		{wh_deg2rad(1), 0.0002, 1},   {wh_deg2rad(0), -0.0006, 1},
+		{wh_deg2rad(0), -0.0006, 1},  {wh_deg2rad(0.5), -0.0002, 1},
+		{wh_deg2rad(1), 0.0002, 1},
+	};
+	meas_spiral_loop(b, 5, &l);
+	assert_true(l.stable);
 }
 
 static void test_point_track(void **state)
