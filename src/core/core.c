@@ -478,6 +478,11 @@ int wh_parse_quantity(const char *text, wh_dim dim, const char *default_unit,
 	while (un > 0 && is_space(u[un - 1]))
 		un--;
 	double factor;
+	if (dim == WH_DIM_NONE && default_unit && un > 0) {
+		snprintf(why, why_len, "values in %s are pure numbers (got "
+			 "'%.*s')", default_unit, (int)(u + un - p), p);
+		return -1;
+	}
 	if (unit_factor(u, un, dim, default_unit, &factor, why, why_len))
 		return -1;
 	x *= factor;
@@ -487,6 +492,44 @@ int wh_parse_quantity(const char *text, wh_dim dim, const char *default_unit,
 	}
 	*si_out = x;
 	return 0;
+}
+
+/* ---- files ------------------------------------------------------------- */
+
+/* The whole of f in a malloc'd buffer; NULL with errno set on failure. */
+static char *read_all(FILE *f, size_t *len_out)
+{
+	size_t len = 0, cap = 16384;
+	char *buf = wh_xmalloc(cap);
+	for (;;) {
+		len += fread(buf + len, 1, cap - 1 - len, f);
+		if (len < cap - 1 || len > (64u << 20))
+			break;
+		cap *= 2;
+		buf = wh_xrealloc(buf, cap);
+	}
+	int e = ferror(f) ? errno : len > (64u << 20) ? EFBIG : 0;
+	if (e) {
+		free(buf);
+		errno = e;
+		return NULL;
+	}
+	buf[len] = '\0';
+	*len_out = len;
+	return buf;
+}
+
+char *wh_read_text(const char *path, size_t *len, wh_diag *d)
+{
+	FILE *f = fopen(path, "rb");
+	char *text = f ? read_all(f, len) : NULL;
+	int e = errno;
+	if (f)
+		fclose(f);
+	if (!text)
+		wh_diag_error(d, NULL, 0, 0, "cannot read '%s': %s", path,
+			      strerror(e));
+	return text;
 }
 
 /* ---- atomic output ----------------------------------------------------- */

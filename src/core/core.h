@@ -2,7 +2,9 @@
  * core.h - diagnostics, units, atomic file output and small maths.
  *
  * Everything here is ship-agnostic: other modules build on it, it builds on
- * nothing but libc.  Messages follow the git style the project agreed on:
+ * nothing but libc and, for reading YAML files, libyaml (yaml.c; this header
+ * does not include yaml.h).  Messages follow the git style the project
+ * agreed on:
  *
  *     wheelhouse: samples/x.yaml:12:5: rudder.area must be > 0 (got -3)
  *
@@ -95,7 +97,10 @@ typedef enum wh_dim {
 /*
  * Parse "15 kn", "7.7 m/s", "-3.5", "2.3 deg/s" into SI (m, m^2, m/s, rad,
  * rad/s, s, kg, rpm, W).  A bare number takes `default_unit` (a unit name
- * valid for `dim`, or NULL for WH_DIM_NONE).  Returns 0 on success; on
+ * valid for `dim`; for WH_DIM_NONE NULL, or a label naming what the number
+ * counts, such as "ship lengths", which only changes the message when a unit
+ * is written: "values in ship lengths are pure numbers (got '976 m')").
+ * Returns 0 on success; on
  * failure returns -1 and sets *why to a static message such as
  * "unknown unit 'knots' for a speed (use kn or m/s)" or "not a number".
  * NaN and infinities are refused ("not a finite number").  C locale.
@@ -114,6 +119,15 @@ static inline double wh_deg2rad(double deg) { return deg * WH_DEG_RAD; }
 static inline double wh_rad2deg(double rad) { return rad / WH_DEG_RAD; }
 static inline double wh_kn2mps(double kn) { return kn * WH_KN_MPS; }
 static inline double wh_mps2kn(double mps) { return mps / WH_KN_MPS; }
+
+/* ---- files ------------------------------------------------------------- */
+
+/*
+ * The whole file at `path` in a malloc'd, NUL-terminated buffer (its length
+ * without the NUL in *len).  NULL on failure, reported in *d as "cannot
+ * read 'path': reason" (no position).  Files over 64 MiB are refused.
+ */
+char *wh_read_text(const char *path, size_t *len, wh_diag *d);
 
 /* ---- atomic output ----------------------------------------------------- */
 
@@ -137,6 +151,145 @@ int wh_out_add(wh_out *o, const char *path, const void *data, size_t n,
 	       wh_diag *d);
 int wh_out_commit(wh_out *o, wh_diag *d);
 void wh_out_abort(wh_out *o);
+
+/* ---- YAML files -------------------------------------------------------- */
+
+/*
+ * Checked reading of a YAML file for a loader of any schema (yaml.c has the
+ * whole story).  A loader parses with wh_yaml_parse(), opens the root with
+ * wh_yaml_open_root() and reads section by section: each section is one
+ * mapping with the dotted path that names it in messages, its keys checked
+ * against the list it may hold when it is opened (unknown keys get a "did
+ * you mean", duplicates are refused).  Readers take a key, report every
+ * problem into the document's wh_diag as
+ *
+ *     file:line:col: path.key must be > 0 (got -3)
+ *
+ * and return the value's node, or NULL when the key is absent (the output
+ * keeps its default) or wrong (reported; a number is set to NAN).  In a
+ * section whose node is NULL (absent, or not a mapping: already reported)
+ * every reader is quiet.  Key lists and name lists end in NULL.
+ */
+typedef struct yaml_node_s wh_ynode; /* libyaml's node, read through these */
+typedef struct wh_ydoc wh_ydoc;     /* a parsed document and its wh_diag */
+
+typedef struct wh_ysect {
+	wh_ydoc *doc;
+	wh_ynode *node;  /* the mapping; NULL when absent or not a mapping */
+	char path[128];  /* "particulars", "conditions[1]"; "" at the top */
+} wh_ysect;
+
+/* Flags of a wh_ynum. */
+enum {
+	WH_YREQ = 1u,  /* required */
+	WH_YGT = 2u,   /* must be > lo */
+	WH_YGE = 4u,   /* must be >= lo */
+	WH_YLT = 8u,   /* must be < hi */
+	WH_YLE = 16u,  /* must be <= hi */
+	WH_YINT = 32u  /* a whole number */
+};
+
+/* A number a key holds: its dimension, default unit, and range. */
+typedef struct wh_ynum {
+	const char *key;
+	wh_dim dim;
+	const char *unit; /* default unit (wh_parse_quantity); lo, hi in it */
+	unsigned flags;
+	double lo, hi;
+} wh_ynum;
+
+/*
+ * The whole of a load: read `file` (when text is NULL) or take text, parse
+ * it and run load(doc, obj) on the document.  A syntax or encoding error is
+ * reported and load is not called; a second document in the stream is
+ * reported as "<kind> holds one YAML document; a second one starts here"
+ * (kind: "a vessel file").  `file` names the text in messages.  Returns 1
+ * when all of this added no error to *d (warnings do not count), else 0.
+ */
+typedef void wh_yaml_loader(wh_ydoc *doc, void *obj);
+int wh_yaml_load(const char *file, const char *text, size_t len,
+		 const char *kind, wh_diag *d, wh_yaml_loader *load, void *obj);
+/* Where the document's messages go. */
+wh_diag *wh_yaml_diag(const wh_ydoc *doc);
+
+/*
+ * Open the root as the top section (path "").  0, reported, when the
+ * document is empty ("the file is empty: <empty>") or its root is not a
+ * mapping ("<not_map> (got ...)").
+ */
+int wh_yaml_open_root(wh_ysect *top, wh_ydoc *doc, const char *const *keys,
+		      const char *empty, const char *not_map);
+/* Open n as the mapping `path` with the keys allowed (NULL: any).  Absent
+ * (n NULL) is quiet, anything but a mapping an error; 1 when opened. */
+int wh_yaml_open(wh_ysect *s, wh_ydoc *doc, wh_ynode *n, const char *path,
+		 const char *const *keys);
+/* Open parent.key (a mapping) as a section; required: report if absent. */
+int wh_yaml_child(const wh_ysect *parent, const char *key, int required,
+		  const char *const *keys, wh_ysect *out);
+/* Open item n, number i of the sequence parent.key, as "parent.key[i]". */
+int wh_yaml_open_item(wh_ysect *s, const wh_ysect *parent, const char *key,
+		      size_t i, wh_ynode *n, const char *const *keys);
+
+/* The value of s.key (the first, if repeated) or NULL; its key in *k. */
+wh_ynode *wh_yaml_find(const wh_ysect *s, const char *key, wh_ynode **k);
+/*
+ * The value of s.key, NULL when absent or null.  A required key that is
+ * missing is reported at the mapping ("is required"), one without a value
+ * at its key ("has no value").
+ */
+wh_ynode *wh_yaml_value(const wh_ysect *s, const char *key, int required);
+/* s.key as a non-empty sequence of `what`, or NULL (reported if wrong). */
+wh_ynode *wh_yaml_seq(const wh_ysect *s, const char *key, int required,
+		      const char *what);
+
+/* s.key as a number in SI, checked against sp (see above). */
+wh_ynode *wh_yaml_num(const wh_ysect *s, const wh_ynum *sp, double *out);
+/* Node v (the value of s.key) as a quantity, without range; 1 ok. */
+int wh_yaml_read_num(const wh_ysect *s, const char *key, const wh_ynode *v,
+		     wh_dim dim, const char *unit, double *out);
+/* A whole number >= 1 with a default in *out (0 after an error). */
+void wh_yaml_count(const wh_ysect *s, const char *key, int *out);
+/* Text into buf (cap bytes with the NUL); required text must not be "". */
+wh_ynode *wh_yaml_str(const wh_ysect *s, const char *key, int required,
+		      char *buf, size_t cap);
+/* One of names[]: its index into *out. */
+wh_ynode *wh_yaml_enum(const wh_ysect *s, const char *key,
+		       const char *const *names, int required, int *out);
+/* true or false (also True, TRUE, False, FALSE): 1 or 0 into *out. */
+wh_ynode *wh_yaml_bool(const wh_ysect *s, const char *key, int required,
+		       int *out);
+
+/* Position of n, 1-based (1:1 for NULL). */
+int wh_yaml_line(const wh_ynode *n);
+int wh_yaml_col(const wh_ynode *n);
+/* A scalar's text (and its length, which counts any NUL in it), or NULL. */
+const char *wh_yaml_scalar(const wh_ynode *n, size_t *len);
+int wh_yaml_is_map(const wh_ynode *n);
+/* Pairs of a mapping, items of a sequence, 0 for a scalar. */
+size_t wh_yaml_len(const wh_ynode *n);
+wh_ynode *wh_yaml_item(const wh_ydoc *doc, const wh_ynode *seq, size_t i);
+void wh_yaml_pair(const wh_ydoc *doc, const wh_ynode *map, size_t i,
+		  wh_ynode **key, wh_ynode **value);
+/*
+ * n for a "(got ...)": a scalar as written (in single quotes if `quote`),
+ * cut at 40 bytes and kept on one line; "a mapping", "a sequence",
+ * "nothing" for the others.  Returns buf or a constant.
+ */
+const char *wh_yaml_desc(const wh_ynode *n, int quote, char *buf,
+			 size_t cap);
+
+/* An error at n (1:1 when NULL); the message is fmt alone. */
+void wh_yaml_error_at(wh_ydoc *doc, const wh_ynode *n, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+/*
+ * An error or warning about s.key at n (the section when n is NULL): the
+ * message is the key path followed directly by fmt, so fmt starts with
+ * " must be ..." or ": ...".
+ */
+void wh_yaml_err(const wh_ysect *s, const wh_ynode *n, const char *key,
+		 const char *fmt, ...) __attribute__((format(printf, 4, 5)));
+void wh_yaml_warn(const wh_ysect *s, const wh_ynode *n, const char *key,
+		  const char *fmt, ...) __attribute__((format(printf, 4, 5)));
 
 /* ---- small maths ------------------------------------------------------- */
 
