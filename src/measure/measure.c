@@ -134,6 +134,24 @@ static void rel(const meas_sample *e, const meas_sample *s, double *along,
 	*across = -dx * sn + dy * c;
 }
 
+/* Time-mean of the speed through the water, hypot(u, v), from t0 to t1. */
+static double mean_speed(const meas_traj *t, double t0, double t1)
+{
+	if (!(t1 > t0))
+		return NAN;
+	double sum = 0;
+	meas_sample p = meas_at(t, t0);
+	for (int i = seg(t, t0) + 1; i <= t->n; i++) {
+		meas_sample c = i < t->n && t->s[i].t_s < t1 ? t->s[i] : meas_at(t, t1);
+		sum += 0.5 * (hypot(p.u_mps, p.v_mps) + hypot(c.u_mps, c.v_mps)) *
+		       (c.t_s - p.t_s);
+		p = c;
+		if (c.t_s >= t1)
+			break;
+	}
+	return sum / (t1 - t0);
+}
+
 static double execute_time(const meas_traj *t)
 {
 	return t->n_execute ? t->execute_s[0] : t->s[0].t_s;
@@ -182,15 +200,17 @@ int meas_turning_circle(const meas_traj *t, meas_turning *o)
 			o->peak_yaw_rate_rad_s = t->s[i].r_rad_s;
 	o->final_yaw_rate_rad_s = t->s[t->n - 1].r_rad_s;
 
-	/* steady figures over the last full turn */
+	/* steady figures over the last full turn, at whole multiples of
+	 * 90 deg of heading change (a simulation samples them exactly) */
 	double total = o->side * (t->s[t->n - 1].psi_rad - e.psi_rad);
 	o->steady_diameter_m = o->steady_speed_mps = NAN;
 	if (total < 4 * WH_PI - 1e-6)
 		return 0;
-	double start = total - 2 * WH_PI, sum = 0;
+	double q = 0.5 * WH_PI;
+	double start = ceil((total - 2 * WH_PI) / q - 1e-9) * q, sum = 0;
 	int n = 0;
-	for (int k = 0; k < 8; k++) {
-		double a = start + k * WH_PI / 8;
+	for (int k = 0; k < 4 && start + k * q + WH_PI <= total + 1e-9; k++) {
+		double a = start + k * q;
 		double ta = meas_time_heading_change(t, t0, o->side, a);
 		double tb = meas_time_heading_change(t, t0, o->side, a + WH_PI);
 		if (!isfinite(ta) || !isfinite(tb))
@@ -201,10 +221,9 @@ int meas_turning_circle(const meas_traj *t, meas_turning *o)
 	}
 	if (n)
 		o->steady_diameter_m = sum / n;
-	double ts = meas_time_heading_change(t, t0, o->side, start);
-	double te = t->s[t->n - 1].t_s;
-	if (isfinite(ts) && te > ts)
-		o->steady_speed_mps = meas_path_length(t, ts, te) / (te - ts);
+	double ts = meas_time_heading_change(t, t0, o->side, total - 2 * WH_PI);
+	if (isfinite(ts))
+		o->steady_speed_mps = mean_speed(t, ts, t->s[t->n - 1].t_s);
 	return 0;
 }
 
@@ -236,10 +255,10 @@ int meas_zigzag(const meas_traj *t, double sw, meas_zigzag_fig *o)
 	o->n_execute = t->n_execute;
 	for (int i = 0; i < t->n_execute; i++)
 		o->execute_s[i] = t->execute_s[i] - t0;
-	o->side = wh_sign(meas_at(t, t0 + 1e-3).helm_rad -
-			  meas_at(t, t0 - 1e-3).helm_rad);
-	if (o->side == 0)
-		o->side = 1;
+	/* the side of the first rudder: where the heading went by the
+	 * second execute (robust for recorded trials too) */
+	double t_sw = t->n_execute > 1 ? t->execute_s[1] : t->s[t->n - 1].t_s;
+	o->side = meas_at(t, t_sw).psi_rad >= e.psi_rad ? 1 : -1;
 	o->first_overshoot_rad = o->second_overshoot_rad = NAN;
 	o->initial_turning_time_s = o->time_to_check_yaw_s = NAN;
 	o->distance_to_execute_m = NAN;
@@ -257,6 +276,11 @@ int meas_zigzag(const meas_traj *t, double sw, meas_zigzag_fig *o)
 	double p2 = next_peak(t, t->execute_s[2], e.psi_rad, &tp);
 	o->second_overshoot_rad = -o->side * p2 - sw;
 	return isfinite(o->second_overshoot_rad) ? 0 : -1;
+}
+
+double meas_residual_yaw_rate(const meas_traj *t)
+{
+	return meas_final_yaw_rate(t, MEAS_RESIDUAL_WINDOW_S);
 }
 
 double meas_final_yaw_rate(const meas_traj *t, double window)
@@ -294,6 +318,28 @@ int meas_spiral_points(const meas_traj *t, meas_spiral_point *pts, int max)
 	return n;
 }
 
+/* The steady yaw rate of branch `sign` (+1 the starboard turn) at helm h,
+ * interpolated between the holds of that branch that bracket h. */
+static double branch_at(const meas_spiral_point *p, int n, double sign,
+			double h)
+{
+	double best = NAN, gap = INFINITY;
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < n; j++) {
+			if (p[i].r_rad_s * sign <= 0 || p[j].r_rad_s * sign <= 0 ||
+			    !(p[i].helm_rad <= h && h <= p[j].helm_rad))
+				continue;
+			double w = p[j].helm_rad - p[i].helm_rad;
+			if (w >= gap)
+				continue;
+			gap = w;
+			best = w > 0 ? p[i].r_rad_s + (p[j].r_rad_s - p[i].r_rad_s) *
+							  (h - p[i].helm_rad) / w
+				     : p[i].r_rad_s;
+		}
+	return best;
+}
+
 void meas_spiral_loop(const meas_spiral_point *p, int n, meas_loop *o)
 {
 	/* On each branch, the reversal lies between the last hold that kept
@@ -302,10 +348,12 @@ void meas_spiral_loop(const meas_spiral_point *p, int n, meas_loop *o)
 	 * rudder angle below one at which the port branch still turned to
 	 * port: then both turns were steady at the same rudder angle (r is
 	 * monotonic in the rudder angle on each branch).  A loop narrower than
-	 * the rudder steps cannot be seen and reads as stable. */
+	 * the rudder steps cannot be seen and reads as stable.  The height is
+	 * between the branches at the loop centre, as for the steady-turn
+	 * curve. */
 	memset(o, 0, sizeof *o);
 	o->stable = 1;
-	double keep[2] = {NAN, NAN}, lose[2] = {NAN, NAN}, keep_r[2] = {0, 0};
+	double keep[2] = {NAN, NAN}, lose[2] = {NAN, NAN};
 	for (int i = 0; i + 1 < n; i++) {
 		double s = wh_sign(p[i].r_rad_s);
 		if (s == 0 || wh_sign(p[i + 1].r_rad_s) == s)
@@ -316,12 +364,13 @@ void meas_spiral_loop(const meas_spiral_point *p, int n, meas_loop *o)
 		int b = s > 0 ? 0 : 1;
 		keep[b] = p[i].helm_rad;
 		lose[b] = p[i + 1].helm_rad;
-		keep_r[b] = p[i].r_rad_s;
 	}
 	if (isfinite(keep[0]) && isfinite(keep[1]) && keep[0] < keep[1]) {
 		o->stable = 0;
-		o->width_rad = 0.5 * (keep[1] + lose[1]) - 0.5 * (keep[0] + lose[0]);
-		o->height_rad_s = keep_r[0] - keep_r[1];
+		double a = 0.5 * (keep[0] + lose[0]), b = 0.5 * (keep[1] + lose[1]);
+		o->width_rad = b - a;
+		double c = 0.5 * (a + b);
+		o->height_rad_s = branch_at(p, n, 1, c) - branch_at(p, n, -1, c);
 	}
 }
 
@@ -351,30 +400,26 @@ int meas_stop(const meas_traj *t, meas_stop_fig *o)
 int meas_williamson(const meas_traj *t, meas_williamson_fig *o)
 {
 	memset(o, 0, sizeof *o);
+	o->time_to_reciprocal_s = o->lateral_offset_m = NAN;
+	o->max_excursion_m = o->return_distance_m = NAN;
 	double t0 = execute_time(t);
 	meas_sample e = meas_at(t, t0);
-	meas_sample end = t->s[t->n - 1];
-	double recip_err = fabs(fabs(end.psi_rad - e.psi_rad) - WH_PI);
-	o->time_to_reciprocal_s = NAN;
-	if (recip_err > 2 * WH_DEG_RAD)
+	/* the first time the heading is within 1 deg of the reciprocal */
+	int k = -1;
+	for (int i = seg(t, t0) + 1; i < t->n && k < 0; i++)
+		if (fabs(fabs(t->s[i].psi_rad - e.psi_rad) - WH_PI) <= WH_DEG_RAD)
+			k = i;
+	if (k < 0)
 		return -1;
-	/* the last time the heading was more than 1 deg off the reciprocal */
-	double tr = t0;
-	for (int i = 0; i < t->n; i++) {
-		double err = fabs(fabs(t->s[i].psi_rad - e.psi_rad) - WH_PI);
-		if (t->s[i].t_s >= t0 && err > WH_DEG_RAD)
-			tr = t->s[i].t_s;
-	}
-	o->time_to_reciprocal_s = tr - t0;
+	o->time_to_reciprocal_s = t->s[k].t_s - t0;
 	double along, across;
-	for (int i = 0; i < t->n; i++) {
-		if (t->s[i].t_s < t0)
-			continue;
+	o->max_excursion_m = 0;
+	for (int i = seg(t, t0); i <= k; i++) {
 		rel(&e, &t->s[i], &along, &across);
 		if (fabs(across) > fabs(o->max_excursion_m))
 			o->max_excursion_m = across;
 	}
-	rel(&e, &end, &along, &across);
+	rel(&e, &t->s[k], &along, &across);
 	o->lateral_offset_m = across;
 	o->return_distance_m = along;
 	return 0;

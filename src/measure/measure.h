@@ -28,7 +28,7 @@ typedef struct meas_sample {
 	double rpm;
 } meas_sample;
 
-#define MEAS_MAX_EXECUTES 64
+#define MEAS_MAX_EXECUTES 256
 
 typedef struct meas_traj {
 	char name[48];
@@ -86,6 +86,10 @@ int meas_zigzag(const meas_traj *t, double switch_rad, meas_zigzag_fig *out);
 /* ---- pull-out, spiral ------------------------------------------------- */
 /* Yaw rate averaged over the last `window_s` seconds. */
 double meas_final_yaw_rate(const meas_traj *t, double window_s);
+/* The residual yaw rate of a pull-out: the final yaw rate over the last
+ * MEAS_RESIDUAL_WINDOW_S (the run ends once it is steady). */
+#define MEAS_RESIDUAL_WINDOW_S 300.0
+double meas_residual_yaw_rate(const meas_traj *t);
 
 typedef struct meas_spiral_point {
 	double helm_rad;
@@ -119,13 +123,13 @@ int meas_stop(const meas_traj *t, meas_stop_fig *out);
 
 /* ---- man overboard ---------------------------------------------------- */
 typedef struct meas_williamson_fig {
-	double time_to_reciprocal_s; /* execute to heading within 1 deg of
-					the reciprocal, for good */
-	double lateral_offset_m;     /* from the original track, at the end */
+	double time_to_reciprocal_s; /* execute to heading first within 1 deg
+					of the reciprocal */
+	double lateral_offset_m;     /* from the original track, then */
 	double max_excursion_m;      /* largest distance from the original
-					track during the turn */
-	double return_distance_m;    /* along-track position at the end
-					relative to the execute point */
+					track until then */
+	double return_distance_m;    /* along-track position then, from the
+					execute point (+ ahead) */
 } meas_williamson_fig;
 int meas_williamson(const meas_traj *t, meas_williamson_fig *out);
 

@@ -82,6 +82,10 @@ int hyd_term_parse(const char *name, hyd_term *t, char *why, size_t why_len)
 		if (*p == 'a') {
 			absval = 1;
 			p++;
+			if (*p != 'v' && *p != 'r' && *p != 'd') {
+				snprintf(why, why_len, "'a' needs v, r or d after it");
+				return -1;
+			}
 		}
 		hyd_var var;
 		switch (*p) {
@@ -89,10 +93,6 @@ int hyd_term_parse(const char *name, hyd_term *t, char *why, size_t why_len)
 		case 'r': var = HYD_R; break;
 		case 'd': var = HYD_D; break;
 		case 'e':
-			if (absval) {
-				snprintf(why, why_len, "'a' needs v, r or d after it");
-				return -1;
-			}
 			t->eta_power++;
 			p++;
 			continue;
@@ -387,7 +387,20 @@ int hyd_build(const vsl_vessel *v, const vsl_condition *c, hyd_model *m,
 		if (t->accel != HYD_ACC_NONE)
 			M[t->eq][t->accel] -= t->coef * t->scale;
 	}
-	if (invert3((const double (*)[3])M, m->m_inv) < 0) {
+	/* M must be positive definite: a body cannot have negative inertia.
+	 * Sylvester's criterion on the leading minors. */
+	double d1 = M[0][0], d2 = M[0][0] * M[1][1] - M[0][1] * M[1][0];
+	double d3 = M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+		    M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+		    M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+	if (!(d1 > 0 && d2 > 0 && d3 > 0)) {
+		wh_diag_error(d, v->path, c->mark.line, c->mark.col,
+			      "conditions[%d]: mass plus added mass is not positive "
+			      "(check the signs of Xudot, Yvdot, Yrdot, Nvdot, Nrdot: "
+			      "added-mass coefficients are negative)",
+			      (int)(c - v->conditions));
+		rc = -1;
+	} else if (invert3((const double (*)[3])M, m->m_inv) < 0) {
 		wh_diag_error(d, v->path, c->mark.line, c->mark.col,
 			      "condition \"%s\": the mass matrix with these added "
 			      "masses is singular",

@@ -40,6 +40,7 @@ struct integ {
 	int (*on_timer)(integ *g, double t, double *y);
 	double t_end_s;
 	double max_step_s; /* integ_init's default guards heading roots */
+	double u_ref_mps;  /* the run's approach speed, for the range guard */
 	void *user;
 
 	/* run state */

@@ -206,7 +206,7 @@ static int all_finite(const double *y)
  */
 static const char *out_of_range(const integ *g, const double *y)
 {
-	double U = fmax(g->x->c->test_speed_mps, 1.0);
+	double U = fmax(g->u_ref_mps, 1.0);
 	if (fabs(y[IY_R]) * g->m->L_m / U > 5)
 		return "the yaw rate left the model's range (r L / U > 5)";
 	if (fabs(y[IY_U]) > 2 * U || fabs(y[IY_V]) > 2 * U)
@@ -216,7 +216,7 @@ static const char *out_of_range(const integ *g, const double *y)
 	return NULL;
 }
 
-static double atol_of[IY_N] = {1e-6, 1e-6, 1e-9, 1e-9, 1e-4, 1e-4, 1e-9};
+static const double atol_of[IY_N] = {1e-6, 1e-6, 1e-9, 1e-9, 1e-4, 1e-4, 1e-9};
 
 int integ_run(integ *g, const double *y_init)
 {
@@ -347,4 +347,5 @@ void integ_init(integ *g, const sim_ctx *x, sim_run *run)
 	 * r L / U = 1 the heading moves 0.25 rad in a step, so no heading root
 	 * (zeros 90 deg apart at the closest) is stepped over. */
 	g->max_step_s = 0.25 * x->m->L_m / fmax(x->c->test_speed_mps, 0.5);
+	g->u_ref_mps = x->c->test_speed_mps;
 }

@@ -40,6 +40,7 @@ static int start(const sim_ctx *x, double uc, sim_run *run, integ *g,
 	g->helm_cmd = eq.helm_rad;
 	hyd_const_schedule(hyd_rpm_for_uc(x->m, uc), &g->sched);
 	g->t_timer_s = x->v->sim.approach_s;
+	g->u_ref_mps = fmax(fabs(uc), x->c->test_speed_mps);
 	g->user = user;
 	return 0;
 }
@@ -147,6 +148,16 @@ int sim_zigzag(const sim_ctx *x, double side, double angle, sim_run *run)
 	run->kind = SIM_ZIGZAG;
 	run->side = side;
 	run->param_rad = angle;
+	if (angle > x->m->max_helm_rad + 1e-12) {
+		/* not the standard manoeuvre: no run, no figures (the results
+		 * say so) rather than a zig-zag at a smaller angle */
+		wh_diag_warn(x->d, NULL, 0, 0,
+			     "%s: condition \"%s\": not run, the rudder's maximum "
+			     "angle is %.1f deg",
+			     run->name, x->c->name, wh_rad2deg(x->m->max_helm_rad));
+		meas_traj_init(&run->traj, run->name);
+		return 0;
+	}
 	integ g;
 	double y0[IY_N];
 	zz_d d = {.side = side, .angle = angle};
@@ -259,7 +270,9 @@ static int sp_timer_default(integ *g, double t, double *y)
 		if ((!steady || held < MIN_HOLD_S) && held < MAX_HOLD_S)
 			return 0;
 		/* reversed: the turn now follows the rudder's other side */
-		if (y[IY_R] * d->side < 0 && ++d->reversed_for >= 2)
+		/* reversed: two holds in a row turning the other way */
+		d->reversed_for = y[IY_R] * d->side < 0 ? d->reversed_for + 1 : 0;
+		if (d->reversed_for >= 2)
 			return 1;
 		if (d->h_now <= -g->m->max_helm_rad + 1e-9)
 			return 1;
@@ -291,7 +304,7 @@ int sim_spiral(const sim_ctx *x, double side, const vsl_spiral_step *steps,
 
 typedef struct st_d {
 	double rpm0, helm;
-	int executed;
+	int executed, stopped;
 } st_d;
 
 static void st_roots(integ *g, double t, const double *y, double *gout)
@@ -302,6 +315,7 @@ static void st_roots(integ *g, double t, const double *y, double *gout)
 
 static int st_root(integ *g, int which, int dir, double t, double *y)
 {
+	((st_d *)g->user)->stopped = 1;
 	return 1;
 }
 
@@ -332,7 +346,13 @@ int sim_stop(const sim_ctx *x, double rpm0, double helm, sim_run *run)
 	g.on_root = st_root;
 	g.on_timer = st_timer;
 	g.t_end_s = x->v->sim.approach_s + MAX_AFTER_S;
-	return integ_run(&g, y0);
+	int rc = integ_run(&g, y0);
+	if (rc == 0 && !d.stopped)
+		wh_diag_warn(x->d, NULL, 0, 0,
+			     "%s: condition \"%s\": the ship was still moving ahead "
+			     "%.0f h after the astern order; no stopping figures",
+			     run->name, x->c->name, MAX_AFTER_S / 3600);
+	return rc;
 }
 
 /* ---- Williamson turn --------------------------------------------------- */
@@ -435,6 +455,12 @@ int sim_condition(const sim_ctx *x, sim_result *r)
 			      x->c->name, wh_mps2kn(uc));
 		return -1;
 	}
+	if (r->test_rpm > x->v->engine.mcr_rpm)
+		wh_diag_warn(x->d, NULL, 0, 0,
+			     "condition \"%s\": the test speed %.2f kn needs %.1f rpm "
+			     "by the engine-order table, above the MCR's %.1f rpm",
+			     x->c->name, wh_mps2kn(uc), r->test_rpm,
+			     x->v->engine.mcr_rpm);
 	r->approach = (hyd_state){eq.u_mps, eq.v_mps, 0};
 	r->neutral_helm_rad = eq.helm_rad;
 	int cap = 0, rc = 0;

@@ -24,25 +24,49 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+/*
+ * Steady states are solved in scaled variables w = (u/U, v/U, r L/U, helm)
+ * with the accelerations made non-dimensional (units of U^2/L and U^2/L^2),
+ * so KINSOL sees numbers of order one.  The straight line and a steady turn
+ * at given r fix w[2] and solve for the other three; a continuation step
+ * solves all four with the pseudo-arclength condition (w - w_pred) . t = 0.
+ */
 typedef struct eq_data {
 	const hyd_model *m;
-	double uc, r;
-	double u_ref, r_ref; /* scales: the residual is made non-dimensional */
+	double uc, U;
+	int arclength;      /* 0: r fixed at w_fix[2]; 1: arclength condition */
+	double w_fix[4];    /* the fixed r, or the predicted point */
+	double t[4];        /* the tangent of the continuation */
 } eq_data;
 
-static int eq_residual(N_Vector z, N_Vector f, void *ud)
+static void scaled_accel(const eq_data *e, const double w[4], double f[3])
+{
+	double U = e->U, L = e->m->L_m;
+	hyd_state s = {w[0] * U, w[1] * U, w[2] * U / L};
+	double acc[3];
+	hyd_accel(e->m, s, w[3], e->uc, acc);
+	f[0] = acc[0] / (U * U / L);
+	f[1] = acc[1] / (U * U / L);
+	f[2] = acc[2] / (U * U / (L * L));
+}
+
+static int eq_residual(N_Vector z, N_Vector fv, void *ud)
 {
 	const eq_data *e = ud;
 	const double *zz = N_VGetArrayPointer(z);
-	double *ff = N_VGetArrayPointer(f);
-	hyd_state s = {zz[0], zz[1], e->r};
-	double acc[3];
-	hyd_accel(e->m, s, zz[2], e->uc, acc);
-	/* accelerations in units of u_ref^2/L and r_ref u_ref/L */
-	double L = e->m->L_m, k = e->u_ref * e->u_ref / L;
-	ff[0] = acc[0] / k;
-	ff[1] = acc[1] / k;
-	ff[2] = acc[2] / (k / L);
+	double *f = N_VGetArrayPointer(fv);
+	double w[4];
+	if (e->arclength) {
+		memcpy(w, zz, sizeof w);
+	} else {
+		w[0] = zz[0], w[1] = zz[1], w[2] = e->w_fix[2], w[3] = zz[2];
+	}
+	scaled_accel(e, w, f);
+	if (e->arclength) {
+		f[3] = 0;
+		for (int i = 0; i < 4; i++)
+			f[3] += (w[i] - e->w_fix[i]) * e->t[i];
+	}
 	return 0;
 }
 
@@ -53,47 +77,32 @@ static void quiet(int code, const char *module, const char *fn, char *msg,
 {
 }
 
-int sim_equilibrium(const sim_ctx *x, double uc, double r,
-		    const sim_steady *guess, sim_steady *out)
+/* Newton with line search on n = 3 or 4 unknowns, z in/out.  0 only when
+ * the residual is truly below 1e-9 (whatever KINSOL's flag says). */
+static int kin_solve(SUNContext ctx, eq_data *e, int n, double *z_io)
 {
-	SUNContext ctx = x->sunctx;
-	eq_data e = {x->m, uc, r, fmax(fabs(uc), 0.5), 0};
-	N_Vector z = N_VNew_Serial(3, ctx), us = N_VNew_Serial(3, ctx),
-		 fs = N_VNew_Serial(3, ctx);
-	double *zz = N_VGetArrayPointer(z);
-	if (guess) {
-		zz[0] = guess->u_mps, zz[1] = guess->v_mps, zz[2] = guess->helm_rad;
-	} else {
-		zz[0] = uc, zz[1] = 0, zz[2] = 0;
-	}
-	double *u_s = N_VGetArrayPointer(us);
-	u_s[0] = u_s[1] = 1.0 / e.u_ref;
-	u_s[2] = 1.0 / 0.1;
-	N_VConst(1.0, fs);
-	SUNMatrix J = SUNDenseMatrix(3, 3, ctx);
+	N_Vector z = N_VNew_Serial(n, ctx), sc = N_VNew_Serial(n, ctx),
+		 f = N_VNew_Serial(n, ctx);
+	memcpy(N_VGetArrayPointer(z), z_io, sizeof(double) * (size_t)n);
+	N_VConst(1.0, sc);
+	SUNMatrix J = SUNDenseMatrix(n, n, ctx);
 	SUNLinearSolver LS = SUNLinSol_Dense(z, J, ctx);
 	void *mem = KINCreate(ctx);
 	int rc = -1;
 	if (mem && KINInit(mem, eq_residual, z) == KIN_SUCCESS &&
-	    KINSetUserData(mem, &e) == KIN_SUCCESS &&
+	    KINSetUserData(mem, e) == KIN_SUCCESS &&
 	    KINSetLinearSolver(mem, LS, J) == KIN_SUCCESS &&
 	    KINSetFuncNormTol(mem, 1e-13) == KIN_SUCCESS &&
 	    KINSetScaledStepTol(mem, 1e-14) == KIN_SUCCESS &&
 	    KINSetNumMaxIters(mem, 200) == KIN_SUCCESS &&
 	    KINSetMaxSetupCalls(mem, 1) == KIN_SUCCESS &&
 	    KINSetErrHandlerFn(mem, quiet, NULL) == KIN_SUCCESS) {
-		int flag = KINSol(mem, z, KIN_LINESEARCH, us, fs);
-		/* accept only a true root, whatever the flag says */
-		N_Vector f = N_VClone(z);
-		eq_residual(z, f, &e);
-		double nrm = N_VMaxNorm(f);
-		N_VDestroy(f);
-		if (flag >= 0 && nrm < 1e-9 && zz[0] > 0 && isfinite(zz[2])) {
-			out->u_mps = zz[0];
-			out->v_mps = zz[1];
-			out->helm_rad = zz[2];
-			out->r_rad_s = r;
-			out->stable = sim_steady_stable(x->m, out, uc);
+		int flag = KINSol(mem, z, KIN_LINESEARCH, sc, sc);
+		eq_residual(z, f, e);
+		const double *zz = N_VGetArrayPointer(z);
+		if (flag >= 0 && N_VMaxNorm(f) < 1e-9 && zz[0] > 0 &&
+		    isfinite(zz[n - 1])) {
+			memcpy(z_io, zz, sizeof(double) * (size_t)n);
 			rc = 0;
 		}
 	}
@@ -101,9 +110,36 @@ int sim_equilibrium(const sim_ctx *x, double uc, double r,
 	SUNLinSolFree(LS);
 	SUNMatDestroy(J);
 	N_VDestroy(z);
-	N_VDestroy(us);
-	N_VDestroy(fs);
+	N_VDestroy(sc);
+	N_VDestroy(f);
 	return rc;
+}
+
+static void to_steady(const eq_data *e, const double w[4], sim_steady *s)
+{
+	s->u_mps = w[0] * e->U;
+	s->v_mps = w[1] * e->U;
+	s->r_rad_s = w[2] * e->U / e->m->L_m;
+	s->helm_rad = w[3];
+	s->stable = sim_steady_stable(e->m, s, e->uc);
+}
+
+int sim_equilibrium(const sim_ctx *x, double uc, double r,
+		    const sim_steady *guess, sim_steady *out)
+{
+	eq_data e = {.m = x->m, .uc = uc, .U = fmax(fabs(uc), 0.5)};
+	e.w_fix[2] = r * x->m->L_m / e.U;
+	double z[3] = {1, 0, 0};
+	if (guess) {
+		z[0] = guess->u_mps / e.U;
+		z[1] = guess->v_mps / e.U;
+		z[2] = guess->helm_rad;
+	}
+	if (kin_solve(x->sunctx, &e, 3, z) < 0)
+		return -1;
+	double w[4] = {z[0], z[1], e.w_fix[2], z[2]};
+	to_steady(&e, w, out);
+	return 0;
 }
 
 int sim_steady_stable(const hyd_model *m, const sim_steady *s, double uc)
@@ -133,20 +169,64 @@ int sim_steady_stable(const hyd_model *m, const sim_steady *s, double uc)
 	return a2 > 0 && a0 > 0 && a2 * a1 > a0;
 }
 
-/* Walk from r = 0 in steps of dr until |helm| passes the maximum. */
-static int walk(const sim_ctx *x, double uc, const sim_steady *start,
-		double dr, sim_steady *buf, int max)
+static void normalise(double t[4])
 {
+	double n = sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2] + t[3] * t[3]);
+	for (int i = 0; i < 4; i++)
+		t[i] /= n;
+}
+
+#define ARC_DS_MAX 0.02  /* scaled arclength step */
+#define ARC_DS_MIN 1e-5
+
+/*
+ * Pseudo-arclength continuation from the straight line (w0) in the
+ * direction of increasing r (dir +1) or decreasing (-1), until the helm
+ * passes hard over.  It passes the folds of r(helm) and the maximum of r
+ * near hard over, where stepping in r or in helm alone would stall.
+ * Returns the number of points, or -1 if a step could not be made before
+ * hard over was reached.
+ */
+static int arc_walk(const sim_ctx *x, eq_data *e, const double w0[4],
+		    double dir, sim_steady *buf, int max)
+{
+	/* first tangent: a small natural step in r */
+	double w[4], t[4];
+	memcpy(w, w0, sizeof w);
+	{
+		eq_data e1 = *e;
+		e1.arclength = 0;
+		e1.w_fix[2] = w0[2] + dir * 1e-3;
+		double z[3] = {w0[0], w0[1], w0[3]};
+		if (kin_solve(x->sunctx, &e1, 3, z) < 0)
+			return -1;
+		double w1[4] = {z[0], z[1], e1.w_fix[2], z[2]};
+		for (int i = 0; i < 4; i++)
+			t[i] = w1[i] - w0[i];
+		normalise(t);
+	}
+	e->arclength = 1;
+	double ds = ARC_DS_MAX;
 	int n = 0;
-	sim_steady prev = *start;
-	for (int i = 1; n < max; i++) {
-		sim_steady s;
-		if (sim_equilibrium(x, uc, dr * i, &prev, &s) < 0)
-			break;
-		buf[n++] = s;
-		prev = s;
-		if (fabs(s.helm_rad) > x->m->max_helm_rad)
-			break;
+	while (n < max) {
+		double z[4];
+		for (int i = 0; i < 4; i++)
+			e->w_fix[i] = z[i] = w[i] + ds * t[i];
+		memcpy(e->t, t, sizeof t);
+		if (kin_solve(x->sunctx, e, 4, z) < 0) {
+			ds *= 0.5;
+			if (ds < ARC_DS_MIN)
+				return -1;
+			continue;
+		}
+		for (int i = 0; i < 4; i++)
+			t[i] = z[i] - w[i];
+		normalise(t);
+		memcpy(w, z, sizeof w);
+		to_steady(e, w, &buf[n++]);
+		if (fabs(w[3]) > x->m->max_helm_rad)
+			return n;
+		ds = fmin(1.5 * ds, ARC_DS_MAX);
 	}
 	return n;
 }
@@ -173,13 +253,18 @@ int sim_steady_curve(const sim_ctx *x, double uc, sim_curve *c)
 	sim_steady s0;
 	if (sim_equilibrium(x, uc, 0, NULL, &s0) < 0)
 		return -1;
-	/* step in r' = r L / u of 0.004 */
-	double dr = 0.004 * uc / x->m->L_m;
-	enum { MAXP = 1000 };
+	eq_data e = {.m = x->m, .uc = uc, .U = fmax(fabs(uc), 0.5)};
+	double w0[4] = {s0.u_mps / e.U, s0.v_mps / e.U, 0, s0.helm_rad};
+	enum { MAXP = 2000 };
 	sim_steady *up = wh_xcalloc(MAXP, sizeof *up);
 	sim_steady *dn = wh_xcalloc(MAXP, sizeof *dn);
-	int nu = walk(x, uc, &s0, dr, up, MAXP);
-	int nd = walk(x, uc, &s0, -dr, dn, MAXP);
+	int nu = arc_walk(x, &e, w0, 1, up, MAXP);
+	int nd = arc_walk(x, &e, w0, -1, dn, MAXP);
+	if (nu < 0 || nd < 0) {
+		free(up);
+		free(dn);
+		return -1;
+	}
 	c->n = nu + nd + 1;
 	c->p = wh_xcalloc((size_t)c->n, sizeof *c->p);
 	int k = 0;
@@ -191,18 +276,24 @@ int sim_steady_curve(const sim_ctx *x, double uc, sim_curve *c)
 	free(up);
 	free(dn);
 
-	/* folds: extrema of helm(r), refined by a parabola through 3 points */
+	/* folds: where the helm turns back along the curve; refined by the
+	 * vertex of the parabola helm(r) through the three points there */
 	for (int i = 1; i + 1 < c->n && c->n_folds < 4; i++) {
 		double h0 = c->p[i - 1].helm_rad, h1 = c->p[i].helm_rad,
 		       h2 = c->p[i + 1].helm_rad;
-		if ((h1 - h0) * (h2 - h1) < 0) {
-			double den = h0 - 2 * h1 + h2;
-			double off = den != 0 ? 0.5 * (h0 - h2) / den : 0;
-			double r = c->p[i].r_rad_s + off * dr;
-			double hf = h1 - 0.25 * (h0 - h2) * off;
-			c->fold_helm_rad[c->n_folds] = hf;
-			c->fold_r_rad_s[c->n_folds++] = r;
-		}
+		if ((h1 - h0) * (h2 - h1) >= 0)
+			continue;
+		double r0 = c->p[i - 1].r_rad_s, r1 = c->p[i].r_rad_s,
+		       r2 = c->p[i + 1].r_rad_s;
+		double d01 = (h1 - h0) / (r1 - r0), d12 = (h2 - h1) / (r2 - r1);
+		double a = (d12 - d01) / (r2 - r0);      /* h = h1 + d01 (r - r0) ... */
+		double b = d01 - a * (r0 + r1);          /* h = a r^2 + b r + k */
+		double rf = a != 0 ? -b / (2 * a) : r1;
+		if (!(fmin(r0, r2) <= rf && rf <= fmax(r0, r2)))
+			rf = r1;
+		double h_k = h0 - a * r0 * r0 - b * r0;
+		c->fold_helm_rad[c->n_folds] = a * rf * rf + b * rf + h_k;
+		c->fold_r_rad_s[c->n_folds++] = rf;
 	}
 	c->stable = c->n_folds == 0;
 	if (c->n_folds >= 2) {

@@ -50,7 +50,7 @@ static void with_nr(double nr, int want_stable)
 		n += meas_spiral_points(&run.traj, pts + n, 64);
 		meas_traj_free(&run.traj);
 		assert_int_equal(sim_pullout(&x, side, &run), 0);
-		residual[s] = meas_final_yaw_rate(&run.traj, 300);
+		residual[s] = meas_residual_yaw_rate(&run.traj);
 		meas_traj_free(&run.traj);
 	}
 	meas_loop loop;

@@ -191,6 +191,7 @@ static void test_final_yaw_rate(void **state)
 		meas_traj_push(&t, &s);
 	}
 	assert_true(fabs(meas_final_yaw_rate(&t, 300) - 0.002) < 1e-12);
+	assert_true(fabs(meas_residual_yaw_rate(&t) - 0.002) < 1e-12);
 	meas_traj_free(&t);
 }
 
@@ -208,7 +209,12 @@ static void test_spiral_loop_from_points(void **state)
 	meas_spiral_loop(p, 8, &l);
 	assert_false(l.stable);
 	assert_true(fabs(wh_rad2deg(l.width_rad) - (4.5 - -2.5)) < 1e-9);
-	assert_true(fabs(l.height_rad_s - (0.003 - -0.0025)) < 1e-12);
+	/* height at the centre, 1 deg, on each branch by interpolation
+	 * between its nearest holds: a hold after a jump belongs to the
+	 * branch it jumped to, so +r lies between (0, 0.004) and (5, 0.005),
+	 * -r between (0, -0.004) and (4, -0.0025) */
+	double up = 0.004 + 0.001 * 1.0 / 5, dn = -0.004 + 0.0015 * 1.0 / 4;
+	assert_true(fabs(l.height_rad_s - (up - dn)) < 1e-12);
 	/* a stable ship: the sign follows the rudder through zero */
 	meas_spiral_point q[] = {
 		{wh_deg2rad(5), 0.003, 1}, {wh_deg2rad(0), 0.0, 1},
@@ -243,6 +249,32 @@ static void test_point_track(void **state)
 	meas_traj_free(&t);
 }
 
+/* A half circle to starboard stands in for a Williamson turn: the
+ * heading first reaches the reciprocal after pi R / U, 2 R across the
+ * original track and level with the execute point. */
+static void test_williamson_half_circle(void **state)
+{
+	meas_traj t;
+	circle(&t, 4.0, 500.0, 1, 60, 0.75, 0.5);
+	meas_williamson_fig f;
+	assert_int_equal(meas_williamson(&t, &f), 0);
+	double t_half = PI * 500 / 4.0, t_1deg = (PI - WH_DEG_RAD) * 500 / 4.0;
+	/* first sample within 1 deg of the reciprocal: 0.5 s sampling */
+	assert_true(f.time_to_reciprocal_s >= t_1deg - 1e-9);
+	assert_true(f.time_to_reciprocal_s <= t_1deg + 0.5);
+	assert_true(f.time_to_reciprocal_s < t_half);
+	double th = f.time_to_reciprocal_s * 4.0 / 500;
+	assert_true(fabs(f.lateral_offset_m - 500 * (1 - cos(th))) < 1e-6);
+	assert_true(fabs(f.return_distance_m - 500 * sin(th)) < 1e-6);
+	assert_true(fabs(f.max_excursion_m - f.lateral_offset_m) < 1e-9);
+	meas_traj_free(&t);
+	/* never on the reciprocal: no figures, all NAN */
+	circle(&t, 4.0, 500.0, 1, 60, 0.3, 1);
+	assert_int_equal(meas_williamson(&t, &f), -1);
+	assert_true(isnan(f.lateral_offset_m) && isnan(f.time_to_reciprocal_s));
+	meas_traj_free(&t);
+}
+
 static void test_interpolation(void **state)
 {
 	meas_traj t;
@@ -271,6 +303,7 @@ int main(void)
 		cmocka_unit_test(test_final_yaw_rate),
 		cmocka_unit_test(test_spiral_loop_from_points),
 		cmocka_unit_test(test_point_track),
+		cmocka_unit_test(test_williamson_half_circle),
 		cmocka_unit_test(test_interpolation),
 	};
 	return cmocka_run_group_tests_name("measure", tests, NULL, NULL);
