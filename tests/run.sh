@@ -1,7 +1,8 @@
 #!/bin/sh
 # run.sh - run the whole suite once per build folder given (the plain build
 # and the ASan+UBSan one): cmocka unit and acceptance tests, the bad-input
-# corpus, the command-line checks.  Ends with one line "N passed, N failed".
+# corpora (vessel files, Appendix 5 forms), the command-line checks.  Ends
+# with one line "N passed, N failed".
 set -u
 passed=0
 failed=0
@@ -23,6 +24,19 @@ count() { # $1 = label; reads a cmocka run's output in $log, its status in $2
 	failed=$((failed + f))
 }
 
+script() { # $1 = label; runs sh $2 $3, which ends "label: P passed, F failed"
+	sh "$2" "$3" >"$log" 2>&1
+	st=$?
+	grep '^not ok' "$log"
+	line=$(grep "^$1: " "$log" | tail -1)
+	echo "${line:-$1: no summary (status $st)}"
+	p=$(echo "$line" | sed -n 's/^[a-z-]*: \([0-9]*\) passed, \([0-9]*\) failed.*/\1/p')
+	f=$(echo "$line" | sed -n 's/^[a-z-]*: \([0-9]*\) passed, \([0-9]*\) failed.*/\2/p')
+	[ -z "$p" ] && p=0 && f=1
+	passed=$((passed + p))
+	failed=$((failed + f))
+}
+
 for build in "$@"; do
 	echo "== $build"
 	for t in "$build"/tests/unit/test_* "$build"/tests/accept/test_*; do
@@ -30,26 +44,9 @@ for build in "$@"; do
 		CMOCKA_MESSAGE_OUTPUT=stdout "$t" >"$log" 2>&1
 		count "$(basename "$t")" $?
 	done
-	sh tests/bad/check.sh "$build/wheelhouse" >"$log" 2>&1
-	st=$?
-	grep '^not ok' "$log"
-	line=$(grep '^bad: ' "$log" | tail -1)
-	echo "${line:-bad: no summary (status $st)}"
-	p=$(echo "$line" | sed -n 's/^bad: \([0-9]*\) passed, \([0-9]*\) failed.*/\1/p')
-	f=$(echo "$line" | sed -n 's/^bad: \([0-9]*\) passed, \([0-9]*\) failed.*/\2/p')
-	[ -z "$p" ] && p=0 && f=1
-	passed=$((passed + p))
-	failed=$((failed + f))
-	sh tests/cli.sh "$build/wheelhouse" >"$log" 2>&1
-	st=$?
-	grep '^not ok' "$log"
-	line=$(grep '^cli: ' "$log" | tail -1)
-	echo "${line:-cli: no summary (status $st)}"
-	p=$(echo "$line" | sed -n 's/^cli: \([0-9]*\) passed, \([0-9]*\) failed.*/\1/p')
-	f=$(echo "$line" | sed -n 's/^cli: \([0-9]*\) passed, \([0-9]*\) failed.*/\2/p')
-	[ -z "$p" ] && p=0 && f=1
-	passed=$((passed + p))
-	failed=$((failed + f))
+	script bad tests/bad/check.sh "$build/wheelhouse"
+	script bad-form tests/bad-form/check.sh "$build/wheelhouse"
+	script cli tests/cli.sh "$build/wheelhouse"
 done
 # the main job, valgrind-clean (plain build only: ASan and valgrind do not mix)
 if command -v valgrind >/dev/null 2>&1 && [ -x "$1/wheelhouse" ]; then
