@@ -56,7 +56,7 @@ for key in '"neutral_rudder_deg"' '"turning_starboard"' '"turning_port"' \
 	'"williamson_starboard"' '"williamson_port"' '"270"' '"360"'; do
 	check "results.json has $key" grep -q "$key" "$r"
 done
-check "results.json has no NaN or inf" sh -c "! grep -qiE 'nan|inf' '$r'"
+check "results.json has no NaN or inf" sh -c "! grep -qiE '[:[,][[:space:]]*-?(nan|inf)' '$r'"
 c=$tmp/a/full-load/turning_starboard.csv
 check "a CSV per manoeuvre" test -s "$c"
 check "the CSV header names every column with its unit" grep -q '^# columns: t_s time (s)' "$c"
@@ -94,6 +94,42 @@ check "the ballast condition is in results.json" grep -qE '"name":[[:space:]]*"b
 check "ballast runs at NCR through its own speed column (16 kn at 87 rpm)" \
 	sh -c "[ \$(grep -cE '\"test_rpm\":[[:space:]]*87,' '$tmp/two/results.json') -eq 2 ]"
 check "the ballast condition has its CSVs" test -s "$tmp/two/ballast/turning_port.csv"
+
+# assessment (issue: Table 11 from the simulation, the form and -r)
+t11='ratings: Rtd 3  Rta10 2  Rta20 3  Rta 2.5  Rti 5  Rts 5  overall 3.875 (1.1)'
+status_is "assess the sample" 0 "$bin" assess samples/abs-vlcc.yaml
+check "the sample earns MAN-A" grep -q '^notation: MAN-A' "$tmp/out"
+check "the assessment prints the Table 11 rows" grep -q '^Tactical diameter .*2.214 L < TD <= 3.054 L .*rating 3' "$tmp/out"
+status_is "assess the starboard side" 0 "$bin" assess samples/abs-vlcc.yaml --side starboard
+check "the starboard side gives Table 11's ratings" grep -qF "$t11" "$tmp/out"
+status_is "assess a results file" 0 "$bin" assess samples/abs-vlcc.yaml -r "$r" --side starboard
+check "a results file gives the same ratings" grep -qF "$t11" "$tmp/out"
+status_is "assess the Appendix 5 form" 0 "$bin" assess --form samples/abs-vlcc-form.yaml
+check "the form gives Table 11's ratings" grep -qF "$t11" "$tmp/out"
+check "the form's notation is MAN-A" grep -q '^notation: MAN-A' "$tmp/out"
+status_is "assess --json" 0 "$bin" assess samples/abs-vlcc.yaml -r "$r" --json
+check "assess --json has the ratings" grep -qE '"Rtd":[[:space:]]*3' "$tmp/out"
+for key in '"assessment"' '"ratings"' '"Rta10"' '"Rta20"' '"Rti"' '"Rts"' \
+	'"overall"' '"notation"' '"criteria"'; do
+	check "results.json has $key" grep -q "$key" "$r"
+done
+status_is "--side takes only starboard, port or both" 64 "$bin" assess samples/abs-vlcc.yaml --side aft
+status_is "a results file without the condition is bad data" 65 \
+	"$bin" assess "$tmp/two.yaml" -r "$r"
+sed 's/^      Nd:       -0.00216 .*/      Nd:       -0.0006/; s/^      Ndeta:    -0.00216 .*/      Ndeta:    -0.0006/' \
+	samples/abs-vlcc.yaml >"$tmp/weak.yaml"
+status_is "a failed mandatory criterion exits 1" 1 "$bin" assess "$tmp/weak.yaml"
+check "a weak rudder earns no notation" grep -q '^notation: none' "$tmp/out"
+
+# early design (Appendix 1 Tables 2 and 3)
+status_is "check the sample" 0 "$bin" check samples/abs-vlcc.yaml
+for v in 'STD/L     2.41' 'TD/L       3.21' 'Ad/L       2.99' 'Tr/L       1.53' \
+	'V_T        5.79 kn' 'C 7.20 (A4.8)' 'C_L 0.80' 'track reach 13.78 to 18.29 L' \
+	'straight-line unstable'; do
+	check "check prints $v" grep -qF "$v" "$tmp/out"
+done
+status_is "check --json" 0 "$bin" check samples/abs-vlcc.yaml --json
+check "check --json has the eigenvalues" grep -q '"eigenvalues"' "$tmp/out"
 
 status_is "bench runs" 0 "$bin" bench samples/abs-vlcc.yaml
 check "bench reports steps per manoeuvre" grep -q 'turning_starboard' "$tmp/out"

@@ -7,7 +7,11 @@
 #ifndef CLI_CLI_H
 #define CLI_CLI_H
 
+#include "assess/assess.h"
 #include "sim/sim.h"
+#include "trials/trials.h"
+
+struct cJSON;
 
 /* The simulation of a whole vessel: one sim_result per condition. */
 typedef struct cli_sim {
@@ -24,8 +28,22 @@ int cli_load(const char *path, vsl_vessel **out);
 int cli_simulate_all(vsl_vessel *v, cli_sim *s);
 void cli_sim_free(cli_sim *s);
 
-/* results.json text (caller frees). */
+/* results.json as a tree (cJSON_Delete it) and as text (free it). */
+struct cJSON *cli_results_tree(const cli_sim *s);
+/* Add a number rounded to `decimals`; null when not finite (never NaN). */
+void cli_json_num(struct cJSON *o, const char *key, double x, int decimals);
 char *cli_results_json(const cli_sim *s);
+
+/* The criteria's view of a vessel condition, and the figures they need
+ * read from a results.json condition's "manoeuvres" object. */
+void cli_crit_ship(const vsl_vessel *v, const vsl_condition *c, crit_ship *s);
+/* Which sides a criterion averages (Section 2/1: both). */
+enum { CLI_SIDE_STBD = 1, CLI_SIDE_PORT = 2, CLI_SIDES_BOTH = 3 };
+void cli_figures_from_json(const struct cJSON *manoeuvres, int sides,
+			   crit_figures *f);
+struct cJSON *cli_assessment_json(const crit_result *r);
+void cli_assessment_text(FILE *f, const char *title, const crit_ship *s,
+			 const crit_result *r);
 /* One run's time history as CSV with a described header (caller frees). */
 char *cli_run_csv(const vsl_vessel *v, const vsl_condition *c,
 		  const sim_run *run);
@@ -35,6 +53,8 @@ void cli_slug(const char *in, char *out, size_t n);
 /* Subcommands: each returns an exit code. */
 int cli_cmd_simulate(int argc, char **argv);
 int cli_cmd_bench(int argc, char **argv);
+int cli_cmd_assess(int argc, char **argv);
+int cli_cmd_check(int argc, char **argv);
 int cli_cmd_help(int argc, char **argv);
 void cli_usage(FILE *f);
 

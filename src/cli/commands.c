@@ -23,6 +23,22 @@ static const cmd_help helps[] = {
 	 "Guide's model and write DIR/results.json and one CSV time history per\n"
 	 "manoeuvre under DIR/<condition>/.  Files are replaced atomically.\n"
 	 "Exit 65 on bad input (nothing is written), 70 on a solver failure.\n"},
+	{"assess", "wheelhouse assess SHIP.yaml [-r results.json] [--side S] [--json]\n"
+		   "       wheelhouse assess --form FORM.yaml [--json]",
+	 "Evaluate every criterion of the Guide's Section 2 (Appendix 1 Table 11):\n"
+	 "port and starboard averaged, the ratings Rtd, Rta10, Rta20, Rta, Rti,\n"
+	 "Rts, the overall rating (1.1), the MAN / MAN-A notation and whether\n"
+	 "the sister-vessel waiver is open.  The figures come from a fresh\n"
+	 "simulation, from -r results.json, or from an Appendix 5 form.\n"
+	 "--side starboard|port evaluates one side only (the Guide's Appendix 1\n"
+	 "Table 11 is the starboard side of its Tables 5-10).\n"
+	 "Exit 1 when a mandatory criterion fails (full load).\n"},
+	{"check", "wheelhouse check SHIP.yaml [--json]",
+	 "The early-design picture without simulation: the vessel file checked,\n"
+	 "Appendix 4 turning elements (A4.1)-(A4.5) with a warning for every\n"
+	 "parameter outside its Table 1, the stopping track-reach bounds\n"
+	 "(A4.6)-(A4.9), and the linear straight-line stability analysis of\n"
+	 "Appendix 3 ((A3.46), (A3.47), (A3.51), A3/2.9).\n"},
 	{"bench", "wheelhouse bench SHIP.yaml",
 	 "Run the manoeuvre set of every condition and print, per manoeuvre,\n"
 	 "wall time, CVODE steps, right-hand-side and root evaluations.\n"},

@@ -24,6 +24,10 @@ int main(int argc, char **argv)
 		return cli_cmd_help(argc - 1, argv + 1);
 	if (!strcmp(cmd, "simulate"))
 		return cli_cmd_simulate(argc - 1, argv + 1);
+	if (!strcmp(cmd, "assess"))
+		return cli_cmd_assess(argc - 1, argv + 1);
+	if (!strcmp(cmd, "check"))
+		return cli_cmd_check(argc - 1, argv + 1);
 	if (!strcmp(cmd, "bench"))
 		return cli_cmd_bench(argc - 1, argv + 1);
 	wh_error("'%s' is not a subcommand (see 'wheelhouse --help')", cmd);

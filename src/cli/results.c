@@ -16,17 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static void num(cJSON *o, const char *key, double x, int decimals)
-{
-	if (!isfinite(x)) {
-		cJSON_AddNullToObject(o, key);
-		return;
-	}
-	double k = pow(10, decimals);
-	double v = round(x * k) / k;
-	cJSON_AddNumberToObject(o, key, v == 0 ? 0 : v);
-}
-
+/* A number rounded to `decimals`, or null when not finite (never NaN). */
 static cJSON *arr_item(double x, int decimals)
 {
 	if (!isfinite(x))
@@ -36,6 +26,11 @@ static cJSON *arr_item(double x, int decimals)
 	return cJSON_CreateNumber(v == 0 ? 0 : v);
 }
 
+void cli_json_num(cJSON *o, const char *key, double x, int decimals)
+{
+	cJSON_AddItemToObject(o, key, arr_item(x, decimals));
+}
+
 static const char *heading_keys[4] = {"90", "180", "270", "360"};
 
 static cJSON *turning_json(const sim_run *run, double L)
@@ -43,32 +38,39 @@ static cJSON *turning_json(const sim_run *run, double L)
 	meas_turning f;
 	cJSON *o = cJSON_CreateObject();
 	if (meas_turning_circle(&run->traj, &f) < 0) {
+		/* every key, null: a reader finds what is missing, not nothing */
 		cJSON_AddStringToObject(o, "error", "the turn did not reach 180 deg");
-		return o;
+		f.advance_m = f.transfer_m = f.tactical_diameter_m = NAN;
+		f.steady_diameter_m = f.steady_speed_mps = NAN;
+		f.final_yaw_rate_rad_s = f.peak_yaw_rate_rad_s = NAN;
+		for (int k = 0; k < 4; k++)
+			f.time_to_heading_s[k] = f.speed_at_heading_mps[k] = NAN;
 	}
-	num(o, "advance_m", f.advance_m, 2);
-	num(o, "transfer_m", f.transfer_m, 2);
-	num(o, "tactical_diameter_m", f.tactical_diameter_m, 2);
-	num(o, "steady_diameter_m", f.steady_diameter_m, 2);
-	num(o, "steady_speed_kn", wh_mps2kn(f.steady_speed_mps), 3);
+	cli_json_num(o, "advance_m", f.advance_m, 2);
+	cli_json_num(o, "transfer_m", f.transfer_m, 2);
+	cli_json_num(o, "tactical_diameter_m", f.tactical_diameter_m, 2);
+	cli_json_num(o, "steady_diameter_m", f.steady_diameter_m, 2);
+	cli_json_num(o, "steady_speed_kn", wh_mps2kn(f.steady_speed_mps), 3);
 	cJSON *t = cJSON_AddObjectToObject(o, "time_to_heading_s");
 	cJSON *s = cJSON_AddObjectToObject(o, "speed_at_heading_kn");
 	for (int k = 0; k < 4; k++) {
-		num(t, heading_keys[k], f.time_to_heading_s[k], 2);
-		num(s, heading_keys[k], wh_mps2kn(f.speed_at_heading_mps[k]), 3);
+		cli_json_num(t, heading_keys[k], f.time_to_heading_s[k], 2);
+		cli_json_num(s, heading_keys[k], wh_mps2kn(f.speed_at_heading_mps[k]), 3);
 	}
-	num(o, "final_yaw_rate_rad_s", f.final_yaw_rate_rad_s, 7);
-	num(o, "peak_yaw_rate_rad_s", f.peak_yaw_rate_rad_s, 7);
+	cli_json_num(o, "final_yaw_rate_rad_s", f.final_yaw_rate_rad_s, 7);
+	cli_json_num(o, "peak_yaw_rate_rad_s", f.peak_yaw_rate_rad_s, 7);
 	cJSON *l = cJSON_AddObjectToObject(o, "in_ship_lengths");
-	num(l, "advance", f.advance_m / L, 3);
-	num(l, "transfer", f.transfer_m / L, 3);
-	num(l, "tactical_diameter", f.tactical_diameter_m / L, 3);
-	num(l, "steady_diameter", f.steady_diameter_m / L, 3);
+	cli_json_num(l, "advance", f.advance_m / L, 3);
+	cli_json_num(l, "transfer", f.transfer_m / L, 3);
+	cli_json_num(l, "tactical_diameter", f.tactical_diameter_m / L, 3);
+	cli_json_num(l, "steady_diameter", f.steady_diameter_m / L, 3);
 	return o;
 }
 
 static void executes_json(cJSON *o, const meas_traj *t)
 {
+	if (t->n < 2)
+		return;
 	cJSON *a = cJSON_AddArrayToObject(o, "execute_times_s");
 	double t0 = t->n_execute ? t->execute_s[0] : 0;
 	for (int i = 0; i < t->n_execute; i++)
@@ -79,15 +81,24 @@ static cJSON *zigzag_json(const sim_run *run, double L)
 {
 	meas_zigzag_fig f;
 	cJSON *o = cJSON_CreateObject();
-	meas_zigzag(&run->traj, run->param_rad, &f);
+	if (run->traj.n < 2) {
+		cJSON_AddStringToObject(o, "error", "not run: the rudder cannot "
+						    "reach the zig-zag angle");
+		memset(&f, 0, sizeof f);
+		f.first_overshoot_rad = f.second_overshoot_rad = NAN;
+		f.distance_to_execute_m = f.initial_turning_time_s = NAN;
+		f.time_to_check_yaw_s = NAN;
+	} else {
+		meas_zigzag(&run->traj, run->param_rad, &f);
+	}
 	executes_json(o, &run->traj);
-	num(o, "first_overshoot_deg", wh_rad2deg(f.first_overshoot_rad), 3);
-	num(o, "second_overshoot_deg", wh_rad2deg(f.second_overshoot_rad), 3);
-	num(o, "distance_to_execute_m", f.distance_to_execute_m, 2);
-	num(o, "initial_turning_time_s", f.initial_turning_time_s, 2);
-	num(o, "time_to_check_yaw_s", f.time_to_check_yaw_s, 2);
+	cli_json_num(o, "first_overshoot_deg", wh_rad2deg(f.first_overshoot_rad), 3);
+	cli_json_num(o, "second_overshoot_deg", wh_rad2deg(f.second_overshoot_rad), 3);
+	cli_json_num(o, "distance_to_execute_m", f.distance_to_execute_m, 2);
+	cli_json_num(o, "initial_turning_time_s", f.initial_turning_time_s, 2);
+	cli_json_num(o, "time_to_check_yaw_s", f.time_to_check_yaw_s, 2);
 	cJSON *l = cJSON_AddObjectToObject(o, "in_ship_lengths");
-	num(l, "distance_to_execute", f.distance_to_execute_m / L, 3);
+	cli_json_num(l, "distance_to_execute", f.distance_to_execute_m / L, 3);
 	return o;
 }
 
@@ -95,7 +106,7 @@ static cJSON *pullout_json(const sim_run *run)
 {
 	cJSON *o = cJSON_CreateObject();
 	executes_json(o, &run->traj);
-	num(o, "residual_yaw_rate_rad_s", meas_final_yaw_rate(&run->traj, 300), 7);
+	cli_json_num(o, "residual_yaw_rate_rad_s", meas_residual_yaw_rate(&run->traj), 7);
 	return o;
 }
 
@@ -107,17 +118,17 @@ static cJSON *stop_json(const sim_run *run, double L)
 		f.head_reach_m = f.track_reach_m = f.lateral_deviation_m = NAN;
 		f.time_to_stop_s = NAN;
 	}
-	num(o, "head_reach_m", f.head_reach_m, 2);
-	num(o, "track_reach_m", f.track_reach_m, 2);
-	num(o, "lateral_deviation_m", f.lateral_deviation_m, 2);
-	num(o, "time_to_stop_s", f.time_to_stop_s, 2);
-	num(o, "approach_speed_kn",
+	cli_json_num(o, "head_reach_m", f.head_reach_m, 2);
+	cli_json_num(o, "track_reach_m", f.track_reach_m, 2);
+	cli_json_num(o, "lateral_deviation_m", f.lateral_deviation_m, 2);
+	cli_json_num(o, "time_to_stop_s", f.time_to_stop_s, 2);
+	cli_json_num(o, "approach_speed_kn",
 	    wh_mps2kn(hypot(run->traj.s[0].u_mps, run->traj.s[0].v_mps)), 3);
-	num(o, "approach_rpm", run->traj.s[0].rpm, 2);
+	cli_json_num(o, "approach_rpm", run->traj.s[0].rpm, 2);
 	cJSON *l = cJSON_AddObjectToObject(o, "in_ship_lengths");
-	num(l, "head_reach", f.head_reach_m / L, 3);
-	num(l, "track_reach", f.track_reach_m / L, 3);
-	num(l, "lateral_deviation", f.lateral_deviation_m / L, 3);
+	cli_json_num(l, "head_reach", f.head_reach_m / L, 3);
+	cli_json_num(l, "track_reach", f.track_reach_m / L, 3);
+	cli_json_num(l, "lateral_deviation", f.lateral_deviation_m / L, 3);
 	return o;
 }
 
@@ -129,22 +140,22 @@ static cJSON *williamson_json(const sim_run *run)
 		cJSON_AddStringToObject(o, "error",
 					"the ship did not settle on the reciprocal course");
 	executes_json(o, &run->traj);
-	num(o, "time_to_reciprocal_s", f.time_to_reciprocal_s, 2);
-	num(o, "lateral_offset_m", f.lateral_offset_m, 2);
-	num(o, "max_excursion_m", f.max_excursion_m, 2);
-	num(o, "return_distance_m", f.return_distance_m, 2);
+	cli_json_num(o, "time_to_reciprocal_s", f.time_to_reciprocal_s, 2);
+	cli_json_num(o, "lateral_offset_m", f.lateral_offset_m, 2);
+	cli_json_num(o, "max_excursion_m", f.max_excursion_m, 2);
+	cli_json_num(o, "return_distance_m", f.return_distance_m, 2);
 	return o;
 }
 
 static cJSON *spiral_points_json(const sim_run *run, meas_spiral_point *pts,
 				 int *n)
 {
-	*n = meas_spiral_points(&run->traj, pts, 64);
+	*n = meas_spiral_points(&run->traj, pts, MEAS_MAX_EXECUTES);
 	cJSON *a = cJSON_CreateArray();
 	for (int i = 0; i < *n; i++) {
 		cJSON *p = cJSON_CreateObject();
-		num(p, "rudder_deg", wh_rad2deg(pts[i].helm_rad), 3);
-		num(p, "yaw_rate_rad_s", pts[i].r_rad_s, 7);
+		cli_json_num(p, "rudder_deg", wh_rad2deg(pts[i].helm_rad), 3);
+		cli_json_num(p, "yaw_rate_rad_s", pts[i].r_rad_s, 7);
 		cJSON_AddBoolToObject(p, "steady", pts[i].steady);
 		cJSON_AddItemToArray(a, p);
 	}
@@ -156,8 +167,8 @@ static cJSON *spiral_json(const sim_result *r)
 	const sim_curve *c = &r->curve;
 	cJSON *o = cJSON_CreateObject();
 	cJSON_AddBoolToObject(o, "stable", c->stable);
-	num(o, "loop_width_deg", wh_rad2deg(c->loop_width_rad), 3);
-	num(o, "loop_height_rad_s", c->loop_height_rad_s, 7);
+	cli_json_num(o, "loop_width_deg", wh_rad2deg(c->loop_width_rad), 3);
+	cli_json_num(o, "loop_height_rad_s", c->loop_height_rad_s, 7);
 	cJSON_AddStringToObject(o, "definition",
 				"steady-turn curve by KINSOL: width between the "
 				"folds of r(rudder); height between the stable "
@@ -165,23 +176,23 @@ static cJSON *spiral_json(const sim_result *r)
 	cJSON *folds = cJSON_AddArrayToObject(o, "folds");
 	for (int i = 0; i < c->n_folds; i++) {
 		cJSON *f = cJSON_CreateObject();
-		num(f, "rudder_deg", wh_rad2deg(c->fold_helm_rad[i]), 3);
-		num(f, "yaw_rate_rad_s", c->fold_r_rad_s[i], 7);
+		cli_json_num(f, "rudder_deg", wh_rad2deg(c->fold_helm_rad[i]), 3);
+		cli_json_num(f, "yaw_rate_rad_s", c->fold_r_rad_s[i], 7);
 		cJSON_AddItemToArray(folds, f);
 	}
 	cJSON *curve = cJSON_AddArrayToObject(o, "steady_curve");
 	for (int i = 0; i < c->n; i++) {
 		cJSON *p = cJSON_CreateObject();
-		num(p, "rudder_deg", wh_rad2deg(c->p[i].helm_rad), 4);
-		num(p, "yaw_rate_rad_s", c->p[i].r_rad_s, 7);
-		num(p, "speed_kn", wh_mps2kn(hypot(c->p[i].u_mps, c->p[i].v_mps)),
+		cli_json_num(p, "rudder_deg", wh_rad2deg(c->p[i].helm_rad), 4);
+		cli_json_num(p, "yaw_rate_rad_s", c->p[i].r_rad_s, 7);
+		cli_json_num(p, "speed_kn", wh_mps2kn(hypot(c->p[i].u_mps, c->p[i].v_mps)),
 		    3);
 		cJSON_AddBoolToObject(p, "stable", c->p[i].stable);
 		cJSON_AddItemToArray(curve, p);
 	}
 	/* the direct spiral, simulated as a trial would run it */
 	cJSON *direct = cJSON_AddObjectToObject(o, "direct");
-	meas_spiral_point all[128];
+	meas_spiral_point all[2 * MEAS_MAX_EXECUTES];
 	int n_all = 0;
 	for (int s = 0; s < 2; s++) {
 		const sim_run *run = sim_find(r, s ? "spiral_port" : "spiral_starboard");
@@ -195,8 +206,8 @@ static cJSON *spiral_json(const sim_result *r)
 	meas_loop loop;
 	meas_spiral_loop(all, n_all, &loop);
 	cJSON_AddBoolToObject(direct, "stable", loop.stable);
-	num(direct, "loop_width_deg", wh_rad2deg(loop.width_rad), 3);
-	num(direct, "loop_height_rad_s", loop.height_rad_s, 7);
+	cli_json_num(direct, "loop_width_deg", wh_rad2deg(loop.width_rad), 3);
+	cli_json_num(direct, "loop_height_rad_s", loop.height_rad_s, 7);
 	return o;
 }
 
@@ -208,10 +219,10 @@ static cJSON *condition_json(const cli_sim *s, int i)
 	cJSON *o = cJSON_CreateObject();
 	cJSON_AddStringToObject(o, "name", c->name);
 	cJSON_AddStringToObject(o, "data", c->trial ? "trial" : "estimated");
-	num(o, "test_speed_kn", wh_mps2kn(c->test_speed_mps), 3);
-	num(o, "test_rpm", r->test_rpm, 2);
-	num(o, "neutral_rudder_deg", wh_rad2deg(r->neutral_helm_rad), 3);
-	num(o, "approach_drift_deg",
+	cli_json_num(o, "test_speed_kn", wh_mps2kn(c->test_speed_mps), 3);
+	cli_json_num(o, "test_rpm", r->test_rpm, 2);
+	cli_json_num(o, "neutral_rudder_deg", wh_rad2deg(r->neutral_helm_rad), 3);
+	cli_json_num(o, "approach_drift_deg",
 	    wh_rad2deg(atan2(-r->approach.v_mps, r->approach.u_mps)), 4);
 	cJSON *m = cJSON_AddObjectToObject(o, "manoeuvres");
 	cJSON *stopping = NULL, *env = NULL;
@@ -245,12 +256,12 @@ static cJSON *condition_json(const cli_sim *s, int i)
 					"points");
 			meas_stop_fig f;
 			cJSON *p = cJSON_CreateObject();
-			num(p, "rudder_deg", wh_rad2deg(run->param_rad), 3);
+			cli_json_num(p, "rudder_deg", wh_rad2deg(run->param_rad), 3);
 			if (meas_stop(&run->traj, &f) < 0)
 				f.x_m = f.y_m = f.time_to_stop_s = NAN;
-			num(p, "x_m", f.x_m, 2);
-			num(p, "y_m", f.y_m, 2);
-			num(p, "time_to_stop_s", f.time_to_stop_s, 2);
+			cli_json_num(p, "x_m", f.x_m, 2);
+			cli_json_num(p, "y_m", f.y_m, 2);
+			cli_json_num(p, "time_to_stop_s", f.time_to_stop_s, 2);
 			cJSON_AddItemToArray(env, p);
 			break;
 		}
@@ -260,17 +271,24 @@ static cJSON *condition_json(const cli_sim *s, int i)
 		}
 	}
 	cJSON_AddItemToObject(m, "spiral", spiral_json(r));
+	crit_ship ship;
+	crit_figures fig;
+	crit_result res;
+	cli_crit_ship(s->v, c, &ship);
+	cli_figures_from_json(m, CLI_SIDES_BOTH, &fig);
+	crit_evaluate(&ship, &fig, &res);
+	cJSON_AddItemToObject(o, "assessment", cli_assessment_json(&res));
 	return o;
 }
 
-char *cli_results_json(const cli_sim *s)
+cJSON *cli_results_tree(const cli_sim *s)
 {
 	cJSON *root = cJSON_CreateObject();
 	cJSON_AddStringToObject(root, "generator", "wheelhouse " WH_VERSION);
 	cJSON *v = cJSON_AddObjectToObject(root, "vessel");
 	cJSON_AddStringToObject(v, "name", s->v->name);
 	cJSON_AddStringToObject(v, "file", s->v->path);
-	num(v, "lpp_m", s->v->lpp_m, 3);
+	cli_json_num(v, "lpp_m", s->v->lpp_m, 3);
 	cJSON *mo = cJSON_AddObjectToObject(root, "model");
 	cJSON_AddStringToObject(mo, "equations",
 				"ABS Guide (A1.1)-(A1.3), Cauchy form (A1.10)");
@@ -284,6 +302,12 @@ char *cli_results_json(const cli_sim *s)
 	cJSON *conds = cJSON_AddArrayToObject(root, "conditions");
 	for (int i = 0; i < s->n; i++)
 		cJSON_AddItemToArray(conds, condition_json(s, i));
+	return root;
+}
+
+char *cli_results_json(const cli_sim *s)
+{
+	cJSON *root = cli_results_tree(s);
 	char *text = cJSON_Print(root);
 	cJSON_Delete(root);
 	size_t n = strlen(text);

@@ -99,6 +99,25 @@ int sim_steady_stable(const hyd_model *m, const sim_steady *s, double uc_mps);
 /* The whole steady-turn curve by continuation in r, both branches. */
 int sim_steady_curve(const sim_ctx *x, double uc_mps, sim_curve *out);
 
+/*
+ * The linear straight-line stability analysis of Appendix 3 section 2-3:
+ * the model linearised about straight motion at speed U (u = u_c = U,
+ * v = r = delta = 0) by central differences, so any term model gives its
+ * linear derivatives; prime system, delta in the model's (ITTC) sign.
+ */
+typedef struct sim_linear {
+	double m, iz, xg;                  /* m', I'z, x'G */
+	double yvdot, yrdot, nvdot, nrdot; /* added masses */
+	double yv, yr, nv, nr, yd, nd;     /* linear derivatives */
+	double a, b, c;                    /* (A3.46) */
+	double lambda_re[2], lambda_im[2]; /* (A3.47), t' = t U / L */
+	double lambda_s[2];                /* real parts in 1/s */
+	int stable;                        /* (A3.51): c > 0 (a, b > 0) */
+	double rudder_rad;                 /* the rudder angle of R and beta */
+	double radius_L, drift_deg;        /* A3/2.9, when stable; else NAN */
+} sim_linear;
+int sim_linearise(const sim_ctx *x, double U_mps, sim_linear *out);
+
 /* Single manoeuvres (all return 0, or -1 with a message naming the
  * manoeuvre and time in x->d; solver failures are exit 70). */
 int sim_turning(const sim_ctx *x, double side, sim_run *out);

@@ -39,7 +39,8 @@ static const char *const vessel_keys[] = {
 	"name", "call_sign", "imo_number", "type", NULL};
 static const char *const particulars_keys[] = {
 	"lpp", "loa", "breadth", "design_draft", "block_coefficient",
-	"displacement", "x_cg", "k_zz", "bow_profile_area", "stern_type", NULL};
+	"displacement", "x_cg", "k_zz", "bow_profile_area", "stern_type",
+	"low_powered_large", NULL};
 static const char *const rudder_keys[] = {
 	"type", "count", "area", "chord", "span", "max_angle", "rate", NULL};
 static const char *const propellers_keys[] = {
@@ -200,6 +201,8 @@ static void load_particulars(const wh_ysect *top, vsl_vessel *v)
 	}
 	wh_yaml_enum(&s, "stern_type", stern_names, 1, &stern);
 	v->stern = stern == 1 ? VSL_STERN_OPEN : VSL_STERN_CLOSED;
+	/* Section 2/4.2: ABS may allow a track reach up to 20 L */
+	wh_yaml_bool(&s, "low_powered_large", 0, &v->low_powered_large);
 	if (!s.node)
 		return;
 	/* the estimate means nothing once a dimension is known to be wrong */
@@ -626,7 +629,7 @@ static void load_spiral(const wh_ysect *ss, vsl_vessel *v)
 static void load_simulation(const wh_ysect *top, vsl_vessel *v)
 {
 	static const wh_ynum spec[] = {
-		{"output_interval", WH_DIM_TIME, "s", WH_YGT | WH_YLE, 0, 60},
+		{"output_interval", WH_DIM_TIME, "s", WH_YGE | WH_YLE, 0.1, 60},
 		{"approach", WH_DIM_TIME, "s", WH_YGE, 0, 0},
 		{"envelope_step", WH_DIM_ANGLE, "deg", WH_YGT | WH_YLE, 0, 90},
 	};

@@ -119,6 +119,7 @@ typedef struct vsl_vessel {
 	double k_zz_m;
 	double bow_profile_area_m2; /* A_B: may be negative (Section 1/4) */
 	vsl_stern_type stern;
+	int low_powered_large; /* Section 2/4.2: track reach up to 20 L */
 
 	struct {
 		char type[48];

@@ -14,7 +14,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "sim/sim.h"
+#include <cjson/cJSON.h>
+
+#include "cli/cli.h"
 
 static vsl_vessel *vessel;
 static hyd_model model;
@@ -125,8 +127,7 @@ static void zigzag_case(double angle_deg, double t1, double t2, double os1a,
 			    os2a, os2b);
 		fail();
 	}
-	if (dist_a > 0)
-		near_either("distance to execute / L", f.distance_to_execute_m / L,
+	near_either("distance to execute / L", f.distance_to_execute_m / L,
 			    dist_a, dist_b, 0.03);
 	meas_traj_free(&run.traj);
 }
@@ -138,14 +139,14 @@ static void test_zigzag10_table6(void **state)
 
 static void test_zigzag20_table7(void **state)
 {
-	zigzag_case(20, 77.3, 325.1, 17.38, 17.32, 20.0, 20.0, 0, 0);
+	zigzag_case(20, 77.3, 325.1, 17.38, 17.32, 20.0, 20.0, 1.67, 1.67);
 }
 
 static void test_pullout_table8(void **state)
 {
 	sim_run run;
 	assert_int_equal(sim_pullout(&ctx, 1, &run), 0);
-	near_frac("residual yaw rate, rad/s", meas_final_yaw_rate(&run.traj, 300),
+	near_frac("residual yaw rate, rad/s", meas_residual_yaw_rate(&run.traj),
 		  0.0038, 0.10);
 	meas_traj_free(&run.traj);
 }
@@ -219,6 +220,41 @@ static void test_steady_curve_loop(void **state)
 	free(c.p);
 }
 
+/* Table 11 is the evaluation of Tables 5-10: the starboard side. */
+static void test_table11_from_simulation(void **state)
+{
+	vsl_vessel *v = NULL;
+	assert_int_equal(cli_load("samples/abs-vlcc.yaml", &v), 0);
+	cli_sim s;
+	assert_int_equal(cli_simulate_all(v, &s), 0);
+	cJSON *tree = cli_results_tree(&s);
+	const cJSON *c0 = cJSON_GetArrayItem(
+		cJSON_GetObjectItemCaseSensitive(tree, "conditions"), 0);
+	crit_ship ship;
+	crit_figures fig;
+	crit_result r;
+	cli_crit_ship(v, &v->conditions[0], &ship);
+	cli_figures_from_json(cJSON_GetObjectItemCaseSensitive(c0, "manoeuvres"),
+			      CLI_SIDE_STBD, &fig);
+	crit_evaluate(&ship, &fig, &r);
+	assert_int_equal(r.rtd, 3);
+	assert_int_equal(r.rta10, 2);
+	assert_int_equal(r.rta20, 3);
+	assert_true(r.rta == 2.5);
+	assert_int_equal(r.rti, 5);
+	assert_int_equal(r.rts, 5);
+	assert_true(r.overall == 3.875);
+	assert_string_equal(r.notation, "MAN-A");
+	/* both sides averaged (Section 2/1): the port 10/10 overshoot is
+	 * larger (the propeller bias helps a turn to port), still MAN-A */
+	const cJSON *a = cJSON_GetObjectItemCaseSensitive(c0, "assessment");
+	assert_string_equal(
+		cJSON_GetObjectItemCaseSensitive(a, "notation")->valuestring, "MAN-A");
+	cJSON_Delete(tree);
+	cli_sim_free(&s);
+	vsl_free(v);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -231,6 +267,7 @@ int main(void)
 		cmocka_unit_test(test_spiral_table9_port),
 		cmocka_unit_test(test_stopping_table10),
 		cmocka_unit_test(test_steady_curve_loop),
+		cmocka_unit_test(test_table11_from_simulation),
 	};
 	return cmocka_run_group_tests_name("abs_vlcc_appendix1", tests, setup,
 					   teardown);

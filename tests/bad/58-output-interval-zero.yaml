@@ -1,4 +1,4 @@
-# expect: :116:20: simulation.output_interval must be > 0 and <= 60 s (got 0 s)
+# expect: :116:20: simulation.output_interval must be >= 0.1 s and <= 60 s (got 0 s)
 # broken: simulation output interval 0 s (otherwise the sample abs-vlcc.yaml)
 vessel:
   name: ABS SAMPLE VLCC                # illustrative, not from the Guide

@@ -1,0 +1,386 @@
+/*
+ * assess.c - Section 2 criteria, ratings and the class notation.
+ *
+ * Each rating function is the Guide's formula written out band by band,
+ * with the Guide's strict and non-strict inequalities.  Port and starboard
+ * figures are averaged (Section 2/1) except for stopping.  Resolutions of
+ * the Guide's gaps and misprints (NOTES.md 5):
+ *   N1. (2.2): TD exactly at (2.16 - 1.62e-6 D) L falls in no band: 5.
+ *   N2. (2.17): the upper edge of Rts = 2 is Fn (69.4 + 0.000139 D), the
+ *       lower edge of Rts = 1 of (2.15), not the printed 64.9.
+ *   N3. Table 11's second-overshoot row names f101 where it means f102.
+ */
+#include "assess/assess.h"
+
+#include <math.h>
+#include <string.h>
+
+double crit_f101(double lv)
+{
+	if (lv <= 10)
+		return 10.0;
+	if (lv < 30)
+		return 5 + 0.5 * lv;
+	return 20.0; /* (2.3) */
+}
+
+double crit_f102(double lv)
+{
+	if (lv <= 10)
+		return 25.0;
+	if (lv < 30)
+		return 17.5 + 0.75 * lv;
+	return 40.0; /* (2.9) */
+}
+
+double crit_fu(double lv)
+{
+	if (lv < 9)
+		return 0.0;
+	if (lv < 45)
+		return lv / 3 - 3;
+	return 12.0; /* (2.18) */
+}
+
+double crit_froude(double v, double l)
+{
+	return v / sqrt(WH_G_MPS2 * l); /* (2.16) */
+}
+
+/* (2.2), in ship lengths, k = 1.62e-6 D; 0 if TD > 5 L or Ad fails (2.1) */
+int crit_rating_td(double td, double ad, double l, double disp_t)
+{
+	if (!(ad <= 4.5 * l) || !(td <= 5 * l))
+		return 0; /* (2.1) first, then TD <= 5 L */
+	double k = 1.62e-6 * disp_t;
+	if ((4.26 - k) * l < td)
+		return 1;
+	if ((3.63 - k) * l < td)
+		return 2;
+	if ((2.79 - k) * l < td)
+		return 3;
+	if ((2.16 - k) * l < td)
+		return 4;
+	return 5; /* N1: TD == (2.16 - k) L too */
+}
+
+/* (2.4)-(2.8) */
+int crit_rating_os10(double a, double cb, double f101)
+{
+	double c = 2.22 * cb;
+	if (!(a <= f101))
+		return 0;
+	int cond24 = 10.04 + c < f101; /* (2.4) */
+	if (cond24 && 10.04 + c < a)
+		return 1; /* (2.5) */
+	if (7.42 + c < a)
+		return 2; /* (2.6), or (2.7) without (2.4) */
+	if (3.92 + c < a)
+		return 3;
+	if (1.29 + c < a)
+		return 4;
+	return 5; /* (2.8) */
+}
+
+/* (2.11) */
+int crit_rating_os20(double a, double cb)
+{
+	double c = 4.44 * cb;
+	if (!(a <= 25))
+		return 0;
+	if (20.09 + c < a)
+		return 1;
+	if (14.84 + c < a)
+		return 2;
+	if (7.84 + c < a)
+		return 3;
+	if (2.59 + c < a)
+		return 4;
+	return 5;
+}
+
+/* (2.12): only when both are one or more */
+double crit_rating_os(int rta10, int rta20)
+{
+	if (rta10 < 1 || rta20 < 1)
+		return 0;
+	return 0.5 * (rta10 + rta20);
+}
+
+/* (2.13) */
+int crit_rating_l10(double l10, double l)
+{
+	if (!(l10 <= 2.50 * l))
+		return 0;
+	if (2.24 * l < l10)
+		return 1;
+	if (2.07 * l < l10)
+		return 2;
+	if (1.89 * l < l10)
+		return 3;
+	if (1.63 * l < l10)
+		return 4;
+	return 5;
+}
+
+/* (2.14)-(2.17); HR in ship lengths against Fn (c + 0.000139 D) */
+int crit_rating_hr(double hr, double tr, double l, double disp_t, double fn,
+		   int low_powered_large)
+{
+	double limit = low_powered_large ? 20 : 15;
+	if (!(tr < limit * l) || !isfinite(hr))
+		return 0; /* (2.14) */
+	double hr_l = hr / l, k = 0.000139 * disp_t;
+	if (fn * (69.4 + k) < hr_l)
+		return 1; /* (2.15) */
+	if (fn * (56.2 + k) < hr_l)
+		return 2; /* N2 */
+	if (fn * (29.8 + k) < hr_l)
+		return 3;
+	if (fn * (16.6 + k) < hr_l)
+		return 4;
+	return 5;
+}
+
+double crit_overall(int rtd, double rta, int rti, int rts)
+{
+	return 0.25 * (rtd + rta + rti + rts); /* (1.1) */
+}
+
+const char *crit_notation(int rtd, double rta, int rti, int rts,
+			  double overall, int nonrated_ok)
+{
+	if (!nonrated_ok || rtd < 1 || rta < 1 || rti < 1 || rts < 1)
+		return "none";
+	return overall >= 2.5 ? "MAN-A" : "MAN"; /* Section 1 Table 1 */
+}
+
+/* Mean of the two sides; one side alone when the other is missing. */
+static double mean2(const double x[2])
+{
+	if (isfinite(x[0]) && isfinite(x[1]))
+		return 0.5 * (x[0] + x[1]);
+	return isfinite(x[0]) ? x[0] : x[1];
+}
+
+static crit_row *row(crit_result *r, const char *id, const char *label,
+		     const char *eq, crit_kind kind, int mandatory)
+{
+	crit_row *w = &r->rows[r->n_rows++];
+	memset(w, 0, sizeof *w);
+	w->id = id;
+	w->label = label;
+	w->equation = eq;
+	w->kind = kind;
+	w->mandatory = mandatory;
+	w->passed = -1;
+	w->value_L = NAN;
+	w->unit = "";
+	return w;
+}
+
+/* "lo < x <= hi" text for the band a rating fell in (in L or deg). */
+static void band(char *out, size_t n, const char *sym, double lo, double hi,
+		 const char *u)
+{
+	if (isfinite(lo) && isfinite(hi))
+		snprintf(out, n, "%.3f%s < %s <= %.3f%s", lo, u, sym, hi, u);
+	else if (isfinite(hi))
+		snprintf(out, n, "%s <= %.3f%s", sym, hi, u);
+	else if (isfinite(lo))
+		snprintf(out, n, "%s > %.3f%s", sym, lo, u);
+	else
+		snprintf(out, n, "-");
+}
+
+static void td_row(crit_result *r, const crit_ship *s, double td, double ad)
+{
+	double l = s->lpp_m, k = 1.62e-6 * s->displacement_t;
+	crit_row *w = row(r, "tactical_diameter", "Tactical diameter", "(2.2)",
+			  CRIT_RATED, 1);
+	w->value = td;
+	w->unit = "m";
+	w->value_L = td / l;
+	r->rtd = w->rating = crit_rating_td(td, ad, l, s->displacement_t);
+	double lo[6] = {NAN, 4.26 - k, 3.63 - k, 2.79 - k, 2.16 - k, NAN};
+	double hi[6] = {5.0, 5.0, 4.26 - k, 3.63 - k, 2.79 - k, 2.16 - k};
+	if (w->rating == 0 && !(ad <= 4.5 * l))
+		snprintf(w->required, sizeof w->required,
+			 "rated only when Ad <= 4.5 L (2.1)");
+	else
+		band(w->required, sizeof w->required, "TD", lo[w->rating],
+		     hi[w->rating], " L");
+}
+
+static void os10_rows(crit_result *r, const crit_ship *s, const crit_figures *f)
+{
+	double cb = s->cb, c = 2.22 * cb, a1 = mean2(f->os10_1_deg);
+	crit_row *w = row(r, "overshoot_10_first", "10/10 zig-zag 1st overshoot angle",
+			  "(2.4)-(2.8)", CRIT_RATED, 1);
+	w->value = a1;
+	w->unit = "deg";
+	r->rta10 = w->rating = crit_rating_os10(a1, cb, r->f101_deg);
+	int cond24 = 10.04 + c < r->f101_deg;
+	double lo[6] = {NAN, cond24 ? 10.04 + c : 7.42 + c, 7.42 + c, 3.92 + c,
+			1.29 + c, NAN};
+	double hi[6] = {r->f101_deg, r->f101_deg, cond24 ? 10.04 + c : r->f101_deg,
+			7.42 + c, 3.92 + c, 1.29 + c};
+	int g = w->rating;
+	if (g == 0)
+		band(w->required, sizeof w->required, "a10_1", NAN, r->f101_deg, "");
+	else
+		band(w->required, sizeof w->required, "a10_1", lo[g], hi[g], "");
+	if (!cond24)
+		snprintf(w->note, sizeof w->note,
+			 "(2.4) not met: 10.04 + 2.22 Cb >= f101, so rating 1 "
+			 "cannot be given");
+
+	double a2 = mean2(f->os10_2_deg);
+	w = row(r, "overshoot_10_second", "10/10 zig-zag 2nd overshoot angle",
+		"(2.10)", CRIT_PASSFAIL, 1);
+	w->value = a2;
+	w->unit = "deg";
+	w->passed = a2 < r->f102_deg; /* N3: f102, not f101 */
+	snprintf(w->required, sizeof w->required, "a10_2 < f102(L/V) = %.3f",
+		 r->f102_deg);
+}
+
+static void os20_row(crit_result *r, const crit_ship *s, const crit_figures *f)
+{
+	double c = 4.44 * s->cb, a = mean2(f->os20_1_deg);
+	crit_row *w = row(r, "overshoot_20_first", "20/20 zig-zag 1st overshoot angle",
+			  "(2.11)", CRIT_RATED, 1);
+	w->value = a;
+	w->unit = "deg";
+	r->rta20 = w->rating = crit_rating_os20(a, s->cb);
+	double lo[6] = {NAN, 20.09 + c, 14.84 + c, 7.84 + c, 2.59 + c, NAN};
+	double hi[6] = {25, 25, 20.09 + c, 14.84 + c, 7.84 + c, 2.59 + c};
+	band(w->required, sizeof w->required, "a20_1", lo[w->rating],
+	     hi[w->rating], "");
+	w = row(r, "overshoot_rating", "Resulting overshoot angle rating", "(2.12)",
+		CRIT_INFO, 0);
+	r->rta = crit_rating_os(r->rta10, r->rta20);
+	w->value = r->rta;
+	snprintf(w->required, sizeof w->required, "Rta = 0.5 (Rta10 + Rta20)");
+}
+
+static void l10_row(crit_result *r, const crit_ship *s, const crit_figures *f)
+{
+	double l = s->lpp_m, d = mean2(f->l10_m);
+	crit_row *w = row(r, "initial_turning", "10/10 zig-zag distance to 10 deg", "(2.13)", CRIT_RATED, 1);
+	w->value = d;
+	w->unit = "m";
+	w->value_L = d / l;
+	r->rti = w->rating = crit_rating_l10(d, l);
+	double lo[6] = {NAN, 2.24, 2.07, 1.89, 1.63, NAN};
+	double hi[6] = {2.50, 2.50, 2.24, 2.07, 1.89, 1.63};
+	band(w->required, sizeof w->required, "l10", lo[w->rating], hi[w->rating],
+	     " L");
+}
+
+static void stop_rows(crit_result *r, const crit_ship *s, const crit_figures *f)
+{
+	double l = s->lpp_m, limit = s->low_powered_large ? 20 : 15;
+	crit_row *w = row(r, "track_reach", "Track reach", "(2.14)", CRIT_PASSFAIL, 1);
+	w->value = f->tr_m;
+	w->unit = "m";
+	w->value_L = f->tr_m / l;
+	w->passed = f->tr_m < limit * l;
+	snprintf(w->required, sizeof w->required, "TR < %.0f L", limit);
+	if (s->low_powered_large)
+		snprintf(w->note, sizeof w->note,
+			 "low-powered large-displacement vessel: 20 L, subject to "
+			 "ABS approval (2/4.2)");
+
+	double k = 0.000139 * s->displacement_t, fn = r->froude;
+	w = row(r, "head_reach", "Head reach", "(2.15)-(2.17)", CRIT_RATED, 1);
+	w->value = f->hr_m;
+	w->unit = "m";
+	w->value_L = f->hr_m / l;
+	r->rts = w->rating = crit_rating_hr(f->hr_m, f->tr_m, l,
+					    s->displacement_t, fn,
+					    s->low_powered_large);
+	double lo[6] = {NAN, 69.4, 56.2, 29.8, 16.6, NAN};
+	double hi[6] = {NAN, NAN, 69.4, 56.2, 29.8, 16.6};
+	int g = w->rating;
+	if (g == 0)
+		snprintf(w->required, sizeof w->required,
+			 "rated only when TR < %.0f L (2.14)", limit);
+	else
+		band(w->required, sizeof w->required, "HR",
+		     isfinite(lo[g]) ? fn * (lo[g] + k) : NAN,
+		     isfinite(hi[g]) ? fn * (hi[g] + k) : NAN, " L");
+}
+
+static void stability_rows(crit_result *r, const crit_figures *f)
+{
+	crit_row *w = row(r, "pullout", "Pull-out test", "2/5.2", CRIT_INFO, 0);
+	/* the two residual rates are not averaged: their signs are the test */
+	w->value = NAN;
+	w->unit = "rad/s";
+	snprintf(w->required, sizeof w->required, "residual turning rate r != 0");
+	char rates[96] = "";
+	if (isfinite(f->residual_rad_s[0]) || isfinite(f->residual_rad_s[1]))
+		snprintf(rates, sizeof rates,
+			 " (residual yaw rate after starboard %.5f, port %.5f rad/s)",
+			 f->residual_rad_s[0], f->residual_rad_s[1]);
+	snprintf(w->note, sizeof w->note, "%s%s",
+		 f->stable == 1 ? "vessel is straight-line stable"
+		 : f->stable == 0 ? "vessel is straight-line unstable"
+				  : "not tested",
+		 rates);
+	if (f->stable != 0)
+		return;
+	w = row(r, "loop_width", "Width of instability loop", "(2.18)",
+		CRIT_PASSFAIL, 0);
+	w->value = f->loop_width_deg;
+	w->unit = "deg";
+	w->passed = isfinite(f->loop_width_deg)
+			    ? f->loop_width_deg <= r->fu_deg
+			    : -1;
+	snprintf(w->required, sizeof w->required, "aU <= fU(L/V) = %.3f",
+		 r->fu_deg);
+	snprintf(w->note, sizeof w->note,
+		 "recommended, not mandatory for the notation");
+}
+
+void crit_evaluate(const crit_ship *s, const crit_figures *f, crit_result *r)
+{
+	memset(r, 0, sizeof *r);
+	double l = s->lpp_m;
+	r->l_over_v_s = l / s->test_speed_mps;
+	r->froude = crit_froude(s->test_speed_mps, l);
+	r->f101_deg = crit_f101(r->l_over_v_s);
+	r->f102_deg = crit_f102(r->l_over_v_s);
+	r->fu_deg = crit_fu(r->l_over_v_s);
+
+	double ad = mean2(f->ad_m), td = mean2(f->td_m);
+	crit_row *w = row(r, "advance", "Advance", "(2.1)", CRIT_PASSFAIL, 1);
+	w->value = ad;
+	w->unit = "m";
+	w->value_L = ad / l;
+	w->passed = ad <= 4.5 * l;
+	snprintf(w->required, sizeof w->required, "Ad <= 4.5 L");
+	td_row(r, s, td, ad);
+	os10_rows(r, s, f);
+	os20_row(r, s, f);
+	l10_row(r, s, f);
+	stop_rows(r, s, f);
+	stability_rows(r, f);
+
+	int nonrated_ok = 1;
+	for (int i = 0; i < r->n_rows; i++) {
+		const crit_row *x = &r->rows[i];
+		if (!x->mandatory)
+			continue;
+		if ((x->kind == CRIT_PASSFAIL && x->passed != 1) ||
+		    (x->kind == CRIT_RATED && x->rating < 1))
+			r->mandatory_failed = 1;
+		if (x->kind == CRIT_PASSFAIL && x->passed != 1)
+			nonrated_ok = 0;
+	}
+	r->overall = crit_overall(r->rtd, r->rta, r->rti, r->rts);
+	r->notation = crit_notation(r->rtd, r->rta, r->rti, r->rts, r->overall,
+				    nonrated_ok);
+	r->waiver_open = strcmp(r->notation, "none") && r->overall >= 3.0;
+}

@@ -1,0 +1,134 @@
+/*
+ * assess.h - the Guide's Section 2 criteria, the ratings Rtd, Rta, Rti, Rts,
+ * the overall rating (1.1) and the MAN / MAN-A notation (Section 1 Table 1);
+ * and the Appendix 4 early-design predictions (A4.1)-(A4.9).
+ *
+ * Inputs are measured figures (from a simulation or a form), never files.
+ * Band edges follow the Guide's "<" and "<=" exactly; where the Guide's
+ * formulas have gaps or misprints, NOTES.md 5 says how they are resolved and
+ * the function that applies it names the note.  A criterion that fails
+ * rates 0.
+ */
+#ifndef CRIT_ASSESS_H
+#define CRIT_ASSESS_H
+
+#include "core/core.h"
+
+enum { CRIT_STBD = 0, CRIT_PORT = 1 };
+
+/* The ship as the criteria see it. */
+typedef struct crit_ship {
+	double lpp_m;
+	double displacement_t;   /* Delta, metric tons (2.2), (2.15) */
+	double cb;
+	double test_speed_mps;   /* V */
+	int low_powered_large;   /* Section 2/4.2: TR < 20 L allowed */
+} crit_ship;
+
+/* Measured figures; [CRIT_STBD] and [CRIT_PORT]; NAN where not measured. */
+typedef struct crit_figures {
+	double td_m[2], ad_m[2];            /* turning circle */
+	double os10_1_deg[2], os10_2_deg[2]; /* 10/10 overshoots */
+	double l10_m[2];                    /* 10/10: distance to 10 deg */
+	double os20_1_deg[2];               /* 20/20 first overshoot */
+	double hr_m, tr_m;                  /* crash stop (not averaged) */
+	int stable;                         /* pull-out: 1 stable, 0 unstable, -1 n/a */
+	double residual_rad_s[2];           /* pull-out residual yaw rates */
+	double loop_width_deg;              /* spiral; NAN when not measured */
+} crit_figures;
+
+typedef enum crit_kind {
+	CRIT_RATED,     /* rating 0..5 */
+	CRIT_PASSFAIL,  /* passed 0/1 */
+	CRIT_INFO       /* reported, not judged */
+} crit_kind;
+
+typedef struct crit_row {
+	const char *id;        /* "advance", "tactical_diameter", ... */
+	const char *label;     /* as Table 11 words it */
+	const char *equation;  /* "(2.1)" */
+	crit_kind kind;
+	int mandatory;         /* needed for MAN / MAN-A */
+	double value;          /* in `unit` */
+	const char *unit;      /* "m", "deg", "rad/s", "" */
+	double value_L;        /* in ship lengths, or NAN */
+	char required[96];     /* the band it fell in, or the limit */
+	int rating;            /* CRIT_RATED: 0..5 */
+	int passed;            /* CRIT_PASSFAIL: 0/1; -1 not applicable */
+	char note[160];
+} crit_row;
+
+#define CRIT_MAX_ROWS 16
+
+typedef struct crit_result {
+	crit_row rows[CRIT_MAX_ROWS];
+	int n_rows;
+	int rtd, rta10, rta20, rti, rts;
+	double rta, overall;       /* (2.12), (1.1) */
+	const char *notation;      /* "MAN-A", "MAN" or "none" */
+	int mandatory_failed;      /* a mandatory criterion failed */
+	int waiver_open;           /* Section 1/5: MAN with overall >= 3.0 */
+	double l_over_v_s, froude;
+	double f101_deg, f102_deg, fu_deg;
+} crit_result;
+
+/* The whole evaluation (Appendix 1 Table 11). */
+void crit_evaluate(const crit_ship *s, const crit_figures *f, crit_result *r);
+
+/* The auxiliary functions, L/V in seconds, results in degrees. */
+double crit_f101(double l_over_v_s); /* (2.3) */
+double crit_f102(double l_over_v_s); /* (2.9) */
+double crit_fu(double l_over_v_s);   /* (2.18) */
+double crit_froude(double v_mps, double l_m); /* (2.16) */
+
+/* Single ratings (0 = fails the IMO limit). */
+int crit_rating_td(double td_m, double ad_m, double l_m, double disp_t);
+int crit_rating_os10(double os_deg, double cb, double f101_deg);
+int crit_rating_os20(double os_deg, double cb);
+double crit_rating_os(int rta10, int rta20);
+int crit_rating_l10(double l10_m, double l_m);
+int crit_rating_hr(double hr_m, double tr_m, double l_m, double disp_t,
+		   double froude, int low_powered_large);
+double crit_overall(int rtd, double rta, int rti, int rts);
+const char *crit_notation(int rtd, double rta, int rti, int rts,
+			  double overall, int nonrated_ok);
+
+/* ---- Appendix 4: early design ------------------------------------------ */
+
+typedef enum crit_vessel_type {
+	CRIT_CARGO, CRIT_FERRY, CRIT_GAS_CARRIER, CRIT_PRODUCT_TANKER, CRIT_VLCC
+} crit_vessel_type;
+
+typedef struct crit_a4_input {
+	double lpp_m, breadth_m, draft_design_m, draft_m; /* T and T_L */
+	double trim_m, cb;
+	double rudder_deg;            /* delta_R, + starboard */
+	double span_m, chord_m;       /* rudder */
+	double bow_area_m2;           /* A_B */
+	int stern_type;               /* ST: 1 closed, 2 open */
+	double speed_kn;              /* V_s */
+	crit_vessel_type type;
+	int steam_turbine;
+	double t_reverse_s;           /* T_Rv: time to steady reverse thrust */
+} crit_a4_input;
+
+typedef struct crit_a4_warning {
+	const char *parameter;    /* as Appendix 4 Table 1 names it */
+	double value, min, max;
+} crit_a4_warning;
+
+typedef struct crit_a4_result {
+	double std_L, td_L, ad_L, tr_L;   /* (A4.1)-(A4.4) */
+	double vt_kn;                     /* (A4.5) */
+	double a_low, a_high, b_low, b_high, c, c_l; /* Tables 2, 3, (A4.8-9) */
+	double reach_low_L, reach_high_L; /* (A4.6), (A4.7) */
+	crit_a4_warning warn[12];
+	int n_warn;                       /* Table 1 ranges not met */
+} crit_a4_result;
+
+void crit_appendix4(const crit_a4_input *in, crit_a4_result *out);
+/* (A4.8), (A4.9) on their own. */
+double crit_a4_c_l(double lpp_m);
+double crit_a4_c(double speed_kn, double t_reverse_s, double lpp_m);
+
+#endif

@@ -1,0 +1,291 @@
+/*
+ * test_assess.c - every band edge of every rating, on both sides of the
+ * edge, written from the Guide's Section 2 formulas (not from our output);
+ * the L/V branches of f101, f102 and fU; the Cb and displacement
+ * dependence; the notation; Appendix 1 Table 11; Appendix 4 Tables 2-3.
+ */
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <math.h>
+#include <string.h>
+
+#include "assess/assess.h"
+
+#define EPS 1e-9
+
+static void test_f101_f102_fu_branches(void **state)
+{
+	/* (2.3) */
+	assert_true(crit_f101(5) == 10 && crit_f101(10) == 10);
+	assert_true(fabs(crit_f101(10 + EPS) - 10) < 1e-6);
+	assert_true(fabs(crit_f101(20) - 15) < 1e-12);
+	assert_true(fabs(crit_f101(30 - EPS) - 20) < 1e-6);
+	assert_true(crit_f101(30) == 20 && crit_f101(100) == 20);
+	/* (2.9) */
+	assert_true(crit_f102(10) == 25);
+	assert_true(fabs(crit_f102(20) - 32.5) < 1e-12);
+	assert_true(crit_f102(30) == 40);
+	/* (2.18): 0 below 9 s, L/(3V) - 3 up to 45 s, then 12 */
+	assert_true(crit_fu(9 - EPS) == 0);
+	assert_true(fabs(crit_fu(9)) < 1e-12);
+	assert_true(fabs(crit_fu(30) - 7) < 1e-12);
+	assert_true(fabs(crit_fu(45 - EPS) - 12) < 1e-6);
+	assert_true(crit_fu(45) == 12);
+}
+
+/* Rtd: (2.2) with k = 1.62e-6 D */
+static void test_rtd_edges(void **state)
+{
+	double L = 200, D = 50000, k = 1.62e-6 * D, ad = 3 * L;
+	double edge[4] = {4.26 - k, 3.63 - k, 2.79 - k, 2.16 - k};
+	for (int i = 0; i < 4; i++) {
+		/* just above an edge: the rating of the band above it */
+		assert_int_equal(crit_rating_td(edge[i] * L + 1e-6, ad, L, D), i + 1);
+		/* on the edge (<=): the band below */
+		assert_int_equal(crit_rating_td(edge[i] * L, ad, L, D), i + 2);
+	}
+	assert_int_equal(crit_rating_td(5 * L, ad, L, D), 1);
+	assert_int_equal(crit_rating_td(5 * L + 1e-6, ad, L, D), 0); /* IMO 5 L */
+	assert_int_equal(crit_rating_td(1.0 * L, ad, L, D), 5);
+	/* displacement moves the edges: 100 000 t more is 0.162 L lower */
+	assert_int_equal(crit_rating_td(3.5 * L, ad, L, 50000), 3);  /* <= 3.549 */
+	assert_int_equal(crit_rating_td(3.5 * L, ad, L, 150000), 2); /* > 3.387 */
+	assert_int_equal(crit_rating_td(3.95 * L, ad, L, 150000), 2); /* <= 4.017 */
+	assert_int_equal(crit_rating_td(3.95 * L, ad, L, 250000), 1); /* > 3.855 */
+	/* (2.1) first: an advance over 4.5 L gives no rating */
+	assert_int_equal(crit_rating_td(2 * L, 4.5 * L, L, D), 5);
+	assert_int_equal(crit_rating_td(2 * L, 4.5 * L + 1e-6, L, D), 0);
+}
+
+/* Rta10: (2.4)-(2.8), C = 2.22 Cb */
+static void test_rta10_edges(void **state)
+{
+	double cb = 0.8, c = 2.22 * cb, f = 20; /* (2.4) holds: 11.816 < 20 */
+	assert_int_equal(crit_rating_os10(f, cb, f), 1);
+	assert_int_equal(crit_rating_os10(f + 1e-9, cb, f), 0);
+	assert_int_equal(crit_rating_os10(10.04 + c + 1e-9, cb, f), 1);
+	assert_int_equal(crit_rating_os10(10.04 + c, cb, f), 2);
+	assert_int_equal(crit_rating_os10(7.42 + c + 1e-9, cb, f), 2);
+	assert_int_equal(crit_rating_os10(7.42 + c, cb, f), 3);
+	assert_int_equal(crit_rating_os10(3.92 + c + 1e-9, cb, f), 3);
+	assert_int_equal(crit_rating_os10(3.92 + c, cb, f), 4);
+	assert_int_equal(crit_rating_os10(1.29 + c + 1e-9, cb, f), 4);
+	assert_int_equal(crit_rating_os10(1.29 + c, cb, f), 5);
+	assert_int_equal(crit_rating_os10(0, cb, f), 5);
+	/* (2.4) fails (f101 = 10 at L/V <= 10 s): (2.7) gives 2 up to f101 */
+	double f10 = crit_f101(8);
+	assert_true(!(10.04 + c < f10));
+	assert_int_equal(crit_rating_os10(f10, cb, f10), 2);
+	assert_int_equal(crit_rating_os10(7.42 + c + 1e-9, cb, f10), 2);
+	assert_int_equal(crit_rating_os10(f10 + 1e-9, cb, f10), 0);
+	/* Cb moves the edges: 10.5 deg is rating 1 at Cb 0.2, 2 at Cb 0.9 */
+	assert_int_equal(crit_rating_os10(10.5, 0.2, 20), 1);
+	assert_int_equal(crit_rating_os10(10.5, 0.9, 20), 2);
+}
+
+/* Rta20: (2.11), C = 4.44 Cb */
+static void test_rta20_edges(void **state)
+{
+	double cb = 0.7, c = 4.44 * cb;
+	assert_int_equal(crit_rating_os20(25, cb), 1);
+	assert_int_equal(crit_rating_os20(25 + 1e-9, cb), 0);
+	double e[4] = {20.09 + c, 14.84 + c, 7.84 + c, 2.59 + c};
+	for (int i = 0; i < 4; i++) {
+		assert_int_equal(crit_rating_os20(e[i] + 1e-9, cb), i + 1);
+		assert_int_equal(crit_rating_os20(e[i], cb), i + 2);
+	}
+	/* (2.12) only when both ratings are one or more */
+	assert_true(crit_rating_os(2, 3) == 2.5);
+	assert_true(crit_rating_os(0, 5) == 0 && crit_rating_os(5, 0) == 0);
+}
+
+/* Rti: (2.13) */
+static void test_rti_edges(void **state)
+{
+	double L = 150;
+	double e[4] = {2.24, 2.07, 1.89, 1.63};
+	assert_int_equal(crit_rating_l10(2.50 * L, L), 1);
+	assert_int_equal(crit_rating_l10(2.50 * L + 1e-9, L), 0);
+	for (int i = 0; i < 4; i++) {
+		assert_int_equal(crit_rating_l10(e[i] * L + 1e-9, L), i + 1);
+		assert_int_equal(crit_rating_l10(e[i] * L, L), i + 2);
+	}
+}
+
+/* Rts: (2.14)-(2.17) with NOTES.md's 69.4 for the top of rating 2 */
+static void test_rts_edges(void **state)
+{
+	double L = 300, D = 200000, V = 7.5, fn = crit_froude(V, L);
+	double k = 0.000139 * D, tr = 10 * L;
+	assert_true(fabs(fn - V / sqrt(9.807 * L)) < 1e-15); /* (2.16) */
+	double e[4] = {69.4, 56.2, 29.8, 16.6};
+	for (int i = 0; i < 4; i++) {
+		double hr = fn * (e[i] + k) * L;
+		assert_int_equal(crit_rating_hr(hr * (1 + 1e-12), tr, L, D, fn, 0),
+				 i + 1);
+		assert_int_equal(crit_rating_hr(hr, tr, L, D, fn, 0), i + 2);
+	}
+	/* no gap between 64.9 and 69.4: 67 lies in rating 2 */
+	assert_int_equal(crit_rating_hr(fn * (67 + k) * L, tr, L, D, fn, 0), 2);
+	/* (2.14): no rating unless TR < 15 L, or 20 L if low-powered */
+	double hr = fn * (20 + k) * L;
+	assert_int_equal(crit_rating_hr(hr, 15 * L, L, D, fn, 0), 0);
+	assert_int_equal(crit_rating_hr(hr, 15 * L - 1e-6, L, D, fn, 0), 4);
+	assert_int_equal(crit_rating_hr(hr, 19 * L, L, D, fn, 1), 4);
+	assert_int_equal(crit_rating_hr(hr, 20 * L, L, D, fn, 1), 0);
+}
+
+static void test_overall_and_notation(void **state)
+{
+	assert_true(crit_overall(3, 2.5, 5, 5) == 3.875); /* (1.1), Table 11 */
+	assert_string_equal(crit_notation(3, 2.5, 5, 5, 3.875, 1), "MAN-A");
+	assert_string_equal(crit_notation(1, 1, 1, 1, 1, 1), "MAN");
+	assert_string_equal(crit_notation(2, 3, 3, 2, 2.5, 1), "MAN-A");
+	assert_string_equal(crit_notation(2, 2.5, 3, 2, 2.375, 1), "MAN");
+	assert_string_equal(crit_notation(5, 5, 5, 0, 3.75, 1), "none");
+	assert_string_equal(crit_notation(5, 5, 5, 5, 5, 0), "none");
+}
+
+/* Appendix 1 Table 11 from its own figures (the form case). */
+static void test_table11(void **state)
+{
+	double L = 349.8;
+	crit_ship s = {L, 355600, 0.875, 15 * WH_KN_MPS, 0};
+	crit_figures f;
+	for (int k = 0; k < 2; k++) {
+		f.td_m[k] = 2.79 * L;
+		f.ad_m[k] = 2.4 * L;
+		f.os10_1_deg[k] = 11.07;
+		f.os10_2_deg[k] = 32.4;
+		f.l10_m[k] = 1.59 * L;
+		f.os20_1_deg[k] = 17.32;
+		f.residual_rad_s[k] = k ? -0.0038 : 0.0038;
+	}
+	f.hr_m = 7.64 * L;
+	f.tr_m = 9.92 * L;
+	f.stable = 0;
+	f.loop_width_deg = 4.5;
+	crit_result r;
+	crit_evaluate(&s, &f, &r);
+	assert_int_equal(r.rtd, 3);
+	assert_int_equal(r.rta10, 2);
+	assert_int_equal(r.rta20, 3);
+	assert_true(r.rta == 2.5);
+	assert_int_equal(r.rti, 5);
+	assert_int_equal(r.rts, 5);
+	assert_true(r.overall == 3.875);
+	assert_string_equal(r.notation, "MAN-A");
+	assert_true(r.waiver_open);
+	assert_false(r.mandatory_failed);
+	/* the Required column: f102 = 40, fU = 12 for L/V = 45.3 s */
+	assert_true(r.f102_deg == 40 && r.fu_deg == 12);
+	int seen = 0;
+	for (int i = 0; i < r.n_rows; i++) {
+		if (!strcmp(r.rows[i].id, "overshoot_10_first")) {
+			assert_non_null(strstr(r.rows[i].required, "9.363 < a10_1 <= 11.982"));
+			seen++;
+		}
+		if (!strcmp(r.rows[i].id, "overshoot_20_first")) {
+			assert_non_null(strstr(r.rows[i].required, "11.725 < a20_1 <= 18.725"));
+			seen++;
+		}
+		if (!strcmp(r.rows[i].id, "head_reach")) {
+			assert_non_null(strstr(r.rows[i].required, "HR <= 8.699 L"));
+			seen++;
+		}
+	}
+	assert_int_equal(seen, 3);
+	/* an advance over 4.5 L is a failed mandatory criterion: no notation */
+	f.ad_m[0] = f.ad_m[1] = 4.6 * L;
+	crit_evaluate(&s, &f, &r);
+	assert_true(r.mandatory_failed);
+	assert_string_equal(r.notation, "none");
+}
+
+/* Port and starboard are averaged (Section 2/1), stopping is not. */
+static void test_sides_averaged(void **state)
+{
+	double L = 200;
+	crit_ship s = {L, 30000, 0.7, 8, 0};
+	crit_figures f = {.td_m = {2.0 * L, 3.0 * L}, .ad_m = {3 * L, 3 * L},
+			  .os10_1_deg = {8, 12}, .os10_2_deg = {20, 20},
+			  .l10_m = {2 * L, 2 * L}, .os20_1_deg = {15, 15},
+			  .hr_m = 5 * L, .tr_m = 7 * L, .stable = 1,
+			  .residual_rad_s = {0, 0}, .loop_width_deg = NAN};
+	crit_result r;
+	crit_evaluate(&s, &f, &r);
+	assert_true(fabs(r.rows[1].value - 2.5 * L) < 1e-9); /* TD mean */
+	assert_true(fabs(r.rows[2].value - 10) < 1e-12);     /* a10_1 mean */
+	/* one side missing: the other stands alone */
+	f.os10_1_deg[1] = NAN;
+	crit_evaluate(&s, &f, &r);
+	assert_true(fabs(r.rows[2].value - 8) < 1e-12);
+}
+
+static void test_appendix4_table2_table3(void **state)
+{
+	crit_a4_input in = {.lpp_m = 349.8, .breadth_m = 58.3,
+			    .draft_design_m = 19.4, .draft_m = 19.4, .trim_m = 0,
+			    .cb = 0.875, .rudder_deg = 35, .span_m = 15.2,
+			    .chord_m = 10.8, .bow_area_m2 = 8.0, .stern_type = 1,
+			    .speed_kn = 15, .type = CRIT_VLCC, .steam_turbine = 0,
+			    .t_reverse_s = 540};
+	crit_a4_result o;
+	crit_appendix4(&in, &o);
+	/* Appendix 1 Table 2, to the printed digits */
+	assert_true(fabs(o.std_L - 2.41) < 0.005);
+	assert_true(fabs(o.td_L - 3.21) < 0.005);
+	assert_true(fabs(o.ad_L - 2.99) < 0.005);
+	assert_true(fabs(o.tr_L - 1.53) < 0.005);
+	assert_true(fabs(o.vt_kn - 5.79) < 0.005);
+	assert_int_equal(o.n_warn, 0); /* the sample is inside Table 1 */
+	/* Table 3: A 14/16, B 0.6/1.0, C 7.2, C_L 0.8; 13.7 (13.78) and 18.3 */
+	assert_true(o.a_low == 14 && o.a_high == 16);
+	assert_true(o.b_low == 0.6 && o.b_high == 1.0);
+	assert_true(fabs(o.c - 7.2) < 1e-12 && o.c_l == 0.8);
+	assert_true(fabs(o.reach_low_L - (14 * log(1.6) + 7.2)) < 1e-12);
+	assert_true(fabs(o.reach_high_L - 18.3) < 0.05);
+	/* a 400 m ship with an open stern is outside Table 1 */
+	in.lpp_m = 400;
+	crit_appendix4(&in, &o);
+	assert_true(o.n_warn >= 1);
+	assert_string_equal(o.warn[0].parameter, "L, m");
+}
+
+static void test_a4_c_branches(void **state)
+{
+	/* (A4.9) */
+	assert_true(crit_a4_c_l(100) == 2.3);
+	assert_true(fabs(crit_a4_c_l(150) - (-0.012 * 150 + 3.5)) < 1e-12);
+	assert_true(fabs(crit_a4_c_l(200) - 1.1) < 1e-12);
+	assert_true(fabs(crit_a4_c_l(250) - 0.95) < 1e-12);
+	assert_true(fabs(crit_a4_c_l(300) - 0.8) < 1e-12);
+	assert_true(crit_a4_c_l(300.1) == 0.8);
+	/* (A4.8) in order: C_L below 15 kn or T_Rv < 60 s */
+	assert_true(crit_a4_c(14.9, 540, 350) == 0.8);
+	assert_true(crit_a4_c(20, 59, 350) == 0.8);
+	assert_true(fabs(crit_a4_c(20, 60, 350) - 0.8 * 20 / 15) < 1e-12); /* 20 > 15 */
+	assert_true(fabs(crit_a4_c(15, 540, 350) - 0.8 * 9) < 1e-12);
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_f101_f102_fu_branches),
+		cmocka_unit_test(test_rtd_edges),
+		cmocka_unit_test(test_rta10_edges),
+		cmocka_unit_test(test_rta20_edges),
+		cmocka_unit_test(test_rti_edges),
+		cmocka_unit_test(test_rts_edges),
+		cmocka_unit_test(test_overall_and_notation),
+		cmocka_unit_test(test_table11),
+		cmocka_unit_test(test_sides_averaged),
+		cmocka_unit_test(test_appendix4_table2_table3),
+		cmocka_unit_test(test_a4_c_branches),
+	};
+	return cmocka_run_group_tests_name("assess", tests, NULL, NULL);
+}
