@@ -75,6 +75,22 @@ status_is "a bad vessel file exits 65" 65 "$bin" simulate "$tmp/bad.yaml" -o "$t
 check "the earlier results are intact" cmp -s "$r" "$tmp/good.json"
 check "no temporary files are left" sh -c "[ -z \"\$(find '$tmp/a' -name '*.tmp.*')\" ]"
 
+# a write that fails half-way puts back what it had replaced
+cp -r "$tmp/a" "$tmp/rb"
+echo "# marker" >>"$tmp/rb/full-load/turning_starboard.csv"
+rm "$tmp/rb/full-load/pullout_port.csv"
+mkdir "$tmp/rb/full-load/pullout_port.csv" # a folder where a file must go
+status_is "a write that cannot complete exits 73" 73 "$bin" simulate samples/abs-vlcc.yaml -o "$tmp/rb"
+check "the files replaced before the failure are put back" grep -q '^# marker' "$tmp/rb/full-load/turning_starboard.csv"
+check "results.json is untouched" cmp -s "$tmp/rb/results.json" "$tmp/good.json"
+check "no backup or temporary files are left" sh -c "[ -z \"\$(find '$tmp/rb' -name '*.old.*' -o -name '*.tmp.*')\" ]"
+
+# two engine orders whose names make one file name
+sed 's/{ name: slow ahead, /{ name: half-ahead, /' samples/abs-vlcc.yaml >"$tmp/clash.yaml"
+status_is "two outputs with one file name are refused" 65 "$bin" simulate "$tmp/clash.yaml" -o "$tmp/clash"
+check "the clash is named" grep -q "both be written to .*stopping-half-ahead.csv" "$tmp/err"
+check "nothing written for a clash" test ! -e "$tmp/clash/results.json"
+
 # a model that blows up is a solver failure, exit 70, and writes nothing
 sed 's/^      Nr: .*/      Nr:        0.9/' samples/abs-vlcc.yaml >"$tmp/div.yaml"
 status_is "a diverging model exits 70" 70 "$bin" simulate "$tmp/div.yaml" -o "$tmp/d"

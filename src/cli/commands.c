@@ -190,6 +190,17 @@ static int queue(wh_out *o, const char *dir, const char *sub,
 	}
 	size_t n = strlen(path);
 	snprintf(path + n, sizeof path - n, "/%s", file);
+	for (size_t i = 0; i < o->n; i++)
+		if (!strcmp(o->final_paths[i], path)) {
+			/* two names that make one file name: refuse, don't clobber */
+			wh_diag_error(d, NULL, 0, 0,
+				      "two outputs would both be written to '%s': "
+				      "give the conditions or engine orders names that "
+				      "differ in letters or digits",
+				      path);
+			free(text);
+			return -2;
+		}
 	int rc = wh_out_add(o, path, text, strlen(text), d);
 	free(text);
 	return rc;
@@ -211,8 +222,7 @@ int cli_cmd_simulate(int argc, char **argv)
 		wh_diag_init(&d);
 		wh_out o;
 		wh_out_init(&o);
-		int bad = queue(&o, dir, NULL, "results.json",
-				cli_results_json(&s), &d);
+		int bad = 0;
 		for (int i = 0; i < s.n && !bad; i++) {
 			char sub[128];
 			cli_slug(s.results[i].cond->name, sub, sizeof sub);
@@ -225,9 +235,13 @@ int cli_cmd_simulate(int argc, char **argv)
 					    cli_run_csv(v, s.results[i].cond, run), &d);
 			}
 		}
+		/* results.json last: a reader that sees it sees the CSVs too */
+		if (!bad)
+			bad = queue(&o, dir, NULL, "results.json",
+				    cli_results_json(&s), &d);
 		if (bad || wh_out_commit(&o, &d) < 0) {
 			wh_out_abort(&o);
-			rc = WH_EXIT_CANTCREAT;
+			rc = bad == -2 ? WH_EXIT_DATA : WH_EXIT_CANTCREAT;
 		}
 		wh_diag_print(&d, stderr);
 		wh_diag_free(&d);

@@ -676,19 +676,62 @@ static void out_clear(wh_out *o, size_t from)
 	wh_out_init(o);
 }
 
+/* Keep the file now at `path` under a second name (a hard link), so that
+ * a failed commit can put it back.  NULL when there is none to keep (or
+ * the file system has no hard links: then that file cannot be restored). */
+static char *keep_old(const char *path, size_t i)
+{
+	struct stat st;
+	if (lstat(path, &st) != 0 || !S_ISREG(st.st_mode))
+		return NULL;
+	size_t n = strlen(path) + 48;
+	char *b = wh_xmalloc(n);
+	snprintf(b, n, "%s.old.%ld.%zu", path, (long)getpid(), i);
+	unlink(b);
+	if (link(path, b) != 0) {
+		free(b);
+		return NULL;
+	}
+	return b;
+}
+
+/*
+ * Rename every temporary into place.  If one rename fails, the files
+ * already replaced get their previous contents back (or are removed when
+ * they are new), so the set is all-or-nothing as far as the file system
+ * allows.  Callers put the file a reader looks at first (results.json)
+ * last.
+ */
 int wh_out_commit(wh_out *o, wh_diag *d)
 {
-	for (size_t i = 0; i < o->n; i++) {
-		if (rename(o->temp_paths[i], o->final_paths[i]) == 0)
-			continue;
-		wh_diag_error(d, NULL, 0, 0, "cannot replace '%s': %s "
-			      "(%zu of %zu files were written)",
-			      o->final_paths[i], strerror(errno), i, o->n);
-		out_clear(o, i);
-		return -1;
+	size_t n = o->n, done = 0;
+	char **old = wh_xcalloc(n ? n : 1, sizeof *old);
+	for (size_t i = 0; i < n; i++)
+		old[i] = keep_old(o->final_paths[i], i);
+	while (done < n && rename(o->temp_paths[done], o->final_paths[done]) == 0)
+		done++;
+	int rc = 0;
+	if (done < n) {
+		wh_diag_error(d, NULL, 0, 0,
+			      "cannot replace '%s': %s (the %zu files written "
+			      "before it were put back)",
+			      o->final_paths[done], strerror(errno), done);
+		for (size_t j = 0; j < done; j++)
+			if (old[j] ? rename(old[j], o->final_paths[j]) == 0
+				   : unlink(o->final_paths[j]) == 0) {
+				free(old[j]);
+				old[j] = NULL;
+			}
+		rc = -1;
 	}
-	out_clear(o, o->n);
-	return 0;
+	out_clear(o, done);
+	for (size_t i = 0; i < n; i++) {
+		if (old[i])
+			unlink(old[i]); /* success, or not restorable */
+		free(old[i]);
+	}
+	free(old);
+	return rc;
 }
 
 void wh_out_abort(wh_out *o)
