@@ -713,9 +713,8 @@ int wh_out_commit(wh_out *o, wh_diag *d)
 	int rc = 0;
 	if (done < n) {
 		wh_diag_error(d, NULL, 0, 0,
-			      "cannot replace '%s': %s (the %zu files written "
-			      "before it were put back)",
-			      o->final_paths[done], strerror(errno), done);
+			      "cannot replace '%s': %s (nothing was changed)",
+			      o->final_paths[done], strerror(errno));
 		for (size_t j = 0; j < done; j++)
 			if (old[j] ? rename(old[j], o->final_paths[j]) == 0
 				   : unlink(o->final_paths[j]) == 0) {

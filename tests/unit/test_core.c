@@ -464,7 +464,9 @@ static void test_out_add_fails(void **state)
 	wh_diag_free(&d);
 }
 
-/* A rename that fails (onto a directory) leaves no temporaries behind. */
+/* A rename that fails (onto a directory) leaves no temporaries behind,
+ * and undoes the renames before it: a new file is removed again, a
+ * replaced one gets its old contents back. */
 static void test_out_commit_fails(void **state)
 {
 	const char *dir = *state;
@@ -484,8 +486,20 @@ static void test_out_commit_fails(void **state)
 	assert_int_equal(wh_out_commit(&o, &d), -1);
 	assert_int_equal(d.errors, 1);
 	assert_non_null(strstr(d.text, "cannot replace '"));
-	assert_non_null(strstr(d.text, "/b': Is a directory (1 of 3 files "
-				       "were written)"));
+	assert_non_null(strstr(d.text, "/b': Is a directory (nothing was "
+				       "changed)"));
+	assert_string_equal(slurp(c), "old c");
+	assert_int_equal(count_entries(dir), 2); /* b/, c.txt; a.txt undone */
+	wh_diag_free(&d);
+
+	/* the same with an old a.txt: it comes back */
+	spit(a, "old a");
+	wh_diag_init(&d);
+	assert_int_equal(wh_out_add(&o, c, "new c", 5, &d), 0);
+	assert_int_equal(wh_out_add(&o, a, "new a", 5, &d), 0);
+	assert_int_equal(wh_out_add(&o, b, "new b", 5, &d), 0);
+	assert_int_equal(wh_out_commit(&o, &d), -1);
+	assert_string_equal(slurp(a), "old a");
 	assert_string_equal(slurp(c), "old c");
 	assert_int_equal(count_entries(dir), 3); /* a.txt, b/, c.txt */
 	assert_int_equal(o.n, 0);
