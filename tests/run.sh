@@ -24,12 +24,14 @@ count() { # $1 = label; reads a cmocka run's output in $log, its status in $2
 	failed=$((failed + f))
 }
 
-script() { # $1 = label; runs sh $2 $3, which ends "label: P passed, F failed"
-	sh "$2" "$3" >"$log" 2>&1
+script() { # $1 = label; runs sh $2 ..., which ends "label: P passed, F failed"
+	label=$1
+	shift
+	sh "$@" >"$log" 2>&1
 	st=$?
 	grep '^not ok' "$log"
-	line=$(grep "^$1: " "$log" | tail -1)
-	echo "${line:-$1: no summary (status $st)}"
+	line=$(grep "^$label: " "$log" | tail -1)
+	echo "${line:-$label: no summary (status $st)}"
 	p=$(echo "$line" | sed -n 's/^[a-z-]*: \([0-9]*\) passed, \([0-9]*\) failed.*/\1/p')
 	f=$(echo "$line" | sed -n 's/^[a-z-]*: \([0-9]*\) passed, \([0-9]*\) failed.*/\2/p')
 	[ -z "$p" ] && p=0 && f=1
@@ -44,8 +46,8 @@ for build in "$@"; do
 		CMOCKA_MESSAGE_OUTPUT=stdout "$t" >"$log" 2>&1
 		count "$(basename "$t")" $?
 	done
-	script bad tests/bad/check.sh "$build/wheelhouse"
-	script bad-form tests/bad-form/check.sh "$build/wheelhouse"
+	script bad tests/check-bad.sh vessel "$build/wheelhouse"
+	script bad-form tests/check-bad.sh form "$build/wheelhouse"
 	script cli tests/cli.sh "$build/wheelhouse"
 done
 # the main job, valgrind-clean (plain build only: ASan and valgrind do not mix)

@@ -14,6 +14,8 @@
 #include <setjmp.h>
 #include <cmocka.h>
 
+#include "edit.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -68,28 +70,6 @@ static const char ballast[] =
 	"    thrust_resistance: [{a: -0.001, b: 0, c: 0.001}]\n";     /* 38 */
 
 /* ---- helpers ----------------------------------------------------------- */
-
-static const char *text_of(const wh_diag *d)
-{
-	return d->text ? d->text : "";
-}
-
-/* A copy of text with the first `from` replaced by `to` ("" appends). */
-static char *replaced(const char *text, const char *from, const char *to)
-{
-	const char *at = *from ? strstr(text, from) : text + strlen(text);
-	if (!at) {
-		print_error("edit: '%s' is not in the text\n", from);
-		fail();
-	}
-	size_t head = (size_t)(at - text), fl = strlen(from), tl = strlen(to);
-	char *s = malloc(strlen(text) + tl + 1);
-	assert_non_null(s);
-	memcpy(s, text, head);
-	memcpy(s + head, to, tl);
-	strcpy(s + head + tl, at + fl);
-	return s;
-}
 
 /* base with one edit. */
 static char *edited(const char *from, const char *to)
