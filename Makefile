@@ -14,9 +14,10 @@ BUILD   ?= build
 WARN    := -Wall -Wextra -Wpedantic -Werror -Wshadow -Wstrict-prototypes \
            -Wmissing-prototypes -Wno-unused-parameter
 OPT     ?= -O2 -g
+PKGS    := yaml-0.1 libcjson cairo pangocairo pangoft2 fontconfig
 CFLAGS_ALL = -std=c17 -D_POSIX_C_SOURCE=200809L $(WARN) $(OPT) -Isrc \
-           $(shell pkg-config --cflags yaml-0.1 libcjson 2>/dev/null) $(CFLAGS)
-LIBS    := $(shell pkg-config --libs yaml-0.1 libcjson 2>/dev/null) \
+           $(shell pkg-config --cflags $(PKGS) 2>/dev/null) $(CFLAGS)
+LIBS    := $(shell pkg-config --libs $(PKGS) 2>/dev/null) \
            -lsundials_cvode -lsundials_kinsol -lsundials_nvecserial \
            -lsundials_sunmatrixdense -lsundials_sunlinsoldense -lm
 TESTLIBS := $(shell pkg-config --libs cmocka 2>/dev/null)

@@ -5,7 +5,8 @@
 # fails, so `make` stops before a confusing compiler error.
 set -eu
 
-PKGS="gcc make pkg-config libyaml-dev libcjson-dev libsundials-dev libcmocka-dev valgrind"
+PKGS="gcc make pkg-config libyaml-dev libcjson-dev libsundials-dev libcmocka-dev valgrind
+libcairo2-dev libpango1.0-dev libfontconfig-dev poppler-utils"
 
 missing=""
 for p in $PKGS; do

@@ -55,6 +55,14 @@ int cli_cmd_simulate(int argc, char **argv);
 int cli_cmd_bench(int argc, char **argv);
 int cli_cmd_assess(int argc, char **argv);
 int cli_cmd_check(int argc, char **argv);
+int cli_cmd_plot(int argc, char **argv);
+
+struct dl_doc;
+/* Render a document's first page as every format in `formats` (DL_PNG |
+ * DL_PDF | DL_SVG) into DIR/BASE.ext through the output set. */
+int cli_render_outputs(const struct dl_doc *doc, const char *dir,
+		       const char *base, int formats, double dpi, wh_out *o,
+		       wh_diag *d);
 int cli_cmd_help(int argc, char **argv);
 void cli_usage(FILE *f);
 

@@ -39,6 +39,12 @@ static const cmd_help helps[] = {
 	 "parameter outside its Table 1, the stopping track-reach bounds\n"
 	 "(A4.6)-(A4.9), and the linear straight-line stability analysis of\n"
 	 "Appendix 3 ((A3.46), (A3.47), (A3.51), A3/2.9).\n"},
+	{"plot", "wheelhouse plot SHIP.yaml --manoeuvre NAME -o DIR [--condition C]\n"
+		 "       [--format png,pdf,svg] [--dpi 150] [--units cables|m]",
+	 "Draw one figure of one manoeuvre: turning_starboard, turning_port,\n"
+	 "zigzag_10_starboard ... (results.json names), spiral, stopping,\n"
+	 "stopping_envelope, williamson_starboard, williamson_port, crash_stop.\n"
+	 "Writes DIR/NAME.png (at --dpi) and/or .pdf, .svg.\n"},
 	{"bench", "wheelhouse bench SHIP.yaml",
 	 "Run the manoeuvre set of every condition and print, per manoeuvre,\n"
 	 "wall time, CVODE steps, right-hand-side and root evaluations.\n"},

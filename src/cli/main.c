@@ -26,6 +26,8 @@ int main(int argc, char **argv)
 		return cli_cmd_simulate(argc - 1, argv + 1);
 	if (!strcmp(cmd, "assess"))
 		return cli_cmd_assess(argc - 1, argv + 1);
+	if (!strcmp(cmd, "plot"))
+		return cli_cmd_plot(argc - 1, argv + 1);
 	if (!strcmp(cmd, "check"))
 		return cli_cmd_check(argc - 1, argv + 1);
 	if (!strcmp(cmd, "bench"))

@@ -157,6 +157,28 @@ static double execute_time(const meas_traj *t)
 	return t->n_execute ? t->execute_s[0] : t->s[0].t_s;
 }
 
+void meas_execute_frame(const meas_traj *t, double xb, double *along,
+			double *across)
+{
+	meas_sample e = meas_at(t, execute_time(t));
+	for (int i = 0; i < t->n; i++) {
+		meas_sample p = t->s[i];
+		p.x_m += xb * cos(p.psi_rad);
+		p.y_m += xb * sin(p.psi_rad);
+		double a, c;
+		rel(&e, &p, &a, &c);
+		if (along)
+			along[i] = a;
+		if (across)
+			across[i] = c;
+	}
+}
+
+double meas_heading_rel(const meas_traj *t, int i)
+{
+	return t->s[i].psi_rad - meas_at(t, execute_time(t)).psi_rad;
+}
+
 /* Turning side from the heading change at the end (+1 starboard). */
 static double turn_side(const meas_traj *t, double t0)
 {

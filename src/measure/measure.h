@@ -51,6 +51,14 @@ double meas_path_length(const meas_traj *t, double t0_s, double t1_s);
 double meas_time_heading_change(const meas_traj *t, double t_from_s,
 				double sign, double dpsi_rad);
 
+/* The track of the point x_body_m forward of the centre of gravity in the
+ * execute frame: along the approach heading from the execute point
+ * (+ ahead) and across it (+ starboard); NULL arrays are skipped. */
+void meas_execute_frame(const meas_traj *t, double x_body_m, double *along_m,
+			double *across_m);
+/* Heading at sample i relative to the approach heading (+ starboard). */
+double meas_heading_rel(const meas_traj *t, int i);
+
 /* Track of a point at x_body_m forward of the centre of gravity. */
 void meas_point_track(const meas_traj *t, double x_body_m, double *x_m,
 		      double *y_m);

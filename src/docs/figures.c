@@ -1,0 +1,335 @@
+/*
+ * figures.c - one figure per manoeuvre, as `wheelhouse plot` draws it and
+ * as the poster and report will place them.
+ *
+ * Trajectories are drawn in the execute frame: the approach heading up,
+ * the origin at the execute point, in cables (or metres), with the tracks
+ * of the centre of gravity, the bow and the stern; turning circles carry
+ * the hull to scale at 90, 180, 270 and 360 deg of heading change, with
+ * the time and speed there.
+ */
+#include "docs/docs.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+const char *const doc_plot_names[] = {
+	"turning_starboard", "turning_port", "zigzag_10_starboard",
+	"zigzag_10_port", "zigzag_20_starboard", "zigzag_20_port",
+	"pullout_starboard", "pullout_port", "spiral", "crash_stop",
+	"stopping", "stopping_envelope", "williamson_starboard",
+	"williamson_port", NULL};
+
+#define PAGE_MM_W 210.0 /* A5 landscape */
+#define PAGE_MM_H 148.0
+#define MM (72 / 25.4)
+
+typedef struct fig {
+	dl_page *pg;
+	dl_chart c;
+	char title[160], caption[200];
+} fig;
+
+static void fig_begin(fig *f, dl_doc *doc, const vsl_vessel *v,
+		      const sim_result *r, const char *what)
+{
+	memset(f, 0, sizeof *f);
+	f->pg = dl_page_add(doc, PAGE_MM_W * MM, PAGE_MM_H * MM, NULL);
+	char *name = dl_escape(v->name), *cond = dl_escape(r->cond->name);
+	snprintf(f->title, sizeof f->title, "%s \u2014 %s", name, what);
+	snprintf(f->caption, sizeof f->caption,
+		 "Condition: %s, %.1f kn approach. Simulated with the ABS Guide's "
+		 "model (Appendix 1), wheelhouse %s.",
+		 cond, wh_mps2kn(r->cond->test_speed_mps), WH_VERSION);
+	free(name);
+	free(cond);
+	f->c = (dl_chart){.x = 10 * MM, .y = 8 * MM, .w = (PAGE_MM_W - 20) * MM,
+			  .h = (PAGE_MM_H - 16) * MM, .title = f->title,
+			  .caption = f->caption, .legend = 1};
+	f->c.font = (dl_font){.face = DL_REGULAR, .size_pt = 8, .color = DL_BLACK};
+	f->c.ship_length_m = isfinite(v->loa_m) ? v->loa_m : v->lpp_m;
+	f->c.ship_beam_m = v->breadth_m;
+}
+
+/* Three tracks of one run: centre of gravity, bow, stern. */
+typedef struct tracks {
+	double *a[3], *c[3];
+	int n;
+} tracks;
+
+static void tracks_of(tracks *k, const vsl_vessel *v, const vsl_condition *c,
+		      const meas_traj *t)
+{
+	k->n = t->n;
+	double xb[3] = {0, vsl_end_from_cg_m(v, c, 1), vsl_end_from_cg_m(v, c, -1)};
+	for (int i = 0; i < 3; i++) {
+		k->a[i] = wh_xcalloc((size_t)t->n, sizeof(double));
+		k->c[i] = wh_xcalloc((size_t)t->n, sizeof(double));
+		meas_execute_frame(t, xb[i], k->a[i], k->c[i]);
+	}
+}
+
+static void tracks_free(tracks *k)
+{
+	for (int i = 0; i < 3; i++) {
+		free(k->a[i]);
+		free(k->c[i]);
+	}
+}
+
+static void trajectory_axes(fig *f, double unit_m)
+{
+	f->c.unit_m = unit_m;
+	int cables = fabs(unit_m - WH_CABLE_M) < 1e-9;
+	f->c.x_title = cables ? "Transfer, cables (1 cable = 185.2 m)"
+			      : "Transfer, m";
+	f->c.y_title = cables ? "Advance, cables" : "Advance, m";
+}
+
+static void mmss(char *out, size_t n, double t_s)
+{
+	int s = (int)lround(t_s);
+	snprintf(out, n, "%d min %02d s", s / 60, s % 60);
+}
+
+static int turning(fig *f, const vsl_vessel *v, const sim_run *run,
+		   const vsl_condition *c, double unit_m)
+{
+	tracks k;
+	tracks_of(&k, v, c, &run->traj);
+	meas_turning m;
+	int ok = meas_turning_circle(&run->traj, &m) == 0;
+	dl_series s[3] = {
+		{"Centre of gravity", k.a[0], k.c[0], k.n, DL_SOLID, 0, 0},
+		{"Bow", k.a[1], k.c[1], k.n, DL_DASHED, 0, 0},
+		{"Stern", k.a[2], k.c[2], k.n, DL_DOTTED, 0, 0}};
+	/* the first full turn only: later turns lie on top of it */
+	double t0 = run->traj.execute_s[0];
+	double t360 = ok ? t0 + m.time_to_heading_s[3] : INFINITY;
+	int n = 0;
+	while (n < k.n && run->traj.s[n].t_s <= t360 + 1e-9)
+		n++;
+	for (int i = 0; i < 3; i++)
+		s[i].n = n;
+	dl_ship_mark marks[4];
+	char lab[4][96];
+	int nm = 0;
+	for (int q = 0; q < 4 && ok; q++) {
+		double tq = t0 + m.time_to_heading_s[q];
+		if (!isfinite(tq))
+			continue;
+		meas_sample p = meas_at(&run->traj, tq);
+		double along, across;
+		meas_sample e = meas_at(&run->traj, t0);
+		double dx = p.x_m - e.x_m, dy = p.y_m - e.y_m;
+		along = dx * cos(e.psi_rad) + dy * sin(e.psi_rad);
+		across = -dx * sin(e.psi_rad) + dy * cos(e.psi_rad);
+		char tt[32];
+		mmss(tt, sizeof tt, m.time_to_heading_s[q]);
+		snprintf(lab[q], sizeof lab[q], "<b>%d\u00b0</b> %s, %.1f kn",
+			 90 * (q + 1), tt, wh_mps2kn(m.speed_at_heading_mps[q]));
+		marks[nm++] = (dl_ship_mark){along, across, p.psi_rad - e.psi_rad,
+					     lab[q]};
+	}
+	trajectory_axes(f, unit_m);
+	f->c.marks = marks;
+	f->c.n_marks = nm;
+	int rc = dl_chart_trajectory(f->pg, &f->c, s, 3);
+	tracks_free(&k);
+	return rc;
+}
+
+static int path_only(fig *f, const vsl_vessel *v, const sim_run *run,
+		     const vsl_condition *c, double unit_m)
+{
+	tracks k;
+	tracks_of(&k, v, c, &run->traj);
+	dl_series s[3] = {
+		{"Centre of gravity", k.a[0], k.c[0], k.n, DL_SOLID, 0, 0},
+		{"Bow", k.a[1], k.c[1], k.n, DL_DASHED, 0, 0},
+		{"Stern", k.a[2], k.c[2], k.n, DL_DOTTED, 0, 0}};
+	trajectory_axes(f, unit_m);
+	int rc = dl_chart_trajectory(f->pg, &f->c, s, 3);
+	tracks_free(&k);
+	return rc;
+}
+
+/* Time histories from the execute: heading and rudder (zig-zag), or yaw
+ * rate and rudder (pull-out). */
+static int history(fig *f, const sim_run *run, int yaw_rate)
+{
+	const meas_traj *t = &run->traj;
+	double *ts = wh_xcalloc((size_t)t->n, sizeof *ts);
+	double *a = wh_xcalloc((size_t)t->n, sizeof *a);
+	double *h = wh_xcalloc((size_t)t->n, sizeof *h);
+	double t0 = t->n_execute ? t->execute_s[0] : 0;
+	for (int i = 0; i < t->n; i++) {
+		ts[i] = t->s[i].t_s - t0;
+		a[i] = yaw_rate ? wh_rad2deg(t->s[i].r_rad_s) * 60
+				: wh_rad2deg(meas_heading_rel(t, i));
+		h[i] = wh_rad2deg(t->s[i].helm_rad);
+	}
+	int rc;
+	f->c.x_title = "Time from the execute, s";
+	if (yaw_rate) {
+		dl_series s1 = {"Rate of turn", ts, a, t->n, DL_SOLID, 0, 0};
+		dl_series s2 = {"Rudder angle", ts, h, t->n, DL_DASHED, 0, 0};
+		f->c.y_title = "Rate of turn, deg/min (+ starboard)";
+		f->c.y2_title = "Rudder angle, deg (+ starboard)";
+		rc = dl_chart_time(f->pg, &f->c, &s1, 1, &s2, 1);
+	} else {
+		dl_series s[2] = {{"Heading change", ts, a, t->n, DL_SOLID, 0, 0},
+				  {"Rudder angle", ts, h, t->n, DL_DASHED, 0, 0}};
+		f->c.y_title = "Heading change and rudder angle, deg (+ starboard)";
+		rc = dl_chart_time(f->pg, &f->c, s, 2, NULL, 0);
+	}
+	free(ts);
+	free(a);
+	free(h);
+	return rc;
+}
+
+static int spiral(fig *f, const sim_result *r)
+{
+	const sim_curve *c = &r->curve;
+	int n = c->n;
+	double *hs = wh_xcalloc((size_t)n, sizeof *hs), *rs = wh_xcalloc((size_t)n, sizeof *rs);
+	double *hu = wh_xcalloc((size_t)n, sizeof *hu), *ru = wh_xcalloc((size_t)n, sizeof *ru);
+	for (int i = 0; i < n; i++) {
+		/* stable points on one series, unstable on the other; NAN breaks */
+		int st = c->p[i].stable;
+		hs[i] = hu[i] = wh_rad2deg(c->p[i].helm_rad);
+		rs[i] = st ? wh_rad2deg(c->p[i].r_rad_s) * 60 : NAN;
+		ru[i] = !st ? wh_rad2deg(c->p[i].r_rad_s) * 60 : NAN;
+		if (!st && i > 0 && c->p[i - 1].stable)
+			ru[i - 1] = wh_rad2deg(c->p[i - 1].r_rad_s) * 60;
+		if (st && i > 0 && !c->p[i - 1].stable)
+			ru[i] = rs[i];
+	}
+	meas_spiral_point pts[2 * MEAS_MAX_EXECUTES];
+	int np = 0;
+	for (int s = 0; s < 2; s++) {
+		const sim_run *run = sim_find(r, s ? "spiral_port" : "spiral_starboard");
+		if (run && run->traj.n >= 2)
+			np += meas_spiral_points(&run->traj, pts + np, MEAS_MAX_EXECUTES);
+	}
+	double *ph = wh_xcalloc((size_t)(np ? np : 1), sizeof *ph);
+	double *pr = wh_xcalloc((size_t)(np ? np : 1), sizeof *pr);
+	for (int i = 0; i < np; i++) {
+		ph[i] = wh_rad2deg(pts[i].helm_rad);
+		pr[i] = wh_rad2deg(pts[i].r_rad_s) * 60;
+	}
+	dl_series s[3] = {
+		{"Steady turn, stable", hs, rs, n, DL_SOLID, 0, 0},
+		{"Steady turn, unstable", hu, ru, n, DL_DASHED, 0, 0},
+		{"Direct spiral, steady at each hold", ph, pr, np, DL_NO_LINE, 0, 1}};
+	f->c.x_title = "Rudder angle, deg (+ starboard)";
+	f->c.y_title = "Rate of turn, deg/min (+ starboard)";
+	f->c.legend = 1;
+	int rc = dl_chart_xy(f->pg, &f->c, s, 3);
+	free(hs), free(rs), free(hu), free(ru), free(ph), free(pr);
+	return rc;
+}
+
+static int stopping(fig *f, const vsl_vessel *v, const sim_result *r)
+{
+	int n = 0;
+	double sp[64], tr[64], hr[64];
+	for (int k = 0; k < r->n_runs && n < 64; k++) {
+		const sim_run *run = &r->runs[k];
+		meas_stop_fig m;
+		if (run->kind != SIM_STOPPING || meas_stop(&run->traj, &m) < 0)
+			continue;
+		sp[n] = wh_mps2kn(hypot(run->traj.s[0].u_mps, run->traj.s[0].v_mps));
+		tr[n] = m.track_reach_m / WH_CABLE_M;
+		hr[n] = m.head_reach_m / WH_CABLE_M;
+		n++;
+	}
+	dl_series s[2] = {{"Track reach", sp, tr, n, DL_SOLID, 0, 1},
+			  {"Head reach", sp, hr, n, DL_DASHED, 0, 1}};
+	f->c.x_title = "Approach speed, kn (engine orders ahead)";
+	f->c.y_title = "Distance to dead in water, cables";
+	(void)v;
+	return dl_chart_xy(f->pg, &f->c, s, 2);
+}
+
+static int envelope(fig *f, const vsl_vessel *v, const sim_result *r,
+		    double unit_m)
+{
+	int n = 0, cap = 64;
+	dl_series *s = wh_xcalloc((size_t)cap + 1, sizeof *s);
+	double **buf = wh_xcalloc((size_t)cap * 2, sizeof *buf);
+	double ex[64], ey[64];
+	int ne = 0;
+	for (int k = 0; k < r->n_runs && n < cap; k++) {
+		const sim_run *run = &r->runs[k];
+		if (run->kind != SIM_ENVELOPE || run->traj.n < 2)
+			continue;
+		meas_stop_fig m;
+		int stopped = meas_stop(&run->traj, &m) == 0;
+		double *a = wh_xcalloc((size_t)run->traj.n, sizeof *a);
+		double *c = wh_xcalloc((size_t)run->traj.n, sizeof *c);
+		meas_execute_frame(&run->traj, 0, a, c);
+		buf[2 * n] = a, buf[2 * n + 1] = c;
+		s[n] = (dl_series){n == 0 ? "Crash stops, rudder port to starboard" : NULL,
+				   a, c, run->traj.n, DL_THIN, 0, 0};
+		n++;
+		if (stopped && ne < 64) {
+			ex[ne] = m.x_m, ey[ne] = m.y_m;
+			ne++;
+		}
+	}
+	s[n++] = (dl_series){"Envelope of dead-in-water positions", ex, ey, ne,
+			     DL_SOLID, 1, 1};
+	trajectory_axes(f, unit_m);
+	int rc = dl_chart_trajectory(f->pg, &f->c, s, n);
+	for (int i = 0; i < 2 * (n - 1); i++)
+		free(buf[i]);
+	free(buf);
+	free(s);
+	(void)v;
+	return rc;
+}
+
+int doc_plot(dl_doc *doc, const vsl_vessel *v, const sim_result *r,
+	     const char *name, double unit_m, wh_diag *d)
+{
+	fig f;
+	const sim_run *run = sim_find(r, name);
+	char what[96];
+	snprintf(what, sizeof what, "%s", name);
+	for (char *p = what; *p; p++)
+		if (*p == '_')
+			*p = ' ';
+	int rc = -1;
+	if (!strcmp(name, "spiral")) {
+		fig_begin(&f, doc, v, r, "steady turning rate against rudder angle");
+		rc = spiral(&f, r);
+	} else if (!strcmp(name, "stopping")) {
+		fig_begin(&f, doc, v, r, "stopping from the engine orders (full astern)");
+		rc = stopping(&f, v, r);
+	} else if (!strcmp(name, "stopping_envelope")) {
+		fig_begin(&f, doc, v, r, "crash stops and the stopping envelope");
+		rc = envelope(&f, v, r, unit_m);
+	} else if (run && run->traj.n >= 2) {
+		fig_begin(&f, doc, v, r, what);
+		switch (run->kind) {
+		case SIM_TURNING:
+			rc = turning(&f, v, run, r->cond, unit_m);
+			break;
+		case SIM_ZIGZAG:
+			rc = history(&f, run, 0);
+			break;
+		case SIM_PULLOUT:
+			rc = history(&f, run, 1);
+			break;
+		default:
+			rc = path_only(&f, v, run, r->cond, unit_m);
+			break;
+		}
+	}
+	if (rc < 0)
+		wh_diag_error(d, NULL, 0, 0, "nothing to plot for '%s'", name);
+	return rc;
+}

@@ -1,0 +1,471 @@
+/*
+ * chart.c - the figures every document needs: trajectory plots (equal
+ * aspect, north up, in cables or metres, ship outlines to scale), time
+ * histories with one or two y axes, and x-y curves; with grids at round
+ * steps, axis titles with units, legends, titles and captions.
+ *
+ * A chart is drawn into its frame (c->x, c->y, c->w, c->h): margins for the
+ * tick labels and titles are taken inside it, the series are clipped to
+ * the plot area.  Line kinds differ by dash pattern and width, not by
+ * colour, so the chart reads the same printed in black and white.
+ */
+#include "render/render.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+double dl_nice_step(double span, int want)
+{
+	if (!(span > 0) || want < 1)
+		return 1;
+	double raw = span / want, mag = pow(10, floor(log10(raw)));
+	double norm = raw / mag;
+	double k = norm < 1.5 ? 1 : norm < 3 ? 2 : norm < 7 ? 5 : 10;
+	return k * mag;
+}
+
+int dl_ticks(double lo, double hi, double step, double *first, double *last)
+{
+	*first = ceil(lo / step - 1e-9) * step;
+	*last = floor(hi / step + 1e-9) * step;
+	if (*last < *first)
+		return 0;
+	return (int)floor((*last - *first) / step + 0.5) + 1;
+}
+
+dl_style dl_line_style(dl_line_kind k, double w)
+{
+	dl_style s = {.width_pt = w, .stroke = DL_BLACK, .round = 1};
+	switch (k) {
+	case DL_DASHED:
+		s.dash_pt[0] = 4 * w, s.dash_pt[1] = 2.5 * w;
+		s.round = 0;
+		break;
+	case DL_DOTTED:
+		s.dash_pt[0] = 0.01, s.dash_pt[1] = 2 * w;
+		break;
+	case DL_DASH_DOT:
+		s.dash_pt[0] = 5 * w, s.dash_pt[1] = 2 * w;
+		s.dash_pt[2] = 0.01, s.dash_pt[3] = 2 * w;
+		break;
+	case DL_THIN:
+		s.width_pt = 0.5 * w;
+		s.stroke = DL_GREY(0.35);
+		break;
+	case DL_NO_LINE:
+		s.width_pt = 0;
+		break;
+	default:
+		break;
+	}
+	return s;
+}
+
+/* ---- layout of the frame ------------------------------------------------ */
+
+static double fs(const dl_chart *c)
+{
+	return c->font.size_pt > 0 ? c->font.size_pt : 8;
+}
+
+/* Data extent of the series (horizontal h, vertical v). */
+static void extent(const dl_chart *c, const dl_series *s, int n, double *h0,
+		   double *h1, double *v0, double *v1)
+{
+	*h0 = *v0 = INFINITY;
+	*h1 = *v1 = -INFINITY;
+	double u = c->trajectory ? c->unit_m : 1;
+	for (int i = 0; i < n; i++)
+		for (int k = 0; k < s[i].n; k++) {
+			/* trajectories: east to the right, north up */
+			double h = (c->trajectory ? s[i].y[k] : s[i].x[k]) / u;
+			double v = (c->trajectory ? s[i].x[k] : s[i].y[k]) / u;
+			if (!isfinite(h) || !isfinite(v))
+				continue;
+			*h0 = fmin(*h0, h), *h1 = fmax(*h1, h);
+			*v0 = fmin(*v0, v), *v1 = fmax(*v1, v);
+		}
+	if (c->trajectory) { /* the execute point, and room for the hull */
+		double r = 0.6 * c->ship_length_m / u;
+		*h0 = fmin(*h0, 0) - r, *h1 = fmax(*h1, 0) + r;
+		*v0 = fmin(*v0, 0) - r, *v1 = fmax(*v1, 0) + r;
+	}
+	if (!isfinite(*h0)) {
+		*h0 = *v0 = 0;
+		*h1 = *v1 = 1;
+	}
+	if (*h1 - *h0 < 1e-9)
+		*h0 -= 0.5, *h1 += 0.5;
+	if (*v1 - *v0 < 1e-9)
+		*v0 -= 0.5, *v1 += 0.5;
+}
+
+static void snap(double *lo, double *hi, double step)
+{
+	*lo = floor(*lo / step + 1e-9) * step;
+	*hi = ceil(*hi / step - 1e-9) * step;
+}
+
+void dl_axes_fit(const dl_chart *c, const dl_series *s, int n, int equal,
+		 dl_axes *a)
+{
+	double f = fs(c);
+	double top = c->title ? 2.2 * f : 0.8 * f;
+	double bottom = 3.2 * f + (c->caption ? 1.8 * f : 0);
+	if (c->legend == 2)
+		bottom += 1.8 * f;
+	double left = 4.8 * f, right = c->y2_title ? 4.8 * f : 1.2 * f;
+	a->px0 = c->x + left, a->px1 = c->x + c->w - right;
+	a->py0 = c->y + top, a->py1 = c->y + c->h - bottom;
+	double pw = a->px1 - a->px0, ph = a->py1 - a->py0;
+	extent(c, s, n, &a->x0, &a->x1, &a->y0, &a->y1);
+	int want_x = (int)fmax(2, pw / (7 * f)), want_y = (int)fmax(2, ph / (4 * f));
+	if (equal) {
+		/* one scale for both axes, the smaller range grown to fill */
+		double k = fmax((a->x1 - a->x0) / pw, (a->y1 - a->y0) / ph);
+		double step = dl_nice_step(fmax(pw, ph) * k, want_x > want_y ? want_x : want_y);
+		double sx = step * ceil(((a->x1 - a->x0) / step) + 1e-9);
+		double sy = step * ceil(((a->y1 - a->y0) / step) + 1e-9);
+		k = fmax(sx / pw, sy / ph);
+		double cx = 0.5 * (a->x0 + a->x1), cy = 0.5 * (a->y0 + a->y1);
+		a->x0 = cx - 0.5 * pw * k, a->x1 = cx + 0.5 * pw * k;
+		a->y0 = cy - 0.5 * ph * k, a->y1 = cy + 0.5 * ph * k;
+		a->xstep = a->ystep = step;
+		return;
+	}
+	/* a little headroom, so a curve on the range's edge is not hidden
+	 * under the frame */
+	double mx = 0.03 * (a->x1 - a->x0), my = 0.04 * (a->y1 - a->y0);
+	a->y0 -= my, a->y1 += my;
+	if (!c->trajectory && a->x0 != 0)
+		a->x0 -= mx;
+	a->xstep = dl_nice_step(a->x1 - a->x0, want_x);
+	a->ystep = dl_nice_step(a->y1 - a->y0, want_y);
+	snap(&a->x0, &a->x1, a->xstep);
+	snap(&a->y0, &a->y1, a->ystep);
+}
+
+static double px(const dl_axes *a, double h)
+{
+	return a->px0 + (h - a->x0) / (a->x1 - a->x0) * (a->px1 - a->px0);
+}
+
+static double py(const dl_axes *a, double v)
+{
+	return a->py1 - (v - a->y0) / (a->y1 - a->y0) * (a->py1 - a->py0);
+}
+
+/* ---- pieces ------------------------------------------------------------- */
+
+static void number(char *out, size_t n, double x, double step)
+{
+	int dec = step >= 1 ? 0 : (int)ceil(-log10(step) - 1e-9);
+	wh_fmt_fixed(out, n, x, dec);
+}
+
+static void label(dl_page *pg, double x, double y, double w, dl_align al,
+		  const dl_font *base, double size, const char *markup)
+{
+	dl_font f = *base;
+	f.size_pt = size;
+	f.align = al;
+	dl_text(pg, x, y, w, 0, &f, markup, NULL);
+}
+
+static void rotated_label(dl_page *pg, double cx, double cy, double len,
+			  const dl_font *base, double size, const char *markup)
+{
+	dl_save(pg);
+	/* rotate -90 deg about (cx, cy): text runs bottom to top */
+	dl_transform(pg, (double[6]){0, -1, 1, 0, cx, cy});
+	label(pg, -0.5 * len, 0, len, DL_CENTER, base, size, markup);
+	dl_restore(pg);
+}
+
+static void grid_and_ticks(dl_page *pg, const dl_chart *c, const dl_axes *a,
+			   int right_ticks)
+{
+	double f = fs(c);
+	dl_style grid = dl_line_style(DL_THIN, 0.6);
+	grid.dash_pt[0] = 1.5, grid.dash_pt[1] = 1.5;
+	dl_style tick = dl_line_style(DL_SOLID, 0.6);
+	char t[32];
+	double first, last;
+	int nx = dl_ticks(a->x0, a->x1, a->xstep, &first, &last);
+	for (int i = 0; i < nx; i++) {
+		double v = first + i * a->xstep, x = px(a, v);
+		dl_line(pg, x, a->py0, x, a->py1, &grid);
+		dl_line(pg, x, a->py1, x, a->py1 + 0.3 * f, &tick);
+		number(t, sizeof t, v, a->xstep);
+		label(pg, x - 3 * f, a->py1 + 0.45 * f, 6 * f, DL_CENTER, &c->font,
+		      f, t);
+	}
+	int ny = dl_ticks(a->y0, a->y1, a->ystep, &first, &last);
+	for (int i = 0; i < ny; i++) {
+		double v = first + i * a->ystep, y = py(a, v);
+		dl_line(pg, a->px0, y, a->px1, y, &grid);
+		dl_line(pg, a->px0 - 0.3 * f, y, a->px0, y, &tick);
+		number(t, sizeof t, v, a->ystep);
+		label(pg, a->px0 - 4.5 * f, y - 0.6 * f, 4.0 * f, DL_RIGHT, &c->font,
+		      f, t);
+	}
+	(void)right_ticks;
+}
+
+static void frame_titles(dl_page *pg, const dl_chart *c, const dl_axes *a)
+{
+	double f = fs(c);
+	dl_style frame = dl_line_style(DL_SOLID, 0.9);
+	frame.round = 0;
+	dl_rect(pg, a->px0, a->py0, a->px1 - a->px0, a->py1 - a->py0, &frame);
+	dl_font bold = c->font;
+	bold.face = DL_BOLD;
+	if (c->title)
+		label(pg, c->x, c->y, c->w, DL_CENTER, &bold, 1.25 * f, c->title);
+	if (c->x_title)
+		label(pg, a->px0, a->py1 + 1.7 * f, a->px1 - a->px0, DL_CENTER,
+		      &c->font, f, c->x_title);
+	if (c->y_title)
+		rotated_label(pg, c->x + 0.1 * f, 0.5 * (a->py0 + a->py1),
+			      a->py1 - a->py0, &c->font, f, c->y_title);
+	if (c->caption) {
+		dl_font it = c->font;
+		it.face = DL_ITALIC;
+		label(pg, c->x, c->y + c->h - 1.5 * f, c->w, DL_LEFT, &it, 0.85 * f,
+		      c->caption);
+	}
+}
+
+static void series_path(dl_page *pg, const dl_chart *c, const dl_axes *a,
+			const dl_series *s, int two_axis_right)
+{
+	double u = c->trajectory ? c->unit_m : 1;
+	dl_path p = {0};
+	int pen = 0;
+	for (int k = 0; k < s->n; k++) {
+		double h = (c->trajectory ? s->y[k] : s->x[k]) / u;
+		double v = (c->trajectory ? s->x[k] : s->y[k]) / u;
+		if (!isfinite(h) || !isfinite(v)) {
+			pen = 0;
+			continue;
+		}
+		if (pen)
+			dl_path_line(&p, px(a, h), py(a, v));
+		else
+			dl_path_move(&p, px(a, h), py(a, v));
+		pen = 1;
+	}
+	if (s->closed && p.n_verbs)
+		dl_path_close(&p);
+	dl_style st = dl_line_style(s->kind, 1.2);
+	dl_draw(pg, &p, &st);
+	if (s->marker)
+		for (int k = 0; k < s->n; k++) {
+			double h = (c->trajectory ? s->y[k] : s->x[k]) / u;
+			double v = (c->trajectory ? s->x[k] : s->y[k]) / u;
+			if (!isfinite(h) || !isfinite(v))
+				continue;
+			dl_style dot = {.fill = 1, .fill_color = DL_BLACK};
+			dl_path m = {0};
+			double r = 1.6, x = px(a, h), y = py(a, v);
+			dl_path_move(&m, x - r, y);
+			dl_path_curve(&m, x - r, y - 0.55 * r * 1.0, x - 0.55 * r, y - r, x, y - r);
+			dl_path_curve(&m, x + 0.55 * r, y - r, x + r, y - 0.55 * r, x + r, y);
+			dl_path_curve(&m, x + r, y + 0.55 * r, x + 0.55 * r, y + r, x, y + r);
+			dl_path_curve(&m, x - 0.55 * r, y + r, x - r, y + 0.55 * r, x - r, y);
+			dl_path_close(&m);
+			dl_draw(pg, &m, &dot);
+		}
+	(void)two_axis_right;
+}
+
+/* How many data points (and segment midpoints) fall in the box. */
+static int covered(const dl_chart *c, const dl_axes *a, const dl_series *s,
+		   int n, double bx, double by, double bw, double bh)
+{
+	double u = c->trajectory ? c->unit_m : 1;
+	int hits = 0;
+	for (int i = 0; i < n; i++)
+		for (int k = 0; k < s[i].n; k++) {
+			double h = (c->trajectory ? s[i].y[k] : s[i].x[k]) / u;
+			double v = (c->trajectory ? s[i].x[k] : s[i].y[k]) / u;
+			double X = px(a, h), Y = py(a, v);
+			hits += X >= bx && X <= bx + bw && Y >= by && Y <= by + bh;
+		}
+	return hits;
+}
+
+static void legend(dl_page *pg, const dl_chart *c, const dl_axes *a,
+		   const dl_series *s, int n)
+{
+	double f = fs(c), row = 1.35 * f, wmax = 0;
+	int shown = 0;
+	for (int i = 0; i < n; i++) {
+		if (!s[i].label)
+			continue;
+		dl_extent e;
+		dl_text_measure(0, &c->font, s[i].label, &e);
+		wmax = fmax(wmax, e.w_pt);
+		shown++;
+	}
+	if (!shown || !c->legend)
+		return;
+	double bw = wmax + 4.2 * f, bh = shown * row + 0.6 * f;
+	double x = a->px1 - bw - 0.5 * f, y = a->py0 + 0.5 * f;
+	if (c->legend == 2) {
+		x = a->px0, y = c->y + c->h - (c->caption ? 1.8 * f : 0) - bh;
+	} else {
+		/* the inside corner that hides the fewest data points */
+		double cx[4] = {a->px1 - bw - 0.5 * f, a->px0 + 0.5 * f,
+				a->px1 - bw - 0.5 * f, a->px0 + 0.5 * f};
+		double cy[4] = {a->py0 + 0.5 * f, a->py0 + 0.5 * f,
+				a->py1 - bh - 0.5 * f, a->py1 - bh - 0.5 * f};
+		int best = 0, best_n = -1;
+		for (int k = 0; k < 4; k++) {
+			int hidden = covered(c, a, s, n, cx[k], cy[k], bw, bh);
+			if (best_n < 0 || hidden < best_n)
+				best = k, best_n = hidden;
+		}
+		x = cx[best], y = cy[best];
+	}
+	dl_style box = {.width_pt = 0.6, .stroke = DL_BLACK, .fill = 1,
+			.fill_color = DL_WHITE};
+	dl_rect(pg, x, y, bw, bh, &box);
+	int k = 0;
+	for (int i = 0; i < n; i++) {
+		if (!s[i].label)
+			continue;
+		double yy = y + 0.3 * f + k * row;
+		dl_style st = dl_line_style(s[i].kind, 1.2);
+		if (s[i].kind == DL_NO_LINE) {
+			dl_style dot = {.fill = 1, .fill_color = DL_BLACK};
+			dl_rect(pg, x + 1.6 * f, yy + 0.45 * f, 0.3 * f, 0.3 * f, &dot);
+		} else {
+			dl_line(pg, x + 0.5 * f, yy + 0.6 * f, x + 3.0 * f, yy + 0.6 * f,
+				&st);
+		}
+		label(pg, x + 3.5 * f, yy - 0.05 * f, wmax + 0.5 * f, DL_LEFT, &c->font,
+		      f, s[i].label);
+		k++;
+	}
+}
+
+/* A hull outline to scale: pointed bow, parallel body, square stern. */
+static void ship_outline(dl_page *pg, const dl_chart *c, const dl_axes *a,
+			 const dl_ship_mark *m)
+{
+	double L = c->ship_length_m, B = c->ship_beam_m, u = c->unit_m;
+	static const double body[][2] = {{0.5, 0},    {0.32, 0.5}, {-0.42, 0.5},
+					 {-0.5, 0.38}, {-0.5, -0.38}, {-0.42, -0.5},
+					 {0.32, -0.5}};
+	double cs = cos(m->heading_rad), sn = sin(m->heading_rad);
+	dl_path p = {0};
+	for (size_t i = 0; i < sizeof body / sizeof body[0]; i++) {
+		double xb = body[i][0] * L, yb = body[i][1] * B;
+		double north = m->x + xb * cs - yb * sn, east = m->y + xb * sn + yb * cs;
+		double X = px(a, east / u), Y = py(a, north / u);
+		if (i == 0)
+			dl_path_move(&p, X, Y);
+		else
+			dl_path_line(&p, X, Y);
+	}
+	dl_path_close(&p);
+	dl_style st = {.width_pt = 0.8, .stroke = DL_BLACK, .fill = 1,
+		       .fill_color = DL_GREY(0.85)};
+	dl_draw(pg, &p, &st);
+	if (m->label) {
+		double f = fs(c);
+		double X = px(a, m->y / u), Y = py(a, m->x / u);
+		/* beside the hull, away from the plot centre */
+		double cx = 0.5 * (a->px0 + a->px1);
+		double off = 0.6 * L / u / (a->x1 - a->x0) * (a->px1 - a->px0) + 0.5 * f;
+		dl_font lf = c->font;
+		lf.size_pt = 0.9 * f;
+		dl_extent e;
+		dl_text_measure(0, &lf, m->label, &e);
+		double lx = X < cx ? X - off - e.w_pt : X + off;
+		dl_text(pg, lx, Y - 0.5 * e.h_pt, 0, 0, &lf, m->label, NULL);
+	}
+}
+
+static int draw(dl_page *pg, const dl_chart *c, const dl_series *s, int n,
+		int equal, int with_legend)
+{
+	if (n <= 0)
+		return -1;
+	dl_axes a;
+	dl_axes_fit(c, s, n, equal, &a);
+	grid_and_ticks(pg, c, &a, 0);
+	dl_save(pg);
+	dl_clip_rect(pg, a.px0, a.py0, a.px1 - a.px0, a.py1 - a.py0);
+	for (int i = 0; i < n; i++)
+		series_path(pg, c, &a, &s[i], 0);
+	for (int i = 0; i < c->n_marks && c->trajectory; i++)
+		ship_outline(pg, c, &a, &c->marks[i]);
+	dl_restore(pg);
+	frame_titles(pg, c, &a);
+	if (with_legend)
+		legend(pg, c, &a, s, n);
+	return 0;
+}
+
+int dl_chart_trajectory(dl_page *pg, const dl_chart *c, const dl_series *s,
+			int n)
+{
+	dl_chart t = *c;
+	t.trajectory = 1;
+	if (!(t.unit_m > 0))
+		t.unit_m = 1;
+	return draw(pg, &t, s, n, 1, 1);
+}
+
+int dl_chart_xy(dl_page *pg, const dl_chart *c, const dl_series *s, int n)
+{
+	dl_chart t = *c;
+	t.trajectory = 0;
+	t.n_marks = 0;
+	return draw(pg, &t, s, n, 0, 1);
+}
+
+int dl_chart_time(dl_page *pg, const dl_chart *c, const dl_series *s, int n,
+		  const dl_series *s2, int n2)
+{
+	dl_chart t = *c;
+	t.trajectory = 0;
+	t.n_marks = 0;
+	if (n2 <= 0)
+		t.y2_title = NULL;
+	if (draw(pg, &t, s, n, 0, n2 <= 0) < 0)
+		return -1;
+	if (n2 <= 0)
+		return 0;
+	/* the right axis: its own vertical range over the same frame */
+	dl_axes a, b;
+	dl_axes_fit(&t, s, n, 0, &a);
+	dl_axes_fit(&t, s2, n2, 0, &b);
+	b.x0 = a.x0, b.x1 = a.x1, b.xstep = a.xstep;
+	double f = fs(&t), first, last;
+	char txt[32];
+	dl_style tick = dl_line_style(DL_SOLID, 0.6);
+	int ny = dl_ticks(b.y0, b.y1, b.ystep, &first, &last);
+	for (int i = 0; i < ny; i++) {
+		double v = first + i * b.ystep, y = py(&b, v);
+		dl_line(pg, b.px1, y, b.px1 + 0.3 * f, y, &tick);
+		number(txt, sizeof txt, v, b.ystep);
+		label(pg, b.px1 + 0.5 * f, y - 0.6 * f, 4 * f, DL_LEFT, &t.font, f, txt);
+	}
+	dl_save(pg);
+	dl_clip_rect(pg, b.px0, b.py0, b.px1 - b.px0, b.py1 - b.py0);
+	for (int i = 0; i < n2; i++)
+		series_path(pg, &t, &b, &s2[i], 1);
+	dl_restore(pg);
+	rotated_label(pg, t.x + t.w - 1.3 * f, 0.5 * (b.py0 + b.py1), b.py1 - b.py0,
+		      &t.font, f, t.y2_title);
+	dl_series *all = wh_xcalloc((size_t)(n + n2), sizeof *all);
+	memcpy(all, s, (size_t)n * sizeof *s);
+	memcpy(all + n, s2, (size_t)n2 * sizeof *s2);
+	legend(pg, &t, &a, all, n + n2);
+	free(all);
+	return 0;
+}

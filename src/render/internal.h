@@ -1,0 +1,21 @@
+/*
+ * internal.h - shared inside render/ only: the font map and the Pango
+ * settings that layout (text.c) and drawing (cairo.c) must agree on.
+ */
+#ifndef DL_INTERNAL_H
+#define DL_INTERNAL_H
+
+#include <pango/pangocairo.h>
+
+#include "render/render.h"
+
+PangoFontMap *dl_text_fontmap(void);
+/* 72 units per inch, hinting and hint metrics off, grey antialias. */
+void dl_text_setup_context(PangoContext *ctx);
+PangoFontDescription *dl_text_font(dl_face face, double size_pt);
+/* Kerning and ligatures off (the haru backend cannot shape). */
+void dl_text_no_kerning(PangoLayout *l);
+/* A new text operation on the page (text.c fills it). */
+dl_op *dl_text_op(dl_page *pg);
+
+#endif

@@ -1,0 +1,261 @@
+/*
+ * render.h - the display list every document draws into, text layout with
+ * Pango and the bundled fonts, the charts, and the Cairo backend.
+ *
+ * Documents never call Cairo.  They add pages to a dl_doc: paths with a
+ * style, text runs already laid out by Pango, images, links, destinations
+ * and outline entries.  A backend turns the list into PNG, SVG or PDF; a
+ * text dump of the list (one operation a line, fixed decimals) is the
+ * machine-independent golden format.
+ *
+ * Coordinates: points (1/72 inch), origin top left, y down.  Fonts come
+ * only from fonts/ through a private fontconfig configuration, with
+ * hinting off and kerning and ligatures off, so that every machine (and
+ * the haru backend, which cannot shape) places the same glyphs at the
+ * same x.
+ *
+ * Invariants:
+ *   R1. every operation belongs to the last page added before it.
+ *   R2. a path's points are in the page's user space at the time it was
+ *       added (transforms are operations of their own, applied in order).
+ */
+#ifndef DL_RENDER_H
+#define DL_RENDER_H
+
+#include "core/core.h"
+
+/* ---- display list ------------------------------------------------------ */
+
+typedef enum dl_face {
+	DL_REGULAR, DL_BOLD, DL_ITALIC, DL_BOLD_ITALIC,
+	DL_CONDENSED, DL_CONDENSED_BOLD, DL_N_FACES
+} dl_face;
+
+typedef struct dl_color {
+	double r, g, b; /* 0..1 */
+} dl_color;
+
+#define DL_BLACK ((dl_color){0, 0, 0})
+#define DL_WHITE ((dl_color){1, 1, 1})
+#define DL_GREY(x) ((dl_color){(x), (x), (x)})
+
+typedef struct dl_style {
+	double width_pt;     /* stroke width; 0: no stroke */
+	double dash_pt[4];   /* on, off, on, off; all 0: solid */
+	dl_color stroke;
+	int fill;            /* 1: fill the path (non-zero winding) */
+	dl_color fill_color;
+	int round;           /* round caps and joins (else butt/miter) */
+} dl_style;
+
+typedef enum dl_verb { DL_MOVE, DL_LINE, DL_CURVE, DL_CLOSE } dl_verb;
+
+typedef enum dl_opkind {
+	DL_OP_PATH, DL_OP_TEXT, DL_OP_SAVE, DL_OP_RESTORE, DL_OP_TRANSFORM,
+	DL_OP_CLIP, DL_OP_IMAGE, DL_OP_LINK, DL_OP_DEST, DL_OP_OUTLINE
+} dl_opkind;
+
+typedef struct dl_op {
+	dl_opkind kind;
+	/* path: verbs and points (a curve takes 3 points) */
+	dl_verb *verbs;
+	double *pts; /* x, y pairs */
+	int n_verbs, n_pts;
+	dl_style style;
+	/* text: one Pango run */
+	char *text;
+	dl_face face;
+	double size_pt, x, y; /* y: baseline */
+	dl_color color;
+	/* transform (a b c d e f as cairo_matrix_t); clip / image / link rect */
+	double m[6];
+	double rect[4];       /* x, y, w, h */
+	unsigned char *png;   /* image bytes */
+	size_t png_len;
+	char *target;         /* link uri or dest name; outline dest */
+	int level;            /* outline level, 1 = top */
+} dl_op;
+
+typedef struct dl_page {
+	double w_pt, h_pt;
+	char label[32];       /* PDF page label; "" none */
+	dl_op *ops;
+	int n_ops, cap;
+} dl_page;
+
+typedef struct dl_doc {
+	dl_page *pages;
+	int n_pages, cap;
+	char title[160], author[96], subject[160], creator[64], keywords[160];
+	long long epoch;      /* creation time, seconds; see dl_doc_init */
+} dl_doc;
+
+/* epoch from SOURCE_DATE_EPOCH when set, else `fallback` (tests pass a
+ * fixed value; the program passes the current time). */
+void dl_doc_init(dl_doc *d, long long fallback_epoch);
+void dl_doc_free(dl_doc *d);
+dl_page *dl_page_add(dl_doc *d, double w_pt, double h_pt, const char *label);
+
+/* Paths. */
+typedef struct dl_path {
+	dl_verb *verbs;
+	double *pts;
+	int n_verbs, n_pts, cap_v, cap_p;
+} dl_path;
+void dl_path_move(dl_path *p, double x, double y);
+void dl_path_line(dl_path *p, double x, double y);
+void dl_path_curve(dl_path *p, double x1, double y1, double x2, double y2,
+		   double x3, double y3);
+void dl_path_close(dl_path *p);
+void dl_path_rect(dl_path *p, double x, double y, double w, double h);
+/* Moves the path into the page (p is empty afterwards). */
+void dl_draw(dl_page *pg, dl_path *p, const dl_style *s);
+void dl_line(dl_page *pg, double x0, double y0, double x1, double y1,
+	     const dl_style *s);
+void dl_rect(dl_page *pg, double x, double y, double w, double h,
+	     const dl_style *s);
+
+void dl_save(dl_page *pg);
+void dl_restore(dl_page *pg);
+void dl_transform(dl_page *pg, const double m[6]);
+void dl_translate(dl_page *pg, double x, double y);
+void dl_clip_rect(dl_page *pg, double x, double y, double w, double h);
+void dl_image(dl_page *pg, const unsigned char *png, size_t n, double x,
+	      double y, double w, double h);
+void dl_link(dl_page *pg, double x, double y, double w, double h,
+	     const char *uri);
+void dl_dest(dl_page *pg, const char *name);
+void dl_outline(dl_page *pg, int level, const char *title, const char *dest);
+
+/* The machine-independent text dump (caller frees). */
+char *dl_dump(const dl_doc *d);
+
+/* ---- text -------------------------------------------------------------- */
+
+typedef enum dl_align { DL_LEFT, DL_CENTER, DL_RIGHT } dl_align;
+
+typedef struct dl_font {
+	dl_face face;
+	double size_pt;
+	dl_color color;
+	dl_align align;
+	int ellipsize;        /* 1: end with ... when it does not fit a line */
+	double line_spacing;  /* 0: the font's own */
+} dl_font;
+
+typedef struct dl_extent {
+	double w_pt, h_pt;    /* of the laid-out text */
+	double baseline_pt;   /* of the first line, from the top */
+	int lines;
+	int clipped;          /* did not fit the box height */
+} dl_extent;
+
+/*
+ * Load the bundled fonts (once; the only global state of the program).
+ * dir NULL: $WHEELHOUSE_FONTS, else fonts/ beside the executable's
+ * parent (the source tree), else $(datadir)/wheelhouse/fonts.  Returns 0,
+ * or -1 with a message in *d.
+ */
+int dl_fonts_init(const char *dir, wh_diag *d);
+const char *dl_fonts_dir(void);
+void dl_fonts_done(void);
+
+/*
+ * Lay out `markup` (Pango markup: <b>, <i>, <sub>, <sup>, &amp; ...) in a
+ * box of width w (0: no wrapping) and height h (0: unlimited) at x, y
+ * (top left), and add its runs to the page.  ext may be NULL.
+ */
+void dl_text(dl_page *pg, double x, double y, double w, double h,
+	     const dl_font *f, const char *markup, dl_extent *ext);
+/* Measure without drawing. */
+void dl_text_measure(double w, const dl_font *f, const char *markup,
+		     dl_extent *ext);
+/* Escape plain text for markup (caller frees). */
+char *dl_escape(const char *text);
+
+/* ---- Cairo backend ----------------------------------------------------- */
+
+typedef enum dl_format { DL_PNG = 1, DL_PDF = 2, DL_SVG = 4 } dl_format;
+
+/* Render one page as PNG at dpi (into memory; caller frees *out). */
+int dl_render_png(const dl_doc *d, int page, double dpi, unsigned char **out,
+		  size_t *n, wh_diag *diag);
+/* Render the whole document as PDF or SVG (SVG: first page). */
+int dl_render_vector(const dl_doc *d, dl_format f, unsigned char **out,
+		     size_t *n, wh_diag *diag);
+
+/* ---- paper ------------------------------------------------------------- */
+
+/* "A4", "A3", ..., "A0", "Letter", "Tabloid", or "WxHmm"; landscape swaps.
+ * 0, or -1 for an unknown name. */
+int dl_paper(const char *name, int landscape, double *w_pt, double *h_pt);
+
+/* ---- charts ------------------------------------------------------------ */
+
+/* Round tick step for a span to be cut in about `want` intervals:
+ * 1, 2 or 5 times a power of ten. */
+double dl_nice_step(double span, int want);
+/* The first and last tick of [lo, hi] with that step, and their count. */
+int dl_ticks(double lo, double hi, double step, double *first, double *last);
+
+/* Line styles that stay distinct in black and white print. */
+typedef enum dl_line_kind {
+	DL_SOLID, DL_DASHED, DL_DOTTED, DL_DASH_DOT, DL_THIN,
+	DL_NO_LINE, /* markers only */
+	DL_N_LINE_KINDS
+} dl_line_kind;
+dl_style dl_line_style(dl_line_kind k, double width_pt);
+
+typedef struct dl_series {
+	const char *label;    /* legend text (markup); NULL: not in legend */
+	const double *x, *y;  /* data units (m for trajectories) */
+	int n;
+	dl_line_kind kind;
+	int closed;           /* an envelope */
+	int marker;           /* 1: a dot at every point */
+} dl_series;
+
+/* A ship outline drawn to scale on a trajectory. */
+typedef struct dl_ship_mark {
+	double x, y, heading_rad; /* data units, earth frame: x north, y east */
+	const char *label;        /* markup, placed beside the outline */
+} dl_ship_mark;
+
+typedef struct dl_chart {
+	double x, y, w, h;        /* frame on the page, pt */
+	const char *title, *caption;
+	const char *x_title, *y_title, *y2_title; /* with units */
+	dl_font font;             /* base font; titles are larger */
+	/* trajectory only */
+	int trajectory;           /* equal aspect, north up, in `unit_m` */
+	double unit_m;            /* 185.2 for cables, 1 for metres */
+	double ship_length_m, ship_beam_m;
+	const dl_ship_mark *marks;
+	int n_marks;
+	int legend;               /* 0 none, 1 inside top right, 2 below */
+} dl_chart;
+
+/*
+ * Trajectory plot: series in metres, x north (up), y east (right), drawn
+ * equal-aspect in chart.unit_m with the origin at 0, 0 (the execute);
+ * ticks at round intervals.  Returns 0, -1 if nothing to draw.
+ */
+int dl_chart_trajectory(dl_page *pg, const dl_chart *c, const dl_series *s,
+			int n);
+/* Time history: series on the left axis, series2 on the right (may be 0). */
+int dl_chart_time(dl_page *pg, const dl_chart *c, const dl_series *s, int n,
+		  const dl_series *s2, int n2);
+/* x-y curve plot (spiral loop, stopping distance vs speed). */
+int dl_chart_xy(dl_page *pg, const dl_chart *c, const dl_series *s, int n);
+
+/* The mapping of a chart, for the unit tests: data range actually shown
+ * and the tick step on each axis. */
+typedef struct dl_axes {
+	double x0, x1, y0, y1;    /* data range of the frame */
+	double xstep, ystep;
+	double px0, py0, px1, py1; /* plot area on the page */
+} dl_axes;
+void dl_axes_fit(const dl_chart *c, const dl_series *s, int n, int equal,
+		 dl_axes *a);
+
+#endif

@@ -1,0 +1,324 @@
+/*
+ * text.c - fonts and text layout: Pango over a private fontconfig
+ * configuration that knows only the fonts in fonts/.
+ *
+ * Layout happens once, at 72 units per inch, with hinting and hint metrics
+ * off and kerning and ligatures off.  Each Pango run of the laid-out text
+ * becomes one text operation (string, face, size, x, baseline) in the
+ * display list; the Cairo backend shapes each run again on its own, which
+ * gives the same glyphs at the same places because the run was shaped on
+ * its own in the first place.
+ *
+ * The font map is the program's only global mutable state (DESIGN.md): it
+ * is created by dl_fonts_init() and read by everything else.
+ */
+#include "render/render.h"
+#include "render/internal.h"
+
+#include <cairo.h>
+#include <fontconfig/fontconfig.h>
+#include <limits.h>
+#include <pango/pangocairo.h>
+#include <pango/pangofc-fontmap.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+static struct {
+	FcConfig *config;
+	PangoFontMap *map;
+	PangoContext *ctx;
+	char dir[PATH_MAX];
+} fonts;
+
+/* The face every dl_face maps to (all in fonts/). */
+static const struct {
+	const char *family;
+	PangoWeight weight;
+	PangoStyle style;
+} faces[DL_N_FACES] = {
+	{"DejaVu Sans", PANGO_WEIGHT_NORMAL, PANGO_STYLE_NORMAL},
+	{"DejaVu Sans", PANGO_WEIGHT_BOLD, PANGO_STYLE_NORMAL},
+	{"DejaVu Sans", PANGO_WEIGHT_NORMAL, PANGO_STYLE_OBLIQUE},
+	{"DejaVu Sans", PANGO_WEIGHT_BOLD, PANGO_STYLE_OBLIQUE},
+	{"DejaVu Sans Condensed", PANGO_WEIGHT_NORMAL, PANGO_STYLE_NORMAL},
+	{"DejaVu Sans Condensed", PANGO_WEIGHT_BOLD, PANGO_STYLE_NORMAL},
+};
+
+static int has_fonts(const char *dir)
+{
+	char p[PATH_MAX + 32];
+	snprintf(p, sizeof p, "%.*s/DejaVuSans.ttf", PATH_MAX - 1, dir);
+	return access(p, R_OK) == 0;
+}
+
+/* $WHEELHOUSE_FONTS; fonts/ of the tree the executable was built in
+ * (build/wheelhouse -> fonts/); $(prefix)/share/wheelhouse/fonts. */
+static int find_dir(const char *dir, char *out, size_t n)
+{
+	const char *env = getenv("WHEELHOUSE_FONTS");
+	if (dir || (env && *env)) {
+		snprintf(out, n, "%s", dir ? dir : env);
+		return has_fonts(out) ? 0 : -1;
+	}
+	char exe[PATH_MAX];
+	ssize_t k = readlink("/proc/self/exe", exe, sizeof exe - 1);
+	if (k <= 0)
+		return -1;
+	exe[k] = 0;
+	char *slash = strrchr(exe, '/');
+	if (!slash)
+		return -1;
+	*slash = 0;
+	static const char *const rel[] = {"/../fonts", "/../../fonts",
+					  "/../share/wheelhouse/fonts"};
+	for (size_t i = 0; i < sizeof rel / sizeof rel[0]; i++) {
+		snprintf(out, n, "%.*s%s", PATH_MAX - 40, exe, rel[i]);
+		if (has_fonts(out))
+			return 0;
+	}
+	return -1;
+}
+
+static void cache_dir(char *out, size_t n)
+{
+	const char *env = getenv("WHEELHOUSE_FONT_CACHE");
+	const char *xdg = getenv("XDG_CACHE_HOME"), *home = getenv("HOME");
+	if (env && *env)
+		snprintf(out, n, "%s", env);
+	else if (xdg && *xdg)
+		snprintf(out, n, "%s/wheelhouse/fontconfig", xdg);
+	else if (home && *home)
+		snprintf(out, n, "%s/.cache/wheelhouse/fontconfig", home);
+	else
+		snprintf(out, n, "/tmp/wheelhouse-fontconfig");
+}
+
+int dl_fonts_init(const char *dir, wh_diag *d)
+{
+	if (fonts.map)
+		return 0;
+	if (find_dir(dir, fonts.dir, sizeof fonts.dir) < 0) {
+		wh_diag_error(d, NULL, 0, 0,
+			      "cannot find the bundled fonts (DejaVuSans.ttf) in "
+			      "'%s'; set WHEELHOUSE_FONTS to the fonts/ folder",
+			      dir ? dir : fonts.dir);
+		return -1;
+	}
+	char cache[PATH_MAX], xml[3 * PATH_MAX];
+	cache_dir(cache, sizeof cache);
+	snprintf(xml, sizeof xml,
+		 "<?xml version=\"1.0\"?><fontconfig><dir>%s</dir>"
+		 "<cachedir>%s</cachedir></fontconfig>",
+		 fonts.dir, cache);
+	fonts.config = FcConfigCreate();
+	if (!FcConfigParseAndLoadFromMemory(fonts.config, (const FcChar8 *)xml,
+					    FcTrue) ||
+	    !FcConfigBuildFonts(fonts.config)) {
+		wh_diag_error(d, NULL, 0, 0, "fontconfig cannot load '%s'", fonts.dir);
+		FcConfigDestroy(fonts.config);
+		fonts.config = NULL;
+		return -1;
+	}
+	fonts.map = pango_cairo_font_map_new_for_font_type(CAIRO_FONT_TYPE_FT);
+	pango_fc_font_map_set_config(PANGO_FC_FONT_MAP(fonts.map), fonts.config);
+	fonts.ctx = pango_font_map_create_context(fonts.map);
+	dl_text_setup_context(fonts.ctx);
+	return 0;
+}
+
+const char *dl_fonts_dir(void)
+{
+	return fonts.dir;
+}
+
+void dl_fonts_done(void)
+{
+	if (fonts.ctx)
+		g_object_unref(fonts.ctx);
+	if (fonts.map)
+		g_object_unref(fonts.map);
+	if (fonts.config)
+		FcConfigDestroy(fonts.config);
+	memset(&fonts, 0, sizeof fonts);
+}
+
+PangoFontMap *dl_text_fontmap(void)
+{
+	return fonts.map;
+}
+
+void dl_text_setup_context(PangoContext *ctx)
+{
+	cairo_font_options_t *o = cairo_font_options_create();
+	cairo_font_options_set_hint_style(o, CAIRO_HINT_STYLE_NONE);
+	cairo_font_options_set_hint_metrics(o, CAIRO_HINT_METRICS_OFF);
+	cairo_font_options_set_antialias(o, CAIRO_ANTIALIAS_GRAY);
+	pango_cairo_context_set_font_options(ctx, o);
+	pango_cairo_context_set_resolution(ctx, 72);
+	cairo_font_options_destroy(o);
+}
+
+PangoFontDescription *dl_text_font(dl_face face, double size_pt)
+{
+	PangoFontDescription *fd = pango_font_description_new();
+	pango_font_description_set_family(fd, faces[face].family);
+	pango_font_description_set_weight(fd, faces[face].weight);
+	pango_font_description_set_style(fd, faces[face].style);
+	pango_font_description_set_size(fd, (int)(size_pt * PANGO_SCALE + 0.5));
+	return fd;
+}
+
+void dl_text_no_kerning(PangoLayout *l)
+{
+	PangoAttrList *a = pango_layout_get_attributes(l);
+	PangoAttrList *own = a ? pango_attr_list_copy(a) : pango_attr_list_new();
+	pango_attr_list_insert(own, pango_attr_font_features_new(
+					    "-kern,-liga,-clig,-calt,-dlig"));
+	pango_layout_set_attributes(l, own);
+	pango_attr_list_unref(own);
+}
+
+/* The dl_face of a run's font (the closest of ours). */
+static dl_face face_of(PangoFont *font, double *size_pt)
+{
+	PangoFontDescription *fd = pango_font_describe(font);
+	const char *fam = pango_font_description_get_family(fd);
+	int bold = pango_font_description_get_weight(fd) >= PANGO_WEIGHT_SEMIBOLD;
+	int ital = pango_font_description_get_style(fd) != PANGO_STYLE_NORMAL;
+	int cond = fam && strstr(fam, "Condensed");
+	int stretch = pango_font_description_get_stretch(fd) < PANGO_STRETCH_NORMAL;
+	*size_pt = (double)pango_font_description_get_size(fd) / PANGO_SCALE;
+	pango_font_description_free(fd);
+	if (cond || stretch)
+		return bold ? DL_CONDENSED_BOLD : DL_CONDENSED;
+	return bold ? (ital ? DL_BOLD_ITALIC : DL_BOLD)
+		    : (ital ? DL_ITALIC : DL_REGULAR);
+}
+
+static PangoLayout *layout_for(double w, double h, const dl_font *f,
+			       const char *markup)
+{
+	PangoLayout *l = pango_layout_new(fonts.ctx);
+	PangoFontDescription *fd = dl_text_font(f->face, f->size_pt);
+	pango_layout_set_font_description(l, fd);
+	pango_font_description_free(fd);
+	pango_layout_set_markup(l, markup, -1);
+	dl_text_no_kerning(l);
+	if (w > 0)
+		pango_layout_set_width(l, (int)(w * PANGO_SCALE));
+	pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
+	if (f->line_spacing > 0)
+		pango_layout_set_line_spacing(l, (float)f->line_spacing);
+	pango_layout_set_alignment(l, f->align == DL_CENTER ? PANGO_ALIGN_CENTER
+				   : f->align == DL_RIGHT   ? PANGO_ALIGN_RIGHT
+							    : PANGO_ALIGN_LEFT);
+	return l;
+}
+
+static void extent_of(PangoLayout *l, double h, dl_extent *e)
+{
+	PangoRectangle ink, log;
+	pango_layout_get_extents(l, &ink, &log);
+	e->w_pt = (double)log.width / PANGO_SCALE;
+	e->h_pt = (double)log.height / PANGO_SCALE;
+	e->baseline_pt = (double)pango_layout_get_baseline(l) / PANGO_SCALE;
+	e->lines = pango_layout_get_line_count(l);
+	e->clipped = h > 0 && e->h_pt > h + 0.01;
+}
+
+void dl_text_measure(double w, const dl_font *f, const char *markup,
+		     dl_extent *ext)
+{
+	PangoLayout *l = layout_for(w, 0, f, markup);
+	extent_of(l, 0, ext);
+	g_object_unref(l);
+}
+
+/*
+ * One line that fits w: the plain text of `markup`, shortened at a
+ * character boundary and ended with an ellipsis when needed.  Done here,
+ * not by Pango, so that every run holds its own text.  NULL: it fits.
+ */
+static char *ellipsized(double w, const dl_font *f, const char *markup)
+{
+	dl_font one = *f;
+	one.ellipsize = 0;
+	dl_extent e;
+	dl_text_measure(0, &one, markup, &e);
+	if (w <= 0 || e.w_pt <= w)
+		return NULL;
+	char *plain = NULL;
+	if (!pango_parse_markup(markup, -1, 0, NULL, &plain, NULL, NULL))
+		plain = g_strdup(markup);
+	size_t n = strlen(plain);
+	char *out = NULL;
+	while (n > 0) {
+		const char *prev = g_utf8_find_prev_char(plain, plain + n);
+		n = prev ? (size_t)(prev - plain) : 0;
+		char *cut = g_strndup(plain, n);
+		char *esc = g_markup_escape_text(cut, -1);
+		char *try = g_strconcat(esc, "\u2026", NULL);
+		g_free(cut);
+		g_free(esc);
+		dl_text_measure(0, &one, try, &e);
+		if (e.w_pt <= w || n == 0) {
+			out = wh_xstrdup(try);
+			g_free(try);
+			break;
+		}
+		g_free(try);
+	}
+	g_free(plain);
+	return out ? out : wh_xstrdup("\u2026");
+}
+
+void dl_text(dl_page *pg, double x, double y, double w, double h,
+	     const dl_font *f, const char *markup, dl_extent *ext)
+{
+	char *short_markup = f->ellipsize ? ellipsized(w, f, markup) : NULL;
+	PangoLayout *l = layout_for(w, h, f, short_markup ? short_markup : markup);
+	const char *text = pango_layout_get_text(l);
+	PangoLayoutIter *it = pango_layout_get_iter(l);
+	do {
+		PangoLayoutRun *run = pango_layout_iter_get_run_readonly(it);
+		if (!run)
+			continue;
+		PangoRectangle log;
+		pango_layout_iter_get_run_extents(it, NULL, &log);
+		double base = (double)pango_layout_iter_get_baseline(it) / PANGO_SCALE;
+		const PangoItem *item = run->item;
+		double size;
+		dl_face face = face_of(item->analysis.font, &size);
+		/* the run's own text: an ellipsized run is the ellipsis */
+		char *s;
+		if (run->glyphs->num_glyphs > 0 && item->length > 0)
+			s = g_strndup(text + item->offset, (gsize)item->length);
+		else
+			continue;
+		dl_op *o = dl_text_op(pg);
+		o->text = wh_xstrdup(s);
+		g_free(s);
+		o->face = face;
+		o->size_pt = size;
+		o->x = x + (double)log.x / PANGO_SCALE;
+		o->y = y + base - (double)run->y_offset / PANGO_SCALE;
+		o->color = f->color;
+	} while (pango_layout_iter_next_run(it));
+	pango_layout_iter_free(it);
+	if (ext) {
+		extent_of(l, h, ext);
+		ext->clipped |= short_markup != NULL;
+	}
+	g_object_unref(l);
+	free(short_markup);
+}
+
+char *dl_escape(const char *text)
+{
+	char *e = g_markup_escape_text(text ? text : "", -1);
+	char *out = wh_xstrdup(e);
+	g_free(e);
+	return out;
+}
