@@ -28,7 +28,7 @@ MAIN_OBJ := $(BUILD)/obj/cli/main.o
 UNIT_SRC := $(sort $(wildcard tests/unit/test_*.c tests/accept/test_*.c))
 UNIT_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(UNIT_SRC))
 
-.PHONY: all deps run test test-build bench install clean
+.PHONY: all deps run test test-build bench install clean golden-update
 
 all: $(BUILD)/wheelhouse
 
@@ -64,14 +64,21 @@ test: deps
 		LDFLAGS="-fsanitize=address,undefined" test-build
 	@sh tests/run.sh build build/asan
 
+# Rewrite tests/golden/ from the current code (look at the PNGs first).
+golden-update: deps
+	@$(MAKE) --no-print-directory $(BUILD)/tests/accept/test_golden
+	WH_GOLDEN_UPDATE=1 $(BUILD)/tests/accept/test_golden
+
 bench: deps
 	@$(MAKE) --no-print-directory all
 	$(BUILD)/wheelhouse bench samples/abs-vlcc.yaml
 
 install: $(BUILD)/wheelhouse
-	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/wheelhouse/samples
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/wheelhouse/samples \
+		$(DESTDIR)$(PREFIX)/share/wheelhouse/fonts
 	install -m 755 $(BUILD)/wheelhouse $(DESTDIR)$(PREFIX)/bin/wheelhouse
 	install -m 644 samples/*.yaml $(DESTDIR)$(PREFIX)/share/wheelhouse/samples/
+	install -m 644 fonts/*.ttf fonts/LICENSE-DejaVu.txt $(DESTDIR)$(PREFIX)/share/wheelhouse/fonts/
 
 clean:
 	rm -rf build

@@ -4,6 +4,9 @@
 # corpora (vessel files, Appendix 5 forms), the command-line checks.  Ends
 # with one line "N passed, N failed".
 set -u
+# leaks inside third-party libraries are theirs, not ours (see the file)
+LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0"
+export LSAN_OPTIONS
 passed=0
 failed=0
 log=$(mktemp)

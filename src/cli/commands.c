@@ -6,12 +6,14 @@
  * the previous outputs as they were.
  */
 #include "cli/cli.h"
+#include "docs/docs.h"
 
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 
 typedef struct cmd_help {
 	const char *name, *usage, *text;
@@ -257,6 +259,53 @@ int cli_cmd_simulate(int argc, char **argv)
 	return rc;
 }
 
+static double wall_s(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* The figure every document needs most: a turning circle, to PNG at
+ * 150 dpi and to PDF (target: under 50 ms each). */
+static void bench_render(const vsl_vessel *v, const sim_result *r)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	if (dl_fonts_init(NULL, &d) < 0) {
+		wh_diag_print(&d, stderr);
+		wh_diag_free(&d);
+		return;
+	}
+	enum { N = 5 };
+	double t_list = 0, t_png = 0, t_pdf = 0;
+	size_t png_n = 0, pdf_n = 0;
+	for (int i = 0; i < N; i++) {
+		dl_doc doc;
+		dl_doc_init(&doc, 0);
+		double t0 = wall_s();
+		doc_plot(&doc, v, r, "turning_starboard", WH_CABLE_M, &d);
+		double t1 = wall_s();
+		unsigned char *b;
+		if (dl_render_png(&doc, 0, 150, &b, &png_n, &d) == 0)
+			free(b);
+		double t2 = wall_s();
+		if (dl_render_vector(&doc, DL_PDF, &b, &pdf_n, &d) == 0)
+			free(b);
+		double t3 = wall_s();
+		t_list += t1 - t0, t_png += t2 - t1, t_pdf += t3 - t2;
+		dl_doc_free(&doc);
+	}
+	printf("rendering: turning circle chart (mean of %d)\n", N);
+	printf("  %-32s %10.2f ms\n", "display list", 1e3 * t_list / N);
+	printf("  %-32s %10.2f ms %8zu bytes   (target < 50 ms)\n", "PNG, 150 dpi",
+	       1e3 * t_png / N, png_n);
+	printf("  %-32s %10.2f ms %8zu bytes   (target < 50 ms)\n", "PDF",
+	       1e3 * t_pdf / N, pdf_n);
+	wh_diag_free(&d);
+	dl_fonts_done();
+}
+
 int cli_cmd_bench(int argc, char **argv)
 {
 	const char *ship, *dir;
@@ -290,6 +339,7 @@ int cli_cmd_bench(int argc, char **argv)
 			printf("  %-32s %10d points\n", "steady-turn curve (KINSOL)",
 			       r->curve.n);
 		}
+		bench_render(v, &s.results[0]);
 	}
 	cli_sim_free(&s);
 	vsl_free(v);

@@ -91,7 +91,8 @@ static void verb(dl_path *p, dl_verb v, int npts, const double *xy)
 		p->pts = wh_xrealloc(p->pts, (size_t)p->cap_p * 2 * sizeof *p->pts);
 	}
 	p->verbs[p->n_verbs++] = v;
-	memcpy(p->pts + 2 * p->n_pts, xy, sizeof(double) * 2 * (size_t)npts);
+	if (npts)
+		memcpy(p->pts + 2 * p->n_pts, xy, sizeof(double) * 2 * (size_t)npts);
 	p->n_pts += npts;
 }
 

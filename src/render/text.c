@@ -12,6 +12,7 @@
  * The font map is the program's only global mutable state (DESIGN.md): it
  * is created by dl_fonts_init() and read by everything else.
  */
+#define _XOPEN_SOURCE 700 /* realpath */
 #include "render/render.h"
 #include "render/internal.h"
 
@@ -59,7 +60,10 @@ static int find_dir(const char *dir, char *out, size_t n)
 {
 	const char *env = getenv("WHEELHOUSE_FONTS");
 	if (dir || (env && *env)) {
-		snprintf(out, n, "%s", dir ? dir : env);
+		/* fontconfig wants an absolute path */
+		char *abs = realpath(dir ? dir : env, NULL);
+		snprintf(out, n, "%s", abs ? abs : dir ? dir : env);
+		free(abs);
 		return has_fonts(out) ? 0 : -1;
 	}
 	char exe[PATH_MAX];

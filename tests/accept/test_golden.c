@@ -1,0 +1,194 @@
+/*
+ * test_golden.c - a chart of each kind, drawn from the sample's simulation,
+ * against the references in tests/golden/:
+ *   - the display-list dump must be identical (the machine-independent
+ *     golden);
+ *   - the PNG (150 dpi) byte-equal, else at most 0.05 % of its pixels
+ *     beyond a per-channel tolerance; a failure writes NAME-diff.png
+ *     beside the output (build/golden/) and names it;
+ *   - the PDF of the same page, rasterised by pdftoppm at 150 dpi, must
+ *     match our PNG within a tolerance for the two rasterisers.
+ * WH_GOLDEN_UPDATE=1 (make golden-update) rewrites the references.
+ */
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "docs/docs.h"
+#include "imgdiff.h"
+
+#define DPI 150
+#define PNG_TOL 24          /* per channel, of 255 */
+#define PNG_MAX_FRAC 0.0005 /* 0.05 % of the pixels */
+#define PDF_BLOCK 6         /* two rasterisers: compare 6 x 6 cell means */
+#define PDF_TOL 64
+#define PDF_MAX_FRAC 0.002
+
+static vsl_vessel *vessel;
+static hyd_model model;
+static sim_result result;
+static int updating;
+
+static const char *const figures[] = {"turning_starboard", "zigzag_10_starboard",
+				      "pullout_starboard", "spiral", "stopping",
+				      "stopping_envelope", NULL};
+
+static int setup(void **state)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	vessel = vsl_load("samples/abs-vlcc.yaml", &d);
+	sim_ctx x;
+	int rc = !vessel || hyd_build(vessel, &vessel->conditions[0], &model, &d) ||
+		 sim_ctx_init(&x, vessel, &vessel->conditions[0], &model, &d) ||
+		 sim_condition(&x, &result) || dl_fonts_init("fonts", &d);
+	sim_ctx_free(&x);
+	wh_diag_print(&d, stderr);
+	wh_diag_free(&d);
+	const char *u = getenv("WH_GOLDEN_UPDATE");
+	updating = u && *u == '1';
+	mkdir("build", 0777);
+	mkdir("build/golden", 0777);
+	return rc ? -1 : 0;
+}
+
+static int teardown(void **state)
+{
+	sim_result_free(&result);
+	hyd_free(&model);
+	vsl_free(vessel);
+	dl_fonts_done();
+	return 0;
+}
+
+static void spit(const char *path, const void *p, size_t n)
+{
+	FILE *f = fopen(path, "wb");
+	assert_non_null(f);
+	assert_int_equal(fwrite(p, 1, n, f), n);
+	assert_int_equal(fclose(f), 0);
+}
+
+static void figure(const char *name)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	dl_doc doc;
+	dl_doc_init(&doc, 1700000000);
+	doc.epoch = 1700000000; /* whatever SOURCE_DATE_EPOCH says */
+	assert_int_equal(doc_plot(&doc, vessel, &result, name, WH_CABLE_M, &d), 0);
+
+	char ref[256], out[256], diff[256];
+	char *dump = dl_dump(&doc);
+	snprintf(ref, sizeof ref, "tests/golden/%s.dl.txt", name);
+	snprintf(out, sizeof out, "build/golden/%s.dl.txt", name);
+	spit(out, dump, strlen(dump));
+	if (updating)
+		spit(ref, dump, strlen(dump));
+	size_t n = 0;
+	unsigned char *want = imgdiff_read(ref, &n);
+	if (!want || n != strlen(dump) || memcmp(want, dump, n)) {
+		print_error("%s: display list differs from %s (see %s; diff them)\n",
+			    name, ref, out);
+		fail();
+	}
+	free(want);
+	free(dump);
+
+	unsigned char *png;
+	size_t np;
+	assert_int_equal(dl_render_png(&doc, 0, DPI, &png, &np, &d), 0);
+	snprintf(ref, sizeof ref, "tests/golden/%s.png", name);
+	snprintf(out, sizeof out, "build/golden/%s.png", name);
+	snprintf(diff, sizeof diff, "build/golden/%s-diff.png", name);
+	spit(out, png, np);
+	if (updating)
+		spit(ref, png, np);
+	free(png);
+	imgdiff r;
+	assert_int_equal(imgdiff_compare(ref, out, PNG_TOL, diff, &r), 0);
+	if (!r.same_bytes && r.differing > PNG_MAX_FRAC * r.pixels) {
+		print_error("%s: %ld of %ld pixels differ from %s beyond %d; see %s\n",
+			    name, r.differing, r.pixels, ref, PNG_TOL, diff);
+		fail();
+	}
+
+	/* the PDF of the page agrees with the PNG */
+	unsigned char *pdf;
+	size_t npdf;
+	assert_int_equal(dl_render_vector(&doc, DL_PDF, &pdf, &npdf, &d), 0);
+	char pdfpath[256], cmd[700], ras[256];
+	snprintf(pdfpath, sizeof pdfpath, "build/golden/%s.pdf", name);
+	snprintf(ras, sizeof ras, "build/golden/%s-pdf", name);
+	spit(pdfpath, pdf, npdf);
+	free(pdf);
+	snprintf(cmd, sizeof cmd, "pdftoppm -r %d -png -singlefile %s %s", DPI,
+		 pdfpath, ras);
+	assert_int_equal(system(cmd), 0);
+	char raspng[300], rasdiff[300];
+	snprintf(raspng, sizeof raspng, "%s.png", ras);
+	snprintf(rasdiff, sizeof rasdiff, "%s-diff.png", ras);
+	assert_int_equal(
+		imgdiff_compare_blocks(out, raspng, PDF_BLOCK, PDF_TOL, rasdiff, &r), 0);
+	if (r.size_mismatch || r.differing > PDF_MAX_FRAC * r.pixels) {
+		print_error("%s: the PDF rasterised differs from the PNG in %ld of %ld "
+			    "pixels (max delta %d); see %s\n",
+			    name, r.differing, r.pixels, r.max_channel_delta, rasdiff);
+		fail();
+	}
+	dl_doc_free(&doc);
+	wh_diag_free(&d);
+}
+
+static void test_figures(void **state)
+{
+	for (int i = 0; figures[i]; i++)
+		figure(figures[i]);
+}
+
+/* Same list, same bytes: the PNG and the PDF do not depend on the run. */
+static void test_deterministic(void **state)
+{
+	unsigned char *a[2], *p[2];
+	size_t na[2], np[2];
+	for (int k = 0; k < 2; k++) {
+		wh_diag d;
+		wh_diag_init(&d);
+		dl_doc doc;
+		dl_doc_init(&doc, 1700000000);
+		doc.epoch = 1700000000;
+		assert_int_equal(doc_plot(&doc, vessel, &result, "turning_starboard",
+					  WH_CABLE_M, &d),
+				 0);
+		assert_int_equal(dl_render_png(&doc, 0, DPI, &a[k], &na[k], &d), 0);
+		assert_int_equal(dl_render_vector(&doc, DL_PDF, &p[k], &np[k], &d), 0);
+		dl_doc_free(&doc);
+		wh_diag_free(&d);
+	}
+	assert_true(na[0] == na[1] && memcmp(a[0], a[1], na[0]) == 0);
+	assert_true(np[0] == np[1] && memcmp(p[0], p[1], np[0]) == 0);
+	/* the creation date is the epoch: 2023-11-14T22:13:20Z (cairo 1.16
+	 * writes it without the "D:" prefix) */
+	int found = 0;
+	for (size_t i = 0; i + 14 <= np[0] && !found; i++)
+		found = !memcmp(p[0] + i, "20231114221320", 14);
+	assert_true(found);
+	for (int k = 0; k < 2; k++)
+		free(a[k]), free(p[k]);
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_figures),
+		cmocka_unit_test(test_deterministic),
+	};
+	return cmocka_run_group_tests_name("golden", tests, setup, teardown);
+}

@@ -1,0 +1,248 @@
+/*
+ * test_render.c - tick choice, scaling, clipping, paper sizes, the text
+ * dump, text layout with the bundled fonts.
+ */
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "render/render.h"
+
+static int setup(void **state)
+{
+	/* the output must not depend on the system's fontconfig */
+	setenv("FONTCONFIG_FILE", "/nonexistent/fonts.conf", 1);
+	wh_diag d;
+	wh_diag_init(&d);
+	int rc = dl_fonts_init("fonts", &d);
+	wh_diag_print(&d, stderr);
+	wh_diag_free(&d);
+	return rc;
+}
+
+static int teardown(void **state)
+{
+	dl_fonts_done();
+	return 0;
+}
+
+static void test_nice_step(void **state)
+{
+	assert_true(dl_nice_step(10, 5) == 2);
+	assert_true(dl_nice_step(10, 10) == 1);
+	assert_true(dl_nice_step(1, 4) == 0.2);
+	assert_true(fabs(dl_nice_step(0.037, 4) - 0.01) < 1e-15);
+	assert_true(dl_nice_step(3600, 6) == 500);
+	assert_true(dl_nice_step(17.3, 4) == 5);
+	assert_true(dl_nice_step(700, 3) == 200);
+	/* always 1, 2 or 5 times a power of ten */
+	for (double span = 0.013; span < 1e6; span *= 1.37) {
+		double s = dl_nice_step(span, 5), m = s / pow(10, floor(log10(s) + 1e-9));
+		assert_true(fabs(m - 1) < 1e-9 || fabs(m - 2) < 1e-9 ||
+			    fabs(m - 5) < 1e-9 || fabs(m - 10) < 1e-9);
+		assert_true(span / s >= 1.5 && span / s <= 15);
+	}
+	assert_true(dl_nice_step(0, 5) == 1); /* degenerate spans */
+}
+
+static void test_ticks(void **state)
+{
+	double a, b;
+	assert_int_equal(dl_ticks(-0.3, 4.1, 1, &a, &b), 5);
+	assert_true(a == 0 && b == 4);
+	assert_int_equal(dl_ticks(0, 10, 2.5, &a, &b), 5);
+	assert_true(a == 0 && b == 10);
+	assert_int_equal(dl_ticks(0.1, 0.9, 1, &a, &b), 0);
+	/* edges on a tick count (within rounding) */
+	assert_int_equal(dl_ticks(-6, 12, 2, &a, &b), 10);
+	assert_true(a == -6 && b == 12);
+}
+
+static void test_paper(void **state)
+{
+	double w, h;
+	assert_int_equal(dl_paper("A4", 0, &w, &h), 0);
+	assert_true(fabs(w - 595.276) < 0.01 && fabs(h - 841.89) < 0.01);
+	assert_int_equal(dl_paper("a2", 1, &w, &h), 0);
+	assert_true(fabs(w - 594 * 72 / 25.4) < 1e-9 && w > h);
+	assert_int_equal(dl_paper("Letter", 0, &w, &h), 0);
+	assert_true(fabs(w - 612) < 0.01 && fabs(h - 792) < 0.01);
+	assert_int_equal(dl_paper("Tabloid", 0, &w, &h), 0);
+	assert_true(fabs(w - 792) < 0.01 && fabs(h - 1224) < 0.01);
+	assert_int_equal(dl_paper("300x200mm", 0, &w, &h), 0);
+	assert_true(fabs(w - 300 * 72 / 25.4) < 1e-9);
+	assert_int_equal(dl_paper("B7", 0, &w, &h), -1);
+	assert_int_equal(dl_paper("0x10mm", 0, &w, &h), -1);
+}
+
+/* Equal aspect: one data unit is the same length on both axes, the data
+ * fits, the origin (the execute point) is shown, ticks are round. */
+static void test_axes_equal_aspect(void **state)
+{
+	double x[3] = {0, 900, 1800}, y[3] = {0, 300, -100};
+	dl_series s = {NULL, x, y, 3, DL_SOLID, 0, 0};
+	dl_chart c = {.x = 0, .y = 0, .w = 500, .h = 300, .trajectory = 1,
+		      .unit_m = 185.2, .ship_length_m = 300};
+	c.font.size_pt = 8;
+	dl_axes a;
+	dl_axes_fit(&c, &s, 1, 1, &a);
+	double kx = (a.px1 - a.px0) / (a.x1 - a.x0);
+	double ky = (a.py1 - a.py0) / (a.y1 - a.y0);
+	assert_true(fabs(kx - ky) < 1e-9 * kx);
+	/* horizontal is east (series y), vertical north (series x) */
+	assert_true(a.x0 <= -100 / 185.2 && a.x1 >= 300 / 185.2);
+	assert_true(a.y0 <= 0 && a.y1 >= 1800 / 185.2);
+	assert_true(a.xstep == a.ystep);
+	double m = a.xstep / pow(10, floor(log10(a.xstep) + 1e-9));
+	assert_true(fabs(m - 1) < 1e-9 || fabs(m - 2) < 1e-9 || fabs(m - 5) < 1e-9);
+	/* the plot area lies inside the frame */
+	assert_true(a.px0 > c.x && a.px1 < c.x + c.w && a.py0 > c.y &&
+		    a.py1 < c.y + c.h);
+}
+
+/* The series are clipped to the plot area, the frame and labels are not. */
+static void test_chart_clips(void **state)
+{
+	double x[2] = {0, 10}, y[2] = {0, 10};
+	dl_series s = {"line", x, y, 2, DL_DASHED, 0, 0};
+	dl_chart c = {.x = 10, .y = 10, .w = 300, .h = 200, .title = "T",
+		      .x_title = "x, m", .y_title = "y, m", .legend = 1};
+	c.font.size_pt = 8;
+	dl_doc d;
+	dl_doc_init(&d, 0);
+	dl_page *pg = dl_page_add(&d, 320, 220, NULL);
+	assert_int_equal(dl_chart_xy(pg, &c, &s, 1), 0);
+	char *dump = dl_dump(&d);
+	char *save = strstr(dump, "\nsave\nclip");
+	assert_non_null(save);
+	char *dash = strstr(dump, " dash 4.800 3.000"); /* the DL_DASHED series */
+	char *restore = strstr(save, "\nrestore\n");
+	assert_non_null(dash);
+	assert_true(dash > save && dash < restore); /* the series inside */
+	assert_non_null(strstr(restore, "\"x, m\""));  /* titles after */
+	free(dump);
+	dl_doc_free(&d);
+	assert_int_equal(dl_chart_xy(pg, &c, &s, 0), -1);
+}
+
+static void test_dump_format(void **state)
+{
+	setenv("SOURCE_DATE_EPOCH", "1234567890", 1);
+	dl_doc d;
+	dl_doc_init(&d, 99);
+	unsetenv("SOURCE_DATE_EPOCH");
+	assert_true(d.epoch == 1234567890);
+	snprintf(d.title, sizeof d.title, "a \"b\"");
+	dl_page *pg = dl_page_add(&d, 100, 50, "i");
+	dl_style st = {.width_pt = 0.5, .stroke = DL_GREY(0.5)};
+	dl_line(pg, 0, 0, 10.25, -0.00001, &st);
+	dl_dest(pg, "top");
+	dl_outline(pg, 1, "Part 1", "top");
+	char *s = dl_dump(&d);
+	assert_string_equal(s, "doc \"a \\\"b\\\"\" \"\" \"\" epoch 1234567890\n"
+			       "page 1 100.000 50.000 \"i\"\n"
+			       "path stroke 0.500 rgb 0.500 0.500 0.500 M 0.000 "
+			       "0.000 L 10.250 0.000\n"
+			       "dest \"top\"\n"
+			       "outline 1 \"Part 1\" \"top\"\n");
+	free(s);
+	dl_doc_free(&d);
+}
+
+static void test_text_layout(void **state)
+{
+	dl_font f = {.face = DL_REGULAR, .size_pt = 10, .color = DL_BLACK};
+	dl_extent e1, e2;
+	dl_text_measure(0, &f, "Tactical diameter", &e1);
+	dl_text_measure(0, &f, "Tactical diameter", &e2);
+	assert_true(e1.w_pt > 50 && e1.w_pt < 120 && e1.w_pt == e2.w_pt);
+	assert_int_equal(e1.lines, 1);
+	/* bold is wider; condensed narrower */
+	f.face = DL_BOLD;
+	dl_text_measure(0, &f, "Tactical diameter", &e2);
+	assert_true(e2.w_pt > e1.w_pt);
+	f.face = DL_CONDENSED;
+	dl_text_measure(0, &f, "Tactical diameter", &e2);
+	assert_true(e2.w_pt < e1.w_pt);
+	/* wrapping in a box */
+	f.face = DL_REGULAR;
+	dl_text_measure(60, &f, "Tactical diameter and advance", &e2);
+	assert_true(e2.lines >= 2 && e2.w_pt <= 60);
+	/* sub- and superscripts make runs of their own, smaller and shifted */
+	dl_doc d;
+	dl_doc_init(&d, 0);
+	dl_page *pg = dl_page_add(&d, 200, 100, NULL);
+	dl_text(pg, 10, 10, 0, 0, &f, "\u03b1<sub>10</sub> = 11 deg", NULL);
+	assert_true(pg->n_ops >= 3);
+	assert_string_equal(pg->ops[0].text, "\u03b1");
+	assert_string_equal(pg->ops[1].text, "10");
+	assert_true(pg->ops[1].size_pt < pg->ops[0].size_pt);
+	assert_true(pg->ops[1].y > pg->ops[0].y); /* below the baseline */
+	assert_true(pg->ops[1].x > pg->ops[0].x);
+	dl_doc_free(&d);
+}
+
+static void test_ellipsis_long_name(void **state)
+{
+	const char *name = "MV EXTRAORDINARILY LONG SHIP NAME 40 CHR";
+	assert_int_equal((int)strlen(name), 40);
+	dl_font f = {.face = DL_BOLD, .size_pt = 14, .ellipsize = 1};
+	dl_doc d;
+	dl_doc_init(&d, 0);
+	dl_page *pg = dl_page_add(&d, 200, 100, NULL);
+	dl_extent e;
+	dl_text(pg, 0, 0, 150, 0, &f, name, &e);
+	assert_true(e.clipped);
+	assert_true(e.w_pt <= 150 + 1e-6);
+	const char *t = pg->ops[pg->n_ops - 1].text;
+	assert_non_null(strstr(t, "\u2026"));
+	/* a short name is left alone */
+	dl_text(pg, 0, 40, 150, 0, &f, "ABS VLCC", &e);
+	assert_false(e.clipped);
+	assert_string_equal(pg->ops[pg->n_ops - 1].text, "ABS VLCC");
+	dl_doc_free(&d);
+}
+
+static void test_png_is_deterministic(void **state)
+{
+	dl_doc d;
+	dl_doc_init(&d, 0);
+	dl_page *pg = dl_page_add(&d, 144, 72, NULL);
+	dl_font f = {.face = DL_REGULAR, .size_pt = 12};
+	dl_text(pg, 5, 5, 0, 0, &f, "Greek \u0391\u03b2\u03b3, Cyrillic \u0416\u0438", NULL);
+	unsigned char *a, *b;
+	size_t na, nb;
+	wh_diag diag;
+	wh_diag_init(&diag);
+	assert_int_equal(dl_render_png(&d, 0, 150, &a, &na, &diag), 0);
+	assert_int_equal(dl_render_png(&d, 0, 150, &b, &nb, &diag), 0);
+	assert_true(na == nb && memcmp(a, b, na) == 0);
+	assert_true(na > 100 && !memcmp(a, "\x89PNG", 4));
+	free(a);
+	free(b);
+	assert_int_equal(dl_render_png(&d, 3, 150, &a, &na, &diag), -1);
+	wh_diag_free(&diag);
+	dl_doc_free(&d);
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_nice_step),
+		cmocka_unit_test(test_ticks),
+		cmocka_unit_test(test_paper),
+		cmocka_unit_test(test_axes_equal_aspect),
+		cmocka_unit_test(test_chart_clips),
+		cmocka_unit_test(test_dump_format),
+		cmocka_unit_test(test_text_layout),
+		cmocka_unit_test(test_ellipsis_long_name),
+		cmocka_unit_test(test_png_is_deterministic),
+	};
+	return cmocka_run_group_tests_name("render", tests, setup, teardown);
+}
