@@ -152,6 +152,9 @@ status_is "plot a turning circle" 0 "$bin" plot samples/abs-vlcc.yaml --manoeuvr
 check "plot writes the PNG" sh -c "head -c 4 '$tmp/plot/turning_starboard.png' | grep -q PNG"
 check "plot writes the PDF" sh -c "head -c 5 '$tmp/plot/turning_starboard.pdf' | grep -q '%PDF-'"
 check "plot writes the SVG" grep -q '<svg' "$tmp/plot/turning_starboard.svg"
+if command -v pdftotext >/dev/null 2>&1; then
+	check "the PDF's text is selectable" sh -c "pdftotext '$tmp/plot/turning_starboard.pdf' - | grep -q 'Transfer, cables'"
+fi
 if command -v pdffonts >/dev/null 2>&1; then
 	check "the PDF embeds the bundled fonts" sh -c "pdffonts '$tmp/plot/turning_starboard.pdf' | grep -q 'DejaVuSans .*yes'"
 fi

@@ -231,6 +231,49 @@ static void test_png_is_deterministic(void **state)
 	dl_doc_free(&d);
 }
 
+/* A PDF of several pages carries the list's outline, destinations, page
+ * labels and document information. */
+static void test_pdf_outline_labels(void **state)
+{
+	dl_doc d;
+	dl_doc_init(&d, 1700000000);
+	snprintf(d.title, sizeof d.title, "Manoeuvring booklet");
+	snprintf(d.author, sizeof d.author, "A. Naval Architect");
+	dl_font f = {.face = DL_REGULAR, .size_pt = 12};
+	for (int i = 0; i < 3; i++) {
+		char label[8], dest[16], title[32];
+		snprintf(label, sizeof label, "%s", i ? "ii" : "i");
+		snprintf(dest, sizeof dest, "part%d", i + 1);
+		snprintf(title, sizeof title, "Part %d", i + 1);
+		dl_page *pg = dl_page_add(&d, 595, 842, i < 2 ? label : NULL);
+		dl_dest(pg, dest);
+		dl_outline(pg, 1, title, dest);
+		dl_text(pg, 72, 72, 0, 0, &f, title, NULL);
+		if (i == 0)
+			dl_link(pg, 72, 100, 100, 20, "part3");
+	}
+	unsigned char *pdf;
+	size_t n;
+	wh_diag diag;
+	wh_diag_init(&diag);
+	assert_int_equal(dl_render_vector(&d, DL_PDF, &pdf, &n, &diag), 0);
+	const char *want[] = {"/Outlines", "/PageLabels", "(Part 2)",
+			      "Manoeuvring booklet", "A. Naval Architect", "/Dests"};
+	for (size_t k = 0; k < sizeof want / sizeof want[0]; k++) {
+		size_t len = strlen(want[k]);
+		int found = 0;
+		for (size_t i = 0; i + len <= n && !found; i++)
+			found = !memcmp(pdf + i, want[k], len);
+		if (!found) {
+			print_error("the PDF lacks %s\n", want[k]);
+			fail();
+		}
+	}
+	free(pdf);
+	wh_diag_free(&diag);
+	dl_doc_free(&d);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -243,6 +286,7 @@ int main(void)
 		cmocka_unit_test(test_text_layout),
 		cmocka_unit_test(test_ellipsis_long_name),
 		cmocka_unit_test(test_png_is_deterministic),
+		cmocka_unit_test(test_pdf_outline_labels),
 	};
 	return cmocka_run_group_tests_name("render", tests, setup, teardown);
 }
