@@ -166,9 +166,15 @@ static cJSON *spiral_json(const sim_result *r)
 {
 	const sim_curve *c = &r->curve;
 	cJSON *o = cJSON_CreateObject();
-	cJSON_AddBoolToObject(o, "stable", c->stable);
-	cli_json_num(o, "loop_width_deg", wh_rad2deg(c->loop_width_rad), 3);
-	cli_json_num(o, "loop_height_rad_s", c->loop_height_rad_s, 7);
+	if (c->n) {
+		cJSON_AddBoolToObject(o, "stable", c->stable);
+		cli_json_num(o, "loop_width_deg", wh_rad2deg(c->loop_width_rad), 3);
+		cli_json_num(o, "loop_height_rad_s", c->loop_height_rad_s, 7);
+	} else { /* the curve did not converge (warned) */
+		cJSON_AddNullToObject(o, "stable");
+		cJSON_AddNullToObject(o, "loop_width_deg");
+		cJSON_AddNullToObject(o, "loop_height_rad_s");
+	}
 	cJSON_AddStringToObject(o, "definition",
 				"steady-turn curve by KINSOL: width between the "
 				"folds of r(rudder); height between the stable "

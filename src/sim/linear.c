@@ -20,7 +20,9 @@
 /* d(force eq)/d(var) at straight motion; var 0: v, 1: r, 2: delta */
 static double deriv(const hyd_model *m, double U, int eq, int var)
 {
-	double h[3] = {1e-4 * U, 1e-4 * U / m->L_m, 1e-5};
+	/* small steps: a |v| term's v|v| has a zero derivative at 0 that a
+	 * central difference sees as the step itself (its error ~ Y'v|v| h') */
+	double h[3] = {1e-6 * U, 1e-6 * U / m->L_m, 1e-6};
 	double f_p[3], f_m[3];
 	hyd_state sp = {U, var == 0 ? h[0] : 0, var == 1 ? h[1] : 0};
 	hyd_state sm = {U, var == 0 ? -h[0] : 0, var == 1 ? -h[1] : 0};

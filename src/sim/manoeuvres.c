@@ -511,11 +511,13 @@ int sim_condition(const sim_ctx *x, sim_result *r)
 		run->kind = SIM_ENVELOPE;
 	}
 	if (!rc && sim_steady_curve(x, uc, &r->curve) < 0) {
-		wh_diag_error(x->d, NULL, 0, 0,
-			      "condition \"%s\": the steady-turn curve did not "
-			      "converge",
-			      x->c->name);
-		rc = -1;
+		/* the other figures stand without it */
+		wh_diag_warn(x->d, NULL, 0, 0,
+			     "condition \"%s\": the steady-turn curve did not "
+			     "converge; no loop width from it",
+			     x->c->name);
+		free(r->curve.p);
+		memset(&r->curve, 0, sizeof r->curve);
 	}
 	return rc ? -1 : 0;
 }

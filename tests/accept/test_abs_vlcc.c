@@ -52,7 +52,7 @@ static void near_frac(const char *what, double got, double want, double frac)
 {
 	double tol = fabs(want) * frac;
 	if (!(fabs(got - want) <= tol)) {
-		print_error("%s: got %.4f, Guide %.4f (tolerance %.4f)\n", what, got,
+		print_error("%s: got %.6g, Guide %.6g (tolerance %.3g)\n", what, got,
 			    want, tol);
 		fail();
 	}
@@ -61,7 +61,7 @@ static void near_frac(const char *what, double got, double want, double frac)
 static void near_abs(const char *what, double got, double want, double tol)
 {
 	if (!(fabs(got - want) <= tol)) {
-		print_error("%s: got %.4f, Guide %.4f (tolerance %.4f)\n", what, got,
+		print_error("%s: got %.6g, Guide %.6g (tolerance %.3g)\n", what, got,
 			    want, tol);
 		fail();
 	}
@@ -220,6 +220,31 @@ static void test_steady_curve_loop(void **state)
 	free(c.p);
 }
 
+/* (A3.46) written out with Table 4's linear derivatives (NOTES.md 2):
+ * the numerical linearisation of the model must give the same a, b, c. */
+static void test_linear_stability_a3_46(void **state)
+{
+	sim_linear k;
+	assert_int_equal(sim_linearise(&ctx, vessel->conditions[0].test_speed_mps, &k),
+			 0);
+	double L3 = pow(349.8, 3), m = 355600e3 / (0.5 * 1025 * L3);
+	double iz = m * 0.25 * 0.25, xg = 0;
+	double yvd = -0.0146, yrd = -0.00025, nvd = -0.00005, nrd = -0.000964;
+	double yv = -0.011, yr = 0.00394, nv = -0.00798, nr = -0.00294;
+	double a = (m - yvd) * (iz - nrd) - (yrd - m * xg) * (nvd - m * xg);
+	double b = -(m - yvd) * (nr - m * xg) - (nvd - m * xg) * (yr - m) -
+		   (yrd - m * xg) * nv - (iz - nrd) * yv;
+	double c = yv * (nr - m * xg) - (yr - m) * nv;
+	near_frac("a (A3.46)", k.a, a, 1e-4);
+	near_frac("b (A3.46)", k.b, b, 1e-4);
+	near_frac("c (A3.46)", k.c, c, 1e-4); /* central differences of |v| terms */
+	/* (A3.47) and (A3.51): one positive root, unstable */
+	double l1 = (-b + sqrt(b * b - 4 * a * c)) / (2 * a);
+	near_frac("lambda1 (A3.47)", k.lambda_re[0], l1, 1e-4);
+	assert_false(k.stable);
+	assert_true(isnan(k.radius_L));
+}
+
 /* Table 11 is the evaluation of Tables 5-10: the starboard side. */
 static void test_table11_from_simulation(void **state)
 {
@@ -267,6 +292,7 @@ int main(void)
 		cmocka_unit_test(test_spiral_table9_port),
 		cmocka_unit_test(test_stopping_table10),
 		cmocka_unit_test(test_steady_curve_loop),
+		cmocka_unit_test(test_linear_stability_a3_46),
 		cmocka_unit_test(test_table11_from_simulation),
 	};
 	return cmocka_run_group_tests_name("abs_vlcc_appendix1", tests, setup,
