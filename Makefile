@@ -67,7 +67,8 @@ test: deps
 # Rewrite tests/golden/ from the current code (look at the PNGs first).
 golden-update: deps
 	@$(MAKE) --no-print-directory $(BUILD)/tests/accept/test_golden
-	WH_GOLDEN_UPDATE=1 $(BUILD)/tests/accept/test_golden
+	WH_GOLDEN_UPDATE=1 WHEELHOUSE_FONT_CACHE=$(CURDIR)/build/fontcache \
+		$(BUILD)/tests/accept/test_golden
 
 bench: deps
 	@$(MAKE) --no-print-directory all

@@ -62,6 +62,8 @@ static inline int imgdiff_compare_blocks(const char *ref, const char *out,
 					 const char *diff_path, imgdiff *r)
 {
 	memset(r, 0, sizeof *r);
+	if (diff_path)
+		remove(diff_path); /* no stale diff from an earlier run */
 	size_t na = 0, nb = 0;
 	unsigned char *a = imgdiff_read(ref, &na), *b = imgdiff_read(out, &nb);
 	r->same_bytes = a && b && na == nb && memcmp(a, b, na) == 0;

@@ -7,6 +7,9 @@ set -u
 # leaks inside third-party libraries are theirs, not ours (see the file)
 LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0"
 export LSAN_OPTIONS
+# the font cache stays in the build tree
+WHEELHOUSE_FONT_CACHE="$(pwd)/build/fontcache"
+export WHEELHOUSE_FONT_CACHE
 passed=0
 failed=0
 log=$(mktemp)

@@ -382,5 +382,21 @@ void crit_evaluate(const crit_ship *s, const crit_figures *f, crit_result *r)
 	r->overall = crit_overall(r->rtd, r->rta, r->rti, r->rts);
 	r->notation = crit_notation(r->rtd, r->rta, r->rti, r->rts, r->overall,
 				    nonrated_ok);
-	r->waiver_open = strcmp(r->notation, "none") && r->overall >= 3.0;
+	/* Section 1/5: the tested vessel's attained overall rating from
+	 * full-scale tests; a prediction can only say what trials would need */
+	int qualifies = strcmp(r->notation, "none") && r->overall >= 3.0;
+	r->waiver_open = qualifies && s->from_trials;
+	r->waiver = !qualifies ? "closed"
+		    : s->from_trials ? "open"
+				     : "open if full-scale trials confirm it";
+	r->residual_rad_s[0] = f->residual_rad_s[0];
+	r->residual_rad_s[1] = f->residual_rad_s[1];
+	/* a figure that was not measured is said so, not "failed" */
+	for (int i = 0; i < r->n_rows; i++) {
+		crit_row *x = &r->rows[i];
+		if (x->kind == CRIT_INFO || isfinite(x->value))
+			continue;
+		x->passed = x->kind == CRIT_PASSFAIL ? -1 : x->passed;
+		snprintf(x->note, sizeof x->note, "not measured");
+	}
 }

@@ -7,7 +7,9 @@
  * Band edges follow the Guide's "<" and "<=" exactly; where the Guide's
  * formulas have gaps or misprints, NOTES.md 5 says how they are resolved and
  * the function that applies it names the note.  A criterion that fails
- * rates 0.
+ * rates 0; one that was not measured rates 0 too, with a note saying so.
+ * Section 2 Table 1 prints "TD < 5L" and "Ad < 4.5L"; the formulas
+ * (2.1) and (2.2) use "<=", and those are followed.
  */
 #ifndef CRIT_ASSESS_H
 #define CRIT_ASSESS_H
@@ -23,6 +25,7 @@ typedef struct crit_ship {
 	double cb;
 	double test_speed_mps;   /* V */
 	int low_powered_large;   /* Section 2/4.2: TR < 20 L allowed */
+	int from_trials;         /* figures measured in full-scale trials */
 } crit_ship;
 
 /* Measured figures; [CRIT_STBD] and [CRIT_PORT]; NAN where not measured. */
@@ -68,6 +71,8 @@ typedef struct crit_result {
 	const char *notation;      /* "MAN-A", "MAN" or "none" */
 	int mandatory_failed;      /* a mandatory criterion failed */
 	int waiver_open;           /* Section 1/5: MAN with overall >= 3.0 */
+	const char *waiver;        /* "open", "open if trials confirm", "closed" */
+	double residual_rad_s[2];  /* pull-out, starboard and port */
 	double l_over_v_s, froude;
 	double f101_deg, f102_deg, fu_deg;
 } crit_result;

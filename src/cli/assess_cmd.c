@@ -15,6 +15,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 void cli_crit_ship(const vsl_vessel *v, const vsl_condition *c, crit_ship *s)
 {
@@ -23,6 +24,7 @@ void cli_crit_ship(const vsl_vessel *v, const vsl_condition *c, crit_ship *s)
 	s->cb = v->cb;
 	s->test_speed_mps = c->test_speed_mps;
 	s->low_powered_large = v->low_powered_large;
+	s->from_trials = c->trial;
 }
 
 static double get(const cJSON *o, const char *a, const char *b)
@@ -84,6 +86,10 @@ cJSON *cli_assessment_json(const crit_result *r)
 	cJSON_AddStringToObject(o, "notation", r->notation);
 	cJSON_AddBoolToObject(o, "mandatory_failed", r->mandatory_failed);
 	cJSON_AddBoolToObject(o, "sister_vessel_waiver_open", r->waiver_open);
+	cJSON_AddStringToObject(o, "sister_vessel_waiver", r->waiver);
+	cJSON *res = cJSON_AddObjectToObject(o, "residual_yaw_rate_rad_s");
+	cli_json_num(res, "starboard", r->residual_rad_s[0], 7);
+	cli_json_num(res, "port", r->residual_rad_s[1], 7);
 	cli_json_num(o, "l_over_v_s", r->l_over_v_s, 3);
 	cli_json_num(o, "froude_number", r->froude, 5);
 	cli_json_num(o, "f101_deg", r->f101_deg, 3);
@@ -119,11 +125,13 @@ cJSON *cli_assessment_json(const crit_result *r)
 
 static void result_text(const crit_row *w, char *out, size_t n)
 {
-	if (w->kind == CRIT_RATED)
+	if (w->kind == CRIT_RATED && isfinite(w->value))
 		snprintf(out, n, "rating %d", w->rating);
 	else if (w->kind == CRIT_PASSFAIL)
 		snprintf(out, n, "%s", w->passed < 0 ? "not measured"
 				       : w->passed ? "passed" : "FAILED");
+	else if (w->kind == CRIT_RATED && !isfinite(w->value))
+		snprintf(out, n, "rating 0 (not measured)");
 	else if (!strcmp(w->id, "overshoot_rating"))
 		snprintf(out, n, "Rta = %g", w->value);
 	else
@@ -161,10 +169,12 @@ void cli_assessment_text(FILE *f, const char *title, const crit_ship *s,
 	fprintf(f, "\nratings: Rtd %d  Rta10 %d  Rta20 %d  Rta %g  Rti %d  Rts %d  "
 		   "overall %g (1.1)\n",
 		r->rtd, r->rta10, r->rta20, r->rta, r->rti, r->rts, r->overall);
-	fprintf(f, "notation: %s%s\n", r->notation,
-		r->waiver_open ? "  (sister-vessel waiver open: overall >= 3.0, "
-				 "Section 1/5)"
-			       : "");
+	fprintf(f, "notation: %s\n", r->notation);
+	if (strcmp(r->waiver, "closed"))
+		fprintf(f, "sister-vessel waiver (Section 1/5): %s (overall >= 3.0); "
+			   "sister vessels of identical hull, draft, speed, steering, "
+			   "propulsion and engine still need an initial turning test\n",
+			r->waiver);
 	if (r->mandatory_failed)
 		fprintf(f, "a mandatory criterion failed\n");
 }
@@ -276,6 +286,30 @@ static const cJSON *find_condition(const cJSON *root, const char *name)
 	return NULL;
 }
 
+/* The first manoeuvre figure the criteria need that the object lacks. */
+static const char *missing_figure(const cJSON *m)
+{
+	static const char *const need[][2] = {
+		{"turning_starboard", "tactical_diameter_m"},
+		{"turning_port", "tactical_diameter_m"},
+		{"zigzag_10_starboard", "first_overshoot_deg"},
+		{"zigzag_10_port", "first_overshoot_deg"},
+		{"zigzag_20_starboard", "first_overshoot_deg"},
+		{"zigzag_20_port", "first_overshoot_deg"},
+		{"crash_stop", "head_reach_m"}};
+	static char what[96];
+	for (size_t i = 0; i < sizeof need / sizeof need[0]; i++) {
+		const cJSON *o = cJSON_GetObjectItemCaseSensitive(m, need[i][0]);
+		const cJSON *x = cJSON_GetObjectItemCaseSensitive(o, need[i][1]);
+		if (!x || !(cJSON_IsNumber(x) || cJSON_IsNull(x))) {
+			snprintf(what, sizeof what, "manoeuvres.%s.%s", need[i][0],
+				 need[i][1]);
+			return what;
+		}
+	}
+	return NULL;
+}
+
 static int assess_vessel(const assess_args *a)
 {
 	vsl_vessel *v;
@@ -296,12 +330,20 @@ static int assess_vessel(const assess_args *a)
 			rc = WH_EXIT_DATA;
 			break;
 		}
+		const cJSON *man = cJSON_GetObjectItemCaseSensitive(jc, "manoeuvres");
+		const char *lack = missing_figure(man);
+		if (a->results && lack) {
+			wh_error("%s: condition \"%s\" has no %s: not a results file "
+				 "of 'wheelhouse simulate'",
+				 a->results, c->name, lack);
+			rc = WH_EXIT_DATA;
+			break;
+		}
 		crit_ship ship;
 		crit_figures fig;
 		crit_result res;
 		cli_crit_ship(v, c, &ship);
-		cli_figures_from_json(cJSON_GetObjectItemCaseSensitive(jc, "manoeuvres"),
-				      a->sides, &fig);
+		cli_figures_from_json(man, a->sides, &fig);
 		crit_evaluate(&ship, &fig, &res);
 		if (a->json) {
 			cJSON *o = cJSON_CreateObject();
@@ -343,6 +385,7 @@ static void form_ship(const trl_form *f, crit_ship *s, crit_figures *g)
 	s->cb = f->cb;
 	s->test_speed_mps = f->approach_speed_mps;
 	s->low_powered_large = f->low_powered_large;
+	s->from_trials = 1; /* an Appendix 5 form reports sea trials */
 	for (int k = 0; k < 2; k++) {
 		g->td_m[k] = f->td_L[k] * L;
 		g->ad_m[k] = f->ad_L[k] * L;
@@ -360,6 +403,11 @@ static void form_ship(const trl_form *f, crit_ship *s, crit_figures *g)
 
 static int assess_form(const assess_args *a)
 {
+	struct stat st;
+	if (stat(a->form, &st) != 0) {
+		wh_error("cannot read '%s': %s", a->form, strerror(errno));
+		return WH_EXIT_NOINPUT;
+	}
 	wh_diag d;
 	wh_diag_init(&d);
 	trl_form *f = trl_form_load(a->form, &d);
@@ -477,8 +525,9 @@ static cJSON *check_json(const vsl_condition *c, const crit_a4_result *p,
 		cJSON_AddItemToArray(ev, e);
 	}
 	cJSON_AddBoolToObject(l, "stable", k->stable);
+	cli_json_num(l, "rudder_deg", wh_rad2deg(k->rudder_rad), 3);
 	cli_json_num(l, "turning_radius_L", k->radius_L, 3);
-	cli_json_num(l, "drift_angle_deg", k->drift_deg, 3);
+	cli_json_num(l, "drift_angle_deg", k->drift_deg, 4);
 	return o;
 }
 
@@ -513,9 +562,10 @@ static void check_text(const vsl_vessel *v, const vsl_condition *c,
 	       k->stable ? "straight-line stable" : "straight-line unstable",
 	       k->c > 0 ? ">" : "<=");
 	if (k->stable)
-		printf("  linear steady turn at %.0f deg: radius %.2f L, drift angle "
-		       "%.2f deg   (A3/2.9)\n",
-		       wh_rad2deg(k->rudder_rad), k->radius_L, k->drift_deg);
+		printf("  linear steady turn, 1 deg of rudder: radius %.1f L (as 1/delta), "
+		       "drift angle %.3f deg (as delta)   (A3/2.9, small angles "
+		       "only)\n",
+		       k->radius_L, k->drift_deg);
 }
 
 int cli_cmd_check(int argc, char **argv)

@@ -58,6 +58,12 @@ int cli_cmd_check(int argc, char **argv);
 int cli_cmd_plot(int argc, char **argv);
 
 struct dl_doc;
+struct doc_source;
+/* What the documents draw of a simulated condition (free with
+ * cli_doc_source_free; it points into r). */
+void cli_doc_source(const vsl_vessel *v, const sim_result *r,
+		    struct doc_source *src);
+void cli_doc_source_free(struct doc_source *src);
 /* Render a document's first page as every format in `formats` (DL_PNG |
  * DL_PDF | DL_SVG) into DIR/BASE.ext through the output set. */
 int cli_render_outputs(const struct dl_doc *doc, const char *dir,

@@ -278,13 +278,15 @@ static void bench_render(const vsl_vessel *v, const sim_result *r)
 		return;
 	}
 	enum { N = 5 };
+	doc_source src;
+	cli_doc_source(v, r, &src);
 	double t_list = 0, t_png = 0, t_pdf = 0;
 	size_t png_n = 0, pdf_n = 0;
 	for (int i = 0; i < N; i++) {
 		dl_doc doc;
 		dl_doc_init(&doc, 0);
 		double t0 = wall_s();
-		doc_plot(&doc, v, r, "turning_starboard", WH_CABLE_M, &d);
+		doc_plot(&doc, &src, "turning_starboard", WH_CABLE_M, &d);
 		double t1 = wall_s();
 		unsigned char *b;
 		if (dl_render_png(&doc, 0, 150, &b, &png_n, &d) == 0)
@@ -302,6 +304,7 @@ static void bench_render(const vsl_vessel *v, const sim_result *r)
 	       1e3 * t_png / N, png_n);
 	printf("  %-32s %10.2f ms %8zu bytes   (target < 50 ms)\n", "PDF",
 	       1e3 * t_pdf / N, pdf_n);
+	cli_doc_source_free(&src);
 	wh_diag_free(&d);
 	dl_fonts_done();
 }

@@ -98,6 +98,46 @@ static int parse_plot(int argc, char **argv, plot_args *a)
 	return 0;
 }
 
+static doc_kind kind_of(sim_kind k)
+{
+	switch (k) {
+	case SIM_TURNING: return DOC_TURNING;
+	case SIM_ZIGZAG: return DOC_ZIGZAG;
+	case SIM_PULLOUT: return DOC_PULLOUT;
+	case SIM_SPIRAL: return DOC_SPIRAL_RUN;
+	case SIM_CRASH_STOP: return DOC_CRASH_STOP;
+	case SIM_STOPPING: return DOC_STOPPING;
+	case SIM_ENVELOPE: return DOC_ENVELOPE;
+	default: return DOC_WILLIAMSON;
+	}
+}
+
+void cli_doc_source(const vsl_vessel *v, const sim_result *r, doc_source *src)
+{
+	doc_run *runs = wh_xcalloc((size_t)(r->n_runs ? r->n_runs : 1), sizeof *runs);
+	for (int i = 0; i < r->n_runs; i++)
+		runs[i] = (doc_run){r->runs[i].name, kind_of(r->runs[i].kind),
+				    &r->runs[i].traj};
+	doc_curve_point *curve =
+		wh_xcalloc((size_t)(r->curve.n ? r->curve.n : 1), sizeof *curve);
+	for (int i = 0; i < r->curve.n; i++)
+		curve[i] = (doc_curve_point){r->curve.p[i].helm_rad,
+					     r->curve.p[i].r_rad_s,
+					     r->curve.p[i].stable};
+	*src = (doc_source){.v = v, .c = r->cond, .runs = runs,
+			    .n_runs = r->n_runs, .curve = curve,
+			    .n_curve = r->curve.n,
+			    .provenance = "Simulated with the ABS Guide's model "
+					  "(Appendix 1), wheelhouse " WH_VERSION "."};
+}
+
+void cli_doc_source_free(doc_source *src)
+{
+	free((void *)src->runs);
+	free((void *)src->curve);
+	memset(src, 0, sizeof *src);
+}
+
 /* Render doc's first page in every format asked for into the output set. */
 int cli_render_outputs(const dl_doc *doc, const char *dir, const char *base,
 		       int formats, double dpi, wh_out *o, wh_diag *d)
@@ -157,14 +197,18 @@ int cli_cmd_plot(int argc, char **argv)
 	rc = WH_EXIT_SOFTWARE;
 	if (hyd_build(v, c, &m, &d) == 0) {
 		if (sim_ctx_init(&x, v, c, &m, &d) == 0) {
-			if (sim_condition(&x, &r) == 0 && dl_fonts_init(NULL, &d) == 0 &&
-			    doc_plot(&doc, v, &r, a.manoeuvre, a.unit_m, &d) == 0) {
+			doc_source src = {0};
+			if (sim_condition(&x, &r) == 0)
+				cli_doc_source(v, &r, &src);
+			if (src.v && dl_fonts_init(NULL, &d) == 0 &&
+			    doc_plot(&doc, &src, a.manoeuvre, a.unit_m, &d) == 0) {
 				rc = cli_render_outputs(&doc, a.dir, a.manoeuvre, a.formats,
 							a.dpi, &o, &d) == 0 &&
 						     wh_out_commit(&o, &d) == 0
 					     ? WH_EXIT_OK
 					     : WH_EXIT_CANTCREAT;
 			}
+			cli_doc_source_free(&src);
 			sim_ctx_free(&x);
 		}
 		hyd_free(&m);

@@ -31,17 +31,17 @@ typedef struct fig {
 	char title[160], caption[200];
 } fig;
 
-static void fig_begin(fig *f, dl_doc *doc, const vsl_vessel *v,
-		      const sim_result *r, const char *what)
+static void fig_begin(fig *f, dl_doc *doc, const doc_source *src,
+		      const char *what)
 {
+	const vsl_vessel *v = src->v;
 	memset(f, 0, sizeof *f);
 	f->pg = dl_page_add(doc, PAGE_MM_W * MM, PAGE_MM_H * MM, NULL);
-	char *name = dl_escape(v->name), *cond = dl_escape(r->cond->name);
+	char *name = dl_escape(v->name), *cond = dl_escape(src->c->name);
 	snprintf(f->title, sizeof f->title, "%s \u2014 %s", name, what);
-	snprintf(f->caption, sizeof f->caption,
-		 "Condition: %s, %.1f kn approach. Simulated with the ABS Guide's "
-		 "model (Appendix 1), wheelhouse %s.",
-		 cond, wh_mps2kn(r->cond->test_speed_mps), WH_VERSION);
+	snprintf(f->caption, sizeof f->caption, "Condition: %s, %.1f kn approach. %s",
+		 cond, wh_mps2kn(src->c->test_speed_mps),
+		 src->provenance ? src->provenance : "");
 	free(name);
 	free(cond);
 	f->c = (dl_chart){.x = 10 * MM, .y = 8 * MM, .w = (PAGE_MM_W - 20) * MM,
@@ -50,6 +50,9 @@ static void fig_begin(fig *f, dl_doc *doc, const vsl_vessel *v,
 	f->c.font = (dl_font){.face = DL_REGULAR, .size_pt = 8, .color = DL_BLACK};
 	f->c.ship_length_m = isfinite(v->loa_m) ? v->loa_m : v->lpp_m;
 	f->c.ship_beam_m = v->breadth_m;
+	/* the hull's middle lies x_cg aft of the centre of gravity */
+	f->c.ship_mid_from_cg_m = 0.5 * (vsl_end_from_cg_m(v, src->c, 1) +
+					 vsl_end_from_cg_m(v, src->c, -1));
 }
 
 /* Three tracks of one run: centre of gravity, bow, stern. */
@@ -93,22 +96,22 @@ static void mmss(char *out, size_t n, double t_s)
 	snprintf(out, n, "%d min %02d s", s / 60, s % 60);
 }
 
-static int turning(fig *f, const vsl_vessel *v, const sim_run *run,
+static int turning(fig *f, const vsl_vessel *v, const doc_run *run,
 		   const vsl_condition *c, double unit_m)
 {
 	tracks k;
-	tracks_of(&k, v, c, &run->traj);
+	tracks_of(&k, v, c, run->traj);
 	meas_turning m;
-	int ok = meas_turning_circle(&run->traj, &m) == 0;
+	int ok = meas_turning_circle(run->traj, &m) == 0;
 	dl_series s[3] = {
 		{"Centre of gravity", k.a[0], k.c[0], k.n, DL_SOLID, 0, 0},
 		{"Bow", k.a[1], k.c[1], k.n, DL_DASHED, 0, 0},
 		{"Stern", k.a[2], k.c[2], k.n, DL_DOTTED, 0, 0}};
 	/* the first full turn only: later turns lie on top of it */
-	double t0 = run->traj.execute_s[0];
+	double t0 = run->traj->execute_s[0];
 	double t360 = ok ? t0 + m.time_to_heading_s[3] : INFINITY;
 	int n = 0;
-	while (n < k.n && run->traj.s[n].t_s <= t360 + 1e-9)
+	while (n < k.n && run->traj->s[n].t_s <= t360 + 1e-9)
 		n++;
 	for (int i = 0; i < 3; i++)
 		s[i].n = n;
@@ -119,9 +122,9 @@ static int turning(fig *f, const vsl_vessel *v, const sim_run *run,
 		double tq = t0 + m.time_to_heading_s[q];
 		if (!isfinite(tq))
 			continue;
-		meas_sample p = meas_at(&run->traj, tq);
+		meas_sample p = meas_at(run->traj, tq);
 		double along, across;
-		meas_sample e = meas_at(&run->traj, t0);
+		meas_sample e = meas_at(run->traj, t0);
 		double dx = p.x_m - e.x_m, dy = p.y_m - e.y_m;
 		along = dx * cos(e.psi_rad) + dy * sin(e.psi_rad);
 		across = -dx * sin(e.psi_rad) + dy * cos(e.psi_rad);
@@ -140,11 +143,11 @@ static int turning(fig *f, const vsl_vessel *v, const sim_run *run,
 	return rc;
 }
 
-static int path_only(fig *f, const vsl_vessel *v, const sim_run *run,
+static int path_only(fig *f, const vsl_vessel *v, const doc_run *run,
 		     const vsl_condition *c, double unit_m)
 {
 	tracks k;
-	tracks_of(&k, v, c, &run->traj);
+	tracks_of(&k, v, c, run->traj);
 	dl_series s[3] = {
 		{"Centre of gravity", k.a[0], k.c[0], k.n, DL_SOLID, 0, 0},
 		{"Bow", k.a[1], k.c[1], k.n, DL_DASHED, 0, 0},
@@ -157,9 +160,9 @@ static int path_only(fig *f, const vsl_vessel *v, const sim_run *run,
 
 /* Time histories from the execute: heading and rudder (zig-zag), or yaw
  * rate and rudder (pull-out). */
-static int history(fig *f, const sim_run *run, int yaw_rate)
+static int history(fig *f, const doc_run *run, int yaw_rate)
 {
-	const meas_traj *t = &run->traj;
+	const meas_traj *t = run->traj;
 	double *ts = wh_xcalloc((size_t)t->n, sizeof *ts);
 	double *a = wh_xcalloc((size_t)t->n, sizeof *a);
 	double *h = wh_xcalloc((size_t)t->n, sizeof *h);
@@ -190,29 +193,38 @@ static int history(fig *f, const sim_run *run, int yaw_rate)
 	return rc;
 }
 
-static int spiral(fig *f, const sim_result *r)
+static const doc_run *find_run(const doc_source *src, const char *name)
 {
-	const sim_curve *c = &r->curve;
-	int n = c->n;
-	double *hs = wh_xcalloc((size_t)n, sizeof *hs), *rs = wh_xcalloc((size_t)n, sizeof *rs);
-	double *hu = wh_xcalloc((size_t)n, sizeof *hu), *ru = wh_xcalloc((size_t)n, sizeof *ru);
+	for (int i = 0; i < src->n_runs; i++)
+		if (!strcmp(src->runs[i].name, name) && src->runs[i].traj->n >= 2)
+			return &src->runs[i];
+	return NULL;
+}
+
+static int spiral(fig *f, const doc_source *src)
+{
+	int n = src->n_curve;
+	size_t nn = (size_t)(n ? n : 1);
+	double *hs = wh_xcalloc(nn, sizeof *hs), *rs = wh_xcalloc(nn, sizeof *rs);
+	double *hu = wh_xcalloc(nn, sizeof *hu), *ru = wh_xcalloc(nn, sizeof *ru);
+	const doc_curve_point *p = src->curve;
 	for (int i = 0; i < n; i++) {
 		/* stable points on one series, unstable on the other; NAN breaks */
-		int st = c->p[i].stable;
-		hs[i] = hu[i] = wh_rad2deg(c->p[i].helm_rad);
-		rs[i] = st ? wh_rad2deg(c->p[i].r_rad_s) * 60 : NAN;
-		ru[i] = !st ? wh_rad2deg(c->p[i].r_rad_s) * 60 : NAN;
-		if (!st && i > 0 && c->p[i - 1].stable)
-			ru[i - 1] = wh_rad2deg(c->p[i - 1].r_rad_s) * 60;
-		if (st && i > 0 && !c->p[i - 1].stable)
+		int st = p[i].stable;
+		hs[i] = hu[i] = wh_rad2deg(p[i].helm_rad);
+		rs[i] = st ? wh_rad2deg(p[i].r_rad_s) * 60 : NAN;
+		ru[i] = !st ? wh_rad2deg(p[i].r_rad_s) * 60 : NAN;
+		if (!st && i > 0 && p[i - 1].stable)
+			ru[i - 1] = wh_rad2deg(p[i - 1].r_rad_s) * 60;
+		if (st && i > 0 && !p[i - 1].stable)
 			ru[i] = rs[i];
 	}
 	meas_spiral_point pts[2 * MEAS_MAX_EXECUTES];
 	int np = 0;
 	for (int s = 0; s < 2; s++) {
-		const sim_run *run = sim_find(r, s ? "spiral_port" : "spiral_starboard");
-		if (run && run->traj.n >= 2)
-			np += meas_spiral_points(&run->traj, pts + np, MEAS_MAX_EXECUTES);
+		const doc_run *run = find_run(src, s ? "spiral_port" : "spiral_starboard");
+		if (run)
+			np += meas_spiral_points(run->traj, pts + np, MEAS_MAX_EXECUTES);
 	}
 	double *ph = wh_xcalloc((size_t)(np ? np : 1), sizeof *ph);
 	double *pr = wh_xcalloc((size_t)(np ? np : 1), sizeof *pr);
@@ -232,16 +244,17 @@ static int spiral(fig *f, const sim_result *r)
 	return rc;
 }
 
-static int stopping(fig *f, const vsl_vessel *v, const sim_result *r)
+static int stopping(fig *f, const doc_source *src)
 {
 	int n = 0;
 	double sp[64], tr[64], hr[64];
-	for (int k = 0; k < r->n_runs && n < 64; k++) {
-		const sim_run *run = &r->runs[k];
+	for (int k = 0; k < src->n_runs && n < 64; k++) {
+		const doc_run *run = &src->runs[k];
 		meas_stop_fig m;
-		if (run->kind != SIM_STOPPING || meas_stop(&run->traj, &m) < 0)
+		if (run->kind != DOC_STOPPING || run->traj->n < 2 ||
+		    meas_stop(run->traj, &m) < 0)
 			continue;
-		sp[n] = wh_mps2kn(hypot(run->traj.s[0].u_mps, run->traj.s[0].v_mps));
+		sp[n] = wh_mps2kn(hypot(run->traj->s[0].u_mps, run->traj->s[0].v_mps));
 		tr[n] = m.track_reach_m / WH_CABLE_M;
 		hr[n] = m.head_reach_m / WH_CABLE_M;
 		n++;
@@ -250,30 +263,28 @@ static int stopping(fig *f, const vsl_vessel *v, const sim_result *r)
 			  {"Head reach", sp, hr, n, DL_DASHED, 0, 1}};
 	f->c.x_title = "Approach speed, kn (engine orders ahead)";
 	f->c.y_title = "Distance to dead in water, cables";
-	(void)v;
 	return dl_chart_xy(f->pg, &f->c, s, 2);
 }
 
-static int envelope(fig *f, const vsl_vessel *v, const sim_result *r,
-		    double unit_m)
+static int envelope(fig *f, const doc_source *src, double unit_m)
 {
 	int n = 0, cap = 64;
 	dl_series *s = wh_xcalloc((size_t)cap + 1, sizeof *s);
 	double **buf = wh_xcalloc((size_t)cap * 2, sizeof *buf);
 	double ex[64], ey[64];
 	int ne = 0;
-	for (int k = 0; k < r->n_runs && n < cap; k++) {
-		const sim_run *run = &r->runs[k];
-		if (run->kind != SIM_ENVELOPE || run->traj.n < 2)
+	for (int k = 0; k < src->n_runs && n < cap; k++) {
+		const doc_run *run = &src->runs[k];
+		if (run->kind != DOC_ENVELOPE || run->traj->n < 2)
 			continue;
 		meas_stop_fig m;
-		int stopped = meas_stop(&run->traj, &m) == 0;
-		double *a = wh_xcalloc((size_t)run->traj.n, sizeof *a);
-		double *c = wh_xcalloc((size_t)run->traj.n, sizeof *c);
-		meas_execute_frame(&run->traj, 0, a, c);
+		int stopped = meas_stop(run->traj, &m) == 0;
+		double *a = wh_xcalloc((size_t)run->traj->n, sizeof *a);
+		double *c = wh_xcalloc((size_t)run->traj->n, sizeof *c);
+		meas_execute_frame(run->traj, 0, a, c);
 		buf[2 * n] = a, buf[2 * n + 1] = c;
 		s[n] = (dl_series){n == 0 ? "Crash stops, rudder port to starboard" : NULL,
-				   a, c, run->traj.n, DL_THIN, 0, 0};
+				   a, c, run->traj->n, DL_THIN, 0, 0};
 		n++;
 		if (stopped && ne < 64) {
 			ex[ne] = m.x_m, ey[ne] = m.y_m;
@@ -288,44 +299,59 @@ static int envelope(fig *f, const vsl_vessel *v, const sim_result *r,
 		free(buf[i]);
 	free(buf);
 	free(s);
-	(void)v;
 	return rc;
 }
 
-int doc_plot(dl_doc *doc, const vsl_vessel *v, const sim_result *r,
-	     const char *name, double unit_m, wh_diag *d)
+/* The Guide's words for a manoeuvre, for a figure's title. */
+static void title_of(const char *name, char *out, size_t n)
+{
+	static const struct {
+		const char *prefix, *words;
+	} t[] = {{"turning_", "turning circle"}, {"zigzag_10_", "10/10 zig-zag"},
+		 {"zigzag_20_", "20/20 zig-zag"}, {"pullout_", "pull-out"},
+		 {"williamson_", "Williamson turn"}, {"crash_stop", "crash stop"}};
+	for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
+		size_t k = strlen(t[i].prefix);
+		if (strncmp(name, t[i].prefix, k))
+			continue;
+		const char *side = name + k;
+		snprintf(out, n, "%s%s%s", t[i].words, *side ? ", to " : "", side);
+		return;
+	}
+	snprintf(out, n, "%s", name);
+}
+
+int doc_plot(dl_doc *doc, const doc_source *src, const char *name,
+	     double unit_m, wh_diag *d)
 {
 	fig f;
-	const sim_run *run = sim_find(r, name);
+	const doc_run *run = find_run(src, name);
 	char what[96];
-	snprintf(what, sizeof what, "%s", name);
-	for (char *p = what; *p; p++)
-		if (*p == '_')
-			*p = ' ';
+	title_of(name, what, sizeof what);
 	int rc = -1;
 	if (!strcmp(name, "spiral")) {
-		fig_begin(&f, doc, v, r, "steady turning rate against rudder angle");
-		rc = spiral(&f, r);
+		fig_begin(&f, doc, src, "steady rate of turn against rudder angle");
+		rc = spiral(&f, src);
 	} else if (!strcmp(name, "stopping")) {
-		fig_begin(&f, doc, v, r, "stopping from the engine orders (full astern)");
-		rc = stopping(&f, v, r);
+		fig_begin(&f, doc, src, "stopping from the engine orders (full astern)");
+		rc = stopping(&f, src);
 	} else if (!strcmp(name, "stopping_envelope")) {
-		fig_begin(&f, doc, v, r, "crash stops and the stopping envelope");
-		rc = envelope(&f, v, r, unit_m);
-	} else if (run && run->traj.n >= 2) {
-		fig_begin(&f, doc, v, r, what);
+		fig_begin(&f, doc, src, "crash stops and the stopping envelope");
+		rc = envelope(&f, src, unit_m);
+	} else if (run) {
+		fig_begin(&f, doc, src, what);
 		switch (run->kind) {
-		case SIM_TURNING:
-			rc = turning(&f, v, run, r->cond, unit_m);
+		case DOC_TURNING:
+			rc = turning(&f, src->v, run, src->c, unit_m);
 			break;
-		case SIM_ZIGZAG:
+		case DOC_ZIGZAG:
 			rc = history(&f, run, 0);
 			break;
-		case SIM_PULLOUT:
+		case DOC_PULLOUT:
 			rc = history(&f, run, 1);
 			break;
 		default:
-			rc = path_only(&f, v, run, r->cond, unit_m);
+			rc = path_only(&f, src->v, run, src->c, unit_m);
 			break;
 		}
 	}

@@ -138,8 +138,7 @@ void dl_axes_fit(const dl_chart *c, const dl_series *s, int n, int equal,
 	 * under the frame */
 	double mx = 0.03 * (a->x1 - a->x0), my = 0.04 * (a->y1 - a->y0);
 	a->y0 -= my, a->y1 += my;
-	if (!c->trajectory && a->x0 != 0)
-		a->x0 -= mx;
+	a->x0 -= mx, a->x1 += mx;
 	a->xstep = dl_nice_step(a->x1 - a->x0, want_x);
 	a->ystep = dl_nice_step(a->y1 - a->y0, want_y);
 	snap(&a->x0, &a->x1, a->xstep);
@@ -237,6 +236,21 @@ static void frame_titles(dl_page *pg, const dl_chart *c, const dl_axes *a)
 	}
 }
 
+/* A filled round dot of radius r at x, y. */
+static void dot(dl_page *pg, double x, double y, double r)
+{
+	dl_style st = {.fill = 1, .fill_color = DL_BLACK};
+	dl_path m = {0};
+	double k = 0.5523 * r; /* a circle from four Bezier quarters */
+	dl_path_move(&m, x - r, y);
+	dl_path_curve(&m, x - r, y - k, x - k, y - r, x, y - r);
+	dl_path_curve(&m, x + k, y - r, x + r, y - k, x + r, y);
+	dl_path_curve(&m, x + r, y + k, x + k, y + r, x, y + r);
+	dl_path_curve(&m, x - k, y + r, x - r, y + k, x - r, y);
+	dl_path_close(&m);
+	dl_draw(pg, &m, &st);
+}
+
 static void series_path(dl_page *pg, const dl_chart *c, const dl_axes *a,
 			const dl_series *s, int two_axis_right)
 {
@@ -264,18 +278,8 @@ static void series_path(dl_page *pg, const dl_chart *c, const dl_axes *a,
 		for (int k = 0; k < s->n; k++) {
 			double h = (c->trajectory ? s->y[k] : s->x[k]) / u;
 			double v = (c->trajectory ? s->x[k] : s->y[k]) / u;
-			if (!isfinite(h) || !isfinite(v))
-				continue;
-			dl_style dot = {.fill = 1, .fill_color = DL_BLACK};
-			dl_path m = {0};
-			double r = 1.6, x = px(a, h), y = py(a, v);
-			dl_path_move(&m, x - r, y);
-			dl_path_curve(&m, x - r, y - 0.55 * r * 1.0, x - 0.55 * r, y - r, x, y - r);
-			dl_path_curve(&m, x + 0.55 * r, y - r, x + r, y - 0.55 * r, x + r, y);
-			dl_path_curve(&m, x + r, y + 0.55 * r, x + 0.55 * r, y + r, x, y + r);
-			dl_path_curve(&m, x - 0.55 * r, y + r, x - r, y + 0.55 * r, x - r, y);
-			dl_path_close(&m);
-			dl_draw(pg, &m, &dot);
+			if (isfinite(h) && isfinite(v))
+				dot(pg, px(a, h), py(a, v), 1.6);
 		}
 	(void)two_axis_right;
 }
@@ -288,10 +292,21 @@ static int covered(const dl_chart *c, const dl_axes *a, const dl_series *s,
 	int hits = 0;
 	for (int i = 0; i < n; i++)
 		for (int k = 0; k < s[i].n; k++) {
-			double h = (c->trajectory ? s[i].y[k] : s[i].x[k]) / u;
-			double v = (c->trajectory ? s[i].x[k] : s[i].y[k]) / u;
-			double X = px(a, h), Y = py(a, v);
-			hits += X >= bx && X <= bx + bw && Y >= by && Y <= by + bh;
+			/* the point, and points along the segment to the next */
+			int k1 = k + 1 < s[i].n ? k + 1 : k;
+			for (int q = 0; q < 4; q++) {
+				double w = q / 4.0;
+				double h = ((c->trajectory ? s[i].y[k] : s[i].x[k]) * (1 - w) +
+					    (c->trajectory ? s[i].y[k1] : s[i].x[k1]) * w) /
+					   u;
+				double v = ((c->trajectory ? s[i].x[k] : s[i].y[k]) * (1 - w) +
+					    (c->trajectory ? s[i].x[k1] : s[i].y[k1]) * w) /
+					   u;
+				if (!isfinite(h) || !isfinite(v))
+					continue;
+				double X = px(a, h), Y = py(a, v);
+				hits += X >= bx && X <= bx + bw && Y >= by && Y <= by + bh;
+			}
 		}
 	return hits;
 }
@@ -338,13 +353,11 @@ static void legend(dl_page *pg, const dl_chart *c, const dl_axes *a,
 			continue;
 		double yy = y + 0.3 * f + k * row;
 		dl_style st = dl_line_style(s[i].kind, 1.2);
-		if (s[i].kind == DL_NO_LINE) {
-			dl_style dot = {.fill = 1, .fill_color = DL_BLACK};
-			dl_rect(pg, x + 1.6 * f, yy + 0.45 * f, 0.3 * f, 0.3 * f, &dot);
-		} else {
+		if (s[i].kind != DL_NO_LINE)
 			dl_line(pg, x + 0.5 * f, yy + 0.6 * f, x + 3.0 * f, yy + 0.6 * f,
 				&st);
-		}
+		if (s[i].marker)
+			dot(pg, x + 1.75 * f, yy + 0.6 * f, 1.6);
 		label(pg, x + 3.5 * f, yy - 0.05 * f, wmax + 0.5 * f, DL_LEFT, &c->font,
 		      f, s[i].label);
 		k++;
@@ -362,7 +375,7 @@ static void ship_outline(dl_page *pg, const dl_chart *c, const dl_axes *a,
 	double cs = cos(m->heading_rad), sn = sin(m->heading_rad);
 	dl_path p = {0};
 	for (size_t i = 0; i < sizeof body / sizeof body[0]; i++) {
-		double xb = body[i][0] * L, yb = body[i][1] * B;
+		double xb = body[i][0] * L + c->ship_mid_from_cg_m, yb = body[i][1] * B;
 		double north = m->x + xb * cs - yb * sn, east = m->y + xb * sn + yb * cs;
 		double X = px(a, east / u), Y = py(a, north / u);
 		if (i == 0)
@@ -445,6 +458,19 @@ int dl_chart_time(dl_page *pg, const dl_chart *c, const dl_series *s, int n,
 	dl_axes_fit(&t, s, n, 0, &a);
 	dl_axes_fit(&t, s2, n2, 0, &b);
 	b.x0 = a.x0, b.x1 = a.x1, b.xstep = a.xstep;
+	/* the right axis gets as many intervals as the left one, so its
+	 * ticks sit on the left grid lines */
+	int intervals = (int)lround((a.y1 - a.y0) / a.ystep);
+	double lo = b.y0, hi = b.y1;
+	double step = dl_nice_step(hi - lo, intervals);
+	for (int tries = 0; tries < 8; tries++) {
+		double base = floor(lo / step + 1e-9) * step;
+		if (base + intervals * step >= hi - 1e-9) {
+			b.y0 = base, b.y1 = base + intervals * step, b.ystep = step;
+			break;
+		}
+		step = dl_nice_step(2.2 * step * intervals, intervals);
+	}
 	double f = fs(&t), first, last;
 	char txt[32];
 	dl_style tick = dl_line_style(DL_SOLID, 0.6);

@@ -230,6 +230,7 @@ typedef struct dl_chart {
 	int trajectory;           /* equal aspect, north up, in `unit_m` */
 	double unit_m;            /* 185.2 for cables, 1 for metres */
 	double ship_length_m, ship_beam_m;
+	double ship_mid_from_cg_m; /* the hull's middle, forward of the CG */
 	const dl_ship_mark *marks;
 	int n_marks;
 	int legend;               /* 0 none, 1 inside top right, 2 below */

@@ -31,6 +31,7 @@ static struct {
 	PangoFontMap *map;
 	PangoContext *ctx;
 	char dir[PATH_MAX];
+	char tree_cache[PATH_MAX]; /* build/fontcache when run from a tree */
 } fonts;
 
 /* The face every dl_face maps to (all in fonts/). */
@@ -55,7 +56,8 @@ static int has_fonts(const char *dir)
 }
 
 /* $WHEELHOUSE_FONTS; fonts/ of the tree the executable was built in
- * (build/wheelhouse -> fonts/); $(prefix)/share/wheelhouse/fonts. */
+ * (build/wheelhouse -> fonts/, build/tests/unit/x -> fonts/), whose cache
+ * then lives in the build tree; $(prefix)/share/wheelhouse/fonts. */
 static int find_dir(const char *dir, char *out, size_t n)
 {
 	const char *env = getenv("WHEELHOUSE_FONTS");
@@ -76,11 +78,17 @@ static int find_dir(const char *dir, char *out, size_t n)
 		return -1;
 	*slash = 0;
 	static const char *const rel[] = {"/../fonts", "/../../fonts",
+					  "/../../../fonts",
 					  "/../share/wheelhouse/fonts"};
 	for (size_t i = 0; i < sizeof rel / sizeof rel[0]; i++) {
 		snprintf(out, n, "%.*s%s", PATH_MAX - 40, exe, rel[i]);
-		if (has_fonts(out))
+		if (has_fonts(out)) {
+			/* a build tree keeps its font cache beside the binary */
+			if (i < 3)
+				snprintf(fonts.tree_cache, sizeof fonts.tree_cache,
+					 "%.*s/fontcache", PATH_MAX - 40, exe);
 			return 0;
+		}
 	}
 	return -1;
 }
@@ -91,6 +99,8 @@ static void cache_dir(char *out, size_t n)
 	const char *xdg = getenv("XDG_CACHE_HOME"), *home = getenv("HOME");
 	if (env && *env)
 		snprintf(out, n, "%s", env);
+	else if (fonts.tree_cache[0])
+		snprintf(out, n, "%s", fonts.tree_cache);
 	else if (xdg && *xdg)
 		snprintf(out, n, "%s/wheelhouse/fontconfig", xdg);
 	else if (home && *home)
@@ -161,6 +171,9 @@ void dl_text_setup_context(PangoContext *ctx)
 	cairo_font_options_set_antialias(o, CAIRO_ANTIALIAS_GRAY);
 	pango_cairo_context_set_font_options(ctx, o);
 	pango_cairo_context_set_resolution(ctx, 72);
+	/* at 72 units per inch, rounded glyph positions would put every
+	 * advance on a whole point: uneven letter spacing */
+	pango_context_set_round_glyph_positions(ctx, FALSE);
 	cairo_font_options_destroy(o);
 }
 

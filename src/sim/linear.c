@@ -79,14 +79,16 @@ int sim_linearise(const sim_ctx *x, double U, sim_linear *o)
 		o->lambda_s[i] = o->lambda_re[i] * U / L;
 	}
 	o->stable = o->a > 0 && o->b > 0 && o->c > 0; /* (A3.51) */
-	o->rudder_rad = m->max_helm_rad;
+	/* A3/2.9 holds for small rudder angles only (its cautionary note):
+	 * give the linear turn at 1 deg, R scaling as 1/delta */
+	o->rudder_rad = WH_DEG_RAD;
 	o->radius_L = o->drift_deg = NAN;
 	double den = o->nv * o->yd - o->yv * o->nd;
 	if (o->stable && den != 0) {
 		double d = o->rudder_rad; /* A3/2.9 */
 		o->radius_L = fabs(o->c / (d * den));
 		o->drift_deg = wh_rad2deg(
-			fabs(d * (o->nd * (o->yr - o->m) - o->yd * o->nr) / o->c));
+			-d * (o->nd * (o->yr - o->m) - o->yd * o->nr) / o->c);
 	}
 	return 0;
 }

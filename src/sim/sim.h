@@ -113,8 +113,9 @@ typedef struct sim_linear {
 	double lambda_re[2], lambda_im[2]; /* (A3.47), t' = t U / L */
 	double lambda_s[2];                /* real parts in 1/s */
 	int stable;                        /* (A3.51): c > 0 (a, b > 0) */
-	double rudder_rad;                 /* the rudder angle of R and beta */
-	double radius_L, drift_deg;        /* A3/2.9, when stable; else NAN */
+	double rudder_rad;                 /* 1 deg: A3/2.9 is for small angles */
+	double radius_L, drift_deg;        /* A3/2.9 at rudder_rad (model
+					      sign), when stable; else NAN */
 } sim_linear;
 int sim_linearise(const sim_ctx *x, double U_mps, sim_linear *out);
 

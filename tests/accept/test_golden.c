@@ -21,6 +21,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "cli/cli.h"
 #include "docs/docs.h"
 #include "imgdiff.h"
 
@@ -34,6 +35,7 @@
 static vsl_vessel *vessel;
 static hyd_model model;
 static sim_result result;
+static doc_source source;
 static int updating;
 
 static const char *const figures[] = {"turning_starboard", "zigzag_10_starboard",
@@ -50,6 +52,8 @@ static int setup(void **state)
 		 sim_ctx_init(&x, vessel, &vessel->conditions[0], &model, &d) ||
 		 sim_condition(&x, &result) || dl_fonts_init("fonts", &d);
 	sim_ctx_free(&x);
+	if (!rc)
+		cli_doc_source(vessel, &result, &source);
 	wh_diag_print(&d, stderr);
 	wh_diag_free(&d);
 	const char *u = getenv("WH_GOLDEN_UPDATE");
@@ -61,6 +65,7 @@ static int setup(void **state)
 
 static int teardown(void **state)
 {
+	cli_doc_source_free(&source);
 	sim_result_free(&result);
 	hyd_free(&model);
 	vsl_free(vessel);
@@ -83,7 +88,7 @@ static void figure(const char *name)
 	dl_doc doc;
 	dl_doc_init(&doc, 1700000000);
 	doc.epoch = 1700000000; /* whatever SOURCE_DATE_EPOCH says */
-	assert_int_equal(doc_plot(&doc, vessel, &result, name, WH_CABLE_M, &d), 0);
+	assert_int_equal(doc_plot(&doc, &source, name, WH_CABLE_M, &d), 0);
 
 	char ref[256], out[256], diff[256];
 	char *dump = dl_dump(&doc);
@@ -164,9 +169,8 @@ static void test_deterministic(void **state)
 		dl_doc doc;
 		dl_doc_init(&doc, 1700000000);
 		doc.epoch = 1700000000;
-		assert_int_equal(doc_plot(&doc, vessel, &result, "turning_starboard",
-					  WH_CABLE_M, &d),
-				 0);
+		assert_int_equal(
+			doc_plot(&doc, &source, "turning_starboard", WH_CABLE_M, &d), 0);
 		assert_int_equal(dl_render_png(&doc, 0, DPI, &a[k], &na[k], &d), 0);
 		assert_int_equal(dl_render_vector(&doc, DL_PDF, &p[k], &np[k], &d), 0);
 		dl_doc_free(&doc);

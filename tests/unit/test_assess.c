@@ -154,7 +154,7 @@ static void test_overall_and_notation(void **state)
 static void test_table11(void **state)
 {
 	double L = 349.8;
-	crit_ship s = {L, 355600, 0.875, 15 * WH_KN_MPS, 0};
+	crit_ship s = {L, 355600, 0.875, 15 * WH_KN_MPS, 0, 1}; /* trials */
 	crit_figures f;
 	for (int k = 0; k < 2; k++) {
 		f.td_m[k] = 2.79 * L;
@@ -210,7 +210,7 @@ static void test_table11(void **state)
 static void test_sides_averaged(void **state)
 {
 	double L = 200;
-	crit_ship s = {L, 30000, 0.7, 8, 0};
+	crit_ship s = {L, 30000, 0.7, 8, 0, 0};
 	crit_figures f = {.td_m = {2.0 * L, 3.0 * L}, .ad_m = {3 * L, 3 * L},
 			  .os10_1_deg = {8, 12}, .os10_2_deg = {20, 20},
 			  .l10_m = {2 * L, 2 * L}, .os20_1_deg = {15, 15},
@@ -224,6 +224,83 @@ static void test_sides_averaged(void **state)
 	f.os10_1_deg[1] = NAN;
 	crit_evaluate(&s, &f, &r);
 	assert_true(fabs(r.rows[2].value - 8) < 1e-12);
+}
+
+/* A ship with round figures, for edge cases of the whole evaluation. */
+static void good_ship(crit_ship *s, crit_figures *f)
+{
+	double L = 200;
+	*s = (crit_ship){L, 30000, 0.7, 8, 0, 0};
+	for (int k = 0; k < 2; k++) {
+		f->td_m[k] = 2.5 * L, f->ad_m[k] = 3 * L;
+		f->os10_1_deg[k] = 6, f->os10_2_deg[k] = 12;
+		f->l10_m[k] = 1.5 * L, f->os20_1_deg[k] = 10;
+		f->residual_rad_s[k] = 0;
+	}
+	f->hr_m = 3 * L, f->tr_m = 5 * L;
+	f->stable = 0;
+	f->loop_width_deg = 3;
+}
+
+static void test_edges_of_the_evaluation(void **state)
+{
+	crit_ship s;
+	crit_figures f;
+	crit_result r;
+	good_ship(&s, &f);
+	crit_evaluate(&s, &f, &r);
+	assert_string_equal(r.notation, "MAN-A");
+	/* a prediction cannot open the waiver: trials must confirm it */
+	assert_true(r.overall >= 3.0);
+	assert_false(r.waiver_open);
+	assert_string_equal(r.waiver, "open if full-scale trials confirm it");
+	s.from_trials = 1;
+	crit_evaluate(&s, &f, &r);
+	assert_true(r.waiver_open);
+	/* (2.18) aU <= fU passes on the edge, and is not mandatory */
+	f.loop_width_deg = r.fu_deg;
+	crit_evaluate(&s, &f, &r);
+	assert_false(r.mandatory_failed);
+	f.loop_width_deg = r.fu_deg + 0.01;
+	crit_evaluate(&s, &f, &r);
+	assert_false(r.mandatory_failed);
+	assert_string_equal(r.notation, "MAN-A");
+	/* a failed pass/fail criterion with every rating good: no notation */
+	f.os10_2_deg[0] = f.os10_2_deg[1] = r.f102_deg; /* (2.10) is strict */
+	crit_evaluate(&s, &f, &r);
+	assert_true(r.mandatory_failed);
+	assert_string_equal(r.notation, "none");
+	/* a figure not measured is said so, and gives no notation */
+	good_ship(&s, &f);
+	f.tr_m = NAN;
+	crit_evaluate(&s, &f, &r);
+	assert_true(r.mandatory_failed);
+	for (int i = 0; i < r.n_rows; i++)
+		if (!strcmp(r.rows[i].id, "track_reach")) {
+			assert_int_equal(r.rows[i].passed, -1);
+			assert_string_equal(r.rows[i].note, "not measured");
+		}
+}
+
+static void test_more_dependences(void **state)
+{
+	/* (2.4) on its edge: 10.04 + 2.22 Cb == f101 is not "<": rating 1
+	 * cannot be given, (2.7) gives 2 up to f101 */
+	double cb = 0.8, f101 = 10.04 + 2.22 * cb;
+	assert_int_equal(crit_rating_os10(f101, cb, f101), 2);
+	assert_int_equal(crit_rating_os10(f101 + 1e-9, cb, f101 + 1), 1); /* (2.4) holds */
+	/* Rta20 depends on Cb: 18 deg is rating 2 at Cb 0.5, 3 at Cb 0.9 */
+	assert_int_equal(crit_rating_os20(18, 0.5), 2); /* 14.84+2.22 < 18 */
+	assert_int_equal(crit_rating_os20(18, 0.9), 3); /* 18 <= 14.84+4.0 */
+	/* Rts depends on displacement through Fn (c + 0.000139 D) */
+	double L = 250, fn = crit_froude(7, L), hr = fn * (40 + 0.000139 * 50000) * L;
+	assert_int_equal(crit_rating_hr(hr, 5 * L, L, 50000, fn, 0), 3);
+	assert_int_equal(crit_rating_hr(hr, 5 * L, L, 200000, fn, 0), 4);
+	/* f102 on both sides of 10 s and 30 s */
+	assert_true(crit_f102(10 - 1e-9) == 25);
+	assert_true(fabs(crit_f102(10 + 1e-6) - 25) < 1e-5);
+	assert_true(fabs(crit_f102(30 - 1e-6) - 40) < 1e-5);
+	assert_true(crit_f102(30 + 1e-9) == 40);
 }
 
 static void test_appendix4_table2_table3(void **state)
@@ -249,7 +326,7 @@ static void test_appendix4_table2_table3(void **state)
 	assert_true(fabs(o.c - 7.2) < 1e-12 && o.c_l == 0.8);
 	assert_true(fabs(o.reach_low_L - (14 * log(1.6) + 7.2)) < 1e-12);
 	assert_true(fabs(o.reach_high_L - 18.3) < 0.05);
-	/* a 400 m ship with an open stern is outside Table 1 */
+	/* a 400 m ship is outside Table 1 */
 	in.lpp_m = 400;
 	crit_appendix4(&in, &o);
 	assert_true(o.n_warn >= 1);
@@ -284,6 +361,8 @@ int main(void)
 		cmocka_unit_test(test_overall_and_notation),
 		cmocka_unit_test(test_table11),
 		cmocka_unit_test(test_sides_averaged),
+		cmocka_unit_test(test_edges_of_the_evaluation),
+		cmocka_unit_test(test_more_dependences),
 		cmocka_unit_test(test_appendix4_table2_table3),
 		cmocka_unit_test(test_a4_c_branches),
 	};
