@@ -165,6 +165,11 @@ check "the PDF's date is the epoch" grep -qa '20231114221320' "$tmp/p1/zigzag_10
 for m in turning_port zigzag_20_starboard pullout_port spiral crash_stop stopping stopping_envelope williamson_port; do
 	check "plot $m" "$bin" plot samples/abs-vlcc.yaml --manoeuvre "$m" --format png --dpi 72 -o "$tmp/plots"
 done
+status_is "plot on A4 portrait" 0 "$bin" plot samples/abs-vlcc.yaml --manoeuvre turning_port --paper A4 --portrait --format pdf -o "$tmp/a4"
+if command -v pdfinfo >/dev/null 2>&1; then
+	check "the A4 portrait page is 595 x 842 pt" sh -c "pdfinfo '$tmp/a4/turning_port.pdf' | grep -q 'Page size: *595.* x 841.*\\|Page size: *595.* x 842'"
+fi
+status_is "plot on an unknown paper is a usage error" 64 "$bin" plot samples/abs-vlcc.yaml --manoeuvre spiral --paper B9 -o "$tmp/x"
 status_is "plot an unknown manoeuvre is a usage error" 64 "$bin" plot samples/abs-vlcc.yaml --manoeuvre loop -o "$tmp/x"
 check "the unknown manoeuvre message lists the known ones" grep -q 'turning_starboard' "$tmp/err"
 status_is "plot an unknown format is a usage error" 64 "$bin" plot samples/abs-vlcc.yaml --manoeuvre spiral --format gif -o "$tmp/x"

@@ -42,11 +42,13 @@ static const cmd_help helps[] = {
 	 "(A4.6)-(A4.9), and the linear straight-line stability analysis of\n"
 	 "Appendix 3 ((A3.46), (A3.47), (A3.51), A3/2.9).\n"},
 	{"plot", "wheelhouse plot SHIP.yaml --manoeuvre NAME -o DIR [--condition C]\n"
-		 "       [--format png,pdf,svg] [--dpi 150] [--units cables|m]",
+		 "       [--format png,pdf,svg] [--dpi 150] [--units cables|m]\n"
+		 "       [--paper A5|A4|A3|...|Letter|Tabloid|WxHmm] [--portrait]",
 	 "Draw one figure of one manoeuvre: turning_starboard, turning_port,\n"
 	 "zigzag_10_starboard ... (results.json names), spiral, stopping,\n"
 	 "stopping_envelope, williamson_starboard, williamson_port, crash_stop.\n"
-	 "Writes DIR/NAME.png (at --dpi) and/or .pdf, .svg.\n"},
+	 "Writes DIR/NAME.png (at --dpi) and/or .pdf, .svg, on A5 landscape\n"
+	 "unless --paper says otherwise.\n"},
 	{"bench", "wheelhouse bench SHIP.yaml",
 	 "Run the manoeuvre set of every condition and print, per manoeuvre,\n"
 	 "wall time, CVODE steps, right-hand-side and root evaluations.\n"},

@@ -11,8 +11,8 @@
 #include <time.h>
 
 typedef struct plot_args {
-	const char *ship, *dir, *manoeuvre, *condition;
-	int formats;
+	const char *ship, *dir, *manoeuvre, *condition, *paper;
+	int formats, portrait;
 	double dpi, unit_m;
 } plot_args;
 
@@ -73,6 +73,10 @@ static int parse_plot(int argc, char **argv, plot_args *a)
 				return WH_EXIT_USAGE;
 			}
 			a->unit_m = strcmp(u, "m") ? WH_CABLE_M : 1;
+		} else if (!strcmp(o, "--paper") && val) {
+			a->paper = argv[++i];
+		} else if (!strcmp(o, "--portrait")) {
+			a->portrait = 1;
 		} else if (o[0] == '-' && o[1]) {
 			wh_error("plot: unknown option or missing value '%s'", o);
 			return WH_EXIT_USAGE;
@@ -86,7 +90,14 @@ static int parse_plot(int argc, char **argv, plot_args *a)
 	if (!a->ship || !a->dir || !a->manoeuvre) {
 		fprintf(stderr, "usage: wheelhouse plot SHIP.yaml --manoeuvre NAME -o DIR "
 				"[--condition NAME] [--format png,pdf,svg] [--dpi N] "
-				"[--units cables|m]\n");
+				"[--units cables|m] [--paper A4] [--portrait]\n");
+		return WH_EXIT_USAGE;
+	}
+	double w, h;
+	if (a->paper && dl_paper(a->paper, !a->portrait, &w, &h) < 0) {
+		wh_error("plot: unknown paper '%s' (A0 to A5, Letter, Tabloid, or "
+			 "WxHmm)",
+			 a->paper);
 		return WH_EXIT_USAGE;
 	}
 	if (!known(a->manoeuvre)) {
@@ -200,6 +211,9 @@ int cli_cmd_plot(int argc, char **argv)
 			doc_source src = {0};
 			if (sim_condition(&x, &r) == 0)
 				cli_doc_source(v, &r, &src);
+			if (a.paper)
+				dl_paper(a.paper, !a.portrait, &src.page_w_pt,
+					 &src.page_h_pt);
 			if (src.v && dl_fonts_init(NULL, &d) == 0 &&
 			    doc_plot(&doc, &src, a.manoeuvre, a.unit_m, &d) == 0) {
 				rc = cli_render_outputs(&doc, a.dir, a.manoeuvre, a.formats,

@@ -40,6 +40,7 @@ typedef struct doc_source {
 	const doc_curve_point *curve;  /* may be NULL */
 	int n_curve;
 	const char *provenance;        /* the caption's source line (markup) */
+	double page_w_pt, page_h_pt;   /* a figure's page; 0: A5 landscape */
 } doc_source;
 
 /* The manoeuvres `plot` knows, as results.json names them. */

@@ -36,7 +36,9 @@ static void fig_begin(fig *f, dl_doc *doc, const doc_source *src,
 {
 	const vsl_vessel *v = src->v;
 	memset(f, 0, sizeof *f);
-	f->pg = dl_page_add(doc, PAGE_MM_W * MM, PAGE_MM_H * MM, NULL);
+	double w = src->page_w_pt > 0 ? src->page_w_pt : PAGE_MM_W * MM;
+	double h = src->page_h_pt > 0 ? src->page_h_pt : PAGE_MM_H * MM;
+	f->pg = dl_page_add(doc, w, h, NULL);
 	char *name = dl_escape(v->name), *cond = dl_escape(src->c->name);
 	snprintf(f->title, sizeof f->title, "%s \u2014 %s", name, what);
 	snprintf(f->caption, sizeof f->caption, "Condition: %s, %.1f kn approach. %s",
@@ -44,10 +46,12 @@ static void fig_begin(fig *f, dl_doc *doc, const doc_source *src,
 		 src->provenance ? src->provenance : "");
 	free(name);
 	free(cond);
-	f->c = (dl_chart){.x = 10 * MM, .y = 8 * MM, .w = (PAGE_MM_W - 20) * MM,
-			  .h = (PAGE_MM_H - 16) * MM, .title = f->title,
+	/* margins and type grow with the page (8 pt on A5) */
+	double k = sqrt((w * h) / (PAGE_MM_W * PAGE_MM_H * MM * MM));
+	f->c = (dl_chart){.x = 10 * MM * k, .y = 8 * MM * k, .w = w - 20 * MM * k,
+			  .h = h - 16 * MM * k, .title = f->title,
 			  .caption = f->caption, .legend = 1};
-	f->c.font = (dl_font){.face = DL_REGULAR, .size_pt = 8, .color = DL_BLACK};
+	f->c.font = (dl_font){.face = DL_REGULAR, .size_pt = 8 * k, .color = DL_BLACK};
 	f->c.ship_length_m = isfinite(v->loa_m) ? v->loa_m : v->lpp_m;
 	f->c.ship_beam_m = v->breadth_m;
 	/* the hull's middle lies x_cg aft of the centre of gravity */

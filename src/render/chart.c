@@ -387,19 +387,34 @@ static void ship_outline(dl_page *pg, const dl_chart *c, const dl_axes *a,
 	dl_style st = {.width_pt = 0.8, .stroke = DL_BLACK, .fill = 1,
 		       .fill_color = DL_GREY(0.85)};
 	dl_draw(pg, &p, &st);
-	if (m->label) {
-		double f = fs(c);
-		double X = px(a, m->y / u), Y = py(a, m->x / u);
-		/* beside the hull, away from the plot centre */
-		double cx = 0.5 * (a->px0 + a->px1);
-		double off = 0.6 * L / u / (a->x1 - a->x0) * (a->px1 - a->px0) + 0.5 * f;
-		dl_font lf = c->font;
-		lf.size_pt = 0.9 * f;
-		dl_extent e;
-		dl_text_measure(0, &lf, m->label, &e);
-		double lx = X < cx ? X - off - e.w_pt : X + off;
-		dl_text(pg, lx, Y - 0.5 * e.h_pt, 0, 0, &lf, m->label, NULL);
-	}
+}
+
+/* A hull's label beside it, away from the plot centre, but on the other
+ * side (or pushed in) where it would leave the plot area. */
+static void ship_label(dl_page *pg, const dl_chart *c, const dl_axes *a,
+		       const dl_ship_mark *m)
+{
+	if (!m->label)
+		return;
+	double f = fs(c), u = c->unit_m;
+	double X = px(a, m->y / u), Y = py(a, m->x / u);
+	double cx = 0.5 * (a->px0 + a->px1);
+	double off = 0.6 * c->ship_length_m / u / (a->x1 - a->x0) *
+			     (a->px1 - a->px0) + 0.5 * f;
+	dl_font lf = c->font;
+	lf.size_pt = 0.9 * f;
+	dl_extent e;
+	dl_text_measure(0, &lf, m->label, &e);
+	double left = X - off - e.w_pt, right = X + off;
+	double lx = X < cx ? left : right;
+	if (lx < a->px0 + 0.3 * f || lx + e.w_pt > a->px1 - 0.3 * f)
+		lx = lx == left ? right : left;
+	lx = wh_clamp(lx, a->px0 + 0.3 * f, a->px1 - 0.3 * f - e.w_pt);
+	/* a white ground, so the label reads where it crosses a track */
+	dl_style ground = {.fill = 1, .fill_color = DL_WHITE};
+	dl_rect(pg, lx - 0.2 * f, Y - 0.5 * e.h_pt, e.w_pt + 0.4 * f, e.h_pt,
+		&ground);
+	dl_text(pg, lx, Y - 0.5 * e.h_pt, 0, 0, &lf, m->label, NULL);
 }
 
 static int draw(dl_page *pg, const dl_chart *c, const dl_series *s, int n,
@@ -417,6 +432,8 @@ static int draw(dl_page *pg, const dl_chart *c, const dl_series *s, int n,
 	for (int i = 0; i < c->n_marks && c->trajectory; i++)
 		ship_outline(pg, c, &a, &c->marks[i]);
 	dl_restore(pg);
+	for (int i = 0; i < c->n_marks && c->trajectory; i++)
+		ship_label(pg, c, &a, &c->marks[i]);
 	frame_titles(pg, c, &a);
 	if (with_legend)
 		legend(pg, c, &a, s, n);
