@@ -233,7 +233,11 @@ static cJSON *condition_json(const cli_sim *s, int i)
 	cJSON *m = cJSON_AddObjectToObject(o, "manoeuvres");
 	cJSON *stopping = NULL, *env = NULL;
 	for (int k = 0; k < r->n_runs; k++) {
-		const sim_run *run = &r->runs[k];
+		/* figures of the midship point (IMO), not of the centre of
+		 * gravity: they differ when x_cg is not 0 */
+		sim_run mid = r->runs[k];
+		meas_traj_at_point(&r->runs[k].traj, -c->x_cg_m, &mid.traj);
+		const sim_run *run = &mid;
 		switch (run->kind) {
 		case SIM_TURNING:
 			cJSON_AddItemToObject(m, run->name, turning_json(run, L));
@@ -275,6 +279,7 @@ static cJSON *condition_json(const cli_sim *s, int i)
 			cJSON_AddItemToObject(m, run->name, williamson_json(run));
 			break;
 		}
+		meas_traj_free(&mid.traj);
 	}
 	cJSON_AddItemToObject(m, "spiral", spiral_json(r));
 	crit_ship ship;

@@ -174,6 +174,22 @@ void meas_execute_frame(const meas_traj *t, double xb, double *along,
 	}
 }
 
+void meas_traj_at_point(const meas_traj *t, double xb, meas_traj *out)
+{
+	meas_traj_init(out, t->name);
+	memcpy(out->execute_s, t->execute_s, sizeof t->execute_s);
+	out->n_execute = t->n_execute;
+	out->cap = out->n = t->n;
+	out->s = wh_xcalloc((size_t)(t->n ? t->n : 1), sizeof *out->s);
+	for (int i = 0; i < t->n; i++) {
+		meas_sample p = t->s[i];
+		p.x_m += xb * cos(p.psi_rad);
+		p.y_m += xb * sin(p.psi_rad);
+		p.v_mps += xb * p.r_rad_s;
+		out->s[i] = p;
+	}
+}
+
 double meas_heading_rel(const meas_traj *t, int i)
 {
 	return t->s[i].psi_rad - meas_at(t, execute_time(t)).psi_rad;

@@ -56,6 +56,12 @@ double meas_time_heading_change(const meas_traj *t, double t_from_s,
  * (+ ahead) and across it (+ starboard); NULL arrays are skipped. */
 void meas_execute_frame(const meas_traj *t, double x_body_m, double *along_m,
 			double *across_m);
+/* The trajectory of the body point x_body_m forward of the centre of
+ * gravity (position, and v + x r for its sway): IMO measures advance,
+ * transfer, tactical diameter and the reaches at the midship point.
+ * `out` is initialised here; free it with meas_traj_free. */
+void meas_traj_at_point(const meas_traj *t, double x_body_m, meas_traj *out);
+
 /* Heading at sample i relative to the approach heading (+ starboard). */
 double meas_heading_rel(const meas_traj *t, int i);
 

@@ -275,6 +275,33 @@ static void test_williamson_half_circle(void **state)
 	meas_traj_free(&t);
 }
 
+/* The midship point of a ship whose centre of gravity runs a circle of
+ * radius R: also a circle (same centre), of radius sqrt(R^2 + xb^2), and
+ * its sway is v + xb r. */
+static void test_traj_at_point(void **state)
+{
+	meas_traj t, mid;
+	circle(&t, 4.0, 500.0, 1, 0, 1, 1);
+	double xb = -10;
+	meas_traj_at_point(&t, xb, &mid);
+	assert_int_equal(mid.n, t.n);
+	assert_int_equal(mid.n_execute, t.n_execute);
+	for (int i = 0; i < t.n; i++) {
+		double d = hypot(mid.s[i].x_m - 0, mid.s[i].y_m - 500);
+		assert_true(fabs(d - hypot(500, xb)) < 1e-9);
+		assert_true(fabs(mid.s[i].v_mps - (t.s[i].v_mps + xb * t.s[i].r_rad_s)) <
+			    1e-15);
+		assert_true(mid.s[i].psi_rad == t.s[i].psi_rad);
+	}
+	meas_turning f;
+	assert_int_equal(meas_turning_circle(&mid, &f), 0);
+	/* at 180 deg the midship point is 2 * 500 across, plus nothing: the
+	 * offset is along the heading, which is then reversed */
+	assert_true(fabs(f.tactical_diameter_m - 1000) < 0.05);
+	meas_traj_free(&mid);
+	meas_traj_free(&t);
+}
+
 static void test_interpolation(void **state)
 {
 	meas_traj t;
@@ -304,6 +331,7 @@ int main(void)
 		cmocka_unit_test(test_spiral_loop_from_points),
 		cmocka_unit_test(test_point_track),
 		cmocka_unit_test(test_williamson_half_circle),
+		cmocka_unit_test(test_traj_at_point),
 		cmocka_unit_test(test_interpolation),
 	};
 	return cmocka_run_group_tests_name("measure", tests, NULL, NULL);
