@@ -163,6 +163,15 @@ static double mean2(const double x[2])
 	return isfinite(x[0]) ? x[0] : x[1];
 }
 
+/* Say on the row when the mean of the two sides is one side alone. */
+static void one_side(crit_row *w, const double x[2])
+{
+	if (isfinite(x[0]) != isfinite(x[1]))
+		snprintf(w->note, sizeof w->note, "%s side only (Section 2/1 asks "
+			 "for the mean of both)",
+			 isfinite(x[0]) ? "starboard" : "port");
+}
+
 static crit_row *row(crit_result *r, const char *id, const char *label,
 		     const char *eq, crit_kind kind, int mandatory)
 {
@@ -219,6 +228,7 @@ static void os10_rows(crit_result *r, const crit_ship *s, const crit_figures *f)
 			  "(2.4)-(2.8)", CRIT_RATED, 1);
 	w->value = a1;
 	w->unit = "deg";
+	one_side(w, f->os10_1_deg);
 	r->rta10 = w->rating = crit_rating_os10(a1, cb, r->f101_deg);
 	int cond24 = 10.04 + c < r->f101_deg;
 	double lo[6] = {NAN, cond24 ? 10.04 + c : 7.42 + c, 7.42 + c, 3.92 + c,
@@ -240,6 +250,7 @@ static void os10_rows(crit_result *r, const crit_ship *s, const crit_figures *f)
 		"(2.10)", CRIT_PASSFAIL, 1);
 	w->value = a2;
 	w->unit = "deg";
+	one_side(w, f->os10_2_deg);
 	w->passed = a2 < r->f102_deg; /* N3: f102, not f101 */
 	snprintf(w->required, sizeof w->required, "a10_2 < f102(L/V) = %.3f",
 		 r->f102_deg);
@@ -252,6 +263,7 @@ static void os20_row(crit_result *r, const crit_ship *s, const crit_figures *f)
 			  "(2.11)", CRIT_RATED, 1);
 	w->value = a;
 	w->unit = "deg";
+	one_side(w, f->os20_1_deg);
 	r->rta20 = w->rating = crit_rating_os20(a, s->cb);
 	double lo[6] = {NAN, 20.09 + c, 14.84 + c, 7.84 + c, 2.59 + c, NAN};
 	double hi[6] = {25, 25, 20.09 + c, 14.84 + c, 7.84 + c, 2.59 + c};
@@ -271,6 +283,7 @@ static void l10_row(crit_result *r, const crit_ship *s, const crit_figures *f)
 	w->value = d;
 	w->unit = "m";
 	w->value_L = d / l;
+	one_side(w, f->l10_m);
 	r->rti = w->rating = crit_rating_l10(d, l);
 	double lo[6] = {NAN, 2.24, 2.07, 1.89, 1.63, NAN};
 	double hi[6] = {2.50, 2.50, 2.24, 2.07, 1.89, 1.63};
@@ -359,9 +372,11 @@ void crit_evaluate(const crit_ship *s, const crit_figures *f, crit_result *r)
 	w->value = ad;
 	w->unit = "m";
 	w->value_L = ad / l;
+	one_side(w, f->ad_m);
 	w->passed = ad <= 4.5 * l;
 	snprintf(w->required, sizeof w->required, "Ad <= 4.5 L");
 	td_row(r, s, td, ad);
+	one_side(&r->rows[r->n_rows - 1], f->td_m);
 	os10_rows(r, s, f);
 	os20_row(r, s, f);
 	l10_row(r, s, f);

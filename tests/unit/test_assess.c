@@ -220,10 +220,11 @@ static void test_sides_averaged(void **state)
 	crit_evaluate(&s, &f, &r);
 	assert_true(fabs(r.rows[1].value - 2.5 * L) < 1e-9); /* TD mean */
 	assert_true(fabs(r.rows[2].value - 10) < 1e-12);     /* a10_1 mean */
-	/* one side missing: the other stands alone */
+	/* one side missing: the other stands alone, and the row says so */
 	f.os10_1_deg[1] = NAN;
 	crit_evaluate(&s, &f, &r);
 	assert_true(fabs(r.rows[2].value - 8) < 1e-12);
+	assert_non_null(strstr(r.rows[2].note, "starboard side only"));
 }
 
 /* A ship with round figures, for edge cases of the whole evaluation. */
