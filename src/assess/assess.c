@@ -158,18 +158,18 @@ const char *crit_notation(int rtd, double rta, int rti, int rts,
 /* Mean of the two sides; one side alone when the other is missing. */
 static double mean2(const double x[2])
 {
-	if (isfinite(x[0]) && isfinite(x[1]))
-		return 0.5 * (x[0] + x[1]);
-	return isfinite(x[0]) ? x[0] : x[1];
+	if (!isnan(x[0]) && !isnan(x[1]))
+		return 0.5 * (x[0] + x[1]); /* an unbounded side stays unbounded */
+	return !isnan(x[0]) ? x[0] : x[1];
 }
 
 /* Say on the row when the mean of the two sides is one side alone. */
 static void one_side(crit_row *w, const double x[2])
 {
-	if (isfinite(x[0]) != isfinite(x[1]))
+	if (isnan(x[0]) != isnan(x[1]))
 		snprintf(w->note, sizeof w->note, "%s side only (Section 2/1 asks "
 			 "for the mean of both)",
-			 isfinite(x[0]) ? "starboard" : "port");
+			 !isnan(x[0]) ? "starboard" : "port");
 }
 
 static crit_row *row(crit_result *r, const char *id, const char *label,
@@ -406,11 +406,17 @@ void crit_evaluate(const crit_ship *s, const crit_figures *f, crit_result *r)
 				     : "open if full-scale trials confirm it";
 	r->residual_rad_s[0] = f->residual_rad_s[0];
 	r->residual_rad_s[1] = f->residual_rad_s[1];
-	/* a figure that was not measured is said so, not "failed" */
+	/* a figure that was not measured (NAN) is said so, not "failed"; an
+	 * unbounded one (INFINITY: the yaw never checked) fails */
 	for (int i = 0; i < r->n_rows; i++) {
 		crit_row *x = &r->rows[i];
 		if (x->kind == CRIT_INFO || isfinite(x->value))
 			continue;
+		if (isinf(x->value)) {
+			snprintf(x->note, sizeof x->note,
+				 "the counter-rudder never checked the yaw");
+			continue;
+		}
 		x->passed = x->kind == CRIT_PASSFAIL ? -1 : x->passed;
 		snprintf(x->note, sizeof x->note, "not measured");
 	}

@@ -35,6 +35,15 @@ static double get(const cJSON *o, const char *a, const char *b)
 	return cJSON_IsNumber(x) ? x->valuedouble : NAN;
 }
 
+/* An overshoot: null with "yaw_checked": false is an unbounded one. */
+static double overshoot(const cJSON *m, const char *run, const char *key)
+{
+	double x = get(m, run, key);
+	const cJSON *ok = cJSON_GetObjectItemCaseSensitive(
+		cJSON_GetObjectItemCaseSensitive(m, run), "yaw_checked");
+	return isnan(x) && cJSON_IsFalse(ok) ? INFINITY : x;
+}
+
 void cli_figures_from_json(const cJSON *m, int sides, crit_figures *f)
 {
 	static const char *const side[2] = {"starboard", "port"};
@@ -51,11 +60,11 @@ void cli_figures_from_json(const cJSON *m, int sides, crit_figures *f)
 		f->td_m[s] = get(m, k, "tactical_diameter_m");
 		f->ad_m[s] = get(m, k, "advance_m");
 		snprintf(k, sizeof k, "zigzag_10_%s", side[s]);
-		f->os10_1_deg[s] = get(m, k, "first_overshoot_deg");
-		f->os10_2_deg[s] = get(m, k, "second_overshoot_deg");
+		f->os10_1_deg[s] = overshoot(m, k, "first_overshoot_deg");
+		f->os10_2_deg[s] = overshoot(m, k, "second_overshoot_deg");
 		f->l10_m[s] = get(m, k, "distance_to_execute_m");
 		snprintf(k, sizeof k, "zigzag_20_%s", side[s]);
-		f->os20_1_deg[s] = get(m, k, "first_overshoot_deg");
+		f->os20_1_deg[s] = overshoot(m, k, "first_overshoot_deg");
 		snprintf(k, sizeof k, "pullout_%s", side[s]);
 		f->residual_rad_s[s] = get(m, k, "residual_yaw_rate_rad_s");
 	}
@@ -125,12 +134,12 @@ cJSON *cli_assessment_json(const crit_result *r)
 
 static void result_text(const crit_row *w, char *out, size_t n)
 {
-	if (w->kind == CRIT_RATED && isfinite(w->value))
+	if (w->kind == CRIT_RATED && !isnan(w->value))
 		snprintf(out, n, "rating %d", w->rating);
 	else if (w->kind == CRIT_PASSFAIL)
 		snprintf(out, n, "%s", w->passed < 0 ? "not measured"
 				       : w->passed ? "passed" : "FAILED");
-	else if (w->kind == CRIT_RATED && !isfinite(w->value))
+	else if (w->kind == CRIT_RATED && isnan(w->value))
 		snprintf(out, n, "rating 0 (not measured)");
 	else if (!strcmp(w->id, "overshoot_rating"))
 		snprintf(out, n, "Rta = %g", w->value);
@@ -153,6 +162,8 @@ void cli_assessment_text(FILE *f, const char *title, const crit_ship *s,
 		char val[32], inl[16], res[160];
 		if (!strcmp(w->id, "overshoot_rating"))
 			snprintf(val, sizeof val, "-");
+		else if (isinf(w->value))
+			snprintf(val, sizeof val, "unbounded");
 		else if (isfinite(w->value))
 			snprintf(val, sizeof val, "%.*f %s",
 				 !strcmp(w->unit, "rad/s") ? 5 : 2, w->value, w->unit);

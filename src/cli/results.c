@@ -90,6 +90,13 @@ static cJSON *zigzag_json(const sim_run *run, double L)
 		f.time_to_check_yaw_s = NAN;
 	} else {
 		meas_zigzag(&run->traj, run->param_rad, &f);
+		int checked = !isinf(f.first_overshoot_rad) &&
+			      !isinf(f.second_overshoot_rad);
+		cJSON_AddBoolToObject(o, "yaw_checked", checked);
+		if (!checked)
+			cJSON_AddStringToObject(o, "error",
+						"a counter-rudder never checked the yaw: "
+						"the overshoot is unbounded");
 	}
 	executes_json(o, &run->traj);
 	cli_json_num(o, "first_overshoot_deg", wh_rad2deg(f.first_overshoot_rad), 3);

@@ -307,13 +307,15 @@ int meas_zigzag(const meas_traj *t, double sw, meas_zigzag_fig *o)
 	o->distance_to_execute_m = meas_path_length(t, t0, t1);
 	double tp;
 	double p1 = next_peak(t, t1, e.psi_rad, &tp);
-	o->first_overshoot_rad = o->side * p1 - sw;
+	/* a counter-rudder that never checks the yaw: the overshoot is
+	 * unbounded (INFINITY), which fails any limit; unknown stays NAN */
+	o->first_overshoot_rad = isnan(p1) ? INFINITY : o->side * p1 - sw;
 	o->time_to_check_yaw_s = tp - t1;
 	if (t->n_execute < 3)
-		return -1;
+		return isnan(p1) ? 0 : -1;
 	double p2 = next_peak(t, t->execute_s[2], e.psi_rad, &tp);
-	o->second_overshoot_rad = -o->side * p2 - sw;
-	return isfinite(o->second_overshoot_rad) ? 0 : -1;
+	o->second_overshoot_rad = isnan(p2) ? INFINITY : -o->side * p2 - sw;
+	return 0;
 }
 
 double meas_residual_yaw_rate(const meas_traj *t)

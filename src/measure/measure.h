@@ -93,8 +93,9 @@ typedef struct meas_zigzag_fig {
 	double time_to_check_yaw_s;    /* 2nd execute to first heading peak */
 	double distance_to_execute_m;  /* path to heading change = switch */
 } meas_zigzag_fig;
-/* The trajectory's executes are the rudder reversals.  0 ok, -1 if the
- * zig-zag has no second overshoot. */
+/* The trajectory's executes are the rudder reversals.  An overshoot whose
+ * counter-rudder never checked the yaw is INFINITY.  0 ok, -1 if the
+ * zig-zag has no second reversal to measure. */
 int meas_zigzag(const meas_traj *t, double switch_rad, meas_zigzag_fig *out);
 
 /* ---- pull-out, spiral ------------------------------------------------- */

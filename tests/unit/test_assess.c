@@ -271,6 +271,13 @@ static void test_edges_of_the_evaluation(void **state)
 	crit_evaluate(&s, &f, &r);
 	assert_true(r.mandatory_failed);
 	assert_string_equal(r.notation, "none");
+	/* a yaw never checked on one side: the mean is unbounded, rating 0 */
+	good_ship(&s, &f);
+	f.os10_1_deg[1] = INFINITY;
+	crit_evaluate(&s, &f, &r);
+	assert_int_equal(r.rta10, 0);
+	assert_true(isinf(r.rows[2].value));
+	assert_non_null(strstr(r.rows[2].note, "never checked"));
 	/* a figure not measured is said so, and gives no notation */
 	good_ship(&s, &f);
 	f.tr_m = NAN;

@@ -133,6 +133,27 @@ static void test_zigzag_sine(void **state)
 	meas_traj_free(&t);
 }
 
+/* A counter-rudder that never checks the yaw: the heading keeps growing
+ * after the reversal, so the overshoot is unbounded, not unknown. */
+static void test_zigzag_yaw_never_checked(void **state)
+{
+	meas_traj t;
+	meas_traj_init(&t, "zz");
+	for (int i = 0; i <= 2000; i++) {
+		double ts = i, w = 0.004;
+		meas_sample s = {.t_s = ts, .u_mps = 5, .x_m = 5.0 * ts,
+				 .psi_rad = w * ts, .r_rad_s = w, .helm_rad = 0.17};
+		meas_traj_push(&t, &s);
+	}
+	meas_traj_add_execute(&t, 0);
+	meas_traj_add_execute(&t, wh_deg2rad(10) / 0.004);
+	meas_zigzag_fig f;
+	assert_int_equal(meas_zigzag(&t, wh_deg2rad(10), &f), 0);
+	assert_true(isinf(f.first_overshoot_rad) && f.first_overshoot_rad > 0);
+	assert_true(isnan(f.time_to_check_yaw_s));
+	meas_traj_free(&t);
+}
+
 /* Uniform deceleration from U to 0 in T with a constant sway drift V
  * (heading fixed): head reach U T / 2, lateral deviation V T. */
 static void test_stop_uniform(void **state)
@@ -325,6 +346,7 @@ int main(void)
 		cmocka_unit_test(test_turning_without_steady_part),
 		cmocka_unit_test(test_path_length_a1_14),
 		cmocka_unit_test(test_zigzag_sine),
+		cmocka_unit_test(test_zigzag_yaw_never_checked),
 		cmocka_unit_test(test_stop_uniform),
 		cmocka_unit_test(test_stop_never),
 		cmocka_unit_test(test_final_yaw_rate),
