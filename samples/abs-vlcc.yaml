@@ -11,6 +11,11 @@ vessel:
   call_sign: ABSV1                     # illustrative, not from the Guide
   imo_number: "9999993"                # illustrative, not from the Guide (valid check digit)
   type: vlcc                           # Appendix 4 Table 2 type
+  flag: Liberia                        # illustrative, not from the Guide
+  original_name: ABS SAMPLE VLCC       # illustrative, not from the Guide
+  year_built: 1987                     # illustrative, not from the Guide
+  gross_tonnage: 150000                # illustrative, not from the Guide
+  net_tonnage: 100000                  # illustrative, not from the Guide
 
 particulars:
   lpp: 349.8 m                         # Table 1
@@ -23,6 +28,9 @@ particulars:
   k_zz: 87.45 m                        # 0.25 L (NOTES.md 3: I_z = m (0.25 L)^2)
   bow_profile_area: 8.0 m2             # Table 1, A_B
   stern_type: closed                   # Table 1, ST = 1
+  deadweight: 320000 t                 # illustrative, not from the Guide
+  air_draft: 45 m                      # illustrative, not from the Guide
+  bulbous_bow: true                    # illustrative, not from the Guide
 
 rudder:
   type: semi-balanced                  # illustrative, not from the Guide
@@ -32,6 +40,9 @@ rudder:
   span: 15.2 m                         # Table 1, Sp
   max_angle: 35 deg                    # Appendix 1 3.3
   rate: 0.04 rad/s                     # Table 1, r_delta
+  hard_over_one_unit: 28 s             # illustrative, not from the Guide
+  hard_over_two_units: 14 s            # illustrative, not from the Guide
+  min_speed_course: 4 kn               # illustrative, not from the Guide
 
 propellers:
   count: 1                             # Table 1
@@ -47,6 +58,14 @@ engine:
   time_to_full_reverse: 2 min          # Table 1
   camshaft_reversal: 10 s              # Table 1
   reaction_delay: 10 s                 # Appendix 1 3.8
+  maker: ILLUSTRATIVE DIESEL WORKS     # illustrative, not from the Guide
+  critical_rpm: [50, 58]               # illustrative, not from the Guide
+  minimum_rpm: 25                      # illustrative, not from the Guide
+  time_limit_astern: 1800 s            # illustrative, not from the Guide
+  ahead_to_astern: 540 s               # illustrative, not from the Guide
+  stop_to_astern: 130 s                # illustrative, not from the Guide
+  astern_power: 70                     # illustrative, not from the Guide
+  max_consecutive_starts: 12           # illustrative, not from the Guide
 
 # The engine-order table a poster and pilot card print.  Only "full sea"
 # (NCR, 15 kn loaded) is the Guide's; the rest follow the propeller law
@@ -61,6 +80,27 @@ engine_orders:
   - { name: slow astern, rpm: -40, speed_loaded: -4.8 kn, speed_ballast: -5.1 kn }  # illustrative
   - { name: half astern, rpm: -55, speed_loaded: -6.6 kn, speed_ballast: -7.0 kn }  # illustrative
   - { name: full astern, rpm: -65, speed_loaded: -7.8 kn, speed_ballast: -8.3 kn }  # illustrative
+
+# What the wheelhouse poster and pilot card print about the deck: none of it
+# is in the Guide.  No stern anchor.
+shackle_length: 27.5 m                 # illustrative, not from the Guide
+anchors:
+  - { position: port,      shackles: 13, heaving_rate: 180 s }  # illustrative, not from the Guide
+  - { position: starboard, shackles: 13, heaving_rate: 180 s }  # illustrative, not from the Guide
+
+thrusters:
+  - name: bow thruster                 # illustrative, not from the Guide
+    position: bow                      # illustrative, not from the Guide
+    x: 160 m                           # illustrative, not from the Guide
+    power: 2000 kW                     # illustrative, not from the Guide
+
+bridge:
+  eye_x: -150 m                        # illustrative, not from the Guide
+  eye_height: 52 m                     # illustrative, not from the Guide
+  bow_x: 182 m                         # illustrative, not from the Guide
+  obstructions:
+    - { name: forecastle, x: 170 m, height: 31 m }  # illustrative, not from the Guide
+    - { name: crane,      x: 100 m, height: 40 m }  # illustrative, not from the Guide
 
 conditions:
   - name: full load

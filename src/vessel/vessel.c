@@ -34,21 +34,26 @@
 /* The keys each mapping may hold; NULL-terminated. */
 static const char *const top_keys[] = {
 	"vessel", "particulars", "rudder", "propellers", "engine",
-	"engine_orders", "conditions", "simulation", NULL};
+	"engine_orders", "conditions", "simulation", "anchors",
+	"shackle_length", "thrusters", "bridge", NULL};
 static const char *const vessel_keys[] = {
-	"name", "call_sign", "imo_number", "type", NULL};
+	"name", "call_sign", "imo_number", "type", "flag", "original_name",
+	"year_built", "gross_tonnage", "net_tonnage", NULL};
 static const char *const particulars_keys[] = {
 	"lpp", "loa", "breadth", "design_draft", "block_coefficient",
 	"displacement", "x_cg", "k_zz", "bow_profile_area", "stern_type",
-	"low_powered_large", NULL};
+	"low_powered_large", "deadweight", "air_draft", "bulbous_bow", NULL};
 static const char *const rudder_keys[] = {
-	"type", "count", "area", "chord", "span", "max_angle", "rate", NULL};
+	"type", "count", "area", "chord", "span", "max_angle", "rate",
+	"hard_over_one_unit", "hard_over_two_units", "min_speed_course", NULL};
 static const char *const propellers_keys[] = {
 	"count", "pitch", "turning", NULL};
 static const char *const engine_keys[] = {
 	"type", "mcr_rpm", "ncr_rpm", "reverse_rpm", "mcr_power",
 	"time_to_stop", "time_to_full_reverse", "camshaft_reversal",
-	"reaction_delay", NULL};
+	"reaction_delay", "maker", "critical_rpm", "minimum_rpm",
+	"time_limit_astern", "ahead_to_astern", "stop_to_astern",
+	"astern_power", "max_consecutive_starts", NULL};
 static const char *const order_keys[] = {
 	"name", "rpm", "pitch", "speed_loaded", "speed_ballast", NULL};
 static const char *const condition_keys[] = {
@@ -59,6 +64,15 @@ static const char *const tr_keys[] = {"eta_min", "a", "b", "c", NULL};
 static const char *const simulation_keys[] = {
 	"output_interval", "approach", "envelope_step", "spiral", NULL};
 static const char *const spiral_keys[] = {"time", "rudder", NULL};
+static const char *const anchor_keys[] = {
+	"position", "shackles", "heaving_rate", NULL};
+static const char *const thruster_keys[] = {
+	"name", "position", "x", "power", "time_to_full_thrust",
+	"time_to_reverse", "turning_rate_at_zero_speed", "max_effective_speed",
+	NULL};
+static const char *const bridge_keys[] = {
+	"eye_x", "eye_height", "bow_x", "obstructions", NULL};
+static const char *const obstruction_keys[] = {"name", "x", "height", NULL};
 
 /* Enumerations as the file spells them, in enum order. */
 static const char *const ship_names[] = {
@@ -70,8 +84,13 @@ static const char *const pitch_names[] = {"fixed", "controllable", NULL};
 static const char *const turning_names[] = {"right", "left", NULL};
 static const char *const data_names[] = {"estimated", "trial", NULL};
 static const char *const speeds_names[] = {"loaded", "ballast", NULL};
+static const char *const anchor_names[] = {"port", "starboard", "stern",
+					   NULL};
+static const char *const thruster_pos_names[] = {"bow", "stern", NULL};
 
 #define RHO_T_M3 1.025 /* sea water, t/m^3 (NOTES.md 3) */
+#define SHACKLE_M 27.5 /* one shackle of chain, 15 fathoms */
+#define HULL_TOL_M 1.0 /* how far past loa/2 a bridge x may stand */
 
 /* Where node n stands in the file. */
 static vsl_mark mark_of(const wh_ynode *n)
@@ -99,6 +118,32 @@ static void check_imo(const wh_ysect *s, const wh_ynode *n, const char *imo)
 	}
 }
 
+/* What the poster's title block prints: flag, tonnage, year. */
+static void load_identity_doc(const wh_ysect *s, vsl_vessel *v)
+{
+	static const wh_ynum year = {"year_built", WH_DIM_NONE, NULL,
+				     WH_YINT | WH_YGE | WH_YLE, 1850, 2100};
+	static const wh_ynum gt = {"gross_tonnage", WH_DIM_NONE, NULL, WH_YGT,
+				   0, 0};
+	static const wh_ynum nt = {"net_tonnage", WH_DIM_NONE, NULL, WH_YGT,
+				   0, 0};
+	double y = 0;
+	char got[64];
+	wh_yaml_str(s, "flag", 0, v->doc.flag, sizeof v->doc.flag);
+	wh_yaml_str(s, "original_name", 0, v->doc.original_name,
+		    sizeof v->doc.original_name);
+	wh_yaml_num(s, &year, &y);
+	v->doc.year_built = isfinite(y) ? (int)y : 0;
+	wh_yaml_num(s, &gt, &v->doc.gross_tonnage);
+	wh_ynode *nt_at = wh_yaml_num(s, &nt, &v->doc.net_tonnage);
+	if (nt_at && isfinite(v->doc.gross_tonnage) &&
+	    !(v->doc.net_tonnage <= v->doc.gross_tonnage))
+		wh_yaml_err(s, nt_at, "net_tonnage", " must be <= "
+			    "gross_tonnage = %g (got %s)",
+			    v->doc.gross_tonnage,
+			    wh_yaml_desc(nt_at, 0, got, sizeof got));
+}
+
 static void load_identity(const wh_ysect *top, vsl_vessel *v)
 {
 	wh_ysect s;
@@ -112,6 +157,7 @@ static void load_identity(const wh_ysect *top, vsl_vessel *v)
 		check_imo(&s, imo, v->imo_number);
 	wh_yaml_enum(&s, "type", ship_names, 1, &type);
 	v->type = (vsl_ship_type)type;
+	load_identity_doc(&s, v);
 }
 
 /* ---- particulars ------------------------------------------------------- */
@@ -173,6 +219,24 @@ static int check_proportions(const wh_ysect *s, wh_ynode *const at[],
 	return d->errors - errors0;
 }
 
+/* Deadweight, air draft, bulbous bow: for the documents only. */
+static void load_particulars_doc(const wh_ysect *s, vsl_vessel *v)
+{
+	static const wh_ynum dwt = {"deadweight", WH_DIM_MASS, "t", WH_YGT, 0,
+				    0};
+	static const wh_ynum air = {"air_draft", WH_DIM_LENGTH, "m", WH_YGT, 0,
+				    0};
+	char got[64];
+	wh_ynode *at = wh_yaml_num(s, &dwt, &v->doc.deadweight_kg);
+	wh_yaml_num(s, &air, &v->doc.air_draft_m);
+	wh_yaml_bool(s, "bulbous_bow", 0, &v->doc.bulbous_bow);
+	if (at && isfinite(v->displacement_kg) &&
+	    !(v->doc.deadweight_kg < v->displacement_kg))
+		wh_yaml_err(s, at, "deadweight", " must be < displacement = "
+			    "%g t (got %s)", v->displacement_kg / 1000.0,
+			    wh_yaml_desc(at, 0, got, sizeof got));
+}
+
 static void load_particulars(const wh_ysect *top, vsl_vessel *v)
 {
 	static const wh_ynum spec[P_COUNT] = {
@@ -203,6 +267,7 @@ static void load_particulars(const wh_ysect *top, vsl_vessel *v)
 	v->stern = stern == 1 ? VSL_STERN_OPEN : VSL_STERN_CLOSED;
 	/* Section 2/4.2: ABS may allow a track reach up to 20 L */
 	wh_yaml_bool(&s, "low_powered_large", 0, &v->low_powered_large);
+	load_particulars_doc(&s, v);
 	if (!s.node)
 		return;
 	/* the estimate means nothing once a dimension is known to be wrong */
@@ -211,6 +276,28 @@ static void load_particulars(const wh_ysect *top, vsl_vessel *v)
 }
 
 /* ---- rudder, propellers, engine ---------------------------------------- */
+
+/* Steering-gear times and the least speed that keeps course. */
+static void load_rudder_doc(const wh_ysect *s, vsl_vessel *v)
+{
+	static const wh_ynum one = {"hard_over_one_unit", WH_DIM_TIME, "s",
+				    WH_YGT, 0, 0};
+	static const wh_ynum two = {"hard_over_two_units", WH_DIM_TIME, "s",
+				    WH_YGT, 0, 0};
+	static const wh_ynum slow = {"min_speed_course", WH_DIM_SPEED, "kn",
+				     WH_YGE, 0, 0};
+	char got[64];
+	wh_yaml_num(s, &one, &v->rudder.hard_over_one_unit_s);
+	wh_ynode *at = wh_yaml_num(s, &two, &v->rudder.hard_over_two_units_s);
+	wh_yaml_num(s, &slow, &v->rudder.min_speed_course_mps);
+	if (at && isfinite(v->rudder.hard_over_one_unit_s) &&
+	    !(v->rudder.hard_over_two_units_s <=
+	      v->rudder.hard_over_one_unit_s))
+		wh_yaml_err(s, at, "hard_over_two_units", " must be <= "
+			    "hard_over_one_unit = %g s (got %s)",
+			    v->rudder.hard_over_one_unit_s,
+			    wh_yaml_desc(at, 0, got, sizeof got));
+}
 
 static void load_rudder(const wh_ysect *top, vsl_vessel *v)
 {
@@ -236,6 +323,7 @@ static void load_rudder(const wh_ysect *top, vsl_vessel *v)
 	wh_yaml_num(&s, &span, &v->rudder.span_m);
 	wh_yaml_num(&s, &max_angle, &v->rudder.max_angle_rad);
 	wh_yaml_num(&s, &rate, &v->rudder.rate_rad_s);
+	load_rudder_doc(&s, v);
 }
 
 static void load_propellers(const wh_ysect *top, vsl_vessel *v)
@@ -249,6 +337,76 @@ static void load_propellers(const wh_ysect *top, vsl_vessel *v)
 	wh_yaml_enum(&s, "turning", turning_names, 0, &turning);
 	v->propellers.controllable_pitch = pitch == 1;
 	v->propellers.right_handed = turning == 0;
+}
+
+/* engine.critical_rpm: [lo, hi] with 0 <= lo < hi <= mcr_rpm. */
+static void load_critical_rpm(const wh_ysect *s, vsl_vessel *v)
+{
+	char got[64];
+	double x[2] = {NAN, NAN};
+	wh_ynode *q = wh_yaml_seq(s, "critical_rpm", 0, "two rpm [lo, hi]");
+	if (!q)
+		return;
+	if (wh_yaml_len(q) != 2) {
+		wh_yaml_err(s, q, "critical_rpm", " must be two numbers "
+			    "[lo, hi] in rpm (got %zu)", wh_yaml_len(q));
+		return;
+	}
+	wh_ynode *it[2] = {wh_yaml_item(s->doc, q, 0),
+			   wh_yaml_item(s->doc, q, 1)};
+	if (!wh_yaml_read_num(s, "critical_rpm[0]", it[0], WH_DIM_ROTATION,
+			      "rpm", &x[0]) |
+	    !wh_yaml_read_num(s, "critical_rpm[1]", it[1], WH_DIM_ROTATION,
+			      "rpm", &x[1]))
+		return;
+	if (!(x[0] >= 0))
+		wh_yaml_err(s, it[0], "critical_rpm[0]", " must be >= 0 (got "
+			    "%s)", wh_yaml_desc(it[0], 0, got, sizeof got));
+	else if (!(x[1] > x[0]))
+		wh_yaml_err(s, it[1], "critical_rpm[1]", " must be > "
+			    "critical_rpm[0] = %g (got %s)", x[0],
+			    wh_yaml_desc(it[1], 0, got, sizeof got));
+	else if (isfinite(v->engine.mcr_rpm) && !(x[1] <= v->engine.mcr_rpm))
+		wh_yaml_err(s, it[1], "critical_rpm[1]", " must be <= mcr_rpm "
+			    "= %g (got %s)", v->engine.mcr_rpm,
+			    wh_yaml_desc(it[1], 0, got, sizeof got));
+	else {
+		v->engine.critical_rpm_lo = x[0];
+		v->engine.critical_rpm_hi = x[1];
+	}
+}
+
+/* What the poster's propulsion table prints beyond the Guide's Table 1. */
+static void load_engine_doc(const wh_ysect *s, vsl_vessel *v)
+{
+	static const wh_ynum spec[] = {
+		{"minimum_rpm", WH_DIM_ROTATION, "rpm", WH_YGT, 0, 0},
+		{"time_limit_astern", WH_DIM_TIME, "s", WH_YGT, 0, 0},
+		{"ahead_to_astern", WH_DIM_TIME, "s", WH_YGT, 0, 0},
+		{"stop_to_astern", WH_DIM_TIME, "s", WH_YGT, 0, 0},
+		{"astern_power", WH_DIM_NONE, "percent", WH_YGT | WH_YLE, 0,
+		 150},
+	};
+	double *out[] = {&v->engine.minimum_rpm, &v->engine.time_limit_astern_s,
+			 &v->engine.ahead_to_astern_s,
+			 &v->engine.stop_to_astern_s,
+			 &v->engine.astern_power_pct};
+	char got[64];
+	wh_ynode *min_at = NULL;
+	wh_yaml_str(s, "maker", 0, v->engine.maker, sizeof v->engine.maker);
+	load_critical_rpm(s, v);
+	for (size_t i = 0; i < 5; i++) {
+		wh_ynode *at = wh_yaml_num(s, &spec[i], out[i]);
+		if (i == 0)
+			min_at = at;
+	}
+	wh_yaml_count(s, "max_consecutive_starts",
+		      &v->engine.max_consecutive_starts);
+	if (min_at && isfinite(v->engine.ncr_rpm) &&
+	    !(v->engine.minimum_rpm <= v->engine.ncr_rpm))
+		wh_yaml_err(s, min_at, "minimum_rpm", " must be <= ncr_rpm = "
+			    "%g (got %s)", v->engine.ncr_rpm,
+			    wh_yaml_desc(min_at, 0, got, sizeof got));
 }
 
 static void load_engine(const wh_ysect *top, vsl_vessel *v)
@@ -287,6 +445,7 @@ static void load_engine(const wh_ysect *top, vsl_vessel *v)
 		wh_yaml_err(&s, at[1], "ncr_rpm", " must be <= mcr_rpm = %g "
 			    "(got %s)", v->engine.mcr_rpm,
 			    wh_yaml_desc(at[1], 0, got, sizeof got));
+	load_engine_doc(&s, v);
 }
 
 /* ---- engine orders ----------------------------------------------------- */
@@ -650,12 +809,230 @@ static void load_simulation(const wh_ysect *top, vsl_vessel *v)
 	load_spiral(&s, v);
 }
 
+/* ---- anchors, thrusters, bridge (documents only) ---------------------- */
+
+static void load_anchor(const wh_ysect *top, wh_ynode *n, size_t i,
+			vsl_anchor *a, wh_ynode **pos_at)
+{
+	static const wh_ynum shackles = {"shackles", WH_DIM_NONE, NULL,
+					 WH_YREQ | WH_YINT | WH_YGE, 1, 0};
+	static const wh_ynum rate = {"heaving_rate", WH_DIM_TIME, "s",
+				     WH_YGT, 0, 0};
+	wh_ysect s;
+	int pos = 0;
+	double k = NAN;
+	a->mark = mark_of(n);
+	a->heaving_rate_s = NAN;
+	*pos_at = NULL;
+	if (!wh_yaml_open_item(&s, top, "anchors", i, n, anchor_keys))
+		return;
+	*pos_at = wh_yaml_enum(&s, "position", anchor_names, 1, &pos);
+	a->position = (vsl_anchor_pos)pos;
+	wh_yaml_num(&s, &shackles, &k);
+	a->shackles = isfinite(k) ? (int)k : 0;
+	wh_yaml_num(&s, &rate, &a->heaving_rate_s);
+}
+
+static void load_anchors(const wh_ysect *top, vsl_vessel *v)
+{
+	static const wh_ynum shackle = {"shackle_length", WH_DIM_LENGTH, "m",
+					WH_YGT, 0, 0};
+	v->shackle_m = SHACKLE_M;
+	wh_yaml_num(top, &shackle, &v->shackle_m);
+	wh_ynode *q = wh_yaml_seq(top, "anchors", 0, "anchors");
+	if (!q)
+		return;
+	size_t n = wh_yaml_len(q);
+	wh_ynode **pos = wh_xcalloc(n, sizeof *pos);
+	v->anchors = wh_xcalloc(n, sizeof *v->anchors);
+	v->n_anchors = (int)n;
+	for (size_t i = 0; i < n; i++) {
+		load_anchor(top, wh_yaml_item(top->doc, q, i), i,
+			    &v->anchors[i], &pos[i]);
+		for (size_t j = 0; pos[i] && j < i; j++) {
+			if (!pos[j] ||
+			    v->anchors[j].position != v->anchors[i].position)
+				continue;
+			wh_yaml_error_at(top->doc, pos[i], "anchors[%zu]."
+					 "position '%s' is already used by "
+					 "anchors[%zu] (line %d)", i,
+					 anchor_names[v->anchors[i].position],
+					 j, wh_yaml_line(pos[j]));
+			break;
+		}
+	}
+	free(pos);
+}
+
+/* Half the hull's length from midships: loa/2, or lpp/2 without an loa;
+ * NAN when neither is known.  *what names it for messages. */
+static double half_length(const vsl_vessel *v, const char **what)
+{
+	*what = isfinite(v->loa_m) ? "loa/2" : "lpp/2";
+	return isfinite(v->loa_m) ? 0.5 * v->loa_m : 0.5 * v->lpp_m;
+}
+
+/* |x| <= half length + tol, else an error at `at`. */
+static void check_in_hull(const wh_ysect *s, const wh_ynode *at,
+			  const char *key, double x, double tol,
+			  const vsl_vessel *v)
+{
+	const char *what;
+	char got[64];
+	double half = half_length(v, &what);
+	if (!at || !isfinite(x) || !isfinite(half) || fabs(x) <= half + tol)
+		return;
+	if (tol > 0)
+		wh_yaml_err(s, at, key, " must lie within the hull, +/- (%s + "
+			    "%g m) = %g m of midships (got %s)", what, tol,
+			    half + tol, wh_yaml_desc(at, 0, got, sizeof got));
+	else
+		wh_yaml_err(s, at, key, " must lie within +/- %s = %g m (got "
+			    "%s)", what, half,
+			    wh_yaml_desc(at, 0, got, sizeof got));
+}
+
+/* One thruster; returns its name node (for the duplicate check). */
+static wh_ynode *load_thruster(const wh_ysect *top, wh_ynode *n, size_t i,
+			       const vsl_vessel *v, vsl_thruster *t)
+{
+	static const wh_ynum spec[] = {
+		{"x", WH_DIM_LENGTH, "m", WH_YREQ, 0, 0},
+		{"power", WH_DIM_POWER, "kW", WH_YREQ | WH_YGT, 0, 0},
+		{"time_to_full_thrust", WH_DIM_TIME, "s", WH_YGT, 0, 0},
+		{"time_to_reverse", WH_DIM_TIME, "s", WH_YGT, 0, 0},
+		{"turning_rate_at_zero_speed", WH_DIM_RATE, "deg/s", WH_YGT, 0,
+		 0},
+		{"max_effective_speed", WH_DIM_SPEED, "kn", WH_YGT, 0, 0},
+	};
+	double *out[] = {&t->x_m, &t->power_w, &t->time_to_full_s,
+			 &t->time_to_reverse_s,
+			 &t->turning_rate_zero_speed_rad_s,
+			 &t->max_effective_speed_mps};
+	wh_ysect s;
+	int pos = 0;
+	char got[64];
+	t->mark = mark_of(n);
+	for (size_t j = 0; j < 6; j++)
+		*out[j] = NAN;
+	if (!wh_yaml_open_item(&s, top, "thrusters", i, n, thruster_keys))
+		return NULL;
+	wh_ynode *name = wh_yaml_str(&s, "name", 1, t->name, sizeof t->name);
+	wh_ynode *pos_at = wh_yaml_enum(&s, "position", thruster_pos_names, 1,
+					&pos);
+	t->bow = pos == 0;
+	wh_ynode *x_at = wh_yaml_num(&s, &spec[0], out[0]);
+	for (size_t j = 1; j < 6; j++)
+		wh_yaml_num(&s, &spec[j], out[j]);
+	check_in_hull(&s, x_at, "x", t->x_m, 0, v);
+	if (x_at && pos_at && (t->bow ? t->x_m <= 0 : t->x_m >= 0))
+		wh_yaml_err(&s, x_at, "x", " must be %s 0: a %s thruster is %s "
+			    "of midships (got %s)", t->bow ? ">" : "<",
+			    t->bow ? "bow" : "stern", t->bow ? "forward" : "aft",
+			    wh_yaml_desc(x_at, 0, got, sizeof got));
+	return name;
+}
+
+static void load_thrusters(const wh_ysect *top, vsl_vessel *v)
+{
+	wh_ynode *q = wh_yaml_seq(top, "thrusters", 0, "thrusters");
+	if (!q)
+		return;
+	size_t n = wh_yaml_len(q);
+	wh_ynode **names = wh_xcalloc(n, sizeof *names);
+	v->thrusters = wh_xcalloc(n, sizeof *v->thrusters);
+	v->n_thrusters = (int)n;
+	for (size_t i = 0; i < n; i++) {
+		names[i] = load_thruster(top, wh_yaml_item(top->doc, q, i), i,
+					 v, &v->thrusters[i]);
+		if (names[i])
+			check_unique_name(top, "thrusters", i, names);
+	}
+	free(names);
+}
+
+static void load_obstructions(const wh_ysect *bs, vsl_vessel *v)
+{
+	static const wh_ynum x = {"x", WH_DIM_LENGTH, "m", WH_YREQ, 0, 0};
+	static const wh_ynum height = {"height", WH_DIM_LENGTH, "m",
+				       WH_YREQ | WH_YGT, 0, 0};
+	wh_ynode *q = wh_yaml_seq(bs, "obstructions", 0, "obstructions");
+	if (!q)
+		return;
+	size_t n = wh_yaml_len(q);
+	v->bridge.obstructions = wh_xcalloc(n, sizeof *v->bridge.obstructions);
+	v->bridge.n_obstructions = (int)n;
+	for (size_t i = 0; i < n; i++) {
+		vsl_obstruction *o = &v->bridge.obstructions[i];
+		wh_ynode *it = wh_yaml_item(bs->doc, q, i);
+		wh_ysect s;
+		o->mark = mark_of(it);
+		o->x_m = o->height_m = NAN;
+		if (!wh_yaml_open_item(&s, bs, "obstructions", i, it,
+				       obstruction_keys))
+			continue;
+		wh_yaml_str(&s, "name", 1, o->name, sizeof o->name);
+		wh_ynode *x_at = wh_yaml_num(&s, &x, &o->x_m);
+		wh_yaml_num(&s, &height, &o->height_m);
+		check_in_hull(&s, x_at, "x", o->x_m, HULL_TOL_M, v);
+	}
+}
+
+static void load_bridge(const wh_ysect *top, vsl_vessel *v)
+{
+	static const wh_ynum eye_x = {"eye_x", WH_DIM_LENGTH, "m", WH_YREQ, 0,
+				      0};
+	static const wh_ynum eye_h = {"eye_height", WH_DIM_LENGTH, "m",
+				      WH_YREQ | WH_YGT, 0, 0};
+	static const wh_ynum bow_x = {"bow_x", WH_DIM_LENGTH, "m", WH_YGT, 0,
+				      0};
+	const char *what;
+	char got[64];
+	wh_ysect s;
+	v->bridge.eye_x_m = v->bridge.eye_height_m = NAN;
+	v->bridge.bow_x_m = half_length(v, &what);
+	if (!wh_yaml_child(top, "bridge", 0, bridge_keys, &s))
+		return;
+	v->bridge.given = 1;
+	wh_ynode *x_at = wh_yaml_num(&s, &eye_x, &v->bridge.eye_x_m);
+	wh_ynode *h_at = wh_yaml_num(&s, &eye_h, &v->bridge.eye_height_m);
+	wh_ynode *b_at = wh_yaml_num(&s, &bow_x, &v->bridge.bow_x_m);
+	check_in_hull(&s, x_at, "eye_x", v->bridge.eye_x_m, HULL_TOL_M, v);
+	check_in_hull(&s, b_at, "bow_x", v->bridge.bow_x_m, HULL_TOL_M, v);
+	if (h_at && isfinite(v->design_draft_m) &&
+	    !(v->bridge.eye_height_m > v->design_draft_m))
+		wh_yaml_err(&s, h_at, "eye_height", " must be > "
+			    "particulars.design_draft = %g m: it is measured "
+			    "from the keel (got %s)", v->design_draft_m,
+			    wh_yaml_desc(h_at, 0, got, sizeof got));
+	if (x_at && isfinite(v->bridge.bow_x_m) &&
+	    !(v->bridge.eye_x_m < v->bridge.bow_x_m))
+		wh_yaml_err(&s, x_at, "eye_x", " must be < bow_x = %g m: the "
+			    "conning position is abaft the stem (got %s)",
+			    v->bridge.bow_x_m,
+			    wh_yaml_desc(x_at, 0, got, sizeof got));
+	load_obstructions(&s, v);
+}
+
 /* ---- the document ------------------------------------------------------ */
 
 static void load_root(wh_ydoc *doc, void *vessel)
 {
 	vsl_vessel *v = vessel;
 	wh_ysect top;
+	/* what no reader sets stays "not given" (vessel.h) */
+	v->doc.gross_tonnage = v->doc.net_tonnage = NAN;
+	v->doc.deadweight_kg = v->doc.air_draft_m = NAN;
+	v->doc.bulbous_bow = -1;
+	v->rudder.hard_over_one_unit_s = v->rudder.hard_over_two_units_s = NAN;
+	v->rudder.min_speed_course_mps = NAN;
+	v->engine.critical_rpm_lo = v->engine.critical_rpm_hi = NAN;
+	v->engine.minimum_rpm = v->engine.time_limit_astern_s = NAN;
+	v->engine.ahead_to_astern_s = v->engine.stop_to_astern_s = NAN;
+	v->engine.astern_power_pct = NAN;
+	v->shackle_m = SHACKLE_M;
+	v->bridge.eye_x_m = v->bridge.eye_height_m = NAN;
+	v->bridge.bow_x_m = NAN;
 	if (!wh_yaml_open_root(&top, doc, top_keys, "a vessel file needs the "
 			       "sections vessel, particulars, rudder, engine, "
 			       "engine_orders and conditions", "a vessel file "
@@ -670,6 +1047,9 @@ static void load_root(wh_ydoc *doc, void *vessel)
 	load_orders(&top, v);
 	load_conditions(&top, v);
 	load_simulation(&top, v);
+	load_anchors(&top, v);
+	load_thrusters(&top, v);
+	load_bridge(&top, v);
 }
 
 /* What a vessel without errors is (vessel.h V1 to V5). */
@@ -734,6 +1114,9 @@ void vsl_free(vsl_vessel *v)
 	free(v->conditions);
 	free(v->orders);
 	free(v->sim.spiral);
+	free(v->anchors);
+	free(v->thrusters);
+	free(v->bridge.obstructions);
 	free(v->path);
 	free(v);
 }

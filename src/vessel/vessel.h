@@ -77,6 +77,35 @@ typedef struct vsl_engine_order {
 	vsl_mark mark;
 } vsl_engine_order;
 
+/* Anchor gear (IMO A.601(15) poster and pilot card). */
+typedef enum vsl_anchor_pos { VSL_ANCHOR_PORT, VSL_ANCHOR_STBD, VSL_ANCHOR_STERN } vsl_anchor_pos;
+typedef struct vsl_anchor {
+	vsl_anchor_pos position;
+	int shackles;                /* chain length in shackles */
+	double heaving_rate_s;       /* time to heave one shackle; NAN unknown */
+	vsl_mark mark;
+} vsl_anchor;
+
+typedef struct vsl_thruster {
+	char name[32];               /* "bow thruster 1" */
+	int bow;                     /* 1 bow, 0 stern */
+	double x_m;                  /* position forward of midships */
+	double power_w;
+	double time_to_full_s;       /* NAN unknown (for all below) */
+	double time_to_reverse_s;
+	double turning_rate_zero_speed_rad_s;
+	double max_effective_speed_mps;
+	vsl_mark mark;
+} vsl_thruster;
+
+/* Something on deck that can hide the sea from the conning position. */
+typedef struct vsl_obstruction {
+	char name[32];               /* "forecastle", "deck cargo", "crane" */
+	double x_m;                  /* forward of midships */
+	double height_m;             /* top, above the keel */
+	vsl_mark mark;
+} vsl_obstruction;
+
 /* A rudder-angle hold of a direct spiral: hold helm_rad from t_s on. */
 typedef struct vsl_spiral_step {
 	double t_s;
@@ -127,7 +156,22 @@ typedef struct vsl_vessel {
 		double area_m2, chord_m, span_m;
 		double max_angle_rad;
 		double rate_rad_s;
+		double hard_over_one_unit_s;  /* hard over to hard over; NAN */
+		double hard_over_two_units_s; /* with two power units; NAN */
+		double min_speed_course_mps;  /* to keep course, propeller
+						 stopped; NAN unknown */
 	} rudder;
+
+	/* documents (poster, pilot card): NAN / 0 / "" when not given */
+	struct {
+		char flag[32];
+		char original_name[64];
+		int year_built;
+		double gross_tonnage, net_tonnage;  /* pure numbers */
+		double deadweight_kg;
+		double air_draft_m;
+		int bulbous_bow;                     /* -1 unknown, 0 no, 1 yes */
+	} doc;
 
 	struct {
 		int count;
@@ -143,7 +187,31 @@ typedef struct vsl_vessel {
 		double time_to_full_reverse_s; /* 0 rpm to full reverse */
 		double camshaft_reversal_s;
 		double reaction_delay_s;
+		/* what the poster's propulsion table prints; NAN / 0 / "" */
+		char maker[48];
+		double critical_rpm_lo, critical_rpm_hi;
+		double minimum_rpm;
+		double time_limit_astern_s;
+		double ahead_to_astern_s;    /* emergency full ahead to full astern */
+		double stop_to_astern_s;     /* stop to full astern */
+		double astern_power_pct;     /* astern power, % of ahead */
+		int max_consecutive_starts;  /* 0 unknown */
 	} engine;
+
+	vsl_anchor *anchors;
+	int n_anchors;
+	double shackle_m;                /* default 27.5 m (15 fathoms) */
+	vsl_thruster *thrusters;
+	int n_thrusters;
+
+	struct {
+		int given;                   /* 0: no bridge section */
+		double eye_x_m;              /* conning position, fwd of midships */
+		double eye_height_m;         /* eye above the keel */
+		double bow_x_m;              /* the stem, fwd of midships */
+		vsl_obstruction *obstructions;
+		int n_obstructions;
+	} bridge;
 
 	vsl_engine_order *orders;
 	int n_orders;

@@ -180,7 +180,7 @@ static void test_sample_engine(void **state)
 	assert_true(near(v->orders[0].speed_loaded_mps, 15 * WH_KN_MPS));
 	assert_true(near(v->orders[0].speed_ballast_mps, 16 * WH_KN_MPS));
 	assert_true(isnan(v->orders[0].pitch));
-	assert_int_equal(v->orders[0].mark.line, 55);
+	assert_int_equal(v->orders[0].mark.line, 74);
 	assert_int_equal(v->orders[0].mark.col, 5);
 	assert_string_equal(v->orders[8].name, "full astern");
 	assert_true(v->orders[8].rpm == -65);
@@ -216,7 +216,7 @@ static void test_sample_condition(void **state)
 	assert_int_equal(c->n_coefs, 36);
 	assert_string_equal(c->coefs[0].name, "Xudot");
 	assert_true(c->coefs[0].value == -0.00086);
-	assert_int_equal(c->coefs[0].mark.line, 77);
+	assert_int_equal(c->coefs[0].mark.line, 117);
 	assert_int_equal(c->coefs[0].mark.col, 7);
 	assert_string_equal(c->coefs[27].name, "Navr");
 	assert_true(c->coefs[27].value == -0.00495);
@@ -421,6 +421,216 @@ static void test_displacement_warning(void **state)
 }
 
 /* ---- refusals with exact positions ------------------------------------- */
+
+/* What the documents print (all illustrative in the sample), in SI. */
+static void test_sample_documents(void **state)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	vsl_vessel *v = vsl_load(SAMPLE, &d);
+	assert_non_null(v);
+	assert_string_equal(v->doc.flag, "Liberia");
+	assert_string_equal(v->doc.original_name, "ABS SAMPLE VLCC");
+	assert_int_equal(v->doc.year_built, 1987);
+	assert_true(v->doc.gross_tonnage == 150000);
+	assert_true(v->doc.net_tonnage == 100000);
+	assert_true(near(v->doc.deadweight_kg, 320000e3));
+	assert_true(v->doc.air_draft_m == 45);
+	assert_int_equal(v->doc.bulbous_bow, 1);
+	assert_true(v->rudder.hard_over_one_unit_s == 28);
+	assert_true(v->rudder.hard_over_two_units_s == 14);
+	assert_true(near(v->rudder.min_speed_course_mps, 4 * WH_KN_MPS));
+	assert_string_equal(v->engine.maker, "ILLUSTRATIVE DIESEL WORKS");
+	assert_true(v->engine.critical_rpm_lo == 50);
+	assert_true(v->engine.critical_rpm_hi == 58);
+	assert_true(v->engine.minimum_rpm == 25);
+	assert_true(v->engine.time_limit_astern_s == 1800);
+	assert_true(v->engine.ahead_to_astern_s == 540);
+	assert_true(v->engine.stop_to_astern_s == 130);
+	assert_true(v->engine.astern_power_pct == 70);
+	assert_int_equal(v->engine.max_consecutive_starts, 12);
+	assert_true(v->shackle_m == 27.5);
+	assert_int_equal(v->n_anchors, 2);
+	assert_int_equal(v->anchors[0].position, VSL_ANCHOR_PORT);
+	assert_int_equal(v->anchors[1].position, VSL_ANCHOR_STBD);
+	for (int i = 0; i < 2; i++) {
+		assert_int_equal(v->anchors[i].shackles, 13);
+		assert_true(v->anchors[i].heaving_rate_s == 180);
+	}
+	assert_int_equal(v->anchors[0].mark.line, 88);
+	assert_int_equal(v->anchors[0].mark.col, 5);
+	assert_int_equal(v->n_thrusters, 1);
+	const vsl_thruster *t = &v->thrusters[0];
+	assert_string_equal(t->name, "bow thruster");
+	assert_int_equal(t->bow, 1);
+	assert_true(t->x_m == 160 && near(t->power_w, 2000e3));
+	assert_true(isnan(t->time_to_full_s) && isnan(t->time_to_reverse_s));
+	assert_true(isnan(t->turning_rate_zero_speed_rad_s));
+	assert_true(isnan(t->max_effective_speed_mps));
+	assert_int_equal(v->bridge.given, 1);
+	assert_true(v->bridge.eye_x_m == -150);
+	assert_true(v->bridge.eye_height_m == 52);
+	assert_true(v->bridge.bow_x_m == 182);
+	assert_int_equal(v->bridge.n_obstructions, 2);
+	assert_string_equal(v->bridge.obstructions[0].name, "forecastle");
+	assert_true(v->bridge.obstructions[0].x_m == 170);
+	assert_true(v->bridge.obstructions[0].height_m == 31);
+	assert_string_equal(v->bridge.obstructions[1].name, "crane");
+	assert_true(v->bridge.obstructions[1].x_m == 100);
+	assert_true(v->bridge.obstructions[1].height_m == 40);
+	wh_diag_free(&d);
+	vsl_free(v);
+}
+
+/* Without any of the document keys: NAN / 0 / "" / -1 (vessel.h). */
+static void test_document_defaults(void **state)
+{
+	wh_diag d;
+	vsl_vessel *v = load(base, &d);
+	assert_non_null(v);
+	assert_string_equal(v->doc.flag, "");
+	assert_string_equal(v->doc.original_name, "");
+	assert_int_equal(v->doc.year_built, 0);
+	assert_true(isnan(v->doc.gross_tonnage) && isnan(v->doc.net_tonnage));
+	assert_true(isnan(v->doc.deadweight_kg) && isnan(v->doc.air_draft_m));
+	assert_int_equal(v->doc.bulbous_bow, -1);
+	assert_true(isnan(v->rudder.hard_over_one_unit_s));
+	assert_true(isnan(v->rudder.hard_over_two_units_s));
+	assert_true(isnan(v->rudder.min_speed_course_mps));
+	assert_string_equal(v->engine.maker, "");
+	assert_true(isnan(v->engine.critical_rpm_lo));
+	assert_true(isnan(v->engine.critical_rpm_hi));
+	assert_true(isnan(v->engine.minimum_rpm));
+	assert_true(isnan(v->engine.time_limit_astern_s));
+	assert_true(isnan(v->engine.ahead_to_astern_s));
+	assert_true(isnan(v->engine.stop_to_astern_s));
+	assert_true(isnan(v->engine.astern_power_pct));
+	assert_int_equal(v->engine.max_consecutive_starts, 0);
+	assert_null(v->anchors);
+	assert_int_equal(v->n_anchors, 0);
+	assert_true(v->shackle_m == 27.5);
+	assert_null(v->thrusters);
+	assert_int_equal(v->n_thrusters, 0);
+	assert_int_equal(v->bridge.given, 0);
+	assert_true(isnan(v->bridge.eye_x_m) && isnan(v->bridge.eye_height_m));
+	assert_true(v->bridge.bow_x_m == 50); /* lpp/2: base has no loa */
+	assert_int_equal(v->bridge.n_obstructions, 0);
+	wh_diag_free(&d);
+	vsl_free(v);
+
+	/* a bridge without bow_x takes the stem at lpp/2; units convert */
+	v = accepted("", "bridge: {eye_x: -30, eye_height: 20}\n"
+		     "thrusters:\n  - {name: st, position: stern, x: -45, "
+		     "power: 1 MW, time_to_full_thrust: 0.5 min, "
+		     "turning_rate_at_zero_speed: 0.1 rad/s}\n"
+		     "shackle_length: 90 ft\n", &d);
+	assert_int_equal(v->bridge.given, 1);
+	assert_true(v->bridge.bow_x_m == 50);
+	assert_int_equal(v->thrusters[0].bow, 0);
+	assert_true(near(v->thrusters[0].power_w, 1e6));
+	assert_true(v->thrusters[0].time_to_full_s == 30);
+	assert_true(near(v->shackle_m, 90 * 0.3048));
+	wh_diag_free(&d);
+	vsl_free(v);
+}
+
+static void test_refused_documents(void **state)
+{
+	refused("type: cargo}", "type: cargo, year_built: 1849}",
+		"t.yaml:1:52: vessel.year_built must be a whole number >= "
+		"1850 and <= 2100 (got 1849)");
+	refused("type: cargo}", "type: cargo, gross_tonnage: 100, "
+		"net_tonnage: 120}",
+		"t.yaml:1:73: vessel.net_tonnage must be <= gross_tonnage = "
+		"100 (got 120)");
+	refused("  stern_type: open\n", "  stern_type: open\n"
+		"  deadweight: 7000\n",
+		"t.yaml:11:15: particulars.deadweight must be < displacement "
+		"= 7000 t (got 7000)");
+	refused("  stern_type: open\n", "  stern_type: open\n"
+		"  bulbous_bow: yes\n",
+		"t.yaml:11:16: particulars.bulbous_bow must be true or false "
+		"(got 'yes')");
+	refused("rate: 2.3}", "rate: 2.3, hard_over_one_unit: 20, "
+		"hard_over_two_units: 25}",
+		"t.yaml:11:110: rudder.hard_over_two_units must be <= "
+		"hard_over_one_unit = 20 s (got 25)");
+	refused("  time_to_full_reverse: 100\n", "  time_to_full_reverse: 100\n"
+		"  critical_rpm: [60, 50]\n",
+		"t.yaml:19:22: engine.critical_rpm[1] must be > "
+		"critical_rpm[0] = 60 (got 50)");
+	refused("  time_to_full_reverse: 100\n", "  time_to_full_reverse: 100\n"
+		"  critical_rpm: [60]\n",
+		"t.yaml:19:17: engine.critical_rpm must be two numbers "
+		"[lo, hi] in rpm (got 1)");
+	refused("  time_to_full_reverse: 100\n", "  time_to_full_reverse: 100\n"
+		"  critical_rpm: [60, 130]\n",
+		"t.yaml:19:22: engine.critical_rpm[1] must be <= mcr_rpm = "
+		"120 (got 130)");
+	refused("  time_to_full_reverse: 100\n", "  time_to_full_reverse: 100\n"
+		"  minimum_rpm: 115\n",
+		"t.yaml:19:16: engine.minimum_rpm must be <= ncr_rpm = 110 "
+		"(got 115)");
+	refused("  time_to_full_reverse: 100\n", "  time_to_full_reverse: 100\n"
+		"  astern_power: 70 %\n",
+		"t.yaml:19:17: engine.astern_power:");
+	refused("  time_to_full_reverse: 100\n", "  time_to_full_reverse: 100\n"
+		"  astern_power: 151\n",
+		"t.yaml:19:17: engine.astern_power must be > 0 and <= 150 "
+		"percent (got 151)");
+	refused("  time_to_full_reverse: 100\n", "  time_to_full_reverse: 100\n"
+		"  max_consecutive_starts: 0\n",
+		"t.yaml:19:27: engine.max_consecutive_starts must be a whole "
+		"number >= 1 (got 0)");
+	refused("", "anchors:\n  - {position: port, shackles: 10}\n"
+		"  - {position: port, shackles: 12}\n",
+		"t.yaml:34:16: anchors[1].position 'port' is already used by "
+		"anchors[0] (line 33)");
+	refused("", "anchors:\n  - {position: bow, shackles: 10}\n",
+		"t.yaml:33:16: anchors[0].position must be");
+	refused("", "anchors:\n  - {position: port, shackles: 10.5}\n",
+		"t.yaml:33:32: anchors[0].shackles must be a whole number >= 1 "
+		"(got 10.5)");
+	refused("", "anchors:\n  - {position: port}\n",
+		"t.yaml:33:5: anchors[0].shackles is required");
+	refused("", "shackle_length: 0\n",
+		"t.yaml:32:17: shackle_length must be > 0 (got 0)");
+	refused("", "thrusters:\n  - {name: bt, position: bow, x: 40}\n",
+		"t.yaml:33:5: thrusters[0].power is required");
+	refused("", "thrusters:\n  - {name: bt, position: bow, x: 51, "
+		"power: 500}\n",
+		"t.yaml:33:34: thrusters[0].x must lie within +/- lpp/2 = 50 m "
+		"(got 51)");
+	refused("", "thrusters:\n  - {name: bt, position: bow, x: -40, "
+		"power: 500}\n",
+		"t.yaml:33:34: thrusters[0].x must be > 0: a bow thruster is "
+		"forward of midships (got -40)");
+	refused("", "thrusters:\n  - {name: bt, position: bow, x: 40, "
+		"power: 500}\n  - {name: bt, position: stern, x: -40, "
+		"power: 500}\n",
+		"t.yaml:34:12: thrusters[1].name 'bt' is already used by "
+		"thrusters[0] (line 33)");
+	refused("", "bridge: {eye_x: -30}\n",
+		"t.yaml:32:9: bridge.eye_height is required");
+	refused("", "bridge: {eye_x: -30, eye_height: 6}\n",
+		"t.yaml:32:34: bridge.eye_height must be > "
+		"particulars.design_draft = 6 m: it is measured from the keel "
+		"(got 6)");
+	refused("", "bridge: {eye_x: -52, eye_height: 20}\n",
+		"t.yaml:32:17: bridge.eye_x must lie within the hull, +/- "
+		"(lpp/2 + 1 m) = 51 m of midships (got -52)");
+	refused("", "bridge:\n  eye_x: -30\n  eye_height: 20\n"
+		"  obstructions:\n    - {name: mast, x: 60, height: 30}\n",
+		"t.yaml:36:23: bridge.obstructions[0].x must lie within the "
+		"hull, +/- (lpp/2 + 1 m) = 51 m of midships (got 60)");
+	refused("", "bridge:\n  eye_x: -30\n  eye_height: 20\n"
+		"  obstructions:\n    - {name: mast, x: 40, height: 0}\n",
+		"t.yaml:36:35: bridge.obstructions[0].height must be > 0 "
+		"(got 0)");
+	refused("", "bridge: {eye_x: 45, eye_height: 20, bow_x: 40}\n",
+		"t.yaml:32:17: bridge.eye_x must be < bow_x = 40 m: the "
+		"conning position is abaft the stem (got 45)");
+}
 
 static void test_refused_numbers(void **state)
 {
@@ -689,6 +899,9 @@ int main(void)
 		cmocka_unit_test(test_sample_values),
 		cmocka_unit_test(test_sample_engine),
 		cmocka_unit_test(test_sample_condition),
+		cmocka_unit_test(test_sample_documents),
+		cmocka_unit_test(test_document_defaults),
+		cmocka_unit_test(test_refused_documents),
 		cmocka_unit_test(test_base_defaults),
 		cmocka_unit_test(test_full_load_first),
 		cmocka_unit_test(test_order_speed_column),
