@@ -144,6 +144,9 @@ for v in 'STD/L     2.41' 'TD/L       3.21' 'Ad/L       2.99' 'Tr/L       1.53' 
 	'straight-line unstable'; do
 	check "check prints $v" grep -qF "$v" "$tmp/out"
 done
+check "check prints the squat table (ICORELS)" grep -q '^squat (ICORELS, PIANC 1997' "$tmp/out"
+check "squat at 2 m UKC and 8 kn is 0.57 m (the formula by hand)" sh -c "grep '^    2.0 m' '$tmp/out' | awk '{print \$5}' | grep -qx 0.57"
+check "the heel table: 5 deg gives 2.47 m" grep -q '5 deg 2.47 m' "$tmp/out"
 status_is "check --json" 0 "$bin" check samples/abs-vlcc.yaml --json
 check "check --json has the eigenvalues" grep -q '"eigenvalues"' "$tmp/out"
 

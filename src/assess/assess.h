@@ -136,4 +136,42 @@ void crit_appendix4(const crit_a4_input *in, crit_a4_result *out);
 double crit_a4_c_l(double lpp_m);
 double crit_a4_c(double speed_kn, double t_reverse_s, double lpp_m);
 
+/* ---- what the poster prints beside the manoeuvres ----------------------- */
+
+/*
+ * Squat, the sinkage of the midship section moving in shallow water, by
+ * the ICORELS formula (PIANC, "Approach Channels - A Guide for Design",
+ * 1997; after Huuska 1976), unrestricted water (K_s = 1):
+ *     S = 2.4 (V_disp / L^2) Fnh^2 / sqrt(1 - Fnh^2),  Fnh = V / sqrt(g h)
+ * with h = T + UKC the water depth.  NAN outside the formula's range
+ * (Fnh >= 0.7, or no depth).
+ */
+double crit_squat_m(double disp_volume_m3, double lpp_m, double draft_m,
+		    double ukc_m, double speed_mps);
+#define CRIT_SQUAT_FNH_MAX 0.7
+
+/* Draft increase of a heeled ship at the bilge, rectangular midship
+ * section with the bilge radius neglected (so on the safe side):
+ *     dT = (B / 2) sin(heel) - T (1 - cos(heel)) */
+double crit_heel_draft_increase_m(double breadth_m, double draft_m,
+				  double heel_rad);
+
+/* The view of the sea ahead from the conning position (SOLAS V/22.1.1). */
+typedef struct crit_sight {
+	double eye_x_m, eye_height_m; /* forward of midships, above the keel */
+	double bow_x_m;               /* the stem, forward of midships */
+	double lpp_m, draft_fwd_m, draft_aft_m;
+	const double *obs_x_m, *obs_height_m; /* obstructions ahead */
+	int n_obs;
+} crit_sight;
+
+/* Distance ahead of the bow at which the sea surface becomes visible over
+ * every obstruction ahead of the eye (the waterline follows the trim).
+ * 0 when nothing hides the sea beyond the stem; INFINITY when an
+ * obstruction is as high as the eye.  *blocking: the obstruction that
+ * decides it, or -1. */
+double crit_blind_distance_m(const crit_sight *s, int *blocking);
+/* SOLAS V/22.1.1: two ship lengths or 500 m, whichever is less. */
+double crit_blind_limit_m(double loa_m);
+
 #endif

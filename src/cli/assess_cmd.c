@@ -494,6 +494,110 @@ static void a4_input(const vsl_vessel *v, const vsl_condition *c,
 	in->t_reverse_s = v->engine.time_to_stop_s + v->engine.time_to_full_reverse_s;
 }
 
+/* The tables the poster prints beside the manoeuvres, for condition c. */
+static const double squat_ukc_m[] = {0.5, 1, 2, 3, 5};
+static const double squat_kn[] = {4, 6, 8, 10, 12, 14};
+static const double heel_deg[] = {1, 2, 3, 5, 10};
+#define NSQ_U (int)(sizeof squat_ukc_m / sizeof squat_ukc_m[0])
+#define NSQ_V (int)(sizeof squat_kn / sizeof squat_kn[0])
+#define N_HEEL (int)(sizeof heel_deg / sizeof heel_deg[0])
+
+static double squat_of(const vsl_vessel *v, const vsl_condition *c, int i,
+		       int j)
+{
+	double t = 0.5 * (c->draft_fwd_m + c->draft_aft_m);
+	return crit_squat_m(c->displacement_kg / HYD_RHO_KG_M3, v->lpp_m, t,
+			    squat_ukc_m[i], wh_kn2mps(squat_kn[j]));
+}
+
+static double blind_of(const vsl_vessel *v, const vsl_condition *c, int *by)
+{
+	*by = -1;
+	if (!v->bridge.given)
+		return NAN;
+	int n = v->bridge.n_obstructions;
+	double *x = wh_xcalloc((size_t)(n ? n : 1), sizeof *x);
+	double *h = wh_xcalloc((size_t)(n ? n : 1), sizeof *h);
+	for (int i = 0; i < n; i++)
+		x[i] = v->bridge.obstructions[i].x_m,
+		h[i] = v->bridge.obstructions[i].height_m;
+	crit_sight sg = {v->bridge.eye_x_m, v->bridge.eye_height_m,
+			 v->bridge.bow_x_m, v->lpp_m, c->draft_fwd_m, c->draft_aft_m,
+			 x, h, n};
+	double d = crit_blind_distance_m(&sg, by);
+	free(x);
+	free(h);
+	return d;
+}
+
+static void poster_tables_text(const vsl_vessel *v, const vsl_condition *c)
+{
+	double t = 0.5 * (c->draft_fwd_m + c->draft_aft_m);
+	printf("squat (ICORELS, PIANC 1997; open water), mean draft %.2f m: "
+	       "sinkage, m\n  UKC / speed", t);
+	for (int j = 0; j < NSQ_V; j++)
+		printf(" %6.0f kn", squat_kn[j]);
+	printf("\n");
+	for (int i = 0; i < NSQ_U; i++) {
+		printf("  %5.1f m    ", squat_ukc_m[i]);
+		for (int j = 0; j < NSQ_V; j++) {
+			double sq = squat_of(v, c, i, j);
+			if (isfinite(sq))
+				printf(" %9.2f", sq);
+			else
+				printf(" %9s", "-");
+		}
+		printf("\n");
+	}
+	printf("draft increase with heel (rectangular section): ");
+	for (int i = 0; i < N_HEEL; i++)
+		printf("%s%.0f deg %.2f m", i ? ", " : "", heel_deg[i],
+		       crit_heel_draft_increase_m(v->breadth_m, t,
+						  wh_deg2rad(heel_deg[i])));
+	printf("\n");
+	int by;
+	double d = blind_of(v, c, &by);
+	double loa = isfinite(v->loa_m) ? v->loa_m : v->lpp_m;
+	if (v->bridge.given)
+		printf("blind sector ahead of the bow: %.0f m%s%s; SOLAS V/22 limit "
+		       "%.0f m: %s\n",
+		       d, by >= 0 ? ", behind the " : "",
+		       by >= 0 ? v->bridge.obstructions[by].name : "",
+		       crit_blind_limit_m(loa),
+		       d <= crit_blind_limit_m(loa) ? "met" : "NOT MET");
+}
+
+static cJSON *poster_tables_json(const vsl_vessel *v, const vsl_condition *c)
+{
+	cJSON *o = cJSON_CreateObject();
+	cJSON *sq = cJSON_AddArrayToObject(o, "squat_m");
+	for (int i = 0; i < NSQ_U; i++)
+		for (int j = 0; j < NSQ_V; j++) {
+			cJSON *e = cJSON_CreateObject();
+			cli_json_num(e, "ukc_m", squat_ukc_m[i], 2);
+			cli_json_num(e, "speed_kn", squat_kn[j], 2);
+			cli_json_num(e, "squat_m", squat_of(v, c, i, j), 3);
+			cJSON_AddItemToArray(sq, e);
+		}
+	cJSON *hl = cJSON_AddArrayToObject(o, "heel_draft_increase_m");
+	double t = 0.5 * (c->draft_fwd_m + c->draft_aft_m);
+	for (int i = 0; i < N_HEEL; i++) {
+		cJSON *e = cJSON_CreateObject();
+		cli_json_num(e, "heel_deg", heel_deg[i], 1);
+		cli_json_num(e, "increase_m",
+			     crit_heel_draft_increase_m(v->breadth_m, t,
+							wh_deg2rad(heel_deg[i])),
+			     3);
+		cJSON_AddItemToArray(hl, e);
+	}
+	int by;
+	double d = blind_of(v, c, &by);
+	double loa = isfinite(v->loa_m) ? v->loa_m : v->lpp_m;
+	cli_json_num(o, "blind_sector_m", isinf(d) ? NAN : d, 1);
+	cli_json_num(o, "blind_sector_limit_m", crit_blind_limit_m(loa), 1);
+	return o;
+}
+
 static cJSON *check_json(const vsl_condition *c, const crit_a4_result *p,
 			 const sim_linear *k)
 {
@@ -628,10 +732,15 @@ int cli_cmd_check(int argc, char **argv)
 		if (sim_ctx_init(&x, v, c, &m, &d) == 0) {
 			sim_linearise(&x, c->test_speed_mps, &k);
 			sim_ctx_free(&x);
-			if (json)
-				cJSON_AddItemToArray(conds, check_json(c, &p, &k));
-			else
+			if (json) {
+				cJSON *o = check_json(c, &p, &k);
+				cJSON_AddItemToObject(o, "poster_tables",
+						      poster_tables_json(v, c));
+				cJSON_AddItemToArray(conds, o);
+			} else {
 				check_text(v, c, &p, &k);
+				poster_tables_text(v, c);
+			}
 		} else {
 			rc = WH_EXIT_SOFTWARE;
 		}

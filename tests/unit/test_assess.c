@@ -311,6 +311,65 @@ static void test_more_dependences(void **state)
 	assert_true(crit_f102(30 + 1e-9) == 40);
 }
 
+/* ICORELS squat (PIANC 1997), written out */
+static void test_squat_icorels(void **state)
+{
+	double vol = 355600 / 1.025, L = 349.8, T = 19.4, g = 9.807;
+	double v = 8 * WH_KN_MPS, ukc = 2, h = T + ukc;
+	double fnh = v / sqrt(g * h);
+	double want = 2.4 * vol / (L * L) * fnh * fnh / sqrt(1 - fnh * fnh);
+	assert_true(fabs(crit_squat_m(vol, L, T, ukc, v) - want) < 1e-12);
+	assert_true(fabs(want - 0.5728) < 0.001); /* the sample at 8 kn, 2 m */
+	assert_true(crit_squat_m(vol, L, T, ukc, 0) == 0);
+	/* deeper water, less squat; faster, more */
+	assert_true(crit_squat_m(vol, L, T, 4, v) < crit_squat_m(vol, L, T, 2, v));
+	assert_true(crit_squat_m(vol, L, T, 2, 1.2 * v) > crit_squat_m(vol, L, T, 2, v));
+	/* the formula's range: Fnh < 0.7 */
+	double v07 = 0.7 * sqrt(g * h);
+	assert_true(isnan(crit_squat_m(vol, L, T, ukc, v07)));
+	assert_true(isfinite(crit_squat_m(vol, L, T, ukc, v07 * (1 - 1e-9))));
+	assert_true(isnan(crit_squat_m(vol, L, 0, 0, v)));
+}
+
+static void test_heel_draft_increase(void **state)
+{
+	double B = 58.3, T = 19.4, th = wh_deg2rad(5);
+	double want = 0.5 * B * sin(th) - T * (1 - cos(th));
+	assert_true(fabs(crit_heel_draft_increase_m(B, T, th) - want) < 1e-12);
+	assert_true(fabs(want - 2.4667) < 0.001);
+	assert_true(crit_heel_draft_increase_m(B, T, 0) == 0);
+	assert_true(crit_heel_draft_increase_m(B, T, -th) ==
+		    crit_heel_draft_increase_m(B, T, th));
+}
+
+/* The sight line from the eye over an obstruction's top meets the water
+ * where h_e + k (x - x_e) = T (even keel), k the line's slope. */
+static void test_blind_sector(void **state)
+{
+	double ox[3] = {170, -200, 100}, oh[3] = {31, 60, 40};
+	crit_sight s = {.eye_x_m = -150, .eye_height_m = 52, .bow_x_m = 182,
+			.lpp_m = 349.8, .draft_fwd_m = 19.4, .draft_aft_m = 19.4,
+			.obs_x_m = ox, .obs_height_m = oh, .n_obs = 3};
+	double k0 = (31.0 - 52) / (170 + 150), k2 = (40.0 - 52) / (100 + 150);
+	/* x = x_e + (T - h_e) / k */
+	double x0 = -150 + (19.4 - 52) / k0, x2 = -150 + (19.4 - 52) / k2;
+	int b;
+	double d = crit_blind_distance_m(&s, &b);
+	assert_true(fabs(d - (fmax(x0, x2) - 182)) < 1e-9);
+	assert_int_equal(b, x0 > x2 ? 0 : 2); /* the mast aft of the eye hides nothing */
+	assert_true(d < crit_blind_limit_m(364)); /* SOLAS: 500 m here */
+	/* trimmed by the head, the water forward is higher: less blind */
+	s.draft_fwd_m = 21, s.draft_aft_m = 17.8;
+	assert_true(crit_blind_distance_m(&s, &b) < d);
+	/* an obstruction as high as the eye hides the sea entirely */
+	oh[0] = 52;
+	assert_true(isinf(crit_blind_distance_m(&s, &b)) && b == 0);
+	/* nothing ahead: 0 */
+	s.n_obs = 0;
+	assert_true(crit_blind_distance_m(&s, &b) == 0 && b == -1);
+	assert_true(crit_blind_limit_m(200) == 400 && crit_blind_limit_m(300) == 500);
+}
+
 static void test_appendix4_table2_table3(void **state)
 {
 	crit_a4_input in = {.lpp_m = 349.8, .breadth_m = 58.3,
@@ -371,6 +430,9 @@ int main(void)
 		cmocka_unit_test(test_sides_averaged),
 		cmocka_unit_test(test_edges_of_the_evaluation),
 		cmocka_unit_test(test_more_dependences),
+		cmocka_unit_test(test_squat_icorels),
+		cmocka_unit_test(test_heel_draft_increase),
+		cmocka_unit_test(test_blind_sector),
 		cmocka_unit_test(test_appendix4_table2_table3),
 		cmocka_unit_test(test_a4_c_branches),
 	};
