@@ -182,8 +182,7 @@ static void rotated_label(dl_page *pg, double cx, double cy, double len,
 	dl_restore(pg);
 }
 
-static void grid_and_ticks(dl_page *pg, const dl_chart *c, const dl_axes *a,
-			   int right_ticks)
+static void grid_and_ticks(dl_page *pg, const dl_chart *c, const dl_axes *a)
 {
 	double f = fs(c);
 	dl_style grid = dl_line_style(DL_THIN, 0.6);
@@ -209,7 +208,6 @@ static void grid_and_ticks(dl_page *pg, const dl_chart *c, const dl_axes *a,
 		label(pg, a->px0 - 4.5 * f, y - 0.6 * f, 4.0 * f, DL_RIGHT, &c->font,
 		      f, t);
 	}
-	(void)right_ticks;
 }
 
 static void frame_titles(dl_page *pg, const dl_chart *c, const dl_axes *a)
@@ -252,7 +250,7 @@ static void dot(dl_page *pg, double x, double y, double r)
 }
 
 static void series_path(dl_page *pg, const dl_chart *c, const dl_axes *a,
-			const dl_series *s, int two_axis_right)
+			const dl_series *s)
 {
 	double u = c->trajectory ? c->unit_m : 1;
 	dl_path p = {0};
@@ -281,7 +279,6 @@ static void series_path(dl_page *pg, const dl_chart *c, const dl_axes *a,
 			if (isfinite(h) && isfinite(v))
 				dot(pg, px(a, h), py(a, v), 1.6);
 		}
-	(void)two_axis_right;
 }
 
 /* How many data points (and segment midpoints) fall in the box. */
@@ -424,11 +421,11 @@ static int draw(dl_page *pg, const dl_chart *c, const dl_series *s, int n,
 		return -1;
 	dl_axes a;
 	dl_axes_fit(c, s, n, equal, &a);
-	grid_and_ticks(pg, c, &a, 0);
+	grid_and_ticks(pg, c, &a);
 	dl_save(pg);
 	dl_clip_rect(pg, a.px0, a.py0, a.px1 - a.px0, a.py1 - a.py0);
 	for (int i = 0; i < n; i++)
-		series_path(pg, c, &a, &s[i], 0);
+		series_path(pg, c, &a, &s[i]);
 	for (int i = 0; i < c->n_marks && c->trajectory; i++)
 		ship_outline(pg, c, &a, &c->marks[i]);
 	dl_restore(pg);
@@ -501,7 +498,7 @@ int dl_chart_time(dl_page *pg, const dl_chart *c, const dl_series *s, int n,
 	dl_save(pg);
 	dl_clip_rect(pg, b.px0, b.py0, b.px1 - b.px0, b.py1 - b.py0);
 	for (int i = 0; i < n2; i++)
-		series_path(pg, &t, &b, &s2[i], 1);
+		series_path(pg, &t, &b, &s2[i]);
 	dl_restore(pg);
 	rotated_label(pg, t.x + t.w - 1.3 * f, 0.5 * (b.py0 + b.py1), b.py1 - b.py0,
 		      &t.font, f, t.y2_title);
