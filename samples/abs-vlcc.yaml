@@ -62,6 +62,7 @@ engine:
   critical_rpm: [50, 58]               # illustrative, not from the Guide
   minimum_rpm: 25                      # illustrative, not from the Guide
   time_limit_astern: 1800 s            # illustrative, not from the Guide
+  time_limit_minimum_rpm: 3600 s       # illustrative, not from the Guide
   ahead_to_astern: 540 s               # illustrative, not from the Guide
   stop_to_astern: 130 s                # illustrative, not from the Guide
   astern_power: 70                     # illustrative, not from the Guide

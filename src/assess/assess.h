@@ -15,6 +15,7 @@
 #define CRIT_ASSESS_H
 
 #include "core/core.h"
+#include "vessel/vessel.h"
 
 enum { CRIT_STBD = 0, CRIT_PORT = 1 };
 
@@ -173,5 +174,15 @@ typedef struct crit_sight {
 double crit_blind_distance_m(const crit_sight *s, int *blocking);
 /* SOLAS V/22.1.1: two ship lengths or 500 m, whichever is less. */
 double crit_blind_limit_m(double loa_m);
+
+/* The same for a vessel at drafts fwd/aft: the blind distance (NAN when
+ * the file has no bridge), the SOLAS limit for its length overall (Lpp
+ * without one), and the obstruction that decides it (-1: none). */
+double crit_vessel_blind_m(const vsl_vessel *v, double draft_fwd_m,
+			   double draft_aft_m, double *limit_m, int *by);
+/* Squat of condition c at its mean draft, displacement volume at sea
+ * water density. */
+double crit_condition_squat_m(const vsl_vessel *v, const vsl_condition *c,
+			      double ukc_m, double speed_mps);
 
 #endif

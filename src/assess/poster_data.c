@@ -8,6 +8,7 @@
 #include "assess/assess.h"
 
 #include <math.h>
+#include <stdlib.h>
 
 double crit_squat_m(double vol, double l, double t, double ukc, double v)
 {
@@ -56,4 +57,34 @@ double crit_blind_distance_m(const crit_sight *s, int *blocking)
 		}
 	}
 	return far - s->bow_x_m;
+}
+
+double crit_vessel_blind_m(const vsl_vessel *v, double draft_fwd_m,
+			   double draft_aft_m, double *limit_m, int *by)
+{
+	*by = -1;
+	*limit_m = crit_blind_limit_m(isfinite(v->loa_m) ? v->loa_m : v->lpp_m);
+	if (!v->bridge.given)
+		return NAN;
+	int n = v->bridge.n_obstructions;
+	double *x = wh_xcalloc((size_t)(n ? n : 1), sizeof *x);
+	double *h = wh_xcalloc((size_t)(n ? n : 1), sizeof *h);
+	for (int i = 0; i < n; i++)
+		x[i] = v->bridge.obstructions[i].x_m,
+		h[i] = v->bridge.obstructions[i].height_m;
+	crit_sight sg = {v->bridge.eye_x_m, v->bridge.eye_height_m,
+			 v->bridge.bow_x_m, v->lpp_m, draft_fwd_m, draft_aft_m,
+			 x, h, n};
+	double d = crit_blind_distance_m(&sg, by);
+	free(x);
+	free(h);
+	return d;
+}
+
+double crit_condition_squat_m(const vsl_vessel *v, const vsl_condition *c,
+			      double ukc_m, double speed_mps)
+{
+	double t = 0.5 * (c->draft_fwd_m + c->draft_aft_m);
+	return crit_squat_m(c->displacement_kg / WH_RHO_SEA_KG_M3, v->lpp_m, t,
+			    ukc_m, speed_mps);
 }

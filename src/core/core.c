@@ -35,10 +35,12 @@
  *   C3. After wh_out_commit() or wh_out_abort() the set is empty (n == 0,
  *       nothing allocated), so calling either again is harmless.
  */
+#define _XOPEN_SOURCE 700 /* realpath */
 #include "core/core.h"
 
 #include <assert.h>
 #include <errno.h>
+#include <limits.h>
 #include <fcntl.h>
 #include <locale.h>
 #include <math.h>
@@ -286,6 +288,7 @@ typedef struct unit {
 
 static const unit units[] = {
 	{WH_DIM_LENGTH, "m", 1.0},
+	{WH_DIM_LENGTH, "mm", 1e-3},
 	{WH_DIM_LENGTH, "ft", 0.3048},
 	{WH_DIM_LENGTH, "cable", WH_CABLE_M},
 	{WH_DIM_LENGTH, "nmi", 1852.0},
@@ -318,7 +321,7 @@ static const struct {
 	const char *use;
 } dim_names[] = {
 	[WH_DIM_NONE] = {"a pure number", "no unit"},
-	[WH_DIM_LENGTH] = {"a length", "m, ft, cable or nmi"},
+	[WH_DIM_LENGTH] = {"a length", "m, mm, ft, cable or nmi"},
 	[WH_DIM_AREA] = {"an area", "m2"},
 	[WH_DIM_SPEED] = {"a speed", "kn or m/s"},
 	[WH_DIM_ANGLE] = {"an angle", "deg or rad"},
@@ -764,4 +767,48 @@ void wh_fmt_fixed(char *out, size_t n, double x, int decimals)
 		if (*p != '0' && *p != '.')
 			return;
 	memmove(out, out + 1, strlen(out)); /* "-0.00" is "0.00" */
+}
+
+/* ---- data folders ------------------------------------------------------ */
+
+static int has_file(const char *dir, const char *probe)
+{
+	char p[PATH_MAX + 64];
+	snprintf(p, sizeof p, "%.*s/%s", PATH_MAX - 1, dir, probe);
+	return access(p, R_OK) == 0;
+}
+
+int wh_data_dir(const char *env, const char *sub, const char *probe,
+		char *out, size_t n, char *exe_dir, size_t en)
+{
+	const char *e = env ? getenv(env) : NULL;
+	if (exe_dir && en)
+		exe_dir[0] = 0;
+	if (e && *e) {
+		char *abs = realpath(e, NULL);
+		snprintf(out, n, "%s", abs ? abs : e);
+		free(abs);
+		return has_file(out, probe) ? 0 : -1;
+	}
+	char exe[PATH_MAX];
+	ssize_t k = readlink("/proc/self/exe", exe, sizeof exe - 1);
+	if (k <= 0)
+		return -1;
+	exe[k] = 0;
+	char *slash = strrchr(exe, '/');
+	if (!slash)
+		return -1;
+	*slash = 0;
+	/* build/wheelhouse, build/tests/unit/x, build/asan/tests/unit/x */
+	static const char *const rel[] = {"/..", "/../..", "/../../..",
+					  "/../share/wheelhouse"};
+	for (size_t i = 0; i < sizeof rel / sizeof rel[0]; i++) {
+		snprintf(out, n, "%.*s%s/%s", PATH_MAX - 64, exe, rel[i], sub);
+		if (has_file(out, probe)) {
+			if (i < 3 && exe_dir)
+				snprintf(exe_dir, en, "%s", exe);
+			return 0;
+		}
+	}
+	return -1;
 }

@@ -112,6 +112,7 @@ int wh_parse_quantity(const char *text, wh_dim dim, const char *default_unit,
 #define WH_KN_MPS (1852.0 / 3600.0)   /* 1 knot in m/s */
 #define WH_CABLE_M 185.2              /* 1 cable = 0.1 nautical mile */
 #define WH_G_MPS2 9.807               /* (2.16) */
+#define WH_RHO_SEA_KG_M3 1025.0       /* sea water (NOTES.md 3) */
 #define WH_PI 3.14159265358979323846
 #define WH_DEG_RAD (WH_PI / 180.0)
 
@@ -151,6 +152,15 @@ int wh_out_add(wh_out *o, const char *path, const void *data, size_t n,
 	       wh_diag *d);
 int wh_out_commit(wh_out *o, wh_diag *d);
 void wh_out_abort(wh_out *o);
+
+/*
+ * Find the data folder `sub` ("fonts", "templates") holding file `probe`:
+ * $env when set (an absolute path into out); else sub/ of the source tree
+ * the executable was built in (then exe_dir, if given, gets the folder of
+ * the executable); else $(prefix)/share/wheelhouse/sub.  0, or -1.
+ */
+int wh_data_dir(const char *env, const char *sub, const char *probe,
+		char *out, size_t n, char *exe_dir, size_t en);
 
 /* ---- YAML files -------------------------------------------------------- */
 

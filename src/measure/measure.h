@@ -130,7 +130,8 @@ typedef struct meas_stop_fig {
 	double lateral_deviation_m; /* across it (signed, + starboard) */
 	double track_reach_m;     /* path length (A1.14) */
 	double time_to_stop_s;    /* execute to u = 0 */
-	double x_m, y_m;          /* earth-frame position at dead in water */
+	double x_m, y_m;          /* dead in water in the execute frame: the
+				     head reach and lateral deviation again */
 } meas_stop_fig;
 /* Dead in water = first sign change of u after the execute. 0, or -1 if
  * the ship never stopped. */

@@ -31,7 +31,7 @@
 
 #include "vessel/vessel.h"
 
-#define HYD_RHO_KG_M3 1025.0    /* sea water, NOTES.md 3 */
+#define HYD_RHO_KG_M3 WH_RHO_SEA_KG_M3 /* sea water, NOTES.md 3 */
 #define HYD_U_FLOOR_MPS 0.1     /* divisor floor for negative powers of u */
 #define HYD_MAX_FACTORS 6
 

@@ -60,6 +60,12 @@ dl_page *dl_page_add(dl_doc *d, double w, double h, const char *label)
 	return p;
 }
 
+void dl_page_rewind(dl_page *pg, int n_ops)
+{
+	while (pg->n_ops > n_ops && pg->n_ops > 0)
+		op_free(&pg->ops[--pg->n_ops]);
+}
+
 static dl_op *op_add(dl_page *p, dl_opkind k)
 {
 	if (p->n_ops == p->cap) {

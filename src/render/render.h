@@ -95,6 +95,9 @@ typedef struct dl_doc {
 void dl_doc_init(dl_doc *d, long long fallback_epoch);
 void dl_doc_free(dl_doc *d);
 dl_page *dl_page_add(dl_doc *d, double w_pt, double h_pt, const char *label);
+/* Drop the operations added after the page had n_ops (a layout that did
+ * not fit, to be drawn again smaller). */
+void dl_page_rewind(dl_page *pg, int n_ops);
 
 /* Paths. */
 typedef struct dl_path {

@@ -48,49 +48,29 @@ static const struct {
 	{"DejaVu Sans Condensed", PANGO_WEIGHT_BOLD, PANGO_STYLE_NORMAL},
 };
 
-static int has_fonts(const char *dir)
-{
-	char p[PATH_MAX + 32];
-	snprintf(p, sizeof p, "%.*s/DejaVuSans.ttf", PATH_MAX - 1, dir);
-	return access(p, R_OK) == 0;
-}
-
 /* $WHEELHOUSE_FONTS; fonts/ of the tree the executable was built in
  * (build/wheelhouse -> fonts/, build/tests/unit/x -> fonts/), whose cache
  * then lives in the build tree; $(prefix)/share/wheelhouse/fonts. */
 static int find_dir(const char *dir, char *out, size_t n)
 {
-	const char *env = getenv("WHEELHOUSE_FONTS");
-	if (dir || (env && *env)) {
+	if (dir) {
 		/* fontconfig wants an absolute path */
-		char *abs = realpath(dir ? dir : env, NULL);
-		snprintf(out, n, "%s", abs ? abs : dir ? dir : env);
+		char *abs = realpath(dir, NULL);
+		snprintf(out, n, "%s", abs ? abs : dir);
 		free(abs);
-		return has_fonts(out) ? 0 : -1;
+		char p[PATH_MAX + 32];
+		snprintf(p, sizeof p, "%.*s/DejaVuSans.ttf", PATH_MAX - 1, out);
+		return access(p, R_OK) == 0 ? 0 : -1;
 	}
 	char exe[PATH_MAX];
-	ssize_t k = readlink("/proc/self/exe", exe, sizeof exe - 1);
-	if (k <= 0)
+	if (wh_data_dir("WHEELHOUSE_FONTS", "fonts", "DejaVuSans.ttf", out, n,
+			exe, sizeof exe) < 0)
 		return -1;
-	exe[k] = 0;
-	char *slash = strrchr(exe, '/');
-	if (!slash)
-		return -1;
-	*slash = 0;
-	static const char *const rel[] = {"/../fonts", "/../../fonts",
-					  "/../../../fonts",
-					  "/../share/wheelhouse/fonts"};
-	for (size_t i = 0; i < sizeof rel / sizeof rel[0]; i++) {
-		snprintf(out, n, "%.*s%s", PATH_MAX - 40, exe, rel[i]);
-		if (has_fonts(out)) {
-			/* a build tree keeps its font cache beside the binary */
-			if (i < 3)
-				snprintf(fonts.tree_cache, sizeof fonts.tree_cache,
-					 "%.*s/fontcache", PATH_MAX - 40, exe);
-			return 0;
-		}
-	}
-	return -1;
+	/* a build tree keeps its font cache beside the binary */
+	if (exe[0])
+		snprintf(fonts.tree_cache, sizeof fonts.tree_cache, "%.*s/fontcache",
+			 PATH_MAX - 40, exe);
+	return 0;
 }
 
 static void cache_dir(char *out, size_t n)

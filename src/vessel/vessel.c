@@ -52,8 +52,8 @@ static const char *const engine_keys[] = {
 	"type", "mcr_rpm", "ncr_rpm", "reverse_rpm", "mcr_power",
 	"time_to_stop", "time_to_full_reverse", "camshaft_reversal",
 	"reaction_delay", "maker", "critical_rpm", "minimum_rpm",
-	"time_limit_astern", "ahead_to_astern", "stop_to_astern",
-	"astern_power", "max_consecutive_starts", NULL};
+	"time_limit_astern", "time_limit_minimum_rpm", "ahead_to_astern",
+	"stop_to_astern", "astern_power", "max_consecutive_starts", NULL};
 static const char *const order_keys[] = {
 	"name", "rpm", "pitch", "speed_loaded", "speed_ballast", NULL};
 static const char *const condition_keys[] = {
@@ -386,16 +386,18 @@ static void load_engine_doc(const wh_ysect *s, vsl_vessel *v)
 		{"stop_to_astern", WH_DIM_TIME, "s", WH_YGT, 0, 0},
 		{"astern_power", WH_DIM_NONE, "percent", WH_YGT | WH_YLE, 0,
 		 150},
+		{"time_limit_minimum_rpm", WH_DIM_TIME, "s", WH_YGT, 0, 0},
 	};
 	double *out[] = {&v->engine.minimum_rpm, &v->engine.time_limit_astern_s,
 			 &v->engine.ahead_to_astern_s,
 			 &v->engine.stop_to_astern_s,
-			 &v->engine.astern_power_pct};
+			 &v->engine.astern_power_pct,
+			 &v->engine.time_limit_min_rpm_s};
 	char got[64];
 	wh_ynode *min_at = NULL;
 	wh_yaml_str(s, "maker", 0, v->engine.maker, sizeof v->engine.maker);
 	load_critical_rpm(s, v);
-	for (size_t i = 0; i < 5; i++) {
+	for (size_t i = 0; i < sizeof spec / sizeof spec[0]; i++) {
 		wh_ynode *at = wh_yaml_num(s, &spec[i], out[i]);
 		if (i == 0)
 			min_at = at;
@@ -1029,7 +1031,7 @@ static void load_root(wh_ydoc *doc, void *vessel)
 	v->engine.critical_rpm_lo = v->engine.critical_rpm_hi = NAN;
 	v->engine.minimum_rpm = v->engine.time_limit_astern_s = NAN;
 	v->engine.ahead_to_astern_s = v->engine.stop_to_astern_s = NAN;
-	v->engine.astern_power_pct = NAN;
+	v->engine.astern_power_pct = v->engine.time_limit_min_rpm_s = NAN;
 	v->shackle_m = SHACKLE_M;
 	v->bridge.eye_x_m = v->bridge.eye_height_m = NAN;
 	v->bridge.bow_x_m = NAN;

@@ -192,6 +192,7 @@ typedef struct vsl_vessel {
 		double critical_rpm_lo, critical_rpm_hi;
 		double minimum_rpm;
 		double time_limit_astern_s;
+		double time_limit_min_rpm_s; /* at minimum revolutions */
 		double ahead_to_astern_s;    /* emergency full ahead to full astern */
 		double stop_to_astern_s;     /* stop to full astern */
 		double astern_power_pct;     /* astern power, % of ahead */

@@ -219,7 +219,7 @@ static void test_units_length(void **state)
 	ok_qty("-0.5 m", WH_DIM_LENGTH, "m", -0.5);
 	ok_qty("12", WH_DIM_LENGTH, NULL, 12.0);        /* no default: SI */
 	bad_qty("15 kn", WH_DIM_LENGTH, "m",
-		"'kn' is for a speed, not a length (use m, ft, cable or nmi)");
+		"'kn' is for a speed, not a length (use m, mm, ft, cable or nmi)");
 	bad_qty("3 cables", WH_DIM_LENGTH, "m", "unknown unit 'cables'");
 }
 

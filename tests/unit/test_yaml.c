@@ -248,7 +248,7 @@ static void test_units_and_ranges(void **state)
 		"t.yaml:4:11: pipe.length must be > 0 (got -3)");
 	refused("  length: 40 ft\n", "  length: 3 kn\n",
 		"t.yaml:4:11: pipe.length: 'kn' is for a speed, not a length "
-		"(use m, ft, cable or nmi)");
+		"(use m, mm, ft, cable or nmi)");
 	refused("  length: 40 ft\n", "  length: 40 feet\n",
 		"t.yaml:4:11: pipe.length: unknown unit 'feet' for a length");
 	refused("  length: 40 ft\n", "  length: .nan\n",
