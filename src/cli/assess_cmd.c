@@ -505,29 +505,13 @@ static const double heel_deg[] = {1, 2, 3, 5, 10};
 static double squat_of(const vsl_vessel *v, const vsl_condition *c, int i,
 		       int j)
 {
-	double t = 0.5 * (c->draft_fwd_m + c->draft_aft_m);
-	return crit_squat_m(c->displacement_kg / HYD_RHO_KG_M3, v->lpp_m, t,
-			    squat_ukc_m[i], wh_kn2mps(squat_kn[j]));
+	return crit_condition_squat_m(v, c, squat_ukc_m[i], wh_kn2mps(squat_kn[j]));
 }
 
-static double blind_of(const vsl_vessel *v, const vsl_condition *c, int *by)
+static double blind_of(const vsl_vessel *v, const vsl_condition *c,
+		       double *limit, int *by)
 {
-	*by = -1;
-	if (!v->bridge.given)
-		return NAN;
-	int n = v->bridge.n_obstructions;
-	double *x = wh_xcalloc((size_t)(n ? n : 1), sizeof *x);
-	double *h = wh_xcalloc((size_t)(n ? n : 1), sizeof *h);
-	for (int i = 0; i < n; i++)
-		x[i] = v->bridge.obstructions[i].x_m,
-		h[i] = v->bridge.obstructions[i].height_m;
-	crit_sight sg = {v->bridge.eye_x_m, v->bridge.eye_height_m,
-			 v->bridge.bow_x_m, v->lpp_m, c->draft_fwd_m, c->draft_aft_m,
-			 x, h, n};
-	double d = crit_blind_distance_m(&sg, by);
-	free(x);
-	free(h);
-	return d;
+	return crit_vessel_blind_m(v, c->draft_fwd_m, c->draft_aft_m, limit, by);
 }
 
 static void poster_tables_text(const vsl_vessel *v, const vsl_condition *c)
@@ -556,15 +540,14 @@ static void poster_tables_text(const vsl_vessel *v, const vsl_condition *c)
 						  wh_deg2rad(heel_deg[i])));
 	printf("\n");
 	int by;
-	double d = blind_of(v, c, &by);
-	double loa = isfinite(v->loa_m) ? v->loa_m : v->lpp_m;
+	double lim;
+	double d = blind_of(v, c, &lim, &by);
 	if (v->bridge.given)
 		printf("blind sector ahead of the bow: %.0f m%s%s; SOLAS V/22 limit "
 		       "%.0f m: %s\n",
 		       d, by >= 0 ? ", behind the " : "",
 		       by >= 0 ? v->bridge.obstructions[by].name : "",
-		       crit_blind_limit_m(loa),
-		       d <= crit_blind_limit_m(loa) ? "met" : "NOT MET");
+		       lim, d <= lim ? "met" : "NOT MET");
 }
 
 static cJSON *poster_tables_json(const vsl_vessel *v, const vsl_condition *c)
@@ -591,10 +574,10 @@ static cJSON *poster_tables_json(const vsl_vessel *v, const vsl_condition *c)
 		cJSON_AddItemToArray(hl, e);
 	}
 	int by;
-	double d = blind_of(v, c, &by);
-	double loa = isfinite(v->loa_m) ? v->loa_m : v->lpp_m;
+	double lim;
+	double d = blind_of(v, c, &lim, &by);
 	cli_json_num(o, "blind_sector_m", isinf(d) ? NAN : d, 1);
-	cli_json_num(o, "blind_sector_limit_m", crit_blind_limit_m(loa), 1);
+	cli_json_num(o, "blind_sector_limit_m", lim, 1);
 	return o;
 }
 

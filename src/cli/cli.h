@@ -28,6 +28,14 @@ int cli_load(const char *path, vsl_vessel **out);
 int cli_simulate_all(vsl_vessel *v, cli_sim *s);
 void cli_sim_free(cli_sim *s);
 
+/* Queue simulate's files (a CSV per run, results.json) for DIR into o:
+ * 0, -1 (cannot), -2 (two runs would make one file name). */
+int cli_queue_simulation(const cli_sim *s, const char *dir, wh_out *o,
+			 wh_diag *d);
+/* Queue DIR/file holding text (freed). */
+int cli_queue_text(wh_out *o, const char *dir, const char *file, char *text,
+		   wh_diag *d);
+
 /* results.json as a tree (cJSON_Delete it) and as text (free it). */
 struct cJSON *cli_results_tree(const cli_sim *s);
 /* Add a number rounded to `decimals`; null when not finite (never NaN). */
@@ -56,6 +64,13 @@ int cli_cmd_bench(int argc, char **argv);
 int cli_cmd_assess(int argc, char **argv);
 int cli_cmd_check(int argc, char **argv);
 int cli_cmd_plot(int argc, char **argv);
+int cli_cmd_poster(int argc, char **argv);
+int cli_cmd_run(int argc, char **argv);
+/* "png,pdf,svg" into DL_* flags: 0, or -1 for anything else. */
+int cli_parse_formats(const char *s, int *out);
+/* The Section 2 assessment of condition i of a simulation (both sides). */
+void cli_assess_result(const cli_sim *s, int i, crit_ship *ship,
+		       crit_result *res);
 
 struct dl_doc;
 struct doc_source;

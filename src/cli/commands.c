@@ -20,6 +20,23 @@ typedef struct cmd_help {
 } cmd_help;
 
 static const cmd_help helps[] = {
+	{"run", "wheelhouse run SHIP.yaml -o DIR [--paper A2] [--landscape|--portrait]\n"
+		"       [--template FILE] [--ballast CONDITION] [--dpi 150]",
+	 "The main job: simulate every condition (as 'simulate'), assess it\n"
+	 "(as 'assess', also into DIR/assessment.txt) and draw the wheelhouse\n"
+	 "poster (as 'poster') into DIR, all files together or none.\n"
+	 "Exit 1 when a mandatory criterion fails (full load); the files are\n"
+	 "written all the same.\n"},
+	{"poster", "wheelhouse poster SHIP.yaml -o DIR [--paper A2] [--landscape|--portrait]\n"
+		   "       [--template FILE] [--ballast CONDITION] [--format pdf,png,svg]\n"
+		   "       [--dpi 150]",
+	 "Draw the wheelhouse poster (IMO A.601(15) Appendix 2, the Guide's\n"
+	 "Appendix 7) from a fresh simulation into DIR/poster.pdf and .png.\n"
+	 "The layout and every word come from templates/poster.yaml (or\n"
+	 "poster-portrait.yaml with --portrait, or --template FILE).  The\n"
+	 "ballast parts draw the first condition with 'speeds: ballast', or\n"
+	 "the one --ballast names.  What the vessel file lacks prints as a\n"
+	 "blank field, with a warning naming it.\n"},
 	{"simulate", "wheelhouse simulate SHIP.yaml -o DIR",
 	 "Simulate every standard manoeuvre of every loading condition with the\n"
 	 "Guide's model and write DIR/results.json and one CSV time history per\n"
@@ -216,6 +233,34 @@ static int queue(wh_out *o, const char *dir, const char *sub,
 	return rc;
 }
 
+int cli_queue_simulation(const cli_sim *s, const char *dir, wh_out *o,
+			 wh_diag *d)
+{
+	int bad = 0;
+	for (int i = 0; i < s->n && !bad; i++) {
+		char sub[128];
+		cli_slug(s->results[i].cond->name, sub, sizeof sub);
+		for (int k = 0; k < s->results[i].n_runs && !bad; k++) {
+			const sim_run *run = &s->results[i].runs[k];
+			char file[160];
+			cli_slug(run->name, file, sizeof file - 4);
+			strcat(file, ".csv");
+			bad = queue(o, dir, sub, file,
+				    cli_run_csv(s->v, s->results[i].cond, run), d);
+		}
+	}
+	/* results.json last: a reader that sees it sees the CSVs too */
+	if (!bad)
+		bad = queue(o, dir, NULL, "results.json", cli_results_json(s), d);
+	return bad;
+}
+
+int cli_queue_text(wh_out *o, const char *dir, const char *file, char *text,
+		   wh_diag *d)
+{
+	return queue(o, dir, NULL, file, text, d);
+}
+
 int cli_cmd_simulate(int argc, char **argv)
 {
 	const char *ship, *dir;
@@ -232,23 +277,7 @@ int cli_cmd_simulate(int argc, char **argv)
 		wh_diag_init(&d);
 		wh_out o;
 		wh_out_init(&o);
-		int bad = 0;
-		for (int i = 0; i < s.n && !bad; i++) {
-			char sub[128];
-			cli_slug(s.results[i].cond->name, sub, sizeof sub);
-			for (int k = 0; k < s.results[i].n_runs && !bad; k++) {
-				const sim_run *run = &s.results[i].runs[k];
-				char file[160];
-				cli_slug(run->name, file, sizeof file - 4);
-				strcat(file, ".csv");
-				bad = queue(&o, dir, sub, file,
-					    cli_run_csv(v, s.results[i].cond, run), &d);
-			}
-		}
-		/* results.json last: a reader that sees it sees the CSVs too */
-		if (!bad)
-			bad = queue(&o, dir, NULL, "results.json",
-				    cli_results_json(&s), &d);
+		int bad = cli_queue_simulation(&s, dir, &o, &d);
 		if (bad || wh_out_commit(&o, &d) < 0) {
 			wh_out_abort(&o);
 			rc = bad == -2 ? WH_EXIT_DATA : WH_EXIT_CANTCREAT;

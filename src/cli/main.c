@@ -30,6 +30,10 @@ int main(int argc, char **argv)
 		return cli_cmd_plot(argc - 1, argv + 1);
 	if (!strcmp(cmd, "check"))
 		return cli_cmd_check(argc - 1, argv + 1);
+	if (!strcmp(cmd, "poster"))
+		return cli_cmd_poster(argc - 1, argv + 1);
+	if (!strcmp(cmd, "run"))
+		return cli_cmd_run(argc - 1, argv + 1);
 	if (!strcmp(cmd, "bench"))
 		return cli_cmd_bench(argc - 1, argv + 1);
 	wh_error("'%s' is not a subcommand (see 'wheelhouse --help')", cmd);

@@ -16,7 +16,7 @@ typedef struct plot_args {
 	double dpi, unit_m;
 } plot_args;
 
-static int parse_formats(const char *s, int *out)
+int cli_parse_formats(const char *s, int *out)
 {
 	*out = 0;
 	char buf[64];
@@ -54,7 +54,7 @@ static int parse_plot(int argc, char **argv, plot_args *a)
 		else if (!strcmp(o, "--condition") && val)
 			a->condition = argv[++i];
 		else if (!strcmp(o, "--format") && val) {
-			if (parse_formats(argv[++i], &a->formats) < 0) {
+			if (cli_parse_formats(argv[++i], &a->formats) < 0) {
 				wh_error("plot: --format takes png, pdf, svg, comma-separated "
 					 "(got '%s')",
 					 val);
@@ -138,8 +138,9 @@ void cli_doc_source(const vsl_vessel *v, const sim_result *r, doc_source *src)
 	*src = (doc_source){.v = v, .c = r->cond, .runs = runs,
 			    .n_runs = r->n_runs, .curve = curve,
 			    .n_curve = r->curve.n,
-			    .provenance = "Simulated with the ABS Guide's model "
-					  "(Appendix 1), wheelhouse " WH_VERSION "."};
+			    .neutral_helm_rad = r->neutral_helm_rad,
+			    .provenance = "Simulation with the 3-DOF model of the ABS "
+					  "Guide, Appendices 1 and 3 (wheelhouse " WH_VERSION ")."};
 }
 
 void cli_doc_source_free(doc_source *src)

@@ -407,3 +407,15 @@ char *cli_run_csv(const vsl_vessel *v, const vsl_condition *c,
 	free(xb);
 	return b.data;
 }
+
+void cli_assess_result(const cli_sim *s, int i, crit_ship *ship,
+		       crit_result *res)
+{
+	cJSON *o = condition_json(s, i);
+	crit_figures fig;
+	cli_crit_ship(s->v, s->results[i].cond, ship);
+	cli_figures_from_json(cJSON_GetObjectItemCaseSensitive(o, "manoeuvres"),
+			      CLI_SIDES_BOTH, &fig);
+	crit_evaluate(ship, &fig, res);
+	cJSON_Delete(o);
+}

@@ -1,13 +1,16 @@
 /*
- * docs.h - the documents: figures of single manoeuvres (today), the
- * poster, pilot cards and report (later), all drawn into a display list.
+ * docs.h - the documents: figures of single manoeuvres, the wheelhouse
+ * poster, the pilot cards (and later the report), all drawn into a display
+ * list, laid out by the templates in templates/.
  *
  * Documents compute no physics: they take trajectories and figures from
- * sim/ and measure/ and decide only how they look.
+ * sim/ and measure/, and the poster's formulas (squat, heel, blind sector)
+ * from assess/, and decide only how they look.
  */
 #ifndef DOC_DOCS_H
 #define DOC_DOCS_H
 
+#include "assess/assess.h"
 #include "measure/measure.h"
 #include "render/render.h"
 #include "vessel/vessel.h"
@@ -40,6 +43,7 @@ typedef struct doc_source {
 	const doc_curve_point *curve;  /* may be NULL */
 	int n_curve;
 	const char *provenance;        /* the caption's source line (markup) */
+	double neutral_helm_rad;       /* rudder for neutral effect; NAN */
 	double page_w_pt, page_h_pt;   /* a figure's page; 0: A5 landscape */
 } doc_source;
 
@@ -56,5 +60,75 @@ extern const char *const doc_plot_names[];
  */
 int doc_plot(dl_doc *doc, const doc_source *src, const char *name,
 	     double unit_m, wh_diag *d);
+
+/* ---- templates ---------------------------------------------------------- */
+
+/* What a document says about each of its block types: the labels a
+ * template must give it, and whether it draws one loading condition. */
+typedef struct doc_block_spec {
+	const char *name;               /* "title", "turning", ... */
+	const char *const *labels;      /* NULL-terminated keys; NULL: none */
+	int per_condition;              /* 1: the part names loaded|ballast */
+} doc_block_spec;
+
+typedef struct doc_label_text {
+	const char *key;                /* the spec's string */
+	char *text;                     /* plain text; lines split by '\n' */
+} doc_label_text;
+
+typedef struct doc_part {
+	int block;                      /* index into the specs */
+	int col, row, cols, rows;       /* grid cell and span */
+	int cell_at;                    /* the cell was read */
+	int ballast;                    /* condition: ballast (else loaded) */
+	char *title;                    /* "" for none */
+	doc_label_text *labels;
+	int n_labels;
+	int line, column;               /* of the entry, for messages */
+} doc_part;
+
+typedef struct doc_template {
+	char *path;
+	char paper[24];
+	int landscape;
+	double margin_pt, gap_pt;       /* at the template's paper */
+	double type_pt;                 /* base type size at that paper */
+	double *col_w, *row_h;          /* relative weights */
+	int n_cols, n_rows;
+	doc_part *parts;
+	int n_parts;
+} doc_template;
+
+/* Load a template of `kind` ("poster", "pilot_card") whose blocks are
+ * specs[] (ended by a NULL name).  NULL with every problem in d. */
+doc_template *doc_template_load(const char *path, const char *kind,
+				const doc_block_spec *specs, wh_diag *d);
+void doc_template_free(doc_template *t);
+/* A part's label (the loader guarantees every label of its spec). */
+const char *doc_label(const doc_part *p, const char *key);
+/* A part's frame on a page of w x h, margins and gaps times scale:
+ * r = x, y, w, h in points. */
+void doc_part_rect(const doc_template *t, const doc_part *p, double page_w,
+		   double page_h, double scale, double r[4]);
+
+/* ---- the wheelhouse poster ----------------------------------------------- */
+
+extern const doc_block_spec doc_poster_blocks[];
+
+/* What a poster draws: the loaded condition (full load) and, when the
+ * vessel file has one, a ballast condition. */
+typedef struct doc_poster_src {
+	const vsl_vessel *v;
+	const doc_source *loaded;
+	const doc_source *ballast;      /* NULL: none in the file */
+} doc_poster_src;
+
+/*
+ * The poster on one page of w x h points (0, 0: the template's paper) in
+ * doc.  Every value the vessel file lacks prints as a blank rule, with a
+ * warning in d naming it.  0, or -1 with a message in d.
+ */
+int doc_poster(dl_doc *doc, const doc_template *t, const doc_poster_src *src,
+	       double w_pt, double h_pt, wh_diag *d);
 
 #endif

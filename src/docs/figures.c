@@ -8,7 +8,7 @@
  * the hull to scale at 90, 180, 270 and 360 deg of heading change, with
  * the time and speed there.
  */
-#include "docs/docs.h"
+#include "docs/internal.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -52,37 +52,87 @@ static void fig_begin(fig *f, dl_doc *doc, const doc_source *src,
 			  .h = h - 16 * MM * k, .title = f->title,
 			  .caption = f->caption, .legend = 1};
 	f->c.font = (dl_font){.face = DL_REGULAR, .size_pt = 8 * k, .color = DL_BLACK};
-	f->c.ship_length_m = isfinite(v->loa_m) ? v->loa_m : v->lpp_m;
-	f->c.ship_beam_m = v->breadth_m;
+	doc_chart_ship(&f->c, src);
+}
+
+void doc_chart_ship(dl_chart *ch, const doc_source *src)
+{
+	const vsl_vessel *v = src->v;
+	ch->ship_length_m = isfinite(v->loa_m) ? v->loa_m : v->lpp_m;
+	ch->ship_beam_m = v->breadth_m;
 	/* the hull's middle lies x_cg aft of the centre of gravity */
-	f->c.ship_mid_from_cg_m = 0.5 * (vsl_end_from_cg_m(v, src->c, 1) +
-					 vsl_end_from_cg_m(v, src->c, -1));
+	ch->ship_mid_from_cg_m = 0.5 * (vsl_end_from_cg_m(v, src->c, 1) +
+					vsl_end_from_cg_m(v, src->c, -1));
+}
+
+double doc_far_point_m(const vsl_vessel *v, const vsl_condition *c)
+{
+	double bow = vsl_end_from_cg_m(v, c, 1), stern = vsl_end_from_cg_m(v, c, -1);
+	return fabs(bow) >= fabs(stern) ? bow : stern;
+}
+
+void doc_track_of(const meas_traj *t, double xb_m, double t_end_s,
+		  doc_track *k)
+{
+	int n = 0;
+	while (n < t->n && t->s[n].t_s <= t_end_s + 1e-9)
+		n++;
+	k->n = n;
+	k->a = wh_xcalloc((size_t)(t->n ? t->n : 1), sizeof(double));
+	k->c = wh_xcalloc((size_t)(t->n ? t->n : 1), sizeof(double));
+	meas_execute_frame(t, xb_m, k->a, k->c);
+}
+
+void doc_track_free(doc_track *k)
+{
+	free(k->a);
+	free(k->c);
+	memset(k, 0, sizeof *k);
+}
+
+int doc_turn_marks(const meas_traj *t, dl_ship_mark marks[4], char lab[4][96])
+{
+	meas_turning m;
+	if (meas_turning_circle(t, &m) < 0)
+		return 0;
+	double t0 = t->execute_s[0];
+	meas_sample e = meas_at(t, t0);
+	int nm = 0;
+	for (int q = 0; q < 4; q++) {
+		double tq = t0 + m.time_to_heading_s[q];
+		if (!isfinite(tq))
+			continue;
+		meas_sample p = meas_at(t, tq);
+		double dx = p.x_m - e.x_m, dy = p.y_m - e.y_m;
+		double along = dx * cos(e.psi_rad) + dy * sin(e.psi_rad);
+		double across = -dx * sin(e.psi_rad) + dy * cos(e.psi_rad);
+		char tt[32];
+		dx_mmss(tt, sizeof tt, m.time_to_heading_s[q]);
+		snprintf(lab[nm], 96, "<b>%d\u00b0</b> %s, %.1f kn", 90 * (q + 1), tt,
+			 wh_mps2kn(m.speed_at_heading_mps[q]));
+		marks[nm] = (dl_ship_mark){along, across, p.psi_rad - e.psi_rad, lab[nm]};
+		nm++;
+	}
+	return nm;
 }
 
 /* Three tracks of one run: centre of gravity, bow, stern. */
 typedef struct tracks {
-	double *a[3], *c[3];
-	int n;
+	doc_track k[3];
 } tracks;
 
 static void tracks_of(tracks *k, const vsl_vessel *v, const vsl_condition *c,
-		      const meas_traj *t)
+		      const meas_traj *t, double t_end_s)
 {
-	k->n = t->n;
 	double xb[3] = {0, vsl_end_from_cg_m(v, c, 1), vsl_end_from_cg_m(v, c, -1)};
-	for (int i = 0; i < 3; i++) {
-		k->a[i] = wh_xcalloc((size_t)t->n, sizeof(double));
-		k->c[i] = wh_xcalloc((size_t)t->n, sizeof(double));
-		meas_execute_frame(t, xb[i], k->a[i], k->c[i]);
-	}
+	for (int i = 0; i < 3; i++)
+		doc_track_of(t, xb[i], t_end_s, &k->k[i]);
 }
 
 static void tracks_free(tracks *k)
 {
-	for (int i = 0; i < 3; i++) {
-		free(k->a[i]);
-		free(k->c[i]);
-	}
+	for (int i = 0; i < 3; i++)
+		doc_track_free(&k->k[i]);
 }
 
 static void trajectory_axes(fig *f, double unit_m)
@@ -94,72 +144,40 @@ static void trajectory_axes(fig *f, double unit_m)
 	f->c.y_title = cables ? "Advance, cables" : "Advance, m";
 }
 
-static void mmss(char *out, size_t n, double t_s)
+static int three_tracks(fig *f, const vsl_vessel *v, const doc_run *run,
+			const vsl_condition *c, double unit_m, double t_end_s)
 {
-	int s = (int)lround(t_s);
-	snprintf(out, n, "%d min %02d s", s / 60, s % 60);
+	tracks k;
+	tracks_of(&k, v, c, run->traj, t_end_s);
+	dl_series s[3] = {
+		{"Centre of gravity", k.k[0].a, k.k[0].c, k.k[0].n, DL_SOLID, 0, 0},
+		{"Bow", k.k[1].a, k.k[1].c, k.k[1].n, DL_DASHED, 0, 0},
+		{"Stern", k.k[2].a, k.k[2].c, k.k[2].n, DL_DOTTED, 0, 0}};
+	trajectory_axes(f, unit_m);
+	int rc = dl_chart_trajectory(f->pg, &f->c, s, 3);
+	tracks_free(&k);
+	return rc;
 }
 
 static int turning(fig *f, const vsl_vessel *v, const doc_run *run,
 		   const vsl_condition *c, double unit_m)
 {
-	tracks k;
-	tracks_of(&k, v, c, run->traj);
-	meas_turning m;
-	int ok = meas_turning_circle(run->traj, &m) == 0;
-	dl_series s[3] = {
-		{"Centre of gravity", k.a[0], k.c[0], k.n, DL_SOLID, 0, 0},
-		{"Bow", k.a[1], k.c[1], k.n, DL_DASHED, 0, 0},
-		{"Stern", k.a[2], k.c[2], k.n, DL_DOTTED, 0, 0}};
 	/* the first full turn only: later turns lie on top of it */
-	double t0 = run->traj->execute_s[0];
-	double t360 = ok ? t0 + m.time_to_heading_s[3] : INFINITY;
-	int n = 0;
-	while (n < k.n && run->traj->s[n].t_s <= t360 + 1e-9)
-		n++;
-	for (int i = 0; i < 3; i++)
-		s[i].n = n;
+	meas_turning m;
+	double t_end = INFINITY;
+	if (meas_turning_circle(run->traj, &m) == 0)
+		t_end = run->traj->execute_s[0] + m.time_to_heading_s[3];
 	dl_ship_mark marks[4];
 	char lab[4][96];
-	int nm = 0;
-	for (int q = 0; q < 4 && ok; q++) {
-		double tq = t0 + m.time_to_heading_s[q];
-		if (!isfinite(tq))
-			continue;
-		meas_sample p = meas_at(run->traj, tq);
-		double along, across;
-		meas_sample e = meas_at(run->traj, t0);
-		double dx = p.x_m - e.x_m, dy = p.y_m - e.y_m;
-		along = dx * cos(e.psi_rad) + dy * sin(e.psi_rad);
-		across = -dx * sin(e.psi_rad) + dy * cos(e.psi_rad);
-		char tt[32];
-		mmss(tt, sizeof tt, m.time_to_heading_s[q]);
-		snprintf(lab[q], sizeof lab[q], "<b>%d\u00b0</b> %s, %.1f kn",
-			 90 * (q + 1), tt, wh_mps2kn(m.speed_at_heading_mps[q]));
-		marks[nm++] = (dl_ship_mark){along, across, p.psi_rad - e.psi_rad,
-					     lab[q]};
-	}
-	trajectory_axes(f, unit_m);
 	f->c.marks = marks;
-	f->c.n_marks = nm;
-	int rc = dl_chart_trajectory(f->pg, &f->c, s, 3);
-	tracks_free(&k);
-	return rc;
+	f->c.n_marks = doc_turn_marks(run->traj, marks, lab);
+	return three_tracks(f, v, run, c, unit_m, t_end);
 }
 
 static int path_only(fig *f, const vsl_vessel *v, const doc_run *run,
 		     const vsl_condition *c, double unit_m)
 {
-	tracks k;
-	tracks_of(&k, v, c, run->traj);
-	dl_series s[3] = {
-		{"Centre of gravity", k.a[0], k.c[0], k.n, DL_SOLID, 0, 0},
-		{"Bow", k.a[1], k.c[1], k.n, DL_DASHED, 0, 0},
-		{"Stern", k.a[2], k.c[2], k.n, DL_DOTTED, 0, 0}};
-	trajectory_axes(f, unit_m);
-	int rc = dl_chart_trajectory(f->pg, &f->c, s, 3);
-	tracks_free(&k);
-	return rc;
+	return three_tracks(f, v, run, c, unit_m, INFINITY);
 }
 
 /* Time histories from the execute: heading and rudder (zig-zag), or yaw
@@ -197,7 +215,7 @@ static int history(fig *f, const doc_run *run, int yaw_rate)
 	return rc;
 }
 
-static const doc_run *find_run(const doc_source *src, const char *name)
+const doc_run *doc_find_run(const doc_source *src, const char *name)
 {
 	for (int i = 0; i < src->n_runs; i++)
 		if (!strcmp(src->runs[i].name, name) && src->runs[i].traj->n >= 2)
@@ -226,7 +244,7 @@ static int spiral(fig *f, const doc_source *src)
 	meas_spiral_point pts[2 * MEAS_MAX_EXECUTES];
 	int np = 0;
 	for (int s = 0; s < 2; s++) {
-		const doc_run *run = find_run(src, s ? "spiral_port" : "spiral_starboard");
+		const doc_run *run = doc_find_run(src, s ? "spiral_port" : "spiral_starboard");
 		if (run)
 			np += meas_spiral_points(run->traj, pts + np, MEAS_MAX_EXECUTES);
 	}
@@ -329,7 +347,7 @@ int doc_plot(dl_doc *doc, const doc_source *src, const char *name,
 	     double unit_m, wh_diag *d)
 {
 	fig f;
-	const doc_run *run = find_run(src, name);
+	const doc_run *run = doc_find_run(src, name);
 	char what[96];
 	title_of(name, what, sizeof what);
 	int rc = -1;

@@ -1,0 +1,97 @@
+/*
+ * internal.h - shared inside docs/ only: the box a part is laid out in,
+ * its tables and blank fields (layout.c), number formats, and the
+ * trajectory series the figures, the poster and the pilot cards share
+ * (figures.c).
+ */
+#ifndef DOC_INTERNAL_H
+#define DOC_INTERNAL_H
+
+#include "docs/docs.h"
+
+/*
+ * A part's frame being filled from the top.  Sizes are the base type size
+ * times k; a part that does not fit is drawn again with a smaller k
+ * (dx_fit), so nothing is ever clipped.
+ */
+typedef struct dbox {
+	dl_page *pg;
+	double x, y, w, h;   /* the frame */
+	double pad;          /* inner margin */
+	double base_pt, k;
+	double cy;           /* top of the next item */
+	int overflow;        /* something did not fit */
+} dbox;
+
+static inline double dx_pt(const dbox *b) { return b->base_pt * b->k; }
+static inline double dx_bottom(const dbox *b) { return b->y + b->h - b->pad; }
+
+/* Draw fn(b, ctx) into the frame r; shrink the type (down to min_k) and
+ * draw again until it fits.  Returns the k used. */
+typedef void dx_draw_fn(dbox *b, void *ctx);
+double dx_fit(dl_page *pg, const double r[4], double base_pt, double min_k,
+	      dx_draw_fn *fn, void *ctx);
+
+/* The part's title bar (white on black, as a bridge poster needs to read
+ * from a distance) and frame. */
+void dx_title_bar(dbox *b, const char *plain_title);
+/* A heading (bold, 1.15x) and a paragraph of markup (wrapped). */
+void dx_heading(dbox *b, const char *plain);
+void dx_para(dbox *b, const char *markup, double rel_size, dl_face face);
+/* Lines as a list with bullets (plain text, '\n' between items). */
+void dx_list(dbox *b, const char *plain_lines);
+void dx_space(dbox *b, double lines);
+
+/*
+ * A table: ncols columns of relative widths w[] and alignment al[];
+ * cells row-major, markup; a NULL cell is a blank field: a rule to write
+ * on.  The first `head` rows are bold, ruled below.  Rows are ruled thin.
+ */
+typedef struct dx_table {
+	int ncols, nrows, head;
+	const double *w;
+	const dl_align *al;
+	const char *const *cells;
+	double rel_size;     /* 0: 1 */
+} dx_table;
+void dx_table_draw(dbox *b, const dx_table *t);
+
+/* A growable list of strings the table cells point into. */
+typedef struct dx_cells {
+	char **s;
+	int n, cap;
+} dx_cells;
+/* Add a printf'd cell; fmt NULL adds a blank field. */
+void dx_cell(dx_cells *c, const char *fmt, ...)
+	__attribute__((format(printf, 2, 3)));
+void dx_cells_free(dx_cells *c);
+
+/* Numbers as a poster prints them: fixed decimals, thousands grouped with
+ * a narrow space; NULL (a blank field) when x is not finite. */
+const char *dx_num(char *buf, size_t n, double x, int decimals);
+/* "2 min 50 s" (or "50 s"); NULL when not finite. */
+const char *dx_mmss(char *buf, size_t n, double t_s);
+
+/* ---- figures.c: what the poster and the cards draw of the manoeuvres ---- */
+
+/* Along (x) and across (y) tracks in the execute frame of a point xb
+ * forward of the centre of gravity, up to time t_end (INFINITY: all). */
+typedef struct doc_track {
+	double *a, *c;
+	int n;
+} doc_track;
+void doc_track_of(const meas_traj *t, double xb_m, double t_end_s,
+		  doc_track *k);
+void doc_track_free(doc_track *k);
+/* The run of that name with a trajectory, or NULL. */
+const doc_run *doc_find_run(const doc_source *src, const char *name);
+/* The point of the hull furthest from the centre of gravity. */
+double doc_far_point_m(const vsl_vessel *v, const vsl_condition *c);
+/* A chart's hull and font set for the vessel of src. */
+void doc_chart_ship(dl_chart *ch, const doc_source *src);
+/* Ship outlines of a turn at 90/180/270/360 deg with time and speed
+ * (labels into lab[4][96]); the number of marks. */
+int doc_turn_marks(const meas_traj *t, dl_ship_mark marks[4],
+		   char lab[4][96]);
+
+#endif

@@ -1,0 +1,235 @@
+/*
+ * layout.c - filling a part's frame from the top: title bar, headings,
+ * paragraphs, lists and ruled tables with blank fields, shrunk as a whole
+ * until they fit (never clipped), and numbers as the documents print them.
+ *
+ * A blank field (a value the vessel file does not give) is drawn as a
+ * rule to write on, never as a made-up value.
+ */
+#include "docs/internal.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define RULE_PT 0.5
+
+double dx_fit(dl_page *pg, const double r[4], double base_pt, double min_k,
+	      dx_draw_fn *fn, void *ctx)
+{
+	double k = 1;
+	int mark = pg->n_ops;
+	for (int pass = 0; pass < 8; pass++) {
+		dbox b = {.pg = pg, .x = r[0], .y = r[1], .w = r[2], .h = r[3],
+			  .base_pt = base_pt, .k = k};
+		b.pad = 0.5 * dx_pt(&b);
+		b.cy = b.y;
+		fn(&b, ctx);
+		double used = b.cy - b.y, room = b.h - b.pad;
+		if ((!b.overflow && used <= room + 0.01) || k <= min_k)
+			return k;
+		dl_page_rewind(pg, mark);
+		/* text height goes with k; a part that fits by height alone
+		 * but reports overflow (a chart without room) steps down */
+		double f = used > room ? room / used : 0.92;
+		k = fmax(min_k, k * fmin(0.97, f));
+	}
+	return k;
+}
+
+static dl_font font(const dbox *b, double rel, dl_face face, dl_align al)
+{
+	return (dl_font){.face = face, .size_pt = dx_pt(b) * rel,
+			 .color = DL_BLACK, .align = al};
+}
+
+void dx_title_bar(dbox *b, const char *plain)
+{
+	dl_style frame = {.width_pt = 1.2 * b->k, .stroke = DL_BLACK};
+	dl_rect(b->pg, b->x, b->y, b->w, b->h, &frame);
+	if (!plain || !*plain) {
+		b->cy = b->y + b->pad;
+		return;
+	}
+	char *m = dl_escape(plain);
+	dl_font f = font(b, 1.3, DL_BOLD, DL_LEFT);
+	f.color = DL_WHITE;
+	dl_extent e;
+	dl_text_measure(b->w - 2 * b->pad, &f, m, &e);
+	double bar = e.h_pt + 0.6 * dx_pt(b);
+	dl_style fill = {.fill = 1, .fill_color = DL_BLACK};
+	dl_rect(b->pg, b->x, b->y, b->w, bar, &fill);
+	dl_text(b->pg, b->x + b->pad, b->y + 0.3 * dx_pt(b), b->w - 2 * b->pad, 0,
+		&f, m, NULL);
+	free(m);
+	b->cy = b->y + bar + 0.5 * dx_pt(b);
+}
+
+static void text_at_cy(dbox *b, const dl_font *f, const char *markup,
+		       double indent)
+{
+	dl_extent e;
+	double w = b->w - 2 * b->pad - indent;
+	dl_text(b->pg, b->x + b->pad + indent, b->cy, w, 0, f, markup, &e);
+	b->cy += e.h_pt;
+	if (b->cy > dx_bottom(b) + 0.01)
+		b->overflow = 1;
+}
+
+void dx_heading(dbox *b, const char *plain)
+{
+	char *m = dl_escape(plain);
+	dl_font f = font(b, 1.1, DL_BOLD, DL_LEFT);
+	b->cy += 0.2 * dx_pt(b);
+	text_at_cy(b, &f, m, 0);
+	b->cy += 0.15 * dx_pt(b);
+	free(m);
+}
+
+void dx_para(dbox *b, const char *markup, double rel, dl_face face)
+{
+	dl_font f = font(b, rel > 0 ? rel : 1, face, DL_LEFT);
+	text_at_cy(b, &f, markup, 0);
+}
+
+void dx_list(dbox *b, const char *plain)
+{
+	dl_font f = font(b, 1, DL_REGULAR, DL_LEFT);
+	const char *s = plain;
+	while (*s) {
+		const char *e = strchr(s, '\n');
+		size_t n = e ? (size_t)(e - s) : strlen(s);
+		char *line = wh_xcalloc(n + 1, 1);
+		memcpy(line, s, n);
+		char *m = dl_escape(line);
+		dl_text(b->pg, b->x + b->pad, b->cy, 0, 0, &f, "\u2022", NULL);
+		text_at_cy(b, &f, m, 1.1 * dx_pt(b));
+		free(m);
+		free(line);
+		s += n + (e ? 1 : 0);
+	}
+}
+
+void dx_space(dbox *b, double lines)
+{
+	b->cy += lines * dx_pt(b);
+}
+
+void dx_table_draw(dbox *b, const dx_table *t)
+{
+	double sum = 0, fs = dx_pt(b) * (t->rel_size > 0 ? t->rel_size : 1);
+	for (int c = 0; c < t->ncols; c++)
+		sum += t->w[c];
+	double tw = b->w - 2 * b->pad, x0 = b->x + b->pad;
+	double cp = 0.35 * fs; /* cell padding */
+	double *cx = wh_xcalloc((size_t)t->ncols + 1, sizeof *cx);
+	cx[0] = x0;
+	for (int c = 0; c < t->ncols; c++)
+		cx[c + 1] = cx[c] + tw * t->w[c] / sum;
+	dl_style thin = {.width_pt = RULE_PT * b->k, .stroke = DL_GREY(0.55)};
+	dl_style bold = {.width_pt = 1.0 * b->k, .stroke = DL_BLACK};
+	dl_style blank = {.width_pt = 0.7 * b->k, .stroke = DL_BLACK};
+	dl_line(b->pg, x0, b->cy, x0 + tw, b->cy, &bold);
+	for (int r = 0; r < t->nrows; r++) {
+		int head = r < t->head;
+		double rh = 0, base = 0;
+		dl_font f = {.face = head ? DL_BOLD : DL_REGULAR, .size_pt = fs,
+			     .color = DL_BLACK};
+		/* the row's height: its tallest cell */
+		for (int c = 0; c < t->ncols; c++) {
+			const char *s = t->cells[r * t->ncols + c];
+			dl_extent e = {0};
+			f.align = t->al[c];
+			dl_text_measure(cx[c + 1] - cx[c] - 2 * cp, &f, s ? s : "X", &e);
+			rh = fmax(rh, e.h_pt);
+			if (!base)
+				base = e.baseline_pt;
+		}
+		double top = b->cy + 0.5 * cp;
+		for (int c = 0; c < t->ncols; c++) {
+			const char *s = t->cells[r * t->ncols + c];
+			f.align = t->al[c];
+			double w = cx[c + 1] - cx[c] - 2 * cp;
+			if (s)
+				dl_text(b->pg, cx[c] + cp, top, w, 0, &f, s, NULL);
+			else /* a blank field: a rule to write on */
+				dl_line(b->pg, cx[c] + cp, top + base + 0.15 * fs,
+					cx[c + 1] - cp, top + base + 0.15 * fs, &blank);
+		}
+		b->cy = top + rh + 0.5 * cp;
+		int last = r == t->nrows - 1;
+		dl_line(b->pg, x0, b->cy, x0 + tw, b->cy,
+			last || r == t->head - 1 ? &bold : &thin);
+		if (b->cy > dx_bottom(b) + 0.01)
+			b->overflow = 1;
+	}
+	free(cx);
+}
+
+void dx_cell(dx_cells *c, const char *fmt, ...)
+{
+	if (c->n == c->cap) {
+		c->cap = c->cap ? 2 * c->cap : 32;
+		c->s = wh_xrealloc(c->s, (size_t)c->cap * sizeof *c->s);
+	}
+	if (!fmt) {
+		c->s[c->n++] = NULL;
+		return;
+	}
+	va_list ap;
+	va_start(ap, fmt);
+	wh_buf b = {0};
+	char tmp[512];
+	vsnprintf(tmp, sizeof tmp, fmt, ap);
+	va_end(ap);
+	wh_buf_add(&b, tmp, strlen(tmp));
+	c->s[c->n++] = b.data ? b.data : wh_xstrdup("");
+}
+
+void dx_cells_free(dx_cells *c)
+{
+	for (int i = 0; i < c->n; i++)
+		free(c->s[i]);
+	free(c->s);
+	memset(c, 0, sizeof *c);
+}
+
+const char *dx_num(char *buf, size_t n, double x, int dec)
+{
+	if (!isfinite(x))
+		return NULL;
+	char raw[64];
+	snprintf(raw, sizeof raw, "%.*f", dec, fabs(x));
+	if (strtod(raw, NULL) == 0)
+		x = 0; /* no "-0.0" */
+	/* group the whole part in threes with U+202F (narrow no-break space) */
+	const char *dot = strchr(raw, '.');
+	size_t whole = dot ? (size_t)(dot - raw) : strlen(raw);
+	char out[128];
+	size_t o = 0;
+	if (x < 0)
+		out[o++] = '-';
+	for (size_t i = 0; i < whole; i++) {
+		if (i && (whole - i) % 3 == 0 && whole > 4) {
+			memcpy(out + o, "\u202f", 3);
+			o += 3;
+		}
+		out[o++] = raw[i];
+	}
+	snprintf(out + o, sizeof out - o, "%s", dot ? dot : "");
+	snprintf(buf, n, "%s", out);
+	return buf;
+}
+
+const char *dx_mmss(char *buf, size_t n, double t_s)
+{
+	if (!isfinite(t_s))
+		return NULL;
+	long s = lround(t_s);
+	if (s >= 60)
+		snprintf(buf, n, "%ld min %02ld s", s / 60, s % 60);
+	else
+		snprintf(buf, n, "%ld s", s);
+	return buf;
+}

@@ -1,0 +1,1136 @@
+/*
+ * poster.c - the wheelhouse poster (IMO A.601(15) Appendix 2; ABS Guide
+ * Section 5/2 and Appendix 7).
+ *
+ * The template (templates/poster.yaml) places the nine parts of the
+ * Guide's Appendix 7 Figure 1 and gives every word; this file fills each
+ * block type with the vessel's data and the manoeuvres of its loaded and
+ * ballast conditions:
+ *
+ *   title             ship's name, call sign, IMO number, the warning
+ *   drafts_propulsion Part 1: drafts of the data, engine and engine orders
+ *   particulars       Part 2: particulars, steering, thrusters, squat, heel
+ *   man_overboard     Part 3: the actions and the Williamson turn (loaded)
+ *   anchors           Part 4: the anchor chain table
+ *   turning           Part 5: turning circles at maximum rudder, loaded and
+ *                     ballast, centre of gravity and the point of the hull
+ *                     furthest from it, outlines at 90/180/270/360 deg
+ *   stopping          Parts 6, 7: crash stops with the turning circles and
+ *                     the envelope of dead-in-water positions
+ *   stopping_table    Part 8: stopping from each engine order ahead
+ *   visibility        Part 9: the blind sector ahead, SOLAS V/22
+ *
+ * What the vessel file lacks is printed as a blank rule and named in one
+ * warning; nothing is made up.  Every diagram carries a source line.  Each
+ * part is drawn with the type of the template and shrunk as a whole until
+ * it fits its cell (dx_fit), so a smaller paper never clips.
+ */
+#include "docs/internal.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum {
+	B_TITLE, B_DRAFTS, B_PARTICULARS, B_MOB, B_ANCHORS, B_TURNING,
+	B_STOPPING, B_STOP_TABLE, B_VISIBILITY
+};
+
+static const char *const l_title[] = {
+	"heading", "call_sign", "imo_number", "warning_heading", "warning",
+	"conditions", "performance", NULL};
+static const char *const l_drafts[] = {
+	"drafts_heading", "loaded", "ballast", "forward", "aft", "data",
+	"trial", "estimated", "propulsion_heading", "engine_type",
+	"max_power", "propeller_type", "diesel", "steam_turbine", "fixed_pitch",
+	"controllable_pitch", "right_handed", "left_handed", "engine_order",
+	"rpm", "pitch", "speed_loaded", "speed_ballast", "critical_rpm",
+	"minimum_rpm", "time_limit_astern", "time_limit_minimum_rpm",
+	"ahead_to_astern", "stop_to_astern", "astern_power",
+	"of_ahead", "consecutive_starts", NULL};
+static const char *const l_particulars[] = {
+	"particulars_heading", "gross_tonnage", "net_tonnage", "displacement",
+	"deadweight", "block_coefficient", "steering_heading", "rudder_type",
+	"max_rudder_angle", "hard_over_one", "hard_over_two",
+	"min_speed_course", "neutral_rudder", "starboard", "port",
+	"thruster_heading", "thruster", "power", "time_to_full",
+	"turning_rate", "time_to_reverse", "max_effective_speed",
+	"no_thrusters", "draft_heading", "squat_heading", "ukc", "ship_speed",
+	"squat_method", "heel_heading", "heel_angle", "draft_increase",
+	"heel_method", NULL};
+static const char *const l_mob[] = {
+	"actions_heading", "actions", "turn_heading", "time_to_reciprocal",
+	"lateral_offset", "x_axis", "y_axis", "no_run", "source", NULL};
+static const char *const l_anchors[] = {
+	"anchor", "shackles", "heaving_rate", "port", "starboard", "stern",
+	"not_fitted", "shackle", "fathoms", "no_anchors", NULL};
+static const char *const l_turning[] = {
+	"loaded", "ballast", "cg_track", "bow_track", "stern_track", "x_axis",
+	"y_axis", "no_condition", "source", NULL};
+static const char *const l_stopping[] = {
+	"heading", "crash_stop", "crash_stops_rudder", "envelope",
+	"turning_circles", "x_axis", "y_axis", "head_reach", "track_reach",
+	"lateral_deviation", "time_to_stop", "no_condition", "source", NULL};
+static const char *const l_stop_table[] = {
+	"engine_order", "approach_speed", "track_reach", "head_reach",
+	"time_to_stop", "speed_decay_heading", "x_axis", "y_axis",
+	"no_runs", "source", NULL};
+static const char *const l_visibility[] = {
+	"condition", "loaded", "ballast", "draft_fwd", "draft_aft",
+	"blind_distance", "solas_limit", "verdict", "met", "not_met",
+	"behind", "eye", "no_bridge", "schematic", "heights", "method",
+	NULL};
+
+const doc_block_spec doc_poster_blocks[] = {
+	{"title", l_title, 0},
+	{"drafts_propulsion", l_drafts, 0},
+	{"particulars", l_particulars, 0},
+	{"man_overboard", l_mob, 0},
+	{"anchors", l_anchors, 0},
+	{"turning", l_turning, 0},
+	{"stopping", l_stopping, 1},
+	{"stopping_table", l_stop_table, 0},
+	{"visibility", l_visibility, 0},
+	{NULL, NULL, 0}};
+
+/* What one part is drawn from. */
+typedef struct pctx {
+	const doc_poster_src *src;
+	const vsl_vessel *v;
+	const doc_part *p;
+	wh_diag *d;
+	wh_buf *warned;  /* what has been warned about, one per line */
+} pctx;
+
+static const char *L(const pctx *x, const char *key)
+{
+	return doc_label(x->p, key);
+}
+
+/* A label as markup (caller frees). */
+static char *ML(const pctx *x, const char *key)
+{
+	return dl_escape(L(x, key));
+}
+
+/* Warn once per poster that the file lacks `what`. */
+static void missing(const pctx *x, const char *what)
+{
+	wh_buf *w = x->warned;
+	char line[160];
+	snprintf(line, sizeof line, "\n%s\n", what);
+	if (w->data && strstr(w->data, line))
+		return;
+	if (!w->data)
+		wh_buf_add(w, "\n", 1);
+	wh_buf_add(w, line + 1, strlen(line + 1));
+	wh_diag_warn(x->d, NULL, 0, 0, "poster: the vessel file gives no %s; "
+		     "the poster prints a blank field to write on", what);
+}
+
+/* A value cell with its unit, or a blank field (and a warning). */
+static void value(const pctx *x, dx_cells *c, double v, int dec,
+		  const char *unit, const char *what)
+{
+	char b[64];
+	if (dx_num(b, sizeof b, v, dec)) {
+		dx_cell(c, "%s", b);
+		dx_cell(c, "%s", unit);
+	} else {
+		if (what)
+			missing(x, what);
+		dx_cell(c, NULL);
+		dx_cell(c, "%s", unit);
+	}
+}
+
+static void time_value(const pctx *x, dx_cells *c, double t_s,
+		       const char *what)
+{
+	char b[64];
+	if (dx_mmss(b, sizeof b, t_s))
+		dx_cell(c, "%s", b);
+	else {
+		missing(x, what);
+		dx_cell(c, NULL);
+	}
+	dx_cell(c, "%s", "");
+}
+
+/* A label row of a three-column table: label | value | unit. */
+static void row_label(dx_cells *c, const pctx *x, const char *key)
+{
+	char *m = ML(x, key);
+	dx_cell(c, "%s", m);
+	free(m);
+}
+
+static const double kv_w[] = {0.60, 0.25, 0.15};
+static const dl_align kv_al[] = {DL_LEFT, DL_RIGHT, DL_LEFT};
+
+static void table(dbox *b, dx_cells *c, int ncols, int head, const double *w,
+		  const dl_align *al, double rel);
+static void kv_table(dbox *b, dx_cells *c)
+{
+	table(b, c, 3, 0, kv_w, kv_al, 0);
+}
+
+/* Draw the cells as a table of ncols columns (head rows bold) and free
+ * them. */
+static void table(dbox *b, dx_cells *c, int ncols, int head, const double *w,
+		  const dl_align *al, double rel)
+{
+	dx_table t = {ncols, c->n / ncols, head, w, al, (const char *const *)c->s, rel};
+	dx_table_draw(b, &t);
+	dx_cells_free(c);
+}
+
+/* A label as a paragraph in `tag` (a printf format: "<b>%s</b>"). */
+static void para_label(dbox *b, const pctx *x, const char *key,
+		       const char *tag, double rel)
+{
+	char *m = ML(x, key), buf[1024];
+	snprintf(buf, sizeof buf, tag, m);
+	dx_para(b, buf, rel, DL_REGULAR);
+	free(m);
+}
+
+static void source_line(dbox *b, const pctx *x, const doc_source *s)
+{
+	if (!s)
+		return;
+	char *lab = ML(x, "source"), *cond = dl_escape(s->c->name);
+	char *from = dl_escape(s->c->source);
+	char line[900];
+	snprintf(line, sizeof line, "<i>%s %s Condition \u201c%s\u201d%s%s.</i>", lab,
+		 s->provenance ? s->provenance : "", cond, from[0] ? ", " : "", from);
+	dx_para(b, line, 0.8, DL_REGULAR);
+	free(lab);
+	free(cond);
+	free(from);
+}
+
+/* A sub-box: the columns [f0, f1) of b's width, from b's current y. */
+static dbox column(const dbox *b, double f0, double f1)
+{
+	dbox s = *b;
+	double iw = b->w;
+	s.x = b->x + f0 * iw;
+	s.w = (f1 - f0) * iw;
+	s.overflow = 0;
+	return s;
+}
+
+static void join(dbox *b, const dbox *s)
+{
+	b->cy = fmax(b->cy, s->cy);
+	b->overflow |= s->overflow;
+}
+
+/* Room left for a chart: none (overflow) when below min_h. */
+static int chart_room(dbox *b, double reserve, double min_h, double r[4])
+{
+	double h = dx_bottom(b) - b->cy - reserve;
+	if (h < min_h) {
+		b->overflow = 1;
+		h = min_h;
+	}
+	r[0] = b->x + b->pad, r[1] = b->cy, r[2] = b->w - 2 * b->pad, r[3] = h;
+	b->cy += h;
+	return 0;
+}
+
+static dl_font chart_font(const dbox *b)
+{
+	return (dl_font){.face = DL_REGULAR, .size_pt = 0.85 * dx_pt(b),
+			 .color = DL_BLACK};
+}
+
+/* ---- title ---------------------------------------------------------------- */
+
+static void b_title(dbox *b, void *ctx)
+{
+	const pctx *x = ctx;
+	const vsl_vessel *v = x->v;
+	dx_title_bar(b, x->p->title);
+	dbox l = column(b, 0, 0.46), r = column(b, 0.46, 1);
+	char *h = ML(x, "heading"), *name = dl_escape(v->name);
+	dx_para(&l, h, 1.2, DL_BOLD);
+	dx_para(&l, name, 2.6, DL_BOLD);
+	free(h);
+	free(name);
+	dx_space(&l, 0.3);
+	dx_cells c = {0};
+	row_label(&c, x, "call_sign");
+	if (v->call_sign[0]) {
+		char *e = dl_escape(v->call_sign);
+		dx_cell(&c, "<b>%s</b>", e);
+		free(e);
+	} else {
+		missing(x, "call sign");
+		dx_cell(&c, NULL);
+	}
+	row_label(&c, x, "imo_number");
+	if (v->imo_number[0])
+		dx_cell(&c, "<b>%s</b>", v->imo_number);
+	else {
+		missing(x, "IMO number");
+		dx_cell(&c, NULL);
+	}
+	static const double w[] = {0.22, 0.28, 0.22, 0.28};
+	static const dl_align al[] = {DL_LEFT, DL_LEFT, DL_LEFT, DL_LEFT};
+	table(&l, &c, 4, 0, w, al, 1.3);
+	/* the warning, boxed */
+	double top = r.cy;
+	r.pad = b->pad * 2;
+	char *wh = ML(x, "warning_heading"), *wt = ML(x, "warning");
+	char buf[1024];
+	snprintf(buf, sizeof buf, "<b>%s</b> %s", wh, wt);
+	dx_para(&r, buf, 1.0, DL_REGULAR);
+	dx_list(&r, L(x, "conditions"));
+	char *pf = ML(x, "performance");
+	dx_space(&r, 0.2);
+	dx_para(&r, pf, 1.15, DL_BOLD);
+	free(wh), free(wt), free(pf);
+	dl_style frame = {.width_pt = 1.6 * b->k, .stroke = DL_BLACK};
+	dl_rect(b->pg, r.x + 0.5 * b->pad, top - 0.2 * dx_pt(b), r.w - b->pad,
+		r.cy - top + 0.5 * dx_pt(b), &frame);
+	r.cy += 0.5 * dx_pt(b);
+	join(b, &l);
+	join(b, &r);
+}
+
+/* ---- Part 1: drafts and propulsion ----------------------------------------- */
+
+static void b_drafts(dbox *b, void *ctx)
+{
+	const pctx *x = ctx;
+	const vsl_vessel *v = x->v;
+	const doc_source *ld = x->src->loaded, *bl = x->src->ballast;
+	dx_title_bar(b, x->p->title);
+	dx_heading(b, L(x, "drafts_heading"));
+	dx_cells c = {0};
+	char *lo = ML(x, "loaded"), *ba = ML(x, "ballast");
+	dx_cell(&c, "%s", "");
+	dx_cell(&c, "%s", lo);
+	dx_cell(&c, "%s", ba);
+	free(lo), free(ba);
+	if (!bl)
+		missing(x, "ballast condition");
+	for (int r = 0; r < 3; r++) {
+		row_label(&c, x, r == 0 ? "forward" : r == 1 ? "aft" : "data");
+		for (int k = 0; k < 2; k++) {
+			const doc_source *s = k ? bl : ld;
+			char n[32];
+			if (!s)
+				dx_cell(&c, NULL);
+			else if (r < 2)
+				dx_cell(&c, "%s m", dx_num(n, sizeof n, r ? s->c->draft_aft_m
+								   : s->c->draft_fwd_m, 2));
+			else {
+				char *m = ML(x, s->c->trial ? "trial" : "estimated");
+				dx_cell(&c, "<i>%s</i>", m);
+				free(m);
+			}
+		}
+	}
+	static const double dw[] = {0.4, 0.3, 0.3};
+	static const dl_align da[] = {DL_LEFT, DL_RIGHT, DL_RIGHT};
+	table(b, &c, 3, 1, dw, da, 0);
+
+	dx_heading(b, L(x, "propulsion_heading"));
+	row_label(&c, x, "engine_type");
+	char *et = ML(x, v->engine.type == VSL_ENGINE_DIESEL ? "diesel" : "steam_turbine");
+	dx_cell(&c, "%s", et);
+	dx_cell(&c, "%s", "");
+	free(et);
+	row_label(&c, x, "max_power");
+	value(x, &c, v->engine.mcr_power_w / 1000, 0, "kW", "engine power (engine.mcr_power)");
+	row_label(&c, x, "propeller_type");
+	char *pt = ML(x, v->propellers.controllable_pitch ? "controllable_pitch" : "fixed_pitch");
+	char *hand = ML(x, v->propellers.right_handed ? "right_handed" : "left_handed");
+	dx_cell(&c, "%d \u00d7 %s, %s", v->propellers.count, pt, hand);
+	dx_cell(&c, "%s", "");
+	free(pt), free(hand);
+	kv_table(b, &c);
+	dx_space(b, 0.3);
+
+	/* the engine-order table */
+	char *h[4] = {ML(x, "engine_order"),
+		      ML(x, v->propellers.controllable_pitch ? "pitch" : "rpm"),
+		      ML(x, "speed_loaded"), ML(x, "speed_ballast")};
+	for (int i = 0; i < 4; i++)
+		dx_cell(&c, "%s", h[i]), free(h[i]);
+	int warned = 0;
+	for (int i = 0; i < v->n_orders; i++) {
+		const vsl_engine_order *o = &v->orders[i];
+		char *nm = dl_escape(o->name), n[32];
+		dx_cell(&c, "%s", nm);
+		free(nm);
+		if (v->propellers.controllable_pitch && isfinite(o->pitch))
+			dx_cell(&c, "%s", dx_num(n, sizeof n, o->pitch, 2));
+		else
+			dx_cell(&c, "%s", dx_num(n, sizeof n, o->rpm, 0));
+		for (int k = 0; k < 2; k++) {
+			double sp = k ? o->speed_ballast_mps : o->speed_loaded_mps;
+			if (isfinite(sp))
+				dx_cell(&c, "%s", dx_num(n, sizeof n, wh_mps2kn(sp), 1));
+			else {
+				dx_cell(&c, NULL);
+				warned = 1;
+			}
+		}
+	}
+	if (!v->n_orders)
+		missing(x, "engine orders (engine_orders)");
+	if (warned)
+		missing(x, "speed of some engine orders (engine_orders[].speed_*)");
+	static const double ow[] = {0.4, 0.18, 0.21, 0.21};
+	static const dl_align oa[] = {DL_LEFT, DL_RIGHT, DL_RIGHT, DL_RIGHT};
+	table(b, &c, 4, 1, ow, oa, 0);
+	dx_space(b, 0.3);
+
+	row_label(&c, x, "critical_rpm");
+	if (isfinite(v->engine.critical_rpm_lo))
+		dx_cell(&c, "%.0f \u2013 %.0f", v->engine.critical_rpm_lo,
+			v->engine.critical_rpm_hi);
+	else {
+		missing(x, "critical revolutions (engine.critical_rpm)");
+		dx_cell(&c, NULL);
+	}
+	dx_cell(&c, "rpm");
+	row_label(&c, x, "minimum_rpm");
+	value(x, &c, v->engine.minimum_rpm, 0, "rpm", "minimum revolutions (engine.minimum_rpm)");
+	row_label(&c, x, "time_limit_astern");
+	time_value(x, &c, v->engine.time_limit_astern_s, "time limit astern (engine.time_limit_astern)");
+	row_label(&c, x, "time_limit_minimum_rpm");
+	time_value(x, &c, v->engine.time_limit_min_rpm_s,
+		   "time limit at minimum revolutions (engine.time_limit_minimum_rpm)");
+	row_label(&c, x, "ahead_to_astern");
+	time_value(x, &c, v->engine.ahead_to_astern_s,
+		   "time emergency full ahead to full astern (engine.ahead_to_astern)");
+	row_label(&c, x, "stop_to_astern");
+	time_value(x, &c, v->engine.stop_to_astern_s,
+		   "time stop to full astern (engine.stop_to_astern)");
+	row_label(&c, x, "astern_power");
+	char *oa_ = ML(x, "of_ahead");
+	value(x, &c, v->engine.astern_power_pct, 0, oa_, "astern power (engine.astern_power)");
+	free(oa_);
+	row_label(&c, x, "consecutive_starts");
+	value(x, &c, v->engine.max_consecutive_starts > 0 ? v->engine.max_consecutive_starts : NAN,
+	      0, "", "maximum number of consecutive starts (engine.max_consecutive_starts)");
+	kv_table(b, &c);
+}
+
+/* ---- Part 2: particulars, steering, thrusters, draft increase ------------- */
+
+static const double heel_deg[] = {2, 4, 8, 12, 16}; /* as Appendix 7 */
+#define N_HEEL 5
+#define N_SQUAT_SPEEDS 5
+
+static void b_particulars(dbox *b, void *ctx)
+{
+	const pctx *x = ctx;
+	const vsl_vessel *v = x->v;
+	const doc_source *ld = x->src->loaded;
+	dx_title_bar(b, x->p->title);
+	dx_heading(b, L(x, "particulars_heading"));
+	dx_cells c = {0};
+	row_label(&c, x, "gross_tonnage");
+	value(x, &c, v->doc.gross_tonnage, 0, "", "gross tonnage (vessel.gross_tonnage)");
+	row_label(&c, x, "net_tonnage");
+	value(x, &c, v->doc.net_tonnage, 0, "", "net tonnage (vessel.net_tonnage)");
+	row_label(&c, x, "displacement");
+	value(x, &c, v->displacement_kg / 1000, 0, "t", NULL);
+	row_label(&c, x, "deadweight");
+	value(x, &c, v->doc.deadweight_kg / 1000, 0, "t", "deadweight (particulars.deadweight)");
+	row_label(&c, x, "block_coefficient");
+	value(x, &c, v->cb, 3, "", NULL);
+	kv_table(b, &c);
+
+	dx_heading(b, L(x, "steering_heading"));
+	row_label(&c, x, "rudder_type");
+	if (v->rudder.type[0]) {
+		char *e = dl_escape(v->rudder.type);
+		dx_cell(&c, "%s", e);
+		free(e);
+	} else {
+		missing(x, "rudder type (rudder.type)");
+		dx_cell(&c, NULL);
+	}
+	dx_cell(&c, "%s", "");
+	row_label(&c, x, "max_rudder_angle");
+	value(x, &c, wh_rad2deg(v->rudder.max_angle_rad), 0, "\u00b0", NULL);
+	row_label(&c, x, "hard_over_one");
+	value(x, &c, v->rudder.hard_over_one_unit_s, 0, "s",
+	      "hard-over time with one power unit (rudder.hard_over_one_unit)");
+	row_label(&c, x, "hard_over_two");
+	value(x, &c, v->rudder.hard_over_two_units_s, 0, "s",
+	      "hard-over time with two power units (rudder.hard_over_two_units)");
+	row_label(&c, x, "min_speed_course");
+	value(x, &c, wh_mps2kn(v->rudder.min_speed_course_mps), 1, "kn",
+	      "minimum speed to keep course (rudder.min_speed_course)");
+	row_label(&c, x, "neutral_rudder");
+	double nh = ld ? ld->neutral_helm_rad : NAN;
+	char side[96], n[32];
+	if (isfinite(nh)) {
+		char *sd = ML(x, nh >= 0 ? "starboard" : "port");
+		snprintf(side, sizeof side, "\u00b0 %s", sd);
+		free(sd);
+		dx_cell(&c, "%s", dx_num(n, sizeof n, wh_rad2deg(fabs(nh)), 1));
+		dx_cell(&c, "%s", side);
+	} else {
+		dx_cell(&c, NULL);
+		dx_cell(&c, "\u00b0");
+	}
+	kv_table(b, &c);
+
+	dx_heading(b, L(x, "thruster_heading"));
+	const char *th[] = {"thruster", "power", "time_to_full", "turning_rate",
+			    "time_to_reverse", "max_effective_speed"};
+	for (int i = 0; i < 6; i++)
+		row_label(&c, x, th[i]);
+	for (int i = 0; i < v->n_thrusters; i++) {
+		const vsl_thruster *t = &v->thrusters[i];
+		char *e = dl_escape(t->name);
+		dx_cell(&c, "%s", e);
+		free(e);
+		double vals[5] = {t->power_w / 1000, t->time_to_full_s,
+				  wh_rad2deg(t->turning_rate_zero_speed_rad_s) * 60,
+				  t->time_to_reverse_s, wh_mps2kn(t->max_effective_speed_mps)};
+		const char *u[5] = {"kW", "s", "\u00b0/min", "s", "kn"};
+		int dec[5] = {0, 0, 0, 0, 1};
+		for (int k = 0; k < 5; k++) {
+			if (dx_num(n, sizeof n, vals[k], dec[k]))
+				dx_cell(&c, "%s %s", n, u[k]);
+			else {
+				missing(x, "thruster effect figures (thrusters[].time_to_full ...)");
+				dx_cell(&c, NULL);
+			}
+		}
+	}
+	if (!v->n_thrusters) {
+		row_label(&c, x, "no_thrusters");
+		for (int k = 0; k < 5; k++)
+			dx_cell(&c, "%s", "");
+	}
+	static const double tw[] = {0.24, 0.14, 0.16, 0.16, 0.16, 0.14};
+	static const dl_align ta[] = {DL_LEFT, DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_RIGHT};
+	table(b, &c, 6, 1, tw, ta, 0.85);
+
+	/* draft increase: squat (left) and heel (right), loaded condition */
+	dx_heading(b, L(x, "draft_heading"));
+	dbox l = column(b, 0, 0.6), r = column(b, 0.6, 1);
+	if (ld) {
+		const vsl_condition *cd = ld->c;
+		double t = 0.5 * (cd->draft_fwd_m + cd->draft_aft_m);
+		char *sh = ML(x, "squat_heading");
+		char buf[256];
+		snprintf(buf, sizeof buf, "<b>%s %s m</b>", sh, dx_num(n, sizeof n, t, 2));
+		free(sh);
+		dx_para(&l, buf, 0.9, DL_REGULAR);
+		/* speeds of the engine orders ahead, clearances 50 % and 20 %
+		 * of the draft (Section 5/2's shallow water) */
+		double sp[N_SQUAT_SPEEDS];
+		int ns = 0;
+		for (int i = 0; i < v->n_orders && ns < N_SQUAT_SPEEDS; i++) {
+			double s = vsl_order_speed_mps(&v->orders[i], cd);
+			if (v->orders[i].rpm > 0 && s > 0)
+				sp[ns++] = s;
+		}
+		if (!ns)
+			sp[ns++] = cd->test_speed_mps;
+		double ukc[2] = {0.5 * t, 0.2 * t};
+		char *uk = ML(x, "ukc"), *ss = ML(x, "ship_speed");
+		dx_cell(&c, "%s", ss);
+		for (int k = 0; k < 2; k++)
+			dx_cell(&c, "%s %s m", uk, dx_num(n, sizeof n, ukc[k], 1));
+		free(uk), free(ss);
+		for (int i = 0; i < ns; i++) {
+			dx_cell(&c, "%s kn", dx_num(n, sizeof n, wh_mps2kn(sp[i]), 1));
+			for (int k = 0; k < 2; k++) {
+				double sq = crit_condition_squat_m(v, cd, ukc[k], sp[i]);
+				if (isfinite(sq))
+					dx_cell(&c, "%s m", dx_num(n, sizeof n, sq, 2));
+				else
+					dx_cell(&c, "\u2014");
+			}
+		}
+		static const double sw[] = {0.34, 0.33, 0.33};
+		static const dl_align sa[] = {DL_RIGHT, DL_RIGHT, DL_RIGHT};
+			table(&l, &c, 3, 1, sw, sa, 0.85);
+		para_label(&l, x, "squat_method", "<i>%s</i>", 0.7);
+
+		para_label(&r, x, "heel_heading", "<b>%s</b>", 0.9);
+		row_label(&c, x, "heel_angle");
+		row_label(&c, x, "draft_increase");
+		for (int i = 0; i < N_HEEL; i++) {
+			dx_cell(&c, "%.0f\u00b0", heel_deg[i]);
+			double dt = crit_heel_draft_increase_m(v->breadth_m, t,
+							       wh_deg2rad(heel_deg[i]));
+			dx_cell(&c, "%s m", dx_num(n, sizeof n, dt, 2));
+		}
+		static const double hw[] = {0.5, 0.5};
+		static const dl_align ha[] = {DL_RIGHT, DL_RIGHT};
+			table(&r, &c, 2, 1, hw, ha, 0.85);
+		para_label(&r, x, "heel_method", "<i>%s</i>", 0.7);
+	}
+	join(b, &l);
+	join(b, &r);
+}
+
+/* ---- Part 3: man overboard --------------------------------------------------- */
+
+static void no_data(dbox *b, const pctx *x, const char *key)
+{
+	para_label(b, x, key, "<i>%s</i>", 1);
+}
+
+static void b_mob(dbox *b, void *ctx)
+{
+	const pctx *x = ctx;
+	const doc_source *ld = x->src->loaded;
+	dx_title_bar(b, x->p->title);
+	dx_heading(b, L(x, "actions_heading"));
+	dx_list(b, L(x, "actions"));
+	const doc_run *run = ld ? doc_find_run(ld, "williamson_starboard") : NULL;
+	char buf[512];
+	char *th = ML(x, "turn_heading");
+	snprintf(buf, sizeof buf, "<b>%s</b>", th);
+	free(th);
+	dx_space(b, 0.2);
+	dx_para(b, buf, 1, DL_REGULAR);
+	if (!run) {
+		no_data(b, x, "no_run");
+		return;
+	}
+	meas_williamson_fig w;
+	if (meas_williamson(run->traj, &w) == 0) {
+		char t[32], o[32];
+		char *a = ML(x, "time_to_reciprocal"), *c = ML(x, "lateral_offset");
+		snprintf(buf, sizeof buf, "%s <b>%s</b>;  %s <b>%s cables</b>", a,
+			 dx_mmss(t, sizeof t, w.time_to_reciprocal_s), c,
+			 dx_num(o, sizeof o, fabs(w.lateral_offset_m) / WH_CABLE_M, 2));
+		free(a), free(c);
+		dx_para(b, buf, 0.9, DL_REGULAR);
+	}
+	double r[4];
+	chart_room(b, 2.2 * dx_pt(b), 12 * dx_pt(b), r);
+	doc_track k;
+	doc_track_of(run->traj, 0, INFINITY, &k);
+	dl_chart ch = {.x = r[0], .y = r[1], .w = r[2], .h = r[3], .trajectory = 1,
+		       .unit_m = WH_CABLE_M, .legend = 0, .font = chart_font(b),
+		       .x_title = L(x, "x_axis"), .y_title = L(x, "y_axis")};
+	doc_chart_ship(&ch, ld);
+	dl_series s = {NULL, k.a, k.c, k.n, DL_SOLID, 0, 0};
+	dl_chart_trajectory(b->pg, &ch, &s, 1);
+	doc_track_free(&k);
+	source_line(b, x, ld);
+}
+
+/* ---- Part 4: anchors ---------------------------------------------------------- */
+
+static void b_anchors(dbox *b, void *ctx)
+{
+	const pctx *x = ctx;
+	const vsl_vessel *v = x->v;
+	dx_title_bar(b, x->p->title);
+	dx_cells c = {0};
+	row_label(&c, x, "anchor");
+	row_label(&c, x, "shackles");
+	row_label(&c, x, "heaving_rate");
+	static const char *pos[] = {"port", "starboard", "stern"};
+	if (!v->n_anchors)
+		missing(x, "anchor data (anchors)");
+	for (int p = 0; p < 3; p++) {
+		row_label(&c, x, pos[p]);
+		const vsl_anchor *a = NULL;
+		for (int i = 0; i < v->n_anchors; i++)
+			if ((int)v->anchors[i].position == p)
+				a = &v->anchors[i];
+		char t[32];
+		if (a) {
+			dx_cell(&c, "%d", a->shackles);
+			if (dx_mmss(t, sizeof t, a->heaving_rate_s))
+				dx_cell(&c, "%s", t);
+			else {
+				missing(x, "anchor heaving rate (anchors[].heaving_rate)");
+				dx_cell(&c, NULL);
+			}
+		} else if (v->n_anchors) { /* a list without it: not fitted */
+			char *nf = ML(x, "not_fitted");
+			dx_cell(&c, "%s", nf);
+			dx_cell(&c, "%s", "\u2014");
+			free(nf);
+		} else {
+			dx_cell(&c, NULL);
+			dx_cell(&c, NULL);
+		}
+	}
+	static const double w[] = {0.34, 0.3, 0.36};
+	static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_RIGHT};
+	table(b, &c, 3, 1, w, al, 0);
+	char *sh = ML(x, "shackle"), *fa = ML(x, "fathoms"), n1[32], n2[32], buf[256];
+	snprintf(buf, sizeof buf, "%s = %s m = %s %s", sh,
+		 dx_num(n1, sizeof n1, v->shackle_m, 1),
+		 dx_num(n2, sizeof n2, v->shackle_m / 1.8288, 1), fa);
+	free(sh), free(fa);
+	dx_space(b, 0.2);
+	dx_para(b, buf, 1, DL_REGULAR);
+}
+
+/* ---- Part 5: turning circles ------------------------------------------------- */
+
+/* The turning circles of one condition to both sides, into the frame r:
+ * the centre of gravity and the far point of the hull; returns 0 or -1. */
+static int turning_chart(dbox *b, const pctx *x, const doc_source *s,
+			 const double r[4], int marks, dl_line_kind cg_kind,
+			 int legend)
+{
+	static const char *side[2] = {"turning_starboard", "turning_port"};
+	doc_track k[4];
+	dl_series ser[4];
+	dl_ship_mark mk[8];
+	char lab[8][96];
+	int n = 0, nm = 0;
+	double far = doc_far_point_m(x->v, s->c);
+	char *cg = ML(x, "cg_track"), *fp = ML(x, far > 0 ? "bow_track" : "stern_track");
+	for (int i = 0; i < 2; i++) {
+		const doc_run *run = doc_find_run(s, side[i]);
+		if (!run)
+			continue;
+		meas_turning m;
+		double t_end = INFINITY;
+		if (meas_turning_circle(run->traj, &m) == 0)
+			t_end = run->traj->execute_s[0] + m.time_to_heading_s[3];
+		doc_track_of(run->traj, 0, t_end, &k[n]);
+		ser[n] = (dl_series){i ? NULL : cg, k[n].a, k[n].c, k[n].n, cg_kind, 0, 0};
+		n++;
+		if (marks) {
+			doc_track_of(run->traj, far, t_end, &k[n]);
+			ser[n] = (dl_series){i ? NULL : fp, k[n].a, k[n].c, k[n].n,
+					     DL_DASHED, 0, 0};
+			n++;
+			nm += doc_turn_marks(run->traj, mk + nm, lab + nm);
+		}
+	}
+	int rc = -1;
+	if (n) {
+		dl_chart ch = {.x = r[0], .y = r[1], .w = r[2], .h = r[3],
+			       .trajectory = 1, .unit_m = WH_CABLE_M, .legend = legend,
+			       .font = chart_font(b), .x_title = L(x, "x_axis"),
+			       .y_title = L(x, "y_axis"), .marks = mk, .n_marks = nm};
+		doc_chart_ship(&ch, s);
+		rc = dl_chart_trajectory(b->pg, &ch, ser, n);
+	}
+	for (int i = 0; i < n; i++)
+		doc_track_free(&k[i]);
+	free(cg), free(fp);
+	return rc;
+}
+
+static void b_turning(dbox *b, void *ctx)
+{
+	const pctx *x = ctx;
+	dx_title_bar(b, x->p->title);
+	double top = b->cy;
+	for (int i = 0; i < 2; i++) {
+		const doc_source *s = i ? x->src->ballast : x->src->loaded;
+		dbox c = column(b, i * 0.5, i * 0.5 + 0.5);
+		c.cy = top;
+		para_label(&c, x, i ? "ballast" : "loaded", "<b>%s</b>", 1.1);
+		if (!s) {
+			no_data(&c, x, "no_condition");
+		} else {
+			double r[4];
+			chart_room(&c, 2.4 * dx_pt(b), 14 * dx_pt(b), r);
+			turning_chart(&c, x, s, r, 1, DL_SOLID, 1);
+			source_line(&c, x, s);
+		}
+		join(b, &c);
+	}
+}
+
+/* ---- Parts 6, 7: emergency stopping ------------------------------------------ */
+
+static void b_stopping(dbox *b, void *ctx)
+{
+	const pctx *x = ctx;
+	const doc_source *s = x->p->ballast ? x->src->ballast : x->src->loaded;
+	dx_title_bar(b, x->p->title);
+	para_label(b, x, "heading", "<b>%s</b>", 1);
+	if (!s) {
+		no_data(b, x, "no_condition");
+		return;
+	}
+	/* the straight crash stop's figures */
+	const doc_run *cs = doc_find_run(s, "crash_stop");
+	meas_stop_fig m;
+	dx_cells c = {0};
+	if (cs && meas_stop(cs->traj, &m) == 0) {
+		char n[32];
+		row_label(&c, x, "head_reach");
+		dx_cell(&c, "%s", dx_num(n, sizeof n, m.head_reach_m / WH_CABLE_M, 1));
+		dx_cell(&c, "cables");
+		row_label(&c, x, "track_reach");
+		dx_cell(&c, "%s", dx_num(n, sizeof n, m.track_reach_m / WH_CABLE_M, 1));
+		dx_cell(&c, "cables");
+		row_label(&c, x, "lateral_deviation");
+		dx_cell(&c, "%s", dx_num(n, sizeof n, fabs(m.lateral_deviation_m) / WH_CABLE_M, 1));
+		dx_cell(&c, "cables");
+		row_label(&c, x, "time_to_stop");
+		dx_cell(&c, "%s", dx_mmss(n, sizeof n, m.time_to_stop_s));
+		dx_cell(&c, "%s", "");
+		static const double w[] = {0.3, 0.12, 0.08, 0.3, 0.12, 0.08};
+		static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_LEFT, DL_LEFT, DL_RIGHT, DL_LEFT};
+		/* the four label | value | unit triples, two a row */
+			table(b, &c, 6, 0, w, al, 0.85);
+	}
+	double r[4];
+	chart_room(b, 2.2 * dx_pt(b), 12 * dx_pt(b), r);
+	/* turning circles (thin), crash stops, the envelope */
+	int n = 0, cap = 0;
+	for (int i = 0; i < s->n_runs; i++)
+		cap += s->runs[i].kind == DOC_ENVELOPE;
+	dl_series *ser = wh_xcalloc((size_t)cap + 4, sizeof *ser);
+	doc_track *k = wh_xcalloc((size_t)cap + 4, sizeof *k);
+	static const char *side[2] = {"turning_starboard", "turning_port"};
+	char *tc = ML(x, "turning_circles"), *cr = ML(x, "crash_stops_rudder");
+	char *cs0 = ML(x, "crash_stop"), *en = ML(x, "envelope");
+	for (int i = 0; i < 2; i++) {
+		const doc_run *run = doc_find_run(s, side[i]);
+		meas_turning mt;
+		if (!run || meas_turning_circle(run->traj, &mt) < 0)
+			continue;
+		doc_track_of(run->traj, 0, run->traj->execute_s[0] + mt.time_to_heading_s[3],
+			     &k[n]);
+		ser[n] = (dl_series){i ? NULL : tc, k[n].a, k[n].c, k[n].n, DL_DOTTED, 0, 0};
+		n++;
+	}
+	double ex[64], ey[64];
+	int ne = 0, first = 1;
+	for (int i = 0; i < s->n_runs; i++) {
+		const doc_run *run = &s->runs[i];
+		if (run->kind != DOC_ENVELOPE || run->traj->n < 2)
+			continue;
+		int straight = !strcmp(run->name, "envelope_midships");
+		doc_track_of(run->traj, 0, INFINITY, &k[n]);
+		meas_stop_fig f;
+		if (meas_stop(run->traj, &f) == 0 && ne < 64) {
+			/* dead in water, in the execute frame */
+			ex[ne] = f.x_m, ey[ne] = f.y_m;
+			ne++;
+			/* the track up to dead in water */
+			int m2 = 0;
+			while (m2 < run->traj->n && run->traj->s[m2].t_s <=
+			       run->traj->execute_s[0] + f.time_to_stop_s + 1e-9)
+				m2++;
+			k[n].n = m2;
+		}
+		ser[n] = (dl_series){straight ? cs0 : (first ? cr : NULL), k[n].a, k[n].c,
+				     k[n].n, straight ? DL_SOLID : DL_THIN, 0, 0};
+		if (!straight)
+			first = 0;
+		n++;
+	}
+	ser[n++] = (dl_series){en, ex, ey, ne, DL_DASHED, 1, 1};
+	dl_chart ch = {.x = r[0], .y = r[1], .w = r[2], .h = r[3], .trajectory = 1,
+		       .unit_m = WH_CABLE_M, .legend = 1, .font = chart_font(b),
+		       .x_title = L(x, "x_axis"), .y_title = L(x, "y_axis")};
+	doc_chart_ship(&ch, s);
+	dl_chart_trajectory(b->pg, &ch, ser, n);
+	for (int i = 0; i < n - 1; i++)
+		doc_track_free(&k[i]);
+	free(k), free(ser), free(tc), free(cr), free(cs0), free(en);
+	source_line(b, x, s);
+}
+
+/* ---- Part 8: stopping characteristics ------------------------------------------ */
+
+static void b_stop_table(dbox *b, void *ctx)
+{
+	const pctx *x = ctx;
+	const doc_source *s = x->src->loaded;
+	dx_title_bar(b, x->p->title);
+	dx_cells c = {0};
+	const char *h[] = {"engine_order", "approach_speed", "track_reach",
+			   "head_reach", "time_to_stop"};
+	for (int i = 0; i < 5; i++)
+		row_label(&c, x, h[i]);
+	enum { MAXR = 12 };
+	const doc_run *runs[MAXR];
+	int nr = 0;
+	for (int i = 0; s && i < s->n_runs && nr < MAXR; i++) {
+		const doc_run *run = &s->runs[i];
+		meas_stop_fig m;
+		if (run->kind != DOC_STOPPING || run->traj->n < 2 ||
+		    meas_stop(run->traj, &m) < 0)
+			continue;
+		runs[nr++] = run;
+		char n[32], *nm = dl_escape(strchr(run->name, '/') ? strchr(run->name, '/') + 1
+								  : run->name);
+		dx_cell(&c, "%s", nm);
+		free(nm);
+		double u0 = hypot(run->traj->s[0].u_mps, run->traj->s[0].v_mps);
+		dx_cell(&c, "%s kn", dx_num(n, sizeof n, wh_mps2kn(u0), 1));
+		dx_cell(&c, "%s cbl", dx_num(n, sizeof n, m.track_reach_m / WH_CABLE_M, 1));
+		dx_cell(&c, "%s cbl", dx_num(n, sizeof n, m.head_reach_m / WH_CABLE_M, 1));
+		dx_cell(&c, "%s", dx_mmss(n, sizeof n, m.time_to_stop_s));
+	}
+	if (!nr) {
+		dx_cells_free(&c);
+		no_data(b, x, "no_runs");
+		return;
+	}
+	static const double w[] = {0.28, 0.17, 0.18, 0.18, 0.19};
+	static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_RIGHT};
+	table(b, &c, 5, 1, w, al, 0.9);
+	/* speed decay: speed against time from the astern order */
+	dx_space(b, 0.2);
+	para_label(b, x, "speed_decay_heading", "<b>%s</b>", 0.9);
+	double r[4];
+	chart_room(b, 2.2 * dx_pt(b), 10 * dx_pt(b), r);
+	dl_series ser[MAXR];
+	double *tx[MAXR], *sy[MAXR];
+	static const dl_line_kind kinds[] = {DL_SOLID, DL_DASHED, DL_DOTTED, DL_DASH_DOT, DL_THIN};
+	char *names[MAXR];
+	for (int i = 0; i < nr; i++) {
+		const meas_traj *tr = runs[i]->traj;
+		double t0 = tr->execute_s[0];
+		meas_stop_fig m;
+		meas_stop(tr, &m);
+		tx[i] = wh_xcalloc((size_t)tr->n, sizeof(double));
+		sy[i] = wh_xcalloc((size_t)tr->n, sizeof(double));
+		int n = 0;
+		for (int j = 0; j < tr->n; j++) {
+			double tt = tr->s[j].t_s - t0;
+			if (tt < 0 || tt > m.time_to_stop_s + 1e-9)
+				continue;
+			tx[i][n] = tt / 60;
+			sy[i][n] = wh_mps2kn(tr->s[j].u_mps);
+			n++;
+		}
+		names[i] = dl_escape(strchr(runs[i]->name, '/') ? strchr(runs[i]->name, '/') + 1
+							    : runs[i]->name);
+		ser[i] = (dl_series){names[i], tx[i], sy[i], n, kinds[i % 5], 0, 0};
+	}
+	dl_chart ch = {.x = r[0], .y = r[1], .w = r[2], .h = r[3], .legend = 1,
+		       .font = chart_font(b), .x_title = L(x, "x_axis"),
+		       .y_title = L(x, "y_axis")};
+	dl_chart_xy(b->pg, &ch, ser, nr);
+	for (int i = 0; i < nr; i++)
+		free(tx[i]), free(sy[i]), free(names[i]);
+	source_line(b, x, s);
+}
+
+/* ---- Part 9: visibility ---------------------------------------------------------- */
+
+static void sight_profile(dbox *b, const pctx *x, const double r[4])
+{
+	const vsl_vessel *v = x->v;
+	double stern = -(isfinite(v->loa_m) ? v->loa_m : v->lpp_m) / 2;
+	double lim, dist[2] = {NAN, NAN};
+	int by[2];
+	const doc_source *cs[2] = {x->src->loaded, x->src->ballast};
+	for (int i = 0; i < 2; i++)
+		if (cs[i])
+			dist[i] = crit_vessel_blind_m(v, cs[i]->c->draft_fwd_m,
+						      cs[i]->c->draft_aft_m, &lim, &by[i]);
+	int by_design;
+	crit_vessel_blind_m(v, v->design_draft_m, v->design_draft_m, &lim, &by_design);
+	double ahead = lim;
+	for (int i = 0; i < 2; i++)
+		if (isfinite(dist[i]))
+			ahead = fmax(ahead, dist[i]);
+	double x0 = stern, x1 = v->bridge.bow_x_m + 1.08 * ahead;
+	double top = v->bridge.eye_height_m;
+	for (int i = 0; i < v->bridge.n_obstructions; i++)
+		top = fmax(top, v->bridge.obstructions[i].height_m);
+	top *= 1.15;
+	double fs = 0.8 * dx_pt(b);
+	double pw = r[2], ph = r[3] - 2.5 * fs;
+	double sx = pw / (x1 - x0), sy = sx;
+	double exag = 1;
+	while (top * sy * exag * 2 < ph && exag < 8)
+		exag *= 2;
+	if (top * sy * exag > ph)
+		exag = ph / (top * sy);
+	sy *= exag;
+	double base = r[1] + ph; /* the keel line on the page */
+#define PX(X) (r[0] + ((X) - x0) * sx)
+#define PY(Y) (base - (Y) * sy)
+	dl_style keel = {.width_pt = 1.5 * b->k, .stroke = DL_BLACK};
+	dl_style post = {.width_pt = 2.2 * b->k, .stroke = DL_BLACK};
+	dl_style hull = {.width_pt = 1.0 * b->k, .stroke = DL_BLACK, .fill = 1,
+			 .fill_color = DL_GREY(0.85)};
+	/* the hull below the loaded waterline, schematic */
+	double tf = cs[0] ? cs[0]->c->draft_fwd_m : v->design_draft_m;
+	double ta = cs[0] ? cs[0]->c->draft_aft_m : v->design_draft_m;
+	dl_path p = {0};
+	dl_path_move(&p, PX(stern), PY(0));
+	dl_path_line(&p, PX(v->bridge.bow_x_m), PY(0));
+	dl_path_line(&p, PX(v->bridge.bow_x_m), PY(tf));
+	dl_path_line(&p, PX(stern), PY(ta));
+	dl_path_close(&p);
+	dl_draw(b->pg, &p, &hull);
+	dl_line(b->pg, PX(stern), PY(0), PX(v->bridge.bow_x_m), PY(0), &keel);
+	for (int i = 0; i < v->bridge.n_obstructions; i++) {
+		const vsl_obstruction *o = &v->bridge.obstructions[i];
+		dl_line(b->pg, PX(o->x_m), PY(0), PX(o->x_m), PY(o->height_m), &post);
+		char *e = dl_escape(o->name);
+		dl_font f = {.face = DL_REGULAR, .size_pt = fs, .color = DL_BLACK,
+			     .align = DL_CENTER};
+		dl_text(b->pg, PX(o->x_m) - 6 * fs, PY(o->height_m) - 1.4 * fs, 12 * fs, 0,
+			&f, e, NULL);
+		free(e);
+	}
+	/* the conning position */
+	dl_line(b->pg, PX(v->bridge.eye_x_m), PY(0), PX(v->bridge.eye_x_m),
+		PY(v->bridge.eye_height_m), &post);
+	dl_style eye = {.width_pt = 1 * b->k, .stroke = DL_BLACK, .fill = 1,
+			.fill_color = DL_WHITE};
+	dl_rect(b->pg, PX(v->bridge.eye_x_m) - 0.3 * fs, PY(v->bridge.eye_height_m) - 0.3 * fs,
+		0.6 * fs, 0.6 * fs, &eye);
+	dl_font lf = {.face = DL_REGULAR, .size_pt = fs, .color = DL_BLACK};
+	char *el = ML(x, "eye");
+	dl_text(b->pg, PX(v->bridge.eye_x_m) + 0.6 * fs, PY(v->bridge.eye_height_m) - 1.4 * fs,
+		0, 0, &lf, el, NULL);
+	free(el);
+	/* waterlines, sight lines to where the sea shows */
+	for (int i = 0; i < 2; i++) {
+		if (!cs[i] || !isfinite(dist[i]))
+			continue;
+		double t = cs[i]->c->draft_fwd_m;
+		dl_style wl = dl_line_style(i ? DL_DASHED : DL_SOLID, 0.9 * b->k);
+		dl_line(b->pg, PX(v->bridge.bow_x_m), PY(t), PX(x1), PY(t), &wl);
+		if (isinf(dist[i]))
+			continue;
+		double xs = v->bridge.bow_x_m + dist[i];
+		dl_style sl = dl_line_style(i ? DL_DASHED : DL_SOLID, 0.7 * b->k);
+		dl_line(b->pg, PX(v->bridge.eye_x_m), PY(v->bridge.eye_height_m), PX(xs),
+			PY(t), &sl);
+		char lab[64], n[32];
+		snprintf(lab, sizeof lab, "%s m", dx_num(n, sizeof n, dist[i], 0));
+		dl_font f = {.face = DL_BOLD, .size_pt = fs, .color = DL_BLACK,
+			     .align = DL_CENTER};
+		dl_text(b->pg, PX(xs) - 5 * fs, PY(t) + (i ? 1.6 : 0.3) * fs, 10 * fs, 0, &f,
+			lab, NULL);
+	}
+	/* the SOLAS limit */
+	double xl = v->bridge.bow_x_m + lim;
+	dl_style ls = {.width_pt = 1.6 * b->k, .stroke = DL_BLACK};
+	dl_line(b->pg, PX(xl), PY(0), PX(xl), PY(top / 1.15 * 0.8), &ls);
+	char *sl = ML(x, "solas_limit"), buf[256], n[32];
+	snprintf(buf, sizeof buf, "%s %s m", sl, dx_num(n, sizeof n, lim, 0));
+	free(sl);
+	dl_font rf = {.face = DL_REGULAR, .size_pt = fs, .color = DL_BLACK, .align = DL_RIGHT};
+	dl_text(b->pg, PX(xl) - 30 * fs - 0.4 * fs, PY(top / 1.15 * 0.8), 30 * fs, 0, &rf,
+		buf, NULL);
+	char *sc = ML(x, "schematic");
+	char *hx = ML(x, "heights");
+	if (exag > 1.01)
+		snprintf(buf, sizeof buf, "<i>%s; %s \u00d7%.1f</i>", sc, hx, exag);
+	else
+		snprintf(buf, sizeof buf, "<i>%s</i>", sc);
+	free(sc), free(hx);
+	dl_text(b->pg, r[0], base + 0.4 * fs, 0, 0, &lf, buf, NULL);
+#undef PX
+#undef PY
+}
+
+static void b_visibility(dbox *b, void *ctx)
+{
+	const pctx *x = ctx;
+	const vsl_vessel *v = x->v;
+	dx_title_bar(b, x->p->title);
+	if (!v->bridge.given) {
+		missing(x, "conning position and obstructions (bridge)");
+		no_data(b, x, "no_bridge");
+		return;
+	}
+	dbox l = column(b, 0, 0.42), r = column(b, 0.42, 1);
+	dx_cells c = {0};
+	const char *h[] = {"condition", "draft_fwd", "draft_aft", "blind_distance",
+			   "verdict"};
+	for (int i = 0; i < 5; i++)
+		row_label(&c, x, h[i]);
+	for (int i = 0; i < 2; i++) {
+		const doc_source *s = i ? x->src->ballast : x->src->loaded;
+		row_label(&c, x, i ? "ballast" : "loaded");
+		char n[32];
+		if (!s) {
+			for (int k = 0; k < 4; k++)
+				dx_cell(&c, NULL);
+			continue;
+		}
+		dx_cell(&c, "%s m", dx_num(n, sizeof n, s->c->draft_fwd_m, 2));
+		dx_cell(&c, "%s m", dx_num(n, sizeof n, s->c->draft_aft_m, 2));
+		double lim;
+		int by;
+		double d = crit_vessel_blind_m(v, s->c->draft_fwd_m, s->c->draft_aft_m,
+					       &lim, &by);
+		if (isinf(d))
+			dx_cell(&c, "\u221e");
+		else if (by >= 0) {
+			char *bh = ML(x, "behind"), *on = dl_escape(v->bridge.obstructions[by].name);
+			dx_cell(&c, "<b>%s m</b> (%s %s)", dx_num(n, sizeof n, d, 0), bh, on);
+			free(bh), free(on);
+		} else
+			dx_cell(&c, "<b>%s m</b>", dx_num(n, sizeof n, d, 0));
+		char *vd = ML(x, d <= lim ? "met" : "not_met");
+		dx_cell(&c, d <= lim ? "%s" : "<b>%s</b>", vd);
+		free(vd);
+	}
+	static const double w[] = {0.2, 0.15, 0.15, 0.32, 0.18};
+	static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_RIGHT};
+	table(&l, &c, 5, 1, w, al, 0.9);
+	para_label(&l, x, "method", "<i>%s</i>", 0.75);
+	double rr[4];
+	chart_room(&r, 0, 6 * dx_pt(b), rr);
+	sight_profile(&r, x, rr);
+	join(b, &l);
+	join(b, &r);
+}
+
+/* ---- the poster ------------------------------------------------------------------ */
+
+static dx_draw_fn *const drawers[] = {
+	b_title, b_drafts, b_particulars, b_mob, b_anchors, b_turning,
+	b_stopping, b_stop_table, b_visibility};
+
+int doc_poster(dl_doc *doc, const doc_template *t, const doc_poster_src *src,
+	       double w, double h, wh_diag *d)
+{
+	double tw, th;
+	if (dl_paper(t->paper, t->landscape, &tw, &th) < 0) {
+		wh_diag_error(d, t->path, 0, 0, "unknown paper '%s'", t->paper);
+		return -1;
+	}
+	if (!(w > 0 && h > 0))
+		w = tw, h = th;
+	if (!src->loaded) {
+		wh_diag_error(d, NULL, 0, 0, "poster: no loaded condition to draw");
+		return -1;
+	}
+	double scale = sqrt((w * h) / (tw * th));
+	dl_page *pg = dl_page_add(doc, w, h, "Poster");
+	wh_buf warned = {0};
+	for (int i = 0; i < t->n_parts; i++) {
+		const doc_part *p = &t->parts[i];
+		pctx x = {src, src->v, p, d, &warned};
+		double r[4];
+		doc_part_rect(t, p, w, h, scale, r);
+		char dest[32];
+		snprintf(dest, sizeof dest, "part-%d", i);
+		dl_dest(pg, dest);
+		if (p->title[0])
+			dl_outline(pg, 1, p->title, dest);
+		double k = dx_fit(pg, r, t->type_pt * scale, 0.35, drawers[p->block], &x);
+		if (k < 0.6)
+			wh_diag_warn(d, NULL, 0, 0, "poster: part \u201c%s\u201d needed its "
+				     "type at %.0f %% to fit; give it a larger cell in %s",
+				     p->title, 100 * k, t->path);
+	}
+	wh_buf_free(&warned);
+	return 0;
+}

@@ -1,0 +1,353 @@
+/*
+ * template.c - read a document layout (a file in templates/) into a
+ * doc_template, checking every value.
+ *
+ * A template places the parts of a document on a grid: the page (paper,
+ * orientation, margin, gap between cells, base type size), the relative
+ * widths of the grid's columns and heights of its rows, and one entry per
+ * part naming the block that fills it, the cell it starts in, how many
+ * columns and rows it spans, its title, and the labels the block prints.
+ * Every word a document prints comes from its template, so that a yard can
+ * translate or re-arrange a poster without touching C.  Which blocks exist
+ * and which labels each needs is the document's business (poster.c,
+ * pilot.c); it passes that as a table of doc_block_spec.
+ *
+ * Problems are reported like those of a vessel file, through core's
+ * checked YAML layer:
+ *
+ *     templates/poster.yaml:41:11: parts[3].cell must lie inside the
+ *     3 x 5 grid (got column 3, row 1)
+ *
+ * Invariants of a template returned:
+ *   T1. n_cols, n_rows >= 1; every weight > 0.
+ *   T2. every part lies inside the grid, and no two parts share a cell.
+ *   T3. every part has each label its block's spec lists, and no other.
+ */
+#include "docs/docs.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char *const top_keys[] = {
+	"template", "paper", "orientation", "margin", "gap", "type_size",
+	"columns", "rows", "parts", NULL};
+static const char *const part_keys[] = {
+	"block", "cell", "span", "title", "condition", "labels", NULL};
+static const char *const orientation_names[] = {"landscape", "portrait", NULL};
+
+#define PT_PER_M (72 / 0.0254)
+
+typedef struct tload {
+	doc_template *t;
+	const char *kind;
+	const doc_block_spec *specs;
+} tload;
+
+static void read_weights(const wh_ysect *top, const char *key, double **out,
+			 int *n)
+{
+	wh_ynode *q = wh_yaml_seq(top, key, 1, "relative sizes");
+	if (!q)
+		return;
+	size_t k = wh_yaml_len(q);
+	*out = wh_xcalloc(k, sizeof **out);
+	*n = (int)k;
+	for (size_t i = 0; i < k; i++) {
+		wh_ynode *it = wh_yaml_item(top->doc, q, i);
+		char name[32];
+		snprintf(name, sizeof name, "%s[%zu]", key, i);
+		double x = NAN;
+		if (wh_yaml_read_num(top, name, it, WH_DIM_NONE, NULL, &x) &&
+		    !(x > 0 && x < 1000))
+			wh_yaml_err(top, it, name, " must be > 0 and < 1000 (got %g)", x);
+		(*out)[i] = x;
+	}
+}
+
+/* A pair [a, b] of whole numbers >= lo. */
+static wh_ynode *read_pair(const wh_ysect *s, const char *key, int lo,
+			   int out[2])
+{
+	wh_ynode *q = wh_yaml_value(s, key, 0);
+	if (!q)
+		return NULL;
+	if (wh_yaml_len(q) != 2 || wh_yaml_is_map(q) || wh_yaml_scalar(q, NULL)) {
+		char got[64];
+		wh_yaml_err(s, q, key, " must be [column, row] (got %s)",
+			    wh_yaml_desc(q, 1, got, sizeof got));
+		return NULL;
+	}
+	for (size_t i = 0; i < 2; i++) {
+		double x = NAN;
+		if (!wh_yaml_read_num(s, key, wh_yaml_item(s->doc, q, i),
+				      WH_DIM_NONE, NULL, &x))
+			return NULL;
+		if (!(x >= lo && x < 100 && x == floor(x))) {
+			wh_yaml_err(s, q, key, " must hold whole numbers >= %d "
+				    "(got %g)", lo, x);
+			return NULL;
+		}
+		out[i] = (int)x;
+	}
+	return q;
+}
+
+/* Label text: a string, or a list of strings (one line each). */
+static char *label_text(const wh_ysect *s, const char *key, wh_ynode *v)
+{
+	size_t n;
+	const char *sc = wh_yaml_scalar(v, &n);
+	char got[64];
+	if (sc) {
+		if (strlen(sc) != n) {
+			wh_yaml_err(s, v, key, " holds a NUL byte");
+			return NULL;
+		}
+		return wh_xstrdup(sc);
+	}
+	if (wh_yaml_is_map(v) || !wh_yaml_len(v)) {
+		wh_yaml_err(s, v, key, " must be text or a list of lines (got %s)",
+			    wh_yaml_desc(v, 1, got, sizeof got));
+		return NULL;
+	}
+	wh_buf b = {0};
+	for (size_t i = 0; i < wh_yaml_len(v); i++) {
+		wh_ynode *it = wh_yaml_item(s->doc, v, i);
+		const char *line = wh_yaml_scalar(it, NULL);
+		if (!line) {
+			wh_yaml_err(s, it, key, " must be a list of lines of text "
+				    "(got %s)", wh_yaml_desc(it, 1, got, sizeof got));
+			wh_buf_free(&b);
+			return NULL;
+		}
+		wh_buf_printf(&b, "%s%s", i ? "\n" : "", line);
+	}
+	return b.data;
+}
+
+static void read_labels(const wh_ysect *ps, const doc_block_spec *spec,
+			doc_part *p)
+{
+	wh_ysect ls;
+	int n_spec = 0;
+	while (spec->labels && spec->labels[n_spec])
+		n_spec++;
+	p->labels = wh_xcalloc((size_t)(n_spec ? n_spec : 1), sizeof *p->labels);
+	p->n_labels = n_spec;
+	for (int i = 0; i < n_spec; i++)
+		p->labels[i].key = spec->labels[i];
+	if (!wh_yaml_child(ps, "labels", n_spec > 0, NULL, &ls) || !ls.node)
+		return;
+	for (size_t i = 0; i < wh_yaml_len(ls.node); i++) {
+		wh_ynode *k, *v;
+		wh_yaml_pair(ls.doc, ls.node, i, &k, &v);
+		const char *key = wh_yaml_scalar(k, NULL);
+		if (!key)
+			continue;
+		int at = -1;
+		for (int j = 0; j < n_spec; j++)
+			if (!strcmp(spec->labels[j], key))
+				at = j;
+		if (at < 0) {
+			wh_yaml_err(&ls, k, key, ": block '%s' prints no such label",
+				    spec->name);
+			continue;
+		}
+		p->labels[at].text = label_text(&ls, key, v);
+	}
+	wh_ynode *k0;
+	for (int j = 0; j < n_spec; j++)
+		if (!p->labels[j].text && !wh_yaml_find(&ls, spec->labels[j], &k0))
+			wh_yaml_err(&ls, NULL, spec->labels[j], " is required by block "
+				    "'%s'", spec->name);
+}
+
+static void read_part(const wh_ysect *top, wh_ynode *n, size_t i, tload *L,
+		      doc_part *p)
+{
+	wh_ysect s;
+	if (!wh_yaml_open_item(&s, top, "parts", i, n, part_keys))
+		return;
+	p->line = wh_yaml_line(n), p->column = wh_yaml_col(n);
+	int nspec = 0;
+	while (L->specs[nspec].name)
+		nspec++;
+	const char **names = wh_xcalloc((size_t)nspec + 1, sizeof *names);
+	for (int k = 0; k < nspec; k++)
+		names[k] = L->specs[k].name;
+	int b = -1;
+	wh_yaml_enum(&s, "block", names, 1, &b);
+	free(names);
+	p->block = b;
+	int cell[2] = {-1, -1}, span[2] = {1, 1};
+	p->cell_at = read_pair(&s, "cell", 0, cell) ? 1 : 0;
+	wh_ynode *kk;
+	if (!wh_yaml_find(&s, "cell", &kk))
+		wh_yaml_err(&s, NULL, "cell", " is required");
+	read_pair(&s, "span", 1, span);
+	p->col = cell[0], p->row = cell[1], p->cols = span[0], p->rows = span[1];
+	char buf[256] = "";
+	wh_yaml_str(&s, "title", 0, buf, sizeof buf);
+	p->title = wh_xstrdup(buf);
+	if (b < 0)
+		return;
+	const doc_block_spec *spec = &L->specs[b];
+	int cond = -1;
+	static const char *const cond_names[] = {"loaded", "ballast", NULL};
+	wh_ynode *cn = wh_yaml_enum(&s, "condition", cond_names, 0, &cond);
+	if (cn && !spec->per_condition)
+		wh_yaml_err(&s, cn, "condition", ": block '%s' draws one condition "
+			    "of its own; remove the key", spec->name);
+	if (!cn && spec->per_condition)
+		wh_yaml_err(&s, NULL, "condition", " is required by block '%s' "
+			    "(loaded or ballast)", spec->name);
+	p->ballast = cond == 1;
+	read_labels(&s, spec, p);
+}
+
+/* T2: inside the grid, no overlap. */
+static void check_cells(const wh_ysect *top, wh_ynode *parts, doc_template *t)
+{
+	int *owner = wh_xcalloc((size_t)(t->n_cols * t->n_rows), sizeof *owner);
+	for (int i = 0; i < t->n_parts; i++) {
+		doc_part *p = &t->parts[i];
+		if (!p->cell_at || !t->n_cols || !t->n_rows)
+			continue;
+		wh_ynode *n = wh_yaml_item(top->doc, parts, (size_t)i);
+		char key[32];
+		snprintf(key, sizeof key, "parts[%d].cell", i);
+		if (p->col + p->cols > t->n_cols || p->row + p->rows > t->n_rows) {
+			wh_yaml_err(top, n, key, " with its span must lie inside the "
+				    "%d x %d grid (got column %d, row %d, span %d x %d)",
+				    t->n_cols, t->n_rows, p->col, p->row, p->cols,
+				    p->rows);
+			continue;
+		}
+		for (int r = p->row; r < p->row + p->rows; r++)
+			for (int c = p->col; c < p->col + p->cols; c++) {
+				int *o = &owner[r * t->n_cols + c];
+				if (*o) {
+					wh_yaml_err(top, n, key, " overlaps parts[%d] at "
+						    "column %d, row %d", *o - 1, c, r);
+					r = p->row + p->rows;
+					break;
+				}
+				*o = i + 1;
+			}
+	}
+	free(owner);
+}
+
+static void load_root(wh_ydoc *doc, void *obj)
+{
+	tload *L = obj;
+	doc_template *t = L->t;
+	wh_ysect top;
+	if (!wh_yaml_open_root(&top, doc, top_keys, "a template needs template, "
+			       "paper, columns, rows and parts",
+			       "a template must be a mapping (template, paper, "
+			       "columns, rows, parts)"))
+		return;
+	char kind[32] = "";
+	wh_ynode *k = wh_yaml_str(&top, "template", 1, kind, sizeof kind);
+	if (k && strcmp(kind, L->kind))
+		wh_yaml_err(&top, k, "template", " must be '%s' here (got '%s')",
+			    L->kind, kind);
+	wh_ynode *pn = wh_yaml_str(&top, "paper", 1, t->paper, sizeof t->paper);
+	double w, h;
+	if (pn && dl_paper(t->paper, 1, &w, &h) < 0)
+		wh_yaml_err(&top, pn, "paper", " must be A0 to A5, Letter, Tabloid "
+			    "or WxHmm (got '%s')", t->paper);
+	int o = 0;
+	wh_yaml_enum(&top, "orientation", orientation_names, 0, &o);
+	t->landscape = o == 0;
+	static const wh_ynum margin = {"margin", WH_DIM_LENGTH, "mm",
+				       WH_YGE | WH_YLT, 0, 100};
+	static const wh_ynum gap = {"gap", WH_DIM_LENGTH, "mm", WH_YGE | WH_YLT,
+				    0, 50};
+	static const wh_ynum type = {"type_size", WH_DIM_NONE, "pt",
+				     WH_YGE | WH_YLE, 4, 72};
+	double m_m = 0.010, g_m = 0.004, ty = 9;
+	wh_yaml_num(&top, &margin, &m_m);
+	wh_yaml_num(&top, &gap, &g_m);
+	wh_yaml_num(&top, &type, &ty);
+	t->margin_pt = m_m * PT_PER_M, t->gap_pt = g_m * PT_PER_M;
+	t->type_pt = ty;
+	read_weights(&top, "columns", &t->col_w, &t->n_cols);
+	read_weights(&top, "rows", &t->row_h, &t->n_rows);
+	wh_ynode *parts = wh_yaml_seq(&top, "parts", 1, "parts");
+	if (!parts)
+		return;
+	t->n_parts = (int)wh_yaml_len(parts);
+	t->parts = wh_xcalloc((size_t)t->n_parts, sizeof *t->parts);
+	for (int i = 0; i < t->n_parts; i++) {
+		t->parts[i].block = -1;
+		read_part(&top, wh_yaml_item(doc, parts, (size_t)i), (size_t)i, L,
+			  &t->parts[i]);
+	}
+	check_cells(&top, parts, t);
+}
+
+doc_template *doc_template_load(const char *path, const char *kind,
+				const doc_block_spec *specs, wh_diag *d)
+{
+	doc_template *t = wh_xcalloc(1, sizeof *t);
+	t->path = wh_xstrdup(path);
+	tload L = {t, kind, specs};
+	char what[48];
+	snprintf(what, sizeof what, "a %s template", kind);
+	if (!wh_yaml_load(path, NULL, 0, what, d, load_root, &L)) {
+		doc_template_free(t);
+		return NULL;
+	}
+	return t;
+}
+
+void doc_template_free(doc_template *t)
+{
+	if (!t)
+		return;
+	for (int i = 0; i < t->n_parts; i++) {
+		for (int j = 0; j < t->parts[i].n_labels; j++)
+			free(t->parts[i].labels[j].text);
+		free(t->parts[i].labels);
+		free(t->parts[i].title);
+	}
+	free(t->parts);
+	free(t->col_w);
+	free(t->row_h);
+	free(t->path);
+	free(t);
+}
+
+const char *doc_label(const doc_part *p, const char *key)
+{
+	for (int i = 0; i < p->n_labels; i++)
+		if (!strcmp(p->labels[i].key, key))
+			return p->labels[i].text ? p->labels[i].text : "";
+	return key; /* a block asking for a label its spec lacks: visible */
+}
+
+void doc_part_rect(const doc_template *t, const doc_part *p, double page_w,
+		   double page_h, double scale, double r[4])
+{
+	double m = t->margin_pt * scale, g = t->gap_pt * scale;
+	double sw = 0, sh = 0;
+	for (int i = 0; i < t->n_cols; i++)
+		sw += t->col_w[i];
+	for (int i = 0; i < t->n_rows; i++)
+		sh += t->row_h[i];
+	double aw = page_w - 2 * m - g * (t->n_cols - 1);
+	double ah = page_h - 2 * m - g * (t->n_rows - 1);
+	double x = m, y = m, w = 0, h = 0;
+	for (int i = 0; i < p->col; i++)
+		x += aw * t->col_w[i] / sw + g;
+	for (int i = 0; i < p->row; i++)
+		y += ah * t->row_h[i] / sh + g;
+	for (int i = p->col; i < p->col + p->cols; i++)
+		w += aw * t->col_w[i] / sw + (i > p->col ? g : 0);
+	for (int i = p->row; i < p->row + p->rows; i++)
+		h += ah * t->row_h[i] / sh + (i > p->row ? g : 0);
+	r[0] = x, r[1] = y, r[2] = w, r[3] = h;
+}
