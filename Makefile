@@ -51,10 +51,11 @@ $(BUILD)/tests/%: tests/%.c $(LIB_OBJ) $(wildcard tests/*.h)
 
 test-build: $(BUILD)/wheelhouse $(UNIT_BIN)
 
-# The main job: simulate the bundled sample into output/.
+# The main job: simulate, assess and draw the poster of the bundled sample
+# into output/.
 run: deps
 	@$(MAKE) --no-print-directory all
-	$(BUILD)/wheelhouse simulate samples/abs-vlcc.yaml -o output/abs-vlcc
+	$(BUILD)/wheelhouse run samples/abs-vlcc.yaml -o output/abs-vlcc
 
 # Plain build, then the same suite with AddressSanitizer and UBSan.
 test: deps

@@ -2,7 +2,7 @@
 # check-bad.sh - every broken input file must be refused with its own
 # message, and refused input writes nothing.
 #
-# Usage: sh tests/check-bad.sh vessel|form WHEELHOUSE_BINARY
+# Usage: sh tests/check-bad.sh vessel|form|template WHEELHOUSE_BINARY
 #
 #   vessel: tests/bad/NN-name.yaml, each the sample vessel with one thing
 #           broken, run as `BIN simulate FILE -o TMP/out`; TMP/out must stay
@@ -10,6 +10,9 @@
 #   form:   tests/bad-form/NN-name.yaml, each the sample Appendix 5 form
 #           with one thing broken, run as `BIN assess --form FILE`; stdout
 #           must stay empty (a refused form is not assessed).
+#   template: tests/bad-template/NN-name.yaml, each templates/poster.yaml
+#           with one thing broken, run as `BIN poster samples/abs-vlcc.yaml
+#           --template FILE -o TMP/out`; TMP/out must stay absent or empty.
 #
 # The first line of each file says what wheelhouse must print about it:
 #
@@ -25,10 +28,11 @@ set -u
 case ${1:-} in
 vessel) DIR=tests/bad LABEL=bad ;;
 form) DIR=tests/bad-form LABEL=bad-form ;;
+template) DIR=tests/bad-template LABEL=bad-template ;;
 *) DIR="" ;;
 esac
 if [ -z "$DIR" ] || [ $# -ne 2 ] || [ ! -x "$2" ]; then
-	echo "usage: sh tests/check-bad.sh vessel|form WHEELHOUSE_BINARY" >&2
+	echo "usage: sh tests/check-bad.sh vessel|form|template WHEELHOUSE_BINARY" >&2
 	exit 64
 fi
 MODE=$1
@@ -63,6 +67,10 @@ check_one() {
 	if [ "$MODE" = form ]; then
 		# shellcheck disable=SC2086
 		$TIMEOUT "$BIN" assess --form "$f" >"$tmp/stdout" 2>"$tmp/stderr"
+	elif [ "$MODE" = template ]; then
+		# shellcheck disable=SC2086
+		$TIMEOUT "$BIN" poster samples/abs-vlcc.yaml --template "$f" -o "$tmp/out" \
+			>"$tmp/stdout" 2>"$tmp/stderr"
 	else
 		# shellcheck disable=SC2086
 		$TIMEOUT "$BIN" simulate "$f" -o "$tmp/out" >"$tmp/stdout" 2>"$tmp/stderr"

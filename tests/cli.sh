@@ -179,6 +179,47 @@ status_is "plot an unknown format is a usage error" 64 "$bin" plot samples/abs-v
 WHEELHOUSE_FONTS=/nonexistent status_is "missing fonts are a clear error" 70 "$bin" plot samples/abs-vlcc.yaml --manoeuvre spiral -o "$tmp/nofonts"
 check "missing fonts are named" grep -q 'WHEELHOUSE_FONTS' "$tmp/err"
 
+# the wheelhouse poster
+status_is "poster of the sample" 0 "$bin" poster samples/abs-vlcc.yaml -o "$tmp/poster"
+check "poster writes the PDF" sh -c "head -c 5 '$tmp/poster/poster.pdf' | grep -q '%PDF-'"
+check "poster writes the PNG" sh -c "head -c 4 '$tmp/poster/poster.png' | grep -q PNG"
+check "poster warns that the sample has no ballast condition" grep -q 'no ballast condition; the poster prints a blank field' "$tmp/err"
+check "poster warns once per missing value" sh -c "[ \$(grep -c 'no ballast condition' '$tmp/err') -eq 1 ]"
+if command -v pdfinfo >/dev/null 2>&1; then
+	check "the poster is A2 landscape" sh -c "pdfinfo '$tmp/poster/poster.pdf' | grep -q 'Page size: *1683.* x 1190'"
+	check "the poster PDF has its title" sh -c "pdfinfo '$tmp/poster/poster.pdf' | grep -q 'Title: *ABS SAMPLE VLCC: wheelhouse poster'"
+fi
+if command -v pdftotext >/dev/null 2>&1; then
+	pdftotext "$tmp/poster/poster.pdf" "$tmp/poster.txt" 2>/dev/null
+	for w in "Part 1" "Part 2" "Part 3" "Part 4" "Part 5" "Part 6" "Part 7" "Part 8" "Part 9" \
+		"PERFORMANCE MAY DIFFER" "ABSV1" "9999993" "Rudder angle for neutral effect" "ICORELS"; do
+		check "the poster prints '$w'" grep -q "$w" "$tmp/poster.txt"
+	done
+	check "the poster prints the neutral rudder angle (0.9 deg starboard)" sh -c "grep -q '^0.9 ° starboard$' '$tmp/poster.txt'"
+fi
+status_is "poster on A3, portrait, as SVG too" 0 "$bin" poster samples/abs-vlcc.yaml --paper A3 --portrait --format pdf,svg -o "$tmp/pa3"
+check "the A3 portrait poster is an SVG too" grep -q '<svg' "$tmp/pa3/poster.svg"
+if command -v pdfinfo >/dev/null 2>&1; then
+	check "the A3 portrait poster is 842 x 1191 pt" sh -c "pdfinfo '$tmp/pa3/poster.pdf' | grep -q 'Page size: *841.* x 1190'"
+fi
+status_is "poster --ballast names a condition that is not there" 64 "$bin" poster samples/abs-vlcc.yaml --ballast light -o "$tmp/pnob"
+check "the missing ballast condition is named" grep -q 'no condition "light"' "$tmp/err"
+check "and nothing is written" test ! -e "$tmp/pnob/poster.pdf"
+status_is "poster on an unknown paper is a usage error" 64 "$bin" poster samples/abs-vlcc.yaml --paper B9 -o "$tmp/x"
+sed -e '/^anchors:/,/^$/d' -e '/^shackle_length/d' samples/abs-vlcc.yaml >"$tmp/noanchor.yaml"
+status_is "poster of a vessel without anchor data" 0 "$bin" poster "$tmp/noanchor.yaml" --format pdf -o "$tmp/pna"
+check "it warns that the anchor data are blank" grep -q 'no anchor data (anchors)' "$tmp/err"
+WHEELHOUSE_TEMPLATES=/nonexistent status_is "a missing template folder is a clear error" 65 "$bin" poster samples/abs-vlcc.yaml -o "$tmp/pnt"
+check "it names WHEELHOUSE_TEMPLATES" grep -q 'WHEELHOUSE_TEMPLATES' "$tmp/err"
+
+# the main job
+status_is "run: simulate, assess, poster" 0 "$bin" run samples/abs-vlcc.yaml -o "$tmp/run"
+for f in results.json assessment.txt poster.pdf poster.png full-load/turning_starboard.csv; do
+	check "run writes $f" test -s "$tmp/run/$f"
+done
+check "run prints the notation" grep -q 'MAN' "$tmp/out"
+check "run's assessment file is what it printed" cmp -s "$tmp/out" "$tmp/run/assessment.txt"
+
 status_is "bench runs" 0 "$bin" bench samples/abs-vlcc.yaml
 check "bench reports steps per manoeuvre" grep -q 'turning_starboard' "$tmp/out"
 

@@ -54,6 +54,7 @@ for build in "$@"; do
 	done
 	script bad tests/check-bad.sh vessel "$build/wheelhouse"
 	script bad-form tests/check-bad.sh form "$build/wheelhouse"
+	script bad-template tests/check-bad.sh template "$build/wheelhouse"
 	script cli tests/cli.sh "$build/wheelhouse"
 done
 # the main job, valgrind-clean (plain build only: ASan and valgrind do not mix)
@@ -61,7 +62,8 @@ if command -v valgrind >/dev/null 2>&1 && [ -x "$1/wheelhouse" ]; then
 	out=$(mktemp -d)
 	if valgrind -q --error-exitcode=9 --leak-check=full \
 		--errors-for-leak-kinds=definite,indirect \
-		"$1/wheelhouse" simulate samples/abs-vlcc.yaml -o "$out" >"$log" 2>&1; then
+		--suppressions=tests/valgrind.supp \
+		"$1/wheelhouse" run samples/abs-vlcc.yaml -o "$out" >"$log" 2>&1; then
 		echo "valgrind: 1 passed, 0 failed"
 		passed=$((passed + 1))
 	else

@@ -84,6 +84,18 @@ void cli_doc_source_free(struct doc_source *src);
 int cli_render_outputs(const struct dl_doc *doc, const char *dir,
 		       const char *base, int formats, double dpi, wh_out *o,
 		       wh_diag *d);
+struct doc_template;
+struct doc_block_spec;
+/* A template: path, else the bundled file of that name (templates/, found
+ * as the fonts are, or $WHEELHOUSE_TEMPLATES).  NULL with a message. */
+struct doc_template *cli_template(const char *path, const char *bundled,
+				  const char *kind,
+				  const struct doc_block_spec *specs, wh_diag *d);
+/* The poster of a simulation on a page of w x h (0: the template's paper),
+ * the ballast condition named (NULL: the first with ballast speeds). */
+int cli_poster_doc(const cli_sim *s, const struct doc_template *t,
+		   const char *ballast, double w_pt, double h_pt,
+		   struct dl_doc *doc, wh_diag *d);
 int cli_cmd_help(int argc, char **argv);
 void cli_usage(FILE *f);
 

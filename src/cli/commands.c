@@ -12,6 +12,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <time.h>
 
@@ -337,7 +338,51 @@ static void bench_render(const vsl_vessel *v, const sim_result *r)
 	       1e3 * t_pdf / N, pdf_n);
 	cli_doc_source_free(&src);
 	wh_diag_free(&d);
-	dl_fonts_done();
+}
+
+/* The whole poster: layout, PNG at 150 dpi, PDF (target: under 0.5 s). */
+static void bench_poster(const cli_sim *s)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	doc_template *t = cli_template(NULL, "poster.yaml", "poster",
+				       doc_poster_blocks, &d);
+	enum { N = 3 };
+	double t_list = 0, t_png = 0, t_pdf = 0;
+	size_t png_n = 0, pdf_n = 0;
+	int ops = 0;
+	for (int i = 0; t && i < N; i++) {
+		dl_doc doc;
+		dl_doc_init(&doc, 0);
+		double t0 = wall_s();
+		int rc = cli_poster_doc(s, t, NULL, 0, 0, &doc, &d);
+		double t1 = wall_s();
+		unsigned char *b;
+		if (rc == 0 && dl_render_png(&doc, 0, 150, &b, &png_n, &d) == 0)
+			free(b);
+		double t2 = wall_s();
+		if (rc == 0 && dl_render_vector(&doc, DL_PDF, &b, &pdf_n, &d) == 0)
+			free(b);
+		double t3 = wall_s();
+		ops = doc.n_pages ? doc.pages[0].n_ops : 0;
+		t_list += t1 - t0, t_png += t2 - t1, t_pdf += t3 - t2;
+		dl_doc_free(&doc);
+	}
+	if (t) {
+		printf("rendering: wheelhouse poster, A2 (mean of %d)\n", N);
+		printf("  %-32s %10.2f ms %8d operations\n", "layout (display list)",
+		       1e3 * t_list / N, ops);
+		printf("  %-32s %10.2f ms %8zu bytes\n", "PNG, 150 dpi", 1e3 * t_png / N,
+		       png_n);
+		printf("  %-32s %10.2f ms %8zu bytes\n", "PDF", 1e3 * t_pdf / N, pdf_n);
+		printf("  %-32s %10.2f ms            (target < 500 ms)\n",
+		       "poster, PDF and PNG", 1e3 * (t_list + t_png + t_pdf) / N);
+	}
+	/* warnings about blank fields were said by 'poster'; errors only */
+	if (d.errors)
+		wh_diag_print(&d, stderr);
+	doc_template_free(t);
+	wh_diag_free(&d);
 }
 
 int cli_cmd_bench(int argc, char **argv)
@@ -374,6 +419,12 @@ int cli_cmd_bench(int argc, char **argv)
 			       r->curve.n);
 		}
 		bench_render(v, &s.results[0]);
+		bench_poster(&s);
+		dl_fonts_done();
+		struct rusage ru;
+		if (getrusage(RUSAGE_SELF, &ru) == 0)
+			printf("peak memory (max resident set): %.1f MiB\n",
+			       (double)ru.ru_maxrss / 1024);
 	}
 	cli_sim_free(&s);
 	vsl_free(v);

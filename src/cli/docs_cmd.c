@@ -81,22 +81,31 @@ static int parse_doc_args(int argc, char **argv, int is_run, doc_args *a)
 	return 0;
 }
 
+doc_template *cli_template(const char *path, const char *bundled,
+			   const char *kind, const doc_block_spec *specs,
+			   wh_diag *d)
+{
+	char dir[4096], buf[4200];
+	if (!path) {
+		if (wh_data_dir("WHEELHOUSE_TEMPLATES", "templates", bundled, dir,
+				sizeof dir, NULL, 0) < 0) {
+			wh_diag_error(d, NULL, 0, 0, "cannot find the bundled template "
+				      "'%s'; set WHEELHOUSE_TEMPLATES to the templates/ "
+				      "folder", bundled);
+			return NULL;
+		}
+		snprintf(buf, sizeof buf, "%s/%s", dir, bundled);
+		path = buf;
+	}
+	return doc_template_load(path, kind, specs, d);
+}
+
 /* The template: --template, else the bundled one for the orientation. */
 static doc_template *load_template(const doc_args *a, wh_diag *d)
 {
-	char dir[4096], path[4200];
-	const char *file = a->orientation == 2 ? "poster-portrait.yaml" : "poster.yaml";
-	if (a->template_path)
-		snprintf(path, sizeof path, "%s", a->template_path);
-	else if (wh_data_dir("WHEELHOUSE_TEMPLATES", "templates", file, dir,
-			     sizeof dir, NULL, 0) == 0)
-		snprintf(path, sizeof path, "%s/%s", dir, file);
-	else {
-		wh_diag_error(d, NULL, 0, 0, "cannot find the bundled template '%s'; "
-			      "set WHEELHOUSE_TEMPLATES to the templates/ folder", file);
-		return NULL;
-	}
-	return doc_template_load(path, "poster", doc_poster_blocks, d);
+	return cli_template(a->template_path,
+			    a->orientation == 2 ? "poster-portrait.yaml" : "poster.yaml",
+			    "poster", doc_poster_blocks, d);
 }
 
 /* Which simulated condition is the ballast one (-1: none). */
@@ -114,43 +123,47 @@ static int ballast_index(const cli_sim *s, const char *name, wh_diag *d)
 	return -1;
 }
 
-/* Draw the poster of a simulated vessel into the output set. */
-static int queue_poster(const doc_args *a, const cli_sim *s, int formats,
-			wh_out *o, wh_diag *d)
+int cli_poster_doc(const cli_sim *s, const doc_template *t,
+		   const char *ballast, double w_pt, double h_pt, dl_doc *doc,
+		   wh_diag *d)
 {
-	doc_template *t = load_template(a, d);
-	if (!t)
-		return WH_EXIT_DATA;
-	int bi = ballast_index(s, a->ballast, d);
-	if (a->ballast && bi < 0) {
-		doc_template_free(t);
+	int bi = ballast_index(s, ballast, d);
+	if (ballast && bi < 0)
 		return WH_EXIT_USAGE;
-	}
 	doc_source src[2] = {{0}};
 	cli_doc_source(s->v, &s->results[0], &src[0]);
 	if (bi >= 0)
 		cli_doc_source(s->v, &s->results[bi], &src[1]);
 	doc_poster_src ps = {s->v, &src[0], bi >= 0 ? &src[1] : NULL};
+	snprintf(doc->title, sizeof doc->title, "%s: wheelhouse poster", s->v->name);
+	snprintf(doc->subject, sizeof doc->subject, "Manoeuvring characteristics "
+		 "(IMO A.601(15) Appendix 2; ABS Guide for Vessel Maneuverability, "
+		 "Appendix 7)");
+	int rc = dl_fonts_init(NULL, d) == 0 && doc_poster(doc, t, &ps, w_pt, h_pt, d) == 0
+			 ? WH_EXIT_OK
+			 : WH_EXIT_SOFTWARE;
+	for (int i = 0; i < 2; i++)
+		if (src[i].v)
+			cli_doc_source_free(&src[i]);
+	return rc;
+}
+
+/* Draw the poster of a simulated vessel into the output set. */
+static int queue_poster(const doc_args *a, const doc_template *t,
+			const cli_sim *s, int formats, wh_out *o, wh_diag *d)
+{
 	double w = 0, h = 0;
 	int landscape = a->orientation ? a->orientation == 1 : t->landscape;
 	if (a->paper || a->orientation)
 		dl_paper(a->paper ? a->paper : t->paper, landscape, &w, &h);
 	dl_doc doc;
 	dl_doc_init(&doc, (long long)time(NULL));
-	snprintf(doc.title, sizeof doc.title, "%s: wheelhouse poster", s->v->name);
-	snprintf(doc.subject, sizeof doc.subject, "Manoeuvring characteristics "
-		 "(IMO A.601(15) Appendix 2; ABS Guide for Vessel Maneuverability, "
-		 "Appendix 7)");
-	int rc = WH_EXIT_SOFTWARE;
-	if (dl_fonts_init(NULL, d) == 0 && doc_poster(&doc, t, &ps, w, h, d) == 0)
+	int rc = cli_poster_doc(s, t, a->ballast, w, h, &doc, d);
+	if (rc == WH_EXIT_OK)
 		rc = cli_render_outputs(&doc, a->dir, "poster", formats, a->dpi, o, d) == 0
 			     ? WH_EXIT_OK
 			     : WH_EXIT_CANTCREAT;
 	dl_doc_free(&doc);
-	for (int i = 0; i < 2; i++)
-		if (src[i].v)
-			cli_doc_source_free(&src[i]);
-	doc_template_free(t);
 	return rc;
 }
 
@@ -163,10 +176,18 @@ static int doc_command(int argc, char **argv, int is_run)
 	vsl_vessel *v;
 	if ((rc = cli_load(a.ship, &v)))
 		return rc;
-	cli_sim s;
-	rc = cli_simulate_all(v, &s);
+	/* the template before the simulation: a typo costs no time */
 	wh_diag d;
 	wh_diag_init(&d);
+	doc_template *t = load_template(&a, &d);
+	if (!t) {
+		wh_diag_print(&d, stderr);
+		wh_diag_free(&d);
+		vsl_free(v);
+		return WH_EXIT_DATA;
+	}
+	cli_sim s;
+	rc = cli_simulate_all(v, &s);
 	wh_out o;
 	wh_out_init(&o);
 	int criterion = 0;
@@ -200,7 +221,7 @@ static int doc_command(int argc, char **argv, int is_run)
 			rc = bad == -2 ? WH_EXIT_DATA : WH_EXIT_CANTCREAT;
 	}
 	if (rc == WH_EXIT_OK)
-		rc = queue_poster(&a, &s, is_run ? DL_PDF | DL_PNG : a.formats, &o, &d);
+		rc = queue_poster(&a, t, &s, is_run ? DL_PDF | DL_PNG : a.formats, &o, &d);
 	if (rc == WH_EXIT_OK && wh_out_commit(&o, &d) < 0)
 		rc = WH_EXIT_CANTCREAT;
 	wh_out_abort(&o);
@@ -208,6 +229,7 @@ static int doc_command(int argc, char **argv, int is_run)
 	wh_diag_free(&d);
 	dl_fonts_done();
 	cli_sim_free(&s);
+	doc_template_free(t);
 	vsl_free(v);
 	if (rc == WH_EXIT_OK && criterion)
 		rc = WH_EXIT_CRITERION;

@@ -977,11 +977,11 @@ static void sight_profile(dbox *b, const pctx *x, const double r[4])
 	for (int i = 0; i < v->bridge.n_obstructions; i++) {
 		const vsl_obstruction *o = &v->bridge.obstructions[i];
 		dl_line(b->pg, PX(o->x_m), PY(0), PX(o->x_m), PY(o->height_m), &post);
+		/* names below the keel, clear of the lines of sight */
 		char *e = dl_escape(o->name);
 		dl_font f = {.face = DL_REGULAR, .size_pt = fs, .color = DL_BLACK,
 			     .align = DL_CENTER};
-		dl_text(b->pg, PX(o->x_m) - 6 * fs, PY(o->height_m) - 1.4 * fs, 12 * fs, 0,
-			&f, e, NULL);
+		dl_text(b->pg, PX(o->x_m) - 6 * fs, base + 0.15 * fs, 12 * fs, 0, &f, e, NULL);
 		free(e);
 	}
 	/* the conning position */
@@ -1011,9 +1011,10 @@ static void sight_profile(dbox *b, const pctx *x, const double r[4])
 			PY(t), &sl);
 		char lab[64], n[32];
 		snprintf(lab, sizeof lab, "%s m", dx_num(n, sizeof n, dist[i], 0));
-		dl_font f = {.face = DL_BOLD, .size_pt = fs, .color = DL_BLACK,
-			     .align = DL_CENTER};
-		dl_text(b->pg, PX(xs) - 5 * fs, PY(t) + (i ? 1.6 : 0.3) * fs, 10 * fs, 0, &f,
+		/* right of where the sea shows: loaded above its waterline,
+		 * ballast below its own */
+		dl_font f = {.face = DL_BOLD, .size_pt = fs, .color = DL_BLACK};
+		dl_text(b->pg, PX(xs) + 0.4 * fs, PY(t) + (i ? 0.25 : -1.35) * fs, 0, 0, &f,
 			lab, NULL);
 	}
 	/* the SOLAS limit */
@@ -1033,7 +1034,7 @@ static void sight_profile(dbox *b, const pctx *x, const double r[4])
 	else
 		snprintf(buf, sizeof buf, "<i>%s</i>", sc);
 	free(sc), free(hx);
-	dl_text(b->pg, r[0], base + 0.4 * fs, 0, 0, &lf, buf, NULL);
+	dl_text(b->pg, r[0], base + 1.3 * fs, 0, 0, &lf, buf, NULL);
 #undef PX
 #undef PY
 }

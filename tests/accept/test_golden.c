@@ -1,6 +1,7 @@
 /*
  * test_golden.c - a chart of each kind, drawn from the sample's simulation,
- * against the references in tests/golden/:
+ * and the whole wheelhouse poster (landscape; portrait; with a ballast
+ * condition, on A3), against the references in tests/golden/:
  *   - the display-list dump must be identical (the machine-independent
  *     golden);
  *   - the PNG (150 dpi) byte-equal, else at most 0.05 % of its pixels
@@ -23,6 +24,7 @@
 
 #include "cli/cli.h"
 #include "docs/docs.h"
+#include "edit.h"
 #include "imgdiff.h"
 
 #define DPI 150
@@ -81,17 +83,13 @@ static void spit(const char *path, const void *p, size_t n)
 	assert_int_equal(fclose(f), 0);
 }
 
-static void figure(const char *name)
+/* The first page of doc against tests/golden/NAME.{dl.txt,png} at dpi. */
+static void compare(const char *name, dl_doc *doc, double dpi)
 {
 	wh_diag d;
 	wh_diag_init(&d);
-	dl_doc doc;
-	dl_doc_init(&doc, 1700000000);
-	doc.epoch = 1700000000; /* whatever SOURCE_DATE_EPOCH says */
-	assert_int_equal(doc_plot(&doc, &source, name, WH_CABLE_M, &d), 0);
-
 	char ref[256], out[256], diff[256];
-	char *dump = dl_dump(&doc);
+	char *dump = dl_dump(doc);
 	snprintf(ref, sizeof ref, "tests/golden/%s.dl.txt", name);
 	snprintf(out, sizeof out, "build/golden/%s.dl.txt", name);
 	spit(out, dump, strlen(dump));
@@ -109,7 +107,7 @@ static void figure(const char *name)
 
 	unsigned char *png;
 	size_t np;
-	assert_int_equal(dl_render_png(&doc, 0, DPI, &png, &np, &d), 0);
+	assert_int_equal(dl_render_png(doc, 0, dpi, &png, &np, &d), 0);
 	snprintf(ref, sizeof ref, "tests/golden/%s.png", name);
 	snprintf(out, sizeof out, "build/golden/%s.png", name);
 	snprintf(diff, sizeof diff, "build/golden/%s-diff.png", name);
@@ -128,13 +126,13 @@ static void figure(const char *name)
 	/* the PDF of the page agrees with the PNG */
 	unsigned char *pdf;
 	size_t npdf;
-	assert_int_equal(dl_render_vector(&doc, DL_PDF, &pdf, &npdf, &d), 0);
+	assert_int_equal(dl_render_vector(doc, DL_PDF, &pdf, &npdf, &d), 0);
 	char pdfpath[256], cmd[700], ras[256];
 	snprintf(pdfpath, sizeof pdfpath, "build/golden/%s.pdf", name);
 	snprintf(ras, sizeof ras, "build/golden/%s-pdf", name);
 	spit(pdfpath, pdf, npdf);
 	free(pdf);
-	snprintf(cmd, sizeof cmd, "pdftoppm -r %d -png -singlefile %s %s", DPI,
+	snprintf(cmd, sizeof cmd, "pdftoppm -r %g -png -singlefile %s %s", dpi,
 		 pdfpath, ras);
 	assert_int_equal(system(cmd), 0);
 	char raspng[300], rasdiff[300];
@@ -148,6 +146,18 @@ static void figure(const char *name)
 			    name, r.differing, r.pixels, r.max_channel_delta, rasdiff);
 		fail();
 	}
+	wh_diag_free(&d);
+}
+
+static void figure(const char *name)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	dl_doc doc;
+	dl_doc_init(&doc, 1700000000);
+	doc.epoch = 1700000000; /* whatever SOURCE_DATE_EPOCH says */
+	assert_int_equal(doc_plot(&doc, &source, name, WH_CABLE_M, &d), 0);
+	compare(name, &doc, DPI);
 	dl_doc_free(&doc);
 	wh_diag_free(&d);
 }
@@ -188,10 +198,97 @@ static void test_deterministic(void **state)
 		free(a[k]), free(p[k]);
 }
 
+/* ---- the poster ------------------------------------------------------- */
+
+#define POSTER_DPI 50
+
+/* The sample with a ballast condition: the full-load coefficients at
+ * ballast drafts (a test of the ballast parts, not a ballast model). */
+static const char ballast_condition[] =
+	"  - name: ballast\n"
+	"    data: estimated\n"
+	"    speeds: ballast\n"
+	"    draft_fwd: 8.6 m\n"
+	"    draft_aft: 11.4 m\n"
+	"    displacement: 180000 t\n"
+	"    test_speed: 16 kn\n"
+	"    source: test fixture, the full-load coefficients at ballast drafts\n"
+	"    coefficients: *coefs\n"
+	"    thrust_resistance: *tr\n";
+
+static vsl_vessel *ballast_vessel(wh_diag *d)
+{
+	size_t n = 0;
+	unsigned char *raw = imgdiff_read("samples/abs-vlcc.yaml", &n);
+	assert_non_null(raw);
+	char *text = calloc(n + 1, 1);
+	memcpy(text, raw, n);
+	free(raw);
+	char *a = replaced(text, "    coefficients:\n", "    coefficients: &coefs\n");
+	char *b = replaced(a, "    thrust_resistance:\n", "    thrust_resistance: &tr\n");
+	char *c = replaced(b, "", ballast_condition);
+	vsl_vessel *v = vsl_load_text("ballast.yaml", c, strlen(c), d);
+	free(text), free(a), free(b), free(c);
+	return v;
+}
+
+/* The poster of v from template tpl on paper (NULL: the template's). */
+static void poster(const char *name, vsl_vessel *v, const char *tpl,
+		   const char *paper)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	doc_template *t = doc_template_load(tpl, "poster", doc_poster_blocks, &d);
+	assert_non_null(t);
+	cli_sim s;
+	assert_int_equal(cli_simulate_all(v, &s), 0);
+	doc_source src[2] = {{0}};
+	for (int i = 0; i < s.n && i < 2; i++)
+		cli_doc_source(v, &s.results[i], &src[i]);
+	doc_poster_src ps = {v, &src[0], s.n > 1 ? &src[1] : NULL};
+	double w = 0, h = 0;
+	if (paper)
+		assert_int_equal(dl_paper(paper, t->landscape, &w, &h), 0);
+	dl_doc doc;
+	dl_doc_init(&doc, 1700000000);
+	doc.epoch = 1700000000;
+	assert_int_equal(doc_poster(&doc, t, &ps, w, h, &d), 0);
+	/* no part had to shrink below the type the template asks for */
+	assert_null(strstr(d.text ? d.text : "", "needed its type"));
+	compare(name, &doc, POSTER_DPI);
+	dl_doc_free(&doc);
+	for (int i = 0; i < s.n && i < 2; i++)
+		cli_doc_source_free(&src[i]);
+	cli_sim_free(&s);
+	doc_template_free(t);
+	wh_diag_free(&d);
+}
+
+static void test_poster(void **state)
+{
+	poster("poster", vessel, "templates/poster.yaml", NULL);
+	poster("poster-portrait", vessel, "templates/poster-portrait.yaml", NULL);
+}
+
+static void test_poster_ballast(void **state)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	vsl_vessel *v = ballast_vessel(&d);
+	wh_diag_print(&d, stderr);
+	assert_non_null(v);
+	assert_int_equal(v->n_conditions, 2);
+	poster("poster-ballast-a3", v, "templates/poster.yaml", "A3");
+	vsl_free(v);
+	wh_diag_free(&d);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_figures),
+		cmocka_unit_test(test_poster),
+		cmocka_unit_test(test_poster_ballast),
 		cmocka_unit_test(test_deterministic),
 	};
 	return cmocka_run_group_tests_name("golden", tests, setup, teardown);
