@@ -2,6 +2,7 @@
 #
 #   make            build build/wheelhouse
 #   make run        install missing packages (as root), build, run the main job
+#                   (results, assessment and poster of the sample in output/)
 #   make test       the whole suite, then again under ASan+UBSan
 #   make bench      timings and solver counts of the sample's manoeuvres
 #   make install    PREFIX=/usr/local DESTDIR=
@@ -77,10 +78,11 @@ bench: deps
 
 install: $(BUILD)/wheelhouse
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/wheelhouse/samples \
-		$(DESTDIR)$(PREFIX)/share/wheelhouse/fonts
+		$(DESTDIR)$(PREFIX)/share/wheelhouse/fonts $(DESTDIR)$(PREFIX)/share/wheelhouse/templates
 	install -m 755 $(BUILD)/wheelhouse $(DESTDIR)$(PREFIX)/bin/wheelhouse
 	install -m 644 samples/*.yaml $(DESTDIR)$(PREFIX)/share/wheelhouse/samples/
 	install -m 644 fonts/*.ttf fonts/LICENSE-DejaVu.txt $(DESTDIR)$(PREFIX)/share/wheelhouse/fonts/
+	install -m 644 templates/*.yaml $(DESTDIR)$(PREFIX)/share/wheelhouse/templates/
 
 clean:
 	rm -rf build

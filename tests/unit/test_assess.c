@@ -370,6 +370,33 @@ static void test_blind_sector(void **state)
 	assert_true(crit_blind_limit_m(200) == 400 && crit_blind_limit_m(300) == 500);
 }
 
+/* The same figures for a vessel file's bridge and a condition: the sample
+ * (eye 52 m at -150 m, crane 40 m at 100 m, forecastle 31 m at 170 m). */
+static void test_vessel_sight_and_squat(void **state)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	vsl_vessel *v = vsl_load("samples/abs-vlcc.yaml", &d);
+	assert_non_null(v);
+	double lim;
+	int by;
+	double dist = crit_vessel_blind_m(v, 19.4, 19.4, &lim, &by);
+	double k = (40.0 - 52) / (100 + 150), x = -150 + (19.4 - 52) / k;
+	assert_true(fabs(dist - (x - 182)) < 1e-9);
+	assert_string_equal(v->bridge.obstructions[by].name, "crane");
+	assert_true(lim == 500); /* 2 x 364 m > 500 m */
+	/* lighter, the water is lower and further to see */
+	assert_true(crit_vessel_blind_m(v, 8.6, 11.4, &lim, &by) > dist);
+	/* squat at the condition's mean draft, volume at 1.025 t/m3 */
+	const vsl_condition *c = &v->conditions[0];
+	double want = crit_squat_m(355600 / 1.025, 349.8, 19.4, 3.88, 12 * WH_KN_MPS);
+	assert_true(fabs(crit_condition_squat_m(v, c, 3.88, 12 * WH_KN_MPS) - want) < 1e-9);
+	v->bridge.given = 0;
+	assert_true(isnan(crit_vessel_blind_m(v, 19.4, 19.4, &lim, &by)) && by == -1);
+	vsl_free(v);
+	wh_diag_free(&d);
+}
+
 static void test_appendix4_table2_table3(void **state)
 {
 	crit_a4_input in = {.lpp_m = 349.8, .breadth_m = 58.3,
@@ -433,6 +460,7 @@ int main(void)
 		cmocka_unit_test(test_squat_icorels),
 		cmocka_unit_test(test_heel_draft_increase),
 		cmocka_unit_test(test_blind_sector),
+		cmocka_unit_test(test_vessel_sight_and_squat),
 		cmocka_unit_test(test_appendix4_table2_table3),
 		cmocka_unit_test(test_a4_c_branches),
 	};
