@@ -220,6 +220,17 @@ done
 check "run prints the notation" grep -q 'MAN' "$tmp/out"
 check "run's assessment file is what it printed" cmp -s "$tmp/out" "$tmp/run/assessment.txt"
 
+# the poster from the files of an earlier run
+if command -v pdftotext >/dev/null 2>&1; then
+	status_is "poster -r reuses the results of run" 0 "$bin" poster samples/abs-vlcc.yaml -r "$tmp/run/results.json" --format pdf -o "$tmp/preuse"
+	check "and prints the same as a fresh simulation" sh -c "pdftotext '$tmp/preuse/poster.pdf' - | cmp -s - '$tmp/poster.txt'"
+fi
+status_is "poster -r with no such file" 66 "$bin" poster samples/abs-vlcc.yaml -r "$tmp/none/results.json" -o "$tmp/pr2"
+mkdir -p "$tmp/other"
+sed 's/"full load"/"light ship"/' "$tmp/run/results.json" >"$tmp/other/results.json"
+status_is "poster -r with the results of another file" 65 "$bin" poster samples/abs-vlcc.yaml -r "$tmp/other/results.json" -o "$tmp/pr3"
+check "names the condition it lacks" grep -q 'no condition "full load" in it' "$tmp/err"
+
 status_is "bench runs" 0 "$bin" bench samples/abs-vlcc.yaml
 check "bench reports steps per manoeuvre" grep -q 'turning_starboard' "$tmp/out"
 

@@ -268,7 +268,13 @@ static int results_tree(vsl_vessel *v, const char *file, cJSON **out)
 		cli_sim_free(&s);
 		return rc;
 	}
+	return cli_read_results(file, out);
+}
+
+int cli_read_results(const char *file, cJSON **out)
+{
 	size_t n;
+	*out = NULL;
 	char *text = read_all(file, &n);
 	if (!text) {
 		wh_error("cannot read '%s': %s", file, strerror(errno));

@@ -27,6 +27,12 @@ int cli_load(const char *path, vsl_vessel **out);
 /* Simulate every condition.  0, or 70 with messages printed. */
 int cli_simulate_all(vsl_vessel *v, cli_sim *s);
 void cli_sim_free(cli_sim *s);
+/* The same read back from a results.json of 'simulate' or 'run' and the
+ * CSV time histories beside it (no steady-turn curve).  0, or an exit code
+ * with messages printed. */
+int cli_sim_from_results(vsl_vessel *v, const char *results_json, cli_sim *s);
+/* A results.json as a tree: 0, or 66 / 65 with a message. */
+int cli_read_results(const char *file, struct cJSON **out);
 
 /* Queue simulate's files (a CSV per run, results.json) for DIR into o:
  * 0, -1 (cannot), -2 (two runs would make one file name). */

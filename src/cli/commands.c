@@ -28,11 +28,12 @@ static const cmd_help helps[] = {
 	 "poster (as 'poster') into DIR, all files together or none.\n"
 	 "Exit 1 when a mandatory criterion fails (full load); the files are\n"
 	 "written all the same.\n"},
-	{"poster", "wheelhouse poster SHIP.yaml -o DIR [--paper A2] [--landscape|--portrait]\n"
-		   "       [--template FILE] [--ballast CONDITION] [--format pdf,png,svg]\n"
-		   "       [--dpi 150]",
+	{"poster", "wheelhouse poster SHIP.yaml -o DIR [-r results.json] [--paper A2]\n"
+		   "       [--landscape|--portrait] [--template FILE] [--ballast CONDITION]\n"
+		   "       [--format pdf,png,svg] [--dpi 150]",
 	 "Draw the wheelhouse poster (IMO A.601(15) Appendix 2, the Guide's\n"
-	 "Appendix 7) from a fresh simulation into DIR/poster.pdf and .png.\n"
+	 "Appendix 7) into DIR/poster.pdf and .png, from a fresh simulation or\n"
+	 "from the results.json of 'simulate' or 'run' and the CSVs beside it.\n"
 	 "The layout and every word come from templates/poster.yaml (or\n"
 	 "poster-portrait.yaml with --portrait, or --template FILE).  The\n"
 	 "ballast parts draw the first condition with 'speeds: ballast', or\n"

@@ -16,14 +16,14 @@
 #include <time.h>
 
 typedef struct doc_args {
-	const char *ship, *dir, *paper, *template_path, *ballast;
+	const char *ship, *dir, *paper, *template_path, *ballast, *results;
 	int formats, orientation; /* 0 the template's, 1 landscape, 2 portrait */
 	double dpi;
 } doc_args;
 
 static const char *cmd_usage[2] = {
-	"usage: wheelhouse poster SHIP.yaml -o DIR [--paper A2] [--landscape|--portrait]\n"
-	"                         [--template FILE] [--ballast CONDITION]\n"
+	"usage: wheelhouse poster SHIP.yaml -o DIR [-r results.json] [--paper A2]\n"
+	"                         [--landscape|--portrait] [--template FILE] [--ballast CONDITION]\n"
 	"                         [--format pdf,png,svg] [--dpi 150]\n",
 	"usage: wheelhouse run SHIP.yaml -o DIR [--paper A2] [--landscape|--portrait]\n"
 	"                      [--template FILE] [--ballast CONDITION] [--dpi 150]\n"};
@@ -42,6 +42,8 @@ static int parse_doc_args(int argc, char **argv, int is_run, doc_args *a)
 			a->template_path = argv[++i];
 		else if (!strcmp(o, "--ballast") && val)
 			a->ballast = argv[++i];
+		else if (!strcmp(o, "-r") && val && !is_run)
+			a->results = argv[++i];
 		else if (!strcmp(o, "--landscape"))
 			a->orientation = 1;
 		else if (!strcmp(o, "--portrait"))
@@ -187,7 +189,7 @@ static int doc_command(int argc, char **argv, int is_run)
 		return WH_EXIT_DATA;
 	}
 	cli_sim s;
-	rc = cli_simulate_all(v, &s);
+	rc = a.results ? cli_sim_from_results(v, a.results, &s) : cli_simulate_all(v, &s);
 	wh_out o;
 	wh_out_init(&o);
 	int criterion = 0;
