@@ -683,9 +683,41 @@ static void b_anchors(dbox *b, void *ctx)
 
 /* The turning circles of one condition to both sides, into the frame r:
  * the centre of gravity and the far point of the hull; returns 0 or -1. */
+/* Grow e (east, north in cables) by track k, and free k. */
+static void grow_extent(doc_track *k, double e[4])
+{
+	for (int j = 0; j < k->n; j++) {
+		e[0] = fmin(e[0], k->c[j] / WH_CABLE_M);
+		e[1] = fmax(e[1], k->c[j] / WH_CABLE_M);
+		e[2] = fmin(e[2], k->a[j] / WH_CABLE_M);
+		e[3] = fmax(e[3], k->a[j] / WH_CABLE_M);
+	}
+	doc_track_free(k);
+}
+
+/* The extent (east, north in cables) of both turning circles of s: the
+ * centre of gravity and the far point over the first full turn. */
+static void turning_extent(const pctx *x, const doc_source *s, double e[4])
+{
+	static const char *side[2] = {"turning_starboard", "turning_port"};
+	double far = doc_far_point_m(x->v, s->c);
+	for (int i = 0; i < 2; i++) {
+		const doc_run *run = doc_find_run(s, side[i]);
+		meas_turning m;
+		if (!run || meas_turning_circle(run->traj, &m) < 0)
+			continue;
+		double t_end = run->traj->execute_s[0] + m.time_to_heading_s[3];
+		for (int p = 0; p < 2; p++) {
+			doc_track k;
+			doc_track_of(run->traj, p ? far : 0, t_end, &k);
+			grow_extent(&k, e);
+		}
+	}
+}
+
 static int turning_chart(dbox *b, const pctx *x, const doc_source *s,
 			 const double r[4], int marks, dl_line_kind cg_kind,
-			 int legend)
+			 int legend, const double *include)
 {
 	static const char *side[2] = {"turning_starboard", "turning_port"};
 	doc_track k[4];
@@ -720,6 +752,10 @@ static int turning_chart(dbox *b, const pctx *x, const doc_source *s,
 			       .trajectory = 1, .unit_m = WH_CABLE_M, .legend = legend,
 			       .font = chart_font(b), .x_title = L(x, "x_axis"),
 			       .y_title = L(x, "y_axis"), .marks = mk, .n_marks = nm};
+		if (include) {
+			memcpy(ch.include, include, sizeof ch.include);
+			ch.has_include = 1;
+		}
 		doc_chart_ship(&ch, s);
 		rc = dl_chart_trajectory(b->pg, &ch, ser, n);
 	}
@@ -734,6 +770,14 @@ static void b_turning(dbox *b, void *ctx)
 	const pctx *x = ctx;
 	dx_title_bar(b, x->p->title);
 	double top = b->cy;
+	/* one scale for loaded and ballast, to compare them at a glance */
+	double inc[4] = {INFINITY, -INFINITY, INFINITY, -INFINITY};
+	for (int i = 0; i < 2; i++) {
+		const doc_source *s = i ? x->src->ballast : x->src->loaded;
+		if (s)
+			turning_extent(x, s, inc);
+	}
+	int shared = isfinite(inc[0]);
 	for (int i = 0; i < 2; i++) {
 		const doc_source *s = i ? x->src->ballast : x->src->loaded;
 		dbox c = column(b, i * 0.5, i * 0.5 + 0.5);
@@ -744,7 +788,7 @@ static void b_turning(dbox *b, void *ctx)
 		} else {
 			double r[4];
 			chart_room(&c, 2.4 * dx_pt(b), 14 * dx_pt(b), r);
-			turning_chart(&c, x, s, r, 1, DL_SOLID, 1);
+			turning_chart(&c, x, s, r, 1, DL_SOLID, 1, shared ? inc : NULL);
 			source_line(&c, x, s);
 		}
 		join(b, &c);
@@ -752,6 +796,23 @@ static void b_turning(dbox *b, void *ctx)
 }
 
 /* ---- Parts 6, 7: emergency stopping ------------------------------------------ */
+
+/* The extent (east, north in cables) of the crash stops of s up to dead
+ * in water, with its turning circles. */
+static void stopping_extent(const pctx *x, const doc_source *s, double e[4])
+{
+	turning_extent(x, s, e);
+	for (int i = 0; i < s->n_runs; i++) {
+		const doc_run *run = &s->runs[i];
+		meas_stop_fig f;
+		if (run->kind != DOC_ENVELOPE || run->traj->n < 2 ||
+		    meas_stop(run->traj, &f) < 0)
+			continue;
+		doc_track k;
+		doc_track_of(run->traj, 0, run->traj->execute_s[0] + f.time_to_stop_s, &k);
+		grow_extent(&k, e);
+	}
+}
 
 static void b_stopping(dbox *b, void *ctx)
 {
@@ -837,6 +898,17 @@ static void b_stopping(dbox *b, void *ctx)
 	dl_chart ch = {.x = r[0], .y = r[1], .w = r[2], .h = r[3], .trajectory = 1,
 		       .unit_m = WH_CABLE_M, .legend = 1, .font = chart_font(b),
 		       .x_title = L(x, "x_axis"), .y_title = L(x, "y_axis")};
+	/* loaded and ballast to one scale (Parts 6 and 7 side by side) */
+	double inc[4] = {INFINITY, -INFINITY, INFINITY, -INFINITY};
+	for (int i = 0; i < 2; i++) {
+		const doc_source *o = i ? x->src->ballast : x->src->loaded;
+		if (o)
+			stopping_extent(x, o, inc);
+	}
+	if (isfinite(inc[0])) {
+		memcpy(ch.include, inc, sizeof inc);
+		ch.has_include = 1;
+	}
 	doc_chart_ship(&ch, s);
 	dl_chart_trajectory(b->pg, &ch, ser, n);
 	for (int i = 0; i < n - 1; i++)

@@ -86,6 +86,10 @@ static void extent(const dl_chart *c, const dl_series *s, int n, double *h0,
 			*h0 = fmin(*h0, h), *h1 = fmax(*h1, h);
 			*v0 = fmin(*v0, v), *v1 = fmax(*v1, v);
 		}
+	if (c->has_include) {
+		*h0 = fmin(*h0, c->include[0]), *h1 = fmax(*h1, c->include[1]);
+		*v0 = fmin(*v0, c->include[2]), *v1 = fmax(*v1, c->include[3]);
+	}
 	if (c->trajectory) { /* the execute point, and room for the hull */
 		double r = 0.6 * c->ship_length_m / u;
 		*h0 = fmin(*h0, 0) - r, *h1 = fmax(*h1, 0) + r;

@@ -237,6 +237,11 @@ typedef struct dl_chart {
 	const dl_ship_mark *marks;
 	int n_marks;
 	int legend;               /* 0 none, 1 inside top right, 2 below */
+	/* a box the axes must show besides the data (h0, h1, v0, v1 in the
+	 * chart's units: for a trajectory east then north), so that charts
+	 * set side by side share one scale; has_include 0: none */
+	double include[4];
+	int has_include;
 } dl_chart;
 
 /*
