@@ -181,8 +181,10 @@ static int read_condition(const vsl_vessel *v, const char *dir,
 		}
 		sim_run *run = &r->runs[r->n_runs];
 		memset(run, 0, sizeof *run);
-		snprintf(path, sizeof path, "%s/%s/%s", dir, sub, e->d_name);
-		rc = read_csv(path, run, d);
+		wh_buf file = {0};
+		wh_buf_printf(&file, "%s/%s/%s", dir, sub, e->d_name);
+		rc = read_csv(file.data, run, d);
+		wh_buf_free(&file);
 		r->n_runs++;
 	}
 	closedir(dd);
