@@ -31,6 +31,7 @@ particulars:
   deadweight: 320000 t                 # illustrative, not from the Guide
   air_draft: 45 m                      # illustrative, not from the Guide
   bulbous_bow: true                    # illustrative, not from the Guide
+  parallel_body: 190 m                 # illustrative, not from the Guide
 
 rudder:
   type: semi-balanced                  # illustrative, not from the Guide

@@ -96,7 +96,8 @@ struct doc_block_spec;
  * as the fonts are, or $WHEELHOUSE_TEMPLATES).  NULL with a message. */
 struct doc_template *cli_template(const char *path, const char *bundled,
 				  const char *kind,
-				  const struct doc_block_spec *specs, wh_diag *d);
+				  const struct doc_block_spec *specs, int max_pages,
+				  wh_diag *d);
 /* The poster of a simulation on a page of w x h (0: the template's paper),
  * the ballast condition named (NULL: the first with ballast speeds). */
 int cli_poster_doc(const cli_sim *s, const struct doc_template *t,

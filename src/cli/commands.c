@@ -347,7 +347,7 @@ static void bench_poster(const cli_sim *s)
 	wh_diag d;
 	wh_diag_init(&d);
 	doc_template *t = cli_template(NULL, "poster.yaml", "poster",
-				       doc_poster_blocks, &d);
+				       doc_poster_blocks, 1, &d);
 	enum { N = 3 };
 	double t_list = 0, t_png = 0, t_pdf = 0;
 	size_t png_n = 0, pdf_n = 0;

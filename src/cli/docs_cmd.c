@@ -85,7 +85,7 @@ static int parse_doc_args(int argc, char **argv, int is_run, doc_args *a)
 
 doc_template *cli_template(const char *path, const char *bundled,
 			   const char *kind, const doc_block_spec *specs,
-			   wh_diag *d)
+			   int max_pages, wh_diag *d)
 {
 	char dir[4096], buf[4200];
 	if (!path) {
@@ -99,7 +99,7 @@ doc_template *cli_template(const char *path, const char *bundled,
 		snprintf(buf, sizeof buf, "%s/%s", dir, bundled);
 		path = buf;
 	}
-	return doc_template_load(path, kind, specs, d);
+	return doc_template_load(path, kind, specs, max_pages, d);
 }
 
 /* The template: --template, else the bundled one for the orientation. */
@@ -107,7 +107,7 @@ static doc_template *load_template(const doc_args *a, wh_diag *d)
 {
 	return cli_template(a->template_path,
 			    a->orientation == 2 ? "poster-portrait.yaml" : "poster.yaml",
-			    "poster", doc_poster_blocks, d);
+			    "poster", doc_poster_blocks, 1, d);
 }
 
 /* Which simulated condition is the ballast one (-1: none). */

@@ -265,6 +265,10 @@ wh_ynode *wh_yaml_str(const wh_ysect *s, const char *key, int required,
 /* One of names[]: its index into *out. */
 wh_ynode *wh_yaml_enum(const wh_ysect *s, const char *key,
 		       const char *const *names, int required, int *out);
+/* Node v (an item of s.key) as one of names[]: 1 with its index in *out,
+ * else 0, reported as "key must be one of ...". */
+int wh_yaml_enum_node(const wh_ysect *s, const char *key, wh_ynode *v,
+		      const char *const *names, int *out);
 /* true or false (also True, TRUE, False, FALSE): 1 or 0 into *out. */
 wh_ynode *wh_yaml_bool(const wh_ysect *s, const char *key, int required,
 		       int *out);

@@ -591,14 +591,20 @@ static int name_index(const yaml_node_t *v, const char *const *names)
 wh_ynode *wh_yaml_enum(const wh_ysect *s, const char *key,
 		       const char *const *names, int required, int *out)
 {
-	char got[64], list[160], hint[64];
 	wh_ynode *v = wh_yaml_value(s, key, required);
 	if (!v)
 		return NULL;
+	return wh_yaml_enum_node(s, key, v, names, out) ? v : NULL;
+}
+
+int wh_yaml_enum_node(const wh_ysect *s, const char *key, wh_ynode *v,
+		      const char *const *names, int *out)
+{
+	char got[64], list[600], hint[64];
 	int i = name_index(v, names);
 	if (i >= 0) {
 		*out = i;
-		return v;
+		return 1;
 	}
 	join_names(list, sizeof list, names);
 	hint[0] = '\0';
@@ -606,7 +612,7 @@ wh_ynode *wh_yaml_enum(const wh_ysect *s, const char *key,
 		suggest(sval(v), names, "; ", hint, sizeof hint);
 	wh_yaml_err(s, v, key, " must be one of %s (got %s%s)", list,
 		    wh_yaml_desc(v, 1, got, sizeof got), hint);
-	return NULL;
+	return 0;
 }
 
 wh_ynode *wh_yaml_bool(const wh_ysect *s, const char *key, int required,

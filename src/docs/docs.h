@@ -69,6 +69,8 @@ typedef struct doc_block_spec {
 	const char *name;               /* "title", "turning", ... */
 	const char *const *labels;      /* NULL-terminated keys; NULL: none */
 	int per_condition;              /* 1: the part names loaded|ballast */
+	const char *const *fields;      /* the fields a part may list (each
+					   then needs its label); NULL: none */
 } doc_block_spec;
 
 typedef struct doc_label_text {
@@ -84,6 +86,12 @@ typedef struct doc_part {
 	char *title;                    /* "" for none */
 	doc_label_text *labels;
 	int n_labels;
+	const char **fields;            /* the fields listed, in order (the
+					   spec's strings) */
+	int n_fields;
+	int columns;                    /* fields side by side (default 1) */
+	int lines;                      /* ruled lines to write on (0) */
+	int page;                       /* 0-based page */
 	int line, column;               /* of the entry, for messages */
 } doc_part;
 
@@ -95,14 +103,17 @@ typedef struct doc_template {
 	double type_pt;                 /* base type size at that paper */
 	double *col_w, *row_h;          /* relative weights */
 	int n_cols, n_rows;
+	int n_pages;                    /* every page has the same grid */
 	doc_part *parts;
 	int n_parts;
 } doc_template;
 
 /* Load a template of `kind` ("poster", "pilot_card") whose blocks are
- * specs[] (ended by a NULL name).  NULL with every problem in d. */
+ * specs[] (ended by a NULL name), of at most max_pages pages.  NULL with
+ * every problem in d. */
 doc_template *doc_template_load(const char *path, const char *kind,
-				const doc_block_spec *specs, wh_diag *d);
+				const doc_block_spec *specs, int max_pages,
+				wh_diag *d);
 void doc_template_free(doc_template *t);
 /* A part's label (the loader guarantees every label of its spec). */
 const char *doc_label(const doc_part *p, const char *key);

@@ -82,16 +82,16 @@ static const char *const l_visibility[] = {
 	NULL};
 
 const doc_block_spec doc_poster_blocks[] = {
-	{"title", l_title, 0},
-	{"drafts_propulsion", l_drafts, 0},
-	{"particulars", l_particulars, 0},
-	{"man_overboard", l_mob, 0},
-	{"anchors", l_anchors, 0},
-	{"turning", l_turning, 0},
-	{"stopping", l_stopping, 1},
-	{"stopping_table", l_stop_table, 0},
-	{"visibility", l_visibility, 0},
-	{NULL, NULL, 0}};
+	{"title", l_title, 0, NULL},
+	{"drafts_propulsion", l_drafts, 0, NULL},
+	{"particulars", l_particulars, 0, NULL},
+	{"man_overboard", l_mob, 0, NULL},
+	{"anchors", l_anchors, 0, NULL},
+	{"turning", l_turning, 0, NULL},
+	{"stopping", l_stopping, 1, NULL},
+	{"stopping_table", l_stop_table, 0, NULL},
+	{"visibility", l_visibility, 0, NULL},
+	{NULL, NULL, 0, NULL}};
 
 /* What one part is drawn from. */
 typedef struct pctx {

@@ -18,10 +18,17 @@
  *     templates/poster.yaml:41:11: parts[3].cell must lie inside the
  *     3 x 5 grid (got column 3, row 1)
  *
+ * A pilot card has two pages when double-sided: every page has the same
+ * grid, and a part says which page it is on.  A block that prints a list
+ * of fields (the pilot card's "fields") takes them from the part, in the
+ * part's order, each with its label.
+ *
  * Invariants of a template returned:
- *   T1. n_cols, n_rows >= 1; every weight > 0.
- *   T2. every part lies inside the grid, and no two parts share a cell.
- *   T3. every part has each label its block's spec lists, and no other.
+ *   T1. n_cols, n_rows, n_pages >= 1; every weight > 0.
+ *   T2. every part lies inside the grid of its page, and no two parts
+ *       share a cell.
+ *   T3. every part has each label its block's spec lists and one per
+ *       field it lists, and no other.
  */
 #include "docs/docs.h"
 
@@ -31,9 +38,10 @@
 
 static const char *const top_keys[] = {
 	"template", "paper", "orientation", "margin", "gap", "type_size",
-	"columns", "rows", "parts", NULL};
+	"pages", "columns", "rows", "parts", NULL};
 static const char *const part_keys[] = {
-	"block", "cell", "span", "title", "condition", "labels", NULL};
+	"block", "page", "cell", "span", "title", "condition", "fields",
+	"columns", "lines", "labels", NULL};
 static const char *const orientation_names[] = {"landscape", "portrait", NULL};
 
 #define PT_PER_M (72 / 0.0254)
@@ -42,6 +50,7 @@ typedef struct tload {
 	doc_template *t;
 	const char *kind;
 	const doc_block_spec *specs;
+	int max_pages;
 } tload;
 
 static void read_weights(const wh_ysect *top, const char *key, double **out,
@@ -126,17 +135,24 @@ static char *label_text(const wh_ysect *s, const char *key, wh_ynode *v)
 	return b.data;
 }
 
+/* The labels a part needs: its block's, then one per field it lists. */
 static void read_labels(const wh_ysect *ps, const doc_block_spec *spec,
 			doc_part *p)
 {
 	wh_ysect ls;
-	int n_spec = 0;
-	while (spec->labels && spec->labels[n_spec])
-		n_spec++;
+	int n_block = 0;
+	while (spec->labels && spec->labels[n_block])
+		n_block++;
+	int n_spec = n_block + p->n_fields;
+	const char **need = wh_xcalloc((size_t)n_spec + 1, sizeof *need);
+	for (int i = 0; i < n_block; i++)
+		need[i] = spec->labels[i];
+	for (int i = 0; i < p->n_fields; i++)
+		need[n_block + i] = p->fields[i];
 	p->labels = wh_xcalloc((size_t)(n_spec ? n_spec : 1), sizeof *p->labels);
 	p->n_labels = n_spec;
 	for (int i = 0; i < n_spec; i++)
-		p->labels[i].key = spec->labels[i];
+		p->labels[i].key = need[i];
 	if (!wh_yaml_child(ps, "labels", n_spec > 0, NULL, &ls) || !ls.node)
 		return;
 	for (size_t i = 0; i < wh_yaml_len(ls.node); i++) {
@@ -147,20 +163,66 @@ static void read_labels(const wh_ysect *ps, const doc_block_spec *spec,
 			continue;
 		int at = -1;
 		for (int j = 0; j < n_spec; j++)
-			if (!strcmp(spec->labels[j], key))
+			if (!strcmp(need[j], key))
 				at = j;
 		if (at < 0) {
-			wh_yaml_err(&ls, k, key, ": block '%s' prints no such label",
-				    spec->name);
+			wh_yaml_err(&ls, k, key, ": block '%s' prints no such label%s",
+				    spec->name, spec->fields ? " (and the part lists no such "
+				    "field)" : "");
 			continue;
 		}
 		p->labels[at].text = label_text(&ls, key, v);
 	}
 	wh_ynode *k0;
 	for (int j = 0; j < n_spec; j++)
-		if (!p->labels[j].text && !wh_yaml_find(&ls, spec->labels[j], &k0))
-			wh_yaml_err(&ls, NULL, spec->labels[j], " is required by block "
-				    "'%s'", spec->name);
+		if (!p->labels[j].text && !wh_yaml_find(&ls, need[j], &k0))
+			wh_yaml_err(&ls, NULL, need[j], " is required by %s '%s'",
+				    j < n_block ? "block" : "the field list of block",
+				    spec->name);
+	free(need);
+}
+
+/* The fields a part lists: each one of its block's, once. */
+static void read_fields(const wh_ysect *s, const doc_block_spec *spec,
+			doc_part *p)
+{
+	wh_ynode *q = wh_yaml_seq(s, "fields", spec->fields != NULL, "field names");
+	if (!q)
+		return;
+	if (!spec->fields) {
+		wh_yaml_err(s, q, "fields", ": block '%s' lists no fields; remove "
+			    "the key", spec->name);
+		return;
+	}
+	size_t n = wh_yaml_len(q);
+	p->fields = wh_xcalloc(n, sizeof *p->fields);
+	for (size_t i = 0; i < n; i++) {
+		wh_ynode *it = wh_yaml_item(s->doc, q, i);
+		char key[48];
+		snprintf(key, sizeof key, "fields[%zu]", i);
+		int f;
+		if (!wh_yaml_enum_node(s, key, it, spec->fields, &f))
+			continue;
+		int dup = 0;
+		for (int j = 0; j < p->n_fields; j++)
+			dup |= p->fields[j] == spec->fields[f];
+		if (dup) {
+			wh_yaml_err(s, it, key, ": '%s' is listed twice", spec->fields[f]);
+			continue;
+		}
+		p->fields[p->n_fields++] = spec->fields[f];
+	}
+}
+
+/* A whole number part.key in [lo, hi] into *out (left as is if absent). */
+static void read_int(const wh_ysect *s, const char *key, int lo, int hi,
+		     int *out)
+{
+	const wh_ynum spec = {key, WH_DIM_NONE, NULL, WH_YGE | WH_YLE | WH_YINT,
+			      lo, hi};
+	double x = NAN;
+	if (wh_yaml_num(s, &spec, &x) && isfinite(x))
+		*out = (int)x;
 }
 
 static void read_part(const wh_ysect *top, wh_ynode *n, size_t i, tload *L,
@@ -203,13 +265,27 @@ static void read_part(const wh_ysect *top, wh_ynode *n, size_t i, tload *L,
 		wh_yaml_err(&s, NULL, "condition", " is required by block '%s' "
 			    "(loaded or ballast)", spec->name);
 	p->ballast = cond == 1;
+	p->columns = 1;
+	read_int(&s, "columns", 1, 4, &p->columns);
+	read_int(&s, "lines", 0, 40, &p->lines);
+	int page = 1;
+	read_int(&s, "page", 1, L->max_pages, &page);
+	p->page = page - 1;
+	if (p->page >= L->t->n_pages) {
+		wh_ynode *kk2;
+		wh_yaml_err(&s, wh_yaml_find(&s, "page", &kk2), "page", " must be <= "
+			    "pages = %d", L->t->n_pages);
+	}
+	read_fields(&s, spec, p);
 	read_labels(&s, spec, p);
 }
 
 /* T2: inside the grid, no overlap. */
 static void check_cells(const wh_ysect *top, wh_ynode *parts, doc_template *t)
 {
-	int *owner = wh_xcalloc((size_t)(t->n_cols * t->n_rows), sizeof *owner);
+	int cells = t->n_cols * t->n_rows;
+	int *owner = wh_xcalloc((size_t)(cells * (t->n_pages > 0 ? t->n_pages : 1)),
+				sizeof *owner);
 	for (int i = 0; i < t->n_parts; i++) {
 		doc_part *p = &t->parts[i];
 		if (!p->cell_at || !t->n_cols || !t->n_rows)
@@ -226,10 +302,12 @@ static void check_cells(const wh_ysect *top, wh_ynode *parts, doc_template *t)
 		}
 		for (int r = p->row; r < p->row + p->rows; r++)
 			for (int c = p->col; c < p->col + p->cols; c++) {
-				int *o = &owner[r * t->n_cols + c];
+				int *o = &owner[(p->page < t->n_pages ? p->page : 0) * cells +
+						 r * t->n_cols + c];
 				if (*o) {
 					wh_yaml_err(top, n, key, " overlaps parts[%d] at "
-						    "column %d, row %d", *o - 1, c, r);
+						    "column %d, row %d%s", *o - 1, c, r,
+						    t->n_pages > 1 ? " of its page" : "");
 					r = p->row + p->rows;
 					break;
 				}
@@ -274,6 +352,12 @@ static void load_root(wh_ydoc *doc, void *obj)
 	wh_yaml_num(&top, &type, &ty);
 	t->margin_pt = m_m * PT_PER_M, t->gap_pt = g_m * PT_PER_M;
 	t->type_pt = ty;
+	t->n_pages = 1;
+	if (L->max_pages > 1)
+		read_int(&top, "pages", 1, L->max_pages, &t->n_pages);
+	else if (wh_yaml_find(&top, "pages", &k))
+		wh_yaml_err(&top, k, "pages", ": a %s has one page; remove the key",
+			    L->kind);
 	read_weights(&top, "columns", &t->col_w, &t->n_cols);
 	read_weights(&top, "rows", &t->row_h, &t->n_rows);
 	wh_ynode *parts = wh_yaml_seq(&top, "parts", 1, "parts");
@@ -290,11 +374,12 @@ static void load_root(wh_ydoc *doc, void *obj)
 }
 
 doc_template *doc_template_load(const char *path, const char *kind,
-				const doc_block_spec *specs, wh_diag *d)
+				const doc_block_spec *specs, int max_pages,
+				wh_diag *d)
 {
 	doc_template *t = wh_xcalloc(1, sizeof *t);
 	t->path = wh_xstrdup(path);
-	tload L = {t, kind, specs};
+	tload L = {t, kind, specs, max_pages > 0 ? max_pages : 1};
 	char what[48];
 	snprintf(what, sizeof what, "a %s template", kind);
 	if (!wh_yaml_load(path, NULL, 0, what, d, load_root, &L)) {
@@ -312,6 +397,7 @@ void doc_template_free(doc_template *t)
 		for (int j = 0; j < t->parts[i].n_labels; j++)
 			free(t->parts[i].labels[j].text);
 		free(t->parts[i].labels);
+		free(t->parts[i].fields);
 		free(t->parts[i].title);
 	}
 	free(t->parts);

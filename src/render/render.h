@@ -161,6 +161,10 @@ typedef struct dl_extent {
  */
 int dl_fonts_init(const char *dir, wh_diag *d);
 const char *dl_fonts_dir(void);
+/* The folder of the CJK fallback face in use, "" when there is none. */
+const char *dl_fonts_cjk_dir(void);
+/* Characters laid out so far that no font could draw (drawn as boxes). */
+long dl_fonts_unknown_glyphs(void);
 void dl_fonts_done(void);
 
 /*

@@ -32,7 +32,30 @@ static struct {
 	PangoContext *ctx;
 	char dir[PATH_MAX];
 	char tree_cache[PATH_MAX]; /* build/fontcache when run from a tree */
+	char cjk_dir[PATH_MAX];    /* the CJK fallback's folder; "" none */
+	long unknown_glyphs;       /* laid out with no font to draw them */
 } fonts;
+
+/* DejaVu has no CJK ideographs: Droid Sans Fallback (Debian package
+ * fonts-droid-fallback, Apache 2.0) supplies them, from
+ * $WHEELHOUSE_CJK_FONTS or its Debian folder.  Without it, such text is
+ * laid out with empty boxes and counted (dl_fonts_unknown_glyphs). */
+#define CJK_FILE "DroidSansFallbackFull.ttf"
+#define CJK_DEBIAN_DIR "/usr/share/fonts/truetype/droid"
+
+static void find_cjk(void)
+{
+	const char *env = getenv("WHEELHOUSE_CJK_FONTS");
+	const char *dir = env && *env ? env : CJK_DEBIAN_DIR;
+	char p[PATH_MAX + 64];
+	snprintf(p, sizeof p, "%.*s/%s", PATH_MAX - 1, dir, CJK_FILE);
+	fonts.cjk_dir[0] = 0;
+	if (access(p, R_OK) == 0) {
+		char *abs = realpath(dir, NULL);
+		snprintf(fonts.cjk_dir, sizeof fonts.cjk_dir, "%s", abs ? abs : dir);
+		free(abs);
+	}
+}
 
 /* The face every dl_face maps to (all in fonts/). */
 static const struct {
@@ -100,12 +123,15 @@ int dl_fonts_init(const char *dir, wh_diag *d)
 			      dir ? dir : fonts.dir);
 		return -1;
 	}
-	char cache[PATH_MAX], xml[3 * PATH_MAX];
+	char cache[PATH_MAX], xml[4 * PATH_MAX], cjk[PATH_MAX + 16] = "";
 	cache_dir(cache, sizeof cache);
+	find_cjk();
+	if (fonts.cjk_dir[0])
+		snprintf(cjk, sizeof cjk, "<dir>%s</dir>", fonts.cjk_dir);
 	snprintf(xml, sizeof xml,
-		 "<?xml version=\"1.0\"?><fontconfig><dir>%s</dir>"
+		 "<?xml version=\"1.0\"?><fontconfig><dir>%s</dir>%s"
 		 "<cachedir>%s</cachedir></fontconfig>",
-		 fonts.dir, cache);
+		 fonts.dir, cjk, cache);
 	fonts.config = FcConfigCreate();
 	if (!FcConfigParseAndLoadFromMemory(fonts.config, (const FcChar8 *)xml,
 					    FcTrue) ||
@@ -125,6 +151,16 @@ int dl_fonts_init(const char *dir, wh_diag *d)
 const char *dl_fonts_dir(void)
 {
 	return fonts.dir;
+}
+
+const char *dl_fonts_cjk_dir(void)
+{
+	return fonts.cjk_dir;
+}
+
+long dl_fonts_unknown_glyphs(void)
+{
+	return fonts.unknown_glyphs;
 }
 
 void dl_fonts_done(void)
@@ -276,6 +312,7 @@ void dl_text(dl_page *pg, double x, double y, double w, double h,
 {
 	char *short_markup = f->ellipsize ? ellipsized(w, f, markup) : NULL;
 	PangoLayout *l = layout_for(w, h, f, short_markup ? short_markup : markup);
+	fonts.unknown_glyphs += pango_layout_get_unknown_glyphs_count(l);
 	const char *text = pango_layout_get_text(l);
 	PangoLayoutIter *it = pango_layout_get_iter(l);
 	do {

@@ -42,7 +42,8 @@ static const char *const vessel_keys[] = {
 static const char *const particulars_keys[] = {
 	"lpp", "loa", "breadth", "design_draft", "block_coefficient",
 	"displacement", "x_cg", "k_zz", "bow_profile_area", "stern_type",
-	"low_powered_large", "deadweight", "air_draft", "bulbous_bow", NULL};
+	"low_powered_large", "deadweight", "air_draft", "bulbous_bow",
+	"parallel_body", NULL};
 static const char *const rudder_keys[] = {
 	"type", "count", "area", "chord", "span", "max_angle", "rate",
 	"hard_over_one_unit", "hard_over_two_units", "min_speed_course", NULL};
@@ -228,8 +229,14 @@ static void load_particulars_doc(const wh_ysect *s, vsl_vessel *v)
 				    0};
 	char got[64];
 	wh_ynode *at = wh_yaml_num(s, &dwt, &v->doc.deadweight_kg);
+	static const wh_ynum par = {"parallel_body", WH_DIM_LENGTH, "m", WH_YGT,
+				    0, 0};
 	wh_yaml_num(s, &air, &v->doc.air_draft_m);
 	wh_yaml_bool(s, "bulbous_bow", 0, &v->doc.bulbous_bow);
+	wh_ynode *pb = wh_yaml_num(s, &par, &v->doc.parallel_body_m);
+	if (pb && isfinite(v->lpp_m) && !(v->doc.parallel_body_m < v->lpp_m))
+		wh_yaml_err(s, pb, "parallel_body", " must be < lpp = %g m (got %s)",
+			    v->lpp_m, wh_yaml_desc(pb, 0, got, sizeof got));
 	if (at && isfinite(v->displacement_kg) &&
 	    !(v->doc.deadweight_kg < v->displacement_kg))
 		wh_yaml_err(s, at, "deadweight", " must be < displacement = "
@@ -1024,7 +1031,7 @@ static void load_root(wh_ydoc *doc, void *vessel)
 	wh_ysect top;
 	/* what no reader sets stays "not given" (vessel.h) */
 	v->doc.gross_tonnage = v->doc.net_tonnage = NAN;
-	v->doc.deadweight_kg = v->doc.air_draft_m = NAN;
+	v->doc.deadweight_kg = v->doc.air_draft_m = v->doc.parallel_body_m = NAN;
 	v->doc.bulbous_bow = -1;
 	v->rudder.hard_over_one_unit_s = v->rudder.hard_over_two_units_s = NAN;
 	v->rudder.min_speed_course_mps = NAN;

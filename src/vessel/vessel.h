@@ -169,7 +169,9 @@ typedef struct vsl_vessel {
 		int year_built;
 		double gross_tonnage, net_tonnage;  /* pure numbers */
 		double deadweight_kg;
-		double air_draft_m;
+		double air_draft_m;                  /* at the summer draft */
+		double parallel_body_m;              /* length of the parallel
+							middle body, loaded */
 		int bulbous_bow;                     /* -1 unknown, 0 no, 1 yes */
 	} doc;
 
@@ -251,6 +253,37 @@ double vsl_order_speed_mps(const vsl_engine_order *o, const vsl_condition *c);
  * midships (Lpp/2 without an LOA), less x_cg; negative aft. */
 double vsl_end_from_cg_m(const vsl_vessel *v, const vsl_condition *c,
 			 double sign);
+
+/* ---- the condition today (pilot card) ---------------------------------- */
+
+/* What the master reports as checked and ready (IMO A.601(15) Appendix 1). */
+enum {
+	VSL_EQ_ANCHORS, VSL_EQ_WHISTLE, VSL_EQ_RADAR, VSL_EQ_ARPA,
+	VSL_EQ_SPEED_LOG, VSL_EQ_RATE_OF_TURN, VSL_EQ_GYRO, VSL_EQ_VHF,
+	VSL_EQ_POSITION_FIXING, VSL_EQ_ECHO_SOUNDER, VSL_EQ_STEERING_GEAR,
+	VSL_N_EQUIPMENT
+};
+extern const char *const vsl_equipment_names[VSL_N_EQUIPMENT + 1];
+
+typedef struct vsl_now {
+	char date[32], port[64], agent[64];
+	double draft_fwd_m, draft_aft_m, draft_mid_m; /* NAN: not given */
+	double displacement_kg, air_draft_m;
+	double gyro_error_rad;       /* + to starboard (reads high), - port */
+	int anchors_ready;           /* -1 not given, 0 no, 1 yes */
+	int equipment[VSL_N_EQUIPMENT]; /* -1 not given, 0 defective, 1 ready */
+	char problems[512], remarks[512];
+} vsl_now;
+
+void vsl_now_init(vsl_now *n);
+/* Load NOW.yaml (keys: README.md) and check it against v; 0, or -1 with
+ * every problem in d as file:line:col. */
+int vsl_now_load(const char *path, const vsl_vessel *v, vsl_now *n,
+		 wh_diag *d);
+/* Check values set otherwise (command-line options): 0 or -1. */
+int vsl_now_check(const vsl_vessel *v, const vsl_now *n, wh_diag *d);
+/* 1 when anything is given: the card is then printed filled. */
+int vsl_now_given(const vsl_now *n);
 
 /* Name of an enum value as the file spells it. */
 const char *vsl_ship_type_name(vsl_ship_type t);

@@ -238,7 +238,7 @@ static void poster(const char *name, vsl_vessel *v, const char *tpl,
 {
 	wh_diag d;
 	wh_diag_init(&d);
-	doc_template *t = doc_template_load(tpl, "poster", doc_poster_blocks, &d);
+	doc_template *t = doc_template_load(tpl, "poster", doc_poster_blocks, 1, &d);
 	assert_non_null(t);
 	cli_sim s;
 	assert_int_equal(cli_simulate_all(v, &s), 0);

@@ -62,7 +62,7 @@ static doc_template *template_of(const char *text, wh_diag *d)
 	FILE *f = fdopen(fd, "w");
 	fputs(text, f);
 	fclose(f);
-	doc_template *t = doc_template_load(path, "poster", doc_poster_blocks, d);
+	doc_template *t = doc_template_load(path, "poster", doc_poster_blocks, 1, d);
 	remove(path);
 	return t;
 }
@@ -227,7 +227,7 @@ static void test_poster_blank_fields(void **state)
 	cli_sim sim;
 	assert_int_equal(cli_simulate_all(v, &sim), 0);
 	doc_template *t = doc_template_load("templates/poster.yaml", "poster",
-					    doc_poster_blocks, &d);
+					    doc_poster_blocks, 1, &d);
 	assert_non_null(t);
 	dl_doc doc;
 	dl_doc_init(&doc, 0);

@@ -180,7 +180,7 @@ static void test_sample_engine(void **state)
 	assert_true(near(v->orders[0].speed_loaded_mps, 15 * WH_KN_MPS));
 	assert_true(near(v->orders[0].speed_ballast_mps, 16 * WH_KN_MPS));
 	assert_true(isnan(v->orders[0].pitch));
-	assert_int_equal(v->orders[0].mark.line, 75);
+	assert_int_equal(v->orders[0].mark.line, 76);
 	assert_int_equal(v->orders[0].mark.col, 5);
 	assert_string_equal(v->orders[8].name, "full astern");
 	assert_true(v->orders[8].rpm == -65);
@@ -216,7 +216,7 @@ static void test_sample_condition(void **state)
 	assert_int_equal(c->n_coefs, 36);
 	assert_string_equal(c->coefs[0].name, "Xudot");
 	assert_true(c->coefs[0].value == -0.00086);
-	assert_int_equal(c->coefs[0].mark.line, 118);
+	assert_int_equal(c->coefs[0].mark.line, 119);
 	assert_int_equal(c->coefs[0].mark.col, 7);
 	assert_string_equal(c->coefs[27].name, "Navr");
 	assert_true(c->coefs[27].value == -0.00495);
@@ -446,6 +446,7 @@ static void test_sample_documents(void **state)
 	assert_true(v->engine.minimum_rpm == 25);
 	assert_true(v->engine.time_limit_astern_s == 1800);
 	assert_true(v->engine.time_limit_min_rpm_s == 3600);
+	assert_true(v->doc.parallel_body_m == 190);
 	assert_true(v->engine.ahead_to_astern_s == 540);
 	assert_true(v->engine.stop_to_astern_s == 130);
 	assert_true(v->engine.astern_power_pct == 70);
@@ -458,7 +459,7 @@ static void test_sample_documents(void **state)
 		assert_int_equal(v->anchors[i].shackles, 13);
 		assert_true(v->anchors[i].heaving_rate_s == 180);
 	}
-	assert_int_equal(v->anchors[0].mark.line, 89);
+	assert_int_equal(v->anchors[0].mark.line, 90);
 	assert_int_equal(v->anchors[0].mark.col, 5);
 	assert_int_equal(v->n_thrusters, 1);
 	const vsl_thruster *t = &v->thrusters[0];
@@ -504,6 +505,7 @@ static void test_document_defaults(void **state)
 	assert_true(isnan(v->engine.minimum_rpm));
 	assert_true(isnan(v->engine.time_limit_astern_s));
 	assert_true(isnan(v->engine.time_limit_min_rpm_s));
+	assert_true(isnan(v->doc.parallel_body_m));
 	assert_true(isnan(v->engine.ahead_to_astern_s));
 	assert_true(isnan(v->engine.stop_to_astern_s));
 	assert_true(isnan(v->engine.astern_power_pct));
