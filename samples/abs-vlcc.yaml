@@ -60,6 +60,7 @@ engine:
   camshaft_reversal: 10 s              # Table 1
   reaction_delay: 10 s                 # Appendix 1 3.8
   maker: ILLUSTRATIVE DIESEL WORKS     # illustrative, not from the Guide
+  mcr_power: 27000 kW                  # illustrative, not from the Guide
   critical_rpm: [50, 58]               # illustrative, not from the Guide
   minimum_rpm: 25                      # illustrative, not from the Guide
   time_limit_astern: 1800 s            # illustrative, not from the Guide

@@ -2,7 +2,7 @@
 # check-bad.sh - every broken input file must be refused with its own
 # message, and refused input writes nothing.
 #
-# Usage: sh tests/check-bad.sh vessel|form|template WHEELHOUSE_BINARY
+# Usage: sh tests/check-bad.sh vessel|form|template|now WHEELHOUSE_BINARY
 #
 #   vessel: tests/bad/NN-name.yaml, each the sample vessel with one thing
 #           broken, run as `BIN simulate FILE -o TMP/out`; TMP/out must stay
@@ -12,7 +12,12 @@
 #           must stay empty (a refused form is not assessed).
 #   template: tests/bad-template/NN-name.yaml, each templates/poster.yaml
 #           with one thing broken, run as `BIN poster samples/abs-vlcc.yaml
-#           --template FILE -o TMP/out`; TMP/out must stay absent or empty.
+#           --template FILE -o TMP/out`, and NN-card-name.yaml, a pilot card's
+#           template, with pilot-card; TMP/out must stay absent or empty.
+#   now:    tests/bad-now/NN-name.yaml, each a pilot card's condition of the
+#           day with one thing broken or out of range, run as `BIN
+#           pilot-card samples/abs-vlcc.yaml --condition FILE -o TMP/out`;
+#           TMP/out must stay absent or empty.
 #
 # The first line of each file says what wheelhouse must print about it:
 #
@@ -29,10 +34,11 @@ case ${1:-} in
 vessel) DIR=tests/bad LABEL=bad ;;
 form) DIR=tests/bad-form LABEL=bad-form ;;
 template) DIR=tests/bad-template LABEL=bad-template ;;
+now) DIR=tests/bad-now LABEL=bad-now ;;
 *) DIR="" ;;
 esac
 if [ -z "$DIR" ] || [ $# -ne 2 ] || [ ! -x "$2" ]; then
-	echo "usage: sh tests/check-bad.sh vessel|form|template WHEELHOUSE_BINARY" >&2
+	echo "usage: sh tests/check-bad.sh vessel|form|template|now WHEELHOUSE_BINARY" >&2
 	exit 64
 fi
 MODE=$1
@@ -67,6 +73,14 @@ check_one() {
 	if [ "$MODE" = form ]; then
 		# shellcheck disable=SC2086
 		$TIMEOUT "$BIN" assess --form "$f" >"$tmp/stdout" 2>"$tmp/stderr"
+	elif [ "$MODE" = now ]; then
+		# shellcheck disable=SC2086
+		$TIMEOUT "$BIN" pilot-card samples/abs-vlcc.yaml --condition "$f" -o "$tmp/out" \
+			>"$tmp/stdout" 2>"$tmp/stderr"
+	elif [ "$MODE" = template ] && case $f in *-card-*) true ;; *) false ;; esac; then
+		# shellcheck disable=SC2086
+		$TIMEOUT "$BIN" pilot-card samples/abs-vlcc.yaml --template "$f" -o "$tmp/out" \
+			>"$tmp/stdout" 2>"$tmp/stderr"
 	elif [ "$MODE" = template ]; then
 		# shellcheck disable=SC2086
 		$TIMEOUT "$BIN" poster samples/abs-vlcc.yaml --template "$f" -o "$tmp/out" \

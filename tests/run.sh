@@ -55,6 +55,7 @@ for build in "$@"; do
 	script bad tests/check-bad.sh vessel "$build/wheelhouse"
 	script bad-form tests/check-bad.sh form "$build/wheelhouse"
 	script bad-template tests/check-bad.sh template "$build/wheelhouse"
+	script bad-now tests/check-bad.sh now "$build/wheelhouse"
 	script cli tests/cli.sh "$build/wheelhouse"
 done
 # the main job, valgrind-clean (plain build only: ASan and valgrind do not mix)

@@ -368,7 +368,7 @@ static int assess_vessel(const assess_args *a)
 			cJSON_AddItemToObject(o, "assessment", cli_assessment_json(&res));
 			cJSON_AddItemToArray(conds, o);
 		} else {
-			char title[256];
+			char title[512];
 			snprintf(title, sizeof title,
 				 "%sassessment of \"%s\", condition \"%s\" (%s; %s)",
 				 i ? "\n" : "", v->name, c->name,

@@ -27,6 +27,8 @@ int cli_load(const char *path, vsl_vessel **out);
 /* Simulate every condition.  0, or 70 with messages printed. */
 int cli_simulate_all(vsl_vessel *v, cli_sim *s);
 void cli_sim_free(cli_sim *s);
+/* A fresh simulation, or (results_json not NULL) cli_sim_from_results. */
+int cli_sim_get(vsl_vessel *v, const char *results_json, cli_sim *s);
 /* The same read back from a results.json of 'simulate' or 'run' and the
  * CSV time histories beside it (no steady-turn curve).  0, or an exit code
  * with messages printed. */
@@ -85,8 +87,10 @@ struct doc_source;
 void cli_doc_source(const vsl_vessel *v, const sim_result *r,
 		    struct doc_source *src);
 void cli_doc_source_free(struct doc_source *src);
-/* Render a document's first page as every format in `formats` (DL_PNG |
- * DL_PDF | DL_SVG) into DIR/BASE.ext through the output set. */
+/* Render a document as every format in `formats` (DL_PNG | DL_PDF |
+ * DL_SVG) into DIR/BASE.ext through the output set: the PDF holds every
+ * page, the SVG the first, and a PNG is written per page (BASE-1.png,
+ * BASE-2.png ... when there is more than one). */
 int cli_render_outputs(const struct dl_doc *doc, const char *dir,
 		       const char *base, int formats, double dpi, wh_out *o,
 		       wh_diag *d);
@@ -103,6 +107,15 @@ struct doc_template *cli_template(const char *path, const char *bundled,
 int cli_poster_doc(const cli_sim *s, const struct doc_template *t,
 		   const char *ballast, double w_pt, double h_pt,
 		   struct dl_doc *doc, wh_diag *d);
+/* The pilot-card layouts (templates/pilot-card-NAME.yaml). */
+enum { CLI_N_CARDS = 3 };
+extern const char *const cli_card_layouts[CLI_N_CARDS + 1];
+/* Queue DIR/pilot-card-NAME.{pdf,png} of each layout in the bit set
+ * `layouts` (1 << index), blank when now is NULL.  0 or an exit code. */
+int cli_queue_cards(const cli_sim *s, int layouts, const char *template_path,
+		    const vsl_now *now, const char *paper, int formats,
+		    double dpi, const char *dir, wh_out *o, wh_diag *d);
+int cli_cmd_pilot_card(int argc, char **argv);
 int cli_cmd_help(int argc, char **argv);
 void cli_usage(FILE *f);
 

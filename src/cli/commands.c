@@ -24,10 +24,22 @@ static const cmd_help helps[] = {
 	{"run", "wheelhouse run SHIP.yaml -o DIR [--paper A2] [--landscape|--portrait]\n"
 		"       [--template FILE] [--ballast CONDITION] [--dpi 150]",
 	 "The main job: simulate every condition (as 'simulate'), assess it\n"
-	 "(as 'assess', also into DIR/assessment.txt) and draw the wheelhouse\n"
-	 "poster (as 'poster') into DIR, all files together or none.\n"
+	 "(as 'assess', also into DIR/assessment.txt), draw the wheelhouse\n"
+	 "poster (as 'poster') and the three blank pilot cards (as\n"
+	 "'pilot-card') into DIR, all files together or none.\n"
 	 "Exit 1 when a mandatory criterion fails (full load); the files are\n"
 	 "written all the same.\n"},
+	{"pilot-card", "wheelhouse pilot-card SHIP.yaml -o DIR [--layout imo|abs-one-sided|abs-double-sided|all]\n"
+		       "       [--condition NOW.yaml] [--draft-fwd M] [--draft-aft M] [--draft-mid M]\n"
+		       "       [--displacement T] [--air-draft M] [--gyro-error DEG] [--anchors-ready yes|no]\n"
+		       "       [--agent TEXT] [--port TEXT] [--date TEXT] [--problems TEXT] [--remarks TEXT]\n"
+		       "       [--paper A4|Letter] [--template FILE] [-r results.json] [--format pdf,png,svg]",
+	 "Draw the pilot card: the IMO A.601(15) card (default), or the Guide's\n"
+	 "one-sided or double-sided card (Appendix 7 Figures 2 and 3), into\n"
+	 "DIR/pilot-card-LAYOUT.pdf and .png (-1.png, -2.png for two pages).\n"
+	 "Blank, the fixed data printed; filled with the condition of the day\n"
+	 "from --condition NOW.yaml and the options (which win).  A value out\n"
+	 "of range for the vessel is refused (exit 65) and nothing is written.\n"},
 	{"poster", "wheelhouse poster SHIP.yaml -o DIR [-r results.json] [--paper A2]\n"
 		   "       [--landscape|--portrait] [--template FILE] [--ballast CONDITION]\n"
 		   "       [--format pdf,png,svg] [--dpi 150]",
@@ -159,6 +171,12 @@ int cli_simulate_all(vsl_vessel *v, cli_sim *s)
 	wh_diag_print(&d, stderr);
 	wh_diag_free(&d);
 	return rc;
+}
+
+int cli_sim_get(vsl_vessel *v, const char *results_json, cli_sim *s)
+{
+	return results_json ? cli_sim_from_results(v, results_json, s)
+			    : cli_simulate_all(v, s);
 }
 
 void cli_sim_free(cli_sim *s)

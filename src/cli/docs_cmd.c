@@ -189,7 +189,7 @@ static int doc_command(int argc, char **argv, int is_run)
 		return WH_EXIT_DATA;
 	}
 	cli_sim s;
-	rc = a.results ? cli_sim_from_results(v, a.results, &s) : cli_simulate_all(v, &s);
+	rc = cli_sim_get(v, a.results, &s);
 	wh_out o;
 	wh_out_init(&o);
 	int criterion = 0;
@@ -202,7 +202,7 @@ static int doc_command(int argc, char **argv, int is_run)
 		for (int i = 0; f && i < s.n; i++) {
 			crit_result res;
 			crit_ship ship;
-			char title[256];
+			char title[512];
 			snprintf(title, sizeof title, "%sassessment of \"%s\", condition "
 				 "\"%s\" (simulation; port and starboard averaged, "
 				 "Section 2/1)", i ? "\n" : "", v->name,
@@ -224,6 +224,10 @@ static int doc_command(int argc, char **argv, int is_run)
 	}
 	if (rc == WH_EXIT_OK)
 		rc = queue_poster(&a, t, &s, is_run ? DL_PDF | DL_PNG : a.formats, &o, &d);
+	/* the main job: the three pilot cards, blank, on A4 */
+	if (rc == WH_EXIT_OK && is_run)
+		rc = cli_queue_cards(&s, (1 << CLI_N_CARDS) - 1, NULL, NULL, NULL,
+				     DL_PDF | DL_PNG, a.dpi, a.dir, &o, &d);
 	if (rc == WH_EXIT_OK && wh_out_commit(&o, &d) < 0)
 		rc = WH_EXIT_CANTCREAT;
 	wh_out_abort(&o);

@@ -32,6 +32,8 @@ int main(int argc, char **argv)
 		return cli_cmd_check(argc - 1, argv + 1);
 	if (!strcmp(cmd, "poster"))
 		return cli_cmd_poster(argc - 1, argv + 1);
+	if (!strcmp(cmd, "pilot-card"))
+		return cli_cmd_pilot_card(argc - 1, argv + 1);
 	if (!strcmp(cmd, "run"))
 		return cli_cmd_run(argc - 1, argv + 1);
 	if (!strcmp(cmd, "bench"))

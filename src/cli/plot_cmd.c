@@ -163,19 +163,27 @@ int cli_render_outputs(const dl_doc *doc, const char *dir, const char *base,
 	for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++) {
 		if (!(formats & kinds[k].f))
 			continue;
-		unsigned char *bytes;
-		size_t n;
-		int rc = kinds[k].f == DL_PNG
-				 ? dl_render_png(doc, 0, dpi, &bytes, &n, d)
-				 : dl_render_vector(doc, (dl_format)kinds[k].f, &bytes, &n, d);
-		if (rc < 0)
-			return -1;
-		char path[4096];
-		snprintf(path, sizeof path, "%s/%s.%s", dir, base, kinds[k].ext);
-		rc = wh_out_add(o, path, bytes, n, d);
-		free(bytes);
-		if (rc < 0)
-			return -1;
+		/* a PNG per page: BASE.png, or BASE-1.png, BASE-2.png ... */
+		int pages = kinds[k].f == DL_PNG ? doc->n_pages : 1;
+		for (int pg = 0; pg < pages; pg++) {
+			unsigned char *bytes;
+			size_t n;
+			int rc = kinds[k].f == DL_PNG
+					 ? dl_render_png(doc, pg, dpi, &bytes, &n, d)
+					 : dl_render_vector(doc, (dl_format)kinds[k].f, &bytes, &n, d);
+			if (rc < 0)
+				return -1;
+			char path[4096];
+			if (pages > 1)
+				snprintf(path, sizeof path, "%s/%s-%d.%s", dir, base, pg + 1,
+					 kinds[k].ext);
+			else
+				snprintf(path, sizeof path, "%s/%s.%s", dir, base, kinds[k].ext);
+			rc = wh_out_add(o, path, bytes, n, d);
+			free(bytes);
+			if (rc < 0)
+				return -1;
+		}
 	}
 	return 0;
 }

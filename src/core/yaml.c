@@ -606,7 +606,14 @@ int wh_yaml_enum_node(const wh_ysect *s, const char *key, wh_ynode *v,
 		*out = i;
 		return 1;
 	}
-	join_names(list, sizeof list, names);
+	size_t n = 0;
+	while (names[n])
+		n++;
+	/* a long list says how many, and the nearest */
+	if (n > 12)
+		snprintf(list, sizeof list, "the %zu names its documentation lists", n);
+	else
+		join_names(list, sizeof list, names);
 	hint[0] = '\0';
 	if (v->type == YAML_SCALAR_NODE)
 		suggest(sval(v), names, "; ", hint, sizeof hint);

@@ -117,6 +117,10 @@ doc_template *doc_template_load(const char *path, const char *kind,
 void doc_template_free(doc_template *t);
 /* A part's label (the loader guarantees every label of its spec). */
 const char *doc_label(const doc_part *p, const char *key);
+/* The page: w x h as given, or the template's paper when 0; scale, the
+ * template's sizes on it (the square root of the area ratio).  0 or -1. */
+int doc_template_page(const doc_template *t, double *w_pt, double *h_pt,
+		      double *scale, wh_diag *d);
 /* A part's frame on a page of w x h, margins and gaps times scale:
  * r = x, y, w, h in points. */
 void doc_part_rect(const doc_template *t, const doc_part *p, double page_w,
@@ -141,5 +145,27 @@ typedef struct doc_poster_src {
  */
 int doc_poster(dl_doc *doc, const doc_template *t, const doc_poster_src *src,
 	       double w_pt, double h_pt, wh_diag *d);
+
+/* ---- the pilot cards ------------------------------------------------------ */
+
+extern const doc_block_spec doc_card_blocks[];
+
+typedef struct doc_card_src {
+	const vsl_vessel *v;
+	const doc_source *loaded;       /* the steady turning diameter; NULL:
+					   printed blank */
+	const vsl_now *now;             /* the condition of the day; NULL or
+					   empty: a blank card */
+	wh_buf *warned;                 /* what was warned about already (one
+					   warning for several cards); NULL */
+} doc_card_src;
+
+/*
+ * The pilot card of template t, one page per template page, of w x h
+ * points (0, 0: the template's paper).  Fixed data the vessel file lacks
+ * print as a blank rule with one warning each in d.  0, or -1.
+ */
+int doc_pilot_card(dl_doc *doc, const doc_template *t, const doc_card_src *src,
+		   double w_pt, double h_pt, wh_diag *d);
 
 #endif

@@ -28,7 +28,7 @@ const char *const doc_plot_names[] = {
 typedef struct fig {
 	dl_page *pg;
 	dl_chart c;
-	char title[160], caption[200];
+	char title[320], caption[400];
 } fig;
 
 static void fig_begin(fig *f, dl_doc *doc, const doc_source *src,

@@ -72,6 +72,35 @@ const char *dx_num(char *buf, size_t n, double x, int decimals);
 /* "2 min 50 s" (or "50 s"); NULL when not finite. */
 const char *dx_mmss(char *buf, size_t n, double t_s);
 
+/* ---- labels, values and blank fields (layout.c) -------------------------- */
+
+/* The part being drawn and where warnings go. */
+typedef struct dx_ctx {
+	const doc_part *p;
+	wh_diag *d;
+	wh_buf *warned;      /* what was warned about, once per document */
+	const char *doc;     /* "poster", "pilot card": for messages */
+} dx_ctx;
+
+/* Warn once per document that the vessel file lacks `what`. */
+void dx_missing(const dx_ctx *x, const char *what);
+/* Value and unit cells; a blank field (warned about when what != NULL)
+ * when v is not finite. */
+void dx_value(const dx_ctx *x, dx_cells *c, double v, int dec,
+	      const char *unit, const char *what);
+/* A time as "2 min 10 s" and an empty unit cell. */
+void dx_time_value(const dx_ctx *x, dx_cells *c, double t_s, const char *what);
+/* A label of part p as a cell. */
+void dx_label_cell(dx_cells *c, const doc_part *p, const char *key);
+/* Draw cells as a table of ncols columns (head rows bold), then free them. */
+void dx_table_cells(dbox *b, dx_cells *c, int ncols, int head, const double *w,
+		    const dl_align *al, double rel);
+/* label | value | unit rows. */
+void dx_kv_table(dbox *b, dx_cells *c);
+/* A label as a paragraph in tag, a printf format ("<b>%s</b>"). */
+void dx_para_label(dbox *b, const doc_part *p, const char *key, const char *tag,
+		   double rel);
+
 /* ---- figures.c: what the poster and the cards draw of the manoeuvres ---- */
 
 /* Along (x) and across (y) tracks in the execute frame of a point xb

@@ -27,8 +27,8 @@ double dx_fit(dl_page *pg, const double r[4], double base_pt, double min_k,
 		b.cy = b.y;
 		fn(&b, ctx);
 		double used = b.cy - b.y, room = b.h - b.pad;
-		if ((!b.overflow && used <= room + 0.01) || k <= min_k)
-			return k;
+		if ((!b.overflow && used <= room + 0.01) || k <= min_k || pass == 7)
+			return k; /* fits, or as small as it may get: keep it */
 		dl_page_rewind(pg, mark);
 		/* text height goes with k; a part that fits by height alone
 		 * but reports overflow (a chart without room) steps down */
@@ -232,4 +232,78 @@ const char *dx_mmss(char *buf, size_t n, double t_s)
 	else
 		snprintf(buf, n, "%ld s", s);
 	return buf;
+}
+
+/* ---- labels, values and blank fields ------------------------------------ */
+
+void dx_missing(const dx_ctx *x, const char *what)
+{
+	wh_buf *w = x->warned;
+	char line[200];
+	snprintf(line, sizeof line, "\n%s\n", what);
+	if (w->data && strstr(w->data, line))
+		return;
+	if (!w->data)
+		wh_buf_add(w, "\n", 1);
+	wh_buf_add(w, line + 1, strlen(line + 1));
+	wh_diag_warn(x->d, NULL, 0, 0, "%s: the vessel file gives no %s; the %s "
+		     "prints a blank field to write on", x->doc, what, x->doc);
+}
+
+void dx_value(const dx_ctx *x, dx_cells *c, double v, int dec,
+	      const char *unit, const char *what)
+{
+	char b[64];
+	if (dx_num(b, sizeof b, v, dec)) {
+		dx_cell(c, "%s", b);
+	} else {
+		if (what)
+			dx_missing(x, what);
+		dx_cell(c, NULL);
+	}
+	dx_cell(c, "%s", unit);
+}
+
+void dx_time_value(const dx_ctx *x, dx_cells *c, double t_s, const char *what)
+{
+	char b[64];
+	if (dx_mmss(b, sizeof b, t_s))
+		dx_cell(c, "%s", b);
+	else {
+		if (what)
+			dx_missing(x, what);
+		dx_cell(c, NULL);
+	}
+	dx_cell(c, "%s", "");
+}
+
+void dx_label_cell(dx_cells *c, const doc_part *p, const char *key)
+{
+	char *m = dl_escape(doc_label(p, key));
+	dx_cell(c, "%s", m);
+	free(m);
+}
+
+void dx_table_cells(dbox *b, dx_cells *c, int ncols, int head, const double *w,
+		    const dl_align *al, double rel)
+{
+	dx_table t = {ncols, c->n / ncols, head, w, al, (const char *const *)c->s, rel};
+	dx_table_draw(b, &t);
+	dx_cells_free(c);
+}
+
+void dx_kv_table(dbox *b, dx_cells *c)
+{
+	static const double w[] = {0.60, 0.25, 0.15};
+	static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_LEFT};
+	dx_table_cells(b, c, 3, 0, w, al, 0);
+}
+
+void dx_para_label(dbox *b, const doc_part *p, const char *key, const char *tag,
+		   double rel)
+{
+	char *m = dl_escape(doc_label(p, key)), buf[1024];
+	snprintf(buf, sizeof buf, tag, m);
+	dx_para(b, buf, rel, DL_REGULAR);
+	free(m);
 }

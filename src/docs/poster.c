@@ -102,97 +102,62 @@ typedef struct pctx {
 	wh_buf *warned;  /* what has been warned about, one per line */
 } pctx;
 
+/* The shared helpers of layout.c, for this part of the poster. */
+static dx_ctx C(const pctx *x)
+{
+	return (dx_ctx){x->p, x->d, x->warned, "poster"};
+}
+
 static const char *L(const pctx *x, const char *key)
 {
 	return doc_label(x->p, key);
 }
 
-/* A label as markup (caller frees). */
 static char *ML(const pctx *x, const char *key)
 {
 	return dl_escape(L(x, key));
 }
 
-/* Warn once per poster that the file lacks `what`. */
 static void missing(const pctx *x, const char *what)
 {
-	wh_buf *w = x->warned;
-	char line[160];
-	snprintf(line, sizeof line, "\n%s\n", what);
-	if (w->data && strstr(w->data, line))
-		return;
-	if (!w->data)
-		wh_buf_add(w, "\n", 1);
-	wh_buf_add(w, line + 1, strlen(line + 1));
-	wh_diag_warn(x->d, NULL, 0, 0, "poster: the vessel file gives no %s; "
-		     "the poster prints a blank field to write on", what);
+	dx_ctx c = C(x);
+	dx_missing(&c, what);
 }
 
-/* A value cell with its unit, or a blank field (and a warning). */
 static void value(const pctx *x, dx_cells *c, double v, int dec,
 		  const char *unit, const char *what)
 {
-	char b[64];
-	if (dx_num(b, sizeof b, v, dec)) {
-		dx_cell(c, "%s", b);
-		dx_cell(c, "%s", unit);
-	} else {
-		if (what)
-			missing(x, what);
-		dx_cell(c, NULL);
-		dx_cell(c, "%s", unit);
-	}
+	dx_ctx k = C(x);
+	dx_value(&k, c, v, dec, unit, what);
 }
 
 static void time_value(const pctx *x, dx_cells *c, double t_s,
 		       const char *what)
 {
-	char b[64];
-	if (dx_mmss(b, sizeof b, t_s))
-		dx_cell(c, "%s", b);
-	else {
-		missing(x, what);
-		dx_cell(c, NULL);
-	}
-	dx_cell(c, "%s", "");
+	dx_ctx k = C(x);
+	dx_time_value(&k, c, t_s, what);
 }
 
-/* A label row of a three-column table: label | value | unit. */
 static void row_label(dx_cells *c, const pctx *x, const char *key)
 {
-	char *m = ML(x, key);
-	dx_cell(c, "%s", m);
-	free(m);
+	dx_label_cell(c, x->p, key);
 }
 
-static const double kv_w[] = {0.60, 0.25, 0.15};
-static const dl_align kv_al[] = {DL_LEFT, DL_RIGHT, DL_LEFT};
-
-static void table(dbox *b, dx_cells *c, int ncols, int head, const double *w,
-		  const dl_align *al, double rel);
-static void kv_table(dbox *b, dx_cells *c)
-{
-	table(b, c, 3, 0, kv_w, kv_al, 0);
-}
-
-/* Draw the cells as a table of ncols columns (head rows bold) and free
- * them. */
 static void table(dbox *b, dx_cells *c, int ncols, int head, const double *w,
 		  const dl_align *al, double rel)
 {
-	dx_table t = {ncols, c->n / ncols, head, w, al, (const char *const *)c->s, rel};
-	dx_table_draw(b, &t);
-	dx_cells_free(c);
+	dx_table_cells(b, c, ncols, head, w, al, rel);
 }
 
-/* A label as a paragraph in `tag` (a printf format: "<b>%s</b>"). */
+static void kv_table(dbox *b, dx_cells *c)
+{
+	dx_kv_table(b, c);
+}
+
 static void para_label(dbox *b, const pctx *x, const char *key,
 		       const char *tag, double rel)
 {
-	char *m = ML(x, key), buf[1024];
-	snprintf(buf, sizeof buf, tag, m);
-	dx_para(b, buf, rel, DL_REGULAR);
-	free(m);
+	dx_para_label(b, x->p, key, tag, rel);
 }
 
 static void source_line(dbox *b, const pctx *x, const doc_source *s)
@@ -1174,18 +1139,13 @@ static dx_draw_fn *const drawers[] = {
 int doc_poster(dl_doc *doc, const doc_template *t, const doc_poster_src *src,
 	       double w, double h, wh_diag *d)
 {
-	double tw, th;
-	if (dl_paper(t->paper, t->landscape, &tw, &th) < 0) {
-		wh_diag_error(d, t->path, 0, 0, "unknown paper '%s'", t->paper);
+	double scale;
+	if (doc_template_page(t, &w, &h, &scale, d) < 0)
 		return -1;
-	}
-	if (!(w > 0 && h > 0))
-		w = tw, h = th;
 	if (!src->loaded) {
 		wh_diag_error(d, NULL, 0, 0, "poster: no loaded condition to draw");
 		return -1;
 	}
-	double scale = sqrt((w * h) / (tw * th));
 	dl_page *pg = dl_page_add(doc, w, h, "Poster");
 	wh_buf warned = {0};
 	for (int i = 0; i < t->n_parts; i++) {

@@ -38,7 +38,7 @@
 
 static const char *const top_keys[] = {
 	"template", "paper", "orientation", "margin", "gap", "type_size",
-	"pages", "columns", "rows", "parts", NULL};
+	"pages", "columns", "rows", "labels", "parts", NULL};
 static const char *const part_keys[] = {
 	"block", "page", "cell", "span", "title", "condition", "fields",
 	"columns", "lines", "labels", NULL};
@@ -51,6 +51,10 @@ typedef struct tload {
 	const char *kind;
 	const doc_block_spec *specs;
 	int max_pages;
+	/* labels: at the top, shared by every part that needs them */
+	wh_ysect shared;
+	char **shared_text;
+	int *shared_used;
 } tload;
 
 static void read_weights(const wh_ysect *top, const char *key, double **out,
@@ -137,7 +141,7 @@ static char *label_text(const wh_ysect *s, const char *key, wh_ynode *v)
 
 /* The labels a part needs: its block's, then one per field it lists. */
 static void read_labels(const wh_ysect *ps, const doc_block_spec *spec,
-			doc_part *p)
+			tload *L, doc_part *p)
 {
 	wh_ysect ls;
 	int n_block = 0;
@@ -153,9 +157,8 @@ static void read_labels(const wh_ysect *ps, const doc_block_spec *spec,
 	p->n_labels = n_spec;
 	for (int i = 0; i < n_spec; i++)
 		p->labels[i].key = need[i];
-	if (!wh_yaml_child(ps, "labels", n_spec > 0, NULL, &ls) || !ls.node)
-		return;
-	for (size_t i = 0; i < wh_yaml_len(ls.node); i++) {
+	wh_yaml_child(ps, "labels", 0, NULL, &ls);
+	for (size_t i = 0; ls.node && i < wh_yaml_len(ls.node); i++) {
 		wh_ynode *k, *v;
 		wh_yaml_pair(ls.doc, ls.node, i, &k, &v);
 		const char *key = wh_yaml_scalar(k, NULL);
@@ -174,12 +177,59 @@ static void read_labels(const wh_ysect *ps, const doc_block_spec *spec,
 		p->labels[at].text = label_text(&ls, key, v);
 	}
 	wh_ynode *k0;
-	for (int j = 0; j < n_spec; j++)
-		if (!p->labels[j].text && !wh_yaml_find(&ls, need[j], &k0))
-			wh_yaml_err(&ls, NULL, need[j], " is required by %s '%s'",
-				    j < n_block ? "block" : "the field list of block",
-				    spec->name);
+	for (int j = 0; j < n_spec; j++) {
+		if (p->labels[j].text || (ls.node && wh_yaml_find(&ls, need[j], &k0)))
+			continue;
+		/* a word the template shares among its parts */
+		for (size_t i = 0; L->shared.node && i < wh_yaml_len(L->shared.node); i++) {
+			wh_ynode *k, *v;
+			wh_yaml_pair(L->shared.doc, L->shared.node, i, &k, &v);
+			const char *key = wh_yaml_scalar(k, NULL);
+			if (key && !strcmp(key, need[j]) && L->shared_text[i]) {
+				p->labels[j].text = wh_xstrdup(L->shared_text[i]);
+				L->shared_used[i] = 1;
+			}
+		}
+		if (!p->labels[j].text)
+			wh_yaml_err(ls.node ? &ls : ps, NULL, ls.node ? need[j] : "labels",
+				    ls.node ? " is required by %s '%s'"
+					    : ": '%s' is required by block '%s'",
+				    ls.node ? (j < n_block ? "block" : "the field list of block")
+					    : need[j], spec->name);
+	}
 	free(need);
+}
+
+/* The top-level labels, shared by the parts. */
+static void read_shared(const wh_ysect *top, tload *L)
+{
+	if (!wh_yaml_child(top, "labels", 0, NULL, &L->shared) || !L->shared.node)
+		return;
+	size_t n = wh_yaml_len(L->shared.node);
+	L->shared_text = wh_xcalloc(n + 1, sizeof *L->shared_text);
+	L->shared_used = wh_xcalloc(n + 1, sizeof *L->shared_used);
+	for (size_t i = 0; i < n; i++) {
+		wh_ynode *k, *v;
+		wh_yaml_pair(L->shared.doc, L->shared.node, i, &k, &v);
+		const char *key = wh_yaml_scalar(k, NULL);
+		if (key)
+			L->shared_text[i] = label_text(&L->shared, key, v);
+	}
+}
+
+/* A shared label no part prints is a typo or a leftover: say so. */
+static void check_shared(tload *L)
+{
+	for (size_t i = 0; L->shared.node && i < wh_yaml_len(L->shared.node); i++) {
+		wh_ynode *k, *v;
+		wh_yaml_pair(L->shared.doc, L->shared.node, i, &k, &v);
+		const char *key = wh_yaml_scalar(k, NULL);
+		if (key && L->shared_text[i] && !L->shared_used[i])
+			wh_yaml_err(&L->shared, k, key, ": no part prints this label");
+		free(L->shared_text[i]);
+	}
+	free(L->shared_text);
+	free(L->shared_used);
 }
 
 /* The fields a part lists: each one of its block's, once. */
@@ -277,7 +327,7 @@ static void read_part(const wh_ysect *top, wh_ynode *n, size_t i, tload *L,
 			    "pages = %d", L->t->n_pages);
 	}
 	read_fields(&s, spec, p);
-	read_labels(&s, spec, p);
+	read_labels(&s, spec, L, p);
 }
 
 /* T2: inside the grid, no overlap. */
@@ -360,9 +410,12 @@ static void load_root(wh_ydoc *doc, void *obj)
 			    L->kind);
 	read_weights(&top, "columns", &t->col_w, &t->n_cols);
 	read_weights(&top, "rows", &t->row_h, &t->n_rows);
+	read_shared(&top, L);
 	wh_ynode *parts = wh_yaml_seq(&top, "parts", 1, "parts");
-	if (!parts)
+	if (!parts) {
+		check_shared(L);
 		return;
+	}
 	t->n_parts = (int)wh_yaml_len(parts);
 	t->parts = wh_xcalloc((size_t)t->n_parts, sizeof *t->parts);
 	for (int i = 0; i < t->n_parts; i++) {
@@ -371,6 +424,7 @@ static void load_root(wh_ydoc *doc, void *obj)
 			  &t->parts[i]);
 	}
 	check_cells(&top, parts, t);
+	check_shared(L);
 }
 
 doc_template *doc_template_load(const char *path, const char *kind,
@@ -379,7 +433,8 @@ doc_template *doc_template_load(const char *path, const char *kind,
 {
 	doc_template *t = wh_xcalloc(1, sizeof *t);
 	t->path = wh_xstrdup(path);
-	tload L = {t, kind, specs, max_pages > 0 ? max_pages : 1};
+	tload L = {.t = t, .kind = kind, .specs = specs,
+		   .max_pages = max_pages > 0 ? max_pages : 1};
 	char what[48];
 	snprintf(what, sizeof what, "a %s template", kind);
 	if (!wh_yaml_load(path, NULL, 0, what, d, load_root, &L)) {
@@ -436,4 +491,18 @@ void doc_part_rect(const doc_template *t, const doc_part *p, double page_w,
 	for (int i = p->row; i < p->row + p->rows; i++)
 		h += ah * t->row_h[i] / sh + (i > p->row ? g : 0);
 	r[0] = x, r[1] = y, r[2] = w, r[3] = h;
+}
+
+int doc_template_page(const doc_template *t, double *w, double *h,
+		      double *scale, wh_diag *d)
+{
+	double tw, th;
+	if (dl_paper(t->paper, t->landscape, &tw, &th) < 0) {
+		wh_diag_error(d, t->path, 0, 0, "unknown paper '%s'", t->paper);
+		return -1;
+	}
+	if (!(*w > 0 && *h > 0))
+		*w = tw, *h = th;
+	*scale = sqrt((*w * *h) / (tw * th));
+	return 0;
 }

@@ -86,7 +86,7 @@ typedef struct dl_page {
 typedef struct dl_doc {
 	dl_page *pages;
 	int n_pages, cap;
-	char title[160], author[96], subject[160], creator[64], keywords[160];
+	char title[256], author[96], subject[160], creator[64], keywords[160];
 	long long epoch;      /* creation time, seconds; see dl_doc_init */
 } dl_doc;
 

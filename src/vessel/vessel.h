@@ -133,7 +133,7 @@ typedef struct vsl_vessel {
 	char *path; /* the file it was read from, for messages */
 
 	/* identity */
-	char name[64];
+	char name[161];     /* 40 characters of any script (4 bytes each) */
 	char call_sign[16];
 	char imo_number[16]; /* 7 digits, check digit verified; "" if none */
 	vsl_ship_type type;
@@ -165,7 +165,7 @@ typedef struct vsl_vessel {
 	/* documents (poster, pilot card): NAN / 0 / "" when not given */
 	struct {
 		char flag[32];
-		char original_name[64];
+		char original_name[161];
 		int year_built;
 		double gross_tonnage, net_tonnage;  /* pure numbers */
 		double deadweight_kg;

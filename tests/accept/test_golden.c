@@ -283,9 +283,72 @@ static void test_poster_ballast(void **state)
 	wh_diag_free(&d);
 }
 
+/* ---- the pilot cards ------------------------------------------------------- */
+
+#define CARD_DPI 60
+
+/* A condition of the day, as the master would fill it in. */
+static void filled(vsl_now *n)
+{
+	vsl_now_init(n);
+	snprintf(n->date, sizeof n->date, "2026-12-12");
+	snprintf(n->port, sizeof n->port, "Rotterdam");
+	snprintf(n->agent, sizeof n->agent, "Example Agency B.V.");
+	n->draft_fwd_m = 18.2, n->draft_aft_m = 19.0, n->draft_mid_m = 18.6;
+	n->displacement_kg = 330000e3, n->air_draft_m = 47.5;
+	n->gyro_error_rad = wh_deg2rad(-0.5);
+	n->anchors_ready = 1;
+	for (int i = 0; i < VSL_N_EQUIPMENT; i++)
+		n->equipment[i] = i != VSL_EQ_ARPA;
+	snprintf(n->problems, sizeof n->problems, "ARPA on radar 2 out of order.");
+	snprintf(n->remarks, sizeof n->remarks, "Bow thruster limited to 80 %% power.");
+}
+
+static void card(const char *layout, const vsl_now *now)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	char path[128], name[128];
+	snprintf(path, sizeof path, "templates/pilot-card-%s.yaml", layout);
+	snprintf(name, sizeof name, "card-%s-%s", layout, now ? "filled" : "blank");
+	doc_template *t = doc_template_load(path, "pilot_card", doc_card_blocks, 2, &d);
+	wh_diag_print(&d, stderr);
+	assert_non_null(t);
+	doc_card_src cs = {vessel, &source, now, NULL};
+	dl_doc doc;
+	dl_doc_init(&doc, 1700000000);
+	doc.epoch = 1700000000;
+	assert_int_equal(doc_pilot_card(&doc, t, &cs, 0, 0, &d), 0);
+	assert_null(strstr(d.text ? d.text : "", "needed its type"));
+	compare(name, &doc, CARD_DPI);
+	if (doc.n_pages > 1) { /* page 2 against its own PNG */
+		dl_doc p2 = doc;
+		p2.pages = doc.pages + 1;
+		p2.n_pages = 1;
+		snprintf(name + strlen(name), sizeof name - strlen(name), "-2");
+		compare(name, &p2, CARD_DPI);
+	}
+	dl_doc_free(&doc);
+	doc_template_free(t);
+	wh_diag_free(&d);
+}
+
+static void test_cards(void **state)
+{
+	vsl_now now;
+	filled(&now);
+	static const char *const layouts[] = {"imo", "abs-one-sided",
+					      "abs-double-sided"};
+	for (int i = 0; i < 3; i++) {
+		card(layouts[i], NULL);
+		card(layouts[i], &now);
+	}
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_cards),
 		cmocka_unit_test(test_figures),
 		cmocka_unit_test(test_poster),
 		cmocka_unit_test(test_poster_ballast),

@@ -197,15 +197,21 @@ static void test_blank_field(void **state)
 
 /* ---- the poster and a vessel file that lacks things --------------------- */
 
-static void test_poster_blank_fields(void **state)
+/* The sample vessel file as text (free it). */
+static char *sample_text(void)
 {
-	size_t n = 0;
 	FILE *f = fopen("samples/abs-vlcc.yaml", "rb");
 	assert_non_null(f);
 	char *text = calloc(1, 1 << 16);
-	n = fread(text, 1, (1 << 16) - 1, f);
+	size_t n = fread(text, 1, (1 << 16) - 1, f);
 	fclose(f);
 	assert_true(n > 0);
+	return text;
+}
+
+static void test_poster_blank_fields(void **state)
+{
+	char *text = sample_text();
 	/* no anchors, no call sign, no bridge */
 	char *a = replaced(text, "  call_sign: ABSV1", "  # no call sign");
 	char *b = replaced(a, "anchors:\n", "former_anchors:\n");
@@ -254,6 +260,101 @@ static void test_poster_blank_fields(void **state)
 	free(text), free(a), free(b), free(c);
 }
 
+/* ---- pilot cards: long and non-Latin names ---------------------------------- */
+
+/* The sample named `name`, blank card of `layout`: 0 unknown glyphs, no
+ * ellipsis, no part shrunk below 60 %, every text run inside the page. */
+static void card_with_name(const char *layout, const char *name)
+{
+	char *text = sample_text();
+	char quoted[256];
+	snprintf(quoted, sizeof quoted, "  name: \"%s\"  ", name);
+	char *s = replaced(text, "  name: ABS SAMPLE VLCC  ", quoted);
+	wh_diag d;
+	wh_diag_init(&d);
+	vsl_vessel *v = vsl_load_text("named.yaml", s, strlen(s), &d);
+	wh_diag_print(&d, stderr);
+	assert_non_null(v);
+	assert_string_equal(v->name, name);
+	char path[128];
+	snprintf(path, sizeof path, "templates/pilot-card-%s.yaml", layout);
+	doc_template *t = doc_template_load(path, "pilot_card", doc_card_blocks, 2, &d);
+	assert_non_null(t);
+	doc_card_src cs = {v, NULL, NULL, NULL};
+	dl_doc doc;
+	dl_doc_init(&doc, 0);
+	long unknown = dl_fonts_unknown_glyphs();
+	assert_int_equal(doc_pilot_card(&doc, t, &cs, 0, 0, &d), 0);
+	assert_true(dl_fonts_unknown_glyphs() == unknown);
+	assert_null(strstr(text_of(&d), "needed its type"));
+	assert_null(strstr(text_of(&d), "no glyph"));
+	int found = 0;
+	for (int p = 0; p < doc.n_pages; p++)
+		for (int i = 0; i < doc.pages[p].n_ops; i++) {
+			const dl_op *o = &doc.pages[p].ops[i];
+			if (o->kind != DL_OP_TEXT)
+				continue;
+			assert_null(strstr(o->text, "\u2026")); /* nothing cut short */
+			assert_true(o->x >= 0 && o->x < doc.pages[p].w_pt);
+			assert_true(o->y > 0 && o->y < doc.pages[p].h_pt);
+			found |= strstr(name, o->text) == name || strstr(name, o->text) != NULL;
+		}
+	assert_true(found); /* the name is printed (wrapped, maybe) */
+	dl_doc_free(&doc);
+	doc_template_free(t);
+	vsl_free(v);
+	wh_diag_free(&d);
+	free(s);
+	free(text);
+}
+
+static void test_card_names(void **state)
+{
+	/* 40 characters each (checked below) */
+	static const char *const names[] = {
+		"MAERSK MC-KINNEY MOLLER EXTRAORDINARY WW",
+		"\u0391\u0393\u0399\u039f\u03a3 \u039d\u0399\u039a\u039f"
+		"\u039b\u0391\u039f\u03a3 \u0398\u0395\u03a3\u03a3\u0391"
+		"\u039b\u039f\u039d\u0399\u039a\u0397\u03a3 \u039a\u0391"
+		"\u0399 \u03a0\u0395\u0399\u03a1\u0391\u0399\u03a9\u03a3",
+		"\u0410\u041a\u0410\u0414\u0415\u041c\u0418\u041a \u041b"
+		"\u0410\u0412\u0420\u0415\u041d\u0422\u042c\u0415\u0412 "
+		"\u041c\u041e\u0420\u0421\u041a\u041e\u0419 \u0418\u0421"
+		"\u0421\u041b\u0415\u0414\u041e\u0412\u0410\u0422\u0415\u041b",
+		"\u8fdc\u6d0b\u4e4b\u661f\u53f7\u8d85\u5927\u578b\u539f"
+		"\u6cb9\u8fd0\u8f93\u8239\u8236\u8fdc\u6d0b\u4e4b\u661f"
+		"\u53f7\u8d85\u5927\u578b\u539f\u6cb9\u8fd0\u8f93\u8239"
+		"\u8236\u8fdc\u6d0b\u4e4b\u661f\u53f7\u8d85\u5927\u578b"
+		"\u539f\u6cb9\u8fd0\u8f93"};
+	static const char *const layouts[] = {"imo", "abs-one-sided",
+					      "abs-double-sided"};
+	/* the CJK face comes from the Debian package fonts-droid-fallback */
+	assert_true(dl_fonts_cjk_dir()[0]);
+	for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
+		size_t chars = 0;
+		for (const unsigned char *p = (const unsigned char *)names[k]; *p; p++)
+			chars += (*p & 0xc0) != 0x80;
+		assert_int_equal(chars, 40);
+		for (int l = 0; l < 3; l++)
+			card_with_name(layouts[l], names[k]);
+	}
+}
+
+/* A character no bundled face has is counted, so the command can warn. */
+static void test_unknown_glyphs_counted(void **state)
+{
+	dl_doc doc;
+	dl_doc_init(&doc, 0);
+	dl_page *pg = dl_page_add(&doc, 200, 100, NULL);
+	dl_font f = {.face = DL_REGULAR, .size_pt = 10, .color = DL_BLACK};
+	long before = dl_fonts_unknown_glyphs();
+	dl_text(pg, 0, 0, 0, 0, &f, "plain text", NULL);
+	assert_true(dl_fonts_unknown_glyphs() == before);
+	dl_text(pg, 0, 20, 0, 0, &f, "\U0001F6A2", NULL); /* a ship emoji: no face */
+	assert_true(dl_fonts_unknown_glyphs() > before);
+	dl_doc_free(&doc);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -262,6 +363,8 @@ int main(void)
 		cmocka_unit_test(test_fit_shrinks),
 		cmocka_unit_test(test_blank_field),
 		cmocka_unit_test(test_poster_blank_fields),
+		cmocka_unit_test(test_card_names),
+		cmocka_unit_test(test_unknown_glyphs_counted),
 	};
 	return cmocka_run_group_tests_name("docs", tests, setup, teardown);
 }

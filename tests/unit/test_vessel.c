@@ -25,6 +25,23 @@
 
 #define SAMPLE "samples/abs-vlcc.yaml"
 
+/* The line of the sample that holds `needle` (1-based), so that adding a
+ * key to the sample does not move the tests' expectations. */
+static int sample_line(const char *needle)
+{
+	FILE *f = fopen(SAMPLE, "r");
+	char line[512];
+	int n = 0, at = 0;
+	while (f && !at && fgets(line, sizeof line, f)) {
+		n++;
+		if (strstr(line, needle))
+			at = n;
+	}
+	if (f)
+		fclose(f);
+	return at;
+}
+
 /* A small, valid vessel.  Line numbers are in the comments. */
 static const char base[] =
 	"vessel: {name: TEST SHIP, type: cargo}\n"                   /*  1 */
@@ -168,7 +185,7 @@ static void test_sample_engine(void **state)
 	assert_int_equal(v->engine.type, VSL_ENGINE_DIESEL);
 	assert_true(v->engine.mcr_rpm == 93 && v->engine.ncr_rpm == 87);
 	assert_true(v->engine.reverse_rpm == 65);
-	assert_true(isnan(v->engine.mcr_power_w));
+	assert_true(v->engine.mcr_power_w == 27000e3);
 	assert_true(v->engine.time_to_stop_s == 420.0);       /* 7 min */
 	assert_true(v->engine.time_to_full_reverse_s == 120.0); /* 2 min */
 	assert_true(v->engine.camshaft_reversal_s == 10.0);
@@ -180,7 +197,7 @@ static void test_sample_engine(void **state)
 	assert_true(near(v->orders[0].speed_loaded_mps, 15 * WH_KN_MPS));
 	assert_true(near(v->orders[0].speed_ballast_mps, 16 * WH_KN_MPS));
 	assert_true(isnan(v->orders[0].pitch));
-	assert_int_equal(v->orders[0].mark.line, 76);
+	assert_int_equal(v->orders[0].mark.line, sample_line("{ name: full sea,"));
 	assert_int_equal(v->orders[0].mark.col, 5);
 	assert_string_equal(v->orders[8].name, "full astern");
 	assert_true(v->orders[8].rpm == -65);
@@ -216,7 +233,7 @@ static void test_sample_condition(void **state)
 	assert_int_equal(c->n_coefs, 36);
 	assert_string_equal(c->coefs[0].name, "Xudot");
 	assert_true(c->coefs[0].value == -0.00086);
-	assert_int_equal(c->coefs[0].mark.line, 119);
+	assert_int_equal(c->coefs[0].mark.line, sample_line("Xudot:"));
 	assert_int_equal(c->coefs[0].mark.col, 7);
 	assert_string_equal(c->coefs[27].name, "Navr");
 	assert_true(c->coefs[27].value == -0.00495);
@@ -459,7 +476,7 @@ static void test_sample_documents(void **state)
 		assert_int_equal(v->anchors[i].shackles, 13);
 		assert_true(v->anchors[i].heaving_rate_s == 180);
 	}
-	assert_int_equal(v->anchors[0].mark.line, 90);
+	assert_int_equal(v->anchors[0].mark.line, sample_line("{ position: port,"));
 	assert_int_equal(v->anchors[0].mark.col, 5);
 	assert_int_equal(v->n_thrusters, 1);
 	const vsl_thruster *t = &v->thrusters[0];
@@ -817,16 +834,16 @@ static void test_all_errors_collected(void **state)
 static void test_text_limits(void **state)
 {
 	wh_diag d;
-	char name[80];
-	memset(name, 'X', 64);
-	name[64] = '\0';
-	char *t = malloc(sizeof base + 80);
+	char name[200];
+	memset(name, 'X', 161);
+	name[161] = '\0';
+	char *t = malloc(sizeof base + 200);
 	assert_non_null(t);
-	snprintf(t, sizeof base + 80, "vessel: {name: %s, type: cargo}%s",
+	snprintf(t, sizeof base + 200, "vessel: {name: %s, type: cargo}%s",
 		 name, strchr(base, '\n'));
 	assert_null(load(t, &d));
 	assert_non_null(strstr(text_of(&d), "t.yaml:1:16: vessel.name is too "
-			       "long (64 bytes, at most 63)"));
+			       "long (161 bytes, at most 160)"));
 	wh_diag_free(&d);
 	free(t);
 	refused("{Yv: -0.01,", "{Yvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvv: -0.01,",
@@ -897,9 +914,53 @@ static void test_enum_names(void **state)
 	vsl_free(NULL);
 }
 
+/* The condition of the day for a pilot card: each range at its edge. */
+static void test_now_ranges(void **state)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	vsl_vessel *v = vsl_load(SAMPLE, &d);
+	assert_non_null(v);
+	vsl_now n;
+	vsl_now_init(&n);
+	assert_false(vsl_now_given(&n));
+	assert_int_equal(vsl_now_check(v, &n, &d), 0); /* nothing given: fine */
+	double tmax = 1.1 * v->design_draft_m;
+	n.draft_fwd_m = tmax;
+	n.draft_aft_m = tmax - 0.05 * v->lpp_m; /* the trim at its limit */
+	assert_true(vsl_now_given(&n));
+	assert_int_equal(vsl_now_check(v, &n, &d), 0);
+	n.draft_fwd_m = tmax + 0.01;
+	assert_int_equal(vsl_now_check(v, &n, &d), -1);
+	assert_non_null(strstr(text_of(&d), "--draft-fwd must be > 0 and <= 21.34 m"));
+	n.draft_fwd_m = tmax, n.draft_aft_m = tmax - 0.05 * v->lpp_m - 0.01;
+	assert_int_equal(vsl_now_check(v, &n, &d), -1);
+	n.draft_aft_m = tmax - 1;
+	n.draft_mid_m = tmax - 1.5; /* 0.5 m below the lower end: the edge */
+	assert_int_equal(vsl_now_check(v, &n, &d), 0);
+	n.draft_mid_m = tmax - 1.51;
+	assert_int_equal(vsl_now_check(v, &n, &d), -1);
+	vsl_now_init(&n);
+	n.displacement_kg = 1.1 * v->displacement_kg;
+	n.gyro_error_rad = wh_deg2rad(-10);
+	n.air_draft_m = v->doc.air_draft_m + v->design_draft_m;
+	assert_int_equal(vsl_now_check(v, &n, &d), 0);
+	n.displacement_kg *= 1.001;
+	assert_int_equal(vsl_now_check(v, &n, &d), -1);
+	vsl_now_init(&n);
+	n.gyro_error_rad = wh_deg2rad(10.01);
+	assert_int_equal(vsl_now_check(v, &n, &d), -1);
+	vsl_now_init(&n);
+	n.air_draft_m = v->doc.air_draft_m + v->design_draft_m + 0.1;
+	assert_int_equal(vsl_now_check(v, &n, &d), -1);
+	vsl_free(v);
+	wh_diag_free(&d);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_now_ranges),
 		cmocka_unit_test(test_sample_values),
 		cmocka_unit_test(test_sample_engine),
 		cmocka_unit_test(test_sample_condition),
