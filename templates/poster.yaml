@@ -106,11 +106,13 @@ parts:
       squat_heading: "Squat (sinkage), mean draft"
       ukc: "UKC"
       ship_speed: "Ship's speed"
+      squat: "Squat"
       squat_method: "ICORELS (PIANC 1997), open water; UKC 50 % and 20 % of the draft; speeds of the engine orders ahead. \u2014: beyond the formula (depth Froude number 0.7)."
       heel_heading: "Heel effect"
       heel_angle: "Heel angle"
       draft_increase: "Draft increase"
       heel_method: "(B/2) sin \u03c6 \u2212 T (1 \u2212 cos \u03c6), bilge radius neglected."
+      from_file: "From the vessel file:"
 
   - block: anchors
     cell: [2, 1]

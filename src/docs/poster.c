@@ -56,8 +56,8 @@ static const char *const l_particulars[] = {
 	"thruster_heading", "thruster", "power", "time_to_full",
 	"turning_rate", "time_to_reverse", "max_effective_speed",
 	"no_thrusters", "draft_heading", "squat_heading", "ukc", "ship_speed",
-	"squat_method", "heel_heading", "heel_angle", "draft_increase",
-	"heel_method", NULL};
+	"squat", "squat_method", "heel_heading", "heel_angle",
+	"draft_increase", "heel_method", "from_file", NULL};
 static const char *const l_mob[] = {
 	"actions_heading", "actions", "turn_heading", "time_to_reciprocal",
 	"lateral_offset", "x_axis", "y_axis", "no_run", "source", NULL};
@@ -258,7 +258,7 @@ static void b_title(dbox *b, void *ctx)
 	dx_para(&r, pf, 1.15, DL_BOLD);
 	free(wh), free(wt), free(pf);
 	dl_style frame = {.width_pt = 1.6 * b->k, .stroke = DL_BLACK};
-	dl_rect(b->pg, r.x + 0.5 * b->pad, top - 0.2 * dx_pt(b), r.w - b->pad,
+	dl_rect(b->pg, r.x + 0.5 * b->pad, top - 0.2 * dx_pt(b), r.w - 1.5 * b->pad,
 		r.cy - top + 0.5 * dx_pt(b), &frame);
 	r.cy += 0.5 * dx_pt(b);
 	join(b, &l);
@@ -393,6 +393,102 @@ static const double heel_deg[] = {2, 4, 8, 12, 16}; /* as Appendix 7 */
 #define N_HEEL 5
 #define N_SQUAT_SPEEDS 5
 
+/* "From the vessel file: <source>." under a table the yard gave. */
+static void given_source(dbox *b, const pctx *x)
+{
+	char *f = ML(x, "from_file"), *src = dl_escape(x->v->draft_increase.source);
+	char buf[600];
+	snprintf(buf, sizeof buf, "<i>%s %s.</i>", f, src);
+	dx_para(b, buf, 0.7, DL_REGULAR);
+	free(f), free(src);
+}
+
+/* Squat: the vessel file's table when it gives one, else ICORELS at
+ * clearances of 50 % and 20 % of the mean draft (Section 5/2's shallow
+ * water) and the speeds of the engine orders ahead. */
+static void squat_table(dbox *l, const pctx *x, const vsl_condition *cd)
+{
+	const vsl_vessel *v = x->v;
+	double t = 0.5 * (cd->draft_fwd_m + cd->draft_aft_m);
+	char n[32], buf[256];
+	char *sh = ML(x, "squat_heading");
+	snprintf(buf, sizeof buf, "<b>%s %s m</b>", sh, dx_num(n, sizeof n, t, 2));
+	free(sh);
+	dx_para(l, buf, 0.9, DL_REGULAR);
+	dx_cells c = {0};
+	char *uk = ML(x, "ukc"), *ss = ML(x, "ship_speed");
+	if (v->draft_increase.n_squat) {
+		dx_cell(&c, "%s", uk);
+		dx_cell(&c, "%s", ss);
+		row_label(&c, x, "squat");
+		for (int i = 0; i < v->draft_increase.n_squat; i++) {
+			const vsl_squat_row *q = &v->draft_increase.squat[i];
+			dx_cell(&c, "%s m", dx_num(n, sizeof n, q->ukc_m, 1));
+			dx_cell(&c, "%s kn", dx_num(n, sizeof n, wh_mps2kn(q->speed_mps), 1));
+			dx_cell(&c, "%s m", dx_num(n, sizeof n, q->squat_m, 2));
+		}
+	} else {
+		double sp[N_SQUAT_SPEEDS];
+		int ns = 0;
+		for (int i = 0; i < v->n_orders && ns < N_SQUAT_SPEEDS; i++) {
+			double s = vsl_order_speed_mps(&v->orders[i], cd);
+			if (v->orders[i].rpm > 0 && s > 0)
+				sp[ns++] = s;
+		}
+		if (!ns)
+			sp[ns++] = cd->test_speed_mps;
+		double ukc[2] = {0.5 * t, 0.2 * t};
+		dx_cell(&c, "%s", ss);
+		for (int k = 0; k < 2; k++)
+			dx_cell(&c, "%s %s m", uk, dx_num(n, sizeof n, ukc[k], 1));
+		for (int i = 0; i < ns; i++) {
+			dx_cell(&c, "%s kn", dx_num(n, sizeof n, wh_mps2kn(sp[i]), 1));
+			for (int k = 0; k < 2; k++) {
+				double sq = crit_condition_squat_m(v, cd, ukc[k], sp[i]);
+				if (isfinite(sq))
+					dx_cell(&c, "%s m", dx_num(n, sizeof n, sq, 2));
+				else
+					dx_cell(&c, "\u2014");
+			}
+		}
+	}
+	free(uk), free(ss);
+	static const double sw[] = {0.34, 0.33, 0.33};
+	static const dl_align sa[] = {DL_RIGHT, DL_RIGHT, DL_RIGHT};
+	table(l, &c, 3, 1, sw, sa, 0.85);
+	if (v->draft_increase.n_squat)
+		given_source(l, x);
+	else
+		para_label(l, x, "squat_method", "<i>%s</i>", 0.7);
+}
+
+/* Heel: the vessel file's table, else computed from the breadth. */
+static void heel_table(dbox *r, const pctx *x, const vsl_condition *cd)
+{
+	const vsl_vessel *v = x->v;
+	double t = 0.5 * (cd->draft_fwd_m + cd->draft_aft_m);
+	char n[32];
+	para_label(r, x, "heel_heading", "<b>%s</b>", 0.9);
+	dx_cells c = {0};
+	row_label(&c, x, "heel_angle");
+	row_label(&c, x, "draft_increase");
+	int given = v->draft_increase.n_heel;
+	for (int i = 0; i < (given ? given : N_HEEL); i++) {
+		double a = given ? v->draft_increase.heel[i].angle_rad : wh_deg2rad(heel_deg[i]);
+		double dt = given ? v->draft_increase.heel[i].increase_m
+				  : crit_heel_draft_increase_m(v->breadth_m, t, a);
+		dx_cell(&c, "%s\u00b0", dx_num(n, sizeof n, wh_rad2deg(a), given ? 1 : 0));
+		dx_cell(&c, "%s m", dx_num(n, sizeof n, dt, 2));
+	}
+	static const double hw[] = {0.5, 0.5};
+	static const dl_align ha[] = {DL_RIGHT, DL_RIGHT};
+	table(r, &c, 2, 1, hw, ha, 0.85);
+	if (given)
+		given_source(r, x);
+	else
+		para_label(r, x, "heel_method", "<i>%s</i>", 0.7);
+}
+
 static void b_particulars(dbox *b, void *ctx)
 {
 	const pctx *x = ctx;
@@ -487,58 +583,8 @@ static void b_particulars(dbox *b, void *ctx)
 	dx_heading(b, L(x, "draft_heading"));
 	dbox l = column(b, 0, 0.6), r = column(b, 0.6, 1);
 	if (ld) {
-		const vsl_condition *cd = ld->c;
-		double t = 0.5 * (cd->draft_fwd_m + cd->draft_aft_m);
-		char *sh = ML(x, "squat_heading");
-		char buf[256];
-		snprintf(buf, sizeof buf, "<b>%s %s m</b>", sh, dx_num(n, sizeof n, t, 2));
-		free(sh);
-		dx_para(&l, buf, 0.9, DL_REGULAR);
-		/* speeds of the engine orders ahead, clearances 50 % and 20 %
-		 * of the draft (Section 5/2's shallow water) */
-		double sp[N_SQUAT_SPEEDS];
-		int ns = 0;
-		for (int i = 0; i < v->n_orders && ns < N_SQUAT_SPEEDS; i++) {
-			double s = vsl_order_speed_mps(&v->orders[i], cd);
-			if (v->orders[i].rpm > 0 && s > 0)
-				sp[ns++] = s;
-		}
-		if (!ns)
-			sp[ns++] = cd->test_speed_mps;
-		double ukc[2] = {0.5 * t, 0.2 * t};
-		char *uk = ML(x, "ukc"), *ss = ML(x, "ship_speed");
-		dx_cell(&c, "%s", ss);
-		for (int k = 0; k < 2; k++)
-			dx_cell(&c, "%s %s m", uk, dx_num(n, sizeof n, ukc[k], 1));
-		free(uk), free(ss);
-		for (int i = 0; i < ns; i++) {
-			dx_cell(&c, "%s kn", dx_num(n, sizeof n, wh_mps2kn(sp[i]), 1));
-			for (int k = 0; k < 2; k++) {
-				double sq = crit_condition_squat_m(v, cd, ukc[k], sp[i]);
-				if (isfinite(sq))
-					dx_cell(&c, "%s m", dx_num(n, sizeof n, sq, 2));
-				else
-					dx_cell(&c, "\u2014");
-			}
-		}
-		static const double sw[] = {0.34, 0.33, 0.33};
-		static const dl_align sa[] = {DL_RIGHT, DL_RIGHT, DL_RIGHT};
-			table(&l, &c, 3, 1, sw, sa, 0.85);
-		para_label(&l, x, "squat_method", "<i>%s</i>", 0.7);
-
-		para_label(&r, x, "heel_heading", "<b>%s</b>", 0.9);
-		row_label(&c, x, "heel_angle");
-		row_label(&c, x, "draft_increase");
-		for (int i = 0; i < N_HEEL; i++) {
-			dx_cell(&c, "%.0f\u00b0", heel_deg[i]);
-			double dt = crit_heel_draft_increase_m(v->breadth_m, t,
-							       wh_deg2rad(heel_deg[i]));
-			dx_cell(&c, "%s m", dx_num(n, sizeof n, dt, 2));
-		}
-		static const double hw[] = {0.5, 0.5};
-		static const dl_align ha[] = {DL_RIGHT, DL_RIGHT};
-			table(&r, &c, 2, 1, hw, ha, 0.85);
-		para_label(&r, x, "heel_method", "<i>%s</i>", 0.7);
+		squat_table(&l, x, ld->c);
+		heel_table(&r, x, ld->c);
 	}
 	join(b, &l);
 	join(b, &r);

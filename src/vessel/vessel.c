@@ -35,7 +35,11 @@
 static const char *const top_keys[] = {
 	"vessel", "particulars", "rudder", "propellers", "engine",
 	"engine_orders", "conditions", "simulation", "anchors",
-	"shackle_length", "thrusters", "bridge", NULL};
+	"shackle_length", "thrusters", "bridge", "draft_increase", NULL};
+static const char *const draft_increase_keys[] = {
+	"source", "squat", "heel", NULL};
+static const char *const squat_keys[] = {"ukc", "speed", "squat", NULL};
+static const char *const heel_keys[] = {"angle", "increase", NULL};
 static const char *const vessel_keys[] = {
 	"name", "call_sign", "imo_number", "type", "flag", "original_name",
 	"year_built", "gross_tonnage", "net_tonnage", NULL};
@@ -987,6 +991,59 @@ static void load_obstructions(const wh_ysect *bs, vsl_vessel *v)
 	}
 }
 
+/* ---- the draft increase the poster prints, when the yard has it ---------- */
+
+static void load_draft_increase(const wh_ysect *top, vsl_vessel *v)
+{
+	static const wh_ynum ukc = {"ukc", WH_DIM_LENGTH, "m", WH_YREQ | WH_YGT, 0, 0};
+	static const wh_ynum speed = {"speed", WH_DIM_SPEED, "kn", WH_YREQ | WH_YGT,
+				      0, 0};
+	static const wh_ynum squat = {"squat", WH_DIM_LENGTH, "m", WH_YREQ | WH_YGE,
+				      0, 0};
+	static const wh_ynum angle = {"angle", WH_DIM_ANGLE, "deg",
+				      WH_YREQ | WH_YGT | WH_YLE, 0, 45};
+	static const wh_ynum inc = {"increase", WH_DIM_LENGTH, "m", WH_YREQ | WH_YGE,
+				    0, 0};
+	wh_ysect s;
+	if (!wh_yaml_child(top, "draft_increase", 0, draft_increase_keys, &s) ||
+	    !s.node)
+		return;
+	wh_yaml_str(&s, "source", 1, v->draft_increase.source,
+		    sizeof v->draft_increase.source);
+	wh_ynode *q = wh_yaml_seq(&s, "squat", 0, "rows {ukc, speed, squat}");
+	size_t n = q ? wh_yaml_len(q) : 0;
+	v->draft_increase.squat = wh_xcalloc(n + 1, sizeof *v->draft_increase.squat);
+	v->draft_increase.n_squat = (int)n;
+	for (size_t i = 0; i < n; i++) {
+		vsl_squat_row *r = &v->draft_increase.squat[i];
+		wh_ysect it;
+		r->ukc_m = r->speed_mps = r->squat_m = NAN;
+		if (!wh_yaml_open_item(&it, &s, "squat", i, wh_yaml_item(s.doc, q, i),
+				       squat_keys))
+			continue;
+		wh_yaml_num(&it, &ukc, &r->ukc_m);
+		wh_yaml_num(&it, &speed, &r->speed_mps);
+		wh_yaml_num(&it, &squat, &r->squat_m);
+	}
+	q = wh_yaml_seq(&s, "heel", 0, "rows {angle, increase}");
+	n = q ? wh_yaml_len(q) : 0;
+	v->draft_increase.heel = wh_xcalloc(n + 1, sizeof *v->draft_increase.heel);
+	v->draft_increase.n_heel = (int)n;
+	for (size_t i = 0; i < n; i++) {
+		vsl_heel_row *r = &v->draft_increase.heel[i];
+		wh_ysect it;
+		r->angle_rad = r->increase_m = NAN;
+		if (!wh_yaml_open_item(&it, &s, "heel", i, wh_yaml_item(s.doc, q, i),
+				       heel_keys))
+			continue;
+		wh_yaml_num(&it, &angle, &r->angle_rad);
+		wh_yaml_num(&it, &inc, &r->increase_m);
+	}
+	if (!v->draft_increase.n_squat && !v->draft_increase.n_heel)
+		wh_yaml_err(&s, NULL, "squat", " or heel rows are required (or leave "
+			    "draft_increase out: the poster computes both)");
+}
+
 static void load_bridge(const wh_ysect *top, vsl_vessel *v)
 {
 	static const wh_ynum eye_x = {"eye_x", WH_DIM_LENGTH, "m", WH_YREQ, 0,
@@ -1057,6 +1114,7 @@ static void load_root(wh_ydoc *doc, void *vessel)
 	load_conditions(&top, v);
 	load_simulation(&top, v);
 	load_anchors(&top, v);
+	load_draft_increase(&top, v);
 	load_thrusters(&top, v);
 	load_bridge(&top, v);
 }
@@ -1126,6 +1184,8 @@ void vsl_free(vsl_vessel *v)
 	free(v->anchors);
 	free(v->thrusters);
 	free(v->bridge.obstructions);
+	free(v->draft_increase.squat);
+	free(v->draft_increase.heel);
 	free(v->path);
 	free(v);
 }

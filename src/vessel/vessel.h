@@ -106,6 +106,14 @@ typedef struct vsl_obstruction {
 	vsl_mark mark;
 } vsl_obstruction;
 
+/* A row of the yard's own draft-increase tables (model tests, ...). */
+typedef struct vsl_squat_row {
+	double ukc_m, speed_mps, squat_m;
+} vsl_squat_row;
+typedef struct vsl_heel_row {
+	double angle_rad, increase_m;
+} vsl_heel_row;
+
 /* A rudder-angle hold of a direct spiral: hold helm_rad from t_s on. */
 typedef struct vsl_spiral_step {
 	double t_s;
@@ -215,6 +223,16 @@ typedef struct vsl_vessel {
 		vsl_obstruction *obstructions;
 		int n_obstructions;
 	} bridge;
+
+	/* the poster's draft-increase tables when the file gives them (else
+	 * the poster computes them): n_squat / n_heel 0 when not given */
+	struct {
+		char source[128];            /* where they come from */
+		vsl_squat_row *squat;
+		int n_squat;
+		vsl_heel_row *heel;
+		int n_heel;
+	} draft_increase;
 
 	vsl_engine_order *orders;
 	int n_orders;

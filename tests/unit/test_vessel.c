@@ -914,6 +914,26 @@ static void test_enum_names(void **state)
 	vsl_free(NULL);
 }
 
+/* The yard's own draft-increase tables, in SI. */
+static void test_draft_increase_tables(void **state)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	vsl_vessel *v = accepted("", "draft_increase:\n"
+				 "  source: model tests\n  squat:\n"
+				 "    - { ukc: 7 m, speed: 13 kn, squat: 0.68 m }\n"
+				 "    - { ukc: 2.8 m, speed: 15 kn, squat: 1.132 m }\n",
+				 &d);
+	assert_int_equal(v->draft_increase.n_squat, 2);
+	assert_int_equal(v->draft_increase.n_heel, 0);
+	assert_string_equal(v->draft_increase.source, "model tests");
+	assert_true(v->draft_increase.squat[1].ukc_m == 2.8);
+	assert_true(near(v->draft_increase.squat[1].speed_mps, 15 * WH_KN_MPS));
+	assert_true(v->draft_increase.squat[1].squat_m == 1.132);
+	vsl_free(v);
+	wh_diag_free(&d);
+}
+
 /* The condition of the day for a pilot card: each range at its edge. */
 static void test_now_ranges(void **state)
 {
@@ -961,6 +981,7 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_now_ranges),
+		cmocka_unit_test(test_draft_increase_tables),
 		cmocka_unit_test(test_sample_values),
 		cmocka_unit_test(test_sample_engine),
 		cmocka_unit_test(test_sample_condition),
