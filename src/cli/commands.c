@@ -15,6 +15,7 @@
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 typedef struct cmd_help {
 	const char *name, *usage, *text;
@@ -404,6 +405,34 @@ static void bench_poster(const cli_sim *s)
 	wh_diag_free(&d);
 }
 
+/* The three blank pilot cards: layout, PNG at 150 dpi and PDF per card. */
+static void bench_cards(const cli_sim *s)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	wh_out o;
+	wh_out_init(&o);
+	enum { N = 3 };
+	char dir[] = "/tmp/wheelhouse-bench-XXXXXX";
+	if (!mkdtemp(dir))
+		return;
+	double t0 = wall_s();
+	int rc = 0;
+	for (int i = 0; i < N && rc == 0; i++) {
+		rc = cli_queue_cards(s, (1 << CLI_N_CARDS) - 1, NULL, NULL, NULL,
+				     DL_PDF | DL_PNG, 150, dir, &o, &d);
+		wh_out_abort(&o); /* written to temporary files, then dropped */
+	}
+	double t = (wall_s() - t0) / N;
+	rmdir(dir);
+	if (rc == 0)
+		printf("rendering: the three pilot cards, A4, PDF and PNG at 150 dpi\n"
+		       "  %-32s %10.2f ms\n", "all three (mean of 3)", 1e3 * t);
+	if (d.errors)
+		wh_diag_print(&d, stderr);
+	wh_diag_free(&d);
+}
+
 int cli_cmd_bench(int argc, char **argv)
 {
 	const char *ship, *dir;
@@ -439,6 +468,7 @@ int cli_cmd_bench(int argc, char **argv)
 		}
 		bench_render(v, &s.results[0]);
 		bench_poster(&s);
+		bench_cards(&s);
 		dl_fonts_done();
 		struct rusage ru;
 		if (getrusage(RUSAGE_SELF, &ru) == 0)
