@@ -427,7 +427,9 @@ static void b_orders(dbox *b, void *ctx)
 		free(g);
 		for (int i = 0; i < v->n_orders; i++) {
 			const vsl_engine_order *o = &v->orders[i];
-			if ((o->rpm < 0) != astern)
+			/* astern: rpm, or pitch on a controllable-pitch propeller */
+			double dir = wh_sign(o->rpm) * (isnan(o->pitch) ? 1 : wh_sign(o->pitch));
+			if ((dir < 0) != astern)
 				continue;
 			char *nm = dl_escape(o->name), n[32];
 			dx_cell(&c, "%s", nm);

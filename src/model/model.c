@@ -250,12 +250,13 @@ static void build_speed_table(const vsl_vessel *v, const vsl_condition *c,
 	for (int i = v->n_orders - 1; i >= 0; i--) {
 		const vsl_engine_order *o = &v->orders[i];
 		double sp = vsl_order_speed_mps(o, c);
-		if (o->rpm <= 0 || !isfinite(sp) || sp <= 0 ||
+		double rpm = vsl_order_drive_rpm(v, o);
+		if (rpm <= 0 || !isfinite(sp) || sp <= 0 ||
 		    m->n_ahead == (int)(sizeof m->ahead_rpm / sizeof m->ahead_rpm[0]))
 			continue;
-		if (o->rpm <= m->ahead_rpm[m->n_ahead - 1])
+		if (rpm <= m->ahead_rpm[m->n_ahead - 1])
 			continue;
-		m->ahead_rpm[m->n_ahead] = o->rpm;
+		m->ahead_rpm[m->n_ahead] = rpm;
 		m->ahead_mps[m->n_ahead++] = sp;
 	}
 	m->ncr_rpm = v->engine.ncr_rpm;

@@ -487,11 +487,13 @@ int sim_condition(const sim_ctx *x, sim_result *r)
 	for (int i = 0; i < v->n_orders && !rc; i++) {
 		const vsl_engine_order *o = &v->orders[i];
 		double sp = vsl_order_speed_mps(o, x->c);
-		if (o->rpm <= 0 || !(sp > 0))
+		/* ahead by rpm, or by pitch on a controllable-pitch propeller */
+		double rpm0 = vsl_order_drive_rpm(v, o);
+		if (rpm0 <= 0 || !(sp > 0))
 			continue;
 		sim_run *run = next_run(r, &cap);
 		snprintf(run->name, sizeof run->name, "stopping/%s", o->name);
-		rc = sim_stop(x, o->rpm, 0.0, run);
+		rc = sim_stop(x, rpm0, 0.0, run);
 		run->kind = SIM_STOPPING;
 	}
 	double mx = x->m->max_helm_rad, step = v->sim.envelope_step_rad;

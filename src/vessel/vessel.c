@@ -538,15 +538,23 @@ static wh_ynode *load_order(const wh_ysect *top, wh_ynode *n, size_t i,
 }
 
 /* V5: by rpm descending, keeping the file's order among equals. */
-static void sort_orders(vsl_engine_order *o, int n)
+/* V5: by the rpm that drives them (vsl_order_drive_rpm) descending,
+ * keeping the file's order among equals. */
+static void sort_orders(vsl_vessel *v)
 {
-	for (int i = 1; i < n; i++) {
+	vsl_engine_order *o = v->orders;
+	double *key = wh_xcalloc((size_t)v->n_orders + 1, sizeof *key);
+	for (int i = 0; i < v->n_orders; i++)
+		key[i] = vsl_order_drive_rpm(v, &o[i]);
+	for (int i = 1; i < v->n_orders; i++) {
 		vsl_engine_order x = o[i];
+		double kx = key[i];
 		int j = i;
-		for (; j > 0 && o[j - 1].rpm < x.rpm; j--)
-			o[j] = o[j - 1];
-		o[j] = x;
+		for (; j > 0 && key[j - 1] < kx; j--)
+			o[j] = o[j - 1], key[j] = key[j - 1];
+		o[j] = x, key[j] = kx;
 	}
+	free(key);
 }
 
 /* Report if name node names[i] repeats one of names[0..i) (NULL: none). */
@@ -587,7 +595,7 @@ static void load_orders(const wh_ysect *top, vsl_vessel *v)
 		wh_yaml_error_at(top->doc, q, "engine_orders needs at least "
 				 "one ahead order (rpm > 0)");
 	free(names);
-	sort_orders(v->orders, v->n_orders);
+	sort_orders(v);
 }
 
 /* ---- conditions -------------------------------------------------------- */
@@ -1199,6 +1207,17 @@ const vsl_condition *vsl_condition_by_name(const vsl_vessel *v,
 		if (!strcmp(v->conditions[i].name, name))
 			return &v->conditions[i];
 	return NULL;
+}
+
+double vsl_order_drive_rpm(const vsl_vessel *v, const vsl_engine_order *o)
+{
+	if (!v->propellers.controllable_pitch || isnan(o->pitch))
+		return o->rpm;
+	double pmax = 0;
+	for (int i = 0; i < v->n_orders; i++)
+		if (!isnan(v->orders[i].pitch))
+			pmax = fmax(pmax, fabs(v->orders[i].pitch));
+	return pmax > 0 ? fabs(o->rpm) * o->pitch / pmax : o->rpm;
 }
 
 double vsl_order_speed_mps(const vsl_engine_order *o, const vsl_condition *c)

@@ -18,7 +18,8 @@
  *   V4. every condition has test_speed_mps > 0 and >= 1 thrust-resistance
  *       set; sets are sorted by eta_min descending and the last one has
  *       has_eta_min == 0 (it covers everything below).
- *   V5. engine orders are sorted by rpm descending; at least one has rpm > 0.
+ *   V5. engine orders are sorted by drive rpm (vsl_order_drive_rpm)
+ *       descending; at least one has rpm > 0.
  */
 #ifndef VSL_VESSEL_H
 #define VSL_VESSEL_H
@@ -263,6 +264,11 @@ void vsl_free(vsl_vessel *v);
 /* Find a condition by name, NULL if none. */
 const vsl_condition *vsl_condition_by_name(const vsl_vessel *v,
 					   const char *name);
+/* The shaft speed that stands for order o in a model driven by rpm alone:
+ * its rpm, or on a controllable-pitch propeller with the pitch given, the
+ * rpm times pitch / the largest pitch of the table (the propeller law:
+ * thrust speed with pitch at constant revolutions); negative astern. */
+double vsl_order_drive_rpm(const vsl_vessel *v, const vsl_engine_order *o);
 /* Speed of engine order `o` for condition `c` (NAN when the table lacks it). */
 double vsl_order_speed_mps(const vsl_engine_order *o, const vsl_condition *c);
 
