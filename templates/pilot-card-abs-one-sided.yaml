@@ -25,6 +25,12 @@ labels:
   ship_lengths: "ship lengths"
   shackles: "shackles"
   none: "none"
+  not_fitted: "not fitted"
+  standard: "(standard)"
+  right_handed: "right-handed"
+  left_handed: "left-handed"
+  diesel: "diesel"
+  steam_turbine: "steam turbine"
 
 parts:
   - block: heading

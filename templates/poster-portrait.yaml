@@ -99,7 +99,6 @@ parts:
       turning_rate: "Turning rate at zero speed"
       time_to_reverse: "Delay to reverse full thrust"
       max_effective_speed: "Not effective above"
-      no_thrusters: "None fitted"
       draft_heading: "Draft increase (loaded condition)"
       squat_heading: "Squat (sinkage), mean draft"
       ukc: "UKC"
@@ -125,7 +124,7 @@ parts:
       not_fitted: "not fitted"
       shackle: "1 shackle"
       fathoms: "fathoms"
-      no_anchors: "No anchor data"
+      standard: "(the standard length)"
 
   - block: man_overboard
     cell: [1, 4]

@@ -47,8 +47,10 @@ int cli_queue_cards(const cli_sim *s, int layouts, const char *template_path,
 			 i == 0 ? "IMO A.601(15) Appendix 1"
 			 : i == 1 ? "ABS Guide Appendix 7 Figure 2"
 				  : "ABS Guide Appendix 7 Figure 3");
-		if (dl_fonts_init(NULL, d) < 0 || doc_pilot_card(&doc, t, &cs, w, h, d) < 0)
+		if (dl_fonts_init(NULL, d) < 0)
 			rc = WH_EXIT_SOFTWARE;
+		else if (doc_pilot_card(&doc, t, &cs, w, h, d) < 0)
+			rc = WH_EXIT_DATA; /* a part the layout cannot hold */
 		else if (cli_render_outputs(&doc, dir, base, formats, dpi, o, d) < 0)
 			rc = WH_EXIT_CANTCREAT;
 		dl_doc_free(&doc);
@@ -81,8 +83,15 @@ static int quantity(const char *opt, const char *val, wh_dim dim,
 	return 0;
 }
 
-static int text_opt(const char *val, char *out, size_t n)
+/* A text option, refused when longer than the field holds (a condition
+ * file says the same), never cut short mid-character. */
+static int text_opt(const char *opt, const char *val, char *out, size_t n)
 {
+	if (strlen(val) >= n) {
+		wh_error("pilot-card: %s is too long (%zu bytes, at most %zu)", opt,
+			 strlen(val), n - 1);
+		return WH_EXIT_USAGE;
+	}
 	snprintf(out, n, "%s", val);
 	return 0;
 }
@@ -143,15 +152,15 @@ static int parse_card(int argc, char **argv, card_args *a)
 			else if (!strcmp(o, "--gyro-error"))
 				rc = quantity(o, val, WH_DIM_ANGLE, "deg", &a->opt.gyro_error_rad);
 			else if (!strcmp(o, "--agent"))
-				rc = text_opt(val, a->opt.agent, sizeof a->opt.agent);
+				rc = text_opt(o, val, a->opt.agent, sizeof a->opt.agent);
 			else if (!strcmp(o, "--port"))
-				rc = text_opt(val, a->opt.port, sizeof a->opt.port);
+				rc = text_opt(o, val, a->opt.port, sizeof a->opt.port);
 			else if (!strcmp(o, "--date"))
-				rc = text_opt(val, a->opt.date, sizeof a->opt.date);
+				rc = text_opt(o, val, a->opt.date, sizeof a->opt.date);
 			else if (!strcmp(o, "--problems"))
-				rc = text_opt(val, a->opt.problems, sizeof a->opt.problems);
+				rc = text_opt(o, val, a->opt.problems, sizeof a->opt.problems);
 			else if (!strcmp(o, "--remarks"))
-				rc = text_opt(val, a->opt.remarks, sizeof a->opt.remarks);
+				rc = text_opt(o, val, a->opt.remarks, sizeof a->opt.remarks);
 			else if (!strcmp(o, "--anchors-ready")) {
 				if (strcmp(val, "yes") && strcmp(val, "no")) {
 					wh_error("pilot-card: --anchors-ready takes yes or no "
@@ -210,8 +219,10 @@ static void merge(vsl_now *n, const vsl_now *o)
 	const double *dov[] = {&o->draft_fwd_m, &o->draft_aft_m, &o->draft_mid_m,
 			       &o->displacement_kg, &o->air_draft_m, &o->gyro_error_rad};
 	for (size_t i = 0; i < sizeof dn / sizeof dn[0]; i++)
-		if (*dov[i] == *dov[i]) /* not NAN */
+		if (*dov[i] == *dov[i]) { /* not NAN */
 			*dn[i] = *dov[i];
+			n->mark[i] = (vsl_mark){0, 0}; /* an option's, not the file's */
+		}
 	char *tn[] = {n->agent, n->port, n->date, n->problems, n->remarks};
 	const char *to[] = {o->agent, o->port, o->date, o->problems, o->remarks};
 	size_t tz[] = {sizeof n->agent, sizeof n->port, sizeof n->date,
@@ -243,12 +254,14 @@ int cli_cmd_pilot_card(int argc, char **argv)
 		rc = WH_EXIT_NOINPUT;
 	} else if (cf) {
 		fclose(cf);
-		if (vsl_now_load(a.condition, v, &now, &d) < 0)
+		if (vsl_now_read(a.condition, &now, &d) < 0)
 			rc = WH_EXIT_DATA;
 	}
+	/* the options over the file, then one check: a message names the
+	 * file's line or the option a value came from */
 	if (rc == 0) {
 		merge(&now, &a.opt);
-		if (vsl_now_check(v, &a.opt, &d) < 0 || vsl_now_check(v, &now, &d) < 0)
+		if (vsl_now_check(v, &now, &d) < 0)
 			rc = WH_EXIT_DATA;
 	}
 	if (rc) {

@@ -89,8 +89,8 @@ void cli_doc_source(const vsl_vessel *v, const sim_result *r,
 void cli_doc_source_free(struct doc_source *src);
 /* Render a document as every format in `formats` (DL_PNG | DL_PDF |
  * DL_SVG) into DIR/BASE.ext through the output set: the PDF holds every
- * page, the SVG the first, and a PNG is written per page (BASE-1.png,
- * BASE-2.png ... when there is more than one). */
+ * page; a PNG and an SVG are written per page (BASE-1.png, BASE-2.png ...
+ * when there is more than one). */
 int cli_render_outputs(const struct dl_doc *doc, const char *dir,
 		       const char *base, int formats, double dpi, wh_out *o,
 		       wh_diag *d);

@@ -141,9 +141,9 @@ int cli_poster_doc(const cli_sim *s, const doc_template *t,
 	snprintf(doc->subject, sizeof doc->subject, "Manoeuvring characteristics "
 		 "(IMO A.601(15) Appendix 2; ABS Guide for Vessel Maneuverability, "
 		 "Appendix 7)");
-	int rc = dl_fonts_init(NULL, d) == 0 && doc_poster(doc, t, &ps, w_pt, h_pt, d) == 0
-			 ? WH_EXIT_OK
-			 : WH_EXIT_SOFTWARE;
+	int rc = dl_fonts_init(NULL, d) < 0			 ? WH_EXIT_SOFTWARE
+		 : doc_poster(doc, t, &ps, w_pt, h_pt, d) < 0 ? WH_EXIT_DATA /* the layout */
+							       : WH_EXIT_OK;
 	for (int i = 0; i < 2; i++)
 		if (src[i].v)
 			cli_doc_source_free(&src[i]);

@@ -163,14 +163,20 @@ int cli_render_outputs(const dl_doc *doc, const char *dir, const char *base,
 	for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++) {
 		if (!(formats & kinds[k].f))
 			continue;
-		/* a PNG per page: BASE.png, or BASE-1.png, BASE-2.png ... */
-		int pages = kinds[k].f == DL_PNG ? doc->n_pages : 1;
+		/* a PNG and an SVG per page: BASE.png, or BASE-1.png,
+		 * BASE-2.png ...; one PDF of all pages */
+		int pages = kinds[k].f == DL_PDF ? 1 : doc->n_pages;
 		for (int pg = 0; pg < pages; pg++) {
 			unsigned char *bytes;
 			size_t n;
+			dl_doc one = *doc; /* page pg alone, for the SVG */
+			one.pages = doc->pages + pg;
+			one.n_pages = 1;
 			int rc = kinds[k].f == DL_PNG
 					 ? dl_render_png(doc, pg, dpi, &bytes, &n, d)
-					 : dl_render_vector(doc, (dl_format)kinds[k].f, &bytes, &n, d);
+				 : kinds[k].f == DL_SVG
+					 ? dl_render_vector(&one, DL_SVG, &bytes, &n, d)
+					 : dl_render_vector(doc, DL_PDF, &bytes, &n, d);
 			if (rc < 0)
 				return -1;
 			char path[4096];

@@ -153,6 +153,35 @@ static void sort_runs(const vsl_vessel *v, sim_result *r)
 	free(k);
 }
 
+/* Does results.json list this run?  A CSV it does not list is left over
+ * from an earlier run into the same folder. */
+static int listed(const cJSON *jc, const sim_run *r)
+{
+	const cJSON *m = cJSON_GetObjectItemCaseSensitive(jc, "manoeuvres");
+	switch (r->kind) {
+	case SIM_STOPPING:
+		return cJSON_GetObjectItemCaseSensitive(
+			       cJSON_GetObjectItemCaseSensitive(m, "stopping"),
+			       r->name + 9) != NULL;
+	case SIM_ENVELOPE: {
+		const cJSON *pts = cJSON_GetObjectItemCaseSensitive(
+			cJSON_GetObjectItemCaseSensitive(m, "stopping_envelope"), "points");
+		const cJSON *p;
+		cJSON_ArrayForEach(p, pts) {
+			const cJSON *deg = cJSON_GetObjectItemCaseSensitive(p, "rudder_deg");
+			if (cJSON_IsNumber(deg) &&
+			    fabs(deg->valuedouble - wh_rad2deg(r->param_rad)) < 1e-3)
+				return 1;
+		}
+		return 0;
+	}
+	case SIM_SPIRAL:
+		return cJSON_GetObjectItemCaseSensitive(m, "spiral") != NULL;
+	default:
+		return cJSON_GetObjectItemCaseSensitive(m, r->name) != NULL;
+	}
+}
+
 static int read_condition(const vsl_vessel *v, const char *dir,
 			  const cJSON *jc, sim_result *r, wh_diag *d)
 {
@@ -184,8 +213,13 @@ static int read_condition(const vsl_vessel *v, const char *dir,
 		wh_buf file = {0};
 		wh_buf_printf(&file, "%s/%s/%s", dir, sub, e->d_name);
 		rc = read_csv(file.data, run, d);
+		if (rc == 0 && !listed(jc, run)) {
+			wh_diag_warn(d, file.data, 0, 0, "not in %s/results.json (left over "
+				     "from an earlier run?): not used", dir);
+			meas_traj_free(&run->traj);
+		} else
+			r->n_runs++;
 		wh_buf_free(&file);
-		r->n_runs++;
 	}
 	closedir(dd);
 	if (rc == 0)

@@ -27,10 +27,11 @@ static inline double dx_pt(const dbox *b) { return b->base_pt * b->k; }
 static inline double dx_bottom(const dbox *b) { return b->y + b->h - b->pad; }
 
 /* Draw fn(b, ctx) into the frame r; shrink the type (down to min_k) and
- * draw again until it fits.  Returns the k used. */
+ * draw again until it fits.  Returns the k used; *fits 0 when even min_k
+ * did not fit (the part then runs out of its cell). */
 typedef void dx_draw_fn(dbox *b, void *ctx);
 double dx_fit(dl_page *pg, const double r[4], double base_pt, double min_k,
-	      dx_draw_fn *fn, void *ctx);
+	      dx_draw_fn *fn, void *ctx, int *fits);
 
 /* The part's title bar (white on black, as a bridge poster needs to read
  * from a distance) and frame. */
@@ -81,6 +82,15 @@ typedef struct dx_ctx {
 	wh_buf *warned;      /* what was warned about, once per document */
 	const char *doc;     /* "poster", "pilot card": for messages */
 } dx_ctx;
+
+/* Body text smaller than this is not read on a bridge (about 1.8 mm). */
+#define DX_MIN_READABLE_PT 5.0
+/* An error when a part did not fit (k, fits from dx_fit): it would run
+ * into its neighbours; a warning when it had to shrink below 60 %. */
+void dx_fit_report(const dx_ctx *x, const char *what, double k, int fits,
+		   const char *template_path);
+/* Once per document: the smallest body text (pt) is too small to read. */
+void dx_type_report(wh_diag *d, const char *doc, double smallest_pt);
 
 /* Warn once per document that the vessel file lacks `what`. */
 void dx_missing(const dx_ctx *x, const char *what);

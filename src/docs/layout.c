@@ -16,18 +16,20 @@
 #define RULE_PT 0.5
 
 double dx_fit(dl_page *pg, const double r[4], double base_pt, double min_k,
-	      dx_draw_fn *fn, void *ctx)
+	      dx_draw_fn *fn, void *ctx, int *fits)
 {
 	double k = 1;
 	int mark = pg->n_ops;
-	for (int pass = 0; pass < 8; pass++) {
+	*fits = 0;
+	for (int pass = 0; pass < 12; pass++) {
 		dbox b = {.pg = pg, .x = r[0], .y = r[1], .w = r[2], .h = r[3],
 			  .base_pt = base_pt, .k = k};
 		b.pad = 0.5 * dx_pt(&b);
 		b.cy = b.y;
 		fn(&b, ctx);
 		double used = b.cy - b.y, room = b.h - b.pad;
-		if ((!b.overflow && used <= room + 0.01) || k <= min_k || pass == 7)
+		*fits = !b.overflow && used <= room + 0.01;
+		if (*fits || k <= min_k || pass == 11)
 			return k; /* fits, or as small as it may get: keep it */
 		dl_page_rewind(pg, mark);
 		/* text height goes with k; a part that fits by height alone
@@ -36,6 +38,27 @@ double dx_fit(dl_page *pg, const double r[4], double base_pt, double min_k,
 		k = fmax(min_k, k * fmin(0.97, f));
 	}
 	return k;
+}
+
+void dx_fit_report(const dx_ctx *x, const char *what, double k, int fits,
+		   const char *path)
+{
+	if (!fits)
+		wh_diag_error(x->d, NULL, 0, 0, "%s: part %s does not fit its cell even "
+			      "with its type at %.0f %%; give it a larger cell or "
+			      "smaller type in %s", x->doc, what, 100 * k, path);
+	else if (k < 0.6)
+		wh_diag_warn(x->d, NULL, 0, 0, "%s: part %s needed its type at %.0f %% "
+			     "to fit; give it a larger cell in %s", x->doc, what,
+			     100 * k, path);
+}
+
+void dx_type_report(wh_diag *d, const char *doc, double smallest_pt)
+{
+	if (smallest_pt < DX_MIN_READABLE_PT)
+		wh_diag_warn(d, NULL, 0, 0, "%s: text as small as %.1f pt, below the "
+			     "%.0f pt one reads at arm's length: use a larger paper",
+			     doc, smallest_pt, DX_MIN_READABLE_PT);
 }
 
 static dl_font font(const dbox *b, double rel, dl_face face, dl_align al)

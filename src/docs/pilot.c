@@ -64,9 +64,10 @@ static const char *const field_names[F_N + 1] = {
 static const char *const text_names[] = {"problems", "remarks", NULL};
 
 static const char *const l_heading[] = {"heading", "date", "port", NULL};
-static const char *const l_fields[] = {"yes", "no", "yes_no", "port",
-				       "starboard", "ship_lengths", "shackles",
-				       "none", NULL};
+static const char *const l_fields[] = {
+	"yes", "no", "yes_no", "port", "starboard", "ship_lengths", "shackles",
+	"none", "not_fitted", "standard", "right_handed", "left_handed", "diesel",
+	"steam_turbine", NULL};
 static const char *const l_orders[] = {
 	"engine_order", "rpm", "pitch", "speed_loaded", "speed_ballast",
 	"ahead", "astern", NULL};
@@ -230,18 +231,23 @@ static void field(const cctx *x, dx_cells *c, int f)
 	case F_CP: yes_no(x, c, 1, v->propellers.controllable_pitch, NULL); break;
 	case F_PROPELLERS:
 		snprintf(b, sizeof b, "%d, %s", v->propellers.count,
-			 v->propellers.right_handed ? "right-handed" : "left-handed");
+			 L(x, v->propellers.right_handed ? "right_handed" : "left_handed"));
 		text_cell(x, c, b, NULL);
 		break;
 	case F_ENGINE_TYPE:
-		text_cell(x, c, v->engine.type == VSL_ENGINE_DIESEL ? "diesel" : "steam turbine",
+		text_cell(x, c, L(x, v->engine.type == VSL_ENGINE_DIESEL ? "diesel"
+								   : "steam_turbine"),
 			  NULL);
 		break;
 	case F_MAKER: text_cell(x, c, v->engine.maker, "engine maker (engine.maker)"); break;
 	case F_POWER_AHEAD: power_cell(x, c, v->engine.mcr_power_w, "engine power (engine.mcr_power)"); break;
-	case F_POWER_ASTERN:
+	case F_POWER_ASTERN: /* the two values it comes from, warned about as such */
+		if (!isfinite(v->engine.mcr_power_w))
+			dx_missing(&x->c, "engine power (engine.mcr_power)");
+		if (!isfinite(v->engine.astern_power_pct))
+			dx_missing(&x->c, "astern power (engine.astern_power)");
 		power_cell(x, c, v->engine.mcr_power_w * v->engine.astern_power_pct / 100,
-			   "astern power (engine.mcr_power, engine.astern_power)");
+			   NULL);
 		break;
 	case F_ASTERN_POWER:
 		dx_value(&x->c, c, v->engine.astern_power_pct, 0, "%", "astern power (engine.astern_power)");
@@ -291,6 +297,10 @@ static void field(const cctx *x, dx_cells *c, int f)
 		for (int i = 0; i < v->n_anchors; i++)
 			if (v->anchors[i].position == want)
 				a = &v->anchors[i];
+		if (!a && v->n_anchors) { /* a list without it: not fitted */
+			text_cell(x, c, L(x, "not_fitted"), NULL);
+			break;
+		}
 		char *u = dl_escape(L(x, "shackles"));
 		dx_value(&x->c, c, a ? a->shackles : NAN, 0, u,
 			 v->n_anchors ? NULL : "anchor data (anchors)");
@@ -298,14 +308,16 @@ static void field(const cctx *x, dx_cells *c, int f)
 		break;
 	}
 	case F_SHACKLE:
-		snprintf(b, sizeof b, "%s m", dx_num(b2, sizeof b2, v->shackle_m, 1));
+		snprintf(b, sizeof b, "%s m%s%s", dx_num(b2, sizeof b2, v->shackle_m, 1),
+			 v->shackle_given ? "" : " ", v->shackle_given ? "" : L(x, "standard"));
 		text_cell(x, c, b, NULL);
 		break;
 	case F_ANCHORS_READY: yes_no(x, c, n->anchors_ready >= 0, n->anchors_ready == 1, NULL); break;
 	case F_GYRO_ERROR:
 		if (isfinite(n->gyro_error_rad)) {
-			char *side = dl_escape(L(x, n->gyro_error_rad >= 0 ? "starboard" : "port"));
-			dx_cell(c, "%s", dx_num(b2, sizeof b2, wh_rad2deg(fabs(n->gyro_error_rad)), 1));
+			double e = wh_rad2deg(n->gyro_error_rad);
+			char *side = dl_escape(fabs(e) < 0.05 ? "" : L(x, e > 0 ? "starboard" : "port"));
+			dx_cell(c, "%s", dx_num(b2, sizeof b2, fabs(e), 1));
 			dx_cell(c, "\u00b0 %s", side);
 			free(side);
 		} else {
@@ -695,6 +707,8 @@ int doc_pilot_card(dl_doc *doc, const doc_template *t, const doc_card_src *src,
 	const vsl_now *now = src->now ? src->now : &blank;
 	wh_buf own = {0}, *warned = src->warned ? src->warned : &own;
 	long unknown0 = dl_fonts_unknown_glyphs();
+	double smallest = INFINITY;
+	int e0 = d->errors;
 	for (int pgi = 0; pgi < t->n_pages; pgi++) {
 		char label[32];
 		snprintf(label, sizeof label, "Card %d", pgi + 1);
@@ -706,12 +720,15 @@ int doc_pilot_card(dl_doc *doc, const doc_template *t, const doc_card_src *src,
 			cctx x = {{p, d, warned, "pilot card"}, src, src->v, now};
 			double r[4];
 			doc_part_rect(t, p, w, h, scale, r);
-			double k = dx_fit(pg, r, t->type_pt * scale, 0.35, drawers[p->block], &x);
-			if (k < 0.6)
-				wh_diag_warn(d, NULL, 0, 0, "pilot card: part %d (%s) needed "
-					     "its type at %.0f %% to fit; give it a larger "
-					     "cell in %s", i, doc_card_blocks[p->block].name,
-					     100 * k, t->path);
+			int fits;
+			double k = dx_fit(pg, r, t->type_pt * scale, 0.35, drawers[p->block],
+					  &x, &fits);
+			char what[300];
+			snprintf(what, sizeof what, "%d (%s%s%s%s)", i,
+				 doc_card_blocks[p->block].name, p->title[0] ? ", \u201c" : "",
+				 p->title, p->title[0] ? "\u201d" : "");
+			dx_fit_report(&x.c, what, k, fits, t->path);
+			smallest = fmin(smallest, t->type_pt * scale * k);
 		}
 	}
 	if (dl_fonts_unknown_glyphs() > unknown0)
@@ -720,6 +737,7 @@ int doc_pilot_card(dl_doc *doc, const doc_template *t, const doc_card_src *src,
 			     dl_fonts_unknown_glyphs() - unknown0,
 			     dl_fonts_cjk_dir()[0] ? "" : " (no CJK face: install the "
 			     "Debian package fonts-droid-fallback)");
+	dx_type_report(d, "pilot card", smallest);
 	wh_buf_free(&own);
-	return 0;
+	return d->errors > e0 ? -1 : 0;
 }

@@ -55,7 +55,7 @@ static const char *const l_particulars[] = {
 	"min_speed_course", "neutral_rudder", "starboard", "port",
 	"thruster_heading", "thruster", "power", "time_to_full",
 	"turning_rate", "time_to_reverse", "max_effective_speed",
-	"no_thrusters", "draft_heading", "squat_heading", "ukc", "ship_speed",
+	"draft_heading", "squat_heading", "ukc", "ship_speed",
 	"squat", "squat_method", "heel_heading", "heel_angle",
 	"draft_increase", "heel_method", "from_file", NULL};
 static const char *const l_mob[] = {
@@ -63,7 +63,7 @@ static const char *const l_mob[] = {
 	"lateral_offset", "x_axis", "y_axis", "no_run", "source", NULL};
 static const char *const l_anchors[] = {
 	"anchor", "shackles", "heaving_rate", "port", "starboard", "stern",
-	"not_fitted", "shackle", "fathoms", "no_anchors", NULL};
+	"not_fitted", "shackle", "fathoms", "standard", NULL};
 static const char *const l_turning[] = {
 	"loaded", "ballast", "cg_track", "bow_track", "stern_track", "x_axis",
 	"y_axis", "no_condition", "source", NULL};
@@ -565,15 +565,16 @@ static void b_particulars(dbox *b, void *ctx)
 			if (dx_num(n, sizeof n, vals[k], dec[k]))
 				dx_cell(&c, "%s %s", n, u[k]);
 			else {
-				missing(x, "thruster effect figures (thrusters[].time_to_full ...)");
+				missing(x, "thruster effect figures (thrusters[]: time_to_full_thrust, "
+					"turning_rate_at_zero_speed, time_to_reverse, max_effective_speed)");
 				dx_cell(&c, NULL);
 			}
 		}
 	}
-	if (!v->n_thrusters) {
-		row_label(&c, x, "no_thrusters");
-		for (int k = 0; k < 5; k++)
-			dx_cell(&c, "%s", "");
+	if (!v->n_thrusters) { /* not "none": the file may just not say */
+		missing(x, "thrusters (thrusters; a ship without lists none)");
+		for (int k = 0; k < 6; k++)
+			dx_cell(&c, NULL);
 	}
 	static const double tw[] = {0.24, 0.14, 0.16, 0.16, 0.16, 0.14};
 	static const dl_align ta[] = {DL_LEFT, DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_RIGHT};
@@ -682,10 +683,12 @@ static void b_anchors(dbox *b, void *ctx)
 	static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_RIGHT};
 	table(b, &c, 3, 1, w, al, 0);
 	char *sh = ML(x, "shackle"), *fa = ML(x, "fathoms"), n1[32], n2[32], buf[256];
-	snprintf(buf, sizeof buf, "%s = %s m = %s %s", sh,
+	char *st = ML(x, "standard");
+	snprintf(buf, sizeof buf, "%s = %s m = %s %s%s%s", sh,
 		 dx_num(n1, sizeof n1, v->shackle_m, 1),
-		 dx_num(n2, sizeof n2, v->shackle_m / 1.8288, 1), fa);
-	free(sh), free(fa);
+		 dx_num(n2, sizeof n2, v->shackle_m / 1.8288, 1), fa,
+		 v->shackle_given ? "" : " ", v->shackle_given ? "" : st);
+	free(sh), free(fa), free(st);
 	dx_space(b, 0.2);
 	dx_para(b, buf, 1, DL_REGULAR);
 }
@@ -1194,6 +1197,8 @@ int doc_poster(dl_doc *doc, const doc_template *t, const doc_poster_src *src,
 	}
 	dl_page *pg = dl_page_add(doc, w, h, "Poster");
 	wh_buf warned = {0};
+	double smallest = INFINITY;
+	int e0 = d->errors;
 	for (int i = 0; i < t->n_parts; i++) {
 		const doc_part *p = &t->parts[i];
 		pctx x = {src, src->v, p, d, &warned};
@@ -1204,12 +1209,17 @@ int doc_poster(dl_doc *doc, const doc_template *t, const doc_poster_src *src,
 		dl_dest(pg, dest);
 		if (p->title[0])
 			dl_outline(pg, 1, p->title, dest);
-		double k = dx_fit(pg, r, t->type_pt * scale, 0.35, drawers[p->block], &x);
-		if (k < 0.6)
-			wh_diag_warn(d, NULL, 0, 0, "poster: part \u201c%s\u201d needed its "
-				     "type at %.0f %% to fit; give it a larger cell in %s",
-				     p->title, 100 * k, t->path);
+		int fits;
+		double k = dx_fit(pg, r, t->type_pt * scale, 0.35, drawers[p->block], &x,
+				  &fits);
+		char what[300];
+		snprintf(what, sizeof what, "%d (%s%s%s%s)", i, doc_poster_blocks[p->block].name,
+			 p->title[0] ? ", \u201c" : "", p->title, p->title[0] ? "\u201d" : "");
+		dx_ctx c = C(&x);
+		dx_fit_report(&c, what, k, fits, t->path);
+		smallest = fmin(smallest, t->type_pt * scale * k);
 	}
+	dx_type_report(d, "poster", smallest);
 	wh_buf_free(&warned);
-	return 0;
+	return d->errors > e0 ? -1 : 0;
 }

@@ -54,57 +54,52 @@ int vsl_now_given(const vsl_now *n)
 	return any;
 }
 
-/* Where a value came from, for messages: a file position or an option. */
-typedef struct origin {
-	const char *file;
-	const vsl_mark *mark; /* per value, NULL: options */
-} origin;
-
 enum { M_FWD, M_AFT, M_MID, M_DISP, M_AIR, M_GYRO, M_N };
 
-static void bad(wh_diag *d, const origin *o, int which, const char *name,
-		const char *range, double got, const char *unit)
+/* A value out of range, where it came from: the file's line, or the
+ * option that gave it (options spell the keys with '-'). */
+static void bad(wh_diag *d, const vsl_now *n, int which, const char *range,
+		double got, const char *unit)
 {
-	const vsl_mark *m = o->mark ? &o->mark[which] : NULL;
-	if (m && m->line)
-		wh_diag_error(d, o->file, m->line, m->col, "%s must be %s (got %g %s)",
-			      name, range, got, unit);
+	static const char *const key[M_N] = {"draft_fwd", "draft_aft", "draft_mid",
+					     "displacement", "air_draft",
+					     "gyro_error"};
+	static const char *const opt[M_N] = {"draft-fwd", "draft-aft", "draft-mid",
+					     "displacement", "air-draft",
+					     "gyro-error"};
+	const vsl_mark *m = &n->mark[which];
+	if (m->line)
+		wh_diag_error(d, n->file, m->line, m->col, "%s must be %s (got %g %s)",
+			      key[which], range, got, unit);
 	else
-		wh_diag_error(d, NULL, 0, 0, "--%s must be %s (got %g %s)", name, range,
-			      got, unit);
+		wh_diag_error(d, NULL, 0, 0, "--%s must be %s (got %g %s)", opt[which],
+			      range, got, unit);
 }
 
-static int check(const vsl_vessel *v, const vsl_now *n, const origin *o,
-		 wh_diag *d)
+int vsl_now_check(const vsl_vessel *v, const vsl_now *n, wh_diag *d)
 {
 	int e0 = d->errors;
 	char r[200];
 	double tmax = 1.1 * v->design_draft_m;
-	const char *names[M_N] = {"draft_fwd", "draft_aft", "draft_mid",
-				  "displacement", "air_draft", "gyro_error"};
-	if (o->mark == NULL) /* options spell them with '-' */
-		names[0] = "draft-fwd", names[1] = "draft-aft",
-		names[2] = "draft-mid", names[4] = "air-draft",
-		names[5] = "gyro-error";
 	double t[3] = {n->draft_fwd_m, n->draft_aft_m, n->draft_mid_m};
 	for (int i = 0; i < 3; i++)
 		if (isfinite(t[i]) && !(t[i] > 0 && t[i] <= tmax + 1e-9)) {
 			snprintf(r, sizeof r, "> 0 and <= %.2f m (110 %% of the design "
 				 "draft %.2f m)", tmax, v->design_draft_m);
-			bad(d, o, i, names[i], r, t[i], "m");
+			bad(d, n, i, r, t[i], "m");
 		}
 	if (d->errors == e0 && isfinite(t[0]) && isfinite(t[1]) &&
 	    fabs(t[0] - t[1]) > 0.05 * v->lpp_m) {
 		snprintf(r, sizeof r, "within %.1f m of the forward draft %.2f m (a "
 			 "trim of 5 %% of Lpp)", 0.05 * v->lpp_m, t[0]);
-		bad(d, o, M_AFT, names[1], r, t[1], "m");
+		bad(d, n, M_AFT, r, t[1], "m");
 	}
 	if (d->errors == e0 && isfinite(t[2]) && isfinite(t[0]) && isfinite(t[1])) {
 		double lo = fmin(t[0], t[1]) - 0.5, hi = fmax(t[0], t[1]) + 0.5;
 		if (!(t[2] >= lo && t[2] <= hi)) {
 			snprintf(r, sizeof r, "between %.2f and %.2f m (the drafts at "
 				 "the ends, 0.5 m of hog or sag either way)", lo, hi);
-			bad(d, o, M_MID, names[2], r, t[2], "m");
+			bad(d, n, M_MID, r, t[2], "m");
 		}
 	}
 	double dmax = 1.1 * v->displacement_kg;
@@ -112,7 +107,7 @@ static int check(const vsl_vessel *v, const vsl_now *n, const origin *o,
 	    !(n->displacement_kg > 0 && n->displacement_kg <= dmax)) {
 		snprintf(r, sizeof r, "> 0 and <= %.0f t (110 %% of the design "
 			 "displacement)", dmax / 1000);
-		bad(d, o, M_DISP, names[3], r, n->displacement_kg / 1000, "t");
+		bad(d, n, M_DISP, r, n->displacement_kg / 1000, "t");
 	}
 	int known = isfinite(v->doc.air_draft_m);
 	double amax = known ? v->doc.air_draft_m + v->design_draft_m : 100;
@@ -122,25 +117,17 @@ static int check(const vsl_vessel *v, const vsl_now *n, const origin *o,
 				 "design draft plus that draft)", amax);
 		else
 			snprintf(r, sizeof r, "> 0 and <= %.0f m", amax);
-		bad(d, o, M_AIR, names[4], r, n->air_draft_m, "m");
+		bad(d, n, M_AIR, r, n->air_draft_m, "m");
 	}
 	if (isfinite(n->gyro_error_rad) && !(fabs(n->gyro_error_rad) <= wh_deg2rad(10)))
-		bad(d, o, M_GYRO, names[5], "within -10 and 10 deg (a larger error "
+		bad(d, n, M_GYRO, "within -10 and 10 deg (a larger error "
 		    "is a defect: write it under problems)",
 		    wh_rad2deg(n->gyro_error_rad), "deg");
 	return d->errors == e0 ? 0 : -1;
 }
 
-int vsl_now_check(const vsl_vessel *v, const vsl_now *n, wh_diag *d)
-{
-	origin o = {NULL, NULL};
-	return check(v, n, &o, d);
-}
-
 typedef struct nload {
 	vsl_now *n;
-	const vsl_vessel *v;
-	vsl_mark mark[M_N];
 } nload;
 
 static void load_root(wh_ydoc *doc, void *obj)
@@ -170,7 +157,7 @@ static void load_root(wh_ydoc *doc, void *obj)
 	for (int i = 0; i < M_N; i++) {
 		wh_ynode *at = wh_yaml_num(&top, &spec[i], out[i]);
 		if (at)
-			L->mark[i] = (vsl_mark){wh_yaml_line(at), wh_yaml_col(at)};
+			n->mark[i] = (vsl_mark){wh_yaml_line(at), wh_yaml_col(at)};
 	}
 	wh_yaml_bool(&top, "anchors_ready", 0, &n->anchors_ready);
 	wh_ysect eq;
@@ -180,13 +167,20 @@ static void load_root(wh_ydoc *doc, void *obj)
 				     &n->equipment[i]);
 }
 
+int vsl_now_read(const char *path, vsl_now *n, wh_diag *d)
+{
+	vsl_now_init(n);
+	snprintf(n->file, sizeof n->file, "%s", path);
+	nload L = {.n = n};
+	return wh_yaml_load(path, NULL, 0, "a condition file", d, load_root, &L)
+		       ? 0
+		       : -1;
+}
+
 int vsl_now_load(const char *path, const vsl_vessel *v, vsl_now *n,
 		 wh_diag *d)
 {
-	vsl_now_init(n);
-	nload L = {.n = n, .v = v};
-	if (!wh_yaml_load(path, NULL, 0, "a condition file", d, load_root, &L))
+	if (vsl_now_read(path, n, d) < 0)
 		return -1;
-	origin o = {path, L.mark};
-	return check(v, n, &o, d);
+	return vsl_now_check(v, n, d);
 }

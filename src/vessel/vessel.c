@@ -859,7 +859,7 @@ static void load_anchors(const wh_ysect *top, vsl_vessel *v)
 	static const wh_ynum shackle = {"shackle_length", WH_DIM_LENGTH, "m",
 					WH_YGT, 0, 0};
 	v->shackle_m = SHACKLE_M;
-	wh_yaml_num(top, &shackle, &v->shackle_m);
+	v->shackle_given = wh_yaml_num(top, &shackle, &v->shackle_m) != NULL;
 	wh_ynode *q = wh_yaml_seq(top, "anchors", 0, "anchors");
 	if (!q)
 		return;

@@ -213,6 +213,7 @@ typedef struct vsl_vessel {
 	vsl_anchor *anchors;
 	int n_anchors;
 	double shackle_m;                /* default 27.5 m (15 fathoms) */
+	int shackle_given;               /* 0: the standard length */
 	vsl_thruster *thrusters;
 	int n_thrusters;
 
@@ -297,6 +298,11 @@ typedef struct vsl_now {
 	int anchors_ready;           /* -1 not given, 0 no, 1 yes */
 	int equipment[VSL_N_EQUIPMENT]; /* -1 not given, 0 defective, 1 ready */
 	char problems[512], remarks[512];
+	/* where the numbers came from, for messages: the file and the
+	 * position of draft_fwd, draft_aft, draft_mid, displacement,
+	 * air_draft, gyro_error (line 0: an option) */
+	char file[256];
+	vsl_mark mark[6];
 } vsl_now;
 
 void vsl_now_init(vsl_now *n);
@@ -304,7 +310,10 @@ void vsl_now_init(vsl_now *n);
  * every problem in d as file:line:col. */
 int vsl_now_load(const char *path, const vsl_vessel *v, vsl_now *n,
 		 wh_diag *d);
-/* Check values set otherwise (command-line options): 0 or -1. */
+/* The same without the check (to merge options first). */
+int vsl_now_read(const char *path, vsl_now *n, wh_diag *d);
+/* Check every value against v, naming the file's line or the option
+ * (--draft-fwd) a value came from: 0 or -1. */
 int vsl_now_check(const vsl_vessel *v, const vsl_now *n, wh_diag *d);
 /* 1 when anything is given: the card is then printed filled. */
 int vsl_now_given(const vsl_now *n);
