@@ -58,20 +58,31 @@ for build in "$@"; do
 	script bad-now tests/check-bad.sh now "$build/wheelhouse"
 	script cli tests/cli.sh "$build/wheelhouse"
 done
-# the main job, valgrind-clean (plain build only: ASan and valgrind do not mix)
-if command -v valgrind >/dev/null 2>&1 && [ -x "$1/wheelhouse" ]; then
-	out=$(mktemp -d)
+# the main job, and a filled pilot card, valgrind-clean (plain build only:
+# ASan and valgrind do not mix)
+vg() { # label, then the wheelhouse arguments
+	label=$1
+	shift
 	if valgrind -q --error-exitcode=9 --leak-check=full \
 		--errors-for-leak-kinds=definite,indirect \
-		--suppressions=tests/valgrind.supp \
-		"$1/wheelhouse" run samples/abs-vlcc.yaml -o "$out" >"$log" 2>&1; then
-		echo "valgrind: 1 passed, 0 failed"
+		--suppressions=tests/valgrind.supp "$@" >"$log" 2>&1; then
 		passed=$((passed + 1))
+		vg_pass=$((vg_pass + 1))
 	else
 		tail -30 "$log"
-		echo "valgrind: 0 passed, 1 failed"
+		echo "valgrind: $label failed"
 		failed=$((failed + 1))
+		vg_fail=$((vg_fail + 1))
 	fi
+}
+if command -v valgrind >/dev/null 2>&1 && [ -x "$1/wheelhouse" ]; then
+	out=$(mktemp -d)
+	vg_pass=0
+	vg_fail=0
+	vg run "$1/wheelhouse" run samples/abs-vlcc.yaml -o "$out/run"
+	vg pilot-card "$1/wheelhouse" pilot-card samples/abs-vlcc.yaml --layout all \
+		--condition samples/abs-vlcc-now.yaml --draft-aft 18.9 -o "$out/card"
+	echo "valgrind: $vg_pass passed, $vg_fail failed"
 	rm -rf "$out"
 fi
 echo "$passed passed, $failed failed"
