@@ -390,10 +390,37 @@ static void ship_outline(dl_page *pg, const dl_chart *c, const dl_axes *a,
 	dl_draw(pg, &p, &st);
 }
 
-/* A hull's label beside it, away from the plot centre, but on the other
- * side (or pushed in) where it would leave the plot area. */
+/* How much of the rect (x, y, w, h) the chart already uses: track points
+ * inside it, labels placed before it, and a large count when it leaves
+ * the plot area. */
+static double crowding(const dl_chart *c, const dl_axes *a, const dl_series *s,
+		       int n, const double *placed, int n_placed, double x,
+		       double y, double w, double h)
+{
+	double f = fs(c), u = c->unit_m, score = 0;
+	if (x < a->px0 + 0.3 * f || x + w > a->px1 - 0.3 * f || y < a->py0 ||
+	    y + h > a->py1)
+		score += 1e6;
+	for (int i = 0; i < n; i++)
+		for (int k = 0; k < s[i].n; k++) {
+			double X = px(a, s[i].y[k] / u), Y = py(a, s[i].x[k] / u);
+			score += X >= x && X <= x + w && Y >= y && Y <= y + h;
+		}
+	for (int i = 0; i < n_placed; i++) {
+		const double *r = placed + 4 * i;
+		if (x < r[0] + r[2] && r[0] < x + w && y < r[1] + r[3] && r[1] < y + h)
+			score += 1e4;
+	}
+	return score;
+}
+
+/* A hull's label beside it: right, left, above or below, wherever it
+ * covers the fewest track points and no other label (away from the plot
+ * centre when all are free), kept inside the plot.  The label's rect goes
+ * into placed[]. */
 static void ship_label(dl_page *pg, const dl_chart *c, const dl_axes *a,
-		       const dl_ship_mark *m)
+		       const dl_ship_mark *m, const dl_series *s, int n,
+		       double *placed, int *n_placed)
 {
 	if (!m->label)
 		return;
@@ -406,16 +433,29 @@ static void ship_label(dl_page *pg, const dl_chart *c, const dl_axes *a,
 	lf.size_pt = 0.9 * f;
 	dl_extent e;
 	dl_text_measure(0, &lf, m->label, &e);
-	double left = X - off - e.w_pt, right = X + off;
-	double lx = X < cx ? left : right;
-	if (lx < a->px0 + 0.3 * f || lx + e.w_pt > a->px1 - 0.3 * f)
-		lx = lx == left ? right : left;
-	lx = wh_clamp(lx, a->px0 + 0.3 * f, a->px1 - 0.3 * f - e.w_pt);
+	double w = e.w_pt + 0.4 * f, h = e.h_pt;
+	double out = X < cx ? -1 : 1; /* the side away from the centre first */
+	double cand[4][2] = {
+		{out > 0 ? X + off - 0.2 * f : X - off - w + 0.2 * f, Y - 0.5 * h},
+		{out > 0 ? X - off - w + 0.2 * f : X + off - 0.2 * f, Y - 0.5 * h},
+		{X - 0.5 * w, Y - off - h},
+		{X - 0.5 * w, Y + off}};
+	int best = 0;
+	double best_score = INFINITY;
+	for (int i = 0; i < 4; i++) {
+		double sc = crowding(c, a, s, n, placed, *n_placed, cand[i][0],
+				     cand[i][1], w, h);
+		if (sc < best_score - 1e-9)
+			best = i, best_score = sc;
+	}
+	double lx = wh_clamp(cand[best][0], a->px0 + 0.3 * f, a->px1 - 0.3 * f - w);
+	double ly = wh_clamp(cand[best][1], a->py0, a->py1 - h);
+	double *r = placed + 4 * (*n_placed)++;
+	r[0] = lx, r[1] = ly, r[2] = w, r[3] = h;
 	/* a white ground, so the label reads where it crosses a track */
 	dl_style ground = {.fill = 1, .fill_color = DL_WHITE};
-	dl_rect(pg, lx - 0.2 * f, Y - 0.5 * e.h_pt, e.w_pt + 0.4 * f, e.h_pt,
-		&ground);
-	dl_text(pg, lx, Y - 0.5 * e.h_pt, 0, 0, &lf, m->label, NULL);
+	dl_rect(pg, lx, ly, w, h, &ground);
+	dl_text(pg, lx + 0.2 * f, ly, 0, 0, &lf, m->label, NULL);
 }
 
 static int draw(dl_page *pg, const dl_chart *c, const dl_series *s, int n,
@@ -433,8 +473,11 @@ static int draw(dl_page *pg, const dl_chart *c, const dl_series *s, int n,
 	for (int i = 0; i < c->n_marks && c->trajectory; i++)
 		ship_outline(pg, c, &a, &c->marks[i]);
 	dl_restore(pg);
+	double *placed = wh_xcalloc((size_t)c->n_marks * 4 + 4, sizeof *placed);
+	int n_placed = 0;
 	for (int i = 0; i < c->n_marks && c->trajectory; i++)
-		ship_label(pg, c, &a, &c->marks[i]);
+		ship_label(pg, c, &a, &c->marks[i], s, n, placed, &n_placed);
+	free(placed);
 	frame_titles(pg, c, &a);
 	if (with_legend)
 		legend(pg, c, &a, s, n);
