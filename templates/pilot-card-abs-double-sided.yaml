@@ -2,7 +2,8 @@
 # Barr 1990), on two A4 portrait pages.  Page 1 holds the ship and its
 # side and plan views; page 2 the engine, steering and the status of the
 # ship's equipment.  Grid, parts and fields work as in
-# pilot-card-abs-one-sided.yaml; `page` says which page a part is on.
+# pilot-card-abs-one-sided.yaml; `page` says which page a part is on, and
+# `rows` holds one list of row heights per page (the columns are shared).
 
 template: pilot_card
 paper: A4
@@ -12,7 +13,9 @@ margin: 10 mm
 gap: 2.5 mm
 type_size: 9
 columns: [1.0, 1.0]
-rows: [0.42, 1.0, 1.0, 1.45, 1.45]
+rows:                  # one list per page
+  - [0.42, 1.0, 1.0, 1.45, 1.45]
+  - [0.42, 0.45, 1.3, 1.0, 1.1]
 
 labels:
   yes: "yes"

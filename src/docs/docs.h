@@ -95,15 +95,19 @@ typedef struct doc_part {
 	int line, column;               /* of the entry, for messages */
 } doc_part;
 
+#define DOC_MAX_PAGES 2  /* a double-sided card */
+#define DOC_MAX_ROWS 40
+
 typedef struct doc_template {
 	char *path;
 	char paper[24];
 	int landscape;
 	double margin_pt, gap_pt;       /* at the template's paper */
 	double type_pt;                 /* base type size at that paper */
-	double *col_w, *row_h;          /* relative weights */
-	int n_cols, n_rows;
-	int n_pages;                    /* every page has the same grid */
+	double *col_w;                  /* relative weights of the columns */
+	double *row_h[DOC_MAX_PAGES];   /* ... of each page's rows */
+	int n_cols, n_rows[DOC_MAX_PAGES];
+	int n_pages;
 	doc_part *parts;
 	int n_parts;
 } doc_template;

@@ -18,13 +18,16 @@
  *     templates/poster.yaml:41:11: parts[3].cell must lie inside the
  *     3 x 5 grid (got column 3, row 1)
  *
- * A pilot card has two pages when double-sided: every page has the same
- * grid, and a part says which page it is on.  A block that prints a list
+ * A pilot card has two pages when double-sided: the pages share the
+ * columns, have the same rows or rows of their own, and a part says which
+ * page it is on.  A block that prints a list
  * of fields (the pilot card's "fields") takes them from the part, in the
  * part's order, each with its label.
  *
  * Invariants of a template returned:
- *   T1. n_cols, n_rows, n_pages >= 1; every weight > 0.
+ *   T1. n_cols, n_pages >= 1, and n_rows[page] >= 1 for every page (a
+ *       template gives one list of rows for all pages, or one per page);
+ *       every weight > 0.
  *   T2. every part lies inside the grid of its page, and no two parts
  *       share a cell.
  *   T3. every part has each label its block's spec lists and one per
@@ -57,24 +60,57 @@ typedef struct tload {
 	int *shared_used;
 } tload;
 
-static void read_weights(const wh_ysect *top, const char *key, double **out,
-			 int *n)
+/* The sequence q (named key in messages) of relative sizes. */
+static void read_weight_seq(const wh_ysect *top, const char *key, wh_ynode *q,
+			    double **out, int *n)
 {
-	wh_ynode *q = wh_yaml_seq(top, key, 1, "relative sizes");
-	if (!q)
-		return;
 	size_t k = wh_yaml_len(q);
-	*out = wh_xcalloc(k, sizeof **out);
+	*out = wh_xcalloc(k + 1, sizeof **out);
 	*n = (int)k;
 	for (size_t i = 0; i < k; i++) {
 		wh_ynode *it = wh_yaml_item(top->doc, q, i);
-		char name[32];
+		char name[48];
 		snprintf(name, sizeof name, "%s[%zu]", key, i);
 		double x = NAN;
 		if (wh_yaml_read_num(top, name, it, WH_DIM_NONE, NULL, &x) &&
 		    !(x > 0 && x < 1000))
 			wh_yaml_err(top, it, name, " must be > 0 and < 1000 (got %g)", x);
 		(*out)[i] = x;
+	}
+}
+
+static void read_weights(const wh_ysect *top, const char *key, double **out,
+			 int *n)
+{
+	wh_ynode *q = wh_yaml_seq(top, key, 1, "relative sizes");
+	if (q)
+		read_weight_seq(top, key, q, out, n);
+}
+
+/* rows: one list for every page, or a list of lists, one per page. */
+static void read_rows(const wh_ysect *top, doc_template *t)
+{
+	wh_ynode *q = wh_yaml_seq(top, "rows", 1, "relative sizes");
+	if (!q)
+		return;
+	wh_ynode *first = wh_yaml_item(top->doc, q, 0);
+	int nested = !wh_yaml_scalar(first, NULL) && !wh_yaml_is_map(first);
+	if (nested && (int)wh_yaml_len(q) != t->n_pages) {
+		wh_yaml_err(top, q, "rows", " must hold one list per page (%d), or "
+			    "one list for all (got %zu lists)", t->n_pages,
+			    wh_yaml_len(q));
+		return;
+	}
+	for (int pg = 0; pg < t->n_pages; pg++) {
+		char key[32];
+		snprintf(key, sizeof key, nested ? "rows[%d]" : "rows", pg);
+		wh_ynode *seq = nested ? wh_yaml_item(top->doc, q, (size_t)pg) : q;
+		if (nested && (wh_yaml_scalar(seq, NULL) || wh_yaml_is_map(seq) ||
+			       !wh_yaml_len(seq))) {
+			wh_yaml_err(top, seq, key, " must be a list of relative sizes");
+			continue;
+		}
+		read_weight_seq(top, key, seq, &t->row_h[pg], &t->n_rows[pg]);
 	}
 }
 
@@ -333,20 +369,20 @@ static void read_part(const wh_ysect *top, wh_ynode *n, size_t i, tload *L,
 /* T2: inside the grid, no overlap. */
 static void check_cells(const wh_ysect *top, wh_ynode *parts, doc_template *t)
 {
-	int cells = t->n_cols * t->n_rows;
-	int *owner = wh_xcalloc((size_t)(cells * (t->n_pages > 0 ? t->n_pages : 1)),
-				sizeof *owner);
+	int cells = t->n_cols * DOC_MAX_ROWS;
+	int *owner = wh_xcalloc((size_t)(cells * DOC_MAX_PAGES), sizeof *owner);
 	for (int i = 0; i < t->n_parts; i++) {
 		doc_part *p = &t->parts[i];
-		if (!p->cell_at || !t->n_cols || !t->n_rows)
+		int rows = p->page < t->n_pages ? t->n_rows[p->page] : 0;
+		if (!p->cell_at || !t->n_cols || !rows)
 			continue;
 		wh_ynode *n = wh_yaml_item(top->doc, parts, (size_t)i);
 		char key[32];
 		snprintf(key, sizeof key, "parts[%d].cell", i);
-		if (p->col + p->cols > t->n_cols || p->row + p->rows > t->n_rows) {
+		if (p->col + p->cols > t->n_cols || p->row + p->rows > rows) {
 			wh_yaml_err(top, n, key, " with its span must lie inside the "
 				    "%d x %d grid (got column %d, row %d, span %d x %d)",
-				    t->n_cols, t->n_rows, p->col, p->row, p->cols,
+				    t->n_cols, rows, p->col, p->row, p->cols,
 				    p->rows);
 			continue;
 		}
@@ -409,7 +445,13 @@ static void load_root(wh_ydoc *doc, void *obj)
 		wh_yaml_err(&top, k, "pages", ": a %s has one page; remove the key",
 			    L->kind);
 	read_weights(&top, "columns", &t->col_w, &t->n_cols);
-	read_weights(&top, "rows", &t->row_h, &t->n_rows);
+	read_rows(&top, t);
+	for (int pg = 0; pg < t->n_pages; pg++)
+		if (t->n_rows[pg] > DOC_MAX_ROWS) {
+			wh_yaml_err(&top, NULL, "rows", " must be at most %d (got %d)",
+				    DOC_MAX_ROWS, t->n_rows[pg]);
+			t->n_rows[pg] = 0;
+		}
 	read_shared(&top, L);
 	wh_ynode *parts = wh_yaml_seq(&top, "parts", 1, "parts");
 	if (!parts) {
@@ -457,7 +499,8 @@ void doc_template_free(doc_template *t)
 	}
 	free(t->parts);
 	free(t->col_w);
-	free(t->row_h);
+	for (int pg = 0; pg < DOC_MAX_PAGES; pg++)
+		free(t->row_h[pg]);
 	free(t->path);
 	free(t);
 }
@@ -477,19 +520,21 @@ void doc_part_rect(const doc_template *t, const doc_part *p, double page_w,
 	double sw = 0, sh = 0;
 	for (int i = 0; i < t->n_cols; i++)
 		sw += t->col_w[i];
-	for (int i = 0; i < t->n_rows; i++)
-		sh += t->row_h[i];
+	const double *rh = t->row_h[p->page];
+	int nr = t->n_rows[p->page];
+	for (int i = 0; i < nr; i++)
+		sh += rh[i];
 	double aw = page_w - 2 * m - g * (t->n_cols - 1);
-	double ah = page_h - 2 * m - g * (t->n_rows - 1);
+	double ah = page_h - 2 * m - g * (nr - 1);
 	double x = m, y = m, w = 0, h = 0;
 	for (int i = 0; i < p->col; i++)
 		x += aw * t->col_w[i] / sw + g;
 	for (int i = 0; i < p->row; i++)
-		y += ah * t->row_h[i] / sh + g;
+		y += ah * rh[i] / sh + g;
 	for (int i = p->col; i < p->col + p->cols; i++)
 		w += aw * t->col_w[i] / sw + (i > p->col ? g : 0);
 	for (int i = p->row; i < p->row + p->rows; i++)
-		h += ah * t->row_h[i] / sh + (i > p->row ? g : 0);
+		h += ah * rh[i] / sh + (i > p->row ? g : 0);
 	r[0] = x, r[1] = y, r[2] = w, r[3] = h;
 }
 
