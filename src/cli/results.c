@@ -356,11 +356,8 @@ void cli_slug(const char *in, char *out, size_t n)
 static void csv_field(wh_buf *b, double x, int dec, char sep)
 {
 	char tmp[64];
-	int n = snprintf(tmp, sizeof tmp - 1, "%.*f", dec, x);
-	const char *p = tmp;
-	if (tmp[0] == '-' && strspn(tmp + 1, "0.") == (size_t)(n - 1))
-		p++, n--;
-	wh_buf_add(b, p, (size_t)n);
+	wh_fmt_fixed(tmp, sizeof tmp, x, dec); /* C locale, no "-0.000" */
+	wh_buf_add(b, tmp, strlen(tmp));
 	wh_buf_add(b, &sep, 1);
 }
 

@@ -223,22 +223,21 @@ const char *dx_num(char *buf, size_t n, double x, int dec)
 	if (!isfinite(x))
 		return NULL;
 	char raw[64];
-	snprintf(raw, sizeof raw, "%.*f", dec, fabs(x));
-	if (strtod(raw, NULL) == 0)
-		x = 0; /* no "-0.0" */
+	wh_fmt_fixed(raw, sizeof raw, x, dec); /* C locale, no "-0.0" */
 	/* group the whole part in threes with U+202F (narrow no-break space) */
-	const char *dot = strchr(raw, '.');
-	size_t whole = dot ? (size_t)(dot - raw) : strlen(raw);
+	const char *digits = raw[0] == '-' ? raw + 1 : raw;
+	const char *dot = strchr(digits, '.');
+	size_t whole = dot ? (size_t)(dot - digits) : strlen(digits);
 	char out[128];
 	size_t o = 0;
-	if (x < 0)
+	if (digits != raw)
 		out[o++] = '-';
 	for (size_t i = 0; i < whole; i++) {
 		if (i && (whole - i) % 3 == 0 && whole > 4) {
 			memcpy(out + o, "\u202f", 3);
 			o += 3;
 		}
-		out[o++] = raw[i];
+		out[o++] = digits[i];
 	}
 	snprintf(out + o, sizeof out - o, "%s", dot ? dot : "");
 	snprintf(buf, n, "%s", out);
