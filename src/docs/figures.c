@@ -288,38 +288,49 @@ static int stopping(fig *f, const doc_source *src)
 	return dl_chart_xy(f->pg, &f->c, s, 2);
 }
 
-static int envelope(fig *f, const doc_source *src, double unit_m)
+void doc_envelope_of(const doc_source *src, doc_envelope *e)
 {
-	int n = 0, cap = 64;
-	dl_series *s = wh_xcalloc((size_t)cap + 1, sizeof *s);
-	double **buf = wh_xcalloc((size_t)cap * 2, sizeof *buf);
-	double ex[64], ey[64];
-	int ne = 0;
-	for (int k = 0; k < src->n_runs && n < cap; k++) {
+	size_t cap = (size_t)src->n_runs + 1;
+	*e = (doc_envelope){.runs = wh_xcalloc(cap, sizeof *e->runs),
+			    .tracks = wh_xcalloc(cap, sizeof *e->tracks),
+			    .ex = wh_xcalloc(cap, sizeof *e->ex),
+			    .ey = wh_xcalloc(cap, sizeof *e->ey)};
+	for (int k = 0; k < src->n_runs; k++) {
 		const doc_run *run = &src->runs[k];
 		if (run->kind != DOC_ENVELOPE || run->traj->n < 2)
 			continue;
 		meas_stop_fig m;
 		int stopped = meas_stop(run->traj, &m) == 0;
-		double *a = wh_xcalloc((size_t)run->traj->n, sizeof *a);
-		double *c = wh_xcalloc((size_t)run->traj->n, sizeof *c);
-		meas_execute_frame(run->traj, 0, a, c);
-		buf[2 * n] = a, buf[2 * n + 1] = c;
-		s[n] = (dl_series){n == 0 ? "Crash stops, rudder port to starboard" : NULL,
-				   a, c, run->traj->n, DL_THIN, 0, 0};
-		n++;
-		if (stopped && ne < 64) {
-			ex[ne] = m.x_m, ey[ne] = m.y_m;
-			ne++;
-		}
+		double t_end = stopped ? run->traj->execute_s[0] + m.time_to_stop_s : INFINITY;
+		e->runs[e->n] = run;
+		doc_track_of(run->traj, 0, t_end, &e->tracks[e->n++]);
+		if (stopped) /* the execute frame: head reach, lateral deviation */
+			e->ex[e->ne] = m.x_m, e->ey[e->ne++] = m.y_m;
 	}
-	s[n++] = (dl_series){"Envelope of dead-in-water positions", ex, ey, ne,
+}
+
+void doc_envelope_free(doc_envelope *e)
+{
+	for (int i = 0; i < e->n; i++)
+		doc_track_free(&e->tracks[i]);
+	free(e->runs), free(e->tracks), free(e->ex), free(e->ey);
+	memset(e, 0, sizeof *e);
+}
+
+static int envelope(fig *f, const doc_source *src, double unit_m)
+{
+	doc_envelope e;
+	doc_envelope_of(src, &e);
+	dl_series *s = wh_xcalloc((size_t)e.n + 1, sizeof *s);
+	for (int i = 0; i < e.n; i++)
+		s[i] = (dl_series){i == 0 ? "Crash stops, rudder port to starboard" : NULL,
+				   e.tracks[i].a, e.tracks[i].c, e.tracks[i].n, DL_THIN,
+				   0, 0};
+	s[e.n] = (dl_series){"Envelope of dead-in-water positions", e.ex, e.ey, e.ne,
 			     DL_SOLID, 1, 1};
 	trajectory_axes(f, unit_m);
-	int rc = dl_chart_trajectory(f->pg, &f->c, s, n);
-	for (int i = 0; i < 2 * (n - 1); i++)
-		free(buf[i]);
-	free(buf);
+	int rc = dl_chart_trajectory(f->pg, &f->c, s, e.n + 1);
+	doc_envelope_free(&e);
 	free(s);
 	return rc;
 }

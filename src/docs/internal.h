@@ -122,6 +122,19 @@ typedef struct doc_track {
 void doc_track_of(const meas_traj *t, double xb_m, double t_end_s,
 		  doc_track *k);
 void doc_track_free(doc_track *k);
+/* The crash stops of the stopping envelope in rudder order (the runs of
+ * kind DOC_ENVELOPE): each centre-of-gravity track in the execute frame up
+ * to dead in water, and the dead-in-water positions (along, across) of
+ * those that stopped. */
+typedef struct doc_envelope {
+	const doc_run **runs;
+	doc_track *tracks;
+	int n;
+	double *ex, *ey;
+	int ne;
+} doc_envelope;
+void doc_envelope_of(const doc_source *src, doc_envelope *e);
+void doc_envelope_free(doc_envelope *e);
 /* The run of that name with a trajectory, or NULL. */
 const doc_run *doc_find_run(const doc_source *src, const char *name);
 /* The point of the hull furthest from the centre of gravity. */

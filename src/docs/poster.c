@@ -697,8 +697,8 @@ static void b_anchors(dbox *b, void *ctx)
 
 /* The turning circles of one condition to both sides, into the frame r:
  * the centre of gravity and the far point of the hull; returns 0 or -1. */
-/* Grow e (east, north in cables) by track k, and free k. */
-static void grow_extent(doc_track *k, double e[4])
+/* Grow e (east, north in cables) by track k. */
+static void grow_extent(const doc_track *k, double e[4])
 {
 	for (int j = 0; j < k->n; j++) {
 		e[0] = fmin(e[0], k->c[j] / WH_CABLE_M);
@@ -706,7 +706,6 @@ static void grow_extent(doc_track *k, double e[4])
 		e[2] = fmin(e[2], k->a[j] / WH_CABLE_M);
 		e[3] = fmax(e[3], k->a[j] / WH_CABLE_M);
 	}
-	doc_track_free(k);
 }
 
 /* The extent (east, north in cables) of both turning circles of s: the
@@ -725,6 +724,7 @@ static void turning_extent(const pctx *x, const doc_source *s, double e[4])
 			doc_track k;
 			doc_track_of(run->traj, p ? far : 0, t_end, &k);
 			grow_extent(&k, e);
+			doc_track_free(&k);
 		}
 	}
 }
@@ -816,16 +816,11 @@ static void b_turning(dbox *b, void *ctx)
 static void stopping_extent(const pctx *x, const doc_source *s, double e[4])
 {
 	turning_extent(x, s, e);
-	for (int i = 0; i < s->n_runs; i++) {
-		const doc_run *run = &s->runs[i];
-		meas_stop_fig f;
-		if (run->kind != DOC_ENVELOPE || run->traj->n < 2 ||
-		    meas_stop(run->traj, &f) < 0)
-			continue;
-		doc_track k;
-		doc_track_of(run->traj, 0, run->traj->execute_s[0] + f.time_to_stop_s, &k);
-		grow_extent(&k, e);
-	}
+	doc_envelope env;
+	doc_envelope_of(s, &env);
+	for (int i = 0; i < env.n; i++)
+		grow_extent(&env.tracks[i], e);
+	doc_envelope_free(&env);
 }
 
 static void b_stopping(dbox *b, void *ctx)
@@ -863,12 +858,12 @@ static void b_stopping(dbox *b, void *ctx)
 	}
 	double r[4];
 	chart_room(b, 2.2 * dx_pt(b), 12 * dx_pt(b), r);
-	/* turning circles (thin), crash stops, the envelope */
-	int n = 0, cap = 0;
-	for (int i = 0; i < s->n_runs; i++)
-		cap += s->runs[i].kind == DOC_ENVELOPE;
-	dl_series *ser = wh_xcalloc((size_t)cap + 4, sizeof *ser);
-	doc_track *k = wh_xcalloc((size_t)cap + 4, sizeof *k);
+	/* turning circles (dotted), crash stops, the envelope */
+	doc_envelope env;
+	doc_envelope_of(s, &env);
+	dl_series *ser = wh_xcalloc((size_t)env.n + 4, sizeof *ser);
+	doc_track turn[2] = {{0}};
+	int n = 0, nt = 0;
 	static const char *side[2] = {"turning_starboard", "turning_port"};
 	char *tc = ML(x, "turning_circles"), *cr = ML(x, "crash_stops_rudder");
 	char *cs0 = ML(x, "crash_stop"), *en = ML(x, "envelope");
@@ -877,38 +872,19 @@ static void b_stopping(dbox *b, void *ctx)
 		meas_turning mt;
 		if (!run || meas_turning_circle(run->traj, &mt) < 0)
 			continue;
-		doc_track_of(run->traj, 0, run->traj->execute_s[0] + mt.time_to_heading_s[3],
-			     &k[n]);
-		ser[n] = (dl_series){i ? NULL : tc, k[n].a, k[n].c, k[n].n, DL_DOTTED, 0, 0};
-		n++;
+		doc_track *k = &turn[nt++];
+		doc_track_of(run->traj, 0, run->traj->execute_s[0] + mt.time_to_heading_s[3], k);
+		ser[n++] = (dl_series){i ? NULL : tc, k->a, k->c, k->n, DL_DOTTED, 0, 0};
 	}
-	double ex[64], ey[64];
-	int ne = 0, first = 1;
-	for (int i = 0; i < s->n_runs; i++) {
-		const doc_run *run = &s->runs[i];
-		if (run->kind != DOC_ENVELOPE || run->traj->n < 2)
-			continue;
-		int straight = !strcmp(run->name, "envelope_midships");
-		doc_track_of(run->traj, 0, INFINITY, &k[n]);
-		meas_stop_fig f;
-		if (meas_stop(run->traj, &f) == 0 && ne < 64) {
-			/* dead in water, in the execute frame */
-			ex[ne] = f.x_m, ey[ne] = f.y_m;
-			ne++;
-			/* the track up to dead in water */
-			int m2 = 0;
-			while (m2 < run->traj->n && run->traj->s[m2].t_s <=
-			       run->traj->execute_s[0] + f.time_to_stop_s + 1e-9)
-				m2++;
-			k[n].n = m2;
-		}
-		ser[n] = (dl_series){straight ? cs0 : (first ? cr : NULL), k[n].a, k[n].c,
-				     k[n].n, straight ? DL_SOLID : DL_THIN, 0, 0};
-		if (!straight)
-			first = 0;
-		n++;
+	int first = 1;
+	for (int i = 0; i < env.n; i++) {
+		int straight = !strcmp(env.runs[i]->name, "envelope_midships");
+		const doc_track *k = &env.tracks[i];
+		ser[n++] = (dl_series){straight ? cs0 : (first ? cr : NULL), k->a, k->c,
+				       k->n, straight ? DL_SOLID : DL_THIN, 0, 0};
+		first &= straight;
 	}
-	ser[n++] = (dl_series){en, ex, ey, ne, DL_DASHED, 1, 1};
+	ser[n++] = (dl_series){en, env.ex, env.ey, env.ne, DL_DASHED, 1, 1};
 	dl_chart ch = {.x = r[0], .y = r[1], .w = r[2], .h = r[3], .trajectory = 1,
 		       .unit_m = WH_CABLE_M, .legend = 1, .font = chart_font(b),
 		       .x_title = L(x, "x_axis"), .y_title = L(x, "y_axis")};
@@ -925,9 +901,10 @@ static void b_stopping(dbox *b, void *ctx)
 	}
 	doc_chart_ship(&ch, s);
 	dl_chart_trajectory(b->pg, &ch, ser, n);
-	for (int i = 0; i < n - 1; i++)
-		doc_track_free(&k[i]);
-	free(k), free(ser), free(tc), free(cr), free(cs0), free(en);
+	for (int i = 0; i < nt; i++)
+		doc_track_free(&turn[i]);
+	doc_envelope_free(&env);
+	free(ser), free(tc), free(cr), free(cs0), free(en);
 	source_line(b, x, s);
 }
 
