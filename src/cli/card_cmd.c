@@ -278,11 +278,7 @@ int cli_cmd_pilot_card(int argc, char **argv)
 		rc = cli_queue_cards(&s, a.layouts, a.template_path,
 				     vsl_now_given(&now) ? &now : NULL, a.paper, a.formats,
 				     a.dpi, a.dir, &o, &d);
-	if (rc == WH_EXIT_OK && wh_out_commit(&o, &d) < 0)
-		rc = WH_EXIT_CANTCREAT;
-	wh_out_abort(&o);
-	wh_diag_print(&d, stderr);
-	wh_diag_free(&d);
+	rc = cli_finish(&o, &d, rc);
 	dl_fonts_done();
 	cli_sim_free(&s);
 	vsl_free(v);

@@ -40,6 +40,10 @@ int cli_read_results(const char *file, struct cJSON **out);
  * 0, -1 (cannot), -2 (two runs would make one file name). */
 int cli_queue_simulation(const cli_sim *s, const char *dir, wh_out *o,
 			 wh_diag *d);
+/* The end of a command that writes files: commit the output set when rc
+ * is 0 (else, or if that fails, write nothing), print and free d.
+ * Returns rc, or 73 when the commit failed. */
+int cli_finish(wh_out *o, wh_diag *d, int rc);
 /* Queue DIR/file holding text (freed). */
 int cli_queue_text(wh_out *o, const char *dir, const char *file, char *text,
 		   wh_diag *d);

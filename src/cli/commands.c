@@ -276,6 +276,16 @@ int cli_queue_simulation(const cli_sim *s, const char *dir, wh_out *o,
 	return bad;
 }
 
+int cli_finish(wh_out *o, wh_diag *d, int rc)
+{
+	if (rc == WH_EXIT_OK && wh_out_commit(o, d) < 0)
+		rc = WH_EXIT_CANTCREAT;
+	wh_out_abort(o); /* nothing left after a commit; else all undone */
+	wh_diag_print(d, stderr);
+	wh_diag_free(d);
+	return rc;
+}
+
 int cli_queue_text(wh_out *o, const char *dir, const char *file, char *text,
 		   wh_diag *d)
 {

@@ -228,11 +228,7 @@ static int doc_command(int argc, char **argv, int is_run)
 	if (rc == WH_EXIT_OK && is_run)
 		rc = cli_queue_cards(&s, (1 << CLI_N_CARDS) - 1, NULL, NULL, NULL,
 				     DL_PDF | DL_PNG, a.dpi, a.dir, &o, &d);
-	if (rc == WH_EXIT_OK && wh_out_commit(&o, &d) < 0)
-		rc = WH_EXIT_CANTCREAT;
-	wh_out_abort(&o);
-	wh_diag_print(&d, stderr);
-	wh_diag_free(&d);
+	rc = cli_finish(&o, &d, rc);
 	dl_fonts_done();
 	cli_sim_free(&s);
 	doc_template_free(t);
