@@ -126,14 +126,9 @@ int vsl_now_check(const vsl_vessel *v, const vsl_now *n, wh_diag *d)
 	return d->errors == e0 ? 0 : -1;
 }
 
-typedef struct nload {
-	vsl_now *n;
-} nload;
-
 static void load_root(wh_ydoc *doc, void *obj)
 {
-	nload *L = obj;
-	vsl_now *n = L->n;
+	vsl_now *n = obj;
 	wh_ysect top;
 	if (!wh_yaml_open_root(&top, doc, now_keys, "a condition file needs "
 			       "at least one of its keys (draft_fwd, ...)",
@@ -171,8 +166,7 @@ int vsl_now_read(const char *path, vsl_now *n, wh_diag *d)
 {
 	vsl_now_init(n);
 	snprintf(n->file, sizeof n->file, "%s", path);
-	nload L = {.n = n};
-	return wh_yaml_load(path, NULL, 0, "a condition file", d, load_root, &L)
+	return wh_yaml_load(path, NULL, 0, "a condition file", d, load_root, n)
 		       ? 0
 		       : -1;
 }

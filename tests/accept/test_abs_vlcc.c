@@ -17,6 +17,7 @@
 #include <cjson/cJSON.h>
 
 #include "cli/cli.h"
+#include "guide.h"
 
 static vsl_vessel *vessel;
 static hyd_model model;
@@ -262,14 +263,7 @@ static void test_table11_from_simulation(void **state)
 	cli_figures_from_json(cJSON_GetObjectItemCaseSensitive(c0, "manoeuvres"),
 			      CLI_SIDE_STBD, &fig);
 	crit_evaluate(&ship, &fig, &r);
-	assert_int_equal(r.rtd, 3);
-	assert_int_equal(r.rta10, 2);
-	assert_int_equal(r.rta20, 3);
-	assert_true(r.rta == 2.5);
-	assert_int_equal(r.rti, 5);
-	assert_int_equal(r.rts, 5);
-	assert_true(r.overall == 3.875);
-	assert_string_equal(r.notation, "MAN-A");
+	assert_table11(&r); /* Appendix 1 Table 11 */
 	/* both sides averaged (Section 2/1): the port 10/10 overshoot is
 	 * larger (the propeller bias helps a turn to port), still MAN-A */
 	const cJSON *a = cJSON_GetObjectItemCaseSensitive(c0, "assessment");

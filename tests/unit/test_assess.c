@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "assess/assess.h"
+#include "guide.h"
 
 #define EPS 1e-9
 
@@ -171,14 +172,7 @@ static void test_table11(void **state)
 	f.loop_width_deg = 4.5;
 	crit_result r;
 	crit_evaluate(&s, &f, &r);
-	assert_int_equal(r.rtd, 3);
-	assert_int_equal(r.rta10, 2);
-	assert_int_equal(r.rta20, 3);
-	assert_true(r.rta == 2.5);
-	assert_int_equal(r.rti, 5);
-	assert_int_equal(r.rts, 5);
-	assert_true(r.overall == 3.875);
-	assert_string_equal(r.notation, "MAN-A");
+	assert_table11(&r); /* Appendix 1 Table 11 */
 	assert_true(r.waiver_open);
 	assert_false(r.mandatory_failed);
 	/* the Required column: f102 = 40, fU = 12 for L/V = 45.3 s */
