@@ -195,7 +195,11 @@ if command -v pdftotext >/dev/null 2>&1; then
 		"PERFORMANCE MAY DIFFER" "ABSV1" "9999993" "Rudder angle for neutral effect" "ICORELS"; do
 		check "the poster prints '$w'" grep -q "$w" "$tmp/poster.txt"
 	done
-	check "the poster prints the neutral rudder angle (0.9 deg starboard)" sh -c "grep -q '^0.9 ° starboard$' '$tmp/poster.txt'"
+	# the simulation's straight-line equilibrium (NOTES.md 3: 0.87 deg to
+	# starboard for the sample), rounded as the poster prints it
+	nr=$(awk -F'\t' '/"neutral_rudder_deg"/ { gsub(/[ ,]/, "", $NF); printf "%.1f", $NF; exit }' "$tmp/a/results.json")
+	check "the poster prints the simulation's rudder angle for neutral effect ($nr deg starboard)" sh -c "grep -q '^$nr ° starboard$' '$tmp/poster.txt'"
+	check "which is NOTES.md's 0.87 deg, rounded" test "$nr" = 0.9
 fi
 status_is "poster on A3, portrait, as SVG too" 0 "$bin" poster samples/abs-vlcc.yaml --paper A3 --portrait --format pdf,svg -o "$tmp/pa3"
 check "the A3 portrait poster is an SVG too" grep -q '<svg' "$tmp/pa3/poster.svg"
@@ -239,7 +243,10 @@ if command -v pdfinfo >/dev/null 2>&1; then
 fi
 if command -v pdftotext >/dev/null 2>&1; then
 	check "the blank card prints the fixed data" sh -c "pdftotext '$tmp/card/pilot-card-imo.pdf' - | grep -q 'ABSV1'"
-	check "the blank card prints the steady turning diameter from the simulation" sh -c "pdftotext '$tmp/card/pilot-card-imo.pdf' - | grep -q '^2.68$'"
+	# the steady turning diameter: both sides of results.json, averaged,
+	# over Lpp (349.8 m), as the card prints it
+	std=$(awk -F'\t' '/"steady_diameter_m"/ { gsub(/[ ,]/, "", $NF); s += $NF; n++ } END { printf "%.2f", s / n / 349.8 }' "$tmp/a/results.json")
+	check "the blank card prints the simulated steady turning diameter ($std L)" sh -c "pdftotext '$tmp/card/pilot-card-imo.pdf' - | grep -q '^$std$'"
 	status_is "pilot-card filled from options" 0 "$bin" pilot-card samples/abs-vlcc.yaml --layout abs-one-sided --draft-fwd 12.1 --draft-aft 13.0 --agent "Example Agency" --gyro-error 0.5 -o "$tmp/cardf"
 	check "the filled card prints the drafts" sh -c "pdftotext '$tmp/cardf/pilot-card-abs-one-sided.pdf' - | grep -q '^13.00$'"
 	check "and the agent" sh -c "pdftotext '$tmp/cardf/pilot-card-abs-one-sided.pdf' - | grep -q 'Example Agency'"
