@@ -94,7 +94,7 @@ parts:
       air_draft: "Air draft"
       draft: "Draft"
       thruster: "Thruster"
-      schematic: "Drawn from the vessel's dimensions; heights exaggerated, the parallel body centred (its ends are not in the vessel file)."
+      schematic: "Drawn from the vessel's dimensions; heights and the breadth exaggerated, the parallel body centred (its ends are not in the vessel file)."
 
   - block: heading
     page: 2

@@ -87,7 +87,7 @@ parts:
       air_draft: "Air draft"
       draft: "Draft"
       thruster: "Thruster"
-      schematic: "Drawn from the vessel's dimensions; heights exaggerated, the parallel body centred."
+      schematic: "Drawn from the vessel's dimensions; heights and the breadth exaggerated, the parallel body centred."
 
   - block: fields
     cell: [0, 4]
