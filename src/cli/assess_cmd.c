@@ -240,22 +240,6 @@ static int parse_assess(int argc, char **argv, assess_args *a)
 	return 0;
 }
 
-static char *read_all(const char *path, size_t *n)
-{
-	FILE *f = fopen(path, "rb");
-	if (!f)
-		return NULL;
-	wh_buf b = {0};
-	char chunk[65536];
-	size_t k;
-	while ((k = fread(chunk, 1, sizeof chunk, f)) > 0)
-		wh_buf_add(&b, chunk, k);
-	fclose(f);
-	wh_buf_add(&b, "", 1);
-	*n = b.len - 1;
-	return b.data;
-}
-
 /* The results tree: simulated now, or read from -r FILE. */
 static int results_tree(vsl_vessel *v, const char *file, cJSON **out)
 {
@@ -275,11 +259,13 @@ int cli_read_results(const char *file, cJSON **out)
 {
 	size_t n;
 	*out = NULL;
-	char *text = read_all(file, &n);
-	if (!text) {
-		wh_error("cannot read '%s': %s", file, strerror(errno));
+	wh_diag d;
+	wh_diag_init(&d);
+	char *text = wh_read_text(file, &n, &d);
+	wh_diag_print(&d, stderr);
+	wh_diag_free(&d);
+	if (!text)
 		return WH_EXIT_NOINPUT;
-	}
 	*out = cJSON_ParseWithLength(text, n);
 	if (!*out) {
 		wh_error("%s: not a JSON file (near byte %ld)", file,

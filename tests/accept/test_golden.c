@@ -219,11 +219,8 @@ static const char ballast_condition[] =
 static vsl_vessel *ballast_vessel(wh_diag *d)
 {
 	size_t n = 0;
-	unsigned char *raw = imgdiff_read("samples/abs-vlcc.yaml", &n);
-	assert_non_null(raw);
-	char *text = calloc(n + 1, 1);
-	memcpy(text, raw, n);
-	free(raw);
+	char *text = wh_read_text("samples/abs-vlcc.yaml", &n, d);
+	assert_non_null(text);
 	char *a = replaced(text, "    coefficients:\n", "    coefficients: &coefs\n");
 	char *b = replaced(a, "    thrust_resistance:\n", "    thrust_resistance: &tr\n");
 	char *c = replaced(b, "", ballast_condition);

@@ -202,12 +202,12 @@ static void test_blank_field(void **state)
 /* The sample vessel file as text (free it). */
 static char *sample_text(void)
 {
-	FILE *f = fopen("samples/abs-vlcc.yaml", "rb");
-	assert_non_null(f);
-	char *text = calloc(1, 1 << 16);
-	size_t n = fread(text, 1, (1 << 16) - 1, f);
-	fclose(f);
-	assert_true(n > 0);
+	wh_diag d;
+	wh_diag_init(&d);
+	size_t n = 0;
+	char *text = wh_read_text("samples/abs-vlcc.yaml", &n, &d);
+	wh_diag_free(&d);
+	assert_non_null(text);
 	return text;
 }
 
