@@ -15,6 +15,7 @@
 #define CRIT_ASSESS_H
 
 #include "core/core.h"
+#include "measure/measure.h"
 #include "vessel/vessel.h"
 
 enum { CRIT_STBD = 0, CRIT_PORT = 1 };
@@ -40,6 +41,18 @@ typedef struct crit_figures {
 	double residual_rad_s[2];           /* pull-out residual yaw rates */
 	double loop_width_deg;              /* spiral; NAN when not measured */
 } crit_figures;
+
+/* Which sides a criterion averages (Section 2/1: both). */
+enum { CRIT_SIDE_STBD = 1, CRIT_SIDE_PORT = 2, CRIT_SIDES_BOTH = 3 };
+/*
+ * The criteria's figures of a condition's Figures, the sides in `sides`
+ * (a side left out is NAN, except the pull-out's residual yaw rates,
+ * which are reported whatever the side).  Measured figures (f->exact 0)
+ * are taken at their printed precision (MEAS_DEC_*): what results.json
+ * and the documents say is what is rated.  A zig-zag whose counter-rudder
+ * never checked the yaw has unbounded overshoots.
+ */
+void crit_figures_of(const meas_figures *f, int sides, crit_figures *out);
 
 typedef enum crit_kind {
 	CRIT_RATED,     /* rating 0..5 */

@@ -1,5 +1,6 @@
 /*
- * main.c - wheelhouse: dispatch to a subcommand.  No logic lives here.
+ * main.c - wheelhouse: dispatch to the command of the table (table.c).
+ * No logic lives here.
  */
 #include "cli/cli.h"
 
@@ -20,24 +21,9 @@ int main(int argc, char **argv)
 		cli_usage(stdout);
 		return WH_EXIT_OK;
 	}
-	if (!strcmp(cmd, "help"))
-		return cli_cmd_help(argc - 1, argv + 1);
-	if (!strcmp(cmd, "simulate"))
-		return cli_cmd_simulate(argc - 1, argv + 1);
-	if (!strcmp(cmd, "assess"))
-		return cli_cmd_assess(argc - 1, argv + 1);
-	if (!strcmp(cmd, "plot"))
-		return cli_cmd_plot(argc - 1, argv + 1);
-	if (!strcmp(cmd, "check"))
-		return cli_cmd_check(argc - 1, argv + 1);
-	if (!strcmp(cmd, "poster"))
-		return cli_cmd_poster(argc - 1, argv + 1);
-	if (!strcmp(cmd, "pilot-card"))
-		return cli_cmd_pilot_card(argc - 1, argv + 1);
-	if (!strcmp(cmd, "run"))
-		return cli_cmd_run(argc - 1, argv + 1);
-	if (!strcmp(cmd, "bench"))
-		return cli_cmd_bench(argc - 1, argv + 1);
+	for (const cli_command *c = cli_commands; c->name; c++)
+		if (!strcmp(cmd, c->name))
+			return c->fn(c, argc - 1, argv + 1);
 	wh_error("'%s' is not a subcommand (see 'wheelhouse --help')", cmd);
 	return WH_EXIT_USAGE;
 }

@@ -14,13 +14,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-const char *const doc_plot_names[] = {
-	"turning_starboard", "turning_port", "zigzag_10_starboard",
-	"zigzag_10_port", "zigzag_20_starboard", "zigzag_20_port",
-	"pullout_starboard", "pullout_port", "spiral", "crash_stop",
-	"stopping", "stopping_envelope", "williamson_starboard",
-	"williamson_port", NULL};
-
 #define PAGE_MM_W 210.0 /* A5 landscape */
 #define PAGE_MM_H 148.0
 #define MM (72 / 25.4)
@@ -90,10 +83,18 @@ void doc_track_free(doc_track *k)
 	memset(k, 0, sizeof *k);
 }
 
-int doc_turn_marks(const meas_traj *t, dl_ship_mark marks[4], char lab[4][96])
+double doc_turn_end_s(const meas_run_fig *r)
 {
-	meas_turning m;
-	if (meas_turning_circle(t, &m) < 0)
+	if (!r->measured || !r->run.traj || !r->run.traj->n_execute)
+		return INFINITY;
+	return r->run.traj->execute_s[0] + r->turn.time_to_heading_s[3];
+}
+
+int doc_turn_marks(const meas_run_fig *r, dl_ship_mark marks[4], char lab[4][96])
+{
+	const meas_traj *t = r->run.traj;
+	const meas_turning m = r->turn;
+	if (!r->measured || !t)
 		return 0;
 	double t0 = t->execute_s[0];
 	meas_sample e = meas_at(t, t0);
@@ -144,11 +145,11 @@ static void trajectory_axes(fig *f, double unit_m)
 	f->c.y_title = cables ? "Advance, cables" : "Advance, m";
 }
 
-static int three_tracks(fig *f, const vsl_vessel *v, const doc_run *run,
+static int three_tracks(fig *f, const vsl_vessel *v, const meas_run_fig *run,
 			const vsl_condition *c, double unit_m, double t_end_s)
 {
 	tracks k;
-	tracks_of(&k, v, c, run->traj, t_end_s);
+	tracks_of(&k, v, c, run->run.traj, t_end_s);
 	dl_series s[3] = {
 		{"Centre of gravity", k.k[0].a, k.k[0].c, k.k[0].n, DL_SOLID, 0, 0},
 		{"Bow", k.k[1].a, k.k[1].c, k.k[1].n, DL_DASHED, 0, 0},
@@ -159,22 +160,19 @@ static int three_tracks(fig *f, const vsl_vessel *v, const doc_run *run,
 	return rc;
 }
 
-static int turning(fig *f, const vsl_vessel *v, const doc_run *run,
+static int turning(fig *f, const vsl_vessel *v, const meas_run_fig *run,
 		   const vsl_condition *c, double unit_m)
 {
 	/* the first full turn only: later turns lie on top of it */
-	meas_turning m;
-	double t_end = INFINITY;
-	if (meas_turning_circle(run->traj, &m) == 0)
-		t_end = run->traj->execute_s[0] + m.time_to_heading_s[3];
+	double t_end = doc_turn_end_s(run);
 	dl_ship_mark marks[4];
 	char lab[4][96];
 	f->c.marks = marks;
-	f->c.n_marks = doc_turn_marks(run->traj, marks, lab);
+	f->c.n_marks = doc_turn_marks(run, marks, lab);
 	return three_tracks(f, v, run, c, unit_m, t_end);
 }
 
-static int path_only(fig *f, const vsl_vessel *v, const doc_run *run,
+static int path_only(fig *f, const vsl_vessel *v, const meas_run_fig *run,
 		     const vsl_condition *c, double unit_m)
 {
 	return three_tracks(f, v, run, c, unit_m, INFINITY);
@@ -182,9 +180,9 @@ static int path_only(fig *f, const vsl_vessel *v, const doc_run *run,
 
 /* Time histories from the execute: heading and rudder (zig-zag), or yaw
  * rate and rudder (pull-out). */
-static int history(fig *f, const doc_run *run, int yaw_rate)
+static int history(fig *f, const meas_run_fig *run, int yaw_rate)
 {
-	const meas_traj *t = run->traj;
+	const meas_traj *t = run->run.traj;
 	double *ts = wh_xcalloc((size_t)t->n, sizeof *ts);
 	double *a = wh_xcalloc((size_t)t->n, sizeof *a);
 	double *h = wh_xcalloc((size_t)t->n, sizeof *h);
@@ -215,12 +213,24 @@ static int history(fig *f, const doc_run *run, int yaw_rate)
 	return rc;
 }
 
-const doc_run *doc_find_run(const doc_source *src, const char *name)
+/* A run with a trajectory to draw. */
+static int drawable(const meas_run_fig *r)
 {
-	for (int i = 0; i < src->n_runs; i++)
-		if (!strcmp(src->runs[i].name, name) && src->runs[i].traj->n >= 2)
-			return &src->runs[i];
-	return NULL;
+	return r && r->run.traj && r->run.traj->n >= 2;
+}
+
+const meas_run_fig *doc_find_run(const doc_source *src, const char *name)
+{
+	const meas_run_fig *r = src->fig ? meas_figures_find(src->fig, name) : NULL;
+	return drawable(r) ? r : NULL;
+}
+
+const meas_run_fig *doc_side_run(const doc_source *src, meas_kind k,
+				 double side)
+{
+	const meas_run_fig *r = src->fig ? meas_figures_side(src->fig, k, side, 0)
+					 : NULL;
+	return drawable(r) ? r : NULL;
 }
 
 static int spiral(fig *f, const doc_source *src)
@@ -241,13 +251,8 @@ static int spiral(fig *f, const doc_source *src)
 		if (st && i > 0 && !p[i - 1].stable)
 			ru[i] = rs[i];
 	}
-	meas_spiral_point pts[2 * MEAS_MAX_EXECUTES];
-	int np = 0;
-	for (int s = 0; s < 2; s++) {
-		const doc_run *run = doc_find_run(src, s ? "spiral_port" : "spiral_starboard");
-		if (run)
-			np += meas_spiral_points(run->traj, pts + np, MEAS_MAX_EXECUTES);
-	}
+	const meas_spiral_point *pts = src->fig ? src->fig->spiral : NULL;
+	int np = src->fig ? src->fig->n_spiral : 0;
 	double *ph = wh_xcalloc((size_t)(np ? np : 1), sizeof *ph);
 	double *pr = wh_xcalloc((size_t)(np ? np : 1), sizeof *pr);
 	for (int i = 0; i < np; i++) {
@@ -270,15 +275,14 @@ static int stopping(fig *f, const doc_source *src)
 {
 	int n = 0;
 	double sp[64], tr[64], hr[64];
-	for (int k = 0; k < src->n_runs && n < 64; k++) {
-		const doc_run *run = &src->runs[k];
-		meas_stop_fig m;
-		if (run->kind != DOC_STOPPING || run->traj->n < 2 ||
-		    meas_stop(run->traj, &m) < 0)
+	const meas_run_fig *run;
+	for (int k = 0; src->fig && n < 64 &&
+			(run = meas_figures_nth(src->fig, MEAS_STOPPING, k)); k++) {
+		if (!drawable(run) || !run->measured)
 			continue;
-		sp[n] = wh_mps2kn(hypot(run->traj->s[0].u_mps, run->traj->s[0].v_mps));
-		tr[n] = m.track_reach_m / WH_CABLE_M;
-		hr[n] = m.head_reach_m / WH_CABLE_M;
+		sp[n] = wh_mps2kn(run->approach_speed_mps);
+		tr[n] = run->stop.track_reach_m / WH_CABLE_M;
+		hr[n] = run->stop.head_reach_m / WH_CABLE_M;
 		n++;
 	}
 	dl_series s[2] = {{"Track reach", sp, tr, n, DL_SOLID, 0, 1},
@@ -290,22 +294,23 @@ static int stopping(fig *f, const doc_source *src)
 
 void doc_envelope_of(const doc_source *src, doc_envelope *e)
 {
-	size_t cap = (size_t)src->n_runs + 1;
+	size_t cap = (size_t)(src->fig ? src->fig->n_runs : 0) + 1;
 	*e = (doc_envelope){.runs = wh_xcalloc(cap, sizeof *e->runs),
 			    .tracks = wh_xcalloc(cap, sizeof *e->tracks),
 			    .ex = wh_xcalloc(cap, sizeof *e->ex),
 			    .ey = wh_xcalloc(cap, sizeof *e->ey)};
-	for (int k = 0; k < src->n_runs; k++) {
-		const doc_run *run = &src->runs[k];
-		if (run->kind != DOC_ENVELOPE || run->traj->n < 2)
+	const meas_run_fig *run;
+	for (int k = 0; src->fig && (run = meas_figures_nth(src->fig, MEAS_ENVELOPE, k));
+	     k++) {
+		if (!drawable(run))
 			continue;
-		meas_stop_fig m;
-		int stopped = meas_stop(run->traj, &m) == 0;
-		double t_end = stopped ? run->traj->execute_s[0] + m.time_to_stop_s : INFINITY;
+		const meas_traj *t = run->run.traj;
+		int stopped = run->measured;
+		double t_end = stopped ? t->execute_s[0] + run->stop.time_to_stop_s : INFINITY;
 		e->runs[e->n] = run;
-		doc_track_of(run->traj, 0, t_end, &e->tracks[e->n++]);
+		doc_track_of(t, 0, t_end, &e->tracks[e->n++]);
 		if (stopped) /* the execute frame: head reach, lateral deviation */
-			e->ex[e->ne] = m.x_m, e->ey[e->ne++] = m.y_m;
+			e->ex[e->ne] = run->stop.x_m, e->ey[e->ne++] = run->stop.y_m;
 	}
 }
 
@@ -335,52 +340,54 @@ static int envelope(fig *f, const doc_source *src, double unit_m)
 	return rc;
 }
 
-/* The Guide's words for a manoeuvre, for a figure's title. */
-static void title_of(const char *name, char *out, size_t n)
+/* The Guide's words for a run, for a figure's title. */
+static void title_of(const meas_run_fig *r, char *out, size_t n)
 {
-	static const struct {
-		const char *prefix, *words;
-	} t[] = {{"turning_", "turning circle"}, {"zigzag_10_", "10/10 zig-zag"},
-		 {"zigzag_20_", "20/20 zig-zag"}, {"pullout_", "pull-out"},
-		 {"williamson_", "Williamson turn"}, {"crash_stop", "crash stop"}};
-	for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
-		size_t k = strlen(t[i].prefix);
-		if (strncmp(name, t[i].prefix, k))
-			continue;
-		const char *side = name + k;
-		snprintf(out, n, "%s%s%s", t[i].words, *side ? ", to " : "", side);
-		return;
-	}
-	snprintf(out, n, "%s", name);
+	const meas_run *run = &r->run;
+	if (run->m->over == MEAS_EACH_SIDE)
+		snprintf(out, n, "%s, to %s", run->m->title,
+			 run->side > 0 ? "starboard" : "port");
+	else
+		snprintf(out, n, "%s", run->m->title);
+}
+
+/* The row whose figure of all runs is `name`, or NULL. */
+static const meas_manoeuvre *row_plot(const char *name)
+{
+	for (int i = 0; i < meas_n_manoeuvres; i++)
+		if (meas_manoeuvres[i].plot_name &&
+		    !strcmp(meas_manoeuvres[i].plot_name, name))
+			return &meas_manoeuvres[i];
+	return NULL;
 }
 
 int doc_plot(dl_doc *doc, const doc_source *src, const char *name,
 	     double unit_m, wh_diag *d)
 {
 	fig f;
-	const doc_run *run = doc_find_run(src, name);
-	char what[96];
-	title_of(name, what, sizeof what);
+	const meas_manoeuvre *row = row_plot(name);
+	const meas_run_fig *run = row ? NULL : doc_find_run(src, name);
 	int rc = -1;
-	if (!strcmp(name, "spiral")) {
-		fig_begin(&f, doc, src, "steady rate of turn against rudder angle");
-		rc = spiral(&f, src);
-	} else if (!strcmp(name, "stopping")) {
-		fig_begin(&f, doc, src, "stopping from the engine orders (full astern)");
-		rc = stopping(&f, src);
-	} else if (!strcmp(name, "stopping_envelope")) {
-		fig_begin(&f, doc, src, "crash stops and the stopping envelope");
-		rc = envelope(&f, src, unit_m);
+	if (row) {
+		fig_begin(&f, doc, src, row->plot_title);
+		switch (row->plot) {
+		case MEAS_PLOT_CURVE: rc = spiral(&f, src); break;
+		case MEAS_PLOT_REACHES: rc = stopping(&f, src); break;
+		case MEAS_PLOT_ENVELOPE: rc = envelope(&f, src, unit_m); break;
+		default: break; /* a figure per run */
+		}
 	} else if (run) {
+		char what[96];
+		title_of(run, what, sizeof what);
 		fig_begin(&f, doc, src, what);
-		switch (run->kind) {
-		case DOC_TURNING:
+		switch (run->run.m->plot) {
+		case MEAS_PLOT_TURN:
 			rc = turning(&f, src->v, run, src->c, unit_m);
 			break;
-		case DOC_ZIGZAG:
+		case MEAS_PLOT_HEADING:
 			rc = history(&f, run, 0);
 			break;
-		case DOC_PULLOUT:
+		case MEAS_PLOT_YAW_RATE:
 			rc = history(&f, run, 1);
 			break;
 		default:

@@ -123,11 +123,11 @@ void doc_track_of(const meas_traj *t, double xb_m, double t_end_s,
 		  doc_track *k);
 void doc_track_free(doc_track *k);
 /* The crash stops of the stopping envelope in rudder order (the runs of
- * kind DOC_ENVELOPE): each centre-of-gravity track in the execute frame up
- * to dead in water, and the dead-in-water positions (along, across) of
- * those that stopped. */
+ * kind MEAS_ENVELOPE): each centre-of-gravity track in the execute frame
+ * up to dead in water, and the dead-in-water positions (along, across) of
+ * the reference point (midships) of those that stopped. */
 typedef struct doc_envelope {
-	const doc_run **runs;
+	const meas_run_fig **runs;
 	doc_track *tracks;
 	int n;
 	double *ex, *ey;
@@ -136,14 +136,19 @@ typedef struct doc_envelope {
 void doc_envelope_of(const doc_source *src, doc_envelope *e);
 void doc_envelope_free(doc_envelope *e);
 /* The run of that name with a trajectory, or NULL. */
-const doc_run *doc_find_run(const doc_source *src, const char *name);
+const meas_run_fig *doc_find_run(const doc_source *src, const char *name);
+/* The run of kind k to side (+1, -1) with a trajectory, or NULL. */
+const meas_run_fig *doc_side_run(const doc_source *src, meas_kind k,
+				 double side);
+/* The end of a turning run's first full turn (INFINITY: unknown). */
+double doc_turn_end_s(const meas_run_fig *r);
 /* The point of the hull furthest from the centre of gravity. */
 double doc_far_point_m(const vsl_vessel *v, const vsl_condition *c);
 /* A chart's hull and font set for the vessel of src. */
 void doc_chart_ship(dl_chart *ch, const doc_source *src);
 /* Ship outlines of a turn at 90/180/270/360 deg with time and speed
  * (labels into lab[4][96]); the number of marks. */
-int doc_turn_marks(const meas_traj *t, dl_ship_mark marks[4],
+int doc_turn_marks(const meas_run_fig *r, dl_ship_mark marks[4],
 		   char lab[4][96]);
 
 #endif

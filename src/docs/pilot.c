@@ -179,13 +179,10 @@ static double steady_turn_L(const cctx *x)
 		return NAN;
 	double sum = 0;
 	int n = 0;
-	static const char *side[2] = {"turning_starboard", "turning_port"};
 	for (int i = 0; i < 2; i++) {
-		const doc_run *run = doc_find_run(s, side[i]);
-		meas_turning m;
-		if (run && meas_turning_circle(run->traj, &m) == 0 &&
-		    isfinite(m.steady_diameter_m))
-			sum += m.steady_diameter_m, n++;
+		const meas_run_fig *run = doc_side_run(s, MEAS_TURNING, i ? -1 : 1);
+		if (run && run->measured && isfinite(run->turn.steady_diameter_m))
+			sum += run->turn.steady_diameter_m, n++;
 	}
 	return n ? sum / n / x->v->lpp_m : NAN;
 }

@@ -605,7 +605,7 @@ static void b_mob(dbox *b, void *ctx)
 	dx_title_bar(b, x->p->title);
 	dx_heading(b, L(x, "actions_heading"));
 	dx_list(b, L(x, "actions"));
-	const doc_run *run = ld ? doc_find_run(ld, "williamson_starboard") : NULL;
+	const meas_run_fig *run = ld ? doc_side_run(ld, MEAS_WILLIAMSON, 1) : NULL;
 	char buf[512];
 	char *th = ML(x, "turn_heading");
 	snprintf(buf, sizeof buf, "<b>%s</b>", th);
@@ -616,8 +616,8 @@ static void b_mob(dbox *b, void *ctx)
 		no_data(b, x, "no_run");
 		return;
 	}
-	meas_williamson_fig w;
-	if (meas_williamson(run->traj, &w) == 0) {
+	if (run->measured) {
+		const meas_williamson_fig w = run->williamson;
 		char t[32], o[32];
 		char *a = ML(x, "time_to_reciprocal"), *c = ML(x, "lateral_offset");
 		snprintf(buf, sizeof buf, "%s <b>%s</b>;  %s <b>%s cables</b>", a,
@@ -629,7 +629,7 @@ static void b_mob(dbox *b, void *ctx)
 	double r[4];
 	chart_room(b, 2.2 * dx_pt(b), 12 * dx_pt(b), r);
 	doc_track k;
-	doc_track_of(run->traj, 0, INFINITY, &k);
+	doc_track_of(run->run.traj, 0, INFINITY, &k);
 	dl_chart ch = {.x = r[0], .y = r[1], .w = r[2], .h = r[3], .trajectory = 1,
 		       .unit_m = WH_CABLE_M, .legend = 0, .font = chart_font(b),
 		       .x_title = L(x, "x_axis"), .y_title = L(x, "y_axis")};
@@ -712,17 +712,15 @@ static void grow_extent(const doc_track *k, double e[4])
  * centre of gravity and the far point over the first full turn. */
 static void turning_extent(const pctx *x, const doc_source *s, double e[4])
 {
-	static const char *side[2] = {"turning_starboard", "turning_port"};
 	double far = doc_far_point_m(x->v, s->c);
 	for (int i = 0; i < 2; i++) {
-		const doc_run *run = doc_find_run(s, side[i]);
-		meas_turning m;
-		if (!run || meas_turning_circle(run->traj, &m) < 0)
+		const meas_run_fig *run = doc_side_run(s, MEAS_TURNING, i ? -1 : 1);
+		if (!run || !run->measured)
 			continue;
-		double t_end = run->traj->execute_s[0] + m.time_to_heading_s[3];
+		double t_end = doc_turn_end_s(run);
 		for (int p = 0; p < 2; p++) {
 			doc_track k;
-			doc_track_of(run->traj, p ? far : 0, t_end, &k);
+			doc_track_of(run->run.traj, p ? far : 0, t_end, &k);
 			grow_extent(&k, e);
 			doc_track_free(&k);
 		}
@@ -733,7 +731,6 @@ static int turning_chart(dbox *b, const pctx *x, const doc_source *s,
 			 const double r[4], int marks, dl_line_kind cg_kind,
 			 int legend, const double *include)
 {
-	static const char *side[2] = {"turning_starboard", "turning_port"};
 	doc_track k[4];
 	dl_series ser[4];
 	dl_ship_mark mk[8];
@@ -742,22 +739,19 @@ static int turning_chart(dbox *b, const pctx *x, const doc_source *s,
 	double far = doc_far_point_m(x->v, s->c);
 	char *cg = ML(x, "cg_track"), *fp = ML(x, far > 0 ? "bow_track" : "stern_track");
 	for (int i = 0; i < 2; i++) {
-		const doc_run *run = doc_find_run(s, side[i]);
+		const meas_run_fig *run = doc_side_run(s, MEAS_TURNING, i ? -1 : 1);
 		if (!run)
 			continue;
-		meas_turning m;
-		double t_end = INFINITY;
-		if (meas_turning_circle(run->traj, &m) == 0)
-			t_end = run->traj->execute_s[0] + m.time_to_heading_s[3];
-		doc_track_of(run->traj, 0, t_end, &k[n]);
+		double t_end = doc_turn_end_s(run);
+		doc_track_of(run->run.traj, 0, t_end, &k[n]);
 		ser[n] = (dl_series){i ? NULL : cg, k[n].a, k[n].c, k[n].n, cg_kind, 0, 0};
 		n++;
 		if (marks) {
-			doc_track_of(run->traj, far, t_end, &k[n]);
+			doc_track_of(run->run.traj, far, t_end, &k[n]);
 			ser[n] = (dl_series){i ? NULL : fp, k[n].a, k[n].c, k[n].n,
 					     DL_DASHED, 0, 0};
 			n++;
-			nm += doc_turn_marks(run->traj, mk + nm, lab + nm);
+			nm += doc_turn_marks(run, mk + nm, lab + nm);
 		}
 	}
 	int rc = -1;
@@ -834,10 +828,10 @@ static void b_stopping(dbox *b, void *ctx)
 		return;
 	}
 	/* the straight crash stop's figures */
-	const doc_run *cs = doc_find_run(s, "crash_stop");
-	meas_stop_fig m;
+	const meas_run_fig *cs = s->fig ? meas_figures_nth(s->fig, MEAS_CRASH_STOP, 0) : NULL;
 	dx_cells c = {0};
-	if (cs && meas_stop(cs->traj, &m) == 0) {
+	if (cs && cs->measured) {
+		const meas_stop_fig m = cs->stop;
 		char n[32];
 		row_label(&c, x, "head_reach");
 		dx_cell(&c, "%s", dx_num(n, sizeof n, m.head_reach_m / WH_CABLE_M, 1));
@@ -864,21 +858,19 @@ static void b_stopping(dbox *b, void *ctx)
 	dl_series *ser = wh_xcalloc((size_t)env.n + 4, sizeof *ser);
 	doc_track turn[2] = {{0}};
 	int n = 0, nt = 0;
-	static const char *side[2] = {"turning_starboard", "turning_port"};
 	char *tc = ML(x, "turning_circles"), *cr = ML(x, "crash_stops_rudder");
 	char *cs0 = ML(x, "crash_stop"), *en = ML(x, "envelope");
 	for (int i = 0; i < 2; i++) {
-		const doc_run *run = doc_find_run(s, side[i]);
-		meas_turning mt;
-		if (!run || meas_turning_circle(run->traj, &mt) < 0)
+		const meas_run_fig *run = doc_side_run(s, MEAS_TURNING, i ? -1 : 1);
+		if (!run || !run->measured)
 			continue;
 		doc_track *k = &turn[nt++];
-		doc_track_of(run->traj, 0, run->traj->execute_s[0] + mt.time_to_heading_s[3], k);
+		doc_track_of(run->run.traj, 0, doc_turn_end_s(run), k);
 		ser[n++] = (dl_series){i ? NULL : tc, k->a, k->c, k->n, DL_DOTTED, 0, 0};
 	}
 	int first = 1;
 	for (int i = 0; i < env.n; i++) {
-		int straight = !strcmp(env.runs[i]->name, "envelope_midships");
+		int straight = fabs(wh_rad2deg(env.runs[i]->run.param_rad)) < 1e-9;
 		const doc_track *k = &env.tracks[i];
 		ser[n++] = (dl_series){straight ? cs0 : (first ? cr : NULL), k->a, k->c,
 				       k->n, straight ? DL_SOLID : DL_THIN, 0, 0};
@@ -921,20 +913,20 @@ static void b_stop_table(dbox *b, void *ctx)
 	for (int i = 0; i < 5; i++)
 		row_label(&c, x, h[i]);
 	enum { MAXR = 12 };
-	const doc_run *runs[MAXR];
+	const meas_run_fig *runs[MAXR];
 	int nr = 0;
-	for (int i = 0; s && i < s->n_runs && nr < MAXR; i++) {
-		const doc_run *run = &s->runs[i];
-		meas_stop_fig m;
-		if (run->kind != DOC_STOPPING || run->traj->n < 2 ||
-		    meas_stop(run->traj, &m) < 0)
+	const meas_run_fig *run;
+	for (int i = 0; s && s->fig && nr < MAXR &&
+			(run = meas_figures_nth(s->fig, MEAS_STOPPING, i)); i++) {
+		if (!run->measured || !run->run.traj || run->run.traj->n < 2)
 			continue;
+		const meas_stop_fig m = run->stop;
 		runs[nr++] = run;
-		char n[32], *nm = dl_escape(strchr(run->name, '/') ? strchr(run->name, '/') + 1
-								  : run->name);
+		const char *rn = run->run.name;
+		char n[32], *nm = dl_escape(strchr(rn, '/') ? strchr(rn, '/') + 1 : rn);
 		dx_cell(&c, "%s", nm);
 		free(nm);
-		double u0 = hypot(run->traj->s[0].u_mps, run->traj->s[0].v_mps);
+		double u0 = run->approach_speed_mps;
 		dx_cell(&c, "%s kn", dx_num(n, sizeof n, wh_mps2kn(u0), 1));
 		dx_cell(&c, "%s cbl", dx_num(n, sizeof n, m.track_reach_m / WH_CABLE_M, 1));
 		dx_cell(&c, "%s cbl", dx_num(n, sizeof n, m.head_reach_m / WH_CABLE_M, 1));
@@ -958,10 +950,9 @@ static void b_stop_table(dbox *b, void *ctx)
 	static const dl_line_kind kinds[] = {DL_SOLID, DL_DASHED, DL_DOTTED, DL_DASH_DOT, DL_THIN};
 	char *names[MAXR];
 	for (int i = 0; i < nr; i++) {
-		const meas_traj *tr = runs[i]->traj;
+		const meas_traj *tr = runs[i]->run.traj;
 		double t0 = tr->execute_s[0];
-		meas_stop_fig m;
-		meas_stop(tr, &m);
+		const meas_stop_fig m = runs[i]->stop;
 		tx[i] = wh_xcalloc((size_t)tr->n, sizeof(double));
 		sy[i] = wh_xcalloc((size_t)tr->n, sizeof(double));
 		int n = 0;
@@ -973,8 +964,8 @@ static void b_stop_table(dbox *b, void *ctx)
 			sy[i][n] = wh_mps2kn(tr->s[j].u_mps);
 			n++;
 		}
-		names[i] = dl_escape(strchr(runs[i]->name, '/') ? strchr(runs[i]->name, '/') + 1
-							    : runs[i]->name);
+		const char *rn = runs[i]->run.name;
+		names[i] = dl_escape(strchr(rn, '/') ? strchr(rn, '/') + 1 : rn);
 		ser[i] = (dl_series){names[i], tx[i], sy[i], n, kinds[i % 5], 0, 0};
 	}
 	dl_chart ch = {.x = r[0], .y = r[1], .w = r[2], .h = r[3], .legend = 1,

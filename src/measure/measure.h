@@ -20,6 +20,8 @@
 
 #include <stddef.h>
 
+#include "core/core.h"
+
 typedef struct meas_sample {
 	double t_s;
 	double x_m, y_m, psi_rad;
@@ -148,5 +150,224 @@ typedef struct meas_williamson_fig {
 					execute point (+ ahead) */
 } meas_williamson_fig;
 int meas_williamson(const meas_traj *t, meas_williamson_fig *out);
+
+/* ==== the manoeuvre table ================================================
+ *
+ * One row per standard manoeuvre: what sim/ runs, what a run is called,
+ * how it is measured, where results.json holds it and how `plot` draws it.
+ * sim/ (the controllers), measure/ (figures), app/ (results.json in and
+ * out, read-back) and docs/ (figures, the poster) all read this table, so
+ * a new manoeuvre is a row here, its controller in sim/manoeuvres.c and
+ * its measurement in meas_measure_run(), and nothing else.
+ */
+
+/* What kind of measurement a run needs. */
+typedef enum meas_kind {
+	MEAS_TURNING, MEAS_ZIGZAG, MEAS_PULLOUT, MEAS_SPIRAL, MEAS_WILLIAMSON,
+	MEAS_CRASH_STOP, MEAS_STOPPING, MEAS_ENVELOPE
+} meas_kind;
+
+/* Which runs a row makes, and how they are named. */
+typedef enum meas_over {
+	MEAS_ONCE,       /* one run, named as the row ("crash_stop") */
+	MEAS_EACH_SIDE,  /* starboard then port: "turning_starboard" */
+	MEAS_EACH_ORDER, /* one per engine order ahead: "stopping/half ahead" */
+	MEAS_EACH_HELM   /* rudder held port to starboard: "envelope_port_5",
+			    "envelope_midships", "envelope_starboard_35" */
+} meas_over;
+
+/* Where results.json holds a run's figures (under "manoeuvres"). */
+typedef enum meas_json {
+	MEAS_JSON_RUN,    /* an object named as the run */
+	MEAS_JSON_ORDERS, /* json_key: an object of one object per order */
+	MEAS_JSON_POINTS, /* json_key.points: an array, one item per run */
+	MEAS_JSON_CURVE   /* json_key: the steady-turn curve and the direct
+			     spiral of all runs, after the runs */
+} meas_json;
+
+/* How `plot` draws a run, or all runs of the row together. */
+typedef enum meas_plot {
+	MEAS_PLOT_TURN,      /* tracks of the first full turn, hull marks */
+	MEAS_PLOT_TRACKS,    /* tracks of the centre of gravity, bow, stern */
+	MEAS_PLOT_HEADING,   /* heading and rudder against time */
+	MEAS_PLOT_YAW_RATE,  /* rate of turn and rudder against time */
+	MEAS_PLOT_CURVE,     /* all runs: steady rate of turn against rudder */
+	MEAS_PLOT_REACHES,   /* all runs: reaches against approach speed */
+	MEAS_PLOT_ENVELOPE   /* all runs: crash stops and their envelope */
+} meas_plot;
+
+/* How a figure is written (its field holds SI or a flag). */
+typedef enum meas_conv {
+	MEAS_NUM,       /* a double as it is (unit in the key) */
+	MEAS_DEG,       /* a double in radians, written in degrees */
+	MEAS_KN,        /* a double in m/s, written in knots */
+	MEAS_PER_L,     /* a double in metres, written in ship lengths */
+	MEAS_BOOL,      /* an int, true/false; only for a measured run */
+	MEAS_ERROR,     /* the run's error text, when it has one */
+	MEAS_EXECUTES   /* the execute times from the first, when recorded */
+} meas_conv;
+
+/* Printed precision (decimals) of each kind of quantity: results.json
+ * holds figures at these, and the criteria compare simulated figures at
+ * them (what a surveyor reads is what is rated). */
+#define MEAS_DEC_M 2      /* distances, m */
+#define MEAS_DEC_S 2      /* times, s */
+#define MEAS_DEC_DEG 3    /* angles, deg */
+#define MEAS_DEC_KN 3     /* speeds, kn */
+#define MEAS_DEC_RATE 7   /* yaw rates, rad/s */
+#define MEAS_DEC_L 3      /* in ship lengths */
+#define MEAS_DEC_RPM 2    /* shaft speed, 1/min */
+
+/* Flags of a field. */
+#define MEAS_UNBOUNDED 1u /* read back: null with "yaw_checked": false is an
+			     unbounded overshoot (INFINITY) */
+
+typedef struct meas_field {
+	const char *key;  /* path in the run's object; '.' nests objects */
+	size_t off;       /* offset of the value in meas_run_fig */
+	int decimals;
+	meas_conv conv;
+	unsigned flags;
+} meas_field;
+
+typedef struct meas_manoeuvre {
+	const char *name;      /* the run name, or its stem */
+	meas_kind kind;
+	const char *title;     /* the Guide's words, for a figure's title */
+	meas_over over;
+	double param_deg;      /* the zig-zag angle; 0 */
+	meas_json json;
+	const char *json_key;  /* for ORDERS, POINTS, CURVE */
+	meas_plot plot;
+	const char *plot_name; /* the figure of all runs (CURVE, REACHES,
+				  ENVELOPE); NULL: one figure per run */
+	const char *plot_title;/* its title; NULL: from title and side */
+	const meas_field *fields; /* ended by a NULL key */
+} meas_manoeuvre;
+
+/* The rows in the order sim/ runs them; meas_n_manoeuvres of them. */
+extern const meas_manoeuvre meas_manoeuvres[];
+extern const int meas_n_manoeuvres;
+
+/* A run of a manoeuvre, simulated or recorded: which row, which side and
+ * parameter, and its trajectory (of the centre of gravity; NULL for
+ * figures given without one, as by a form). */
+typedef struct meas_run {
+	char name[64];            /* "zigzag_10_starboard", "stopping/full ahead" */
+	const meas_manoeuvre *m;
+	double side;              /* +1 starboard, -1 port, 0 none */
+	double param_rad;         /* zig-zag angle; envelope helm (+ stbd) */
+	const meas_traj *traj;
+} meas_run;
+
+/* The name of a run of m: side (EACH_SIDE), helm_rad (EACH_HELM) or the
+ * engine order's name (EACH_ORDER). */
+void meas_run_name(const meas_manoeuvre *m, double side, double helm_rad,
+		   const char *order, char *out, size_t n);
+/* The row, side and parameter a run name says: 0, or -1 when no row of
+ * the table makes that name.  The order's name of an EACH_ORDER run is
+ * the name after the row's "stopping/". */
+int meas_run_parse(const char *name, const meas_manoeuvre **m, double *side,
+		   double *param_rad);
+/* The row of that name (the row's own name), or NULL. */
+const meas_manoeuvre *meas_manoeuvre_named(const char *name);
+/* The row of a run name's result key in results.json (MEAS_JSON_RUN) or
+ * of a json_key (the other placements), or NULL. */
+const meas_manoeuvre *meas_manoeuvre_of_json(const char *key);
+/* The i-th name `plot` draws (0, or -1 past the last): a figure per run
+ * of each row, or one of all its runs (plot_name); engine orders are not
+ * named one by one (the REACHES figure draws them). */
+int meas_plot_name(int i, char *out, size_t n);
+
+/* ==== Figures ===========================================================
+ *
+ * What is measured of one run, at the reference point of its meas_figures.
+ * A run's figures either hold (measured) or say why not (error); a value
+ * that could not be measured is NAN, an overshoot the counter-rudder
+ * never checked is INFINITY.
+ */
+typedef struct meas_run_fig {
+	meas_run run;
+	int measured;              /* 1: the figures of its kind hold */
+	const char *error;         /* why they do not, or a caveat; NULL */
+	int yaw_checked;           /* zig-zag: both overshoots bounded */
+	int has_executes;          /* the executes were recorded */
+	int n_execute;
+	double execute_s[MEAS_MAX_EXECUTES]; /* from the first execute */
+	meas_turning turn;
+	meas_zigzag_fig zigzag;
+	double residual_yaw_rate_rad_s;    /* pull-out */
+	meas_stop_fig stop;                /* crash stop, stopping, envelope */
+	double approach_speed_mps, approach_rpm;
+	meas_williamson_fig williamson;
+} meas_run_fig;
+
+/* The figures of one loading condition. */
+typedef struct meas_figures {
+	double x_ref_m;        /* the reference point, forward of the centre
+				  of gravity: midships for IMO figures */
+	const char *ref_name;  /* "midships" */
+	double lpp_m;
+	int exact;             /* 1: values as given (a form), 0: measured,
+				  compared at the printed precision */
+	meas_run_fig *runs;
+	int n_runs;
+	/* the direct spiral: the steady points of its holds, both sides */
+	meas_spiral_point *spiral;
+	int n_spiral;
+	meas_loop direct_loop;
+	/* path stability from the steady-turn curve (or a trial's spiral):
+	 * set by whoever has it; curve_given 0 leaves them unknown */
+	int curve_given;
+	int stable;            /* 1, 0, or -1 unknown */
+	double loop_width_rad, loop_height_rad_s;
+} meas_figures;
+
+/* Measure run r into out at the body point x_ref_m forward of the centre
+ * of gravity. */
+void meas_measure_run(const meas_run *r, double x_ref_m, meas_run_fig *out);
+/*
+ * The figures of the runs of one condition at the body point x_ref_m
+ * forward of the centre of gravity (named ref_name), lpp_m for figures in
+ * ship lengths.  runs[] and their trajectories must outlive out.  Free
+ * with meas_figures_free.
+ */
+void meas_figures_of(const meas_run *runs, int n, double x_ref_m,
+		     const char *ref_name, double lpp_m, meas_figures *out);
+/* An empty set (figures given one by one, meas_figures_add). */
+void meas_figures_init(meas_figures *f, double x_ref_m, const char *ref_name,
+		       double lpp_m);
+/* Room for one more run's figures, zeroed and NAN-filled, of row m. */
+meas_run_fig *meas_figures_add(meas_figures *f, const meas_manoeuvre *m,
+			       const char *name, double side, double param_rad);
+void meas_figures_free(meas_figures *f);
+/* The run of that name, or NULL. */
+const meas_run_fig *meas_figures_find(const meas_figures *f, const char *name);
+/* The runs of row kind k in order: the i-th, or NULL past the last. */
+const meas_run_fig *meas_figures_nth(const meas_figures *f, meas_kind k,
+				     int i);
+/* The run of kind k to side (+1, -1), or NULL. */
+const meas_run_fig *meas_figures_side(const meas_figures *f, meas_kind k,
+				      double side, double param_rad);
+/* x rounded to `decimals` as a document prints it; -0 is 0. */
+double meas_printed(double x, int decimals);
+/* A field's value of run r as written (converted, not rounded). */
+double meas_field_value(const meas_figures *f, const meas_run_fig *r,
+			const meas_field *fd);
+
+/* ==== time histories as CSV =============================================
+ *
+ * The CSV of one run as `simulate` writes it: a commented header naming
+ * vessel, condition and manoeuvre, the execute times, then a row per
+ * sample.  x_bow_m, x_stern_m: the ends of the hull forward of the centre
+ * of gravity (their tracks are columns too).
+ */
+char *meas_csv_write(const meas_traj *t, const char *vessel,
+		     const char *condition, const char *run, double x_bow_m,
+		     double x_stern_m);
+/* Read one back into t (initialised here), the run's name into name:
+ * 0, or -1 with a message naming path:line:column. */
+int meas_csv_read(const char *path, meas_traj *t, char *name, size_t n,
+		  wh_diag *d);
 
 #endif

@@ -197,6 +197,16 @@ int dl_render_vector(const dl_doc *d, dl_format f, unsigned char **out,
  * 0, or -1 for an unknown name. */
 int dl_paper(const char *name, int landscape, double *w_pt, double *h_pt);
 
+/* "png,pdf,svg" (any of them, comma-separated) into DL_* flags: 0, or -1
+ * for anything else. */
+int dl_parse_formats(const char *s, int *out);
+/* Render doc in every format of `formats` into DIR/BASE.ext through the
+ * output set o: one PDF of all pages; a PNG (at dpi) and an SVG per page,
+ * BASE.png, or BASE-1.png, BASE-2.png ... when there is more than one.
+ * 0, or -1 with a message in d. */
+int dl_render_files(const dl_doc *doc, const char *dir, const char *base,
+		    int formats, double dpi, wh_out *o, wh_diag *d);
+
 /* ---- charts ------------------------------------------------------------ */
 
 /* Round tick step for a span to be cut in about `want` intervals:

@@ -9,6 +9,7 @@
  */
 #include "sim/integ.h"
 
+#include <assert.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -45,10 +46,31 @@ static int start(const sim_ctx *x, double uc, sim_run *run, integ *g,
 	return 0;
 }
 
-static void name_run(sim_run *run, const char *fmt, const char *a, double b)
+/* The row of the manoeuvre table of kind k (and zig-zag angle), or the
+ * first of that kind: a zig-zag at another angle is measured the same. */
+static const meas_manoeuvre *row_of(meas_kind k, double param_deg)
+{
+	const meas_manoeuvre *first = NULL;
+	for (int i = 0; i < meas_n_manoeuvres; i++) {
+		const meas_manoeuvre *m = &meas_manoeuvres[i];
+		if (m->kind != k)
+			continue;
+		if (!first)
+			first = m;
+		if (fabs(m->param_deg - param_deg) < 1e-9)
+			return m;
+	}
+	assert(first); /* every kind has a row */
+	return first;
+}
+
+/* A fresh run of row m to `side`, named by the table. */
+static void name_run(sim_run *run, const meas_manoeuvre *m, double side)
 {
 	memset(run, 0, sizeof *run);
-	snprintf(run->name, sizeof run->name, fmt, a, b);
+	run->m = m;
+	run->side = side;
+	meas_run_name(m, side, 0, NULL, run->name, sizeof run->name);
 }
 
 static const char *side_name(double side)
@@ -87,9 +109,7 @@ static int turn_timer(integ *g, double t, double *y)
 
 int sim_turning(const sim_ctx *x, double side, sim_run *run)
 {
-	name_run(run, "turning_%s", side_name(side), 0);
-	run->kind = SIM_TURNING;
-	run->side = side;
+	name_run(run, row_of(MEAS_TURNING, 0), side);
 	integ g;
 	double y0[IY_N];
 	turn_d d = {.side = side};
@@ -142,11 +162,10 @@ static int zz_timer(integ *g, double t, double *y)
 
 int sim_zigzag(const sim_ctx *x, double side, double angle, sim_run *run)
 {
-	memset(run, 0, sizeof *run);
-	snprintf(run->name, sizeof run->name, "zigzag_%.0f_%s",
-		 wh_rad2deg(angle), side_name(side));
-	run->kind = SIM_ZIGZAG;
-	run->side = side;
+	name_run(run, row_of(MEAS_ZIGZAG, wh_rad2deg(angle)), side);
+	if (fabs(run->m->param_deg - wh_rad2deg(angle)) > 1e-9)
+		snprintf(run->name, sizeof run->name, "zigzag_%.0f_%s",
+			 wh_rad2deg(angle), side_name(side));
 	run->param_rad = angle;
 	if (angle > x->m->max_helm_rad + 1e-12) {
 		/* not the standard manoeuvre: no run, no figures (the results
@@ -211,9 +230,7 @@ static int po_timer(integ *g, double t, double *y)
 
 int sim_pullout(const sim_ctx *x, double side, sim_run *run)
 {
-	name_run(run, "pullout_%s", side_name(side), 0);
-	run->kind = SIM_PULLOUT;
-	run->side = side;
+	name_run(run, row_of(MEAS_PULLOUT, 0), side);
 	integ g;
 	double y0[IY_N];
 	po_d d = {.side = side};
@@ -286,9 +303,7 @@ static int sp_timer_default(integ *g, double t, double *y)
 int sim_spiral(const sim_ctx *x, double side, const vsl_spiral_step *steps,
 	       int n_steps, sim_run *run)
 {
-	name_run(run, "spiral_%s", side_name(side), 0);
-	run->kind = SIM_SPIRAL;
-	run->side = side;
+	name_run(run, row_of(MEAS_SPIRAL, 0), side);
 	integ g;
 	double y0[IY_N];
 	sp_d d = {.side = side, .steps = steps, .n_steps = n_steps};
@@ -333,8 +348,9 @@ static int st_timer(integ *g, double t, double *y)
 int sim_stop(const sim_ctx *x, double rpm0, double helm, sim_run *run)
 {
 	if (!run->name[0])
-		snprintf(run->name, sizeof run->name, "crash_stop");
-	run->kind = SIM_CRASH_STOP;
+		name_run(run, row_of(MEAS_CRASH_STOP, 0), 0);
+	if (!run->m)
+		run->m = row_of(MEAS_CRASH_STOP, 0);
 	run->param_rad = helm;
 	integ g;
 	double y0[IY_N];
@@ -407,9 +423,7 @@ static int wm_timer(integ *g, double t, double *y)
 
 int sim_williamson(const sim_ctx *x, double side, sim_run *run)
 {
-	name_run(run, "williamson_%s", side_name(side), 0);
-	run->kind = SIM_WILLIAMSON;
-	run->side = side;
+	name_run(run, row_of(MEAS_WILLIAMSON, 0), side);
 	integ g;
 	double y0[IY_N];
 	wm_d d = {.side = side};
@@ -440,11 +454,89 @@ static sim_run *next_run(sim_result *r, int *cap)
 	return run;
 }
 
+/* The controller of one run of row m (to side; from rpm0 with the rudder
+ * to helm_rad for the stops). */
+static int control(const sim_ctx *x, const meas_manoeuvre *m, double side,
+		   double rpm0, double helm_rad, sim_run *run)
+{
+	switch (m->kind) {
+	case MEAS_TURNING: return sim_turning(x, side, run);
+	case MEAS_ZIGZAG: return sim_zigzag(x, side, wh_deg2rad(m->param_deg), run);
+	case MEAS_PULLOUT: return sim_pullout(x, side, run);
+	case MEAS_SPIRAL:
+		return sim_spiral(x, side, x->v->sim.spiral, x->v->sim.n_spiral, run);
+	case MEAS_WILLIAMSON: return sim_williamson(x, side, run);
+	case MEAS_CRASH_STOP:
+	case MEAS_STOPPING:
+	case MEAS_ENVELOPE: return sim_stop(x, rpm0, helm_rad, run);
+	}
+	return -1;
+}
+
+/* Every run of row m into r. */
+static int run_row(const sim_ctx *x, const meas_manoeuvre *m, sim_result *r,
+		   int *cap)
+{
+	const vsl_vessel *v = x->v;
+	int rc = 0;
+	switch (m->over) {
+	case MEAS_ONCE: {
+		sim_run *run = next_run(r, cap);
+		name_run(run, m, 0);
+		rc = control(x, m, 0, r->test_rpm, 0.0, run);
+		break;
+	}
+	case MEAS_EACH_SIDE:
+		for (int s = 0; s < 2 && !rc; s++)
+			rc = control(x, m, s ? -1 : 1, r->test_rpm, 0.0, next_run(r, cap));
+		break;
+	case MEAS_EACH_ORDER:
+		for (int i = 0; i < v->n_orders && !rc; i++) {
+			const vsl_engine_order *o = &v->orders[i];
+			double sp = vsl_order_speed_mps(o, x->c);
+			/* ahead by rpm, or by pitch on a controllable-pitch propeller */
+			double rpm0 = vsl_order_drive_rpm(v, o);
+			if (rpm0 <= 0 || !(sp > 0))
+				continue;
+			sim_run *run = next_run(r, cap);
+			name_run(run, m, 0);
+			meas_run_name(m, 0, 0, o->name, run->name, sizeof run->name);
+			rc = control(x, m, 0, rpm0, 0.0, run);
+		}
+		break;
+	case MEAS_EACH_HELM: {
+		double mx = x->m->max_helm_rad, step = v->sim.envelope_step_rad;
+		int n_env = (int)floor(2 * mx / step + 1e-9) + 1;
+		for (int i = 0; i < n_env && !rc; i++) {
+			double h = -mx + i * step;
+			if (i == n_env - 1)
+				h = mx;
+			sim_run *run = next_run(r, cap);
+			name_run(run, m, wh_sign(h));
+			meas_run_name(m, 0, h, NULL, run->name, sizeof run->name);
+			rc = control(x, m, 0, r->test_rpm, h, run);
+		}
+		break;
+	}
+	}
+	return rc;
+}
+
+meas_run *sim_runs_view(const sim_result *r)
+{
+	meas_run *v = wh_xcalloc((size_t)(r->n_runs ? r->n_runs : 1), sizeof *v);
+	for (int i = 0; i < r->n_runs; i++) {
+		v[i] = (meas_run){"", r->runs[i].m, r->runs[i].side,
+				  r->runs[i].param_rad, &r->runs[i].traj};
+		snprintf(v[i].name, sizeof v[i].name, "%s", r->runs[i].name);
+	}
+	return v;
+}
+
 int sim_condition(const sim_ctx *x, sim_result *r)
 {
 	memset(r, 0, sizeof *r);
 	r->cond = x->c;
-	const vsl_vessel *v = x->v;
 	double uc = x->c->test_speed_mps;
 	r->test_rpm = hyd_rpm_for_uc(x->m, uc);
 	sim_steady eq;
@@ -464,54 +556,9 @@ int sim_condition(const sim_ctx *x, sim_result *r)
 	r->approach = (hyd_state){eq.u_mps, eq.v_mps, 0};
 	r->neutral_helm_rad = eq.helm_rad;
 	int cap = 0, rc = 0;
-	/* both sides of each; the first failure ends the set */
-	for (int s = 0; s < 12 && !rc; s++) {
-		double side = s % 2 == 0 ? 1 : -1;
-		sim_run *run = next_run(r, &cap);
-		switch (s / 2) {
-		case 0: rc = sim_turning(x, side, run); break;
-		case 1: rc = sim_zigzag(x, side, wh_deg2rad(10), run); break;
-		case 2: rc = sim_zigzag(x, side, wh_deg2rad(20), run); break;
-		case 3: rc = sim_pullout(x, side, run); break;
-		case 4:
-			rc = sim_spiral(x, side, v->sim.spiral, v->sim.n_spiral, run);
-			break;
-		default: rc = sim_williamson(x, side, run); break;
-		}
-	}
-	if (!rc) {
-		sim_run *cs = next_run(r, &cap);
-		snprintf(cs->name, sizeof cs->name, "crash_stop");
-		rc = sim_stop(x, r->test_rpm, 0.0, cs);
-	}
-	for (int i = 0; i < v->n_orders && !rc; i++) {
-		const vsl_engine_order *o = &v->orders[i];
-		double sp = vsl_order_speed_mps(o, x->c);
-		/* ahead by rpm, or by pitch on a controllable-pitch propeller */
-		double rpm0 = vsl_order_drive_rpm(v, o);
-		if (rpm0 <= 0 || !(sp > 0))
-			continue;
-		sim_run *run = next_run(r, &cap);
-		snprintf(run->name, sizeof run->name, "stopping/%s", o->name);
-		rc = sim_stop(x, rpm0, 0.0, run);
-		run->kind = SIM_STOPPING;
-	}
-	double mx = x->m->max_helm_rad, step = v->sim.envelope_step_rad;
-	int n_env = (int)floor(2 * mx / step + 1e-9) + 1;
-	for (int i = 0; i < n_env && !rc; i++) {
-		double h = -mx + i * step;
-		if (i == n_env - 1)
-			h = mx;
-		sim_run *run = next_run(r, &cap);
-		double hd = wh_rad2deg(h);
-		if (fabs(hd) < 1e-9)
-			snprintf(run->name, sizeof run->name, "envelope_midships");
-		else
-			snprintf(run->name, sizeof run->name, "envelope_%s_%g",
-				 side_name(hd), fabs(hd));
-		rc = sim_stop(x, r->test_rpm, h, run);
-		run->kind = SIM_ENVELOPE;
-	}
+	/* every row of the table in its order; the first failure ends the set */
+	for (int i = 0; i < meas_n_manoeuvres && !rc; i++)
+		rc = run_row(x, &meas_manoeuvres[i], r, &cap);
 	if (!rc && sim_steady_curve(x, uc, &r->curve) < 0) {
 		/* the other figures stand without it */
 		wh_diag_warn(x->d, NULL, 0, 0,

@@ -24,21 +24,11 @@ typedef struct sim_stats {
 	double wall_s;
 } sim_stats;
 
-/* Kinds of manoeuvre, each run to one side (or none). */
-typedef enum sim_kind {
-	SIM_TURNING,
-	SIM_ZIGZAG,
-	SIM_PULLOUT,
-	SIM_SPIRAL,
-	SIM_CRASH_STOP,
-	SIM_STOPPING,   /* from an engine order */
-	SIM_ENVELOPE,   /* crash stop with the rudder held at an angle */
-	SIM_WILLIAMSON
-} sim_kind;
-
+/* One simulated run of a row of the manoeuvre table (measure.h). */
 typedef struct sim_run {
-	char name[64];       /* "turning_starboard", "stopping/half ahead" ... */
-	sim_kind kind;
+	char name[64];       /* meas_run_name(): "turning_starboard",
+				"stopping/half ahead" ... */
+	const meas_manoeuvre *m;
 	double side;         /* +1 starboard, -1 port, 0 none */
 	double param_rad;    /* zig-zag angle, envelope helm */
 	meas_traj traj;
@@ -132,8 +122,11 @@ int sim_spiral(const sim_ctx *x, double side, const vsl_spiral_step *steps,
 int sim_stop(const sim_ctx *x, double rpm0, double helm_rad, sim_run *out);
 int sim_williamson(const sim_ctx *x, double side, sim_run *out);
 
-/* All standard manoeuvres of condition c.  0, or -1 (message in d). */
+/* All standard manoeuvres of condition c: the runs of every row of the
+ * manoeuvre table, in its order.  0, or -1 (message in d). */
 int sim_condition(const sim_ctx *x, sim_result *out);
+/* The runs of r as the measure/ view of them (n_runs of them; free()). */
+meas_run *sim_runs_view(const sim_result *r);
 void sim_result_free(sim_result *r);
 const sim_run *sim_find(const sim_result *r, const char *name);
 

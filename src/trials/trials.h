@@ -12,6 +12,7 @@
 #define TRL_TRIALS_H
 
 #include "core/core.h"
+#include "measure/measure.h"
 
 enum { TRL_STBD = 0, TRL_PORT = 1 };
 
@@ -52,5 +53,9 @@ trl_form *trl_form_load(const char *path, wh_diag *d);
 trl_form *trl_form_load_text(const char *path, const char *text, size_t len,
 			     wh_diag *d);
 void trl_form_free(trl_form *f);
+/* The form's reported values as Figures (exact: as written), for the
+ * criteria: turning, zig-zags, pull-out, crash stop, and the spiral's
+ * stability and loop width.  Free with meas_figures_free. */
+void trl_form_figures(const trl_form *f, meas_figures *out);
 
 #endif

@@ -16,7 +16,7 @@
 
 #include <cjson/cJSON.h>
 
-#include "cli/cli.h"
+#include "app/app.h"
 #include "guide.h"
 
 static vsl_vessel *vessel;
@@ -246,31 +246,40 @@ static void test_linear_stability_a3_46(void **state)
 	assert_true(isnan(k.radius_L));
 }
 
-/* Table 11 is the evaluation of Tables 5-10: the starboard side. */
+/* Table 11 is the evaluation of Tables 5-10: the starboard side; the
+ * same from the Figures of the simulation and from results.json read
+ * back (the file is output only, but what it says must rate the same). */
 static void test_table11_from_simulation(void **state)
 {
 	vsl_vessel *v = NULL;
-	assert_int_equal(cli_load("samples/abs-vlcc.yaml", &v), 0);
-	cli_sim s;
-	assert_int_equal(cli_simulate_all(v, &s), 0);
-	cJSON *tree = cli_results_tree(&s);
+	assert_int_equal(app_load("samples/abs-vlcc.yaml", &v), 0);
+	app_sim s;
+	assert_int_equal(app_simulate(v, &s), 0);
+	crit_ship ship;
+	crit_result r;
+	app_assess(&s, 0, CRIT_SIDE_STBD, &ship, &r);
+	assert_table11(&r); /* Appendix 1 Table 11 */
+	cJSON *tree = app_results_tree(&s);
 	const cJSON *c0 = cJSON_GetArrayItem(
 		cJSON_GetObjectItemCaseSensitive(tree, "conditions"), 0);
-	crit_ship ship;
+	meas_figures back;
+	wh_diag d;
+	wh_diag_init(&d);
+	assert_int_equal(app_figures_from_json(c0, v->lpp_m, "results.json", &back, &d), 0);
+	assert_int_equal(d.errors, 0);
 	crit_figures fig;
-	crit_result r;
-	cli_crit_ship(v, &v->conditions[0], &ship);
-	cli_figures_from_json(cJSON_GetObjectItemCaseSensitive(c0, "manoeuvres"),
-			      CLI_SIDE_STBD, &fig);
+	crit_figures_of(&back, CRIT_SIDE_STBD, &fig);
 	crit_evaluate(&ship, &fig, &r);
-	assert_table11(&r); /* Appendix 1 Table 11 */
+	assert_table11(&r);
+	meas_figures_free(&back);
+	wh_diag_free(&d);
 	/* both sides averaged (Section 2/1): the port 10/10 overshoot is
 	 * larger (the propeller bias helps a turn to port), still MAN-A */
 	const cJSON *a = cJSON_GetObjectItemCaseSensitive(c0, "assessment");
 	assert_string_equal(
 		cJSON_GetObjectItemCaseSensitive(a, "notation")->valuestring, "MAN-A");
 	cJSON_Delete(tree);
-	cli_sim_free(&s);
+	app_sim_free(&s);
 	vsl_free(v);
 }
 

@@ -22,7 +22,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "cli/cli.h"
+#include "app/app.h"
 #include "docs/docs.h"
 #include "edit.h"
 #include "imgdiff.h"
@@ -35,8 +35,7 @@
 #define PDF_MAX_FRAC 0.002
 
 static vsl_vessel *vessel;
-static hyd_model model;
-static sim_result result;
+static app_sim sim;
 static doc_source source;
 static int updating;
 
@@ -49,13 +48,10 @@ static int setup(void **state)
 	wh_diag d;
 	wh_diag_init(&d);
 	vessel = vsl_load("samples/abs-vlcc.yaml", &d);
-	sim_ctx x;
-	int rc = !vessel || hyd_build(vessel, &vessel->conditions[0], &model, &d) ||
-		 sim_ctx_init(&x, vessel, &vessel->conditions[0], &model, &d) ||
-		 sim_condition(&x, &result) || dl_fonts_init("fonts", &d);
-	sim_ctx_free(&x);
+	int rc = !vessel || app_simulate_one(vessel, &vessel->conditions[0], &sim) ||
+		 dl_fonts_init("fonts", &d);
 	if (!rc)
-		cli_doc_source(vessel, &result, &source);
+		app_doc_source(&sim, 0, &source);
 	wh_diag_print(&d, stderr);
 	wh_diag_free(&d);
 	const char *u = getenv("WH_GOLDEN_UPDATE");
@@ -67,9 +63,8 @@ static int setup(void **state)
 
 static int teardown(void **state)
 {
-	cli_doc_source_free(&source);
-	sim_result_free(&result);
-	hyd_free(&model);
+	app_doc_source_free(&source);
+	app_sim_free(&sim);
 	vsl_free(vessel);
 	dl_fonts_done();
 	return 0;
@@ -237,11 +232,11 @@ static void poster(const char *name, vsl_vessel *v, const char *tpl,
 	wh_diag_init(&d);
 	doc_template *t = doc_template_load(tpl, "poster", doc_poster_blocks, 1, &d);
 	assert_non_null(t);
-	cli_sim s;
-	assert_int_equal(cli_simulate_all(v, &s), 0);
+	app_sim s;
+	assert_int_equal(app_simulate(v, &s), 0);
 	doc_source src[2] = {{0}};
 	for (int i = 0; i < s.n && i < 2; i++)
-		cli_doc_source(v, &s.results[i], &src[i]);
+		app_doc_source(&s, i, &src[i]);
 	doc_poster_src ps = {v, &src[0], s.n > 1 ? &src[1] : NULL};
 	double w = 0, h = 0;
 	if (paper)
@@ -255,8 +250,8 @@ static void poster(const char *name, vsl_vessel *v, const char *tpl,
 	compare(name, &doc, POSTER_DPI);
 	dl_doc_free(&doc);
 	for (int i = 0; i < s.n && i < 2; i++)
-		cli_doc_source_free(&src[i]);
-	cli_sim_free(&s);
+		app_doc_source_free(&src[i]);
+	app_sim_free(&s);
 	doc_template_free(t);
 	wh_diag_free(&d);
 }

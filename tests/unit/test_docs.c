@@ -14,7 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli/cli.h"
+#include "app/app.h"
 #include "docs/internal.h"
 #include "edit.h"
 
@@ -232,14 +232,14 @@ static void test_poster_blank_fields(void **state)
 	assert_non_null(v);
 	assert_int_equal(v->n_anchors, 0);
 	assert_false(v->bridge.given);
-	cli_sim sim;
-	assert_int_equal(cli_simulate_all(v, &sim), 0);
+	app_sim sim;
+	assert_int_equal(app_simulate(v, &sim), 0);
 	doc_template *t = doc_template_load("templates/poster.yaml", "poster",
 					    doc_poster_blocks, 1, &d);
 	assert_non_null(t);
 	dl_doc doc;
 	dl_doc_init(&doc, 0);
-	assert_int_equal(cli_poster_doc(&sim, t, NULL, 0, 0, &doc, &d), 0);
+	assert_int_equal(app_poster_doc(&sim, t, NULL, 0, 0, &doc, &d), 0);
 	const char *msg = text_of(&d);
 	assert_non_null(strstr(msg, "no call sign; the poster prints a blank field"));
 	assert_non_null(strstr(msg, "no anchor data (anchors)"));
@@ -256,7 +256,7 @@ static void test_poster_blank_fields(void **state)
 	free(dump);
 	dl_doc_free(&doc);
 	doc_template_free(t);
-	cli_sim_free(&sim);
+	app_sim_free(&sim);
 	vsl_free(v);
 	wh_diag_free(&d);
 	free(text), free(a), free(b), free(c);

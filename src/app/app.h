@@ -1,0 +1,186 @@
+/*
+ * app.h - the application: what a command of wheelhouse does, as functions
+ * a test can call.  cli/ only turns argv into the option structs below and
+ * an exit code back; everything else is here.
+ *
+ * The pipeline of every command is the same:
+ *
+ *     load (vessel file) -> simulate, or read back results.json and its
+ *     CSVs -> Figures (measure/, at midships) -> assess (Section 2) ->
+ *     documents (docs/) -> one output set (all files or none)
+ *
+ * results.json is written from Figures and read back into Figures; it is
+ * never the channel between two modules.  Functions that run a whole
+ * command print their messages and return an exit code (core.h WH_EXIT_*);
+ * the others return 0, or -1 with a message in the diag.
+ */
+#ifndef APP_APP_H
+#define APP_APP_H
+
+#include <stdio.h>
+
+#include "assess/assess.h"
+#include "docs/docs.h"
+#include "sim/sim.h"
+#include "trials/trials.h"
+
+struct cJSON;
+
+/* ---- the pipeline (pipeline.c) ------------------------------------------ */
+
+/*
+ * The runs of a whole vessel and their Figures, one entry per condition:
+ * simulated (sim_result with the steady-turn curve), or read back from
+ * the results.json of 'simulate' or 'run' and the CSVs beside it (no
+ * curve; its stability figures come from results.json).
+ *
+ * Invariants:
+ *   A1. 0 <= n <= v->n_conditions; entry i is of v->conditions[i].
+ *   A2. figs[i] measures the runs of results[i] at midships
+ *       (x_ref_m = -x_cg), and is what results.json, the assessment and
+ *       every document of condition i take.
+ */
+typedef struct app_sim {
+	vsl_vessel *v;
+	hyd_model *models;
+	sim_result *results;
+	meas_run **views;     /* results[i]'s runs as measure/ sees them */
+	meas_figures *figs;
+	int n;
+} app_sim;
+
+/* Load `path` and build every condition's model (which checks the
+ * coefficient names and the mass matrix).  0, or 65 / 66 with messages
+ * printed. */
+int app_load(const char *path, vsl_vessel **out);
+/* Simulate every condition.  0, or 65 / 70 with messages printed. */
+int app_simulate(vsl_vessel *v, app_sim *s);
+/* Simulate condition c only (plot): s holds one entry. */
+int app_simulate_one(vsl_vessel *v, const vsl_condition *c, app_sim *s);
+/* Read back results_json and the CSVs beside it.  0, or an exit code. */
+int app_read_back(vsl_vessel *v, const char *results_json, app_sim *s);
+/* A fresh simulation, or (results_json not NULL) app_read_back. */
+int app_sim_get(vsl_vessel *v, const char *results_json, app_sim *s);
+void app_sim_free(app_sim *s);
+/* The reference point of IMO's figures, forward of the centre of gravity:
+ * the midship point. */
+double app_midships_m(const vsl_condition *c);
+/* Figures of entry i from its runs (and, simulated, the curve). */
+void app_measure(app_sim *s, int i);
+
+/* File-system friendly name: lower case, [a-z0-9._-]. */
+void app_slug(const char *in, char *out, size_t n);
+/* Queue DIR[/sub]/file holding text (freed): 0, -1 (cannot), -2 (two
+ * outputs would be one file). */
+int app_queue_text(wh_out *o, const char *dir, const char *sub,
+		   const char *file, char *text, wh_diag *d);
+/* Queue simulate's files (a CSV per run, results.json last). */
+int app_queue_simulation(const app_sim *s, const char *dir, wh_out *o,
+			 wh_diag *d);
+/* The end of a command that writes files: commit the output set when rc
+ * is 0 (else, or if that fails, write nothing), print and free d.
+ * Returns rc, or 73 when the commit failed. */
+int app_finish(wh_out *o, wh_diag *d, int rc);
+
+/* ---- results.json (results.c) ------------------------------------------- */
+
+#define APP_SCHEMA_VERSION 1
+
+/* results.json as a tree (cJSON_Delete it) and as text (free it). */
+struct cJSON *app_results_tree(const app_sim *s);
+char *app_results_json(const app_sim *s);
+/* Add a number rounded to `decimals`; null when not finite (never NaN). */
+void app_json_num(struct cJSON *o, const char *key, double x, int decimals);
+/* A results.json as a tree: 0, or 66 / 65 with a message. */
+int app_read_results(const char *file, struct cJSON **out);
+/* The condition object named `name` in a results tree, or NULL. */
+const struct cJSON *app_results_condition(const struct cJSON *root,
+					  const char *name);
+/* A condition object's figures (no trajectories), as written: 0, or -1
+ * with a message naming the file and the key (an unknown run name, a
+ * figure the criteria need missing). */
+int app_figures_from_json(const struct cJSON *cond, double lpp_m,
+			  const char *file, meas_figures *out, wh_diag *d);
+
+/* ---- the assessment (assess.c) ------------------------------------------ */
+
+/* The criteria's view of a vessel condition. */
+void app_crit_ship(const vsl_vessel *v, const vsl_condition *c, crit_ship *s);
+/* The Section 2 assessment of condition i (sides: CRIT_SIDE*). */
+void app_assess(const app_sim *s, int i, int sides, crit_ship *ship,
+		crit_result *res);
+struct cJSON *app_assessment_json(const crit_result *r);
+void app_assessment_text(FILE *f, const char *title, const crit_ship *s,
+			 const crit_result *r);
+
+typedef struct app_assess_opts {
+	const char *ship, *results, *form;
+	int json;
+	int sides;           /* CRIT_SIDE_* */
+} app_assess_opts;
+/* `assess`: the report on out.  0, 1 (a mandatory criterion failed at
+ * full load), or an error exit code. */
+int app_assess_cmd(const app_assess_opts *a, FILE *out);
+
+/* `check`: the early-design picture on out. */
+int app_check_cmd(const char *ship, int json, FILE *out);
+
+/* ---- documents (documents.c) -------------------------------------------- */
+
+/* What the documents draw of condition i (free with app_doc_source_free;
+ * it points into s). */
+void app_doc_source(const app_sim *s, int i, doc_source *src);
+void app_doc_source_free(doc_source *src);
+/* A template: path, else the bundled file of that name (templates/, found
+ * as the fonts are, or $WHEELHOUSE_TEMPLATES).  NULL with a message. */
+doc_template *app_template(const char *path, const char *bundled,
+			   const char *kind, const doc_block_spec *specs,
+			   int max_pages, wh_diag *d);
+/* The poster of s on a page of w x h (0: the template's paper), the
+ * ballast condition named (NULL: the first with ballast speeds). */
+int app_poster_doc(const app_sim *s, const doc_template *t,
+		   const char *ballast, double w_pt, double h_pt, dl_doc *doc,
+		   wh_diag *d);
+
+/* The pilot-card layouts (templates/pilot-card-NAME.yaml). */
+enum { APP_N_CARDS = 3 };
+extern const char *const app_card_layouts[APP_N_CARDS + 1];
+/* Queue DIR/pilot-card-NAME.{pdf,png} of each layout in the bit set
+ * `layouts` (1 << index), blank when now is NULL.  0 or an exit code. */
+int app_queue_cards(const app_sim *s, int layouts, const char *template_path,
+		    const vsl_now *now, const char *paper, int formats,
+		    double dpi, const char *dir, wh_out *o, wh_diag *d);
+
+typedef struct app_doc_opts {
+	const char *ship, *dir, *paper, *template_path, *ballast, *results;
+	int formats;
+	int orientation;     /* 0 the template's, 1 landscape, 2 portrait */
+	double dpi;
+} app_doc_opts;
+/* `poster` (is_run 0) and `run` (1: simulate's files, the assessment, the
+ * poster and the blank pilot cards). */
+int app_poster_cmd(const app_doc_opts *a, int is_run);
+
+typedef struct app_card_opts {
+	const char *ship, *dir, *paper, *template_path, *condition, *results;
+	int layouts, formats;
+	double dpi;
+	vsl_now opt;         /* values given as options (they win) */
+} app_card_opts;
+int app_pilot_card_cmd(const app_card_opts *a);
+
+typedef struct app_plot_opts {
+	const char *ship, *dir, *manoeuvre, *condition, *paper;
+	int formats, portrait;
+	double dpi, unit_m;
+} app_plot_opts;
+/* Is `name` a figure `plot` draws? */
+int app_plot_known(const char *name);
+int app_plot_cmd(const app_plot_opts *a);
+
+/* `simulate`. */
+int app_simulate_cmd(const char *ship, const char *dir);
+/* `bench`: timings on out. */
+int app_bench_cmd(const char *ship, FILE *out);
+
+#endif

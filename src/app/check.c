@@ -1,0 +1,268 @@
+/*
+ * check.c - `check`: the early-design picture without simulation.  The
+ * vessel file checked; the Appendix 4 turning and stopping predictions
+ * (A4.1)-(A4.9) from the particulars, with a warning for every parameter
+ * outside its Table 1; the linear straight-line stability analysis of
+ * Appendix 3; and the tables the poster prints beside the manoeuvres
+ * (squat, draft increase with heel, the blind sector).
+ */
+#include "app/app.h"
+
+#include <cjson/cJSON.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+
+static void a4_input(const vsl_vessel *v, const vsl_condition *c,
+		     crit_a4_input *in)
+{
+	memset(in, 0, sizeof *in);
+	in->lpp_m = v->lpp_m;
+	in->breadth_m = v->breadth_m;
+	in->draft_design_m = v->design_draft_m;
+	in->draft_m = 0.5 * (c->draft_fwd_m + c->draft_aft_m); /* T_L */
+	in->trim_m = c->draft_aft_m - c->draft_fwd_m; /* + by the stern */
+	in->cb = v->cb;
+	in->rudder_deg = wh_rad2deg(v->rudder.max_angle_rad);
+	in->span_m = v->rudder.span_m;
+	in->chord_m = v->rudder.chord_m;
+	in->bow_area_m2 = v->bow_profile_area_m2;
+	in->stern_type = (int)v->stern;
+	in->speed_kn = wh_mps2kn(c->test_speed_mps);
+	in->type = (crit_vessel_type)v->type; /* same order as Table 2 */
+	in->steam_turbine = v->engine.type == VSL_ENGINE_STEAM_TURBINE;
+	/* T_Rv: the engine stopped, then full reverse reached (docs/model.md section 5) */
+	in->t_reverse_s = v->engine.time_to_stop_s + v->engine.time_to_full_reverse_s;
+}
+
+/* The tables the poster prints beside the manoeuvres, for condition c. */
+static const double squat_ukc_m[] = {0.5, 1, 2, 3, 5};
+static const double squat_kn[] = {4, 6, 8, 10, 12, 14};
+static const double heel_deg[] = {1, 2, 3, 5, 10};
+#define NSQ_U (int)(sizeof squat_ukc_m / sizeof squat_ukc_m[0])
+#define NSQ_V (int)(sizeof squat_kn / sizeof squat_kn[0])
+#define N_HEEL (int)(sizeof heel_deg / sizeof heel_deg[0])
+
+static double squat_of(const vsl_vessel *v, const vsl_condition *c, int i,
+		       int j)
+{
+	return crit_condition_squat_m(v, c, squat_ukc_m[i], wh_kn2mps(squat_kn[j]));
+}
+
+static double blind_of(const vsl_vessel *v, const vsl_condition *c,
+		       double *limit, int *by)
+{
+	return crit_vessel_blind_m(v, c->draft_fwd_m, c->draft_aft_m, limit, by);
+}
+
+static void poster_tables_text(FILE *out, const vsl_vessel *v,
+			       const vsl_condition *c)
+{
+	double t = 0.5 * (c->draft_fwd_m + c->draft_aft_m);
+	fprintf(out, "squat (ICORELS, PIANC 1997; open water), mean draft %.2f m: "
+	       "sinkage, m\n  UKC / speed", t);
+	for (int j = 0; j < NSQ_V; j++)
+		fprintf(out, " %6.0f kn", squat_kn[j]);
+	fprintf(out, "\n");
+	for (int i = 0; i < NSQ_U; i++) {
+		fprintf(out, "  %5.1f m    ", squat_ukc_m[i]);
+		for (int j = 0; j < NSQ_V; j++) {
+			double sq = squat_of(v, c, i, j);
+			if (isfinite(sq))
+				fprintf(out, " %9.2f", sq);
+			else
+				fprintf(out, " %9s", "-");
+		}
+		fprintf(out, "\n");
+	}
+	fprintf(out, "draft increase with heel (rectangular section): ");
+	for (int i = 0; i < N_HEEL; i++)
+		fprintf(out, "%s%.0f deg %.2f m", i ? ", " : "", heel_deg[i],
+		       crit_heel_draft_increase_m(v->breadth_m, t,
+						  wh_deg2rad(heel_deg[i])));
+	fprintf(out, "\n");
+	int by;
+	double lim;
+	double d = blind_of(v, c, &lim, &by);
+	if (v->bridge.given)
+		fprintf(out, "blind sector ahead of the bow: %.0f m%s%s; SOLAS V/22 limit "
+		       "%.0f m: %s\n",
+		       d, by >= 0 ? ", behind the " : "",
+		       by >= 0 ? v->bridge.obstructions[by].name : "",
+		       lim, d <= lim ? "met" : "NOT MET");
+}
+
+static cJSON *poster_tables_json(const vsl_vessel *v, const vsl_condition *c)
+{
+	cJSON *o = cJSON_CreateObject();
+	cJSON *sq = cJSON_AddArrayToObject(o, "squat_m");
+	for (int i = 0; i < NSQ_U; i++)
+		for (int j = 0; j < NSQ_V; j++) {
+			cJSON *e = cJSON_CreateObject();
+			app_json_num(e, "ukc_m", squat_ukc_m[i], 2);
+			app_json_num(e, "speed_kn", squat_kn[j], 2);
+			app_json_num(e, "squat_m", squat_of(v, c, i, j), 3);
+			cJSON_AddItemToArray(sq, e);
+		}
+	cJSON *hl = cJSON_AddArrayToObject(o, "heel_draft_increase_m");
+	double t = 0.5 * (c->draft_fwd_m + c->draft_aft_m);
+	for (int i = 0; i < N_HEEL; i++) {
+		cJSON *e = cJSON_CreateObject();
+		app_json_num(e, "heel_deg", heel_deg[i], 1);
+		app_json_num(e, "increase_m",
+			     crit_heel_draft_increase_m(v->breadth_m, t,
+							wh_deg2rad(heel_deg[i])),
+			     3);
+		cJSON_AddItemToArray(hl, e);
+	}
+	int by;
+	double lim;
+	double d = blind_of(v, c, &lim, &by);
+	app_json_num(o, "blind_sector_m", isinf(d) ? NAN : d, 1);
+	app_json_num(o, "blind_sector_limit_m", lim, 1);
+	return o;
+}
+
+static cJSON *check_json(const vsl_condition *c, const crit_a4_result *p,
+			 const sim_linear *k)
+{
+	cJSON *o = cJSON_CreateObject();
+	cJSON_AddStringToObject(o, "name", c->name);
+	cJSON *t = cJSON_AddObjectToObject(o, "appendix4_turning");
+	app_json_num(t, "steady_diameter_L", p->std_L, 3);
+	app_json_num(t, "tactical_diameter_L", p->td_L, 3);
+	app_json_num(t, "advance_L", p->ad_L, 3);
+	app_json_num(t, "transfer_L", p->tr_L, 3);
+	app_json_num(t, "steady_turn_speed_kn", p->vt_kn, 3);
+	cJSON *w = cJSON_AddArrayToObject(t, "outside_table_1");
+	for (int i = 0; i < p->n_warn; i++) {
+		cJSON *x = cJSON_CreateObject();
+		cJSON_AddStringToObject(x, "parameter", p->warn[i].parameter);
+		app_json_num(x, "value", p->warn[i].value, 4);
+		app_json_num(x, "min", p->warn[i].min, 4);
+		app_json_num(x, "max", p->warn[i].max, 4);
+		cJSON_AddItemToArray(w, x);
+	}
+	cJSON *s = cJSON_AddObjectToObject(o, "appendix4_stopping");
+	app_json_num(s, "A_low", p->a_low, 3);
+	app_json_num(s, "A_high", p->a_high, 3);
+	app_json_num(s, "B_low", p->b_low, 3);
+	app_json_num(s, "B_high", p->b_high, 3);
+	app_json_num(s, "C", p->c, 3);
+	app_json_num(s, "C_L", p->c_l, 3);
+	app_json_num(s, "track_reach_low_L", p->reach_low_L, 3);
+	app_json_num(s, "track_reach_high_L", p->reach_high_L, 3);
+	cJSON *l = cJSON_AddObjectToObject(o, "linear_stability");
+	app_json_num(l, "a", k->a, 9);
+	app_json_num(l, "b", k->b, 9);
+	app_json_num(l, "c", k->c, 10);
+	cJSON *ev = cJSON_AddArrayToObject(l, "eigenvalues");
+	for (int i = 0; i < 2; i++) {
+		cJSON *e = cJSON_CreateObject();
+		app_json_num(e, "re", k->lambda_re[i], 5);
+		app_json_num(e, "im", k->lambda_im[i], 5);
+		app_json_num(e, "re_per_s", k->lambda_s[i], 7);
+		cJSON_AddItemToArray(ev, e);
+	}
+	cJSON_AddBoolToObject(l, "stable", k->stable);
+	app_json_num(l, "rudder_deg", wh_rad2deg(k->rudder_rad), 3);
+	app_json_num(l, "turning_radius_L", k->radius_L, 3);
+	app_json_num(l, "drift_angle_deg", k->drift_deg, 4);
+	return o;
+}
+
+static void check_text(FILE *out, const vsl_vessel *v, const vsl_condition *c,
+		       const crit_a4_result *p, const sim_linear *k)
+{
+	fprintf(out, "condition \"%s\": early-design prediction (Appendix 4)\n", c->name);
+	fprintf(out, "  steady turning diameter STD/L  %7.2f   (A4.1)\n", p->std_L);
+	fprintf(out, "  tactical diameter      TD/L    %7.2f   (A4.2)\n", p->td_L);
+	fprintf(out, "  advance                Ad/L    %7.2f   (A4.3)\n", p->ad_L);
+	fprintf(out, "  transfer               Tr/L    %7.2f   (A4.4)\n", p->tr_L);
+	fprintf(out, "  speed in steady turn   V_T     %7.2f kn (A4.5)\n", p->vt_kn);
+	for (int i = 0; i < p->n_warn; i++)
+		fprintf(out, "  warning: %s = %.4g is outside Appendix 4 Table 1 (%.4g to "
+		       "%.4g): the prediction may mislead\n",
+		       p->warn[i].parameter, p->warn[i].value, p->warn[i].min,
+		       p->warn[i].max);
+	fprintf(out, "  stopping: A %.0f to %.0f (Table 2), B %.1f to %.1f (Table 3), "
+	       "C_L %.2f (A4.9), C %.2f (A4.8)\n",
+	       p->a_low, p->a_high, p->b_low, p->b_high, p->c_l, p->c);
+	fprintf(out, "  track reach %.2f to %.2f L  (A4.6), (A4.7); limit 15 L%s\n",
+	       p->reach_low_L, p->reach_high_L,
+	       v->low_powered_large ? " (20 L: low-powered large displacement)" : "");
+	fprintf(out, "linear straight-line stability (Appendix 3)\n");
+	fprintf(out, "  m' %.5f  I'z %.6f  Y'v %.5f  Y'r %.5f  N'v %.5f  N'r %.5f\n",
+	       k->m, k->iz, k->yv, k->yr, k->nv, k->nr);
+	fprintf(out, "  a %.4e  b %.4e  c %.4e   (A3.46)\n", k->a, k->b, k->c);
+	for (int i = 0; i < 2; i++)
+		fprintf(out, "  lambda%d = %.4f%+.4fi  (t' = t U/L; %.5f 1/s)   (A3.47)\n",
+		       i + 1, k->lambda_re[i], k->lambda_im[i], k->lambda_s[i]);
+	fprintf(out, "  %s: c %s 0   (A3.51)\n",
+	       k->stable ? "straight-line stable" : "straight-line unstable",
+	       k->c > 0 ? ">" : "<=");
+	if (k->stable)
+		fprintf(out, "  linear steady turn, 1 deg of rudder: radius %.1f L (as 1/delta), "
+		       "drift angle %.3f deg (as delta)   (A3/2.9, small angles "
+		       "only)\n",
+		       k->radius_L, k->drift_deg);
+}
+
+int app_check_cmd(const char *ship, int json, FILE *out)
+{
+	vsl_vessel *v;
+	int rc = app_load(ship, &v);
+	if (rc)
+		return rc;
+	if (!json)
+		fprintf(out, "%s: vessel file is valid (\"%s\", %d loading condition%s)\n\n",
+		       ship, v->name, v->n_conditions, v->n_conditions == 1 ? "" : "s");
+	cJSON *tree = cJSON_CreateObject();
+	cJSON_AddStringToObject(tree, "vessel", v->name);
+	cJSON *conds = cJSON_AddArrayToObject(tree, "conditions");
+	wh_diag d;
+	wh_diag_init(&d);
+	for (int i = 0; i < v->n_conditions && !rc; i++) {
+		const vsl_condition *c = &v->conditions[i];
+		crit_a4_input in;
+		crit_a4_result p;
+		a4_input(v, c, &in);
+		crit_appendix4(&in, &p);
+		hyd_model m;
+		sim_ctx x;
+		sim_linear k;
+		if (hyd_build(v, c, &m, &d) < 0) {
+			rc = WH_EXIT_DATA;
+			break;
+		}
+		if (sim_ctx_init(&x, v, c, &m, &d) == 0) {
+			sim_linearise(&x, c->test_speed_mps, &k);
+			sim_ctx_free(&x);
+			if (json) {
+				cJSON *o = check_json(c, &p, &k);
+				cJSON_AddItemToObject(o, "poster_tables",
+						      poster_tables_json(v, c));
+				cJSON_AddItemToArray(conds, o);
+			} else {
+				check_text(out, v, c, &p, &k);
+				poster_tables_text(out, v, c);
+			}
+		} else {
+			rc = WH_EXIT_SOFTWARE;
+		}
+		hyd_free(&m);
+		if (!json && i + 1 < v->n_conditions)
+			fprintf(out, "\n");
+	}
+	wh_diag_print(&d, stderr);
+	wh_diag_free(&d);
+	if (json && !rc) {
+		char *t = cJSON_Print(tree);
+		fprintf(out, "%s\n", t);
+		cJSON_free(t);
+	}
+	cJSON_Delete(tree);
+	vsl_free(v);
+	return rc;
+}

@@ -1,0 +1,189 @@
+/*
+ * documents.c - what the documents are drawn from, their templates, and
+ * the commands that draw them: `poster`, and `run`, the main job
+ * (simulate, assess, and write the poster and the blank pilot cards
+ * beside the results).
+ *
+ * The poster draws the loaded condition (the file's first, "full load")
+ * and, when the file has one, a ballast condition (the first that reads
+ * the engine orders' ballast speeds, or the one --ballast names).  All
+ * files of one command are written together or not at all (wh_out).
+ */
+#include "app/app.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+void app_doc_source(const app_sim *s, int i, doc_source *src)
+{
+	const sim_result *r = &s->results[i];
+	doc_curve_point *curve =
+		wh_xcalloc((size_t)(r->curve.n ? r->curve.n : 1), sizeof *curve);
+	for (int k = 0; k < r->curve.n; k++)
+		curve[k] = (doc_curve_point){r->curve.p[k].helm_rad, r->curve.p[k].r_rad_s,
+					     r->curve.p[k].stable};
+	*src = (doc_source){.v = s->v, .c = r->cond, .fig = &s->figs[i],
+			    .curve = curve, .n_curve = r->curve.n,
+			    .neutral_helm_rad = r->neutral_helm_rad,
+			    .provenance = "Simulation with the 3-DOF model of the ABS "
+					  "Guide, Appendices 1 and 3 (wheelhouse " WH_VERSION ")."};
+}
+
+void app_doc_source_free(doc_source *src)
+{
+	free((void *)src->curve);
+	memset(src, 0, sizeof *src);
+}
+
+doc_template *app_template(const char *path, const char *bundled,
+			   const char *kind, const doc_block_spec *specs,
+			   int max_pages, wh_diag *d)
+{
+	char dir[4096], buf[4200];
+	if (!path) {
+		if (wh_data_dir("WHEELHOUSE_TEMPLATES", "templates", bundled, dir,
+				sizeof dir, NULL, 0) < 0) {
+			wh_diag_error(d, NULL, 0, 0, "cannot find the bundled template "
+				      "'%s'; set WHEELHOUSE_TEMPLATES to the templates/ "
+				      "folder", bundled);
+			return NULL;
+		}
+		snprintf(buf, sizeof buf, "%s/%s", dir, bundled);
+		path = buf;
+	}
+	return doc_template_load(path, kind, specs, max_pages, d);
+}
+
+/* Which simulated condition is the ballast one (-1: none). */
+static int ballast_index(const app_sim *s, const char *name, wh_diag *d)
+{
+	for (int i = 1; i < s->n; i++) {
+		const vsl_condition *c = s->results[i].cond;
+		if (name ? !strcmp(c->name, name) : c->speeds == VSL_SPEEDS_BALLAST)
+			return i;
+	}
+	if (name)
+		wh_diag_error(d, NULL, 0, 0, "no condition \"%s\" to draw as the ballast "
+			      "condition (the loaded one is \"%s\")", name,
+			      s->results[0].cond->name);
+	return -1;
+}
+
+int app_poster_doc(const app_sim *s, const doc_template *t,
+		   const char *ballast, double w_pt, double h_pt, dl_doc *doc,
+		   wh_diag *d)
+{
+	int bi = ballast_index(s, ballast, d);
+	if (ballast && bi < 0)
+		return WH_EXIT_USAGE;
+	doc_source src[2] = {{0}};
+	app_doc_source(s, 0, &src[0]);
+	if (bi >= 0)
+		app_doc_source(s, bi, &src[1]);
+	doc_poster_src ps = {s->v, &src[0], bi >= 0 ? &src[1] : NULL};
+	snprintf(doc->title, sizeof doc->title, "%s: wheelhouse poster", s->v->name);
+	snprintf(doc->subject, sizeof doc->subject, "Manoeuvring characteristics "
+		 "(IMO A.601(15) Appendix 2; ABS Guide for Vessel Maneuverability, "
+		 "Appendix 7)");
+	int rc = dl_fonts_init(NULL, d) < 0			 ? WH_EXIT_SOFTWARE
+		 : doc_poster(doc, t, &ps, w_pt, h_pt, d) < 0 ? WH_EXIT_DATA /* the layout */
+							       : WH_EXIT_OK;
+	for (int i = 0; i < 2; i++)
+		if (src[i].v)
+			app_doc_source_free(&src[i]);
+	return rc;
+}
+
+/* Draw the poster of s into the output set. */
+static int queue_poster(const app_doc_opts *a, const doc_template *t,
+			const app_sim *s, int formats, wh_out *o, wh_diag *d)
+{
+	double w = 0, h = 0;
+	int landscape = a->orientation ? a->orientation == 1 : t->landscape;
+	if (a->paper || a->orientation)
+		dl_paper(a->paper ? a->paper : t->paper, landscape, &w, &h);
+	dl_doc doc;
+	dl_doc_init(&doc, (long long)time(NULL));
+	int rc = app_poster_doc(s, t, a->ballast, w, h, &doc, d);
+	if (rc == WH_EXIT_OK)
+		rc = dl_render_files(&doc, a->dir, "poster", formats, a->dpi, o, d) == 0
+			     ? WH_EXIT_OK
+			     : WH_EXIT_CANTCREAT;
+	dl_doc_free(&doc);
+	return rc;
+}
+
+/* run: simulate's files and the assessment as text (also on stdout);
+ * *criterion set when a mandatory criterion failed at full load. */
+static int queue_results(const app_doc_opts *a, const app_sim *s, wh_out *o,
+			 int *criterion, wh_diag *d)
+{
+	int bad = app_queue_simulation(s, a->dir, o, d);
+	char *text = NULL;
+	size_t n = 0;
+	FILE *f = open_memstream(&text, &n);
+	for (int i = 0; f && i < s->n; i++) {
+		crit_result res;
+		crit_ship ship;
+		char title[512];
+		snprintf(title, sizeof title, "%sassessment of \"%s\", condition "
+			 "\"%s\" (simulation; port and starboard averaged, "
+			 "Section 2/1)", i ? "\n" : "", s->v->name,
+			 s->results[i].cond->name);
+		app_assess(s, i, CRIT_SIDES_BOTH, &ship, &res);
+		app_assessment_text(f, title, &ship, &res);
+		if (i == 0 && res.mandatory_failed)
+			*criterion = 1;
+	}
+	if (f)
+		fclose(f);
+	if (!bad && text) {
+		fputs(text, stdout);
+		bad = app_queue_text(o, a->dir, NULL, "assessment.txt", text, d);
+	} else
+		free(text);
+	return bad == -2 ? WH_EXIT_DATA : bad ? WH_EXIT_CANTCREAT : WH_EXIT_OK;
+}
+
+int app_poster_cmd(const app_doc_opts *a, int is_run)
+{
+	vsl_vessel *v;
+	int rc = app_load(a->ship, &v);
+	if (rc)
+		return rc;
+	/* the template before the simulation: a typo costs no time */
+	wh_diag d;
+	wh_diag_init(&d);
+	doc_template *t = app_template(a->template_path,
+				       a->orientation == 2 ? "poster-portrait.yaml"
+							   : "poster.yaml",
+				       "poster", doc_poster_blocks, 1, &d);
+	if (!t) {
+		wh_diag_print(&d, stderr);
+		wh_diag_free(&d);
+		vsl_free(v);
+		return WH_EXIT_DATA;
+	}
+	app_sim s;
+	rc = app_sim_get(v, is_run ? NULL : a->results, &s);
+	wh_out o;
+	wh_out_init(&o);
+	int criterion = 0;
+	if (rc == WH_EXIT_OK && is_run)
+		rc = queue_results(a, &s, &o, &criterion, &d);
+	if (rc == WH_EXIT_OK)
+		rc = queue_poster(a, t, &s, is_run ? DL_PDF | DL_PNG : a->formats, &o, &d);
+	/* the main job: the three pilot cards, blank, on A4 */
+	if (rc == WH_EXIT_OK && is_run)
+		rc = app_queue_cards(&s, (1 << APP_N_CARDS) - 1, NULL, NULL, NULL,
+				     DL_PDF | DL_PNG, a->dpi, a->dir, &o, &d);
+	rc = app_finish(&o, &d, rc);
+	dl_fonts_done();
+	app_sim_free(&s);
+	doc_template_free(t);
+	vsl_free(v);
+	if (rc == WH_EXIT_OK && criterion)
+		rc = WH_EXIT_CRITERION;
+	return rc;
+}

@@ -1,0 +1,463 @@
+/*
+ * pipeline.c - load, simulate or read back, measure; the output set.
+ *
+ * Every command loads and checks all its input before it writes anything,
+ * and writes all its files through one wh_out set, so a failed run leaves
+ * the previous outputs as they were.
+ *
+ * Reading back: a simulation is what `simulate` (or `run`) wrote,
+ * DIR/results.json and one CSV time history per run under
+ * DIR/<condition>/.  Every condition of the vessel file is looked up by
+ * name in results.json, and its runs are the CSV files of its folder,
+ * each naming its run in its second header line; a name the manoeuvre
+ * table does not make is an error.  Runs come back in the order of the
+ * table (stopping in engine-order order, the envelope from port hard over
+ * to starboard hard over), as a simulation makes them.
+ */
+#include "app/app.h"
+
+#include <assert.h>
+#include <cjson/cJSON.h>
+#include <ctype.h>
+#include <dirent.h>
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+/* A1 and A2 for the entries made so far. */
+static int app_sim_ok(const app_sim *s)
+{
+	if (s->n < 0 || s->n > s->v->n_conditions)
+		return 0; /* A1 */
+	for (int i = 0; i < s->n; i++) {
+		if (s->results[i].cond != &s->v->conditions[i])
+			return 0; /* A1 */
+		if (s->figs[i].n_runs != s->results[i].n_runs ||
+		    s->figs[i].x_ref_m != app_midships_m(s->results[i].cond))
+			return 0; /* A2 */
+	}
+	return 1;
+}
+
+int app_load(const char *path, vsl_vessel **out)
+{
+	*out = NULL;
+	struct stat st;
+	if (stat(path, &st) != 0) {
+		wh_error("cannot read '%s': %s", path, strerror(errno));
+		return WH_EXIT_NOINPUT;
+	}
+	wh_diag d;
+	wh_diag_init(&d);
+	vsl_vessel *v = vsl_load(path, &d);
+	if (v) {
+		/* the model checks coefficient names and the mass matrix */
+		for (int i = 0; i < v->n_conditions; i++) {
+			hyd_model m;
+			if (hyd_build(v, &v->conditions[i], &m, &d) == 0)
+				hyd_free(&m);
+		}
+	}
+	wh_diag_print(&d, stderr);
+	int bad = d.errors > 0 || !v;
+	wh_diag_free(&d);
+	if (bad) {
+		vsl_free(v);
+		return WH_EXIT_DATA;
+	}
+	*out = v;
+	return WH_EXIT_OK;
+}
+
+double app_midships_m(const vsl_condition *c)
+{
+	return -c->x_cg_m;
+}
+
+static void alloc_sim(vsl_vessel *v, app_sim *s, int n)
+{
+	memset(s, 0, sizeof *s);
+	s->v = v;
+	size_t k = (size_t)(n ? n : 1);
+	s->models = wh_xcalloc(k, sizeof *s->models);
+	s->results = wh_xcalloc(k, sizeof *s->results);
+	s->views = wh_xcalloc(k, sizeof *s->views);
+	s->figs = wh_xcalloc(k, sizeof *s->figs);
+}
+
+void app_measure(app_sim *s, int i)
+{
+	const sim_result *r = &s->results[i];
+	s->views[i] = sim_runs_view(r);
+	meas_figures_of(s->views[i], r->n_runs, app_midships_m(r->cond), "midships",
+			s->v->lpp_m, &s->figs[i]);
+	if (r->curve.n) { /* the steady-turn curve decides path stability */
+		s->figs[i].curve_given = 1;
+		s->figs[i].stable = r->curve.stable;
+		s->figs[i].loop_width_rad = r->curve.loop_width_rad;
+		s->figs[i].loop_height_rad_s = r->curve.loop_height_rad_s;
+	}
+}
+
+/* Simulate condition c as entry i of s. */
+static int simulate_into(app_sim *s, int i, const vsl_condition *c, wh_diag *d)
+{
+	if (hyd_build(s->v, c, &s->models[i], d) < 0)
+		return WH_EXIT_DATA;
+	s->n = i + 1;
+	sim_ctx x;
+	int rc = WH_EXIT_SOFTWARE;
+	if (sim_ctx_init(&x, s->v, c, &s->models[i], d) == 0) {
+		if (sim_condition(&x, &s->results[i]) == 0)
+			rc = WH_EXIT_OK;
+		sim_ctx_free(&x);
+	}
+	s->results[i].cond = c;
+	app_measure(s, i);
+	return rc;
+}
+
+int app_simulate(vsl_vessel *v, app_sim *s)
+{
+	alloc_sim(v, s, v->n_conditions);
+	wh_diag d;
+	wh_diag_init(&d);
+	int rc = WH_EXIT_OK;
+	for (int i = 0; i < v->n_conditions && rc == WH_EXIT_OK; i++)
+		rc = simulate_into(s, i, &v->conditions[i], &d);
+	assert(app_sim_ok(s));
+	wh_diag_print(&d, stderr);
+	wh_diag_free(&d);
+	return rc;
+}
+
+int app_simulate_one(vsl_vessel *v, const vsl_condition *c, app_sim *s)
+{
+	alloc_sim(v, s, 1);
+	wh_diag d;
+	wh_diag_init(&d);
+	int rc = simulate_into(s, 0, c, &d);
+	wh_diag_print(&d, stderr);
+	wh_diag_free(&d);
+	return rc;
+}
+
+int app_sim_get(vsl_vessel *v, const char *results_json, app_sim *s)
+{
+	return results_json ? app_read_back(v, results_json, s) : app_simulate(v, s);
+}
+
+void app_sim_free(app_sim *s)
+{
+	for (int i = 0; i < s->n; i++) {
+		meas_figures_free(&s->figs[i]);
+		free(s->views[i]);
+		sim_result_free(&s->results[i]);
+		hyd_free(&s->models[i]);
+	}
+	free(s->figs);
+	free(s->views);
+	free(s->results);
+	free(s->models);
+	memset(s, 0, sizeof *s);
+}
+
+/* ---- reading back ---------------------------------------------------------- */
+
+/* Where a run goes among the others: the order of the manoeuvre table,
+ * then of the engine orders or the rudder angle. */
+static double run_rank(const vsl_vessel *v, const sim_run *r)
+{
+	double row = (double)(r->m - meas_manoeuvres);
+	if (r->m->over == MEAS_EACH_ORDER) {
+		const char *order = strchr(r->name, '/') + 1;
+		for (int i = 0; i < v->n_orders; i++)
+			if (!strcmp(order, v->orders[i].name))
+				return 1000 * row + i;
+		return 1000 * row + 999;
+	}
+	if (r->m->over == MEAS_EACH_HELM)
+		return 1000 * row + 500 + wh_rad2deg(r->param_rad);
+	return 1000 * row + (r->side < 0);
+}
+
+typedef struct ranked {
+	double rank;
+	int index;
+} ranked;
+
+static int by_rank(const void *a, const void *b)
+{
+	const ranked *x = a, *y = b;
+	if (x->rank != y->rank)
+		return (x->rank > y->rank) - (x->rank < y->rank);
+	return x->index - y->index;
+}
+
+/* Runs in simulation order (qsort on ranks: no context in its compare). */
+static void sort_runs(const vsl_vessel *v, sim_result *r)
+{
+	ranked *k = wh_xcalloc((size_t)r->n_runs + 1, sizeof *k);
+	sim_run *out = wh_xcalloc((size_t)r->n_runs + 1, sizeof *out);
+	for (int i = 0; i < r->n_runs; i++)
+		k[i] = (ranked){run_rank(v, &r->runs[i]), i};
+	qsort(k, (size_t)r->n_runs, sizeof *k, by_rank);
+	for (int i = 0; i < r->n_runs; i++)
+		out[i] = r->runs[k[i].index];
+	free(r->runs);
+	r->runs = out;
+	free(k);
+}
+
+/* Does results.json list this run?  A CSV it does not list is left over
+ * from an earlier run into the same folder. */
+static int listed(const cJSON *jc, const sim_run *r)
+{
+	const cJSON *m = cJSON_GetObjectItemCaseSensitive(jc, "manoeuvres");
+	switch (r->m->json) {
+	case MEAS_JSON_RUN:
+		return cJSON_GetObjectItemCaseSensitive(m, r->name) != NULL;
+	case MEAS_JSON_ORDERS:
+		return cJSON_GetObjectItemCaseSensitive(
+			       cJSON_GetObjectItemCaseSensitive(m, r->m->json_key),
+			       strchr(r->name, '/') + 1) != NULL;
+	case MEAS_JSON_POINTS: {
+		const cJSON *pts = cJSON_GetObjectItemCaseSensitive(
+			cJSON_GetObjectItemCaseSensitive(m, r->m->json_key), "points");
+		const cJSON *p;
+		cJSON_ArrayForEach(p, pts) {
+			const cJSON *deg = cJSON_GetObjectItemCaseSensitive(p, "rudder_deg");
+			if (cJSON_IsNumber(deg) &&
+			    fabs(deg->valuedouble - wh_rad2deg(r->param_rad)) < 1e-3)
+				return 1;
+		}
+		return 0;
+	}
+	case MEAS_JSON_CURVE:
+		return cJSON_GetObjectItemCaseSensitive(m, r->m->json_key) != NULL;
+	}
+	return 0;
+}
+
+/* One CSV into run: 0, or -1 with a message. */
+static int read_run(const char *path, sim_run *run, wh_diag *d)
+{
+	memset(run, 0, sizeof *run);
+	if (meas_csv_read(path, &run->traj, run->name, sizeof run->name, d) < 0)
+		return -1;
+	if (meas_run_parse(run->name, &run->m, &run->side, &run->param_rad) < 0) {
+		wh_diag_error(d, path, 2, 1, "unknown manoeuvre '%s': no run of "
+			      "wheelhouse has that name", run->name);
+		meas_traj_free(&run->traj);
+		return -1;
+	}
+	return 0;
+}
+
+static int read_condition(const vsl_vessel *v, const char *dir,
+			  const cJSON *jc, sim_result *r, wh_diag *d)
+{
+	char sub[128], path[4300];
+	app_slug(r->cond->name, sub, sizeof sub);
+	snprintf(path, sizeof path, "%s/%s", dir, sub);
+	DIR *dd = opendir(path);
+	if (!dd) {
+		wh_diag_error(d, path, 0, 0, "cannot read the time histories of "
+			      "condition \"%s\": %s", r->cond->name, strerror(errno));
+		return -1;
+	}
+	const cJSON *nh = cJSON_GetObjectItemCaseSensitive(jc, "neutral_rudder_deg");
+	const cJSON *rpm = cJSON_GetObjectItemCaseSensitive(jc, "test_rpm");
+	r->neutral_helm_rad = cJSON_IsNumber(nh) ? wh_deg2rad(nh->valuedouble) : NAN;
+	r->test_rpm = cJSON_IsNumber(rpm) ? rpm->valuedouble : NAN;
+	int cap = 0, rc = 0;
+	struct dirent *e;
+	while ((e = readdir(dd)) && rc == 0) {
+		size_t n = strlen(e->d_name);
+		if (n < 5 || strcmp(e->d_name + n - 4, ".csv"))
+			continue;
+		if (r->n_runs == cap) {
+			cap = cap ? 2 * cap : 64;
+			r->runs = wh_xrealloc(r->runs, (size_t)cap * sizeof *r->runs);
+		}
+		sim_run *run = &r->runs[r->n_runs];
+		wh_buf file = {0};
+		wh_buf_printf(&file, "%s/%s/%s", dir, sub, e->d_name);
+		rc = read_run(file.data, run, d);
+		if (rc == 0 && !listed(jc, run)) {
+			wh_diag_warn(d, file.data, 0, 0, "not in %s/results.json (left over "
+				     "from an earlier run?): not used", dir);
+			meas_traj_free(&run->traj);
+		} else if (rc == 0)
+			r->n_runs++;
+		wh_buf_free(&file);
+	}
+	closedir(dd);
+	if (rc == 0)
+		sort_runs(v, r);
+	return rc;
+}
+
+/* The stability figures of a read-back condition: results.json's spiral. */
+static void curve_from_json(const cJSON *jc, meas_figures *f)
+{
+	const cJSON *sp = cJSON_GetObjectItemCaseSensitive(
+		cJSON_GetObjectItemCaseSensitive(jc, "manoeuvres"), "spiral");
+	const cJSON *st = cJSON_GetObjectItemCaseSensitive(sp, "stable");
+	const cJSON *w = cJSON_GetObjectItemCaseSensitive(sp, "loop_width_deg");
+	const cJSON *h = cJSON_GetObjectItemCaseSensitive(sp, "loop_height_rad_s");
+	f->curve_given = 1;
+	f->stable = cJSON_IsBool(st) ? cJSON_IsTrue(st) : -1;
+	f->loop_width_rad = cJSON_IsNumber(w) ? wh_deg2rad(w->valuedouble) : NAN;
+	f->loop_height_rad_s = cJSON_IsNumber(h) ? h->valuedouble : NAN;
+}
+
+int app_read_back(vsl_vessel *v, const char *file, app_sim *s)
+{
+	alloc_sim(v, s, v->n_conditions);
+	cJSON *root;
+	int rc = app_read_results(file, &root);
+	if (rc)
+		return rc;
+	char dir[4096];
+	snprintf(dir, sizeof dir, "%s", file);
+	char *slash = strrchr(dir, '/');
+	if (slash)
+		*slash = 0;
+	else
+		snprintf(dir, sizeof dir, ".");
+	struct stat sv, sr;
+	if (stat(v->path, &sv) == 0 && stat(file, &sr) == 0 && sv.st_mtime > sr.st_mtime)
+		wh_warn("%s is newer than %s: the results may not be of this file; "
+			"simulate again", v->path, file);
+	wh_diag d;
+	wh_diag_init(&d);
+	for (int i = 0; i < v->n_conditions && rc == WH_EXIT_OK; i++) {
+		const vsl_condition *c = &v->conditions[i];
+		const cJSON *jc = app_results_condition(root, c->name);
+		if (!jc) {
+			wh_diag_error(&d, file, 0, 0, "no condition \"%s\" in it: not the "
+				      "results of '%s'", c->name, v->path);
+			rc = WH_EXIT_DATA;
+			break;
+		}
+		s->n = i + 1;
+		s->results[i].cond = c;
+		if (read_condition(v, dir, jc, &s->results[i], &d) < 0)
+			rc = WH_EXIT_DATA;
+		app_measure(s, i);
+		curve_from_json(jc, &s->figs[i]);
+	}
+	assert(app_sim_ok(s));
+	wh_diag_print(&d, stderr);
+	wh_diag_free(&d);
+	cJSON_Delete(root);
+	return rc;
+}
+
+/* ---- the output set -------------------------------------------------------- */
+
+void app_slug(const char *in, char *out, size_t n)
+{
+	size_t k = 0;
+	for (; *in && k + 1 < n; in++) {
+		unsigned char ch = (unsigned char)*in;
+		if (isalnum(ch) || ch == '.' || ch == '_')
+			out[k++] = (char)tolower(ch);
+		else if (k && out[k - 1] != '-')
+			out[k++] = '-';
+	}
+	while (k && out[k - 1] == '-')
+		k--;
+	out[k] = 0;
+}
+
+int app_queue_text(wh_out *o, const char *dir, const char *sub,
+		   const char *file, char *text, wh_diag *d)
+{
+	char path[4096];
+	if (sub)
+		snprintf(path, sizeof path, "%s/%s", dir, sub);
+	else
+		snprintf(path, sizeof path, "%s", dir);
+	if (wh_mkdirs(path, d) < 0) {
+		free(text);
+		return -1;
+	}
+	size_t n = strlen(path);
+	snprintf(path + n, sizeof path - n, "/%s", file);
+	for (size_t i = 0; i < o->n; i++)
+		if (!strcmp(o->final_paths[i], path)) {
+			/* two names that make one file name: refuse, don't clobber */
+			wh_diag_error(d, NULL, 0, 0,
+				      "two outputs would both be written to '%s': "
+				      "give the conditions or engine orders names that "
+				      "differ in letters or digits",
+				      path);
+			free(text);
+			return -2;
+		}
+	int rc = wh_out_add(o, path, text, strlen(text), d);
+	free(text);
+	return rc;
+}
+
+int app_queue_simulation(const app_sim *s, const char *dir, wh_out *o,
+			 wh_diag *d)
+{
+	int bad = 0;
+	for (int i = 0; i < s->n && !bad; i++) {
+		const sim_result *r = &s->results[i];
+		char sub[128];
+		app_slug(r->cond->name, sub, sizeof sub);
+		for (int k = 0; k < r->n_runs && !bad; k++) {
+			const sim_run *run = &r->runs[k];
+			char file[160];
+			app_slug(run->name, file, sizeof file - 4);
+			strcat(file, ".csv");
+			char *csv = meas_csv_write(&run->traj, s->v->name, r->cond->name,
+						   run->name,
+						   vsl_end_from_cg_m(s->v, r->cond, 1),
+						   vsl_end_from_cg_m(s->v, r->cond, -1));
+			bad = app_queue_text(o, dir, sub, file, csv, d);
+		}
+	}
+	/* results.json last: a reader that sees it sees the CSVs too */
+	if (!bad)
+		bad = app_queue_text(o, dir, NULL, "results.json", app_results_json(s), d);
+	return bad;
+}
+
+int app_finish(wh_out *o, wh_diag *d, int rc)
+{
+	if (rc == WH_EXIT_OK && wh_out_commit(o, d) < 0)
+		rc = WH_EXIT_CANTCREAT;
+	wh_out_abort(o); /* nothing left after a commit; else all undone */
+	wh_diag_print(d, stderr);
+	wh_diag_free(d);
+	return rc;
+}
+
+int app_simulate_cmd(const char *ship, const char *dir)
+{
+	vsl_vessel *v;
+	int rc = app_load(ship, &v);
+	if (rc)
+		return rc;
+	app_sim s;
+	rc = app_simulate(v, &s);
+	if (rc == WH_EXIT_OK) {
+		wh_diag d;
+		wh_diag_init(&d);
+		wh_out o;
+		wh_out_init(&o);
+		int bad = app_queue_simulation(&s, dir, &o, &d);
+		rc = bad == -2 ? WH_EXIT_DATA : bad ? WH_EXIT_CANTCREAT : WH_EXIT_OK;
+		rc = app_finish(&o, &d, rc);
+	}
+	app_sim_free(&s);
+	vsl_free(v);
+	return rc;
+}

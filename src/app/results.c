@@ -1,0 +1,407 @@
+/*
+ * results.c - results.json out of Figures, and Figures back out of it.
+ *
+ * results.json holds, per loading condition, the Figures of every run at
+ * midships, placed and named as the manoeuvre table says (measure.h:
+ * meas_manoeuvre.json, .fields), the steady-turn curve, and the
+ * assessment of those Figures.  docs/results-json.md is the format and
+ * docs/results.schema.json its schema.  Units are in the key names;
+ * angles in degrees (helm: + = starboard).  A figure that could not be
+ * measured is null, never NaN.  Numbers are rounded to the precision a
+ * document can use (MEAS_DEC_*), so the file is stable across machines.
+ */
+#include "app/app.h"
+
+#include <cjson/cJSON.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* A number rounded to `decimals`, or null when not finite (never NaN). */
+static cJSON *num_item(double x, int decimals)
+{
+	if (!isfinite(x))
+		return cJSON_CreateNull();
+	return cJSON_CreateNumber(meas_printed(x, decimals));
+}
+
+void app_json_num(cJSON *o, const char *key, double x, int decimals)
+{
+	cJSON_AddItemToObject(o, key, num_item(x, decimals));
+}
+
+/* The object the field path "a.b.c" lives in under o (made as needed),
+ * and its last key into leaf. */
+static cJSON *nest(cJSON *o, const char *path, char *leaf, size_t n)
+{
+	const char *dot;
+	while ((dot = strchr(path, '.'))) {
+		char part[64];
+		snprintf(part, sizeof part, "%.*s", (int)(dot - path), path);
+		cJSON *c = cJSON_GetObjectItemCaseSensitive(o, part);
+		o = c ? c : cJSON_AddObjectToObject(o, part);
+		path = dot + 1;
+	}
+	snprintf(leaf, n, "%s", path);
+	return o;
+}
+
+/* One run's object: its row's fields in order. */
+static cJSON *run_json(const meas_figures *f, const meas_run_fig *r)
+{
+	cJSON *o = cJSON_CreateObject();
+	for (const meas_field *fd = r->run.m->fields; fd->key; fd++) {
+		char leaf[64];
+		switch (fd->conv) {
+		case MEAS_ERROR:
+			if (r->error)
+				cJSON_AddStringToObject(o, fd->key, r->error);
+			break;
+		case MEAS_BOOL:
+			if (r->measured)
+				cJSON_AddBoolToObject(o, fd->key, meas_field_value(f, r, fd) != 0);
+			break;
+		case MEAS_EXECUTES:
+			if (r->has_executes) {
+				cJSON *a = cJSON_AddArrayToObject(o, fd->key);
+				for (int i = 0; i < r->n_execute; i++)
+					cJSON_AddItemToArray(a, num_item(r->execute_s[i], fd->decimals));
+			}
+			break;
+		default: {
+			cJSON *p = nest(o, fd->key, leaf, sizeof leaf);
+			app_json_num(p, leaf, meas_field_value(f, r, fd), fd->decimals);
+		}
+		}
+	}
+	return o;
+}
+
+static cJSON *spiral_points_json(const meas_run_fig *r)
+{
+	meas_spiral_point pts[MEAS_MAX_EXECUTES];
+	int n = meas_spiral_points(r->run.traj, pts, MEAS_MAX_EXECUTES);
+	cJSON *a = cJSON_CreateArray();
+	for (int i = 0; i < n; i++) {
+		cJSON *p = cJSON_CreateObject();
+		app_json_num(p, "rudder_deg", wh_rad2deg(pts[i].helm_rad), MEAS_DEC_DEG);
+		app_json_num(p, "yaw_rate_rad_s", pts[i].r_rad_s, MEAS_DEC_RATE);
+		cJSON_AddBoolToObject(p, "steady", pts[i].steady);
+		cJSON_AddItemToArray(a, p);
+	}
+	return a;
+}
+
+/* The steady-turn curve (simulation) and the direct spiral (the runs). */
+static cJSON *curve_json(const sim_curve *c, const meas_figures *f)
+{
+	cJSON *o = cJSON_CreateObject();
+	if (c->n) {
+		cJSON_AddBoolToObject(o, "stable", c->stable);
+		app_json_num(o, "loop_width_deg", wh_rad2deg(c->loop_width_rad), 3);
+		app_json_num(o, "loop_height_rad_s", c->loop_height_rad_s, 7);
+	} else { /* the curve did not converge (warned) */
+		cJSON_AddNullToObject(o, "stable");
+		cJSON_AddNullToObject(o, "loop_width_deg");
+		cJSON_AddNullToObject(o, "loop_height_rad_s");
+	}
+	cJSON_AddStringToObject(o, "definition",
+				"steady-turn curve by KINSOL: width between the "
+				"folds of r(rudder); height between the stable "
+				"branches at the rudder angle midway between them");
+	cJSON *folds = cJSON_AddArrayToObject(o, "folds");
+	for (int i = 0; i < c->n_folds; i++) {
+		cJSON *fo = cJSON_CreateObject();
+		app_json_num(fo, "rudder_deg", wh_rad2deg(c->fold_helm_rad[i]), 3);
+		app_json_num(fo, "yaw_rate_rad_s", c->fold_r_rad_s[i], 7);
+		cJSON_AddItemToArray(folds, fo);
+	}
+	cJSON *curve = cJSON_AddArrayToObject(o, "steady_curve");
+	for (int i = 0; i < c->n; i++) {
+		cJSON *p = cJSON_CreateObject();
+		app_json_num(p, "rudder_deg", wh_rad2deg(c->p[i].helm_rad), 4);
+		app_json_num(p, "yaw_rate_rad_s", c->p[i].r_rad_s, 7);
+		app_json_num(p, "speed_kn", wh_mps2kn(hypot(c->p[i].u_mps, c->p[i].v_mps)),
+			     3);
+		cJSON_AddBoolToObject(p, "stable", c->p[i].stable);
+		cJSON_AddItemToArray(curve, p);
+	}
+	/* the direct spiral, simulated as a trial would run it */
+	cJSON *direct = cJSON_AddObjectToObject(o, "direct");
+	for (int s = 0; s < 2; s++) {
+		const meas_run_fig *r = meas_figures_side(f, MEAS_SPIRAL, s ? -1 : 1, 0);
+		if (r && r->run.traj)
+			cJSON_AddItemToObject(direct, s ? "port" : "starboard",
+					      spiral_points_json(r));
+	}
+	cJSON_AddBoolToObject(direct, "stable", f->direct_loop.stable);
+	app_json_num(direct, "loop_width_deg", wh_rad2deg(f->direct_loop.width_rad), 3);
+	app_json_num(direct, "loop_height_rad_s", f->direct_loop.height_rad_s, 7);
+	return o;
+}
+
+/* The "manoeuvres" object: every run where its row places it, then the
+ * curve. */
+static cJSON *manoeuvres_json(const meas_figures *f, const sim_curve *curve)
+{
+	cJSON *m = cJSON_CreateObject();
+	for (int k = 0; k < f->n_runs; k++) {
+		const meas_run_fig *r = &f->runs[k];
+		const meas_manoeuvre *row = r->run.m;
+		cJSON *at;
+		switch (row->json) {
+		case MEAS_JSON_RUN:
+			cJSON_AddItemToObject(m, r->run.name, run_json(f, r));
+			break;
+		case MEAS_JSON_ORDERS:
+			at = cJSON_GetObjectItemCaseSensitive(m, row->json_key);
+			if (!at)
+				at = cJSON_AddObjectToObject(m, row->json_key);
+			cJSON_AddItemToObject(at, strchr(r->run.name, '/') + 1, run_json(f, r));
+			break;
+		case MEAS_JSON_POINTS:
+			at = cJSON_GetObjectItemCaseSensitive(m, row->json_key);
+			if (!at)
+				cJSON_AddArrayToObject(at = cJSON_AddObjectToObject(m, row->json_key),
+						       "points");
+			cJSON_AddItemToArray(cJSON_GetObjectItemCaseSensitive(at, "points"),
+					     run_json(f, r));
+			break;
+		case MEAS_JSON_CURVE:
+			break; /* with the steady-turn curve below */
+		}
+	}
+	for (int i = 0; i < meas_n_manoeuvres; i++)
+		if (meas_manoeuvres[i].json == MEAS_JSON_CURVE)
+			cJSON_AddItemToObject(m, meas_manoeuvres[i].json_key,
+					      curve_json(curve, f));
+	return m;
+}
+
+static cJSON *condition_json(const app_sim *s, int i)
+{
+	const sim_result *r = &s->results[i];
+	const vsl_condition *c = r->cond;
+	cJSON *o = cJSON_CreateObject();
+	cJSON_AddStringToObject(o, "name", c->name);
+	cJSON_AddStringToObject(o, "data", c->trial ? "trial" : "estimated");
+	app_json_num(o, "test_speed_kn", wh_mps2kn(c->test_speed_mps), 3);
+	app_json_num(o, "test_rpm", r->test_rpm, 2);
+	app_json_num(o, "neutral_rudder_deg", wh_rad2deg(r->neutral_helm_rad), 3);
+	app_json_num(o, "approach_drift_deg",
+		     wh_rad2deg(atan2(-r->approach.v_mps, r->approach.u_mps)), 4);
+	cJSON_AddItemToObject(o, "manoeuvres", manoeuvres_json(&s->figs[i], &r->curve));
+	crit_ship ship;
+	crit_result res;
+	app_assess(s, i, CRIT_SIDES_BOTH, &ship, &res);
+	cJSON_AddItemToObject(o, "assessment", app_assessment_json(&res));
+	return o;
+}
+
+cJSON *app_results_tree(const app_sim *s)
+{
+	cJSON *root = cJSON_CreateObject();
+	cJSON_AddNumberToObject(root, "schema_version", APP_SCHEMA_VERSION);
+	cJSON_AddStringToObject(root, "generator", "wheelhouse " WH_VERSION);
+	cJSON *v = cJSON_AddObjectToObject(root, "vessel");
+	cJSON_AddStringToObject(v, "name", s->v->name);
+	cJSON_AddStringToObject(v, "file", s->v->path);
+	app_json_num(v, "lpp_m", s->v->lpp_m, 3);
+	cJSON *mo = cJSON_AddObjectToObject(root, "model");
+	cJSON_AddStringToObject(mo, "equations",
+				"ABS Guide (A1.1)-(A1.3), Cauchy form (A1.10)");
+	cJSON_AddStringToObject(mo, "integrator",
+				"SUNDIALS CVODE, Adams-Moulton, fixed-point "
+				"iteration, rtol 1e-7, max step 0.25 L/U");
+	cJSON_AddStringToObject(mo, "frame",
+				"x north, y east, heading clockwise; x_m/y_m of "
+				"stopping points: ahead / to starboard of the "
+				"execute point");
+	cJSON *conds = cJSON_AddArrayToObject(root, "conditions");
+	for (int i = 0; i < s->n; i++)
+		cJSON_AddItemToArray(conds, condition_json(s, i));
+	return root;
+}
+
+char *app_results_json(const app_sim *s)
+{
+	cJSON *root = app_results_tree(s);
+	char *text = cJSON_Print(root);
+	cJSON_Delete(root);
+	size_t n = strlen(text);
+	char *out = wh_xmalloc(n + 2);
+	memcpy(out, text, n);
+	out[n] = '\n';
+	out[n + 1] = 0;
+	cJSON_free(text);
+	return out;
+}
+
+/* ---- reading back ---------------------------------------------------------- */
+
+int app_read_results(const char *file, cJSON **out)
+{
+	size_t n;
+	*out = NULL;
+	wh_diag d;
+	wh_diag_init(&d);
+	char *text = wh_read_text(file, &n, &d);
+	wh_diag_print(&d, stderr);
+	wh_diag_free(&d);
+	if (!text)
+		return WH_EXIT_NOINPUT;
+	*out = cJSON_ParseWithLength(text, n);
+	if (!*out) {
+		wh_error("%s: not a JSON file (near byte %ld)", file,
+			 (long)(cJSON_GetErrorPtr() - text));
+		free(text);
+		return WH_EXIT_DATA;
+	}
+	free(text);
+	return WH_EXIT_OK;
+}
+
+const cJSON *app_results_condition(const cJSON *root, const char *name)
+{
+	const cJSON *c;
+	cJSON_ArrayForEach(c, cJSON_GetObjectItemCaseSensitive(root, "conditions"))
+	{
+		const cJSON *nm = cJSON_GetObjectItemCaseSensitive(c, "name");
+		if (cJSON_IsString(nm) && !strcmp(nm->valuestring, name))
+			return c;
+	}
+	return NULL;
+}
+
+/* The value at field path "a.b" of object o, or NULL. */
+static const cJSON *at_path(const cJSON *o, const char *path)
+{
+	const char *dot;
+	while (o && (dot = strchr(path, '.'))) {
+		char part[64];
+		snprintf(part, sizeof part, "%.*s", (int)(dot - path), path);
+		o = cJSON_GetObjectItemCaseSensitive(o, part);
+		path = dot + 1;
+	}
+	return o ? cJSON_GetObjectItemCaseSensitive(o, path) : NULL;
+}
+
+/* A run's figures from its object: 0, or -1 with the missing key in
+ * missing[] ("" when all there). */
+static int read_fields(const cJSON *o, meas_run_fig *r, char *missing, size_t n)
+{
+	char *base = (char *)r;
+	const cJSON *err = cJSON_GetObjectItemCaseSensitive(o, "error");
+	const cJSON *chk = cJSON_GetObjectItemCaseSensitive(o, "yaw_checked");
+	r->measured = chk ? 1 : !cJSON_IsString(err);
+	if (cJSON_IsString(err))
+		r->error = "as results.json reports";
+	for (const meas_field *fd = r->run.m->fields; fd->key; fd++) {
+		const cJSON *x = at_path(o, fd->key);
+		double v = NAN;
+		switch (fd->conv) {
+		case MEAS_ERROR:
+		case MEAS_EXECUTES:
+			continue;
+		case MEAS_BOOL: {
+			int b = cJSON_IsTrue(x);
+			memcpy(base + fd->off, &b, sizeof b);
+			continue;
+		}
+		case MEAS_PER_L: /* derived from the metres */
+			continue;
+		default:
+			break;
+		}
+		if (!x || !(cJSON_IsNumber(x) || cJSON_IsNull(x))) {
+			snprintf(missing, n, "%s", fd->key);
+			return -1;
+		}
+		if (cJSON_IsNumber(x))
+			v = x->valuedouble;
+		if (fd->conv == MEAS_DEG)
+			v = wh_deg2rad(v);
+		else if (fd->conv == MEAS_KN)
+			v = wh_kn2mps(v);
+		memcpy(base + fd->off, &v, sizeof v);
+	}
+	return 0;
+}
+
+int app_figures_from_json(const cJSON *cond, double lpp_m, const char *file,
+			  meas_figures *f, wh_diag *d)
+{
+	const cJSON *nm = cJSON_GetObjectItemCaseSensitive(cond, "name");
+	const char *cname = cJSON_IsString(nm) ? nm->valuestring : "?";
+	meas_figures_init(f, NAN, "midships", lpp_m);
+	const cJSON *man = cJSON_GetObjectItemCaseSensitive(cond, "manoeuvres");
+	char missing[96] = "", name[64];
+	const cJSON *it;
+	cJSON_ArrayForEach(it, man) {
+		const meas_manoeuvre *m = meas_manoeuvre_of_json(it->string);
+		if (!m) {
+			wh_diag_error(d, file, 0, 0, "condition \"%s\": manoeuvres.%s: no "
+				      "manoeuvre of wheelhouse has that name", cname,
+				      it->string);
+			return -1;
+		}
+		double side, param;
+		const cJSON *e, *pts;
+		switch (m->json) {
+		case MEAS_JSON_RUN:
+			meas_run_parse(it->string, &m, &side, &param);
+			if (read_fields(it, meas_figures_add(f, m, it->string, side, param),
+					missing, sizeof missing) < 0) {
+				snprintf(name, sizeof name, "%s", it->string);
+				goto lacks;
+			}
+			break;
+		case MEAS_JSON_ORDERS:
+			cJSON_ArrayForEach(e, it) {
+				meas_run_name(m, 0, 0, e->string, name, sizeof name);
+				if (read_fields(e, meas_figures_add(f, m, name, 0, 0), missing,
+						sizeof missing) < 0)
+					goto lacks;
+			}
+			break;
+		case MEAS_JSON_POINTS:
+			pts = cJSON_GetObjectItemCaseSensitive(it, "points");
+			cJSON_ArrayForEach(e, pts) {
+				const cJSON *deg = cJSON_GetObjectItemCaseSensitive(e, "rudder_deg");
+				param = cJSON_IsNumber(deg) ? wh_deg2rad(deg->valuedouble) : 0;
+				meas_run_name(m, 0, param, NULL, name, sizeof name);
+				if (read_fields(e, meas_figures_add(f, m, name, wh_sign(param), param),
+						missing, sizeof missing) < 0)
+					goto lacks;
+			}
+			break;
+		case MEAS_JSON_CURVE: {
+			const cJSON *st = cJSON_GetObjectItemCaseSensitive(it, "stable");
+			const cJSON *w = cJSON_GetObjectItemCaseSensitive(it, "loop_width_deg");
+			f->curve_given = 1;
+			f->stable = cJSON_IsBool(st) ? cJSON_IsTrue(st) : -1;
+			f->loop_width_rad = cJSON_IsNumber(w) ? wh_deg2rad(w->valuedouble) : NAN;
+			break;
+		}
+		}
+	}
+	/* every run a simulation makes once or to each side */
+	for (int i = 0; i < meas_n_manoeuvres; i++) {
+		const meas_manoeuvre *m = &meas_manoeuvres[i];
+		if (m->json != MEAS_JSON_RUN)
+			continue;
+		for (int s = 0; s < (m->over == MEAS_EACH_SIDE ? 2 : 1); s++) {
+			meas_run_name(m, s ? -1 : 1, 0, NULL, name, sizeof name);
+			if (!meas_figures_find(f, name)) {
+				snprintf(missing, sizeof missing, "%s", "");
+				goto lacks;
+			}
+		}
+	}
+	return 0;
+lacks:
+	wh_diag_error(d, file, 0, 0, "condition \"%s\" has no manoeuvres.%s%s%s: not "
+		      "a results file of 'wheelhouse simulate'", cname, name,
+		      *missing ? "." : "", missing);
+	return -1;
+}

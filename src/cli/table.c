@@ -1,0 +1,153 @@
+/*
+ * table.c - the command table: one row per command, in the manner of
+ * git's git.c.  Dispatch (main.c), the help of every command and the
+ * COMMANDS section of the manual page (cli_roff) come from these rows.
+ */
+#include "cli/cli.h"
+
+#include <string.h>
+
+const cli_command cli_commands[] = {
+	{"run", cli_cmd_run, "the main job: results, assessment, poster and pilot cards",
+	 "wheelhouse run SHIP.yaml -o DIR [--paper A2] [--landscape|--portrait]\n"
+	 "       [--template FILE] [--ballast CONDITION] [--dpi 150]",
+	 "The main job: simulate every condition (as 'simulate'), assess it\n"
+	 "(as 'assess', also into DIR/assessment.txt), draw the wheelhouse\n"
+	 "poster (as 'poster') and the three blank pilot cards (as\n"
+	 "'pilot-card') into DIR, all files together or none.\n"
+	 "Exit 1 when a mandatory criterion fails (full load); the files are\n"
+	 "written all the same.\n",
+	 cli_run_opts},
+	{"pilot-card", cli_cmd_pilot_card, "the pilot cards, blank or filled for the day",
+	 "wheelhouse pilot-card SHIP.yaml -o DIR [--layout imo|abs-one-sided|abs-double-sided|all]\n"
+	 "       [--condition NOW.yaml] [--draft-fwd M] [--draft-aft M] [--draft-mid M]\n"
+	 "       [--displacement T] [--air-draft M] [--gyro-error DEG] [--anchors-ready yes|no]\n"
+	 "       [--agent TEXT] [--port TEXT] [--date TEXT] [--problems TEXT] [--remarks TEXT]\n"
+	 "       [--paper A4|Letter] [--template FILE] [-r results.json] [--format pdf,png,svg]\n"
+	 "       [--dpi 150]",
+	 "Draw the pilot card: the IMO A.601(15) card (default), or the Guide's\n"
+	 "one-sided or double-sided card (Appendix 7 Figures 2 and 3), into\n"
+	 "DIR/pilot-card-LAYOUT.pdf and .png (-1.png, -2.png for two pages).\n"
+	 "Blank, the fixed data printed; filled with the condition of the day\n"
+	 "from --condition NOW.yaml and the options (which win).  A value out\n"
+	 "of range for the vessel is refused (exit 65) and nothing is written.\n",
+	 cli_card_opts},
+	{"poster", cli_cmd_poster, "the wheelhouse poster",
+	 "wheelhouse poster SHIP.yaml -o DIR [-r results.json] [--paper A2]\n"
+	 "       [--landscape|--portrait] [--template FILE] [--ballast CONDITION]\n"
+	 "       [--format pdf,png,svg] [--dpi 150]",
+	 "Draw the wheelhouse poster (IMO A.601(15) Appendix 2, the Guide's\n"
+	 "Appendix 7) into DIR/poster.pdf and .png, from a fresh simulation or\n"
+	 "from the results.json of 'simulate' or 'run' and the CSVs beside it.\n"
+	 "The layout and every word come from templates/poster.yaml (or\n"
+	 "poster-portrait.yaml with --portrait, or --template FILE).  The\n"
+	 "ballast parts draw the first condition with 'speeds: ballast', or\n"
+	 "the one --ballast names.  What the vessel file lacks prints as a\n"
+	 "blank field, with a warning naming it.\n",
+	 cli_poster_opts},
+	{"simulate", cli_cmd_simulate, "simulate every standard manoeuvre",
+	 "wheelhouse simulate SHIP.yaml -o DIR",
+	 "Simulate every standard manoeuvre of every loading condition with the\n"
+	 "Guide's model and write DIR/results.json and one CSV time history per\n"
+	 "manoeuvre under DIR/<condition>/.  Files are replaced atomically.\n"
+	 "Exit 65 on bad input (nothing is written), 70 on a solver failure.\n",
+	 cli_simulate_opts},
+	{"assess", cli_cmd_assess, "the Section 2 criteria, ratings and notation",
+	 "wheelhouse assess SHIP.yaml [-r results.json] [--side S] [--json]\n"
+	 "       wheelhouse assess --form FORM.yaml [--side S] [--json]",
+	 "Evaluate every criterion of the Guide's Section 2 (Appendix 1 Table 11):\n"
+	 "port and starboard averaged, the ratings Rtd, Rta10, Rta20, Rta, Rti,\n"
+	 "Rts, the overall rating (1.1), the MAN / MAN-A notation and whether\n"
+	 "the sister-vessel waiver is open.  The figures come from a fresh\n"
+	 "simulation, from -r results.json, or from an Appendix 5 form.\n"
+	 "--side starboard|port evaluates one side only (the Guide's Appendix 1\n"
+	 "Table 11 is the starboard side of its Tables 5-10).\n"
+	 "Exit 1 when a mandatory criterion fails (full load).\n",
+	 cli_assess_opts},
+	{"check", cli_cmd_check, "the early-design picture, without simulation",
+	 "wheelhouse check SHIP.yaml [--json]",
+	 "The early-design picture without simulation: the vessel file checked,\n"
+	 "Appendix 4 turning elements (A4.1)-(A4.5) with a warning for every\n"
+	 "parameter outside its Table 1, the stopping track-reach bounds\n"
+	 "(A4.6)-(A4.9), and the linear straight-line stability analysis of\n"
+	 "Appendix 3 ((A3.46), (A3.47), (A3.51), A3/2.9).\n",
+	 cli_check_opts},
+	{"plot", cli_cmd_plot, "one figure of one manoeuvre",
+	 "wheelhouse plot SHIP.yaml --manoeuvre NAME -o DIR [--condition C]\n"
+	 "       [--format png,pdf,svg] [--dpi 150] [--units cables|m]\n"
+	 "       [--paper A5|A4|A3|...|Letter|Tabloid|WxHmm] [--portrait]",
+	 "Draw one figure of one manoeuvre: turning_starboard, turning_port,\n"
+	 "zigzag_10_starboard ... (results.json names), spiral, stopping,\n"
+	 "stopping_envelope, williamson_starboard, williamson_port, crash_stop.\n"
+	 "Writes DIR/NAME.png (at --dpi) and/or .pdf, .svg, on A5 landscape\n"
+	 "unless --paper says otherwise.\n",
+	 cli_plot_opts},
+	{"bench", cli_cmd_bench, "timings of the simulation and the rendering",
+	 "wheelhouse bench SHIP.yaml",
+	 "Run the manoeuvre set of every condition and print, per manoeuvre,\n"
+	 "wall time, CVODE steps, right-hand-side and root evaluations.\n",
+	 NULL},
+	{"help", cli_cmd_help, "the usage of wheelhouse or of one command",
+	 "wheelhouse help [SUBCOMMAND] [--roff]",
+	 "Show the usage of wheelhouse or of one subcommand; with --roff, the\n"
+	 "COMMANDS section of the manual page wheelhouse(1).\n",
+	 cli_help_opts},
+	{NULL, NULL, NULL, NULL, NULL, NULL}};
+
+void cli_usage(FILE *f)
+{
+	fprintf(f, "usage: wheelhouse [--version] [--help] SUBCOMMAND [ARGS]\n\n"
+		   "Manoeuvring documents after IMO MSC.137(76), A.601(15) and the\n"
+		   "ABS Guide for Vessel Maneuverability.\n\nsubcommands:\n");
+	for (const cli_command *c = cli_commands; c->name; c++)
+		fprintf(f, "  %s\n", c->usage);
+	fprintf(f, "\n'wheelhouse help SUBCOMMAND' or 'wheelhouse SUBCOMMAND --help' "
+		   "tells more.\n");
+}
+
+/* Text as roff: a leading '.' or "'" guarded, backslashes and hyphens
+ * escaped. */
+static void roff_text(FILE *f, const char *s)
+{
+	int bol = 1;
+	for (; *s; s++) {
+		if (bol && (*s == '.' || *s == '\''))
+			fputs("\\&", f);
+		if (*s == '\\')
+			fputs("\\e", f);
+		else if (*s == '-')
+			fputs("\\-", f);
+		else
+			fputc(*s, f);
+		bol = *s == '\n';
+	}
+}
+
+void cli_roff(FILE *f)
+{
+	for (const cli_command *c = cli_commands; c->name; c++) {
+		fprintf(f, ".SS %s\n.nf\n", c->name);
+		roff_text(f, c->usage);
+		fprintf(f, "\n.fi\n.PP\n");
+		roff_text(f, c->help);
+		if (c->opts && c->opts[0].name) {
+			for (const cli_opt *o = c->opts; o->name; o++) {
+				fprintf(f, ".TP\n.B ");
+				if (o->alias) {
+					roff_text(f, o->alias);
+					fputs(", ", f);
+				}
+				roff_text(f, o->name);
+				if (o->arg) {
+					fputs(" \\fI", f);
+					roff_text(f, o->arg);
+					fputs("\\fR", f);
+				}
+				fputc('\n', f);
+				roff_text(f, o->help);
+				fputc('\n', f);
+			}
+		}
+	}
+}
+

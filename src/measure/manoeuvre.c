@@ -1,0 +1,255 @@
+/*
+ * manoeuvre.c - the manoeuvre table: every standard manoeuvre once, with
+ * its run names, its measurement, where results.json holds its figures
+ * and how `plot` draws it.
+ *
+ * The rows are in the order sim/ runs them (which is also the order of
+ * the runs in results.json): the sided manoeuvres of the Guide's Section
+ * 2 and the Williamson turn, then the stops.  A field list says what
+ * results.json writes of a run, key by key in order; app/ writes and reads
+ * results.json from these lists alone.
+ */
+#include "measure/measure.h"
+
+#include <assert.h>
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define F(member) offsetof(meas_run_fig, member)
+
+static const meas_field turning_fields[] = {
+	{"error", 0, 0, MEAS_ERROR, 0},
+	{"advance_m", F(turn.advance_m), MEAS_DEC_M, MEAS_NUM, 0},
+	{"transfer_m", F(turn.transfer_m), MEAS_DEC_M, MEAS_NUM, 0},
+	{"tactical_diameter_m", F(turn.tactical_diameter_m), MEAS_DEC_M, MEAS_NUM, 0},
+	{"steady_diameter_m", F(turn.steady_diameter_m), MEAS_DEC_M, MEAS_NUM, 0},
+	{"steady_speed_kn", F(turn.steady_speed_mps), MEAS_DEC_KN, MEAS_KN, 0},
+	{"time_to_heading_s.90", F(turn.time_to_heading_s[0]), MEAS_DEC_S, MEAS_NUM, 0},
+	{"time_to_heading_s.180", F(turn.time_to_heading_s[1]), MEAS_DEC_S, MEAS_NUM, 0},
+	{"time_to_heading_s.270", F(turn.time_to_heading_s[2]), MEAS_DEC_S, MEAS_NUM, 0},
+	{"time_to_heading_s.360", F(turn.time_to_heading_s[3]), MEAS_DEC_S, MEAS_NUM, 0},
+	{"speed_at_heading_kn.90", F(turn.speed_at_heading_mps[0]), MEAS_DEC_KN, MEAS_KN, 0},
+	{"speed_at_heading_kn.180", F(turn.speed_at_heading_mps[1]), MEAS_DEC_KN, MEAS_KN, 0},
+	{"speed_at_heading_kn.270", F(turn.speed_at_heading_mps[2]), MEAS_DEC_KN, MEAS_KN, 0},
+	{"speed_at_heading_kn.360", F(turn.speed_at_heading_mps[3]), MEAS_DEC_KN, MEAS_KN, 0},
+	{"final_yaw_rate_rad_s", F(turn.final_yaw_rate_rad_s), MEAS_DEC_RATE, MEAS_NUM, 0},
+	{"peak_yaw_rate_rad_s", F(turn.peak_yaw_rate_rad_s), MEAS_DEC_RATE, MEAS_NUM, 0},
+	{"in_ship_lengths.advance", F(turn.advance_m), MEAS_DEC_L, MEAS_PER_L, 0},
+	{"in_ship_lengths.transfer", F(turn.transfer_m), MEAS_DEC_L, MEAS_PER_L, 0},
+	{"in_ship_lengths.tactical_diameter", F(turn.tactical_diameter_m), MEAS_DEC_L,
+	 MEAS_PER_L, 0},
+	{"in_ship_lengths.steady_diameter", F(turn.steady_diameter_m), MEAS_DEC_L,
+	 MEAS_PER_L, 0},
+	{NULL, 0, 0, 0, 0}};
+
+static const meas_field zigzag_fields[] = {
+	{"yaw_checked", F(yaw_checked), 0, MEAS_BOOL, 0},
+	{"error", 0, 0, MEAS_ERROR, 0},
+	{"execute_times_s", 0, MEAS_DEC_S, MEAS_EXECUTES, 0},
+	{"first_overshoot_deg", F(zigzag.first_overshoot_rad), MEAS_DEC_DEG, MEAS_DEG,
+	 MEAS_UNBOUNDED},
+	{"second_overshoot_deg", F(zigzag.second_overshoot_rad), MEAS_DEC_DEG, MEAS_DEG,
+	 MEAS_UNBOUNDED},
+	{"distance_to_execute_m", F(zigzag.distance_to_execute_m), MEAS_DEC_M, MEAS_NUM, 0},
+	{"initial_turning_time_s", F(zigzag.initial_turning_time_s), MEAS_DEC_S, MEAS_NUM, 0},
+	{"time_to_check_yaw_s", F(zigzag.time_to_check_yaw_s), MEAS_DEC_S, MEAS_NUM, 0},
+	{"in_ship_lengths.distance_to_execute", F(zigzag.distance_to_execute_m),
+	 MEAS_DEC_L, MEAS_PER_L, 0},
+	{NULL, 0, 0, 0, 0}};
+
+static const meas_field pullout_fields[] = {
+	{"execute_times_s", 0, MEAS_DEC_S, MEAS_EXECUTES, 0},
+	{"residual_yaw_rate_rad_s", F(residual_yaw_rate_rad_s), MEAS_DEC_RATE, MEAS_NUM, 0},
+	{NULL, 0, 0, 0, 0}};
+
+static const meas_field williamson_fields[] = {
+	{"error", 0, 0, MEAS_ERROR, 0},
+	{"execute_times_s", 0, MEAS_DEC_S, MEAS_EXECUTES, 0},
+	{"time_to_reciprocal_s", F(williamson.time_to_reciprocal_s), MEAS_DEC_S, MEAS_NUM, 0},
+	{"lateral_offset_m", F(williamson.lateral_offset_m), MEAS_DEC_M, MEAS_NUM, 0},
+	{"max_excursion_m", F(williamson.max_excursion_m), MEAS_DEC_M, MEAS_NUM, 0},
+	{"return_distance_m", F(williamson.return_distance_m), MEAS_DEC_M, MEAS_NUM, 0},
+	{NULL, 0, 0, 0, 0}};
+
+static const meas_field stop_fields[] = {
+	{"head_reach_m", F(stop.head_reach_m), MEAS_DEC_M, MEAS_NUM, 0},
+	{"track_reach_m", F(stop.track_reach_m), MEAS_DEC_M, MEAS_NUM, 0},
+	{"lateral_deviation_m", F(stop.lateral_deviation_m), MEAS_DEC_M, MEAS_NUM, 0},
+	{"time_to_stop_s", F(stop.time_to_stop_s), MEAS_DEC_S, MEAS_NUM, 0},
+	{"approach_speed_kn", F(approach_speed_mps), MEAS_DEC_KN, MEAS_KN, 0},
+	{"approach_rpm", F(approach_rpm), MEAS_DEC_RPM, MEAS_NUM, 0},
+	{"in_ship_lengths.head_reach", F(stop.head_reach_m), MEAS_DEC_L, MEAS_PER_L, 0},
+	{"in_ship_lengths.track_reach", F(stop.track_reach_m), MEAS_DEC_L, MEAS_PER_L, 0},
+	{"in_ship_lengths.lateral_deviation", F(stop.lateral_deviation_m), MEAS_DEC_L,
+	 MEAS_PER_L, 0},
+	{NULL, 0, 0, 0, 0}};
+
+static const meas_field envelope_fields[] = {
+	{"rudder_deg", F(run.param_rad), MEAS_DEC_DEG, MEAS_DEG, 0},
+	{"x_m", F(stop.x_m), MEAS_DEC_M, MEAS_NUM, 0},
+	{"y_m", F(stop.y_m), MEAS_DEC_M, MEAS_NUM, 0},
+	{"time_to_stop_s", F(stop.time_to_stop_s), MEAS_DEC_S, MEAS_NUM, 0},
+	{NULL, 0, 0, 0, 0}};
+
+static const meas_field no_fields[] = {{NULL, 0, 0, 0, 0}};
+
+const meas_manoeuvre meas_manoeuvres[] = {
+	{"turning", MEAS_TURNING, "turning circle", MEAS_EACH_SIDE, 0, MEAS_JSON_RUN,
+	 NULL, MEAS_PLOT_TURN, NULL, NULL, turning_fields},
+	{"zigzag_10", MEAS_ZIGZAG, "10/10 zig-zag", MEAS_EACH_SIDE, 10, MEAS_JSON_RUN,
+	 NULL, MEAS_PLOT_HEADING, NULL, NULL, zigzag_fields},
+	{"zigzag_20", MEAS_ZIGZAG, "20/20 zig-zag", MEAS_EACH_SIDE, 20, MEAS_JSON_RUN,
+	 NULL, MEAS_PLOT_HEADING, NULL, NULL, zigzag_fields},
+	{"pullout", MEAS_PULLOUT, "pull-out", MEAS_EACH_SIDE, 0, MEAS_JSON_RUN, NULL,
+	 MEAS_PLOT_YAW_RATE, NULL, NULL, pullout_fields},
+	{"spiral", MEAS_SPIRAL, "direct spiral", MEAS_EACH_SIDE, 0, MEAS_JSON_CURVE,
+	 "spiral", MEAS_PLOT_CURVE, "spiral", "steady rate of turn against rudder angle",
+	 no_fields},
+	{"williamson", MEAS_WILLIAMSON, "Williamson turn", MEAS_EACH_SIDE, 0,
+	 MEAS_JSON_RUN, NULL, MEAS_PLOT_TRACKS, NULL, NULL, williamson_fields},
+	{"crash_stop", MEAS_CRASH_STOP, "crash stop", MEAS_ONCE, 0, MEAS_JSON_RUN, NULL,
+	 MEAS_PLOT_TRACKS, NULL, NULL, stop_fields},
+	{"stopping", MEAS_STOPPING, "stopping", MEAS_EACH_ORDER, 0, MEAS_JSON_ORDERS,
+	 "stopping", MEAS_PLOT_REACHES, "stopping",
+	 "stopping from the engine orders (full astern)", stop_fields},
+	{"envelope", MEAS_ENVELOPE, "stopping envelope", MEAS_EACH_HELM, 0,
+	 MEAS_JSON_POINTS, "stopping_envelope", MEAS_PLOT_ENVELOPE, "stopping_envelope",
+	 "crash stops and the stopping envelope", envelope_fields},
+};
+const int meas_n_manoeuvres = (int)(sizeof meas_manoeuvres / sizeof meas_manoeuvres[0]);
+
+static const char *side_word(double side)
+{
+	return side > 0 ? "starboard" : "port";
+}
+
+void meas_run_name(const meas_manoeuvre *m, double side, double helm_rad,
+		   const char *order, char *out, size_t n)
+{
+	switch (m->over) {
+	case MEAS_ONCE:
+		snprintf(out, n, "%s", m->name);
+		break;
+	case MEAS_EACH_SIDE:
+		snprintf(out, n, "%s_%s", m->name, side_word(side));
+		break;
+	case MEAS_EACH_ORDER:
+		snprintf(out, n, "%s/%s", m->name, order ? order : "");
+		break;
+	case MEAS_EACH_HELM: {
+		double deg = helm_rad / WH_DEG_RAD;
+		if (fabs(deg) < 1e-9)
+			snprintf(out, n, "%s_midships", m->name);
+		else
+			snprintf(out, n, "%s_%s_%g", m->name, side_word(deg), fabs(deg));
+		break;
+	}
+	}
+}
+
+/* "rest" after "stem_" (or "stem/" for orders), else NULL. */
+static const char *after(const char *name, const char *stem, char sep)
+{
+	size_t k = strlen(stem);
+	if (strncmp(name, stem, k) || name[k] != sep)
+		return NULL;
+	return name + k + 1;
+}
+
+int meas_run_parse(const char *name, const meas_manoeuvre **m, double *side,
+		   double *param_rad)
+{
+	for (int i = 0; i < meas_n_manoeuvres; i++) {
+		const meas_manoeuvre *r = &meas_manoeuvres[i];
+		const char *rest;
+		*m = r;
+		*side = 0;
+		*param_rad = wh_deg2rad(r->param_deg);
+		switch (r->over) {
+		case MEAS_ONCE:
+			if (!strcmp(name, r->name))
+				return 0;
+			break;
+		case MEAS_EACH_SIDE:
+			if ((rest = after(name, r->name, '_'))) {
+				if (!strcmp(rest, "starboard") || !strcmp(rest, "port")) {
+					*side = rest[0] == 's' ? 1 : -1;
+					return 0;
+				}
+			}
+			break;
+		case MEAS_EACH_ORDER:
+			if ((rest = after(name, r->name, '/')) && *rest)
+				return 0;
+			break;
+		case MEAS_EACH_HELM:
+			if ((rest = after(name, r->name, '_'))) {
+				if (!strcmp(rest, "midships"))
+					return 0;
+				double sd = !strncmp(rest, "starboard_", 10) ? 1
+					    : !strncmp(rest, "port_", 5)     ? -1
+									     : 0;
+				if (!sd)
+					break;
+				const char *num = rest + (sd > 0 ? 10 : 5);
+				char *end;
+				double deg = strtod(num, &end);
+				/* strictly a rudder angle as meas_run_name writes it */
+				if (end == num || *end || !(deg > 0 && deg <= 90) ||
+				    !(num[0] >= '0' && num[0] <= '9'))
+					break;
+				*side = sd;
+				*param_rad = sd * wh_deg2rad(deg);
+				return 0;
+			}
+			break;
+		}
+	}
+	*m = NULL;
+	return -1;
+}
+
+const meas_manoeuvre *meas_manoeuvre_named(const char *name)
+{
+	for (int i = 0; i < meas_n_manoeuvres; i++)
+		if (!strcmp(meas_manoeuvres[i].name, name))
+			return &meas_manoeuvres[i];
+	return NULL;
+}
+
+const meas_manoeuvre *meas_manoeuvre_of_json(const char *key)
+{
+	for (int i = 0; i < meas_n_manoeuvres; i++) {
+		const meas_manoeuvre *r = &meas_manoeuvres[i];
+		if (r->json != MEAS_JSON_RUN && !strcmp(r->json_key, key))
+			return r;
+	}
+	const meas_manoeuvre *m;
+	double side, p;
+	if (meas_run_parse(key, &m, &side, &p) == 0 && m->json == MEAS_JSON_RUN)
+		return m;
+	return NULL;
+}
+
+int meas_plot_name(int i, char *out, size_t n)
+{
+	for (int k = 0; k < meas_n_manoeuvres; k++) {
+		const meas_manoeuvre *r = &meas_manoeuvres[k];
+		int here = r->plot_name || r->over == MEAS_ONCE ? 1
+			   : r->over == MEAS_EACH_SIDE		 ? 2
+								 : 0;
+		if (i >= here) {
+			i -= here;
+			continue;
+		}
+		if (r->plot_name)
+			snprintf(out, n, "%s", r->plot_name);
+		else
+			meas_run_name(r, i ? -1 : 1, 0, NULL, out, n);
+		return 0;
+	}
+	return -1;
+}
