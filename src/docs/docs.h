@@ -84,6 +84,8 @@ typedef struct doc_part {
 	int cell_at;                    /* the cell was read */
 	int ballast;                    /* condition: ballast (else loaded) */
 	char *title;                    /* "" for none */
+	char *name;                     /* NULL for none: names the part to
+					   a template inheriting this one */
 	doc_label_text *labels;
 	int n_labels;
 	const char **fields;            /* the fields listed, in order (the

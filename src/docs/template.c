@@ -18,6 +18,30 @@
  *     templates/poster.yaml:41:11: parts[3].cell must lie inside the
  *     3 x 5 grid (got column 3, row 1)
  *
+ * A template may inherit from another (its base) instead of repeating
+ * it: `inherit: poster.yaml` names the base, relative to the inheriting
+ * file's own folder.  The base is a whole template of the same kind, read
+ * and checked first (its problems name the base file).  The inheritor then
+ * gives only what it changes, and everything else is the base's:
+ *
+ *   - any top-level key (paper, orientation, margin, gap, type_size,
+ *     pages, columns, rows) replaces the base's; `template` is still
+ *     required and must be the base's kind;
+ *   - each entry of `parts` changes one part of the base, found by its
+ *     block and condition, or by its `name` where several parts share a
+ *     block (a pilot card's "fields"); the entry may change cell, span,
+ *     page, title, columns, lines, fields and single labels; an entry that
+ *     matches no part of the base, or several, is an error at the entry;
+ *     parts are neither added nor removed, and keep the base's order;
+ *   - top-level `labels` replace that label in every part printing it
+ *     (unless the part's own entry gives it).
+ *
+ * The merged template is checked like any other (cells inside the grid, no
+ * overlap, every label present); a part the inheritor leaves alone but
+ * which no longer fits is reported at the `inherit` line.  The base may
+ * inherit in turn (a chain of any length); a file met twice in the chain,
+ * a cycle, is refused at the `inherit` line that closes it.
+ *
  * A pilot card has two pages when double-sided: the pages share the
  * columns, have the same rows or rows of their own, and a part says which
  * page it is on.  A block that prints a list
@@ -33,6 +57,7 @@
  *   T3. every part has each label its block's spec lists and one per
  *       field it lists, and no other.
  */
+#define _XOPEN_SOURCE 700 /* realpath */
 #include "docs/docs.h"
 
 #include <math.h>
@@ -40,10 +65,10 @@
 #include <string.h>
 
 static const char *const top_keys[] = {
-	"template", "paper", "orientation", "margin", "gap", "type_size",
-	"pages", "columns", "rows", "labels", "parts", NULL};
+	"template", "inherit", "paper", "orientation", "margin", "gap",
+	"type_size", "pages", "columns", "rows", "labels", "parts", NULL};
 static const char *const part_keys[] = {
-	"block", "page", "cell", "span", "title", "condition", "fields",
+	"block", "name", "page", "cell", "span", "title", "condition", "fields",
 	"columns", "lines", "labels", NULL};
 static const char *const orientation_names[] = {"landscape", "portrait", NULL};
 
@@ -58,7 +83,56 @@ typedef struct tload {
 	wh_ysect shared;
 	char **shared_text;
 	int *shared_used;
+	/* inheritance */
+	const struct tload *heir;  /* the template inheriting this one */
+	const char *real;          /* this file's real path; NULL: unknown */
+	char wrong_kind[32];       /* a base of another kind: that kind */
+	doc_template *base;        /* the template inherited, or NULL */
+	char base_name[256];       /* ... as the inherit key names it */
 } tload;
+
+/* Where the merged template's part k came from, for messages: the entry
+ * parts[idx] at node, or (idx -1) the base alone. */
+typedef struct part_src {
+	wh_ynode *node;
+	wh_ynode *name_node;
+	int idx;
+	int page_given;
+} part_src;
+
+static void free_part(doc_part *p)
+{
+	for (int j = 0; j < p->n_labels; j++)
+		free(p->labels[j].text);
+	free(p->labels);
+	free(p->fields);
+	free(p->title);
+	free(p->name);
+}
+
+/* A copy of n weights. */
+static double *copy_weights(const double *w, int n)
+{
+	double *c = wh_xcalloc((size_t)n + 1, sizeof *c);
+	if (n)
+		memcpy(c, w, (size_t)n * sizeof *c);
+	return c;
+}
+
+/* A base's part in words: "the part 'stopping' (ballast) of 'poster.yaml'". */
+static const char *base_part_desc(const tload *L, const doc_part *bp,
+				  char *buf, size_t cap)
+{
+	const doc_block_spec *spec = &L->specs[bp->block];
+	if (bp->name)
+		snprintf(buf, cap, "the part '%s' of '%s'", bp->name, L->base_name);
+	else
+		snprintf(buf, cap, "the part '%s'%s of '%s'", spec->name,
+			 !spec->per_condition ? "" : bp->ballast ? " (ballast)"
+							      : " (loaded)",
+			 L->base_name);
+	return buf;
+}
 
 /* The sequence q (named key in messages) of relative sizes. */
 static void read_weight_seq(const wh_ysect *top, const char *key, wh_ynode *q,
@@ -177,7 +251,7 @@ static char *label_text(const wh_ysect *s, const char *key, wh_ynode *v)
 
 /* The labels a part needs: its block's, then one per field it lists. */
 static void read_labels(const wh_ysect *ps, const doc_block_spec *spec,
-			tload *L, doc_part *p)
+			tload *L, doc_part *p, const doc_part *bp)
 {
 	wh_ysect ls;
 	int n_block = 0;
@@ -226,6 +300,10 @@ static void read_labels(const wh_ysect *ps, const doc_block_spec *spec,
 				L->shared_used[i] = 1;
 			}
 		}
+		/* the base's, when inheriting */
+		for (int i = 0; bp && !p->labels[j].text && i < bp->n_labels; i++)
+			if (!strcmp(bp->labels[i].key, need[j]) && bp->labels[i].text)
+				p->labels[j].text = wh_xstrdup(bp->labels[i].text);
 		if (!p->labels[j].text)
 			wh_yaml_err(ls.node ? &ls : ps, NULL, ls.node ? need[j] : "labels",
 				    ls.node ? " is required by %s '%s'"
@@ -270,11 +348,14 @@ static void check_shared(tload *L)
 
 /* The fields a part lists: each one of its block's, once. */
 static void read_fields(const wh_ysect *s, const doc_block_spec *spec,
-			doc_part *p)
+			doc_part *p, int inherited)
 {
-	wh_ynode *q = wh_yaml_seq(s, "fields", spec->fields != NULL, "field names");
+	wh_ynode *q = wh_yaml_seq(s, "fields", spec->fields && !inherited,
+				  "field names");
 	if (!q)
 		return;
+	free(p->fields);
+	p->fields = NULL, p->n_fields = 0;
 	if (!spec->fields) {
 		wh_yaml_err(s, q, "fields", ": block '%s' lists no fields; remove "
 			    "the key", spec->name);
@@ -311,13 +392,57 @@ static void read_int(const wh_ysect *s, const char *key, int lo, int hi,
 		*out = (int)x;
 }
 
-static void read_part(const wh_ysect *top, wh_ynode *n, size_t i, tload *L,
-		      doc_part *p)
+/* *p as the base's part bp, without its labels (read_labels makes them). */
+static void copy_part(doc_part *p, const doc_part *bp)
+{
+	*p = *bp;
+	p->title = wh_xstrdup(bp->title);
+	p->name = bp->name ? wh_xstrdup(bp->name) : NULL;
+	p->fields = bp->n_fields ? wh_xcalloc((size_t)bp->n_fields,
+					      sizeof *p->fields) : NULL;
+	for (int f = 0; f < bp->n_fields; f++)
+		p->fields[f] = bp->fields[f];
+	p->labels = NULL, p->n_labels = 0;
+}
+
+/* The part of the base that entry parts[i] (block b, condition cond,
+ * name or NULL) changes: its index, or -1 reported. */
+static int match_part(const wh_ysect *s, wh_ynode *n, size_t i, tload *L,
+		      int b, int cond, const char *name)
+{
+	const doc_template *B = L->base;
+	const doc_block_spec *spec = &L->specs[b];
+	int k = -1, count = 0;
+	for (int j = 0; j < B->n_parts; j++) {
+		const doc_part *bp = &B->parts[j];
+		if (bp->block == b && (!spec->per_condition || bp->ballast == (cond == 1)) &&
+		    (!name || (bp->name && !strcmp(bp->name, name))))
+			k = k < 0 ? j : k, count++;
+	}
+	char what[160];
+	snprintf(what, sizeof what, "%s%s%s'%s'%s", name ? "part '" : "",
+		 name ? name : "", name ? "' of block " : "block ", spec->name,
+		 !spec->per_condition ? "" : cond == 1 ? " (ballast)" : " (loaded)");
+	if (!count)
+		wh_yaml_error_at(s->doc, n, "parts[%zu]: '%s' has no %s to change",
+				 i, L->base_name, what);
+	else if (count > 1)
+		wh_yaml_error_at(s->doc, n, "parts[%zu]: '%s' has %d parts of %s: "
+				 "give the one to change a name there, and here",
+				 i, L->base_name, count, what);
+	return count == 1 ? k : -1;
+}
+
+/* Entry parts[i] at n into *p: a part, or when inheriting, what changes
+ * in the base's part it names (p starts as a copy of that part).  The
+ * index of the part in the template made, or -1. */
+static int read_part(const wh_ysect *top, wh_ynode *n, size_t i, tload *L,
+		     doc_part *p, part_src *src)
 {
 	wh_ysect s;
 	if (!wh_yaml_open_item(&s, top, "parts", i, n, part_keys))
-		return;
-	p->line = wh_yaml_line(n), p->column = wh_yaml_col(n);
+		return -1;
+	int inherit = L->base != NULL;
 	int nspec = 0;
 	while (L->specs[nspec].name)
 		nspec++;
@@ -327,19 +452,30 @@ static void read_part(const wh_ysect *top, wh_ynode *n, size_t i, tload *L,
 	int b = -1;
 	wh_yaml_enum(&s, "block", names, 1, &b);
 	free(names);
-	p->block = b;
+	char name[64] = "";
+	wh_ynode *nn = wh_yaml_str(&s, "name", 0, name, sizeof name);
+	src->node = n, src->name_node = nn, src->idx = (int)i;
+	if (nn && !*name)
+		wh_yaml_err(&s, nn, "name", " must not be empty");
 	int cell[2] = {-1, -1}, span[2] = {1, 1};
-	p->cell_at = read_pair(&s, "cell", 0, cell) ? 1 : 0;
+	int cell_at = read_pair(&s, "cell", 0, cell) ? 1 : 0;
 	wh_ynode *kk;
-	if (!wh_yaml_find(&s, "cell", &kk))
+	if (!inherit && !wh_yaml_find(&s, "cell", &kk))
 		wh_yaml_err(&s, NULL, "cell", " is required");
-	read_pair(&s, "span", 1, span);
-	p->col = cell[0], p->row = cell[1], p->cols = span[0], p->rows = span[1];
+	int span_at = read_pair(&s, "span", 1, span) != NULL;
 	char buf[256] = "";
-	wh_yaml_str(&s, "title", 0, buf, sizeof buf);
-	p->title = wh_xstrdup(buf);
+	int title_at = wh_yaml_str(&s, "title", 0, buf, sizeof buf) != NULL;
+	p->line = wh_yaml_line(n), p->column = wh_yaml_col(n);
+	if (!inherit) {
+		p->block = b;
+		p->col = cell[0], p->row = cell[1], p->cell_at = cell_at;
+		p->cols = span[0], p->rows = span[1];
+		p->title = wh_xstrdup(buf);
+		p->name = *name ? wh_xstrdup(name) : NULL;
+		p->columns = 1;
+	}
 	if (b < 0)
-		return;
+		return -1;
 	const doc_block_spec *spec = &L->specs[b];
 	int cond = -1;
 	static const char *const cond_names[] = {"loaded", "ballast", NULL};
@@ -350,50 +486,115 @@ static void read_part(const wh_ysect *top, wh_ynode *n, size_t i, tload *L,
 	if (!cn && spec->per_condition)
 		wh_yaml_err(&s, NULL, "condition", " is required by block '%s' "
 			    "(loaded or ballast)", spec->name);
-	p->ballast = cond == 1;
-	p->columns = 1;
+	int k = (int)i;
+	const doc_part *bp = NULL;
+	if (inherit) {
+		if (spec->per_condition && cond < 0)
+			return -1;
+		if ((k = match_part(&s, n, i, L, b, cond, *name ? name : NULL)) < 0)
+			return -1;
+		bp = &L->base->parts[k];
+		copy_part(p, bp);
+		p->line = wh_yaml_line(n), p->column = wh_yaml_col(n);
+		if (cell_at)
+			p->col = cell[0], p->row = cell[1];
+		if (span_at)
+			p->cols = span[0], p->rows = span[1];
+		if (title_at) {
+			free(p->title);
+			p->title = wh_xstrdup(buf);
+		}
+	} else {
+		p->ballast = cond == 1;
+	}
 	read_int(&s, "columns", 1, 4, &p->columns);
 	read_int(&s, "lines", 0, 40, &p->lines);
-	int page = 1;
+	int page = p->page + 1;
 	read_int(&s, "page", 1, L->max_pages, &page);
 	p->page = page - 1;
-	if (p->page >= L->t->n_pages) {
-		wh_ynode *kk2;
-		wh_yaml_err(&s, wh_yaml_find(&s, "page", &kk2), "page", " must be <= "
-			    "pages = %d", L->t->n_pages);
-	}
-	read_fields(&s, spec, p);
-	read_labels(&s, spec, L, p);
+	wh_ynode *pk = wh_yaml_find(&s, "page", &kk);
+	src->page_given = pk != NULL;
+	if (pk && p->page >= L->t->n_pages)
+		wh_yaml_err(&s, pk, "page", " must be <= pages = %d", L->t->n_pages);
+	read_fields(&s, spec, p, inherit);
+	read_labels(&s, spec, L, p, bp);
+	return k;
 }
 
-/* T2: inside the grid, no overlap. */
-static void check_cells(const wh_ysect *top, wh_ynode *parts, doc_template *t)
+/* A part of the base no entry changes: as it is, but for the labels the
+ * inheritor's top-level labels give. */
+static void inherit_part(const wh_ysect *top, tload *L, const doc_part *bp,
+			 doc_part *p)
 {
+	copy_part(p, bp);
+	wh_ysect none = {.doc = top->doc, .node = NULL, .path = ""};
+	read_labels(&none, &L->specs[bp->block], L, p, bp);
+}
+
+/* Part k of t as messages name it, into buf. */
+static const char *part_desc(const tload *L, const part_src *src, int k,
+			     char *buf, size_t cap)
+{
+	if (src[k].idx >= 0)
+		snprintf(buf, cap, "parts[%d]", src[k].idx);
+	else
+		base_part_desc(L, &L->base->parts[k], buf, cap);
+	return buf;
+}
+
+/* T2: on a page, inside the grid, no overlap.  A part an inheritor leaves
+ * as it was in the base is reported at `inherit`. */
+static void check_cells(const wh_ysect *top, tload *L, const part_src *src,
+			wh_ynode *inherit_node)
+{
+	doc_template *t = L->t;
 	int cells = t->n_cols * DOC_MAX_ROWS;
 	int *owner = wh_xcalloc((size_t)(cells * DOC_MAX_PAGES), sizeof *owner);
 	for (int i = 0; i < t->n_parts; i++) {
 		doc_part *p = &t->parts[i];
+		int here = src[i].idx >= 0;
+		wh_ynode *n = here ? src[i].node : inherit_node;
+		char key[32], me[320], other[320];
+		snprintf(key, sizeof key, "parts[%d].cell", src[i].idx);
+		part_desc(L, src, i, me, sizeof me);
+		if (p->page >= t->n_pages && !src[i].page_given && p->block >= 0) {
+			wh_yaml_err(top, n, here ? me : "inherit", "%s is on page %d, "
+				    "beyond pages = %d: give it a page%s",
+				    here ? "" : ": ", p->page + 1, t->n_pages,
+				    here ? "" : " here");
+			continue;
+		}
 		int rows = p->page < t->n_pages ? t->n_rows[p->page] : 0;
 		if (!p->cell_at || !t->n_cols || !rows)
 			continue;
-		wh_ynode *n = wh_yaml_item(top->doc, parts, (size_t)i);
-		char key[32];
-		snprintf(key, sizeof key, "parts[%d].cell", i);
 		if (p->col + p->cols > t->n_cols || p->row + p->rows > rows) {
-			wh_yaml_err(top, n, key, " with its span must lie inside the "
-				    "%d x %d grid (got column %d, row %d, span %d x %d)",
-				    t->n_cols, rows, p->col, p->row, p->cols,
-				    p->rows);
+			if (here)
+				wh_yaml_err(top, n, key, " with its span must lie inside "
+					    "the %d x %d grid (got column %d, row %d, span "
+					    "%d x %d)", t->n_cols, rows, p->col, p->row,
+					    p->cols, p->rows);
+			else
+				wh_yaml_err(top, n, "inherit", ": %s keeps column %d, "
+					    "row %d, span %d x %d, which must lie inside "
+					    "the %d x %d grid: give it a cell here", me,
+					    p->col, p->row, p->cols, p->rows, t->n_cols,
+					    rows);
 			continue;
 		}
 		for (int r = p->row; r < p->row + p->rows; r++)
 			for (int c = p->col; c < p->col + p->cols; c++) {
-				int *o = &owner[(p->page < t->n_pages ? p->page : 0) * cells +
-						 r * t->n_cols + c];
+				int *o = &owner[p->page * cells + r * t->n_cols + c];
 				if (*o) {
-					wh_yaml_err(top, n, key, " overlaps parts[%d] at "
-						    "column %d, row %d%s", *o - 1, c, r,
-						    t->n_pages > 1 ? " of its page" : "");
+					part_desc(L, src, *o - 1, other, sizeof other);
+					const char *of_page = t->n_pages > 1 ? " of its page" : "";
+					if (here)
+						wh_yaml_err(top, n, key, " overlaps %s at column "
+							    "%d, row %d%s", other, c, r, of_page);
+					else
+						wh_yaml_err(top, n, "inherit", ": %s keeps its "
+							    "cell, which overlaps %s at column %d, "
+							    "row %d%s: give it a cell here", me,
+							    other, c, r, of_page);
 					r = p->row + p->rows;
 					break;
 				}
@@ -401,6 +602,119 @@ static void check_cells(const wh_ysect *top, wh_ynode *parts, doc_template *t)
 			}
 	}
 	free(owner);
+}
+
+/* Two parts of one name. */
+static void check_names(const wh_ysect *top, const doc_template *t,
+			const part_src *src)
+{
+	for (int i = 0; i < t->n_parts; i++)
+		for (int j = 0; j < i && t->parts[i].name; j++)
+			if (t->parts[j].name && !strcmp(t->parts[i].name, t->parts[j].name)) {
+				char key[32];
+				snprintf(key, sizeof key, "parts[%d].name", i);
+				wh_yaml_err(top, src[i].name_node, key, ": parts[%d] has "
+					    "the name '%s' already", j, t->parts[i].name);
+				break;
+			}
+}
+
+static doc_template *load_template(const char *path, const char *text,
+				   size_t len, tload *L, wh_diag *d);
+
+/* The base named by top.inherit (at *at), loaded and checked, or NULL
+ * (reported).  A missing file, a cycle or a base of another kind are
+ * errors at the inherit line; the base's own problems name the base. */
+static doc_template *load_base(const wh_ysect *top, tload *L, wh_ynode **at)
+{
+	char *rel = L->base_name;
+	wh_ynode *k;
+	if (!(*at = wh_yaml_find(top, "inherit", &k)))
+		return NULL;
+	if (!(*at = wh_yaml_str(top, "inherit", 1, rel, sizeof L->base_name)))
+		return NULL;
+	/* relative to the folder of the inheriting file */
+	const char *slash = strrchr(L->t->path, '/');
+	int dir = rel[0] == '/' || !slash ? 0 : (int)(slash - L->t->path + 1);
+	wh_buf path = {0};
+	wh_buf_printf(&path, "%.*s%s", dir, L->t->path, rel);
+	wh_diag rd;
+	wh_diag_init(&rd);
+	size_t len;
+	char *text = wh_read_text(path.data, &len, &rd);
+	char *real = text ? realpath(path.data, NULL) : NULL;
+	doc_template *b = NULL;
+	if (!text) {
+		size_t n = rd.text ? strcspn(rd.text, "\n") : 0;
+		wh_yaml_err(top, *at, "inherit", ": %.*s", (int)n,
+			    rd.text ? rd.text : "");
+	} else if (real && L->real && !strcmp(real, L->real)) {
+		wh_yaml_err(top, *at, "inherit", ": a template cannot inherit "
+			    "from itself");
+	} else {
+		const tload *c = L->heir;
+		while (c && !(real && c->real && !strcmp(real, c->real)))
+			c = c->heir;
+		if (c)
+			wh_yaml_err(top, *at, "inherit", ": '%s' inherits from this "
+				    "template: a cycle", rel);
+		else {
+			tload B = {.kind = L->kind, .specs = L->specs,
+				   .max_pages = L->max_pages, .heir = L, .real = real};
+			b = load_template(path.data, text, len, &B,
+					  wh_yaml_diag(top->doc));
+			if (!b)
+				wh_yaml_err(top, *at, "inherit", ": '%s' has errors",
+					    rel);
+			else if (B.wrong_kind[0]) {
+				wh_yaml_err(top, *at, "inherit", ": '%s' is a %s "
+					    "template, not a %s", rel, B.wrong_kind,
+					    L->kind);
+				doc_template_free(b);
+				b = NULL;
+			}
+		}
+	}
+	free(real);
+	free(text);
+	wh_buf_free(&path);
+	wh_diag_free(&rd);
+	return b;
+}
+
+/* The parts of an inheriting template: the base's, changed by the entries
+ * of parts (NULL: none). */
+static void inherit_parts(const wh_ysect *top, wh_ynode *parts, tload *L,
+			  wh_ynode *inherit_node)
+{
+	doc_template *t = L->t;
+	const doc_template *B = L->base;
+	t->n_parts = B->n_parts;
+	t->parts = wh_xcalloc((size_t)t->n_parts, sizeof *t->parts);
+	part_src *src = wh_xcalloc((size_t)t->n_parts, sizeof *src);
+	for (int k = 0; k < t->n_parts; k++)
+		src[k].idx = -1;
+	for (size_t j = 0; parts && j < wh_yaml_len(parts); j++) {
+		doc_part p = {.block = -1};
+		part_src ps = {0};
+		wh_ynode *n = wh_yaml_item(top->doc, parts, j);
+		int k = read_part(top, n, j, L, &p, &ps);
+		if (k >= 0 && src[k].idx >= 0) {
+			wh_yaml_error_at(top->doc, n, "parts[%zu] changes the same "
+					 "part as parts[%d]", j, src[k].idx);
+			k = -1;
+		}
+		if (k < 0) {
+			free_part(&p);
+			continue;
+		}
+		t->parts[k] = p, src[k] = ps;
+	}
+	for (int k = 0; k < t->n_parts; k++)
+		if (src[k].idx < 0)
+			inherit_part(top, L, &B->parts[k], &t->parts[k]);
+	check_cells(top, L, src, inherit_node);
+	free(src);
 }
 
 static void load_root(wh_ydoc *doc, void *obj)
@@ -415,15 +729,32 @@ static void load_root(wh_ydoc *doc, void *obj)
 		return;
 	char kind[32] = "";
 	wh_ynode *k = wh_yaml_str(&top, "template", 1, kind, sizeof kind);
-	if (k && strcmp(kind, L->kind))
+	if (k && strcmp(kind, L->kind)) {
+		if (L->heir) { /* a base: the inheritor says so */
+			snprintf(L->wrong_kind, sizeof L->wrong_kind, "%s", kind);
+			return;
+		}
 		wh_yaml_err(&top, k, "template", " must be '%s' here (got '%s')",
 			    L->kind, kind);
-	wh_ynode *pn = wh_yaml_str(&top, "paper", 1, t->paper, sizeof t->paper);
+		if (wh_yaml_find(&top, "inherit", &k))
+			return;
+	}
+	wh_ynode *in = NULL;
+	const doc_template *B = L->base = load_base(&top, L, &in);
+	if (in && !B)
+		return;
+	if (B) {
+		memcpy(t->paper, B->paper, sizeof t->paper);
+		t->landscape = B->landscape;
+		t->margin_pt = B->margin_pt, t->gap_pt = B->gap_pt;
+		t->type_pt = B->type_pt;
+	}
+	wh_ynode *pn = wh_yaml_str(&top, "paper", !B, t->paper, sizeof t->paper);
 	double w, h;
 	if (pn && dl_paper(t->paper, 1, &w, &h) < 0)
 		wh_yaml_err(&top, pn, "paper", " must be A0 to A5, Letter, Tabloid "
 			    "or WxHmm (got '%s')", t->paper);
-	int o = 0;
+	int o = B && !B->landscape;
 	wh_yaml_enum(&top, "orientation", orientation_names, 0, &o);
 	t->landscape = o == 0;
 	static const wh_ynum margin = {"margin", WH_DIM_LENGTH, "mm",
@@ -433,19 +764,33 @@ static void load_root(wh_ydoc *doc, void *obj)
 	static const wh_ynum type = {"type_size", WH_DIM_NONE, "pt",
 				     WH_YGE | WH_YLE, 4, 72};
 	double m_m = 0.010, g_m = 0.004, ty = 9;
-	wh_yaml_num(&top, &margin, &m_m);
-	wh_yaml_num(&top, &gap, &g_m);
-	wh_yaml_num(&top, &type, &ty);
-	t->margin_pt = m_m * PT_PER_M, t->gap_pt = g_m * PT_PER_M;
-	t->type_pt = ty;
-	t->n_pages = 1;
+	/* an inheritor keeps the base's sizes exactly unless it gives them */
+	if (wh_yaml_num(&top, &margin, &m_m) || !B)
+		t->margin_pt = m_m * PT_PER_M;
+	if (wh_yaml_num(&top, &gap, &g_m) || !B)
+		t->gap_pt = g_m * PT_PER_M;
+	if (wh_yaml_num(&top, &type, &ty) || !B)
+		t->type_pt = ty;
+	t->n_pages = B ? B->n_pages : 1;
 	if (L->max_pages > 1)
 		read_int(&top, "pages", 1, L->max_pages, &t->n_pages);
 	else if (wh_yaml_find(&top, "pages", &k))
 		wh_yaml_err(&top, k, "pages", ": a %s has one page; remove the key",
 			    L->kind);
-	read_weights(&top, "columns", &t->col_w, &t->n_cols);
-	read_rows(&top, t);
+	if (!B || wh_yaml_find(&top, "columns", &k))
+		read_weights(&top, "columns", &t->col_w, &t->n_cols);
+	else
+		t->col_w = copy_weights(B->col_w, t->n_cols = B->n_cols);
+	if (!B || wh_yaml_find(&top, "rows", &k))
+		read_rows(&top, t);
+	else if (t->n_pages != B->n_pages)
+		wh_yaml_err(&top, wh_yaml_find(&top, "pages", &k), "pages", ": the "
+			    "rows of '%s' are for %d page%s; give the rows here too",
+			    L->base_name, B->n_pages, B->n_pages > 1 ? "s" : "");
+	else
+		for (int pg = 0; pg < t->n_pages; pg++)
+			t->row_h[pg] = copy_weights(B->row_h[pg],
+						    t->n_rows[pg] = B->n_rows[pg]);
 	for (int pg = 0; pg < t->n_pages; pg++)
 		if (t->n_rows[pg] > DOC_MAX_ROWS) {
 			wh_yaml_err(&top, NULL, "rows", " must be at most %d (got %d)",
@@ -453,36 +798,58 @@ static void load_root(wh_ydoc *doc, void *obj)
 			t->n_rows[pg] = 0;
 		}
 	read_shared(&top, L);
-	wh_ynode *parts = wh_yaml_seq(&top, "parts", 1, "parts");
+	wh_ynode *parts = wh_yaml_seq(&top, "parts", !B, "parts");
+	if (B) {
+		inherit_parts(&top, parts, L, in);
+		check_shared(L);
+		return;
+	}
 	if (!parts) {
 		check_shared(L);
 		return;
 	}
 	t->n_parts = (int)wh_yaml_len(parts);
 	t->parts = wh_xcalloc((size_t)t->n_parts, sizeof *t->parts);
+	part_src *src = wh_xcalloc((size_t)t->n_parts, sizeof *src);
 	for (int i = 0; i < t->n_parts; i++) {
 		t->parts[i].block = -1;
-		read_part(&top, wh_yaml_item(doc, parts, (size_t)i), (size_t)i, L,
-			  &t->parts[i]);
+		src[i].idx = i;
+		src[i].node = wh_yaml_item(doc, parts, (size_t)i);
+		read_part(&top, src[i].node, (size_t)i, L, &t->parts[i], &src[i]);
 	}
-	check_cells(&top, parts, t);
+	check_names(&top, t, src);
+	check_cells(&top, L, src, NULL);
 	check_shared(L);
+	free(src);
+}
+
+/* Load the template at path (its text, when not NULL) with L (but for t). */
+static doc_template *load_template(const char *path, const char *text,
+				   size_t len, tload *L, wh_diag *d)
+{
+	doc_template *t = L->t = wh_xcalloc(1, sizeof *t);
+	t->path = wh_xstrdup(path);
+	char what[48];
+	snprintf(what, sizeof what, "a %s template", L->kind);
+	int ok = wh_yaml_load(path, text, len, what, d, load_root, L);
+	doc_template_free(L->base);
+	L->base = NULL;
+	if (!ok) {
+		doc_template_free(t);
+		return NULL;
+	}
+	return t;
 }
 
 doc_template *doc_template_load(const char *path, const char *kind,
 				const doc_block_spec *specs, int max_pages,
 				wh_diag *d)
 {
-	doc_template *t = wh_xcalloc(1, sizeof *t);
-	t->path = wh_xstrdup(path);
-	tload L = {.t = t, .kind = kind, .specs = specs,
-		   .max_pages = max_pages > 0 ? max_pages : 1};
-	char what[48];
-	snprintf(what, sizeof what, "a %s template", kind);
-	if (!wh_yaml_load(path, NULL, 0, what, d, load_root, &L)) {
-		doc_template_free(t);
-		return NULL;
-	}
+	char *real = realpath(path, NULL);
+	tload L = {.kind = kind, .specs = specs,
+		   .max_pages = max_pages > 0 ? max_pages : 1, .real = real};
+	doc_template *t = load_template(path, NULL, 0, &L, d);
+	free(real);
 	return t;
 }
 
@@ -490,13 +857,8 @@ void doc_template_free(doc_template *t)
 {
 	if (!t)
 		return;
-	for (int i = 0; i < t->n_parts; i++) {
-		for (int j = 0; j < t->parts[i].n_labels; j++)
-			free(t->parts[i].labels[j].text);
-		free(t->parts[i].labels);
-		free(t->parts[i].fields);
-		free(t->parts[i].title);
-	}
+	for (int i = 0; i < t->n_parts; i++)
+		free_part(&t->parts[i]);
 	free(t->parts);
 	free(t->col_w);
 	for (int pg = 0; pg < DOC_MAX_PAGES; pg++)
