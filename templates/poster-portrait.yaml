@@ -1,19 +1,28 @@
 # The wheelhouse poster, portrait: the same nine parts as poster.yaml in
-# two columns, for a bulkhead that is taller than it is wide.  Only the
-# grid and the cells differ; every label is as in poster.yaml (translate
-# both, or keep one of them).
+# two columns, for a bulkhead that is taller than it is wide.
 #
-# The page is a grid of columns and rows (relative sizes); each part names
-# the block that fills it, its cell [column, row] (from 0, top left) and
-# span [columns, rows], its title and every word it prints.  The blocks and
-# the labels each needs are listed in README.md ("Poster templates").
+# This template inherits from poster.yaml (the file beside it): the paper,
+# margin, gap, type size, and every part's title and labels are those of
+# poster.yaml, so a translation of poster.yaml is a translation of this
+# poster too.  Here are only what differs: the orientation, the grid of
+# columns and rows (relative sizes), and each part's cell [column, row]
+# (from 0, top left) and span [columns, rows].  A part is named by its
+# block, and a stopping part by its condition as well; a part left out
+# here would keep its cell and span from poster.yaml.  To word one thing
+# differently on this poster only, give it under the part, e.g.
+#
+#   - block: anchors
+#     cell: [0, 5]
+#     title: "Part 4  Anchors"
+#     labels:
+#       heaving_rate: "Heaving rate, per shackle"
+#
+# (one label replaces only that label), or give top-level `labels:` to
+# replace a label in every part that prints it.
 
 template: poster
-paper: A2
+inherit: poster.yaml
 orientation: portrait
-margin: 9 mm
-gap: 3 mm
-type_size: 8.5          # pt, the body text; titles and headings are larger
 columns: [1.0, 1.0]
 rows: [0.72, 2.45, 1.75, 1.75, 1.65, 0.55, 0.85]
 
@@ -21,216 +30,37 @@ parts:
   - block: title
     cell: [0, 0]
     span: [2, 1]
-    title: ""
-    labels:
-      heading: "WHEELHOUSE POSTER \u2014 MANOEUVRING CHARACTERISTICS"
-      call_sign: "Call sign"
-      imo_number: "IMO number"
-      warning_heading: "WARNING:"
-      warning: "The response of the above named vessel may be different from that listed here if any of the following conditions, upon which the manoeuvring information is based, are varied:"
-      conditions:
-        - "Calm weather: wind 10 knots or less, calm sea"
-        - "No current"
-        - "Water depth twice the vessel's draft or greater"
-        - "Clean hull"
-        - "Intermediate drafts or unusual trim (data at the drafts of Part 1)"
-      performance: "PERFORMANCE MAY DIFFER FROM THIS RECORD DUE TO ENVIRONMENTAL, HULL AND LOADING CONDITIONS"
 
   - block: drafts_propulsion
     cell: [0, 1]
-    title: "Part 1  Drafts and propulsion"
-    labels:
-      drafts_heading: "Drafts at which the manoeuvring data were obtained"
-      loaded: "Loaded condition"
-      ballast: "Ballast condition"
-      forward: "Forward"
-      aft: "Aft"
-      data: "Data"
-      trial: "trial"
-      estimated: "estimated"
-      propulsion_heading: "Propulsion particulars"
-      engine_type: "Type of engine"
-      max_power: "Maximum power"
-      propeller_type: "Type of propeller"
-      diesel: "Diesel"
-      steam_turbine: "Steam turbine"
-      fixed_pitch: "fixed pitch"
-      controllable_pitch: "controllable pitch"
-      right_handed: "right-handed"
-      left_handed: "left-handed"
-      engine_order: "Engine order"
-      rpm: "rpm"
-      pitch: "Pitch"
-      speed_loaded: "Speed loaded, kn"
-      speed_ballast: "Speed ballast, kn"
-      critical_rpm: "Critical revolutions"
-      minimum_rpm: "Minimum revolutions"
-      time_limit_astern: "Time limit astern"
-      time_limit_minimum_rpm: "Time limit at minimum revolutions"
-      ahead_to_astern: "Emergency full ahead to full astern"
-      stop_to_astern: "Stop to full astern"
-      astern_power: "Astern power"
-      of_ahead: "% of ahead"
-      consecutive_starts: "Maximum number of consecutive starts"
+    span: [1, 1]
 
   - block: particulars
     cell: [1, 1]
-    title: "Part 2  Ship's particulars, steering and loading conditions"
-    labels:
-      particulars_heading: "Ship's particulars"
-      gross_tonnage: "Gross tonnage"
-      net_tonnage: "Net tonnage"
-      displacement: "Displacement, maximum"
-      deadweight: "Deadweight, maximum"
-      block_coefficient: "Block coefficient at summer full load draft"
-      steering_heading: "Steering particulars"
-      rudder_type: "Type of rudder"
-      max_rudder_angle: "Maximum rudder angle"
-      hard_over_one: "Hard-over to hard-over, one power unit"
-      hard_over_two: "Hard-over to hard-over, two power units"
-      min_speed_course: "Minimum speed to keep course, propeller stopped"
-      neutral_rudder: "Rudder angle for neutral effect, loaded"
-      starboard: "starboard"
-      port: "port"
-      thruster_heading: "Thruster effect"
-      thruster: "Thruster"
-      power: "Power"
-      time_to_full: "Delay to full thrust"
-      turning_rate: "Turning rate at zero speed"
-      time_to_reverse: "Delay to reverse full thrust"
-      max_effective_speed: "Not effective above"
-      draft_heading: "Draft increase (loaded condition)"
-      squat_heading: "Squat (sinkage), mean draft"
-      ukc: "UKC"
-      ship_speed: "Ship's speed"
-      squat: "Squat"
-      squat_method: "ICORELS (PIANC 1997), open water; UKC 50 % and 20 % of the draft; speeds of the engine orders ahead. \u2014: beyond the formula (depth Froude number 0.7)."
-      heel_heading: "Heel effect"
-      heel_angle: "Heel angle"
-      draft_increase: "Draft increase"
-      heel_method: "(B/2) sin \u03c6 \u2212 T (1 \u2212 cos \u03c6), bilge radius neglected."
-      from_file: "From the vessel file:"
+    span: [1, 1]
 
   - block: anchors
     cell: [0, 5]
-    title: "Part 4  Anchor chain"
-    labels:
-      anchor: "Anchor"
-      shackles: "Shackles"
-      heaving_rate: "Max. rate of heaving, per shackle"
-      port: "Port"
-      starboard: "Starboard"
-      stern: "Stern"
-      not_fitted: "not fitted"
-      shackle: "1 shackle"
-      fathoms: "fathoms"
-      standard: "(the standard length)"
 
   - block: man_overboard
     cell: [1, 4]
     span: [1, 2]
-    title: "Part 3  Man-overboard rescue manoeuvre"
-    labels:
-      actions_heading: "Sequence of actions to be taken"
-      actions:
-        - "Cast a lifebuoy"
-        - "Give the helm order: hard over (Williamson turn)"
-        - "Sound the alarm"
-        - "Keep the look-out on the person"
-      turn_heading: "Williamson turn to starboard, full sea speed, loaded"
-      time_to_reciprocal: "On the reciprocal course after"
-      lateral_offset: "offset"
-      x_axis: "Transfer, cables"
-      y_axis: "Advance, cables"
-      no_run: "No Williamson turn was simulated for this condition."
-      source: "Source:"
 
   - block: turning
     cell: [0, 2]
     span: [2, 1]
-    title: "Part 5  Turning circles at maximum rudder angle (origin at the execute, approach heading up)"
-    labels:
-      loaded: "Loaded condition, full sea speed"
-      ballast: "Ballast condition, full sea speed"
-      cg_track: "Centre of gravity"
-      bow_track: "Bow (furthest from the centre of gravity)"
-      stern_track: "Stern (furthest from the centre of gravity)"
-      x_axis: "Transfer, cables (1 cable = 185.2 m)"
-      y_axis: "Advance, cables"
-      no_condition: "The vessel file has no ballast condition: no turning data."
-      source: "Source:"
 
   - block: stopping
-    cell: [0, 3]
     condition: loaded
-    title: "Part 6  Emergency stopping, loaded"
-    labels:
-      heading: "Full astern from full sea speed, with the turning circles"
-      crash_stop: "Crash stop, rudder amidships"
-      crash_stops_rudder: "Crash stops, rudder held at 5\u00b0 steps"
-      envelope: "Envelope of dead-in-water positions"
-      turning_circles: "Turning circles, hard over"
-      x_axis: "Transfer, cables"
-      y_axis: "Advance, cables"
-      head_reach: "Head reach"
-      track_reach: "Track reach"
-      lateral_deviation: "Lateral deviation"
-      time_to_stop: "Time to stop"
-      no_condition: "No loaded condition."
-      source: "Source:"
+    cell: [0, 3]
 
   - block: stopping_table
     cell: [0, 4]
-    title: "Part 8  Stopping characteristics (full astern, loaded)"
-    labels:
-      engine_order: "Approach at"
-      approach_speed: "Speed"
-      track_reach: "Track reach"
-      head_reach: "Head reach"
-      time_to_stop: "Time to stop"
-      speed_decay_heading: "Speed decay after the astern order"
-      x_axis: "Time from the astern order, min"
-      y_axis: "Speed, kn"
-      no_runs: "No stopping manoeuvres."
-      source: "Source:"
 
   - block: stopping
-    cell: [1, 3]
     condition: ballast
-    title: "Part 7  Emergency stopping, ballast"
-    labels:
-      heading: "Full astern from full sea speed, with the turning circles"
-      crash_stop: "Crash stop, rudder amidships"
-      crash_stops_rudder: "Crash stops, rudder held at 5\u00b0 steps"
-      envelope: "Envelope of dead-in-water positions"
-      turning_circles: "Turning circles, hard over"
-      x_axis: "Transfer, cables"
-      y_axis: "Advance, cables"
-      head_reach: "Head reach"
-      track_reach: "Track reach"
-      lateral_deviation: "Lateral deviation"
-      time_to_stop: "Time to stop"
-      no_condition: "The vessel file has no ballast condition: no stopping data."
-      source: "Source:"
+    cell: [1, 3]
 
   - block: visibility
     cell: [0, 6]
     span: [2, 1]
-    title: "Part 9  Visibility characteristics (SOLAS V/22.1.1)"
-    labels:
-      condition: "Condition"
-      loaded: "Loaded"
-      ballast: "Ballast"
-      draft_fwd: "Draft fwd"
-      draft_aft: "Draft aft"
-      blind_distance: "Blind sector ahead of the bow"
-      solas_limit: "SOLAS limit (2 L or 500 m, the less):"
-      verdict: "SOLAS V/22"
-      met: "met"
-      not_met: "NOT MET"
-      behind: "behind the"
-      eye: "Conning position"
-      no_bridge: "The vessel file gives no conning position: no visibility data."
-      schematic: "Profile, schematic; lines of sight from the conning position"
-      heights: "heights"
-      method: "Sea surface hidden from the conning position over the obstructions listed in the vessel file, waterline following the trim."

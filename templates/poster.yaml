@@ -7,6 +7,10 @@
 # re-arrange freely: the blocks and the labels each needs are listed in
 # README.md ("Poster templates").  Sizes scale with the paper: margin, gap
 # and type are those of the paper named here.
+#
+# poster-portrait.yaml inherits from this file: it takes these labels and
+# titles as they are and gives only its own grid and cells, so what is
+# translated here is translated on the portrait poster too.
 
 template: poster
 paper: A2
