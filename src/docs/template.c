@@ -119,13 +119,22 @@ static double *copy_weights(const double *w, int n)
 	return c;
 }
 
-/* A base's part in words: "the part 'stopping' (ballast) of 'poster.yaml'". */
-static const char *base_part_desc(const tload *L, const doc_part *bp,
-				  char *buf, size_t cap)
+/* The base's part k in words: "the part 'stopping' (ballast) of
+ * 'poster.yaml'", or by its name, or where blocks repeat its index. */
+static const char *base_part_desc(const tload *L, int k, char *buf,
+				  size_t cap)
 {
+	const doc_part *bp = &L->base->parts[k];
 	const doc_block_spec *spec = &L->specs[bp->block];
+	int same = 0;
+	for (int j = 0; j < L->base->n_parts; j++)
+		same += L->base->parts[j].block == bp->block &&
+			(!spec->per_condition || L->base->parts[j].ballast == bp->ballast);
 	if (bp->name)
 		snprintf(buf, cap, "the part '%s' of '%s'", bp->name, L->base_name);
+	else if (same > 1)
+		snprintf(buf, cap, "parts[%d] of '%s' (block '%s')", k, L->base_name,
+			 spec->name);
 	else
 		snprintf(buf, cap, "the part '%s'%s of '%s'", spec->name,
 			 !spec->per_condition ? "" : bp->ballast ? " (ballast)"
@@ -538,7 +547,7 @@ static const char *part_desc(const tload *L, const part_src *src, int k,
 	if (src[k].idx >= 0)
 		snprintf(buf, cap, "parts[%d]", src[k].idx);
 	else
-		base_part_desc(L, &L->base->parts[k], buf, cap);
+		base_part_desc(L, k, buf, cap);
 	return buf;
 }
 
@@ -558,10 +567,10 @@ static void check_cells(const wh_ysect *top, tload *L, const part_src *src,
 		snprintf(key, sizeof key, "parts[%d].cell", src[i].idx);
 		part_desc(L, src, i, me, sizeof me);
 		if (p->page >= t->n_pages && !src[i].page_given && p->block >= 0) {
-			wh_yaml_err(top, n, here ? me : "inherit", "%s is on page %d, "
-				    "beyond pages = %d: give it a page%s",
-				    here ? "" : ": ", p->page + 1, t->n_pages,
-				    here ? "" : " here");
+			wh_yaml_err(top, n, here ? me : "inherit", "%s%s is on page "
+				    "%d, beyond pages = %d: give it a page%s",
+				    here ? "" : ": ", here ? "" : me, p->page + 1,
+				    t->n_pages, here ? "" : " here");
 			continue;
 		}
 		int rows = p->page < t->n_pages ? t->n_rows[p->page] : 0;
@@ -629,9 +638,8 @@ static doc_template *load_base(const wh_ysect *top, tload *L, wh_ynode **at)
 {
 	char *rel = L->base_name;
 	wh_ynode *k;
-	if (!(*at = wh_yaml_find(top, "inherit", &k)))
-		return NULL;
-	if (!(*at = wh_yaml_str(top, "inherit", 1, rel, sizeof L->base_name)))
+	if (!(*at = wh_yaml_find(top, "inherit", &k)) ||
+	    !wh_yaml_str(top, "inherit", 1, rel, sizeof L->base_name))
 		return NULL;
 	/* relative to the folder of the inheriting file */
 	const char *slash = strrchr(L->t->path, '/');
@@ -694,6 +702,7 @@ static void inherit_parts(const wh_ysect *top, wh_ynode *parts, tload *L,
 	part_src *src = wh_xcalloc((size_t)t->n_parts, sizeof *src);
 	for (int k = 0; k < t->n_parts; k++)
 		src[k].idx = -1;
+	int lost = 0; /* an entry that changes no part (reported) */
 	for (size_t j = 0; parts && j < wh_yaml_len(parts); j++) {
 		doc_part p = {.block = -1};
 		part_src ps = {0};
@@ -706,6 +715,7 @@ static void inherit_parts(const wh_ysect *top, wh_ynode *parts, tload *L,
 		}
 		if (k < 0) {
 			free_part(&p);
+			lost = 1;
 			continue;
 		}
 		t->parts[k] = p, src[k] = ps;
@@ -713,7 +723,9 @@ static void inherit_parts(const wh_ysect *top, wh_ynode *parts, tload *L,
 	for (int k = 0; k < t->n_parts; k++)
 		if (src[k].idx < 0)
 			inherit_part(top, L, &B->parts[k], &t->parts[k]);
-	check_cells(top, L, src, inherit_node);
+	/* the part a lost entry meant would be reported again here */
+	if (!lost)
+		check_cells(top, L, src, inherit_node);
 	free(src);
 }
 
