@@ -115,7 +115,8 @@ typedef struct doc_template {
 } doc_template;
 
 /* Load a template of `kind` ("poster", "pilot_card") whose blocks are
- * specs[] (ended by a NULL name), of at most max_pages pages.  NULL with
+ * specs[] (ended by a NULL name), of at most max_pages pages, and the
+ * template it inherits from, if any (`inherit:`, template.c).  NULL with
  * every problem in d. */
 doc_template *doc_template_load(const char *path, const char *kind,
 				const doc_block_spec *specs, int max_pages,

@@ -1,6 +1,7 @@
 /*
- * template.c - read a document layout (a file in templates/) into a
- * doc_template, checking every value.
+ * template.c - read a document layout (a file in templates/), with the
+ * layout it inherits from if it names one, into a doc_template, checking
+ * every value.
  *
  * A template places the parts of a document on a grid: the page (paper,
  * orientation, margin, gap between cells, base type size), the relative
@@ -28,19 +29,27 @@
  *     pages, columns, rows) replaces the base's; `template` is still
  *     required and must be the base's kind;
  *   - each entry of `parts` changes one part of the base, found by its
- *     block and condition, or by its `name` where several parts share a
- *     block (a pilot card's "fields"); the entry may change cell, span,
- *     page, title, columns, lines, fields and single labels; an entry that
- *     matches no part of the base, or several, is an error at the entry;
- *     parts are neither added nor removed, and keep the base's order;
+ *     block and condition, or also by its `name` where several parts
+ *     share a block (a pilot card's "fields"; any part may have a name,
+ *     unique in its template); these say which part it is and cannot
+ *     change.  The entry may change cell, span, page, title, columns,
+ *     lines, fields and single labels, each on its own (a new cell keeps
+ *     the base's span unless a span is given; new fields keep the labels
+ *     the base has for them).  An entry that matches no part of the base,
+ *     several, or a part an earlier entry changed, is an error at the
+ *     entry; parts are neither added nor removed, and keep the base's
+ *     order;
  *   - top-level `labels` replace that label in every part printing it
  *     (unless the part's own entry gives it).
  *
  * The merged template is checked like any other (cells inside the grid, no
  * overlap, every label present); a part the inheritor leaves alone but
- * which no longer fits is reported at the `inherit` line.  The base may
- * inherit in turn (a chain of any length); a file met twice in the chain,
- * a cycle, is refused at the `inherit` line that closes it.
+ * which no longer fits is reported at the `inherit` line.  So are a base
+ * that cannot be read, a base of another kind (a pilot_card for a poster)
+ * and a base with errors of its own (after those).  The base may inherit
+ * in turn, a chain of any length, since each link is a whole template; a
+ * file met twice in the chain, a cycle, is refused at the `inherit` line
+ * that closes it.
  *
  * A pilot card has two pages when double-sided: the pages share the
  * columns, have the same rows or rows of their own, and a part says which
