@@ -7,7 +7,7 @@
 #
 # Results in ship lengths (TD/L, Ad/L, ...) are pure numbers; angles take a
 # unit (deg by default).  A pair may also be one number: it then fills both
-# the port and the starboard column.  README.md ("The Appendix 5 form file") lists every key.
+# the port and the starboard column.  wheelhouse-form(5) lists every key.
 
 form: surveyor                         # Appendix 5 form 1
 surveyor: A. Surveyor                  # illustrative, not from the Guide

@@ -1,7 +1,7 @@
 # The condition of the day for the sample VLCC's pilot card, as a master
 # fills it in before the pilot boards (all of it illustrative).  Use:
 #   wheelhouse pilot-card samples/abs-vlcc.yaml --condition samples/abs-vlcc-now.yaml -o DIR
-# Keys, units and the ranges each value must lie in: README.md, "Pilot cards".
+# Keys, units and the ranges each value must lie in: wheelhouse-vessel(5), "THE CONDITION OF THE DAY".
 
 date: 2026-12-12
 port: Rotterdam, Maasvlakte

@@ -3,7 +3,7 @@
 # tests of Roseman 1987).  Values the Guide does not give but a document
 # needs are marked "illustrative, not from the Guide".
 #
-# Units: a bare number takes the default unit listed in README.md; any value
+# Units: a bare number takes the default unit listed in wheelhouse-vessel(5); any value
 # may carry its unit ("15 kn", "7 min", "0.04 rad/s").
 
 vessel:
@@ -25,7 +25,7 @@ particulars:
   block_coefficient: 0.875             # Table 1
   displacement: 355600 t               # Table 1
   x_cg: 0 m                            # Table 1
-  k_zz: 87.45 m                        # 0.25 L (NOTES.md 3: I_z = m (0.25 L)^2)
+  k_zz: 87.45 m                        # 0.25 L (docs/model.md section 3: I_z = m (0.25 L)^2)
   bow_profile_area: 8.0 m2             # Table 1, A_B
   stern_type: closed                   # Table 1, ST = 1
   deadweight: 320000 t                 # illustrative, not from the Guide
@@ -113,9 +113,9 @@ conditions:
     displacement: 355600 t
     test_speed: 15 kn                  # V_s, Table 1 / Section 1/4
     source: ABS Guide Appendix 1 Table 4 (model tests, Roseman 1987)
-    # Table 4 as reconstructed in NOTES.md section 2: the OCR lost which of
+    # Table 4 as reconstructed in docs/model.md section 2: the OCR lost which of
     # each pair is the acceleration derivative; this assignment alone
-    # reproduces Tables 5 to 10.  Naming grammar: README.md.
+    # reproduces Tables 5 to 10.  Naming grammar: wheelhouse-vessel(5).
     coefficients:
       Xudot:    -0.00086               # X'u-dot
       Xvr:       0.01095               # X'vr
@@ -144,7 +144,7 @@ conditions:
       Nr:       -0.00294               # N'r
       Nvav:      0.00754               # N'v|v|
       Nrar:      0.0                   # N'r|r|
-      Navr:     -0.00495               # reconstructed: N'|v|r, not v|r| (NOTES.md 2)
+      Navr:     -0.00495               # reconstructed: N'|v|r, not v|r| (docs/model.md section 2)
       Nveta:     0.00138               # N'v eta
       Nreta:    -0.00072               # N'r eta
       Nvaveta:   0.0                   # N'v|v| eta
@@ -153,7 +153,7 @@ conditions:
       Ndeta:    -0.00216               # N'delta eta
       Nstar:    -0.000033              # N'*
       Nstareta: -0.000033              # N'* eta
-    # (A3.55) by eta = u_c / u; boundaries as NOTES.md section 2 gives them
+    # (A3.55) by eta = u_c / u; boundaries as docs/model.md section 2 gives them
     # (2.032 is where sets 1 and 2 meet).  The last set covers all below.
     thrust_resistance:
       - { eta_min: 2.032, a: -0.001331, b: -0.001011, c: 0.001827 }   # set 1
