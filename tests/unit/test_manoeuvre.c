@@ -1,0 +1,151 @@
+/*
+ * test_manoeuvre.c - the manoeuvre table (measure/manoeuvre.c): run names
+ * made and parsed back, unknown names refused, the placements and plot
+ * names results.json and `plot` take from it, and Figures found by side.
+ */
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <math.h>
+#include <string.h>
+
+#include "measure/measure.h"
+
+/* Every name a row makes parses back to that row, side and parameter. */
+static void test_names_round_trip(void **state)
+{
+	char name[64];
+	for (int i = 0; i < meas_n_manoeuvres; i++) {
+		const meas_manoeuvre *m = &meas_manoeuvres[i];
+		static const double helms_deg[] = {-35, -5, 0, 2.5, 35};
+		for (int k = 0; k < 5; k++) {
+			double side = k % 2 ? -1 : 1, helm = wh_deg2rad(helms_deg[k]);
+			meas_run_name(m, side, helm, "half ahead", name, sizeof name);
+			const meas_manoeuvre *back;
+			double s2, p2;
+			assert_int_equal(meas_run_parse(name, &back, &s2, &p2), 0);
+			assert_ptr_equal(back, m);
+			if (m->over == MEAS_EACH_SIDE)
+				assert_true(s2 == side);
+			if (m->over == MEAS_EACH_HELM)
+				assert_true(fabs(p2 - helm) < 1e-12);
+			if (m->kind == MEAS_ZIGZAG)
+				assert_true(fabs(p2 - wh_deg2rad(m->param_deg)) < 1e-12);
+		}
+	}
+}
+
+/* The names the documents and results.json have always used. */
+static void test_known_names(void **state)
+{
+	static const char *const names[] = {
+		"turning_starboard", "turning_port", "zigzag_10_starboard",
+		"zigzag_20_port", "pullout_port", "spiral_starboard",
+		"williamson_port", "crash_stop", "stopping/full ahead",
+		"envelope_midships", "envelope_port_35", "envelope_starboard_2.5"};
+	for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+		const meas_manoeuvre *m;
+		double s, p;
+		assert_int_equal(meas_run_parse(names[i], &m, &s, &p), 0);
+	}
+	const meas_manoeuvre *m;
+	double s, p;
+	assert_int_equal(meas_run_parse("envelope_port_35", &m, &s, &p), 0);
+	assert_true(s == -1 && fabs(p + wh_deg2rad(35)) < 1e-12);
+}
+
+/* A name no row makes is refused, never read as some other manoeuvre. */
+static void test_unknown_names(void **state)
+{
+	static const char *const bad[] = {
+		"", "turning", "turning_aft", "turning_starboard_", "williamson",
+		"zigzag_15_starboard", "stopping/", "stopping", "envelope_port_",
+		"envelope_port_x", "envelope_port_95", "envelope_port_-5",
+		"envelope_aft_5", "crash_stop_port", "loop"};
+	for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+		const meas_manoeuvre *m = (const meas_manoeuvre *)1;
+		double s, p;
+		assert_int_equal(meas_run_parse(bad[i], &m, &s, &p), -1);
+		assert_null(m);
+	}
+}
+
+/* results.json keys: a run's own name, or its row's json_key. */
+static void test_json_keys(void **state)
+{
+	assert_ptr_equal(meas_manoeuvre_of_json("stopping"), meas_manoeuvre_named("stopping"));
+	assert_ptr_equal(meas_manoeuvre_of_json("stopping_envelope"),
+			 meas_manoeuvre_named("envelope"));
+	assert_ptr_equal(meas_manoeuvre_of_json("spiral"), meas_manoeuvre_named("spiral"));
+	assert_ptr_equal(meas_manoeuvre_of_json("zigzag_20_port"),
+			 meas_manoeuvre_named("zigzag_20"));
+	assert_null(meas_manoeuvre_of_json("spiral_starboard")); /* in "spiral" */
+	assert_null(meas_manoeuvre_of_json("envelope_midships")); /* in the points */
+	assert_null(meas_manoeuvre_of_json("sprial"));
+}
+
+/* plot's names: a figure per sided run, one for a row of all its runs. */
+static void test_plot_names(void **state)
+{
+	char name[64];
+	int n = 0, spiral = 0, stopping = 0, turning = 0;
+	for (; meas_plot_name(n, name, sizeof name) == 0; n++) {
+		spiral += !strcmp(name, "spiral");
+		stopping += !strcmp(name, "stopping");
+		turning += !strncmp(name, "turning_", 8);
+		assert_null(strstr(name, "spiral_")); /* drawn together */
+	}
+	assert_int_equal(n, 14);
+	assert_int_equal(spiral, 1);
+	assert_int_equal(stopping, 1);
+	assert_int_equal(turning, 2);
+	assert_int_equal(meas_plot_name(n, name, sizeof name), -1);
+}
+
+/* Figures are found by kind, side and zig-zag angle. */
+static void test_figures_by_side(void **state)
+{
+	meas_figures f;
+	meas_figures_init(&f, 0, "midships", 100);
+	const meas_manoeuvre *z10 = meas_manoeuvre_named("zigzag_10");
+	const meas_manoeuvre *z20 = meas_manoeuvre_named("zigzag_20");
+	meas_figures_add(&f, z10, "zigzag_10_port", -1, wh_deg2rad(10));
+	meas_run_fig *r = meas_figures_add(&f, z20, "zigzag_20_port", -1, wh_deg2rad(20));
+	/* a run added and not measured holds NAN, not zeroes */
+	assert_true(isnan(r->zigzag.first_overshoot_rad));
+	assert_true(isnan(r->stop.head_reach_m));
+	assert_ptr_equal(meas_figures_side(&f, MEAS_ZIGZAG, -1, wh_deg2rad(20)), r);
+	assert_null(meas_figures_side(&f, MEAS_ZIGZAG, 1, wh_deg2rad(20)));
+	assert_ptr_equal(meas_figures_find(&f, "zigzag_20_port"), r);
+	assert_ptr_equal(meas_figures_nth(&f, MEAS_ZIGZAG, 1), r);
+	assert_null(meas_figures_nth(&f, MEAS_ZIGZAG, 2));
+	meas_figures_free(&f);
+}
+
+/* The printed precision: rounded half away from zero, no -0. */
+static void test_printed(void **state)
+{
+	assert_true(meas_printed(1.005, 2) == 1.0 || meas_printed(1.005, 2) == 1.01);
+	assert_true(meas_printed(2.345, 1) == 2.3);
+	assert_true(meas_printed(-0.0004, 3) == 0 && !signbit(meas_printed(-0.0004, 3)));
+	assert_true(meas_printed(1234.5678, 2) == 1234.57);
+	assert_true(isinf(meas_printed(INFINITY, 2)));
+	assert_true(isnan(meas_printed(NAN, 2)));
+}
+
+int main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_names_round_trip),
+		cmocka_unit_test(test_known_names),
+		cmocka_unit_test(test_unknown_names),
+		cmocka_unit_test(test_json_keys),
+		cmocka_unit_test(test_plot_names),
+		cmocka_unit_test(test_figures_by_side),
+		cmocka_unit_test(test_printed),
+	};
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
