@@ -5,7 +5,9 @@
 #                   (results, assessment and poster of the sample in output/)
 #   make test       the whole suite, then again under ASan+UBSan
 #   make bench      timings and solver counts of the sample's manoeuvres
-#   make install    PREFIX=/usr/local DESTDIR=
+#   make man        the COMMANDS section of man/wheelhouse.1 from the
+#                   command table (make test checks it is up to date)
+#   make install    PREFIX=/usr/local DESTDIR= (program, data, man pages)
 #   make clean
 
 CC      ?= gcc
@@ -29,7 +31,7 @@ MAIN_OBJ := $(BUILD)/obj/cli/main.o
 UNIT_SRC := $(sort $(wildcard tests/unit/test_*.c tests/accept/test_*.c))
 UNIT_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(UNIT_SRC))
 
-.PHONY: all deps run test test-build bench install clean golden-update
+.PHONY: all deps run test test-build bench install clean golden-update man
 
 all: $(BUILD)/wheelhouse
 
@@ -76,13 +78,22 @@ bench: deps
 	@$(MAKE) --no-print-directory all
 	$(BUILD)/wheelhouse bench samples/abs-vlcc.yaml
 
+# The manual's command list, from the command table.
+man: $(BUILD)/wheelhouse
+	sh scripts/man-commands.sh $(BUILD)/wheelhouse
+
 install: $(BUILD)/wheelhouse
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/wheelhouse/samples \
-		$(DESTDIR)$(PREFIX)/share/wheelhouse/fonts $(DESTDIR)$(PREFIX)/share/wheelhouse/templates
+		$(DESTDIR)$(PREFIX)/share/wheelhouse/fonts $(DESTDIR)$(PREFIX)/share/wheelhouse/templates \
+		$(DESTDIR)$(PREFIX)/share/man/man1 $(DESTDIR)$(PREFIX)/share/man/man5 \
+		$(DESTDIR)$(PREFIX)/share/doc/wheelhouse
 	install -m 755 $(BUILD)/wheelhouse $(DESTDIR)$(PREFIX)/bin/wheelhouse
 	install -m 644 samples/*.yaml $(DESTDIR)$(PREFIX)/share/wheelhouse/samples/
 	install -m 644 fonts/*.ttf fonts/LICENSE-DejaVu.txt $(DESTDIR)$(PREFIX)/share/wheelhouse/fonts/
 	install -m 644 templates/*.yaml $(DESTDIR)$(PREFIX)/share/wheelhouse/templates/
+	install -m 644 man/*.1 $(DESTDIR)$(PREFIX)/share/man/man1/
+	install -m 644 man/*.5 $(DESTDIR)$(PREFIX)/share/man/man5/
+	install -m 644 LICENSE docs/*.md docs/*.json $(DESTDIR)$(PREFIX)/share/doc/wheelhouse/
 
 clean:
 	rm -rf build
