@@ -36,19 +36,57 @@ void meas_traj_free(meas_traj *t)
 	t->n = t->cap = 0;
 }
 
+/* T1's order and T2 between sample i and the one before it: what
+ * meas_traj_ok checks of every pair, for the newest one only (O(1)). */
+static inline int sample_ok(const meas_traj *t, int i)
+{
+	const meas_sample *a = &t->s[i - 1], *b = &t->s[i];
+	return b->t_s > a->t_s && fabs(b->psi_rad - a->psi_rad) < WH_PI;
+}
+
+int meas_traj_ok(const meas_traj *t)
+{
+	/* T1 */
+	if (t->n < 2 || !t->s)
+		return 0;
+	for (int i = 1; i < t->n; i++)
+		if (!(t->s[i].t_s > t->s[i - 1].t_s))
+			return 0;
+	/* T2 */
+	for (int i = 1; i < t->n; i++)
+		if (!(fabs(t->s[i].psi_rad - t->s[i - 1].psi_rad) < WH_PI))
+			return 0;
+	/* T3 */
+	if (t->n_execute < 0 || t->n_execute > MEAS_MAX_EXECUTES)
+		return 0;
+	for (int k = 0; k < t->n_execute; k++)
+		if (!(t->execute_s[k] >= t->s[0].t_s &&
+		      t->execute_s[k] <= t->s[t->n - 1].t_s) ||
+		    (k > 0 && !(t->execute_s[k] >= t->execute_s[k - 1])))
+			return 0;
+	return 1;
+}
+
 void meas_traj_push(meas_traj *t, const meas_sample *s)
 {
+	if (t->n && !(s->t_s > t->s[t->n - 1].t_s))
+		return; /* keeps T1 */
 	if (t->n == t->cap) {
 		t->cap = t->cap ? 2 * t->cap : 1024;
 		t->s = wh_xrealloc(t->s, (size_t)t->cap * sizeof *t->s);
 	}
 	t->s[t->n++] = *s;
+	assert( t->n < 2 || sample_ok(t, t->n - 1) );
 }
 
 void meas_traj_add_execute(meas_traj *t, double t_s)
 {
 	if (t->n_execute < MEAS_MAX_EXECUTES)
 		t->execute_s[t->n_execute++] = t_s;
+	/* T3 so far: the samples may come after the executes (a CSV's
+	 * header) or go on past them (a simulation), so only the order */
+	assert( t->n_execute < 2 ||
+		t->execute_s[t->n_execute - 1] >= t->execute_s[t->n_execute - 2] );
 }
 
 /* Index i with s[i].t <= t < s[i+1].t, clamped to [0, n-2]. */
@@ -71,7 +109,9 @@ static int seg(const meas_traj *t, double ts)
 
 meas_sample meas_at(const meas_traj *t, double ts)
 {
-	assert(t->n >= 2); /* T1 */
+	/* called per point by its users: the O(1) part of meas_traj_ok only
+	 * (the functions that loop over a trajectory assert the whole) */
+	assert( t->n >= 2 );
 	int i = seg(t, ts);
 	const meas_sample *a = &t->s[i], *b = &t->s[i + 1];
 	double f = (ts - a->t_s) / (b->t_s - a->t_s);
@@ -86,6 +126,7 @@ meas_sample meas_at(const meas_traj *t, double ts)
 
 double meas_path_length(const meas_traj *t, double t0, double t1)
 {
+	assert( meas_traj_ok(t) );
 	if (t1 <= t0)
 		return 0;
 	meas_sample p = meas_at(t, t0);
@@ -101,6 +142,7 @@ double meas_path_length(const meas_traj *t, double t0, double t1)
 double meas_time_heading_change(const meas_traj *t, double t_from,
 				double sign, double dpsi)
 {
+	assert( meas_traj_ok(t) );
 	double psi0 = meas_at(t, t_from).psi_rad;
 	double prev_t = t_from, prev = 0;
 	for (int i = seg(t, t_from) + 1; i < t->n; i++) {
@@ -117,6 +159,7 @@ double meas_time_heading_change(const meas_traj *t, double t_from,
 
 void meas_point_track(const meas_traj *t, double xb, double *x, double *y)
 {
+	assert( t->n == 0 || meas_traj_ok(t) ); /* a zig-zag not run is empty */
 	for (int i = 0; i < t->n; i++) {
 		x[i] = t->s[i].x_m + xb * cos(t->s[i].psi_rad);
 		y[i] = t->s[i].y_m + xb * sin(t->s[i].psi_rad);
@@ -160,6 +203,7 @@ static double execute_time(const meas_traj *t)
 void meas_execute_frame(const meas_traj *t, double xb, double *along,
 			double *across)
 {
+	assert( meas_traj_ok(t) );
 	meas_sample e = meas_at(t, execute_time(t));
 	for (int i = 0; i < t->n; i++) {
 		meas_sample p = t->s[i];
@@ -176,6 +220,7 @@ void meas_execute_frame(const meas_traj *t, double xb, double *along,
 
 void meas_traj_at_point(const meas_traj *t, double xb, meas_traj *out)
 {
+	assert( t->n == 0 || meas_traj_ok(t) ); /* a zig-zag not run is empty */
 	meas_traj_init(out, t->name);
 	memcpy(out->execute_s, t->execute_s, sizeof t->execute_s);
 	out->n_execute = t->n_execute;
@@ -188,10 +233,13 @@ void meas_traj_at_point(const meas_traj *t, double xb, meas_traj *out)
 		p.v_mps += xb * p.r_rad_s;
 		out->s[i] = p;
 	}
+	assert( out->n == 0 || meas_traj_ok(out) );
 }
 
 double meas_heading_rel(const meas_traj *t, int i)
 {
+	/* called per sample: meas_at's O(1) part of meas_traj_ok */
+	assert( 0 <= i && i < t->n );
 	return t->s[i].psi_rad - meas_at(t, execute_time(t)).psi_rad;
 }
 
@@ -204,6 +252,7 @@ static double turn_side(const meas_traj *t, double t0)
 
 int meas_turning_circle(const meas_traj *t, meas_turning *o)
 {
+	assert( meas_traj_ok(t) );
 	memset(o, 0, sizeof *o);
 	double t0 = execute_time(t);
 	meas_sample e = meas_at(t, t0);
@@ -286,6 +335,7 @@ static double next_peak(const meas_traj *t, double ta, double psi0,
 
 int meas_zigzag(const meas_traj *t, double sw, meas_zigzag_fig *o)
 {
+	assert( meas_traj_ok(t) );
 	memset(o, 0, sizeof *o);
 	o->switch_rad = sw;
 	double t0 = execute_time(t);
@@ -325,6 +375,7 @@ double meas_residual_yaw_rate(const meas_traj *t)
 
 double meas_final_yaw_rate(const meas_traj *t, double window)
 {
+	assert( meas_traj_ok(t) );
 	double te = t->s[t->n - 1].t_s, sum = 0, w = 0;
 	for (int i = t->n - 1; i > 0 && t->s[i].t_s > te - window; i--) {
 		double dt = t->s[i].t_s - t->s[i - 1].t_s;
@@ -336,6 +387,7 @@ double meas_final_yaw_rate(const meas_traj *t, double window)
 
 int meas_spiral_points(const meas_traj *t, meas_spiral_point *pts, int max)
 {
+	assert( meas_traj_ok(t) );
 	int n = 0;
 	for (int k = 0; k < t->n_execute && n < max; k++) {
 		double ta = t->execute_s[k];
@@ -416,6 +468,7 @@ void meas_spiral_loop(const meas_spiral_point *p, int n, meas_loop *o)
 
 int meas_stop(const meas_traj *t, meas_stop_fig *o)
 {
+	assert( meas_traj_ok(t) );
 	memset(o, 0, sizeof *o);
 	double t0 = execute_time(t);
 	meas_sample e = meas_at(t, t0);
@@ -439,6 +492,7 @@ int meas_stop(const meas_traj *t, meas_stop_fig *o)
 
 int meas_williamson(const meas_traj *t, meas_williamson_fig *o)
 {
+	assert( meas_traj_ok(t) );
 	memset(o, 0, sizeof *o);
 	o->time_to_reciprocal_s = o->lateral_offset_m = NAN;
 	o->max_excursion_m = o->return_distance_m = NAN;

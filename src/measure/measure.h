@@ -9,11 +9,19 @@
  * north (radians, continuous: not wrapped), u forward, v to starboard,
  * r clockwise.  helm_rad is the rudder angle as helm: + = starboard.
  *
- * Invariants of a Trajectory:
+ * Invariants of a Trajectory (meas_traj_ok checks them, and every
+ * function here that reads one asserts them at its entry):
  *   T1. n >= 2 and samples are in strictly increasing time.
- *   T2. psi_rad is continuous (unwrapped).
+ *   T2. psi_rad is continuous (unwrapped): consecutive samples differ by
+ *       less than pi.
  *   T3. execute_s[0] is the first command of the manoeuvre ("execute"),
- *       execute times are increasing and within the samples' span.
+ *       execute times are non-decreasing and within the samples' span; a
+ *       trajectory with no execute at all is measured from its first
+ *       sample.
+ * A trajectory being built falls short of T1; meas_traj_push and
+ * meas_traj_add_execute keep T1-T3 sample by sample.  A zig-zag that was
+ * not run has an empty trajectory (no samples, no executes): it is copied
+ * (meas_traj_at_point) and written (meas_point_track), never measured.
  */
 #ifndef MEAS_MEASURE_H
 #define MEAS_MEASURE_H
@@ -40,8 +48,12 @@ typedef struct meas_traj {
 
 void meas_traj_init(meas_traj *t, const char *name);
 void meas_traj_free(meas_traj *t);
+/* Append a sample.  One not after the last sample is dropped (T1): a time
+ * history read back from its CSV, times rounded to 1 ms, may repeat one. */
 void meas_traj_push(meas_traj *t, const meas_sample *s);
 void meas_traj_add_execute(meas_traj *t, double t_s);
+/* 1 when t holds T1-T3, else 0.  O(n): a predicate for assert only. */
+int meas_traj_ok(const meas_traj *t);
 /* Linear interpolation of every field at time t_s (clamped to the span). */
 meas_sample meas_at(const meas_traj *t, double t_s);
 /* Path length from t0 to t1 by (A1.14), ends interpolated. */

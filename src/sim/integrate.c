@@ -15,10 +15,13 @@
  * autopilot (Williamson's last phase) the order changes continuously and
  * the gear follows it with a 1 s lag, rate-limited.
  *
- * Invariants:
- *   I1. while gear_moving, gear_dir = sign(helm_cmd - helm) and root 0 is
+ * Invariants (integ_ok checks them; asserted wherever the state or an
+ * input changes, once the events of a step have been handled):
+ *   I1. while gear_moving, gear_dir (+1 or -1) = sign(helm_cmd - helm), or
+ *       helm = helm_cmd at the root that ends the motion, and root 0 is
  *       helm - helm_cmd; otherwise root 0 is the constant 1.
- *   I2. every sample pushed has t greater than the previous one.
+ *   I2. every sample pushed has t more than 1e-9 s after the previous one
+ *       (integ_push drops one that is not: an event on an output time).
  */
 #include "sim/integ.h"
 
@@ -89,7 +92,7 @@ static int roots(sunrealtype t, N_Vector yv, sunrealtype *gout, void *ud)
 {
 	integ *g = ud;
 	const double *y = N_VGetArrayPointer(yv);
-	gout[0] = g->gear_moving ? y[IY_HELM] - g->helm_cmd : 1.0; /* I1 */
+	gout[0] = g->gear_moving ? y[IY_HELM] - g->helm_cmd : 1.0; /* root 0 of I1 */
 	if (g->nroots)
 		g->roots(g, t, y, gout + 1);
 	return 0;
@@ -103,10 +106,26 @@ static void errh(int code, const char *module, const char *fn, char *msg,
 		snprintf(g->solver_msg, sizeof g->solver_msg, "%s: %s", fn, msg);
 }
 
+/* I1 and I2 hold for the state y; 1 or 0, for assert. */
+static inline int integ_ok(const integ *g, const double *y)
+{
+	/* I1 */
+	if (g->gear_moving &&
+	    !((g->gear_dir == 1 || g->gear_dir == -1) &&
+	      g->gear_dir * (g->helm_cmd - y[IY_HELM]) >= 0))
+		return 0;
+	/* I2 */
+	const meas_traj *tr = &g->run->traj;
+	if (tr->n >= 2 &&
+	    !(tr->s[tr->n - 1].t_s > tr->s[tr->n - 2].t_s + 1e-9))
+		return 0;
+	return 1;
+}
+
 void integ_push(integ *g, double t, const double *y)
 {
 	meas_traj *tr = &g->run->traj;
-	if (tr->n && t <= tr->s[tr->n - 1].t_s + 1e-9) /* I2 */
+	if (tr->n && t <= tr->s[tr->n - 1].t_s + 1e-9) /* keeps I2 */
 		return;
 	meas_sample s = {.t_s = t,
 			 .x_m = y[IY_X],
@@ -132,6 +151,7 @@ void integ_helm(integ *g, double t, const double *y, double helm_rad,
 	if (execute)
 		meas_traj_add_execute(&g->run->traj, t);
 	g->need_reinit = 1;
+	assert( integ_ok(g, y) );
 }
 
 void integ_autopilot(integ *g, double t, double target_psi, int execute)
@@ -254,6 +274,7 @@ int integ_run(integ *g, const double *y_init)
 		}
 		g->need_reinit = 0;
 	}
+	assert( integ_ok(g, yd) );
 	/* One step at a time; the fixed-interval samples a step passes are
 	 * interpolated from CVODE's own polynomial (CVodeGetDky). */
 	double dt = g->dt_out_s;
@@ -311,6 +332,7 @@ int integ_run(integ *g, const double *y_init)
 			if (t >= g->t_end_s - 1e-9)
 				g->stop = 1;
 		}
+		assert( integ_ok(g, yd) );
 		if (g->need_reinit && !g->stop) {
 			add_stats(g, mem);
 			g->run->stats.reinits++;

@@ -339,6 +339,49 @@ static void test_interpolation(void **state)
 	meas_traj_free(&t);
 }
 
+/* meas_traj_ok: each of T1-T3 broken in turn, on a copy of a good one;
+ * meas_traj_push keeps T1 by dropping a repeated time (a CSV's 1 ms). */
+static void test_traj_invariants(void **state)
+{
+	meas_traj t;
+	circle(&t, 4.0, 500.0, 1, 60, 1, 1);
+	assert_true(meas_traj_ok(&t));
+	int n = t.n;
+	meas_sample again = t.s[n - 1];
+	again.x_m += 1;
+	meas_traj_push(&t, &again);
+	assert_int_equal(t.n, n);
+	assert_true(t.s[n - 1].x_m == again.x_m - 1);
+
+	meas_traj b;
+	meas_traj_at_point(&t, 0, &b);
+	b.n = 1; /* T1: fewer than two samples */
+	assert_false(meas_traj_ok(&b));
+	b.n = n;
+	b.s[10].t_s = b.s[9].t_s; /* T1: a repeated time */
+	assert_false(meas_traj_ok(&b));
+	meas_traj_free(&b);
+
+	meas_traj_at_point(&t, 0, &b);
+	b.s[200].psi_rad -= 2 * PI; /* T2: a wrapped heading */
+	assert_false(meas_traj_ok(&b));
+	meas_traj_free(&b);
+
+	meas_traj_at_point(&t, 0, &b);
+	b.execute_s[0] = b.s[n - 1].t_s + 1; /* T3: after the last sample */
+	assert_false(meas_traj_ok(&b));
+	b.execute_s[0] = 60;
+	b.n_execute = 2;
+	b.execute_s[1] = 50; /* T3: before the one before */
+	assert_false(meas_traj_ok(&b));
+	b.execute_s[1] = 60; /* the same time twice is allowed */
+	assert_true(meas_traj_ok(&b));
+	b.n_execute = 0; /* none at all: measured from the first sample */
+	assert_true(meas_traj_ok(&b));
+	meas_traj_free(&b);
+	meas_traj_free(&t);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -355,6 +398,7 @@ int main(void)
 		cmocka_unit_test(test_williamson_half_circle),
 		cmocka_unit_test(test_traj_at_point),
 		cmocka_unit_test(test_interpolation),
+		cmocka_unit_test(test_traj_invariants),
 	};
 	return cmocka_run_group_tests_name("measure", tests, NULL, NULL);
 }
