@@ -27,6 +27,7 @@
 
 #include <assert.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
@@ -190,17 +191,6 @@ static int is_breakpoint(const integ *g, double t)
 	return 0;
 }
 
-static void add_stats(integ *g, void *mem)
-{
-	long n;
-	CVodeGetNumSteps(mem, &n);
-	g->run->stats.steps += n;
-	CVodeGetNumRhsEvals(mem, &n);
-	g->run->stats.rhs_evals += n;
-	CVodeGetNumGEvals(mem, &n);
-	g->run->stats.root_evals += n;
-}
-
 static int fail(integ *g, double t, const char *what)
 {
 	wh_diag_error(g->x->d, NULL, 0, 0,
@@ -208,6 +198,37 @@ static int fail(integ *g, double t, const char *what)
 		      g->run->name, g->x->c->name, what, t,
 		      g->solver_msg[0] ? ": " : "", g->solver_msg);
 	return -1;
+}
+
+/*
+ * The flag a SUNDIALS call returned, as its examples' check_retval: 0 when
+ * it succeeded (flag >= 0), else -1 with an error naming the call, its
+ * flag, the manoeuvre and the time (and CVODE's own message, if it gave
+ * one).  An allocation passes CV_MEM_FAIL when it returned NULL.
+ */
+static int check_retval(integ *g, long flag, const char *call, double t)
+{
+	if (flag >= 0)
+		return 0;
+	char *name = CVodeGetReturnFlagName(flag); /* malloc'd */
+	char what[160];
+	snprintf(what, sizeof what, "%s failed (%s)", call, name ? name : "?");
+	free(name);
+	return fail(g, t, what);
+}
+
+static int add_stats(integ *g, void *mem, double t)
+{
+	long n[3];
+	if (check_retval(g, CVodeGetNumSteps(mem, &n[0]), "CVodeGetNumSteps", t) ||
+	    check_retval(g, CVodeGetNumRhsEvals(mem, &n[1]), "CVodeGetNumRhsEvals",
+			 t) ||
+	    check_retval(g, CVodeGetNumGEvals(mem, &n[2]), "CVodeGetNumGEvals", t))
+		return -1;
+	g->run->stats.steps += n[0];
+	g->run->stats.rhs_evals += n[1];
+	g->run->stats.root_evals += n[2];
+	return 0;
 }
 
 static int all_finite(const double *y)
@@ -243,35 +264,47 @@ int integ_run(integ *g, const double *y_init)
 	SUNContext ctx = g->x->sunctx;
 	N_Vector y = N_VNew_Serial(IY_N, ctx);
 	N_Vector atol = N_VNew_Serial(IY_N, ctx);
-	double *yd = N_VGetArrayPointer(y);
-	memcpy(yd, y_init, sizeof(double) * IY_N);
-	memcpy(N_VGetArrayPointer(atol), atol_of, sizeof atol_of);
+	N_Vector yo = y ? N_VClone(y) : NULL;
 	void *mem = CVodeCreate(CV_ADAMS, ctx);
-	SUNNonlinearSolver nls = SUNNonlinSol_FixedPoint(y, 0, ctx);
-	N_Vector yo = NULL;
-	int rc = 0;
+	SUNNonlinearSolver nls = y ? SUNNonlinSol_FixedPoint(y, 0, ctx) : NULL;
+	double *yd = g->y_end; /* the state, once y exists */
+	int rc = -1;
 	double t = 0, t0_wall = now_s();
 	g->solver_msg[0] = 0;
+	memcpy(g->y_end, y_init, sizeof g->y_end);
 
-	if (!mem || !nls || CVodeInit(mem, rhs, 0.0, y) != CV_SUCCESS ||
-	    CVodeSVtolerances(mem, RTOL, atol) != CV_SUCCESS ||
-	    CVodeSetUserData(mem, g) != CV_SUCCESS ||
-	    CVodeSetErrHandlerFn(mem, errh, g) != CV_SUCCESS ||
-	    CVodeSetNonlinearSolver(mem, nls) != CV_SUCCESS ||
-	    CVodeSetMaxNumSteps(mem, 200000) != CV_SUCCESS ||
-	    CVodeSetMaxStep(mem, g->max_step_s) != CV_SUCCESS ||
-	    CVodeRootInit(mem, 1 + g->nroots, roots) != CV_SUCCESS) {
-		rc = fail(g, 0, "set-up");
+	if (check_retval(g, y && atol ? CV_SUCCESS : CV_MEM_FAIL, "N_VNew_Serial",
+			 0) ||
+	    check_retval(g, yo ? CV_SUCCESS : CV_MEM_FAIL, "N_VClone", 0) ||
+	    check_retval(g, mem ? CV_SUCCESS : CV_MEM_FAIL, "CVodeCreate", 0) ||
+	    check_retval(g, nls ? CV_SUCCESS : CV_MEM_FAIL, "SUNNonlinSol_FixedPoint",
+			 0))
 		goto out;
-	}
+	yd = N_VGetArrayPointer(y);
+	memcpy(yd, y_init, sizeof(double) * IY_N);
+	memcpy(N_VGetArrayPointer(atol), atol_of, sizeof atol_of);
+	if (check_retval(g, CVodeSetErrHandlerFn(mem, errh, g),
+			 "CVodeSetErrHandlerFn", 0) ||
+	    check_retval(g, CVodeInit(mem, rhs, 0.0, y), "CVodeInit", 0) ||
+	    check_retval(g, CVodeSVtolerances(mem, RTOL, atol), "CVodeSVtolerances",
+			 0) ||
+	    check_retval(g, CVodeSetUserData(mem, g), "CVodeSetUserData", 0) ||
+	    check_retval(g, CVodeSetNonlinearSolver(mem, nls),
+			 "CVodeSetNonlinearSolver", 0) ||
+	    check_retval(g, CVodeSetMaxNumSteps(mem, 200000), "CVodeSetMaxNumSteps",
+			 0) ||
+	    check_retval(g, CVodeSetMaxStep(mem, g->max_step_s), "CVodeSetMaxStep",
+			 0) ||
+	    check_retval(g, CVodeRootInit(mem, 1 + g->nroots, roots), "CVodeRootInit",
+			 0))
+		goto out;
 	integ_push(g, 0, yd);
 	if (g->t_timer_s <= 0 && g->on_timer) { /* no approach run */
 		g->t_timer_s = INFINITY;
 		g->stop = g->on_timer(g, 0, yd);
-		if (g->need_reinit && CVodeReInit(mem, 0, y) != CV_SUCCESS) {
-			rc = fail(g, 0, "CVodeReInit");
+		if (g->need_reinit &&
+		    check_retval(g, CVodeReInit(mem, 0, y), "CVodeReInit", 0))
 			goto out;
-		}
 		g->need_reinit = 0;
 	}
 	assert( integ_ok(g, yd) );
@@ -279,27 +312,29 @@ int integ_run(integ *g, const double *y_init)
 	 * interpolated from CVODE's own polynomial (CVodeGetDky). */
 	double dt = g->dt_out_s;
 	long k_out = 1;
-	yo = N_VClone(y);
 	int rootsfound[1 + INTEG_MAX_ROOTS];
+	rc = 0;
 	while (!g->stop) {
 		double tstop = fmin(g->t_end_s, fmin(g->t_timer_s,
 						      next_breakpoint(g, t)));
 		if (tstop <= t + 1e-9)
 			tstop = t + 1e-6;
-		CVodeSetStopTime(mem, tstop);
+		if ((rc = check_retval(g, CVodeSetStopTime(mem, tstop),
+				       "CVodeSetStopTime", t)))
+			break;
 		int flag = CVode(mem, tstop, y, &t, CV_ONE_STEP);
-		const char *why = flag < 0 ? "CVode"
-				  : !all_finite(yd) ? "non-finite state"
-						    : out_of_range(g, yd);
+		if ((rc = check_retval(g, flag, "CVode", t)))
+			break;
+		const char *why = !all_finite(yd) ? "non-finite state"
+						  : out_of_range(g, yd);
 		if (why) {
 			rc = fail(g, t, why);
 			break;
 		}
 		for (; k_out * dt < t - 1e-9; k_out++) {
-			if (CVodeGetDky(mem, k_out * dt, 0, yo) != CV_SUCCESS) {
-				rc = fail(g, k_out * dt, "CVodeGetDky");
+			if ((rc = check_retval(g, CVodeGetDky(mem, k_out * dt, 0, yo),
+					       "CVodeGetDky", k_out * dt)))
 				goto out;
-			}
 			integ_push(g, k_out * dt, N_VGetArrayPointer(yo));
 		}
 		if (fabs(k_out * dt - t) <= 1e-9) {
@@ -308,7 +343,9 @@ int integ_run(integ *g, const double *y_init)
 		}
 		if (flag == CV_ROOT_RETURN) {
 			integ_push(g, t, yd);
-			CVodeGetRootInfo(mem, rootsfound);
+			if ((rc = check_retval(g, CVodeGetRootInfo(mem, rootsfound),
+					       "CVodeGetRootInfo", t)))
+				break;
 			if (rootsfound[0] && g->gear_moving) {
 				yd[IY_HELM] = g->helm_cmd;
 				g->gear_moving = 0;
@@ -334,25 +371,30 @@ int integ_run(integ *g, const double *y_init)
 		}
 		assert( integ_ok(g, yd) );
 		if (g->need_reinit && !g->stop) {
-			add_stats(g, mem);
-			g->run->stats.reinits++;
-			if (CVodeReInit(mem, t, y) != CV_SUCCESS) {
-				rc = fail(g, t, "CVodeReInit");
+			if ((rc = add_stats(g, mem, t)))
 				break;
-			}
+			g->run->stats.reinits++;
+			if ((rc = check_retval(g, CVodeReInit(mem, t, y), "CVodeReInit",
+					       t)))
+				break;
 			g->need_reinit = 0;
 		}
 	}
-	add_stats(g, mem);
+	if (add_stats(g, mem, t))
+		rc = -1;
 out:
+	g->run->stats.wall_s += now_s() - t0_wall;
+	if (yd != g->y_end)
+		memcpy(g->y_end, yd, sizeof g->y_end);
+	CVodeFree(&mem);
+	if (nls)
+		(void)SUNNonlinSolFree(nls); /* the fixed-point one cannot fail */
 	if (yo)
 		N_VDestroy(yo);
-	g->run->stats.wall_s += now_s() - t0_wall;
-	memcpy(g->y_end, yd, sizeof g->y_end);
-	CVodeFree(&mem);
-	SUNNonlinSolFree(nls);
-	N_VDestroy(atol);
-	N_VDestroy(y);
+	if (atol)
+		N_VDestroy(atol);
+	if (y)
+		N_VDestroy(y);
 	return rc;
 }
 

@@ -512,7 +512,12 @@ int sim_condition(const sim_ctx *x, sim_result *r)
 		rc = sim_stop(x, r->test_rpm, h, run);
 		run->kind = SIM_ENVELOPE;
 	}
-	if (!rc && sim_steady_curve(x, uc, &r->curve) < 0) {
+	int curve = rc ? 0 : sim_steady_curve(x, uc, &r->curve);
+	if (curve == -2) { /* a SUNDIALS call failed: reported */
+		free(r->curve.p);
+		memset(&r->curve, 0, sizeof r->curve);
+		rc = -1;
+	} else if (curve < 0) {
 		/* the other figures stand without it */
 		wh_diag_warn(x->d, NULL, 0, 0,
 			     "condition \"%s\": the steady-turn curve did not "

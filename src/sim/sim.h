@@ -90,13 +90,15 @@ void sim_ctx_free(sim_ctx *x);
  * Straight-line or steady-turn equilibrium at commanded speed uc_mps:
  * solves udot = vdot = rdot = 0 for (u, v, helm) at the given yaw rate
  * (KINSOL).  `guess` seeds the solve (NULL: u = uc, v = 0, helm = 0).
- * 0 ok, -1 no convergence.
+ * 0 ok, -1 no convergence (the caller says what was not found), -2 a
+ * SUNDIALS call failed (named in x->d: a software error).
  */
 int sim_equilibrium(const sim_ctx *x, double uc_mps, double r_rad_s,
 		    const sim_steady *guess, sim_steady *out);
 /* Stability of the steady state (Routh-Hurwitz on the 3x3 Jacobian). */
 int sim_steady_stable(const hyd_model *m, const sim_steady *s, double uc_mps);
-/* The whole steady-turn curve by continuation in r, both branches. */
+/* The whole steady-turn curve by continuation in r, both branches.  0, -1
+ * when it did not converge, -2 when a SUNDIALS call failed (in x->d). */
 int sim_steady_curve(const sim_ctx *x, double uc_mps, sim_curve *out);
 
 /*

@@ -70,48 +70,111 @@ static int eq_residual(N_Vector z, N_Vector fv, void *ud)
 	return 0;
 }
 
-/* KINSOL's messages are not the user's: a failed solve is reported by
- * the caller, which knows what was being solved. */
-static void quiet(int code, const char *module, const char *fn, char *msg,
-		  void *ud)
+/* KINSOL's messages are not the user's: a solve that does not converge
+ * is reported by the caller, which knows what was being solved.  The
+ * last one is kept for a call that fails outright (check_retval). */
+static void keep_msg(int code, const char *module, const char *fn, char *msg,
+		     void *ud)
 {
+	snprintf(ud, 256, "%s: %s", fn, msg);
+}
+
+/*
+ * The flag a SUNDIALS call returned, as its examples' check_retval: 0 when
+ * it succeeded (flag >= 0), else -1 with an error naming the call, its
+ * flag (by flag_name: KINGetReturnFlagName, or KINGetLinReturnFlagName
+ * for KINSetLinearSolver), the condition and KINSOL's message, if any.
+ * An allocation passes KIN_MEM_FAIL when it returned NULL.
+ */
+static int check_retval(const sim_ctx *x, long flag, const char *call,
+			char *(*flag_name)(long), const char *msg)
+{
+	if (flag >= 0)
+		return 0;
+	char *name = flag_name(flag); /* malloc'd */
+	wh_diag_error(x->d, NULL, 0, 0,
+		      "condition \"%s\": %s failed (%s) in a steady-state solve%s%s",
+		      x->c->name, call, name ? name : "?", msg[0] ? ": " : "",
+		      msg);
+	free(name);
+	return -1;
+}
+
+/* KINSol's flags that say the problem, not the solve, was wrong. */
+static int kin_misuse(int flag)
+{
+	return flag == KIN_MEM_NULL || flag == KIN_ILL_INPUT ||
+	       flag == KIN_NO_MALLOC || flag == KIN_MEM_FAIL ||
+	       flag == KIN_LINIT_FAIL || flag == KIN_VECTOROP_ERR ||
+	       flag == KIN_CONTEXT_ERR;
 }
 
 /* Newton with line search on n = 3 or 4 unknowns, z in/out.  0 only when
- * the residual is truly below 1e-9 (whatever KINSOL's flag says). */
-static int kin_solve(SUNContext ctx, eq_data *e, int n, double *z_io)
+ * the residual is truly below 1e-9 (whatever KINSOL's flag says); -1 when
+ * it is not (quiet); -2 when a SUNDIALS call failed (reported in x->d). */
+static int kin_solve(const sim_ctx *x, eq_data *e, int n, double *z_io)
 {
+	SUNContext ctx = x->sunctx;
 	N_Vector z = N_VNew_Serial(n, ctx), sc = N_VNew_Serial(n, ctx),
 		 f = N_VNew_Serial(n, ctx);
+	SUNMatrix J = SUNDenseMatrix(n, n, ctx);
+	SUNLinearSolver LS = z && J ? SUNLinSol_Dense(z, J, ctx) : NULL;
+	void *mem = KINCreate(ctx);
+	char msg[256] = "";
+	int rc = -2;
+	if (check_retval(x, z && sc && f ? KIN_SUCCESS : KIN_MEM_FAIL,
+			 "N_VNew_Serial", KINGetReturnFlagName, msg) ||
+	    check_retval(x, J ? KIN_SUCCESS : KIN_MEM_FAIL, "SUNDenseMatrix",
+			 KINGetReturnFlagName, msg) ||
+	    check_retval(x, LS ? KIN_SUCCESS : KIN_MEM_FAIL, "SUNLinSol_Dense",
+			 KINGetReturnFlagName, msg) ||
+	    check_retval(x, mem ? KIN_SUCCESS : KIN_MEM_FAIL, "KINCreate",
+			 KINGetReturnFlagName, msg))
+		goto out;
 	memcpy(N_VGetArrayPointer(z), z_io, sizeof(double) * (size_t)n);
 	N_VConst(1.0, sc);
-	SUNMatrix J = SUNDenseMatrix(n, n, ctx);
-	SUNLinearSolver LS = SUNLinSol_Dense(z, J, ctx);
-	void *mem = KINCreate(ctx);
-	int rc = -1;
-	if (mem && KINInit(mem, eq_residual, z) == KIN_SUCCESS &&
-	    KINSetUserData(mem, e) == KIN_SUCCESS &&
-	    KINSetLinearSolver(mem, LS, J) == KIN_SUCCESS &&
-	    KINSetFuncNormTol(mem, 1e-13) == KIN_SUCCESS &&
-	    KINSetScaledStepTol(mem, 1e-14) == KIN_SUCCESS &&
-	    KINSetNumMaxIters(mem, 200) == KIN_SUCCESS &&
-	    KINSetMaxSetupCalls(mem, 1) == KIN_SUCCESS &&
-	    KINSetErrHandlerFn(mem, quiet, NULL) == KIN_SUCCESS) {
-		int flag = KINSol(mem, z, KIN_LINESEARCH, sc, sc);
-		eq_residual(z, f, e);
-		const double *zz = N_VGetArrayPointer(z);
-		if (flag >= 0 && N_VMaxNorm(f) < 1e-9 && zz[0] > 0 &&
-		    isfinite(zz[n - 1])) {
-			memcpy(z_io, zz, sizeof(double) * (size_t)n);
-			rc = 0;
-		}
+	if (check_retval(x, KINSetErrHandlerFn(mem, keep_msg, msg),
+			 "KINSetErrHandlerFn", KINGetReturnFlagName, msg) ||
+	    check_retval(x, KINInit(mem, eq_residual, z), "KINInit",
+			 KINGetReturnFlagName, msg) ||
+	    check_retval(x, KINSetUserData(mem, e), "KINSetUserData",
+			 KINGetReturnFlagName, msg) ||
+	    check_retval(x, KINSetLinearSolver(mem, LS, J), "KINSetLinearSolver",
+			 KINGetLinReturnFlagName, msg) ||
+	    check_retval(x, KINSetFuncNormTol(mem, 1e-13), "KINSetFuncNormTol",
+			 KINGetReturnFlagName, msg) ||
+	    check_retval(x, KINSetScaledStepTol(mem, 1e-14), "KINSetScaledStepTol",
+			 KINGetReturnFlagName, msg) ||
+	    check_retval(x, KINSetNumMaxIters(mem, 200), "KINSetNumMaxIters",
+			 KINGetReturnFlagName, msg) ||
+	    check_retval(x, KINSetMaxSetupCalls(mem, 1), "KINSetMaxSetupCalls",
+			 KINGetReturnFlagName, msg))
+		goto out;
+	int flag = KINSol(mem, z, KIN_LINESEARCH, sc, sc);
+	/* not converging is an answer; a misused solver is a failure */
+	if (kin_misuse(flag) &&
+	    check_retval(x, flag, "KINSol", KINGetReturnFlagName, msg))
+		goto out;
+	rc = -1;
+	eq_residual(z, f, e);
+	const double *zz = N_VGetArrayPointer(z);
+	if (flag >= 0 && N_VMaxNorm(f) < 1e-9 && zz[0] > 0 &&
+	    isfinite(zz[n - 1])) {
+		memcpy(z_io, zz, sizeof(double) * (size_t)n);
+		rc = 0;
 	}
+out:
 	KINFree(&mem);
-	SUNLinSolFree(LS);
-	SUNMatDestroy(J);
-	N_VDestroy(z);
-	N_VDestroy(sc);
-	N_VDestroy(f);
+	if (LS)
+		(void)SUNLinSolFree(LS); /* the dense one cannot fail */
+	if (J)
+		SUNMatDestroy(J);
+	if (z)
+		N_VDestroy(z);
+	if (sc)
+		N_VDestroy(sc);
+	if (f)
+		N_VDestroy(f);
 	return rc;
 }
 
@@ -135,8 +198,9 @@ int sim_equilibrium(const sim_ctx *x, double uc, double r,
 		z[1] = guess->v_mps / e.U;
 		z[2] = guess->helm_rad;
 	}
-	if (kin_solve(x->sunctx, &e, 3, z) < 0)
-		return -1;
+	int rc = kin_solve(x, &e, 3, z);
+	if (rc < 0)
+		return rc;
 	double w[4] = {z[0], z[1], e.w_fix[2], z[2]};
 	to_steady(&e, w, out);
 	return 0;
@@ -185,7 +249,7 @@ static void normalise(double t[4])
  * passes hard over.  It passes the folds of r(helm) and the maximum of r
  * near hard over, where stepping in r or in helm alone would stall.
  * Returns the number of points, or -1 if a step could not be made before
- * hard over was reached.
+ * hard over was reached, -2 if a SUNDIALS call failed (reported).
  */
 static int arc_walk(const sim_ctx *x, eq_data *e, const double w0[4],
 		    double dir, sim_steady *buf, int max)
@@ -198,8 +262,9 @@ static int arc_walk(const sim_ctx *x, eq_data *e, const double w0[4],
 		e1.arclength = 0;
 		e1.w_fix[2] = w0[2] + dir * 1e-3;
 		double z[3] = {w0[0], w0[1], w0[3]};
-		if (kin_solve(x->sunctx, &e1, 3, z) < 0)
-			return -1;
+		int rc = kin_solve(x, &e1, 3, z);
+		if (rc < 0)
+			return rc;
 		double w1[4] = {z[0], z[1], e1.w_fix[2], z[2]};
 		for (int i = 0; i < 4; i++)
 			t[i] = w1[i] - w0[i];
@@ -213,7 +278,10 @@ static int arc_walk(const sim_ctx *x, eq_data *e, const double w0[4],
 		for (int i = 0; i < 4; i++)
 			e->w_fix[i] = z[i] = w[i] + ds * t[i];
 		memcpy(e->t, t, sizeof t);
-		if (kin_solve(x->sunctx, e, 4, z) < 0) {
+		int rc = kin_solve(x, e, 4, z);
+		if (rc == -2)
+			return -2;
+		if (rc < 0) {
 			ds *= 0.5;
 			if (ds < ARC_DS_MIN)
 				return -1;
@@ -251,19 +319,20 @@ int sim_steady_curve(const sim_ctx *x, double uc, sim_curve *c)
 {
 	memset(c, 0, sizeof *c);
 	sim_steady s0;
-	if (sim_equilibrium(x, uc, 0, NULL, &s0) < 0)
-		return -1;
+	int rc = sim_equilibrium(x, uc, 0, NULL, &s0);
+	if (rc < 0)
+		return rc;
 	eq_data e = {.m = x->m, .uc = uc, .U = fmax(fabs(uc), 0.5)};
 	double w0[4] = {s0.u_mps / e.U, s0.v_mps / e.U, 0, s0.helm_rad};
 	enum { MAXP = 2000 };
 	sim_steady *up = wh_xcalloc(MAXP, sizeof *up);
 	sim_steady *dn = wh_xcalloc(MAXP, sizeof *dn);
 	int nu = arc_walk(x, &e, w0, 1, up, MAXP);
-	int nd = arc_walk(x, &e, w0, -1, dn, MAXP);
+	int nd = nu == -2 ? -2 : arc_walk(x, &e, w0, -1, dn, MAXP);
 	if (nu < 0 || nd < 0) {
 		free(up);
 		free(dn);
-		return -1;
+		return nu == -2 || nd == -2 ? -2 : -1;
 	}
 	c->n = nu + nd + 1;
 	c->p = wh_xcalloc((size_t)c->n, sizeof *c->p);
