@@ -9,6 +9,23 @@
  *     wheelhouse: samples/x.yaml:12:5: rudder.area must be > 0 (got -3)
  *
  * lower case, no full stop, user text quoted.
+ *
+ * Return values, one rule for every function here:
+ *   - A function that can fail returns 0 on success and -1 on failure,
+ *     the message already in its wh_diag (wh_parse_quantity, which has
+ *     none, puts it in *why; wh_data_dir leaves it to its caller).  The
+ *     YAML section openers (wh_yaml_open_root, wh_yaml_open, wh_yaml_child,
+ *     wh_yaml_open_item) fail when there is no section to read: reported
+ *     when the node is not a mapping or a required key is missing, quiet
+ *     when an optional key is absent.
+ *   - A function that answers a question is named as a predicate and
+ *     returns 1 (yes) or 0 (no): wh_yaml_is_map.
+ *   - A function that finds something returns it, or NULL when there is
+ *     none: wh_read_text, wh_yaml_find, wh_yaml_value, wh_yaml_seq,
+ *     wh_yaml_item, wh_yaml_scalar, and the readers wh_yaml_num,
+ *     wh_yaml_str, wh_yaml_enum and wh_yaml_bool, which return the node
+ *     read, or NULL when it is absent or wrong (reported).
+ * Anything else returns a value (wh_yaml_line, wh_yaml_len, wh_wrap_pi).
  */
 #ifndef WH_CORE_H
 #define WH_CORE_H
@@ -150,6 +167,8 @@ int wh_mkdirs(const char *dir, wh_diag *d);
 /* Queue `n` bytes for `path`. 0 ok, -1 with a message in *d. */
 int wh_out_add(wh_out *o, const char *path, const void *data, size_t n,
 	       wh_diag *d);
+/* Rename every queued file into place: 0, or -1 with a message in *d
+ * (then nothing was changed). */
 int wh_out_commit(wh_out *o, wh_diag *d);
 void wh_out_abort(wh_out *o);
 
@@ -213,8 +232,8 @@ typedef struct wh_ynum {
  * it and run load(doc, obj) on the document.  A syntax or encoding error is
  * reported and load is not called; a second document in the stream is
  * reported as "<kind> holds one YAML document; a second one starts here"
- * (kind: "a vessel file").  `file` names the text in messages.  Returns 1
- * when all of this added no error to *d (warnings do not count), else 0.
+ * (kind: "a vessel file").  `file` names the text in messages.  Returns 0
+ * when all of this added no error to *d (warnings do not count), else -1.
  */
 typedef void wh_yaml_loader(wh_ydoc *doc, void *obj);
 int wh_yaml_load(const char *file, const char *text, size_t len,
@@ -223,20 +242,23 @@ int wh_yaml_load(const char *file, const char *text, size_t len,
 wh_diag *wh_yaml_diag(const wh_ydoc *doc);
 
 /*
- * Open the root as the top section (path "").  0, reported, when the
- * document is empty ("the file is empty: <empty>") or its root is not a
- * mapping ("<not_map> (got ...)").
+ * Open the root as the top section (path "").  0, or -1, reported, when
+ * the document is empty ("the file is empty: <empty>") or its root is not
+ * a mapping ("<not_map> (got ...)").
  */
 int wh_yaml_open_root(wh_ysect *top, wh_ydoc *doc, const char *const *keys,
 		      const char *empty, const char *not_map);
-/* Open n as the mapping `path` with the keys allowed (NULL: any).  Absent
- * (n NULL) is quiet, anything but a mapping an error; 1 when opened. */
+/* Open n as the mapping `path` with the keys allowed (NULL: any).  0 when
+ * opened (its keys checked); -1 when not: quiet when absent (n NULL),
+ * reported when anything but a mapping. */
 int wh_yaml_open(wh_ysect *s, wh_ydoc *doc, wh_ynode *n, const char *path,
 		 const char *const *keys);
-/* Open parent.key (a mapping) as a section; required: report if absent. */
+/* Open parent.key (a mapping) as a section, as wh_yaml_open; required:
+ * absent is reported too.  0 when opened, else -1. */
 int wh_yaml_child(const wh_ysect *parent, const char *key, int required,
 		  const char *const *keys, wh_ysect *out);
-/* Open item n, number i of the sequence parent.key, as "parent.key[i]". */
+/* Open item n, number i of the sequence parent.key, as "parent.key[i]"
+ * (wh_yaml_open).  0 when opened, else -1. */
 int wh_yaml_open_item(wh_ysect *s, const wh_ysect *parent, const char *key,
 		      size_t i, wh_ynode *n, const char *const *keys);
 
@@ -254,7 +276,8 @@ wh_ynode *wh_yaml_seq(const wh_ysect *s, const char *key, int required,
 
 /* s.key as a number in SI, checked against sp (see above). */
 wh_ynode *wh_yaml_num(const wh_ysect *s, const wh_ynum *sp, double *out);
-/* Node v (the value of s.key) as a quantity, without range; 1 ok. */
+/* Node v (the value of s.key) as a quantity, without range: 0, or -1
+ * (reported). */
 int wh_yaml_read_num(const wh_ysect *s, const char *key, const wh_ynode *v,
 		     wh_dim dim, const char *unit, double *out);
 /* A whole number >= 1 with a default in *out (0 after an error). */
@@ -265,8 +288,8 @@ wh_ynode *wh_yaml_str(const wh_ysect *s, const char *key, int required,
 /* One of names[]: its index into *out. */
 wh_ynode *wh_yaml_enum(const wh_ysect *s, const char *key,
 		       const char *const *names, int required, int *out);
-/* Node v (an item of s.key) as one of names[]: 1 with its index in *out,
- * else 0, reported as "key must be one of ...". */
+/* Node v (an item of s.key) as one of names[]: 0 with its index in *out,
+ * else -1, reported as "key must be one of ...". */
 int wh_yaml_enum_node(const wh_ysect *s, const char *key, wh_ynode *v,
 		      const char *const *names, int *out);
 /* true or false (also True, TRUE, False, FALSE): 1 or 0 into *out. */

@@ -288,7 +288,7 @@ void wh_yaml_warn(const wh_ysect *s, const wh_ynode *n, const char *key,
 
 /* ---- sections ---------------------------------------------------------- */
 
-static int in_list(const char *w, const char *const *names)
+static int is_listed(const char *w, const char *const *names)
 {
 	for (size_t i = 0; names[i]; i++)
 		if (!strcmp(w, names[i]))
@@ -336,7 +336,7 @@ static void check_keys(const wh_ysect *s, const char *const *keys)
 					 wh_yaml_desc(k, 1, got, sizeof got));
 			continue;
 		}
-		if (keys && !in_list(sval(k), keys)) {
+		if (keys && !is_listed(sval(k), keys)) {
 			suggest(sval(k), keys, " (", hint, sizeof hint);
 			wh_yaml_error_at(s->doc, k, "unknown key '%s' %s%s%s",
 					 wh_yaml_desc(k, 0, got, sizeof got),
@@ -355,16 +355,16 @@ int wh_yaml_open(wh_ysect *s, wh_ydoc *doc, wh_ynode *n, const char *path,
 	s->node = NULL;
 	sfmt(s->path, sizeof s->path, "%s", path);
 	if (!n)
-		return 0;
+		return -1; /* absent: quiet */
 	if (n->type != YAML_MAPPING_NODE) {
 		wh_yaml_error_at(doc, n, "%s must be a mapping of keys "
 				 "(got %s)", path,
 				 wh_yaml_desc(n, 1, got, sizeof got));
-		return 0;
+		return -1;
 	}
 	s->node = n;
 	check_keys(s, keys);
-	return 1;
+	return 0;
 }
 
 int wh_yaml_open_item(wh_ysect *s, const wh_ysect *parent, const char *key,
@@ -386,12 +386,12 @@ int wh_yaml_open_root(wh_ysect *top, wh_ydoc *doc, const char *const *keys,
 	top->path[0] = '\0';
 	if (!root) {
 		wh_yaml_error_at(doc, NULL, "the file is empty: %s", empty);
-		return 0;
+		return -1;
 	}
 	if (root->type != YAML_MAPPING_NODE) {
 		wh_yaml_error_at(doc, root, "%s (got %s)", not_map,
 				 wh_yaml_desc(root, 1, got, sizeof got));
-		return 0;
+		return -1;
 	}
 	return wh_yaml_open(top, doc, root, "", keys);
 }
@@ -471,18 +471,18 @@ int wh_yaml_read_num(const wh_ysect *s, const char *key, const wh_ynode *v,
 	char got[64], why[160];
 	if (is_null(v)) {
 		wh_yaml_err(s, v, key, " has no value");
-		return 0;
+		return -1;
 	}
 	if (v->type != YAML_SCALAR_NODE) {
 		wh_yaml_err(s, v, key, " must be a number (got %s)",
 			    wh_yaml_desc(v, 1, got, sizeof got));
-		return 0;
+		return -1;
 	}
-	if (wh_parse_quantity(sval(v), dim, unit, out, why, sizeof why)) {
+	if (wh_parse_quantity(sval(v), dim, unit, out, why, sizeof why) < 0) {
 		wh_yaml_err(s, v, key, ": %s", why);
-		return 0;
+		return -1;
 	}
-	return 1;
+	return 0;
 }
 
 /* One bound: "> 0", "<= 90 deg". */
@@ -510,7 +510,7 @@ static void rule_text(char *buf, size_t cap, const wh_ynum *sp)
 			  sp->unit);
 }
 
-static int in_range(double x, const wh_ynum *sp)
+static int is_in_range(double x, const wh_ynum *sp)
 {
 	double f = unit_si(sp->dim, sp->unit);
 	double lo = sp->lo * f, hi = sp->hi * f;
@@ -528,11 +528,11 @@ wh_ynode *wh_yaml_num(const wh_ysect *s, const wh_ynum *sp, double *out)
 	double x;
 	if (!v)
 		return NULL;
-	if (!wh_yaml_read_num(s, sp->key, v, sp->dim, sp->unit, &x)) {
+	if (wh_yaml_read_num(s, sp->key, v, sp->dim, sp->unit, &x) < 0) {
 		*out = NAN;
 		return NULL;
 	}
-	if (!in_range(x, sp)) {
+	if (!is_in_range(x, sp)) {
 		rule_text(rule, sizeof rule, sp);
 		wh_yaml_err(s, v, sp->key, " must be %s (got %s)", rule,
 			    wh_yaml_desc(v, 0, got, sizeof got));
@@ -594,7 +594,7 @@ wh_ynode *wh_yaml_enum(const wh_ysect *s, const char *key,
 	wh_ynode *v = wh_yaml_value(s, key, required);
 	if (!v)
 		return NULL;
-	return wh_yaml_enum_node(s, key, v, names, out) ? v : NULL;
+	return wh_yaml_enum_node(s, key, v, names, out) == 0 ? v : NULL;
 }
 
 int wh_yaml_enum_node(const wh_ysect *s, const char *key, wh_ynode *v,
@@ -604,7 +604,7 @@ int wh_yaml_enum_node(const wh_ysect *s, const char *key, wh_ynode *v,
 	int i = name_index(v, names);
 	if (i >= 0) {
 		*out = i;
-		return 1;
+		return 0;
 	}
 	size_t n = 0;
 	while (names[n])
@@ -619,7 +619,7 @@ int wh_yaml_enum_node(const wh_ysect *s, const char *key, wh_ynode *v,
 		suggest(sval(v), names, "; ", hint, sizeof hint);
 	wh_yaml_err(s, v, key, " must be one of %s (got %s%s)", list,
 		    wh_yaml_desc(v, 1, got, sizeof got), hint);
-	return 0;
+	return -1;
 }
 
 wh_ynode *wh_yaml_bool(const wh_ysect *s, const char *key, int required,
@@ -728,11 +728,11 @@ int wh_yaml_load(const char *file, const char *text, size_t len,
 	int errors0 = d->errors;
 	char *own = NULL;
 	if (!text && !(text = own = wh_read_text(file, &len, d)))
-		return 0;
+		return -1;
 	wh_ydoc *doc = parse(file, text, len, kind, d);
 	if (doc)
 		load(doc, obj);
 	doc_free(doc);
 	free(own);
-	return d->errors == errors0;
+	return d->errors == errors0 ? 0 : -1;
 }

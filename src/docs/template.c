@@ -72,7 +72,7 @@ static void read_weight_seq(const wh_ysect *top, const char *key, wh_ynode *q,
 		char name[48];
 		snprintf(name, sizeof name, "%s[%zu]", key, i);
 		double x = NAN;
-		if (wh_yaml_read_num(top, name, it, WH_DIM_NONE, NULL, &x) &&
+		if (wh_yaml_read_num(top, name, it, WH_DIM_NONE, NULL, &x) == 0 &&
 		    !(x > 0 && x < 1000))
 			wh_yaml_err(top, it, name, " must be > 0 and < 1000 (got %g)", x);
 		(*out)[i] = x;
@@ -129,8 +129,8 @@ static wh_ynode *read_pair(const wh_ysect *s, const char *key, int lo,
 	}
 	for (size_t i = 0; i < 2; i++) {
 		double x = NAN;
-		if (!wh_yaml_read_num(s, key, wh_yaml_item(s->doc, q, i),
-				      WH_DIM_NONE, NULL, &x))
+		if (wh_yaml_read_num(s, key, wh_yaml_item(s->doc, q, i),
+				      WH_DIM_NONE, NULL, &x) < 0)
 			return NULL;
 		if (!(x >= lo && x < 100 && x == floor(x))) {
 			wh_yaml_err(s, q, key, " must hold whole numbers >= %d "
@@ -239,7 +239,7 @@ static void read_labels(const wh_ysect *ps, const doc_block_spec *spec,
 /* The top-level labels, shared by the parts. */
 static void read_shared(const wh_ysect *top, tload *L)
 {
-	if (!wh_yaml_child(top, "labels", 0, NULL, &L->shared) || !L->shared.node)
+	if (wh_yaml_child(top, "labels", 0, NULL, &L->shared) < 0 || !L->shared.node)
 		return;
 	size_t n = wh_yaml_len(L->shared.node);
 	L->shared_text = wh_xcalloc(n + 1, sizeof *L->shared_text);
@@ -287,7 +287,7 @@ static void read_fields(const wh_ysect *s, const doc_block_spec *spec,
 		char key[48];
 		snprintf(key, sizeof key, "fields[%zu]", i);
 		int f;
-		if (!wh_yaml_enum_node(s, key, it, spec->fields, &f))
+		if (wh_yaml_enum_node(s, key, it, spec->fields, &f) < 0)
 			continue;
 		int dup = 0;
 		for (int j = 0; j < p->n_fields; j++)
@@ -315,7 +315,7 @@ static void read_part(const wh_ysect *top, wh_ynode *n, size_t i, tload *L,
 		      doc_part *p)
 {
 	wh_ysect s;
-	if (!wh_yaml_open_item(&s, top, "parts", i, n, part_keys))
+	if (wh_yaml_open_item(&s, top, "parts", i, n, part_keys) < 0)
 		return;
 	p->line = wh_yaml_line(n), p->column = wh_yaml_col(n);
 	int nspec = 0;
@@ -408,10 +408,10 @@ static void load_root(wh_ydoc *doc, void *obj)
 	tload *L = obj;
 	doc_template *t = L->t;
 	wh_ysect top;
-	if (!wh_yaml_open_root(&top, doc, top_keys, "a template needs template, "
+	if (wh_yaml_open_root(&top, doc, top_keys, "a template needs template, "
 			       "paper, columns, rows and parts",
 			       "a template must be a mapping (template, paper, "
-			       "columns, rows, parts)"))
+			       "columns, rows, parts)") < 0)
 		return;
 	char kind[32] = "";
 	wh_ynode *k = wh_yaml_str(&top, "template", 1, kind, sizeof kind);
@@ -479,7 +479,7 @@ doc_template *doc_template_load(const char *path, const char *kind,
 		   .max_pages = max_pages > 0 ? max_pages : 1};
 	char what[48];
 	snprintf(what, sizeof what, "a %s template", kind);
-	if (!wh_yaml_load(path, NULL, 0, what, d, load_root, &L)) {
+	if (wh_yaml_load(path, NULL, 0, what, d, load_root, &L) < 0) {
 		doc_template_free(t);
 		return NULL;
 	}

@@ -271,7 +271,7 @@ static void load_ship(const wh_ysect *top, trl_form *f)
 				&f->trim_m, &f->rudder_area_m2};
 	wh_ynode *at[S_COUNT];
 	wh_ysect s;
-	if (!wh_yaml_child(top, "ship", 1, ship_keys, &s))
+	if (wh_yaml_child(top, "ship", 1, ship_keys, &s) < 0)
 		return;
 	wh_yaml_str(&s, "name", 1, f->ship_name, sizeof f->ship_name);
 	get_name(&s, "type", ship_names, 1, f->ship_type, sizeof f->ship_type);
@@ -347,7 +347,7 @@ static wh_ynode *load_spiral(const wh_ysect *top, trl_form *f)
 {
 	static const wh_ynum loop = {"loop_width", OVERSHOOT};
 	wh_ysect s;
-	if (!wh_yaml_child(top, "spiral", 0, spiral_keys, &s))
+	if (wh_yaml_child(top, "spiral", 0, spiral_keys, &s) < 0)
 		return NULL;
 	wh_ynode *at = wh_yaml_num(&s, &loop, &f->loop_width_deg);
 	f->loop_width_deg = wh_rad2deg(f->loop_width_deg);
@@ -397,11 +397,11 @@ static void load_root(wh_ydoc *doc, void *form)
 {
 	trl_form *f = form;
 	wh_ysect top;
-	if (!wh_yaml_open_root(&top, doc, top_keys, "a form file needs form, "
-			       "trial_date, ship, turning, zigzag_10, "
-			       "zigzag_20, pullout and stopping", "a form file "
-			       "must be a mapping of sections (form, ship, "
-			       "turning, ...)"))
+	if (wh_yaml_open_root(&top, doc, top_keys, "a form file needs form, "
+			      "trial_date, ship, turning, zigzag_10, "
+			      "zigzag_20, pullout and stopping", "a form file "
+			      "must be a mapping of sections (form, ship, "
+			      "turning, ...)") < 0)
 		return;
 	load_people(&top, f);
 	load_when(&top, f);
@@ -457,7 +457,7 @@ static trl_form *load(const char *path, const char *text, size_t len,
 		      wh_diag *d)
 {
 	trl_form *f = new_form(path);
-	if (!wh_yaml_load(path, text, len, "a form file", d, load_root, f)) {
+	if (wh_yaml_load(path, text, len, "a form file", d, load_root, f) < 0) {
 		trl_form_free(f);
 		return NULL;
 	}

@@ -130,10 +130,10 @@ static void load_root(wh_ydoc *doc, void *obj)
 {
 	vsl_now *n = obj;
 	wh_ysect top;
-	if (!wh_yaml_open_root(&top, doc, now_keys, "a condition file needs "
-			       "at least one of its keys (draft_fwd, ...)",
-			       "a condition file must be a mapping (draft_fwd: "
-			       "12.1 m, ...)"))
+	if (wh_yaml_open_root(&top, doc, now_keys, "a condition file needs "
+			      "at least one of its keys (draft_fwd, ...)",
+			      "a condition file must be a mapping (draft_fwd: "
+			      "12.1 m, ...)") < 0)
 		return;
 	wh_yaml_str(&top, "date", 0, n->date, sizeof n->date);
 	wh_yaml_str(&top, "port", 0, n->port, sizeof n->port);
@@ -156,7 +156,7 @@ static void load_root(wh_ydoc *doc, void *obj)
 	}
 	wh_yaml_bool(&top, "anchors_ready", 0, &n->anchors_ready);
 	wh_ysect eq;
-	if (wh_yaml_child(&top, "equipment", 0, vsl_equipment_names, &eq))
+	if (wh_yaml_child(&top, "equipment", 0, vsl_equipment_names, &eq) == 0)
 		for (int i = 0; i < VSL_N_EQUIPMENT; i++)
 			wh_yaml_enum(&eq, vsl_equipment_names[i], status_names, 0,
 				     &n->equipment[i]);
@@ -166,9 +166,7 @@ int vsl_now_read(const char *path, vsl_now *n, wh_diag *d)
 {
 	vsl_now_init(n);
 	snprintf(n->file, sizeof n->file, "%s", path);
-	return wh_yaml_load(path, NULL, 0, "a condition file", d, load_root, n)
-		       ? 0
-		       : -1;
+	return wh_yaml_load(path, NULL, 0, "a condition file", d, load_root, n);
 }
 
 int vsl_now_load(const char *path, const vsl_vessel *v, vsl_now *n,

@@ -365,10 +365,10 @@ static void load_critical_rpm(const wh_ysect *s, vsl_vessel *v)
 	}
 	wh_ynode *it[2] = {wh_yaml_item(s->doc, q, 0),
 			   wh_yaml_item(s->doc, q, 1)};
-	if (!wh_yaml_read_num(s, "critical_rpm[0]", it[0], WH_DIM_ROTATION,
-			      "rpm", &x[0]) |
-	    !wh_yaml_read_num(s, "critical_rpm[1]", it[1], WH_DIM_ROTATION,
-			      "rpm", &x[1]))
+	if ((wh_yaml_read_num(s, "critical_rpm[0]", it[0], WH_DIM_ROTATION,
+			      "rpm", &x[0]) < 0) |
+	    (wh_yaml_read_num(s, "critical_rpm[1]", it[1], WH_DIM_ROTATION,
+			      "rpm", &x[1]) < 0))
 		return;
 	if (!(x[0] >= 0))
 		wh_yaml_err(s, it[0], "critical_rpm[0]", " must be >= 0 (got "
@@ -524,7 +524,7 @@ static wh_ynode *load_order(const wh_ysect *top, wh_ynode *n, size_t i,
 	o->rpm = NAN;
 	o->pitch = o->speed_loaded_mps = o->speed_ballast_mps = NAN;
 	o->mark = mark_of(n);
-	if (!wh_yaml_open_item(&s, top, "engine_orders", i, n, order_keys))
+	if (wh_yaml_open_item(&s, top, "engine_orders", i, n, order_keys) < 0)
 		return NULL;
 	wh_ynode *name = wh_yaml_str(&s, "name", 1, o->name, sizeof o->name);
 	wh_ynode *rpm_at = wh_yaml_num(&s, &rpm, &o->rpm);
@@ -603,7 +603,7 @@ static void load_orders(const wh_ysect *top, vsl_vessel *v)
 static void load_coefs(const wh_ysect *cs, vsl_condition *k)
 {
 	wh_ysect s;
-	if (!wh_yaml_child(cs, "coefficients", 1, NULL, &s))
+	if (wh_yaml_child(cs, "coefficients", 1, NULL, &s) < 0)
 		return;
 	size_t n = wh_yaml_len(s.node), len;
 	if (n == 0) {
@@ -625,8 +625,8 @@ static void load_coefs(const wh_ysect *cs, vsl_condition *k)
 				    "bytes)", name, sizeof cf->name - 1);
 			continue;
 		}
-		if (!wh_yaml_read_num(&s, name, val, WH_DIM_NONE, NULL,
-				      &cf->value))
+		if (wh_yaml_read_num(&s, name, val, WH_DIM_NONE, NULL,
+				     &cf->value) < 0)
 			continue;
 		memcpy(cf->name, name, len + 1);
 		cf->mark = mark_of(key);
@@ -678,8 +678,8 @@ static void load_tr_sets(const wh_ysect *cs, vsl_condition *k)
 		wh_ysect t;
 		ts->mark = mark_of(it);
 		ts->eta_min = ts->a = ts->b = ts->c = NAN;
-		if (!wh_yaml_open_item(&t, cs, "thrust_resistance", i, it,
-				       tr_keys)) {
+		if (wh_yaml_open_item(&t, cs, "thrust_resistance", i, it,
+				      tr_keys) < 0) {
 			prev = NAN;
 			continue;
 		}
@@ -715,7 +715,7 @@ static wh_ynode *load_condition(const wh_ysect *top, wh_ynode *n, size_t i,
 	k->mark = mark_of(n);
 	for (size_t j = 0; j < 6; j++)
 		*out[j] = dflt[j];
-	if (!wh_yaml_open_item(&s, top, "conditions", i, n, condition_keys))
+	if (wh_yaml_open_item(&s, top, "conditions", i, n, condition_keys) < 0)
 		return NULL;
 	wh_ynode *name = wh_yaml_str(&s, "name", 1, k->name, sizeof k->name);
 	wh_yaml_enum(&s, "data", data_names, 0, &data);
@@ -845,7 +845,7 @@ static void load_anchor(const wh_ysect *top, wh_ynode *n, size_t i,
 	a->mark = mark_of(n);
 	a->heaving_rate_s = NAN;
 	*pos_at = NULL;
-	if (!wh_yaml_open_item(&s, top, "anchors", i, n, anchor_keys))
+	if (wh_yaml_open_item(&s, top, "anchors", i, n, anchor_keys) < 0)
 		return;
 	*pos_at = wh_yaml_enum(&s, "position", anchor_names, 1, &pos);
 	a->position = (vsl_anchor_pos)pos;
@@ -936,7 +936,7 @@ static wh_ynode *load_thruster(const wh_ysect *top, wh_ynode *n, size_t i,
 	t->mark = mark_of(n);
 	for (size_t j = 0; j < 6; j++)
 		*out[j] = NAN;
-	if (!wh_yaml_open_item(&s, top, "thrusters", i, n, thruster_keys))
+	if (wh_yaml_open_item(&s, top, "thrusters", i, n, thruster_keys) < 0)
 		return NULL;
 	wh_ynode *name = wh_yaml_str(&s, "name", 1, t->name, sizeof t->name);
 	wh_ynode *pos_at = wh_yaml_enum(&s, "position", thruster_pos_names, 1,
@@ -989,8 +989,8 @@ static void load_obstructions(const wh_ysect *bs, vsl_vessel *v)
 		wh_ysect s;
 		o->mark = mark_of(it);
 		o->x_m = o->height_m = NAN;
-		if (!wh_yaml_open_item(&s, bs, "obstructions", i, it,
-				       obstruction_keys))
+		if (wh_yaml_open_item(&s, bs, "obstructions", i, it,
+				      obstruction_keys) < 0)
 			continue;
 		wh_yaml_str(&s, "name", 1, o->name, sizeof o->name);
 		wh_ynode *x_at = wh_yaml_num(&s, &x, &o->x_m);
@@ -1013,7 +1013,7 @@ static void load_draft_increase(const wh_ysect *top, vsl_vessel *v)
 	static const wh_ynum inc = {"increase", WH_DIM_LENGTH, "m", WH_YREQ | WH_YGE,
 				    0, 0};
 	wh_ysect s;
-	if (!wh_yaml_child(top, "draft_increase", 0, draft_increase_keys, &s) ||
+	if (wh_yaml_child(top, "draft_increase", 0, draft_increase_keys, &s) < 0 ||
 	    !s.node)
 		return;
 	wh_yaml_str(&s, "source", 1, v->draft_increase.source,
@@ -1026,8 +1026,8 @@ static void load_draft_increase(const wh_ysect *top, vsl_vessel *v)
 		vsl_squat_row *r = &v->draft_increase.squat[i];
 		wh_ysect it;
 		r->ukc_m = r->speed_mps = r->squat_m = NAN;
-		if (!wh_yaml_open_item(&it, &s, "squat", i, wh_yaml_item(s.doc, q, i),
-				       squat_keys))
+		if (wh_yaml_open_item(&it, &s, "squat", i, wh_yaml_item(s.doc, q, i),
+				      squat_keys) < 0)
 			continue;
 		wh_yaml_num(&it, &ukc, &r->ukc_m);
 		wh_yaml_num(&it, &speed, &r->speed_mps);
@@ -1041,8 +1041,8 @@ static void load_draft_increase(const wh_ysect *top, vsl_vessel *v)
 		vsl_heel_row *r = &v->draft_increase.heel[i];
 		wh_ysect it;
 		r->angle_rad = r->increase_m = NAN;
-		if (!wh_yaml_open_item(&it, &s, "heel", i, wh_yaml_item(s.doc, q, i),
-				       heel_keys))
+		if (wh_yaml_open_item(&it, &s, "heel", i, wh_yaml_item(s.doc, q, i),
+				      heel_keys) < 0)
 			continue;
 		wh_yaml_num(&it, &angle, &r->angle_rad);
 		wh_yaml_num(&it, &inc, &r->increase_m);
@@ -1065,7 +1065,7 @@ static void load_bridge(const wh_ysect *top, vsl_vessel *v)
 	wh_ysect s;
 	v->bridge.eye_x_m = v->bridge.eye_height_m = NAN;
 	v->bridge.bow_x_m = half_length(v, &what);
-	if (!wh_yaml_child(top, "bridge", 0, bridge_keys, &s))
+	if (wh_yaml_child(top, "bridge", 0, bridge_keys, &s) < 0)
 		return;
 	v->bridge.given = 1;
 	wh_ynode *x_at = wh_yaml_num(&s, &eye_x, &v->bridge.eye_x_m);
@@ -1107,11 +1107,11 @@ static void load_root(wh_ydoc *doc, void *vessel)
 	v->shackle_m = SHACKLE_M;
 	v->bridge.eye_x_m = v->bridge.eye_height_m = NAN;
 	v->bridge.bow_x_m = NAN;
-	if (!wh_yaml_open_root(&top, doc, top_keys, "a vessel file needs the "
-			       "sections vessel, particulars, rudder, engine, "
-			       "engine_orders and conditions", "a vessel file "
-			       "must be a mapping of sections (vessel, "
-			       "particulars, ...)"))
+	if (wh_yaml_open_root(&top, doc, top_keys, "a vessel file needs the "
+			      "sections vessel, particulars, rudder, engine, "
+			      "engine_orders and conditions", "a vessel file "
+			      "must be a mapping of sections (vessel, "
+			      "particulars, ...)") < 0)
 		return;
 	load_identity(&top, v);
 	load_particulars(&top, v);
@@ -1159,7 +1159,7 @@ static vsl_vessel *load(const char *path, const char *text, size_t len,
 {
 	vsl_vessel *v = wh_xcalloc(1, sizeof *v);
 	v->path = wh_xstrdup(path ? path : "");
-	if (!wh_yaml_load(path, text, len, "a vessel file", d, load_root, v)) {
+	if (wh_yaml_load(path, text, len, "a vessel file", d, load_root, v) < 0) {
 		vsl_free(v);
 		return NULL;
 	}

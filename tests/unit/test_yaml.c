@@ -98,8 +98,8 @@ static void load_rig(wh_ydoc *doc, void *obj)
 	rig *r = obj;
 	wh_ysect top;
 	r->loaded = 1;
-	if (!wh_yaml_open_root(&top, doc, top_keys, "a rig needs name and "
-			       "pipe", "a rig file must be a mapping"))
+	if (wh_yaml_open_root(&top, doc, top_keys, "a rig needs name and "
+			      "pipe", "a rig file must be a mapping") < 0)
 		return;
 	wh_yaml_str(&top, "name", 1, r->name, sizeof r->name);
 	wh_yaml_enum(&top, "kind", kinds, 0, &r->kind);
@@ -115,7 +115,7 @@ static char *edited(const char *from, const char *to)
 	return replaced(base, from, to);
 }
 
-/* Load text; returns what wh_yaml_load said (1: no error). */
+/* Load text; returns what wh_yaml_load said (0: no error, -1). */
 static int load(const char *text, rig *r, wh_diag *d)
 {
 	memset(r, 0, sizeof *r);
@@ -131,11 +131,11 @@ static void refused(const char *from, const char *to, const char *msg)
 	char *t = edited(from, to);
 	wh_diag d;
 	rig r;
-	int ok = load(t, &r, &d);
-	if (ok || !strstr(text_of(&d), msg))
+	int rc = load(t, &r, &d);
+	if (rc == 0 || !strstr(text_of(&d), msg))
 		print_error("edit '%s' -> '%s'\nwanted: %s\ngot:\n%s", from, to,
 			    msg, text_of(&d));
-	assert_false(ok);
+	assert_int_equal(rc, -1);
 	assert_non_null(strstr(text_of(&d), msg));
 	wh_diag_free(&d);
 	free(t);
@@ -152,10 +152,10 @@ static void test_values_and_marks(void **state)
 {
 	wh_diag d;
 	rig r;
-	int ok = load(base, &r, &d);
-	if (!ok)
+	int rc = load(base, &r, &d);
+	if (rc < 0)
 		print_error("%s", text_of(&d));
-	assert_true(ok);
+	assert_int_equal(rc, 0);
 	assert_int_equal(d.errors, 0);
 	assert_int_equal(d.warnings, 0);
 	assert_string_equal(r.name, "test rig");
@@ -182,13 +182,13 @@ static void test_defaults(void **state)
 	rig r;
 	char *t = edited("  angle: 30\n  ratio: 2.5\n  count: 2\n"
 			 "  open: true\n", "");
-	assert_true(load(t, &r, &d));
+	assert_int_equal(load(t, &r, &d), 0);
 	assert_true(r.angle_rad == 0 && r.ratio == 0 && r.count == 0);
 	assert_int_equal(r.open, 0);
 	wh_diag_free(&d);
 	free(t);
 	t = edited("  open: true\n", "  open: False\n");
-	assert_true(load(t, &r, &d));
+	assert_int_equal(load(t, &r, &d), 0);
 	assert_int_equal(r.open, 0);
 	wh_diag_free(&d);
 	free(t);
@@ -299,20 +299,20 @@ static void test_document(void **state)
 {
 	wh_diag d;
 	rig r;
-	assert_false(load("", &r, &d));
+	assert_int_equal(load("", &r, &d), -1);
 	assert_string_equal(text_of(&d), "t.yaml:1:1: the file is empty: a "
 			    "rig needs name and pipe\n");
 	wh_diag_free(&d);
-	assert_false(load("- 1\n", &r, &d));
+	assert_int_equal(load("- 1\n", &r, &d), -1);
 	assert_string_equal(text_of(&d), "t.yaml:1:1: a rig file must be a "
 			    "mapping (got a sequence)\n");
 	wh_diag_free(&d);
-	assert_false(load("name: [1,\n", &r, &d));
+	assert_int_equal(load("name: [1,\n", &r, &d), -1);
 	assert_int_equal(r.loaded, 0); /* no document to load */
 	assert_non_null(strstr(text_of(&d), "t.yaml:2:1: yaml syntax error:"));
 	wh_diag_free(&d);
 	char *t = edited("", "---\nname: again\n");
-	assert_false(load(t, &r, &d));
+	assert_int_equal(load(t, &r, &d), -1);
 	assert_int_equal(r.loaded, 1);
 	assert_int_equal(d.errors, 1);
 	assert_string_equal(text_of(&d), "t.yaml:13:1: a rig file holds one "
@@ -326,8 +326,8 @@ static void test_missing_file(void **state)
 	wh_diag d;
 	rig r = {0};
 	wh_diag_init(&d);
-	assert_false(wh_yaml_load("/nonexistent/x.yaml", NULL, 0, "a rig file",
-				  &d, load_rig, &r));
+	assert_int_equal(wh_yaml_load("/nonexistent/x.yaml", NULL, 0,
+				      "a rig file", &d, load_rig, &r), -1);
 	assert_int_equal(r.loaded, 0);
 	assert_string_equal(text_of(&d), "cannot read '/nonexistent/x.yaml': "
 			    "No such file or directory\n");
@@ -350,13 +350,71 @@ static void test_warn_and_positions(void **state)
 {
 	wh_diag d;
 	wh_diag_init(&d);
-	assert_false(wh_yaml_load("t.yaml", base, strlen(base), "a rig file",
-				  &d, warn_about_name, NULL));
+	assert_int_equal(wh_yaml_load("t.yaml", base, strlen(base), "a rig file",
+				      &d, warn_about_name, NULL), -1);
 	assert_int_equal(d.warnings, 1);
 	assert_int_equal(d.errors, 1);
 	assert_string_equal(text_of(&d), "t.yaml:1:7: warning: name 'test "
 			    "rig' is a dull name\nt.yaml:1:1: placed at the "
 			    "start\n");
+	wh_diag_free(&d);
+}
+
+/* The return convention of core.h: 0 when it worked, -1 when not; an
+ * optional section that is absent fails quietly. */
+typedef struct conv {
+	int root, child, absent, absent_required, not_map, item, num, bad_num,
+	    name, bad_name;
+	double x;
+	int index;
+} conv;
+
+static void read_conv(wh_ydoc *doc, void *obj)
+{
+	static const char *const kinds_[] = {"pump", "valve", NULL};
+	conv *c = obj;
+	wh_ysect top, s;
+	c->root = wh_yaml_open_root(&top, doc, NULL, "", "");
+	c->child = wh_yaml_child(&top, "pipe", 1, NULL, &s);
+	c->absent = wh_yaml_child(&top, "cover", 0, NULL, &s);
+	c->absent_required = wh_yaml_child(&top, "lid", 1, NULL, &s);
+	c->not_map = wh_yaml_child(&top, "name", 0, NULL, &s);
+	wh_ynode *q = wh_yaml_seq(&top, "stages", 1, "stages");
+	c->item = wh_yaml_open_item(&s, &top, "stages", 0,
+				    wh_yaml_item(doc, q, 0), NULL);
+	c->num = wh_yaml_read_num(&s, "speed", wh_yaml_value(&s, "speed", 1),
+				  WH_DIM_SPEED, "kn", &c->x);
+	c->bad_num = wh_yaml_read_num(&top, "name", wh_yaml_value(&top, "name", 1),
+				      WH_DIM_SPEED, "kn", &c->x);
+	c->name = wh_yaml_enum_node(&top, "kind", wh_yaml_value(&top, "kind", 1),
+				    kinds_, &c->index);
+	c->bad_name = wh_yaml_enum_node(&top, "name",
+					wh_yaml_value(&top, "name", 1), kinds_,
+					&c->index);
+}
+
+static void test_return_convention(void **state)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	conv c;
+	memset(&c, 0, sizeof c);
+	assert_int_equal(wh_yaml_load("t.yaml", base, strlen(base), "a rig file",
+				      &d, read_conv, &c), -1);
+	assert_int_equal(c.root, 0);
+	assert_int_equal(c.child, 0);
+	assert_int_equal(c.absent, -1);          /* quiet */
+	assert_int_equal(c.absent_required, -1); /* "lid is required" */
+	assert_int_equal(c.not_map, -1);         /* "name must be a mapping" */
+	assert_int_equal(c.item, 0);
+	assert_int_equal(c.num, 0);
+	assert_true(fabs(c.x - 3 * WH_KN_MPS) < 1e-12);
+	assert_int_equal(c.bad_num, -1);
+	assert_int_equal(c.name, 0);
+	assert_int_equal(c.bad_name, -1);
+	assert_int_equal(d.errors, 4);
+	assert_non_null(strstr(text_of(&d), "lid is required"));
+	assert_null(strstr(text_of(&d), "cover"));
 	wh_diag_free(&d);
 }
 
@@ -374,6 +432,7 @@ int main(void)
 		cmocka_unit_test(test_document),
 		cmocka_unit_test(test_missing_file),
 		cmocka_unit_test(test_warn_and_positions),
+		cmocka_unit_test(test_return_convention),
 	};
 	return cmocka_run_group_tests_name("yaml", tests, NULL, NULL);
 }
