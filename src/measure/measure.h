@@ -18,10 +18,13 @@
  *       execute times are non-decreasing and within the samples' span; a
  *       trajectory with no execute at all is measured from its first
  *       sample.
- * A trajectory being built falls short of T1; meas_traj_push and
- * meas_traj_add_execute keep T1-T3 sample by sample.  A zig-zag that was
- * not run has an empty trajectory (no samples, no executes): it is copied
+ * A trajectory being built falls short of T1; meas_traj_push asserts T1's
+ * order and T2 against the sample before, meas_traj_add_execute T3's
+ * order against the execute before.  A zig-zag that was not run has an
+ * empty trajectory (no samples, no executes): it is copied
  * (meas_traj_at_point) and written (meas_point_track), never measured.
+ * A reader of recorded data checks these before it pushes: they are
+ * asserted, not reported.
  */
 #ifndef MEAS_MEASURE_H
 #define MEAS_MEASURE_H
