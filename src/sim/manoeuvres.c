@@ -559,7 +559,12 @@ int sim_condition(const sim_ctx *x, sim_result *r)
 	/* every row of the table in its order; the first failure ends the set */
 	for (int i = 0; i < meas_n_manoeuvres && !rc; i++)
 		rc = run_row(x, &meas_manoeuvres[i], r, &cap);
-	if (!rc && sim_steady_curve(x, uc, &r->curve) < 0) {
+	int curve = rc ? 0 : sim_steady_curve(x, uc, &r->curve);
+	if (curve == -2) { /* a SUNDIALS call failed: reported */
+		free(r->curve.p);
+		memset(&r->curve, 0, sizeof r->curve);
+		rc = -1;
+	} else if (curve < 0) {
 		/* the other figures stand without it */
 		wh_diag_warn(x->d, NULL, 0, 0,
 			     "condition \"%s\": the steady-turn curve did not "
