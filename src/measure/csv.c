@@ -92,9 +92,19 @@ int meas_csv_read(const char *path, meas_traj *t, char *name, size_t name_n,
 			} else if (!strncmp(line, "# execute times (s):", 20)) {
 				char *p = line + 20, *end;
 				for (double x = strtod(p, &end); end != p; x = strtod(p, &end)) {
+					if (!isfinite(x) || (t->n_execute &&
+							     x < t->execute_s[t->n_execute - 1])) {
+						wh_diag_error(d, path, lineno, (int)(p - line) + 1,
+							      "execute times must be numbers in "
+							      "increasing order");
+						rc = -1;
+						break;
+					}
 					meas_traj_add_execute(t, x);
 					p = end;
 				}
+				if (rc < 0)
+					break;
 			}
 			continue;
 		}
@@ -123,13 +133,35 @@ int meas_csv_read(const char *path, meas_traj *t, char *name, size_t name_n,
 			rc = -1;
 			break;
 		}
+		int col = 0;
+		for (int j = 0; j < 9 && !col; j++)
+			if (!isfinite(x[j]))
+				col = j + 1;
 		meas_sample s = {x[0], x[1], x[2], wh_deg2rad(x[3]), x[4], x[5], x[6],
 				 wh_deg2rad(x[7]), x[8]};
-		meas_traj_push(t, &s);
+		const meas_sample *last = t->n ? &t->s[t->n - 1] : NULL;
+		const char *why = col ? "every value must be a finite number"
+				  : last && s.t_s < last->t_s ? "time goes back"
+				  : last && fabs(s.psi_rad - last->psi_rad) >= WH_PI
+					  ? "the heading jumps by 180 deg or more between "
+					    "rows (it must be continuous)"
+					  : NULL;
+		if (why) {
+			wh_diag_error(d, path, lineno, 1, "%s", why);
+			rc = -1;
+			break;
+		}
+		meas_traj_push(t, &s); /* a repeat of the time (rounding) is dropped */
 	}
 	fclose(f);
 	if (rc == 0 && (!name[0] || t->n < 2)) {
 		wh_diag_error(d, path, 0, 0, "no manoeuvre name or fewer than two samples");
+		rc = -1;
+	}
+	if (rc == 0 && t->n_execute &&
+	    (t->execute_s[0] < t->s[0].t_s ||
+	     t->execute_s[t->n_execute - 1] > t->s[t->n - 1].t_s)) {
+		wh_diag_error(d, path, 0, 0, "execute times outside the rows' times");
 		rc = -1;
 	}
 	if (rc < 0)
