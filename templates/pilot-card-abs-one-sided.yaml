@@ -3,7 +3,7 @@
 #
 # The grid and parts work as in poster.yaml; a `fields` part prints the
 # fields it lists, in `columns` side by side, each with its label (the
-# field names are listed in README.md, "Pilot card templates").  The
+# field names are listed in wheelhouse-template(5), PILOT-CARD BLOCKS).  The
 # `labels` at the top are words every part may use (yes, no, ...).
 # Translate or re-arrange freely.
 

@@ -5,7 +5,7 @@
 # the block that fills it, its cell [column, row] (from 0, top left) and
 # span [columns, rows], its title and every word it prints.  Translate or
 # re-arrange freely: the blocks and the labels each needs are listed in
-# README.md ("Poster templates").  Sizes scale with the paper: margin, gap
+# wheelhouse-template(5).  Sizes scale with the paper: margin, gap
 # and type are those of the paper named here.
 #
 # poster-portrait.yaml inherits from this file: it takes these labels and

@@ -4,7 +4,7 @@
  * Each rating function is the Guide's formula written out band by band,
  * with the Guide's strict and non-strict inequalities.  Port and starboard
  * figures are averaged (Section 2/1) except for stopping.  Resolutions of
- * the Guide's gaps and misprints (NOTES.md 5):
+ * the Guide's gaps and misprints (docs/model.md section 5):
  *   N1. (2.2): TD exactly at (2.16 - 1.62e-6 D) L falls in no band: 5.
  *   N2. (2.17): the upper edge of Rts = 2 is Fn (69.4 + 0.000139 D), the
  *       lower edge of Rts = 1 of (2.15), not the printed 64.9.

@@ -5,7 +5,7 @@
  *
  * Inputs are measured figures (from a simulation or a form), never files.
  * Band edges follow the Guide's "<" and "<=" exactly; where the Guide's
- * formulas have gaps or misprints, NOTES.md 5 says how they are resolved and
+ * formulas have gaps or misprints, docs/model.md section 5 says how they are resolved and
  * the function that applies it names the note.  A criterion that fails
  * rates 0; one that was not measured rates 0 too, with a note saying so.
  * Section 2 Table 1 prints "TD < 5L" and "Ad < 4.5L"; the formulas

@@ -36,7 +36,7 @@
 
 #define WH_VERSION "0.1.0"
 
-/* Exit codes (sysexits.h values, see DESIGN.md). */
+/* Exit codes (sysexits.h values, see docs/HACKING.md). */
 enum {
 	WH_EXIT_OK = 0,
 	WH_EXIT_CRITERION = 1, /* ran, but a mandatory criterion failed */
@@ -125,11 +125,11 @@ typedef enum wh_dim {
 int wh_parse_quantity(const char *text, wh_dim dim, const char *default_unit,
 		      double *si_out, char *why, size_t why_len);
 
-/* Conversion constants (NOTES.md section 6). */
+/* Conversion constants (docs/model.md section 6). */
 #define WH_KN_MPS (1852.0 / 3600.0)   /* 1 knot in m/s */
 #define WH_CABLE_M 185.2              /* 1 cable = 0.1 nautical mile */
 #define WH_G_MPS2 9.807               /* (2.16) */
-#define WH_RHO_SEA_KG_M3 1025.0       /* sea water (NOTES.md 3) */
+#define WH_RHO_SEA_KG_M3 1025.0       /* sea water (docs/model.md section 3) */
 #define WH_PI 3.14159265358979323846
 #define WH_DEG_RAD (WH_PI / 180.0)
 

@@ -2,7 +2,7 @@
  * measure.h - the Trajectory, and the figures measured from it.
  *
  * A Trajectory is a time series of one manoeuvre, simulated or recorded:
- * the same kind of thing whatever its source (DESIGN.md "One flow, two
+ * the same kind of thing whatever its source (docs/HACKING.md "One flow, two
  * sources").  Nothing here asks where it came from.
  *
  * Frame: x north, y east (earth-fixed, metres), psi heading clockwise from

@@ -1,7 +1,7 @@
 /*
  * model.c - forces and accelerations of the Guide's 3-DOF manoeuvring model.
  *
- * The equations are (A3.53), (A3.60), (A3.69) with the sign of NOTES.md 1:
+ * The equations are (A3.53), (A3.60), (A3.69) with the sign of docs/model.md section 1:
  *
  *   m (udot - v r - x_cg r^2)   = X
  *   m (vdot + u r + x_cg rdot)  = Y
@@ -118,7 +118,7 @@ int hyd_term_parse(const char *name, hyd_term *t, char *why, size_t why_len)
 		snprintf(why, why_len, "no v, r, d or star factor");
 		return -1;
 	}
-	/* NOTES.md 1: rho/2 L^(2+nr) u^(2-nv-nr) v^nv r^nr, one more L for N. */
+	/* docs/model.md section 1: rho/2 L^(2+nr) u^(2-nv-nr) v^nv r^nr, one more L for N. */
 	t->l_power = 2 + t->nr + (t->eq == HYD_N);
 	t->u_power = 2 - t->nv - t->nr;
 	return 0;
@@ -172,7 +172,7 @@ static const hyd_tr_set *tr_set_for_eta(const hyd_model *m, double eta)
 }
 
 /*
- * (A3.55) as rho/2 L^2 (a u^2 + b u u_c + c u_c^2) (NOTES.md 1): no 1/u.
+ * (A3.55) as rho/2 L^2 (a u^2 + b u u_c + c u_c^2) (docs/model.md section 1): no 1/u.
  * For u <= 0, which the Guide never simulates, the extension is
  *   rho/2 L^2 (a0 u|u| + b_k u u_c + c_k u_c^2)
  * with a0 the resistance of the set holding eta = 0 (so resistance opposes
@@ -213,7 +213,7 @@ void hyd_accel(const hyd_model *m, hyd_state s, double helm_rad, double uc,
 	double f[3];
 	hyd_forces(m, s, helm_rad, uc, f);
 	double u = s.u_mps, v = s.v_mps, r = s.r_rad_s;
-	/* rigid-body terms moved to the right (NOTES.md 1: -m u r) */
+	/* rigid-body terms moved to the right (docs/model.md section 1: -m u r) */
 	f[HYD_X] += m->mass_kg * (v * r + m->x_cg_m * r * r);
 	f[HYD_Y] += -m->mass_kg * u * r;
 	f[HYD_N] += -m->mass_kg * m->x_cg_m * u * r;

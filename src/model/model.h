@@ -5,7 +5,7 @@
  * engine rpm schedule of a crash stop (Appendix 1 section 3.8) and the
  * commanded speed u_c from rpm.
  *
- * Term grammar (README.md "Coefficient names"): a name is the force letter
+ * Term grammar (docs/model.md section 7): a name is the force letter
  * X, Y or N followed by factors:
  *     v, r, d      v, r, delta (rudder angle, radians, model sign)
  *     a<v|r|d>     the absolute value of the factor that follows (Yvav: v|v|)
@@ -14,7 +14,7 @@
  *     star         the propeller's constant    (Ystar, Ystareta)
  * or an added mass: Xudot, Yvdot, Yrdot, Nvdot, Nrdot (and Xvdot ... for
  * coupled models).  A term multiplies rho/2 L^(2+nr+[N]) u^(2-nv-nr) and its
- * factors, nv and nr counting v and r factors (NOTES.md 1); added masses
+ * factors, nv and nr counting v and r factors (docs/model.md section 1); added masses
  * scale as rho/2 L^(3+[rdot]+[N]).
  *
  * Sign conventions: inside the model, delta follows Appendix 3 Figure 6
@@ -31,7 +31,7 @@
 
 #include "vessel/vessel.h"
 
-#define HYD_RHO_KG_M3 WH_RHO_SEA_KG_M3 /* sea water, NOTES.md 3 */
+#define HYD_RHO_KG_M3 WH_RHO_SEA_KG_M3 /* sea water, docs/model.md section 3 */
 #define HYD_U_FLOOR_MPS 0.1     /* divisor floor for negative powers of u */
 #define HYD_MAX_FACTORS 6
 
@@ -117,7 +117,7 @@ double hyd_uc_from_rpm(const hyd_model *m, double rpm);
 double hyd_rpm_for_uc(const hyd_model *m, double uc_mps);
 
 /*
- * The rpm schedule of a crash stop (Appendix 1 3.8, NOTES.md 3), piecewise
+ * The rpm schedule of a crash stop (Appendix 1 3.8, docs/model.md section 3), piecewise
  * linear in time since the order: rpm0 held for the reaction delay; linear
  * run-down to 0 rpm, reached at time_to_stop scaled by rpm0/NCR; camshaft
  * reversal at 0 rpm; linear build-up to -reverse_rpm in

@@ -9,7 +9,7 @@
  * gives the same glyphs at the same places because the run was shaped on
  * its own in the first place.
  *
- * The font map is the program's only global mutable state (DESIGN.md): it
+ * The font map is the program's only global mutable state (docs/HACKING.md): it
  * is created by dl_fonts_init() and read by everything else.
  */
 #define _XOPEN_SOURCE 700 /* realpath */

@@ -6,7 +6,7 @@
  * speed (the rudder angle for neutral effect, found by KINSOL), runs
  * straight for the approach time, and is measured from the execute.
  *
- * Integrator (README.md "Numerics"): CVODE, Adams-Moulton with the
+ * Integrator (docs/model.md section 11): CVODE, Adams-Moulton with the
  * fixed-point nonlinear solver (the 3-DOF ship model is not stiff),
  * rtol 1e-7 and atol scaled to each state; events by CVodeRootInit;
  * CVodeReInit at every input discontinuity (rudder order, rudder reaching

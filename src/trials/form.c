@@ -7,7 +7,7 @@
  * shipyard.  Both hold the same ship data and results: turning circle,
  * 10/10 and 20/20 zig-zag, pull-out, crash stop and (only when the pull-out
  * showed path instability) the spiral.  A form file is YAML with one
- * section per block of the form (README.md, "The Appendix 5 form file", describes every key),
+ * section per block of the form (wheelhouse-form(5) describes every key),
  * read through core's checked YAML layer, so its messages read like those
  * of a vessel file:
  *

@@ -93,7 +93,7 @@ static const char *const anchor_names[] = {"port", "starboard", "stern",
 					   NULL};
 static const char *const thruster_pos_names[] = {"bow", "stern", NULL};
 
-#define RHO_T_M3 1.025 /* sea water, t/m^3 (NOTES.md 3) */
+#define RHO_T_M3 1.025 /* sea water, t/m^3 (docs/model.md section 3) */
 #define SHACKLE_M 27.5 /* one shackle of chain, 15 fathoms */
 #define HULL_TOL_M 1.0 /* how far past loa/2 a bridge x may stand */
 

@@ -306,7 +306,7 @@ typedef struct vsl_now {
 } vsl_now;
 
 void vsl_now_init(vsl_now *n);
-/* Load NOW.yaml (keys: README.md) and check it against v; 0, or -1 with
+/* Load NOW.yaml (keys: wheelhouse-vessel(5), THE CONDITION OF THE DAY) and check it against v; 0, or -1 with
  * every problem in d as file:line:col. */
 int vsl_now_load(const char *path, const vsl_vessel *v, vsl_now *n,
 		 wh_diag *d);

@@ -1,7 +1,7 @@
 /*
  * test_abs_vlcc.c - acceptance: the Guide's Appendix 1 sample VLCC
  * reproduces Tables 5 to 10 (starboard side) within the tolerances of
- * NOTES.md section 4.  Every expected number below is the Guide's printed
+ * docs/model.md section 4.  Every expected number below is the Guide's printed
  * value; where Table 11 and Tables 5-10 disagree, either passes.
  */
 #include <stdarg.h>
@@ -86,7 +86,7 @@ static void test_neutral_rudder(void **state)
 	assert_int_equal(sim_equilibrium(&ctx, vessel->conditions[0].test_speed_mps,
 					 0, NULL, &eq),
 			 0);
-	/* NOTES.md 3: the propeller bias needs about 0.87 deg of rudder. */
+	/* docs/model.md section 3: the propeller bias needs about 0.87 deg of rudder. */
 	near_abs("neutral rudder, deg", wh_rad2deg(eq.helm_rad), 0.87, 0.05);
 }
 
@@ -210,7 +210,7 @@ static void test_steady_curve_loop(void **state)
 	sim_curve c;
 	assert_int_equal(
 		sim_steady_curve(&ctx, vessel->conditions[0].test_speed_mps, &c), 0);
-	/* NOTES.md 4: folds near +4.3 and -2.5 deg of helm (model -4.3/+2.5)
+	/* docs/model.md section 4: folds near +4.3 and -2.5 deg of helm (model -4.3/+2.5)
 	 * and stable zero-rudder yaw rates near -0.0043 and +0.0038 rad/s. */
 	assert_false(c.stable);
 	assert_int_equal(c.n_folds, 2);
@@ -221,7 +221,7 @@ static void test_steady_curve_loop(void **state)
 	free(c.p);
 }
 
-/* (A3.46) written out with Table 4's linear derivatives (NOTES.md 2):
+/* (A3.46) written out with Table 4's linear derivatives (docs/model.md section 2):
  * the numerical linearisation of the model must give the same a, b, c. */
 static void test_linear_stability_a3_46(void **state)
 {

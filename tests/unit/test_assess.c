@@ -117,7 +117,7 @@ static void test_rti_edges(void **state)
 	}
 }
 
-/* Rts: (2.14)-(2.17) with NOTES.md's 69.4 for the top of rating 2 */
+/* Rts: (2.14)-(2.17) with docs/model.md's 69.4 for the top of rating 2 */
 static void test_rts_edges(void **state)
 {
 	double L = 300, D = 200000, V = 7.5, fn = crit_froude(V, L);

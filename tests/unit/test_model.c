@@ -1,6 +1,6 @@
 /*
  * test_model.c - the model against the Guide's formulas: term names and
- * their prime-system scaling (NOTES.md 1, A3.59/A3.68/A3.76), the
+ * their prime-system scaling (docs/model.md section 1, A3.59/A3.68/A3.76), the
  * thrust-resistance regions (A3.55) at their boundaries and near u = 0,
  * the crash-stop rpm schedule (Appendix 1 3.8) and u_c from rpm.
  */
@@ -240,7 +240,7 @@ static void test_eta_regions(void **state)
 	}
 	/* self-propulsion point: no force at eta = 1 */
 	assert_true(fabs(hyd_thrust_resistance(&m, u, u)) < 1e-9 * k);
-	/* continuity at the boundaries (NOTES.md 2: to 6e-6 at eta = -1) */
+	/* continuity at the boundaries (docs/model.md section 2: to 6e-6 at eta = -1) */
 	assert_true(fabs(poly(0, 2.032) - poly(1, 2.032)) < 2e-6);
 	assert_true(fabs(poly(1, 0) - poly(2, 0)) < 1e-12);
 	assert_true(fabs(poly(2, -1) - poly(3, -1)) < 7e-6);
@@ -284,7 +284,7 @@ static void test_crash_schedule(void **state)
 	make(&v, &c, NULL, 0);
 	hyd_schedule s;
 	hyd_crash_schedule(&v, 87, &s);
-	/* NOTES.md 3: 87 rpm to 10 s, 0 at 420 s, reversal to 430 s,
+	/* docs/model.md section 3: 87 rpm to 10 s, 0 at 420 s, reversal to 430 s,
 	 * -65 rpm at 550 s, then held */
 	struct {
 		double t, rpm;
