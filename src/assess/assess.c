@@ -2,7 +2,9 @@
  * assess.c - Section 2 criteria, ratings and the class notation.
  *
  * Each rating function is the Guide's formula written out band by band,
- * with the Guide's strict and non-strict inequalities.  Port and starboard
+ * with the Guide's strict and non-strict inequalities, compared in exact
+ * decimal arithmetic (exact.c) so that a value on an edge falls where the
+ * Guide puts it.  Port and starboard
  * figures are averaged (Section 2/1) except for stopping.  Resolutions of
  * the Guide's gaps and misprints (docs/model.md section 5):
  *   N1. (2.2): TD exactly at (2.16 - 1.62e-6 D) L falls in no band: 5.
@@ -47,54 +49,57 @@ double crit_froude(double v, double l)
 	return v / sqrt(WH_G_MPS2 * l); /* (2.16) */
 }
 
+/* x above the edge (a + b y) l, exactly (exact.c); never for NAN. */
+static int above(double x, const char *a, const char *b, double y, double l)
+{
+	return !isnan(x) && !crit_exact_le(x, a, b, y, l);
+}
+
 /* (2.2), in ship lengths, k = 1.62e-6 D; 0 if TD > 5 L or Ad fails (2.1) */
 int crit_rating_td(double td, double ad, double l, double disp_t)
 {
-	if (!(ad <= 4.5 * l) || !(td <= 5 * l))
+	if (!crit_exact_le(ad, "4.5", "0", 0, l) || !crit_exact_le(td, "5", "0", 0, l))
 		return 0; /* (2.1) first, then TD <= 5 L */
-	double k = 1.62e-6 * disp_t;
-	if ((4.26 - k) * l < td)
+	if (above(td, "4.26", "-1.62e-6", disp_t, l))
 		return 1;
-	if ((3.63 - k) * l < td)
+	if (above(td, "3.63", "-1.62e-6", disp_t, l))
 		return 2;
-	if ((2.79 - k) * l < td)
+	if (above(td, "2.79", "-1.62e-6", disp_t, l))
 		return 3;
-	if ((2.16 - k) * l < td)
+	if (above(td, "2.16", "-1.62e-6", disp_t, l))
 		return 4;
 	return 5; /* N1: TD == (2.16 - k) L too */
 }
 
-/* (2.4)-(2.8) */
+/* (2.4)-(2.8), c = 2.22 Cb */
 int crit_rating_os10(double a, double cb, double f101)
 {
-	double c = 2.22 * cb;
-	if (!(a <= f101))
+	if (!crit_exact_le(a, "0", "1", f101, 1))
 		return 0;
-	int cond24 = 10.04 + c < f101; /* (2.4) */
-	if (cond24 && 10.04 + c < a)
+	int cond24 = above(f101, "10.04", "2.22", cb, 1); /* (2.4) */
+	if (cond24 && above(a, "10.04", "2.22", cb, 1))
 		return 1; /* (2.5) */
-	if (7.42 + c < a)
+	if (above(a, "7.42", "2.22", cb, 1))
 		return 2; /* (2.6), or (2.7) without (2.4) */
-	if (3.92 + c < a)
+	if (above(a, "3.92", "2.22", cb, 1))
 		return 3;
-	if (1.29 + c < a)
+	if (above(a, "1.29", "2.22", cb, 1))
 		return 4;
 	return 5; /* (2.8) */
 }
 
-/* (2.11) */
+/* (2.11), c = 4.44 Cb */
 int crit_rating_os20(double a, double cb)
 {
-	double c = 4.44 * cb;
-	if (!(a <= 25))
+	if (!crit_exact_le(a, "25", "0", 0, 1))
 		return 0;
-	if (20.09 + c < a)
+	if (above(a, "20.09", "4.44", cb, 1))
 		return 1;
-	if (14.84 + c < a)
+	if (above(a, "14.84", "4.44", cb, 1))
 		return 2;
-	if (7.84 + c < a)
+	if (above(a, "7.84", "4.44", cb, 1))
 		return 3;
-	if (2.59 + c < a)
+	if (above(a, "2.59", "4.44", cb, 1))
 		return 4;
 	return 5;
 }
@@ -110,15 +115,15 @@ double crit_rating_os(int rta10, int rta20)
 /* (2.13) */
 int crit_rating_l10(double l10, double l)
 {
-	if (!(l10 <= 2.50 * l))
+	if (!crit_exact_le(l10, "2.50", "0", 0, l))
 		return 0;
-	if (2.24 * l < l10)
+	if (above(l10, "2.24", "0", 0, l))
 		return 1;
-	if (2.07 * l < l10)
+	if (above(l10, "2.07", "0", 0, l))
 		return 2;
-	if (1.89 * l < l10)
+	if (above(l10, "1.89", "0", 0, l))
 		return 3;
-	if (1.63 * l < l10)
+	if (above(l10, "1.63", "0", 0, l))
 		return 4;
 	return 5;
 }
@@ -127,17 +132,17 @@ int crit_rating_l10(double l10, double l)
 int crit_rating_hr(double hr, double tr, double l, double disp_t, double fn,
 		   int low_powered_large)
 {
-	double limit = low_powered_large ? 20 : 15;
-	if (!(tr < limit * l) || !isfinite(hr))
+	const char *limit = low_powered_large ? "20" : "15";
+	if (!crit_exact_lt(tr, limit, "0", 0, l) || !isfinite(hr))
 		return 0; /* (2.14) */
-	double hr_l = hr / l, k = 0.000139 * disp_t;
-	if (fn * (69.4 + k) < hr_l)
+	double fl = fn * l; /* Fn is not a decimal: its nearest one */
+	if (above(hr, "69.4", "0.000139", disp_t, fl))
 		return 1; /* (2.15) */
-	if (fn * (56.2 + k) < hr_l)
+	if (above(hr, "56.2", "0.000139", disp_t, fl))
 		return 2; /* N2 */
-	if (fn * (29.8 + k) < hr_l)
+	if (above(hr, "29.8", "0.000139", disp_t, fl))
 		return 3;
-	if (fn * (16.6 + k) < hr_l)
+	if (above(hr, "16.6", "0.000139", disp_t, fl))
 		return 4;
 	return 5;
 }
@@ -155,11 +160,12 @@ const char *crit_notation(int rtd, double rta, int rti, int rts,
 	return overall >= 2.5 ? "MAN-A" : "MAN"; /* Section 1 Table 1 */
 }
 
-/* Mean of the two sides; one side alone when the other is missing. */
+/* Mean of the two sides, exact in decimal (so 4.55 L and 4.45 L are
+ * 4.5 L); one side alone when the other is missing. */
 static double mean2(const double x[2])
 {
 	if (!isnan(x[0]) && !isnan(x[1]))
-		return 0.5 * (x[0] + x[1]); /* an unbounded side stays unbounded */
+		return crit_exact_mean(x[0], x[1]); /* unbounded stays unbounded */
 	return !isnan(x[0]) ? x[0] : x[1];
 }
 
@@ -213,7 +219,7 @@ static void td_row(crit_result *r, const crit_ship *s, double td, double ad)
 	r->rtd = w->rating = crit_rating_td(td, ad, l, s->displacement_t);
 	double lo[6] = {NAN, 4.26 - k, 3.63 - k, 2.79 - k, 2.16 - k, NAN};
 	double hi[6] = {5.0, 5.0, 4.26 - k, 3.63 - k, 2.79 - k, 2.16 - k};
-	if (w->rating == 0 && !(ad <= 4.5 * l))
+	if (w->rating == 0 && !crit_exact_le(ad, "4.5", "0", 0, l))
 		snprintf(w->required, sizeof w->required,
 			 "rated only when Ad <= 4.5 L (2.1)");
 	else
@@ -251,7 +257,7 @@ static void os10_rows(crit_result *r, const crit_ship *s, const crit_figures *f)
 	w->value = a2;
 	w->unit = "deg";
 	one_side(w, f->os10_2_deg);
-	w->passed = a2 < r->f102_deg; /* N3: f102, not f101 */
+	w->passed = crit_exact_lt_x(a2, r->f102_deg); /* N3: f102, not f101 */
 	snprintf(w->required, sizeof w->required, "a10_2 < f102(L/V) = %.3f",
 		 r->f102_deg);
 }
@@ -298,7 +304,7 @@ static void stop_rows(crit_result *r, const crit_ship *s, const crit_figures *f)
 	w->value = f->tr_m;
 	w->unit = "m";
 	w->value_L = f->tr_m / l;
-	w->passed = f->tr_m < limit * l;
+	w->passed = crit_exact_lt(f->tr_m, s->low_powered_large ? "20" : "15", "0", 0, l);
 	snprintf(w->required, sizeof w->required, "TR < %.0f L", limit);
 	if (s->low_powered_large)
 		snprintf(w->note, sizeof w->note,
@@ -349,7 +355,7 @@ static void stability_rows(crit_result *r, const crit_figures *f)
 	w->value = f->loop_width_deg;
 	w->unit = "deg";
 	w->passed = isfinite(f->loop_width_deg)
-			    ? f->loop_width_deg <= r->fu_deg
+			    ? !crit_exact_lt_x(r->fu_deg, f->loop_width_deg)
 			    : -1;
 	snprintf(w->required, sizeof w->required, "aU <= fU(L/V) = %.3f",
 		 r->fu_deg);
@@ -373,7 +379,7 @@ void crit_evaluate(const crit_ship *s, const crit_figures *f, crit_result *r)
 	w->unit = "m";
 	w->value_L = ad / l;
 	one_side(w, f->ad_m);
-	w->passed = ad <= 4.5 * l;
+	w->passed = crit_exact_le(ad, "4.5", "0", 0, l);
 	snprintf(w->required, sizeof w->required, "Ad <= 4.5 L");
 	td_row(r, s, td, ad);
 	one_side(&r->rows[r->n_rows - 1], f->td_m);

@@ -42,6 +42,23 @@ typedef struct crit_figures {
 	double loop_width_deg;              /* spiral; NAN when not measured */
 } crit_figures;
 
+/*
+ * Exact decimal comparisons (exact.c): every double is taken as the
+ * decimal of 15 significant digits it reads as, and the edge
+ * (a + b y) l, a and b the Guide's constants as printed ("4.26",
+ * "-1.62e-6"), is computed and compared without rounding.  NAN is never
+ * below anything; INFINITY is above every edge.
+ */
+int crit_exact_lt(double x, const char *a, const char *b, double y, double l);
+int crit_exact_le(double x, const char *a, const char *b, double y, double l);
+/* x < y, both taken as decimals. */
+int crit_exact_lt_x(double x, double y);
+/* (a + b y) l, the nearest double of the exact decimal. */
+double crit_exact_lin(const char *a, const char *b, double y, double l);
+/* The mean of two decimals, exactly, as the nearest double (the sides of
+ * a criterion are averaged in the quantity it is stated in). */
+double crit_exact_mean(double a, double b);
+
 /* Which sides a criterion averages (Section 2/1: both). */
 enum { CRIT_SIDE_STBD = 1, CRIT_SIDE_PORT = 2, CRIT_SIDES_BOTH = 3 };
 /*

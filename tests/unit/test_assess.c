@@ -11,6 +11,7 @@
 #include <cmocka.h>
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "assess/assess.h"
@@ -284,6 +285,120 @@ static void test_edges_of_the_evaluation(void **state)
 		}
 }
 
+/* ---- edges in exact decimal arithmetic ----------------------------------
+ * Each edge written out by hand as the decimal the Guide's formula gives
+ * (not computed in binary floating point): a value exactly on it falls
+ * where the Guide's "<" or "<=" puts it, one unit of the last decimal
+ * either side falls in the neighbouring band. */
+
+/* The example: D = 483 109 t gives (3.63 - 1.62e-6 D) = 2.84736342. */
+static void test_exact_td_edge(void **state)
+{
+	double L = 349.8, D = 483109;
+	/* TD = 2.84736342 L = 996.007724316 m exactly: on the edge of 2 and 3 */
+	assert_int_equal(crit_rating_td(996.007724316, 1000, L, D), 3);
+	assert_int_equal(crit_rating_td(996.007724317, 1000, L, D), 2);
+	/* the other edges at that displacement, from the same arithmetic:
+	 * 4.26 - 0.78263658 = 3.47736342, 2.79 - ... = 2.00736342,
+	 * 2.16 - ... = 1.37736342; times 349.8 */
+	static const struct {
+		const char *on, *above;
+		int below_rating;
+	} e[] = {{"1216.381724316", "1216.381724317", 2},
+		 {"702.175724316", "702.175724317", 4},
+		 {"481.801724316", "481.801724317", 5}};
+	for (int k = 0; k < 3; k++) {
+		assert_int_equal(crit_rating_td(strtod(e[k].on, NULL), 1000, L, D),
+				 e[k].below_rating);
+		assert_int_equal(crit_rating_td(strtod(e[k].above, NULL), 1000, L, D),
+				 e[k].below_rating - 1);
+	}
+	/* TD <= 5 L and (2.1) Ad <= 4.5 L, on the edge and one step above */
+	assert_int_equal(crit_rating_td(1749.0, 1000, L, D), 1);
+	assert_int_equal(crit_rating_td(1749.01, 1000, L, D), 0);
+	assert_int_equal(crit_rating_td(900, 1574.1, L, D), 3);
+	assert_int_equal(crit_rating_td(900, 1574.11, L, D), 0);
+}
+
+/* 10.04 + 2.22 Cb and the other overshoot edges at Cb = 0.81: the
+ * products are 1.7982 (10/10) and 3.5964 (20/20). */
+static void test_exact_overshoot_edges(void **state)
+{
+	double cb = 0.81, f101 = 20;
+	static const struct {
+		double on, above;
+		int rating_on;
+	} e10[] = {{11.8382, 11.8383, 2}, {9.2182, 9.2183, 3},
+		   {5.7182, 5.7183, 4}, {3.0882, 3.0883, 5}};
+	for (int k = 0; k < 4; k++) {
+		assert_int_equal(crit_rating_os10(e10[k].on, cb, f101), e10[k].rating_on);
+		assert_int_equal(crit_rating_os10(e10[k].above, cb, f101),
+				 e10[k].rating_on - 1);
+	}
+	assert_int_equal(crit_rating_os10(20, cb, f101), 1);     /* a <= f101 */
+	assert_int_equal(crit_rating_os10(20.0001, cb, f101), 0);
+	/* (2.4) exactly on its edge: 10.04 + 2.22 Cb == f101 is not "<" */
+	assert_int_equal(crit_rating_os10(11.8382, cb, 11.8382), 2);
+	static const struct {
+		double on, above;
+		int rating_on;
+	} e20[] = {{23.6864, 23.6865, 2}, {18.4364, 18.4365, 3},
+		   {11.4364, 11.4365, 4}, {6.1864, 6.1865, 5}};
+	for (int k = 0; k < 4; k++) {
+		assert_int_equal(crit_rating_os20(e20[k].on, cb), e20[k].rating_on);
+		assert_int_equal(crit_rating_os20(e20[k].above, cb), e20[k].rating_on - 1);
+	}
+	assert_int_equal(crit_rating_os20(25, cb), 1);
+	assert_int_equal(crit_rating_os20(25.001, cb), 0);
+}
+
+/* (2.13) in ship lengths and (2.14) with L = 349.8 m. */
+static void test_exact_length_edges(void **state)
+{
+	double L = 349.8;
+	/* 2.50, 2.24, 2.07, 1.89, 1.63 L */
+	static const struct {
+		double on, above;
+		int rating_on;
+	} e[] = {{874.5, 874.51, 1}, {783.552, 783.553, 2}, {724.086, 724.087, 3},
+		 {661.122, 661.123, 4}, {570.174, 570.175, 5}};
+	assert_int_equal(crit_rating_l10(e[0].on, L), 1);
+	assert_int_equal(crit_rating_l10(e[0].above, L), 0);
+	for (int k = 1; k < 5; k++) {
+		assert_int_equal(crit_rating_l10(e[k].on, L), e[k].rating_on);
+		assert_int_equal(crit_rating_l10(e[k].above, L), e[k].rating_on - 1);
+	}
+	/* (2.14): TR < 15 L = 5247 m is strict; 20 L for the low-powered */
+	assert_int_equal(crit_rating_hr(100, 5246.99, L, 300000, 0.1, 0), 5);
+	assert_int_equal(crit_rating_hr(100, 5247, L, 300000, 0.1, 0), 0);
+	assert_int_equal(crit_rating_hr(100, 6995.99, L, 300000, 0.1, 1), 5);
+	assert_int_equal(crit_rating_hr(100, 6996, L, 300000, 0.1, 1), 0);
+}
+
+/* The sides are averaged as decimals: 4.55 L and 4.45 L are 4.5 L, and
+ * (2.1) "<=" passes. */
+static void test_exact_mean_of_sides(void **state)
+{
+	crit_ship s;
+	crit_figures f;
+	crit_result r;
+	good_ship(&s, &f);
+	s.lpp_m = 349.8;
+	f.ad_m[0] = 4.55 * 349.8; /* as a form gives them: L times the ratio */
+	f.ad_m[1] = 4.45 * 349.8;
+	crit_evaluate(&s, &f, &r);
+	assert_string_equal(r.rows[0].id, "advance");
+	assert_int_equal(r.rows[0].passed, 1);
+	assert_true(r.rows[0].value == 1574.1);
+	f.ad_m[1] = 4.4501 * 349.8;
+	crit_evaluate(&s, &f, &r);
+	assert_int_equal(r.rows[0].passed, 0);
+	assert_true(crit_exact_mean(0.1, 0.2) == 0.15);
+	assert_true(crit_exact_mean(-1.25, 1.25) == 0);
+	assert_true(isinf(crit_exact_mean(1, INFINITY)));
+	assert_true(isnan(crit_exact_mean(1, NAN)));
+}
+
 static void test_more_dependences(void **state)
 {
 	/* (2.4) on its edge: 10.04 + 2.22 Cb == f101 is not "<": rating 1
@@ -457,6 +572,10 @@ int main(void)
 		cmocka_unit_test(test_vessel_sight_and_squat),
 		cmocka_unit_test(test_appendix4_table2_table3),
 		cmocka_unit_test(test_a4_c_branches),
+		cmocka_unit_test(test_exact_td_edge),
+		cmocka_unit_test(test_exact_overshoot_edges),
+		cmocka_unit_test(test_exact_length_edges),
+		cmocka_unit_test(test_exact_mean_of_sides),
 	};
 	return cmocka_run_group_tests_name("assess", tests, NULL, NULL);
 }
