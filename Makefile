@@ -36,21 +36,25 @@ all: $(BUILD)/wheelhouse
 deps:
 	@sh scripts/deps.sh
 
-$(BUILD)/obj/%.o: src/%.c $(wildcard src/*/*.h)
+$(BUILD)/obj/%.o: src/%.c
 	@mkdir -p $(dir $@)
 	@echo "  CC      $@"
-	@$(CC) $(CFLAGS_ALL) -c $< -o $@
+	@$(CC) $(CFLAGS_ALL) -MMD -MP -c $< -o $@
 
 $(BUILD)/wheelhouse: $(MAIN_OBJ) $(LIB_OBJ)
 	@echo "  LINK    $@"
 	@$(CC) $(CFLAGS_ALL) $(LDFLAGS) -o $@ $^ $(LIBS)
 
-$(BUILD)/tests/%: tests/%.c $(LIB_OBJ) $(wildcard tests/*.h)
+$(BUILD)/tests/%: tests/%.c $(LIB_OBJ)
 	@mkdir -p $(dir $@)
 	@echo "  LINK    $@"
-	@$(CC) $(CFLAGS_ALL) -Itests $(LDFLAGS) -o $@ $< $(LIB_OBJ) $(LIBS) $(TESTLIBS)
+	@$(CC) $(CFLAGS_ALL) -Itests -MMD -MP -MF $@.d -MT $@ $(LDFLAGS) -o $@ $< $(LIB_OBJ) $(LIBS) $(TESTLIBS)
 
 test-build: $(BUILD)/wheelhouse $(UNIT_BIN)
+
+# What each object and test binary includes, as the compiler found it
+# (-MMD -MP): a changed header rebuilds only what includes it.
+-include $(LIB_OBJ:.o=.d) $(MAIN_OBJ:.o=.d) $(UNIT_BIN:=.d)
 
 # The main job: simulate, assess and draw the poster of the bundled sample
 # into output/.
