@@ -1,8 +1,9 @@
 #!/bin/sh
 # run.sh - run the whole suite once per build folder given (the plain build
 # and the ASan+UBSan one): cmocka unit and acceptance tests, the bad-input
-# corpora (vessel files, Appendix 5 forms), the command-line checks.  Ends
-# with one line "N passed, N failed".
+# fixtures (vessel files, Appendix 5 forms, templates, conditions of the
+# day), the command-line scripts tests/t/tNNNN-*.sh (one per command, two
+# at a time).  Ends with one line "N passed, N failed".
 set -u
 # leaks inside third-party libraries are theirs, not ours (see the file)
 LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0"
@@ -34,15 +35,47 @@ script() { # $1 = label; runs sh $2 ..., which ends "label: P passed, F failed"
 	label=$1
 	shift
 	sh "$@" >"$log" 2>&1
-	st=$?
+	tally "$label" $?
+}
+
+tally() { # $1 = label; adds up the script output in $log, its status in $2
+	label=$1
+	st=$2
 	grep '^not ok' "$log"
 	line=$(grep "^$label: " "$log" | tail -1)
 	echo "${line:-$label: no summary (status $st)}"
-	p=$(echo "$line" | sed -n 's/^[a-z-]*: \([0-9]*\) passed, \([0-9]*\) failed.*/\1/p')
-	f=$(echo "$line" | sed -n 's/^[a-z-]*: \([0-9]*\) passed, \([0-9]*\) failed.*/\2/p')
+	p=$(echo "$line" | sed -n 's/^[a-z0-9-]*: \([0-9]*\) passed, \([0-9]*\) failed.*/\1/p')
+	f=$(echo "$line" | sed -n 's/^[a-z0-9-]*: \([0-9]*\) passed, \([0-9]*\) failed.*/\2/p')
 	[ -z "$p" ] && p=0 && f=1
 	passed=$((passed + p))
 	failed=$((failed + f))
+}
+
+# The command-line scripts, in two lanes at once (each script has its own
+# temporary folder; they share nothing but the font cache); their output
+# is then read in order, as if they had run one after the other.
+cli() { # $1 = the wheelhouse binary
+	lanes=$(mktemp -d)
+	for lane in 0 1; do
+		(
+			i=0
+			for t in tests/t/t[0-9]*.sh; do
+				if [ $((i % 2)) -eq "$lane" ]; then
+					name=$(basename "$t" .sh)
+					sh "$t" "$1" >"$lanes/$name.log" 2>&1
+					echo $? >"$lanes/$name.status"
+				fi
+				i=$((i + 1))
+			done
+		) &
+	done
+	wait
+	for t in tests/t/t[0-9]*.sh; do
+		name=$(basename "$t" .sh)
+		cp "$lanes/$name.log" "$log" 2>/dev/null || : >"$log"
+		tally "$name" "$(cat "$lanes/$name.status" 2>/dev/null || echo 1)"
+	done
+	rm -rf "$lanes"
 }
 
 for build in "$@"; do
@@ -56,7 +89,7 @@ for build in "$@"; do
 	script bad-form tests/check-bad.sh form "$build/wheelhouse"
 	script bad-template tests/check-bad.sh template "$build/wheelhouse"
 	script bad-now tests/check-bad.sh now "$build/wheelhouse"
-	script cli tests/cli.sh "$build/wheelhouse"
+	cli "$build/wheelhouse"
 done
 # the main job, and a filled pilot card, valgrind-clean (plain build only:
 # ASan and valgrind do not mix)

@@ -1,0 +1,61 @@
+#!/bin/sh
+# t0500-poster.sh - poster: the PDF, PNG and SVG of the sample, its text
+# and the simulated values it prints, paper sizes, templates that do not
+# fit, blank fields, -r with a results file.
+# usage: sh tests/t/t0500-poster.sh path/to/wheelhouse (from the top of the repository)
+. "$(dirname "$0")/lib.sh"
+
+# one simulation: the values the poster must print, and a results file for -r
+status_is "simulate the sample, for its results" 0 "$bin" simulate samples/abs-vlcc.yaml -o "$tmp/a"
+
+# the wheelhouse poster
+status_is "poster of the sample" 0 "$bin" poster samples/abs-vlcc.yaml -o "$tmp/poster"
+check "poster writes the PDF" sh -c "head -c 5 '$tmp/poster/poster.pdf' | grep -q '%PDF-'"
+check "poster writes the PNG" sh -c "head -c 4 '$tmp/poster/poster.png' | grep -q PNG"
+check "poster warns that the sample has no ballast condition" grep -q 'no ballast condition; the poster prints a blank field' "$tmp/err"
+check "poster warns once per missing value" sh -c "[ \$(grep -c 'no ballast condition' '$tmp/err') -eq 1 ]"
+if command -v pdfinfo >/dev/null 2>&1; then
+	check "the poster is A2 landscape" sh -c "pdfinfo '$tmp/poster/poster.pdf' | grep -q 'Page size: *1683.* x 1190'"
+	check "the poster PDF has its title" sh -c "pdfinfo '$tmp/poster/poster.pdf' | grep -q 'Title: *ABS SAMPLE VLCC: wheelhouse poster'"
+fi
+if command -v pdftotext >/dev/null 2>&1; then
+	pdftotext "$tmp/poster/poster.pdf" "$tmp/poster.txt" 2>/dev/null
+	for w in "Part 1" "Part 2" "Part 3" "Part 4" "Part 5" "Part 6" "Part 7" "Part 8" "Part 9" \
+		"PERFORMANCE MAY DIFFER" "ABSV1" "9999993" "Rudder angle for neutral effect" "ICORELS"; do
+		check "the poster prints '$w'" grep -q "$w" "$tmp/poster.txt"
+	done
+	# the simulation's straight-line equilibrium (docs/model.md section 3:
+	# 0.87 deg to starboard for the sample), rounded as the poster prints it
+	nr=$(awk -F'\t' '/"neutral_rudder_deg"/ { gsub(/[ ,]/, "", $NF); printf "%.1f", $NF; exit }' "$tmp/a/results.json")
+	check "the poster prints the simulation's rudder angle for neutral effect ($nr deg starboard)" sh -c "grep -q '^$nr ° starboard$' '$tmp/poster.txt'"
+	check "which is docs/model.md section 3's 0.87 deg, rounded" test "$nr" = 0.9
+fi
+status_is "poster on A3, portrait, as SVG too" 0 "$bin" poster samples/abs-vlcc.yaml --paper A3 --portrait --format pdf,svg -o "$tmp/pa3"
+check "the A3 portrait poster is an SVG too" grep -q '<svg' "$tmp/pa3/poster.svg"
+if command -v pdfinfo >/dev/null 2>&1; then
+	check "the A3 portrait poster is 842 x 1191 pt" sh -c "pdfinfo '$tmp/pa3/poster.pdf' | grep -q 'Page size: *841.* x 1190'"
+fi
+status_is "poster --ballast names a condition that is not there" 64 "$bin" poster samples/abs-vlcc.yaml --ballast light -o "$tmp/pnob"
+check "the missing ballast condition is named" grep -q 'no condition "light"' "$tmp/err"
+check "and nothing is written" test ! -e "$tmp/pnob/poster.pdf"
+sed 's/^type_size: 8.5 /type_size: 30 /' templates/poster.yaml >"$tmp/bigtype.yaml"
+status_is "a template whose parts cannot hold their type is refused" 65 "$bin" poster samples/abs-vlcc.yaml --template "$tmp/bigtype.yaml" -o "$tmp/pbig"
+check "it names the part that does not fit" grep -q 'part 1 (drafts_propulsion.*does not fit its cell' "$tmp/err"
+check "and writes nothing" test ! -e "$tmp/pbig/poster.pdf"
+status_is "a poster on Letter is drawn" 0 "$bin" poster samples/abs-vlcc.yaml --paper Letter --format pdf -o "$tmp/pletter"
+check "with a warning that its text is too small to read" grep -q 'poster: text as small as .* pt, below the 5 pt' "$tmp/err"
+status_is "poster on an unknown paper is a usage error" 64 "$bin" poster samples/abs-vlcc.yaml --paper B9 -o "$tmp/x"
+sed -e '/^anchors:/,/^$/d' -e '/^shackle_length/d' samples/abs-vlcc.yaml >"$tmp/noanchor.yaml"
+status_is "poster of a vessel without anchor data" 0 "$bin" poster "$tmp/noanchor.yaml" --format pdf -o "$tmp/pna"
+check "it warns that the anchor data are blank" grep -q 'no anchor data (anchors)' "$tmp/err"
+WHEELHOUSE_TEMPLATES=/nonexistent status_is "a missing template folder is a clear error" 65 "$bin" poster samples/abs-vlcc.yaml -o "$tmp/pnt"
+check "it names WHEELHOUSE_TEMPLATES" grep -q 'WHEELHOUSE_TEMPLATES' "$tmp/err"
+
+# the poster from the results of an earlier simulation
+status_is "poster -r with no such file" 66 "$bin" poster samples/abs-vlcc.yaml -r "$tmp/none/results.json" -o "$tmp/pr2"
+mkdir -p "$tmp/other"
+sed 's/"full load"/"light ship"/' "$tmp/a/results.json" >"$tmp/other/results.json"
+status_is "poster -r with the results of another file" 65 "$bin" poster samples/abs-vlcc.yaml -r "$tmp/other/results.json" -o "$tmp/pr3"
+check "names the condition it lacks" grep -q 'no condition "full load" in it' "$tmp/err"
+
+t_done

@@ -1,0 +1,24 @@
+#!/bin/sh
+# t0700-run.sh - run, the main job: every file it writes, what it prints,
+# and a poster drawn again from its results (poster -r).
+# usage: sh tests/t/t0700-run.sh path/to/wheelhouse (from the top of the repository)
+. "$(dirname "$0")/lib.sh"
+
+# the main job
+status_is "run: simulate, assess, poster" 0 "$bin" run samples/abs-vlcc.yaml -o "$tmp/run"
+for f in results.json assessment.txt poster.pdf poster.png full-load/turning_starboard.csv \
+	pilot-card-imo.pdf pilot-card-imo.png pilot-card-abs-one-sided.pdf pilot-card-abs-one-sided.png \
+	pilot-card-abs-double-sided.pdf pilot-card-abs-double-sided-1.png pilot-card-abs-double-sided-2.png; do
+	check "run writes $f" test -s "$tmp/run/$f"
+done
+check "run prints the notation" grep -q 'MAN' "$tmp/out"
+check "run's assessment file is what it printed" cmp -s "$tmp/out" "$tmp/run/assessment.txt"
+
+# the poster from the files of an earlier run, the same as run's own
+if command -v pdftotext >/dev/null 2>&1; then
+	pdftotext "$tmp/run/poster.pdf" "$tmp/poster.txt" 2>/dev/null
+	status_is "poster -r reuses the results of run" 0 "$bin" poster samples/abs-vlcc.yaml -r "$tmp/run/results.json" --format pdf -o "$tmp/preuse"
+	check "and prints the same as a fresh simulation" sh -c "pdftotext '$tmp/preuse/poster.pdf' - | cmp -s - '$tmp/poster.txt'"
+fi
+
+t_done
