@@ -47,6 +47,8 @@ typedef struct app_sim {
 	meas_run **views;     /* results[i]'s runs as measure/ sees them */
 	meas_figures *figs;
 	int n;
+	char caveat[512];     /* "" or what every document must say of its
+				 source (results forced in with --force) */
 } app_sim;
 
 /* Load `path` and build every condition's model (which checks the
@@ -57,10 +59,12 @@ int app_load(const char *path, vsl_vessel **out);
 int app_simulate(vsl_vessel *v, app_sim *s);
 /* Simulate condition c only (plot): s holds one entry. */
 int app_simulate_one(vsl_vessel *v, const vsl_condition *c, app_sim *s);
-/* Read back results_json and the CSVs beside it.  0, or an exit code. */
-int app_read_back(vsl_vessel *v, const char *results_json, app_sim *s);
+/* Read back results_json and the CSVs beside it; results of another
+ * vessel file are refused (65) unless force.  0, or an exit code. */
+int app_read_back(vsl_vessel *v, const char *results_json, int force,
+		  app_sim *s);
 /* A fresh simulation, or (results_json not NULL) app_read_back. */
-int app_sim_get(vsl_vessel *v, const char *results_json, app_sim *s);
+int app_sim_get(vsl_vessel *v, const char *results_json, int force, app_sim *s);
 void app_sim_free(app_sim *s);
 /* The reference point of IMO's figures, forward of the centre of gravity:
  * the midship point. */
@@ -93,6 +97,13 @@ char *app_results_json(const app_sim *s);
 void app_json_num(struct cJSON *o, const char *key, double x, int decimals);
 /* A results.json as a tree: 0, or 66 / 65 with a message. */
 int app_read_results(const char *file, struct cJSON **out);
+/* Are the results of root those of v (the same fingerprint of the
+ * vessel file's content)?  0 when they are; -1 with an error naming both
+ * vessels when not; with force, 0 and a warning, and caveat[] says so for
+ * every page and report ("" when they are v's). */
+int app_results_of(const struct cJSON *root, const vsl_vessel *v,
+		   const char *file, int force, char *caveat, size_t n,
+		   wh_diag *d);
 /* The condition object named `name` in a results tree, or NULL. */
 const struct cJSON *app_results_condition(const struct cJSON *root,
 					  const char *name);
@@ -116,6 +127,7 @@ void app_assessment_text(FILE *f, const char *title, const crit_ship *s,
 typedef struct app_assess_opts {
 	const char *ship, *results, *form;
 	int json;
+	int force;           /* use results of another vessel file, said so */
 	int sides;           /* CRIT_SIDE_* */
 } app_assess_opts;
 /* `assess`: the report on out.  0, 1 (a mandatory criterion failed at
@@ -153,6 +165,7 @@ int app_queue_cards(const app_sim *s, int layouts, const char *template_path,
 
 typedef struct app_doc_opts {
 	const char *ship, *dir, *paper, *template_path, *ballast, *results;
+	int force;           /* use results of another vessel file, said so */
 	int formats;
 	int orientation;     /* 0 the template's, 1 landscape, 2 portrait */
 	double dpi;
@@ -163,6 +176,7 @@ int app_poster_cmd(const app_doc_opts *a, int is_run);
 
 typedef struct app_card_opts {
 	const char *ship, *dir, *paper, *template_path, *condition, *results;
+	int force;           /* use results of another vessel file, said so */
 	int layouts, formats;
 	double dpi;
 	vsl_now opt;         /* values given as options (they win) */

@@ -171,6 +171,9 @@ static int figures_of(const app_assess_opts *a, vsl_vessel *v, app_sim *s,
 	s->figs = wh_xcalloc((size_t)v->n_conditions, sizeof *s->figs);
 	wh_diag d;
 	wh_diag_init(&d);
+	if (app_results_of(*tree, v, a->results, a->force, s->caveat,
+			   sizeof s->caveat, &d) < 0)
+		rc = WH_EXIT_DATA;
 	for (int i = 0; i < v->n_conditions && !rc; i++) {
 		const vsl_condition *c = &v->conditions[i];
 		const cJSON *jc = app_results_condition(*tree, c->name);
@@ -214,6 +217,8 @@ static int assess_vessel(const app_assess_opts *a, FILE *f)
 	cJSON *out = cJSON_CreateObject();
 	cJSON_AddStringToObject(out, "vessel", v->name);
 	cJSON_AddStringToObject(out, "source", a->results ? a->results : "simulation");
+	if (rc == WH_EXIT_OK && s.caveat[0])
+		cJSON_AddStringToObject(out, "forced", s.caveat);
 	cJSON *conds = cJSON_AddArrayToObject(out, "conditions");
 	for (int i = 0; i < s.n && rc == WH_EXIT_OK; i++) {
 		const vsl_condition *c = &v->conditions[i];
@@ -229,12 +234,16 @@ static int assess_vessel(const app_assess_opts *a, FILE *f)
 			cJSON_AddItemToObject(o, "assessment", app_assessment_json(&res));
 			cJSON_AddItemToArray(conds, o);
 		} else {
-			char title[512];
-			snprintf(title, sizeof title,
-				 "%sassessment of \"%s\", condition \"%s\" (%s; %s)",
-				 i ? "\n" : "", v->name, c->name,
-				 a->results ? a->results : "simulation", sides_words(a->sides));
-			app_assessment_text(f, title, &ship, &res);
+			wh_buf title = {0};
+			wh_buf_printf(&title,
+				      "%sassessment of \"%s\", condition \"%s\" (%s; %s)",
+				      i ? "\n" : "", v->name, c->name,
+				      a->results ? a->results : "simulation",
+				      sides_words(a->sides));
+			if (s.caveat[0])
+				wh_buf_printf(&title, "\n%s", s.caveat);
+			app_assessment_text(f, title.data, &ship, &res);
+			wh_buf_free(&title);
 		}
 		/* the notation is for full load (conditions[0], V3) */
 		if (i == 0 && res.mandatory_failed)

@@ -50,7 +50,10 @@ int app_queue_cards(const app_sim *s, int layouts, const char *template_path,
 			rc = WH_EXIT_SOFTWARE;
 		else if (doc_pilot_card(&doc, t, &cs, w, h, d) < 0)
 			rc = WH_EXIT_DATA; /* a part the layout cannot hold */
-		else if (dl_render_files(&doc, dir, base, formats, dpi, o, d) < 0)
+		if (rc == WH_EXIT_OK && s->caveat[0])
+			doc_stamp(&doc, s->caveat);
+		if (rc == WH_EXIT_OK &&
+		    dl_render_files(&doc, dir, base, formats, dpi, o, d) < 0)
 			rc = WH_EXIT_CANTCREAT;
 		dl_doc_free(&doc);
 		doc_template_free(t);
@@ -118,7 +121,7 @@ int app_pilot_card_cmd(const app_card_opts *a)
 		return rc;
 	}
 	app_sim s;
-	rc = app_sim_get(v, a->results, &s);
+	rc = app_sim_get(v, a->results, a->force, &s);
 	wh_out o;
 	wh_out_init(&o);
 	if (rc == WH_EXIT_OK)

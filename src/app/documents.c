@@ -89,6 +89,8 @@ int app_poster_doc(const app_sim *s, const doc_template *t,
 	int rc = dl_fonts_init(NULL, d) < 0			 ? WH_EXIT_SOFTWARE
 		 : doc_poster(doc, t, &ps, w_pt, h_pt, d) < 0 ? WH_EXIT_DATA /* the layout */
 							       : WH_EXIT_OK;
+	if (rc == WH_EXIT_OK && s->caveat[0])
+		doc_stamp(doc, s->caveat);
 	for (int i = 0; i < 2; i++)
 		if (src[i].v)
 			app_doc_source_free(&src[i]);
@@ -166,7 +168,7 @@ int app_poster_cmd(const app_doc_opts *a, int is_run)
 		return WH_EXIT_DATA;
 	}
 	app_sim s;
-	rc = app_sim_get(v, is_run ? NULL : a->results, &s);
+	rc = app_sim_get(v, is_run ? NULL : a->results, a->force, &s);
 	wh_out o;
 	wh_out_init(&o);
 	int criterion = 0;

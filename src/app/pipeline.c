@@ -144,9 +144,10 @@ int app_simulate_one(vsl_vessel *v, const vsl_condition *c, app_sim *s)
 	return rc;
 }
 
-int app_sim_get(vsl_vessel *v, const char *results_json, app_sim *s)
+int app_sim_get(vsl_vessel *v, const char *results_json, int force, app_sim *s)
 {
-	return results_json ? app_read_back(v, results_json, s) : app_simulate(v, s);
+	return results_json ? app_read_back(v, results_json, force, s)
+			    : app_simulate(v, s);
 }
 
 void app_sim_free(app_sim *s)
@@ -314,7 +315,7 @@ static void curve_from_json(const cJSON *jc, meas_figures *f)
 	f->loop_height_rad_s = cJSON_IsNumber(h) ? h->valuedouble : NAN;
 }
 
-int app_read_back(vsl_vessel *v, const char *file, app_sim *s)
+int app_read_back(vsl_vessel *v, const char *file, int force, app_sim *s)
 {
 	alloc_sim(v, s, v->n_conditions);
 	cJSON *root;
@@ -334,6 +335,8 @@ int app_read_back(vsl_vessel *v, const char *file, app_sim *s)
 			"simulate again", v->path, file);
 	wh_diag d;
 	wh_diag_init(&d);
+	if (app_results_of(root, v, file, force, s->caveat, sizeof s->caveat, &d) < 0)
+		rc = WH_EXIT_DATA;
 	for (int i = 0; i < v->n_conditions && rc == WH_EXIT_OK; i++) {
 		const vsl_condition *c = &v->conditions[i];
 		const cJSON *jc = app_results_condition(root, c->name);

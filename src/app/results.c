@@ -207,6 +207,7 @@ cJSON *app_results_tree(const app_sim *s)
 	cJSON_AddStringToObject(v, "name", s->v->name);
 	cJSON_AddStringToObject(v, "file", s->v->path);
 	app_json_num(v, "lpp_m", s->v->lpp_m, 3);
+	cJSON_AddStringToObject(v, "fingerprint", s->v->fingerprint);
 	cJSON *mo = cJSON_AddObjectToObject(root, "model");
 	cJSON_AddStringToObject(mo, "equations",
 				"ABS Guide (A1.1)-(A1.3), Cauchy form (A1.10)");
@@ -259,6 +260,43 @@ int app_read_results(const char *file, cJSON **out)
 	}
 	free(text);
 	return WH_EXIT_OK;
+}
+
+int app_results_of(const cJSON *root, const vsl_vessel *v, const char *file,
+		   int force, char *caveat, size_t n, wh_diag *d)
+{
+	const cJSON *jv = cJSON_GetObjectItemCaseSensitive(root, "vessel");
+	const cJSON *fp = cJSON_GetObjectItemCaseSensitive(jv, "fingerprint");
+	const cJSON *nm = cJSON_GetObjectItemCaseSensitive(jv, "name");
+	const cJSON *lpp = cJSON_GetObjectItemCaseSensitive(jv, "lpp_m");
+	caveat[0] = 0;
+	if (cJSON_IsString(fp) && !strcmp(fp->valuestring, v->fingerprint))
+		return 0;
+	char theirs[300];
+	if (cJSON_IsString(nm) && cJSON_IsNumber(lpp))
+		snprintf(theirs, sizeof theirs, "\"%s\" (Lpp %.2f m, fingerprint %s)",
+			 nm->valuestring, lpp->valuedouble,
+			 cJSON_IsString(fp) ? fp->valuestring : "none");
+	else
+		snprintf(theirs, sizeof theirs, "a vessel it does not name");
+	int same = cJSON_IsString(nm) && !strcmp(nm->valuestring, v->name) &&
+		   cJSON_IsNumber(lpp) && fabs(lpp->valuedouble - v->lpp_m) < 5e-4;
+	char why[700];
+	snprintf(why, sizeof why, "%s: %s %s, not of '%s' (\"%s\", Lpp %.2f m, "
+		 "fingerprint %s)", file,
+		 same ? "results of another version of this vessel file:"
+		      : "results of another vessel:",
+		 theirs, v->path, v->name, v->lpp_m, v->fingerprint);
+	if (!force) {
+		wh_diag_error(d, NULL, 0, 0, "%s; simulate again, or give --force to "
+			      "use them anyway", why);
+		return -1;
+	}
+	wh_diag_warn(d, NULL, 0, 0, "%s; used as --force says", why);
+	snprintf(caveat, n, "FORCED (--force): drawn from %s, the results of %s, "
+		 "not of this vessel file (fingerprint %s)", file, theirs,
+		 v->fingerprint);
+	return 0;
 }
 
 const cJSON *app_results_condition(const cJSON *root, const char *name)

@@ -20,6 +20,9 @@
 #define OPT_RESULTS(T, P) {"--results", "-r", CLI_STR, OFF(T, P results), 0, NULL, NULL, 0, \
 			NULL, 0, "results.json", \
 			"use the results of an earlier simulate or run"}
+#define OPT_FORCE(T, P) {"--force", NULL, CLI_FLAG, OFF(T, P force), 1, NULL, NULL, 0, \
+			 NULL, 0, NULL, \
+			 "with -r: use results of another vessel file (said on every page)"}
 #define OPT_PAPER(T, P, what) {"--paper", NULL, CLI_PAPER, OFF(T, P paper), 0, NULL, NULL, 0, \
 			    NULL, 0, "NAME", what}
 #define OPT_DPI(T, P) {"--dpi", NULL, CLI_DPI, OFF(T, P dpi), 0, NULL, NULL, 0, NULL, 0, "N", \
@@ -82,7 +85,7 @@ static const char *const side_words[] = {"starboard", "port", "both", NULL};
 static const int side_values[] = {CRIT_SIDE_STBD, CRIT_SIDE_PORT, CRIT_SIDES_BOTH};
 
 const cli_opt cli_assess_opts[] = {
-	OPT_RESULTS(app_assess_opts, ),
+	OPT_RESULTS(app_assess_opts, ), OPT_FORCE(app_assess_opts, ),
 	{"--form", NULL, CLI_STR, OFF(app_assess_opts, form), 0, NULL, NULL, 0, NULL, 0,
 	 "FORM.yaml", "assess an Appendix 5 form instead of a vessel file"},
 	{"--side", NULL, CLI_ENUM, OFF(app_assess_opts, sides), 0, side_words,
@@ -174,7 +177,7 @@ int cli_cmd_plot(const cli_command *self, int argc, char **argv)
 			NULL, 0, "CONDITION", "the condition the ballast parts draw"}
 
 const cli_opt cli_poster_opts[] = {
-	OPT_OUT(app_doc_opts, ), OPT_RESULTS(app_doc_opts, ),
+	OPT_OUT(app_doc_opts, ), OPT_RESULTS(app_doc_opts, ), OPT_FORCE(app_doc_opts, ),
 	OPT_PAPER(app_doc_opts, , "A2 (the template's), A0 to A5, Letter, ... or WxHmm"),
 	OPT_ORIENTATION(app_doc_opts), OPT_TEMPLATE(app_doc_opts, ),
 	OPT_BALLAST(app_doc_opts), OPT_FORMAT(app_doc_opts, ), OPT_DPI(app_doc_opts, ),
@@ -243,7 +246,7 @@ const cli_opt cli_card_opts[] = {
 	OPT_NOW_TEXT("--problems", problems, "equipment defects"),
 	OPT_NOW_TEXT("--remarks", remarks, "other remarks"),
 	OPT_PAPER(T, , "A4 (the template's), Letter, ... or WxHmm"),
-	OPT_TEMPLATE(T, ), OPT_RESULTS(T, ), OPT_FORMAT(T, ), OPT_DPI(T, ), OPT_END};
+	OPT_TEMPLATE(T, ), OPT_RESULTS(T, ), OPT_FORCE(T, ), OPT_FORMAT(T, ), OPT_DPI(T, ), OPT_END};
 #undef T
 
 int cli_cmd_pilot_card(const cli_command *self, int argc, char **argv)

@@ -23,7 +23,8 @@ const cli_command cli_commands[] = {
 	 "       [--condition NOW.yaml] [--draft-fwd M] [--draft-aft M] [--draft-mid M]\n"
 	 "       [--displacement T] [--air-draft M] [--gyro-error DEG] [--anchors-ready yes|no]\n"
 	 "       [--agent TEXT] [--port TEXT] [--date TEXT] [--problems TEXT] [--remarks TEXT]\n"
-	 "       [--paper A4|Letter] [--template FILE] [-r results.json] [--format pdf,png,svg]\n"
+	 "       [--paper A4|Letter] [--template FILE] [-r results.json [--force]]\n"
+	 "       [--format pdf,png,svg]"
 	 "       [--dpi 150]",
 	 "Draw the pilot card: the IMO A.601(15) card (default), or the Guide's\n"
 	 "one-sided or double-sided card (Appendix 7 Figures 2 and 3), into\n"
@@ -33,12 +34,14 @@ const cli_command cli_commands[] = {
 	 "of range for the vessel is refused (exit 65) and nothing is written.\n",
 	 cli_card_opts},
 	{"poster", cli_cmd_poster, "the wheelhouse poster",
-	 "wheelhouse poster SHIP.yaml -o DIR [-r results.json] [--paper A2]\n"
+	 "wheelhouse poster SHIP.yaml -o DIR [-r results.json [--force]] [--paper A2]\n"
 	 "       [--landscape|--portrait] [--template FILE] [--ballast CONDITION]\n"
 	 "       [--format pdf,png,svg] [--dpi 150]",
 	 "Draw the wheelhouse poster (IMO A.601(15) Appendix 2, the Guide's\n"
 	 "Appendix 7) into DIR/poster.pdf and .png, from a fresh simulation or\n"
-	 "from the results.json of 'simulate' or 'run' and the CSVs beside it.\n"
+	 "from the results.json of 'simulate' or 'run' and the CSVs beside it\n"
+	 "(results of another vessel file are refused: exit 65, unless --force,\n"
+	 "which every page then says).\n"
 	 "The layout and every word come from templates/poster.yaml (or\n"
 	 "poster-portrait.yaml with --portrait, or --template FILE).  The\n"
 	 "ballast parts draw the first condition with 'speeds: ballast', or\n"
@@ -53,7 +56,7 @@ const cli_command cli_commands[] = {
 	 "Exit 65 on bad input (nothing is written), 70 on a solver failure.\n",
 	 cli_simulate_opts},
 	{"assess", cli_cmd_assess, "the Section 2 criteria, ratings and notation",
-	 "wheelhouse assess SHIP.yaml [-r results.json] [--side S] [--json]\n"
+	 "wheelhouse assess SHIP.yaml [-r results.json [--force]] [--side S] [--json]\n"
 	 "       wheelhouse assess --form FORM.yaml [--side S] [--json]",
 	 "Evaluate every criterion of the Guide's Section 2 (Appendix 1 Table 11):\n"
 	 "port and starboard averaged, the ratings Rtd, Rta10, Rta20, Rta, Rti,\n"

@@ -296,6 +296,11 @@ int wh_yaml_enum_node(const wh_ysect *s, const char *key, wh_ynode *v,
 wh_ynode *wh_yaml_bool(const wh_ysect *s, const char *key, int required,
 		       int *out);
 
+/* The fingerprint of the document under root, as 16 hex digits: its
+ * content in a canonical form (keys in order, scalars as written), so
+ * comments and layout do not change it (fingerprint.c). */
+void wh_yaml_fingerprint(const wh_ydoc *doc, wh_ynode *root, char out[17]);
+
 /* Position of n, 1-based (1:1 for NULL). */
 int wh_yaml_line(const wh_ynode *n);
 int wh_yaml_col(const wh_ynode *n);

@@ -45,6 +45,11 @@ typedef struct doc_source {
 int doc_plot(dl_doc *doc, const doc_source *src, const char *name,
 	     double unit_m, wh_diag *d);
 
+/* A line of bold text across the top margin of every page of doc (white
+ * behind it), for what every page must say of its source: results used
+ * with --force. */
+void doc_stamp(dl_doc *doc, const char *plain);
+
 /* ---- templates ---------------------------------------------------------- */
 
 /* What a document says about each of its block types: the labels a

@@ -329,3 +329,21 @@ void dx_para_label(dbox *b, const doc_part *p, const char *key, const char *tag,
 	dx_para(b, buf, rel, DL_REGULAR);
 	free(m);
 }
+
+void doc_stamp(dl_doc *doc, const char *plain)
+{
+	char *m = dl_escape(plain);
+	for (int i = 0; i < doc->n_pages; i++) {
+		dl_page *pg = &doc->pages[i];
+		/* 2.5 mm type on A4, more on a bigger sheet, in the top margin */
+		double k = sqrt(pg->w_pt * pg->h_pt / (595.3 * 841.9));
+		double mm = 72 / 25.4, size = 7 * (k > 1 ? k : 1);
+		dl_font f = {.face = DL_BOLD, .size_pt = size, .color = DL_BLACK};
+		dl_extent e;
+		dl_text_measure(pg->w_pt - 10 * mm, &f, m, &e);
+		dl_style white = {.fill = 1, .fill_color = DL_WHITE};
+		dl_rect(pg, 4 * mm, 0.8 * mm, e.w_pt + 2 * mm, e.h_pt + 0.6 * mm, &white);
+		dl_text(pg, 5 * mm, 1.1 * mm, pg->w_pt - 10 * mm, 0, &f, m, NULL);
+	}
+	free(m);
+}

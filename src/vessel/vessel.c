@@ -1113,6 +1113,7 @@ static void load_root(wh_ydoc *doc, void *vessel)
 			      "must be a mapping of sections (vessel, "
 			      "particulars, ...)") < 0)
 		return;
+	wh_yaml_fingerprint(doc, top.node, v->fingerprint);
 	load_identity(&top, v);
 	load_particulars(&top, v);
 	load_rudder(&top, v);

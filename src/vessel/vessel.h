@@ -140,6 +140,8 @@ typedef struct vsl_condition {
 
 typedef struct vsl_vessel {
 	char *path; /* the file it was read from, for messages */
+	char fingerprint[17]; /* of the file's content (wh_yaml_fingerprint):
+				 results.json carries it, -r checks it */
 
 	/* identity */
 	char name[161];     /* 40 characters of any script (4 bytes each) */

@@ -62,6 +62,21 @@ check "the unknown run is named" grep -q "unknown manoeuvre 'turning_aft'" "$tmp
 check "nothing written for an unknown run" test ! -e "$tmp/pr4"
 status_is "assess -r with an unknown run name is bad data" 65 "$bin" assess samples/abs-vlcc.yaml -r "$tmp/odd/results.json"
 check "assess names the unknown key" grep -q "manoeuvres.turning_aft: no manoeuvre of wheelhouse has that name" "$tmp/err"
+# results of another vessel file: refused, or with --force said on the page
+sed 's/^  call_sign: ABSV1/  call_sign: ABSV2/' samples/abs-vlcc.yaml >"$tmp/renamed.yaml"
+status_is "poster -r with the results of another version of the file is bad data" 65 \
+	"$bin" poster "$tmp/renamed.yaml" -r "$tmp/a/results.json" -o "$tmp/pf"
+check "the refusal names both fingerprints and --force" \
+	grep -q "results of another version of this vessel file: .*fingerprint .*give --force" "$tmp/err"
+check "nothing written for refused results" test ! -e "$tmp/pf"
+status_is "poster -r --force uses them" 0 "$bin" poster "$tmp/renamed.yaml" -r "$tmp/a/results.json" --force --format pdf -o "$tmp/pf"
+check "--force warns" grep -q "used as --force says" "$tmp/err"
+if command -v pdftotext >/dev/null 2>&1; then
+	check "the forced poster says so on its page" sh -c "pdftotext '$tmp/pf/poster.pdf' - | grep -q '^FORCED (--force): drawn from'"
+fi
+status_is "assess -r of another file is bad data" 65 "$bin" assess "$tmp/renamed.yaml" -r "$tmp/a/results.json"
+status_is "assess -r --force" 0 "$bin" assess "$tmp/renamed.yaml" -r "$tmp/a/results.json" --force
+check "the forced assessment says so" grep -q '^FORCED (--force)' "$tmp/out"
 status_is "poster -r with no such file" 66 "$bin" poster samples/abs-vlcc.yaml -r "$tmp/none/results.json" -o "$tmp/pr2"
 mkdir -p "$tmp/other"
 sed 's/"full load"/"light ship"/' "$tmp/a/results.json" >"$tmp/other/results.json"

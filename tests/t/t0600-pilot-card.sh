@@ -53,4 +53,15 @@ fi
 WHEELHOUSE_CJK_FONTS=/nonexistent status_is "without a CJK face the card is still drawn" 0 "$bin" pilot-card "$tmp/zh.yaml" --format pdf -o "$tmp/cardzh2"
 check "with a clear warning" grep -q 'no glyph in the bundled fonts (no CJK face: install the Debian package fonts-droid-fallback)' "$tmp/err"
 
+# results of another vessel file on the cards: refused, or stated on every page
+status_is "simulate for -r" 0 "$bin" simulate samples/abs-vlcc.yaml -o "$tmp/fr"
+sed 's/^  call_sign: ABSV1/  call_sign: ABSV2/' samples/abs-vlcc.yaml >"$tmp/renamed.yaml"
+status_is "pilot-card -r of another file is bad data" 65 "$bin" pilot-card "$tmp/renamed.yaml" -r "$tmp/fr/results.json" -o "$tmp/cf"
+status_is "pilot-card -r --force" 0 "$bin" pilot-card "$tmp/renamed.yaml" -r "$tmp/fr/results.json" --force --layout abs-double-sided --format pdf -o "$tmp/cf"
+if command -v pdftotext >/dev/null 2>&1; then
+	for pg in 1 2; do
+		check "page $pg of the forced card says so" sh -c \
+			"pdftotext -f $pg -l $pg '$tmp/cf/pilot-card-abs-double-sided.pdf' - | grep -q 'FORCED (--force)'"
+	done
+fi
 t_done
