@@ -23,16 +23,23 @@ void app_doc_source(const app_sim *s, int i, doc_source *src)
 	for (int k = 0; k < r->curve.n; k++)
 		curve[k] = (doc_curve_point){r->curve.p[k].helm_rad, r->curve.p[k].r_rad_s,
 					     r->curve.p[k].stable};
+	wh_buf prov = {0};
+	wh_buf_printf(&prov, "Simulation with the 3-DOF model of the ABS Guide, "
+		      "Appendices 1 and 3 (wheelhouse " WH_VERSION ").");
+	if (s->v->propellers.count > 1)
+		wh_buf_printf(&prov, " The model has one propeller; this ship has %d, "
+			      "run on one engine order: no twin-screw manoeuvre is "
+			      "modelled.", s->v->propellers.count);
 	*src = (doc_source){.v = s->v, .c = r->cond, .fig = &s->figs[i],
 			    .curve = curve, .n_curve = r->curve.n,
 			    .neutral_helm_rad = r->neutral_helm_rad,
-			    .provenance = "Simulation with the 3-DOF model of the ABS "
-					  "Guide, Appendices 1 and 3 (wheelhouse " WH_VERSION ")."};
+			    .provenance = prov.data};
 }
 
 void app_doc_source_free(doc_source *src)
 {
 	free((void *)src->curve);
+	free((void *)src->provenance);
 	memset(src, 0, sizeof *src);
 }
 
@@ -55,18 +62,29 @@ doc_template *app_template(const char *path, const char *bundled,
 	return doc_template_load(path, kind, specs, max_pages, d);
 }
 
-/* Which simulated condition is the ballast one (-1: none). */
+/* Which simulated condition is the ballast one (-1: none): the one
+ * named (in any case), else the first of role ballast, else the first
+ * that reads the engine orders' ballast speeds. */
 static int ballast_index(const app_sim *s, const char *name, wh_diag *d)
 {
-	for (int i = 1; i < s->n; i++) {
-		const vsl_condition *c = s->results[i].cond;
-		if (name ? !strcmp(c->name, name) : c->speeds == VSL_SPEEDS_BALLAST)
+	const vsl_condition *c = name ? vsl_condition_by_name(s->v, name) : NULL;
+	for (int i = 1; name && i < s->n; i++)
+		if (s->results[i].cond == c)
 			return i;
-	}
-	if (name)
+	if (name) {
+		char names[400];
+		vsl_condition_names(s->v, names, sizeof names);
 		wh_diag_error(d, NULL, 0, 0, "no condition \"%s\" to draw as the ballast "
-			      "condition (the loaded one is \"%s\")", name,
-			      s->results[0].cond->name);
+			      "condition (the loaded one is \"%s\"; the conditions "
+			      "are %s)", name, s->results[0].cond->name, names);
+		return -1;
+	}
+	for (int i = 1; i < s->n; i++)
+		if (s->results[i].cond->role == VSL_ROLE_BALLAST)
+			return i;
+	for (int i = 1; i < s->n; i++)
+		if (s->results[i].cond->speeds == VSL_SPEEDS_BALLAST)
+			return i;
 	return -1;
 }
 

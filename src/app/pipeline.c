@@ -342,7 +342,7 @@ int app_read_back(vsl_vessel *v, const char *file, int force, app_sim *s)
 		const cJSON *jc = app_results_condition(root, c->name);
 		if (!jc) {
 			wh_diag_error(&d, file, 0, 0, "no condition \"%s\" in it: not the "
-				      "results of '%s'", c->name, v->path);
+				      "results of '%s' (simulate again)", c->name, v->path);
 			rc = WH_EXIT_DATA;
 			break;
 		}

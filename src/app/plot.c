@@ -27,7 +27,10 @@ int app_plot_cmd(const app_plot_opts *a)
 	const vsl_condition *c = a->condition ? vsl_condition_by_name(v, a->condition)
 					      : &v->conditions[0];
 	if (!c) {
-		wh_error("plot: no condition \"%s\" in '%s'", a->condition, a->ship);
+		char names[400];
+		vsl_condition_names(v, names, sizeof names);
+		wh_error("plot: no condition \"%s\" in '%s' (its conditions are %s)",
+			 a->condition, a->ship, names);
 		vsl_free(v);
 		return WH_EXIT_USAGE;
 	}

@@ -27,6 +27,7 @@
 #include "vessel/vessel.h"
 
 #include <assert.h>
+#include <ctype.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -47,7 +48,7 @@ static const char *const particulars_keys[] = {
 	"lpp", "loa", "breadth", "design_draft", "block_coefficient",
 	"displacement", "x_cg", "k_zz", "bow_profile_area", "stern_type",
 	"low_powered_large", "deadweight", "air_draft", "bulbous_bow",
-	"parallel_body", NULL};
+	"parallel_body", "depth", NULL};
 static const char *const rudder_keys[] = {
 	"type", "count", "area", "chord", "span", "max_angle", "rate",
 	"hard_over_one_unit", "hard_over_two_units", "min_speed_course", NULL};
@@ -63,7 +64,7 @@ static const char *const order_keys[] = {
 	"name", "rpm", "pitch", "speed_loaded", "speed_ballast", NULL};
 static const char *const condition_keys[] = {
 	"name", "data", "draft_fwd", "draft_aft", "displacement", "x_cg",
-	"k_zz", "test_speed", "speeds", "source", "coefficients",
+	"k_zz", "test_speed", "speeds", "role", "source", "coefficients",
 	"thrust_resistance", NULL};
 static const char *const tr_keys[] = {"eta_min", "a", "b", "c", NULL};
 static const char *const simulation_keys[] = {
@@ -89,6 +90,7 @@ static const char *const pitch_names[] = {"fixed", "controllable", NULL};
 static const char *const turning_names[] = {"right", "left", NULL};
 static const char *const data_names[] = {"estimated", "trial", NULL};
 static const char *const speeds_names[] = {"loaded", "ballast", NULL};
+static const char *const role_names[] = {"loaded", "ballast", "other", NULL};
 static const char *const anchor_names[] = {"port", "starboard", "stern",
 					   NULL};
 static const char *const thruster_pos_names[] = {"bow", "stern", NULL};
@@ -177,10 +179,16 @@ static void check_hydrostatics(const wh_ysect *s, const wh_ynode *at,
 	double off = disp_t / est_t - 1.0;
 	if (!isfinite(off) || fabs(off) <= 0.10)
 		return;
-	wh_yaml_warn(s, at, "displacement", " %.0f t is %+.0f %% off rho Cb L "
-		     "B T = %.0f t (rho = %.3f t/m^3): check lpp, breadth, "
-		     "design_draft and block_coefficient", disp_t, 100.0 * off,
-		     est_t, RHO_T_M3);
+	if (fabs(off) > 0.25)
+		wh_yaml_err(s, at, "displacement", " %.0f t is %+.0f %% off rho Cb L "
+			    "B T = %.0f t (rho = %.3f t/m^3): the hull cannot have "
+			    "it; check lpp, breadth, design_draft and "
+			    "block_coefficient", disp_t, 100.0 * off, est_t, RHO_T_M3);
+	else
+		wh_yaml_warn(s, at, "displacement", " %.0f t is %+.0f %% off rho Cb L "
+			     "B T = %.0f t (rho = %.3f t/m^3): check lpp, breadth, "
+			     "design_draft and block_coefficient", disp_t, 100.0 * off,
+			     est_t, RHO_T_M3);
 }
 
 /* The numbers of `particulars`, in the order they are read. */
@@ -276,6 +284,14 @@ static void load_particulars(const wh_ysect *top, vsl_vessel *v)
 	}
 	wh_yaml_enum(&s, "stern_type", stern_names, 1, &stern);
 	v->stern = stern == 1 ? VSL_STERN_OPEN : VSL_STERN_CLOSED;
+	/* moulded depth: the drafts of every condition must lie below it */
+	static const wh_ynum depth = {"depth", WH_DIM_LENGTH, "m", WH_YGT, 0, 0};
+	char got[64];
+	v->depth_m = NAN;
+	wh_ynode *dn = wh_yaml_num(&s, &depth, &v->depth_m);
+	if (dn && isfinite(v->design_draft_m) && !(v->depth_m > v->design_draft_m))
+		wh_yaml_err(&s, dn, "depth", " must be > design_draft = %g m (got %s)",
+			    v->design_draft_m, wh_yaml_desc(dn, 0, got, sizeof got));
 	/* Section 2/4.2: ABS may allow a track reach up to 20 L */
 	wh_yaml_bool(&s, "low_powered_large", 0, &v->low_powered_large);
 	load_particulars_doc(&s, v);
@@ -348,6 +364,13 @@ static void load_propellers(const wh_ysect *top, vsl_vessel *v)
 	wh_yaml_enum(&s, "turning", turning_names, 0, &turning);
 	v->propellers.controllable_pitch = pitch == 1;
 	v->propellers.right_handed = turning == 0;
+	if (v->propellers.count > 1)
+		wh_yaml_warn(&s, wh_yaml_value(&s, "count", 0), "count",
+			     " is %d, but the Guide's coefficient model has one "
+			     "propeller: the simulation runs the coefficients as "
+			     "given with all shafts on one engine order, and no "
+			     "twin-screw manoeuvre (one shaft astern, the screws "
+			     "split); the documents say so", v->propellers.count);
 }
 
 /* engine.critical_rpm: [lo, hi] with 0 <= lo < hi <= mcr_rpm. */
@@ -696,6 +719,87 @@ static void load_tr_sets(const wh_ysect *cs, vsl_condition *k)
 }
 
 /* One condition; returns its name node (for the duplicate check). */
+/* Off by how much: x / ref - 1. */
+static double off(double x, double ref)
+{
+	return x / ref - 1.0;
+}
+
+/*
+ * A condition against the particulars (issue: impossible data is bad
+ * input): its displacement against rho Cb L B T at its mean draft (a
+ * warning beyond 10 %, an error beyond 25 %: Cb itself falls a little
+ * at lighter drafts), its drafts against the design draft and the depth,
+ * its trim against L, its test speed against the engine orders.  at[]:
+ * the nodes of draft_fwd, draft_aft, displacement, x_cg, k_zz, test_speed.
+ */
+static void check_condition(const wh_ysect *s, wh_ynode *const at[],
+			    const vsl_vessel *v, const vsl_condition *k)
+{
+	double tf = k->draft_fwd_m, ta = k->draft_aft_m, t = 0.5 * (tf + ta);
+	double L = v->lpp_m, B = v->breadth_m, Td = v->design_draft_m;
+	if (!isfinite(t) || !isfinite(L) || !isfinite(B) || !isfinite(Td))
+		return;
+	double est_t = RHO_T_M3 * v->cb * L * B * t;
+	double disp_t = k->displacement_kg / 1000, o = off(disp_t, est_t);
+	if (isfinite(o) && fabs(o) > 0.25)
+		wh_yaml_err(s, at[2], "displacement", " %.0f t is %+.0f %% off rho Cb L "
+			    "B T = %.0f t at the mean draft %.2f m (rho %.3f t/m^3, Cb "
+			    "%.3f, L %g m, B %g m): the hull cannot have it; check "
+			    "displacement, draft_fwd, draft_aft and the particulars",
+			    disp_t, 100 * o, est_t, t, RHO_T_M3, v->cb, L, B);
+	else if (isfinite(o) && fabs(o) > 0.10)
+		wh_yaml_warn(s, at[2], "displacement", " %.0f t is %+.0f %% off rho Cb "
+			     "L B T = %.0f t at the mean draft %.2f m: check "
+			     "displacement, draft_fwd, draft_aft and the particulars",
+			     disp_t, 100 * o, est_t, t);
+	for (int e = 0; e < 2; e++) {
+		double d = e ? ta : tf;
+		const char *key = e ? "draft_aft" : "draft_fwd";
+		if (isfinite(v->depth_m) && d >= v->depth_m)
+			wh_yaml_err(s, at[e], key, " %g m is not below particulars.depth "
+				    "= %g m: the deck would be under water", d,
+				    v->depth_m);
+		else if (off(d, Td) > 0.10)
+			wh_yaml_err(s, at[e], key, " %g m is %+.0f %% over "
+				    "particulars.design_draft = %g m: a condition "
+				    "cannot load that deep (design_draft is the "
+				    "deepest)", d, 100 * off(d, Td), Td);
+		else if (off(d, Td) > 0.02)
+			wh_yaml_warn(s, at[e], key, " %g m is %+.1f %% over "
+				     "particulars.design_draft = %g m", d,
+				     100 * off(d, Td), Td);
+	}
+	double trim = ta - tf;
+	if (fabs(trim) > 0.05 * L)
+		wh_yaml_err(s, at[1], "draft_aft", " and draft_fwd make a trim of "
+			    "%.2f m, %.1f %% of lpp = %g m: more than 5 %% is not a "
+			    "floating condition (check the drafts)", trim,
+			    100 * trim / L, L);
+	else if (fabs(trim) > 0.02 * L)
+		wh_yaml_warn(s, at[1], "draft_aft", " and draft_fwd make a trim of "
+			     "%.2f m, %.1f %% of lpp = %g m", trim, 100 * trim / L, L);
+	/* the test speed against the fastest engine order of its column */
+	double top = NAN;
+	const char *order = NULL;
+	for (int i = 0; i < v->n_orders; i++) {
+		double sp = vsl_order_speed_mps(&v->orders[i], k);
+		if (isfinite(sp) && !(sp <= top))
+			top = sp, order = v->orders[i].name;
+	}
+	double sp = k->test_speed_mps;
+	if (isfinite(top) && off(sp, top) > 0.10)
+		wh_yaml_err(s, at[5], "test_speed", " %.2f kn is %+.0f %% over the "
+			    "fastest engine order (%s, %.2f kn %s): the ship cannot "
+			    "make it", wh_mps2kn(sp), 100 * off(sp, top), order,
+			    wh_mps2kn(top), k->speeds == VSL_SPEEDS_BALLAST
+						 ? "in ballast" : "loaded");
+	else if (isfinite(top) && sp > top * (1 + 1e-9))
+		wh_yaml_warn(s, at[5], "test_speed", " %.2f kn is over the fastest "
+			     "engine order (%s, %.2f kn)", wh_mps2kn(sp), order,
+			     wh_mps2kn(top));
+}
+
 static wh_ynode *load_condition(const wh_ysect *top, wh_ynode *n, size_t i,
 				const vsl_vessel *v, vsl_condition *k)
 {
@@ -710,7 +814,7 @@ static wh_ynode *load_condition(const wh_ysect *top, wh_ynode *n, size_t i,
 	double *out[] = {&k->draft_fwd_m, &k->draft_aft_m, &k->displacement_kg,
 			 &k->x_cg_m, &k->k_zz_m, &k->test_speed_mps};
 	const double dflt[] = {NAN, NAN, NAN, v->x_cg_m, v->k_zz_m, NAN};
-	int data = 0, speeds;
+	int data = 0, speeds, role;
 	wh_ysect s;
 	k->mark = mark_of(n);
 	for (size_t j = 0; j < 6; j++)
@@ -720,14 +824,22 @@ static wh_ynode *load_condition(const wh_ysect *top, wh_ynode *n, size_t i,
 	wh_ynode *name = wh_yaml_str(&s, "name", 1, k->name, sizeof k->name);
 	wh_yaml_enum(&s, "data", data_names, 0, &data);
 	k->trial = data == 1;
+	wh_ynode *at[6];
 	for (size_t j = 0; j < 6; j++)
-		wh_yaml_num(&s, &spec[j], out[j]);
-	speeds = strcmp(k->name, "ballast") == 0;
+		at[j] = wh_yaml_num(&s, &spec[j], out[j]);
+	/* the role: as the file says, else by the name in any case */
+	role = vsl_name_is(k->name, "ballast") ? VSL_ROLE_BALLAST
+	       : vsl_name_is(k->name, "full load") ? VSL_ROLE_LOADED
+						    : VSL_ROLE_OTHER;
+	wh_yaml_enum(&s, "role", role_names, 0, &role);
+	k->role = (vsl_role)role;
+	speeds = k->role == VSL_ROLE_BALLAST;
 	wh_yaml_enum(&s, "speeds", speeds_names, 0, &speeds);
 	k->speeds = speeds ? VSL_SPEEDS_BALLAST : VSL_SPEEDS_LOADED;
 	wh_yaml_str(&s, "source", 0, k->source, sizeof k->source);
 	load_coefs(&s, k);
 	load_tr_sets(&s, k);
+	check_condition(&s, at, v, k);
 	return name;
 }
 
@@ -1098,6 +1210,7 @@ static void load_root(wh_ydoc *doc, void *vessel)
 	v->doc.gross_tonnage = v->doc.net_tonnage = NAN;
 	v->doc.deadweight_kg = v->doc.air_draft_m = v->doc.parallel_body_m = NAN;
 	v->doc.bulbous_bow = -1;
+	v->depth_m = NAN;
 	v->rudder.hard_over_one_unit_s = v->rudder.hard_over_two_units_s = NAN;
 	v->rudder.min_speed_course_mps = NAN;
 	v->engine.critical_rpm_lo = v->engine.critical_rpm_hi = NAN;
@@ -1201,13 +1314,33 @@ void vsl_free(vsl_vessel *v)
 
 /* ---- queries ----------------------------------------------------------- */
 
+int vsl_name_is(const char *a, const char *b)
+{
+	for (; *a && *b; a++, b++)
+		if (tolower((unsigned char)*a) != tolower((unsigned char)*b))
+			return 0;
+	return !*a && !*b;
+}
+
 const vsl_condition *vsl_condition_by_name(const vsl_vessel *v,
 					   const char *name)
 {
-	for (int i = 0; i < v->n_conditions; i++)
+	for (int i = 0; i < v->n_conditions; i++) /* as written first */
 		if (!strcmp(v->conditions[i].name, name))
 			return &v->conditions[i];
+	for (int i = 0; i < v->n_conditions; i++)
+		if (vsl_name_is(v->conditions[i].name, name))
+			return &v->conditions[i];
 	return NULL;
+}
+
+void vsl_condition_names(const vsl_vessel *v, char *out, size_t n)
+{
+	size_t k = 0;
+	out[0] = 0;
+	for (int i = 0; i < v->n_conditions && k < n; i++)
+		k += (size_t)snprintf(out + k, n - k, "%s\"%s\"", i ? ", " : "",
+				      v->conditions[i].name);
 }
 
 double vsl_order_drive_rpm(const vsl_vessel *v, const vsl_engine_order *o)

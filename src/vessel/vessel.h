@@ -121,8 +121,13 @@ typedef struct vsl_spiral_step {
 	double helm_rad;
 } vsl_spiral_step;
 
+/* What a condition is for on the documents: the poster's ballast parts
+ * draw the condition of role ballast. */
+typedef enum vsl_role { VSL_ROLE_LOADED, VSL_ROLE_BALLAST, VSL_ROLE_OTHER } vsl_role;
+
 typedef struct vsl_condition {
 	char name[48];          /* "full load", "ballast", ... */
+	vsl_role role;          /* `role:`, else by the name in any case */
 	vsl_speed_column speeds;
 	int trial;              /* 1: drafts/data from trials, 0: estimated */
 	double draft_fwd_m, draft_aft_m;
@@ -153,6 +158,7 @@ typedef struct vsl_vessel {
 	double lpp_m, loa_m; /* loa_m NAN when not given */
 	double breadth_m;
 	double design_draft_m;
+	double depth_m;      /* moulded depth; NAN when not given */
 	double cb;
 	double displacement_kg;
 	double x_cg_m;
@@ -265,6 +271,12 @@ vsl_vessel *vsl_load_text(const char *path, const char *text, size_t len,
 void vsl_free(vsl_vessel *v);
 
 /* Find a condition by name, NULL if none. */
+/* Names equal but for case (ASCII). */
+int vsl_name_is(const char *a, const char *b);
+/* The condition names, quoted, comma-separated, for "not found"
+ * messages. */
+void vsl_condition_names(const vsl_vessel *v, char *out, size_t n);
+/* The condition of that name (as written, else in any case), or NULL. */
 const vsl_condition *vsl_condition_by_name(const vsl_vessel *v,
 					   const char *name);
 /* The shaft speed that stands for order o in a model driven by rpm alone:

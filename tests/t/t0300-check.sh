@@ -17,4 +17,8 @@ check "the heel table: 5 deg gives 2.47 m" grep -q '5 deg 2.47 m' "$tmp/out"
 status_is "check --json" 0 "$bin" check samples/abs-vlcc.yaml --json
 check "check --json has the eigenvalues" grep -q '"eigenvalues"' "$tmp/out"
 
+# twin screw is not modelled: said, not hidden
+sed 's/^  count: 1                             # Table 1$/  count: 2/' samples/abs-vlcc.yaml >"$tmp/twin.yaml"
+status_is "check a twin-screw ship" 0 "$bin" check "$tmp/twin.yaml"
+check "check warns that the model has one propeller" grep -q "propellers.count is 2, but the Guide's coefficient model has one propeller" "$tmp/err"
 t_done

@@ -83,4 +83,20 @@ sed 's/"full load"/"light ship"/' "$tmp/a/results.json" >"$tmp/other/results.jso
 status_is "poster -r with the results of another file" 65 "$bin" poster samples/abs-vlcc.yaml -r "$tmp/other/results.json" -o "$tmp/pr3"
 check "names the condition it lacks" grep -q 'no condition "full load" in it' "$tmp/err"
 
+# the ballast condition found by its name in any case, or by role
+{
+	cat samples/abs-vlcc.yaml
+	sed -n '/^  - name: full load/,$p' samples/abs-vlcc.yaml |
+		sed 's/name: full load/name: Ballast/; s/displacement: 355600 t/displacement: 200000 t/;
+		     s/draft_fwd: 19.4 m/draft_fwd: 9.0 m/; s/draft_aft: 19.4 m/draft_aft: 11.5 m/'
+} >"$tmp/capital.yaml"
+status_is "a condition named Ballast is the ballast condition" 0 "$bin" poster "$tmp/capital.yaml" --format pdf -o "$tmp/cap"
+check "no 'no ballast condition' warning for it" sh -c "! grep -q 'no ballast condition' '$tmp/err'"
+sed 's/name: Ballast/name: light/; s/^    data: estimated  *# simulation, not trials$/    data: estimated/' "$tmp/capital.yaml" |
+	awk '/name: light/ { print; print "    role: ballast"; next } { print }' >"$tmp/role.yaml"
+status_is "role: ballast marks the ballast condition" 0 "$bin" poster "$tmp/role.yaml" --format pdf -o "$tmp/role"
+check "found by its role" sh -c "! grep -q 'no ballast condition' '$tmp/err'"
+status_is "--ballast in any case" 0 "$bin" poster "$tmp/capital.yaml" --ballast BALLAST --format pdf -o "$tmp/cap2"
+status_is "--ballast naming no condition" 64 "$bin" poster "$tmp/capital.yaml" --ballast heavy --format pdf -o "$tmp/cap3"
+check "the message lists the conditions" grep -q 'the conditions are "full load", "Ballast"' "$tmp/err"
 t_done
