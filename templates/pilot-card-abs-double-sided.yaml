@@ -32,6 +32,18 @@ labels:
   left_handed: "left-handed"
   diesel: "diesel"
   steam_turbine: "steam turbine"
+  defective: "defective"
+  anchors: "Anchors"
+  whistle: "Whistle"
+  radar: "Radar"
+  arpa: "ARPA"
+  speed_log: "Speed log"
+  rate_of_turn: "Rate-of-turn indicator"
+  gyro: "Gyro compass"
+  vhf: "VHF"
+  position_fixing: "Position fixing"
+  echo_sounder: "Echo sounder"
+  steering_gear: "Steering gear"
 
 parts:
   - block: heading
@@ -49,7 +61,8 @@ parts:
     title: ""
     columns: 2
     fields: [ship_name, original_name, flag, call_sign, agent, gross_tonnage,
-             net_tonnage, deadweight, draft_aft, draft_fwd]
+             net_tonnage, deadweight, displacement, air_draft, draft_fwd,
+             draft_aft, draft_mid]
     labels:
       ship_name: "Ship's name"
       original_name: "Original name"
@@ -61,6 +74,9 @@ parts:
       deadweight: "Deadweight"
       draft_aft: "Draft aft"
       draft_fwd: "Draft forward"
+      draft_mid: "Draft amidships"
+      displacement: "Displacement"
+      air_draft: "Air draft"
 
   - block: fields
     cell: [0, 2]
@@ -170,7 +186,8 @@ parts:
     page: 2
     cell: [1, 4]
     title: ""
-    fields: [problems]
+    fields: [problems, remarks]
     lines: 6
     labels:
       problems: "Problems with any other equipment"
+      remarks: "Other important details"

@@ -14,7 +14,7 @@ margin: 10 mm
 gap: 2.5 mm
 type_size: 8.5
 columns: [1.0, 1.0]
-rows: [0.42, 0.78, 0.95, 0.6, 1.8, 0.8, 0.85]
+rows: [0.42, 1.05, 0.95, 0.5, 1.6, 0.75, 1.0]
 
 labels:
   yes: "yes"
@@ -31,6 +31,18 @@ labels:
   left_handed: "left-handed"
   diesel: "diesel"
   steam_turbine: "steam turbine"
+  defective: "defective"
+  anchors: "Anchors"
+  whistle: "Whistle"
+  radar: "Radar"
+  arpa: "ARPA"
+  speed_log: "Speed log"
+  rate_of_turn: "Rate-of-turn indicator"
+  gyro: "Gyro compass"
+  vhf: "VHF"
+  position_fixing: "Position fixing"
+  echo_sounder: "Echo sounder"
+  steering_gear: "Steering gear"
 
 parts:
   - block: heading
@@ -48,7 +60,8 @@ parts:
     title: ""
     columns: 2
     fields: [ship_name, original_name, flag, call_sign, agent, gross_tonnage,
-             net_tonnage, deadweight, draft_aft, draft_fwd]
+             net_tonnage, deadweight, displacement, air_draft, draft_fwd,
+             draft_aft, draft_mid]
     labels:
       ship_name: "Ship's name"
       original_name: "Original name"
@@ -60,6 +73,9 @@ parts:
       deadweight: "Deadweight"
       draft_aft: "Draft aft"
       draft_fwd: "Draft forward"
+      draft_mid: "Draft amidships"
+      displacement: "Displacement"
+      air_draft: "Air draft"
 
   - block: fields
     cell: [0, 2]
@@ -136,7 +152,8 @@ parts:
     cell: [0, 6]
     span: [2, 1]
     title: ""
-    fields: [problems]
+    fields: [problems, remarks]
     lines: 4
     labels:
       problems: "Problems with any other equipment"
+      remarks: "Other important details"

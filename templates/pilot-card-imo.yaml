@@ -28,6 +28,18 @@ labels:
   left_handed: "left-handed"
   diesel: "diesel"
   steam_turbine: "steam turbine"
+  defective: "defective"
+  anchors: "Anchors"
+  whistle: "Whistle"
+  radar: "Radar"
+  arpa: "ARPA"
+  speed_log: "Speed log"
+  rate_of_turn: "Rate-of-turn indicator"
+  gyro: "Gyro compass"
+  vhf: "VHF"
+  position_fixing: "Position fixing"
+  echo_sounder: "Echo sounder"
+  steering_gear: "Steering gear"
 
 parts:
   - block: heading
@@ -156,19 +168,7 @@ parts:
     columns: 2
     labels:
       heading: "Checked and ready:"
-      anchors: "Anchors"
-      whistle: "Whistle"
-      radar: "Radar"
-      arpa: "ARPA"
-      speed_log: "Speed log"
-      rate_of_turn: "Rate-of-turn indicator"
-      gyro: "Gyro compass"
-      vhf: "VHF"
-      position_fixing: "Position fixing"
-      echo_sounder: "Echo sounder"
-      steering_gear: "Steering gear"
       ready: "ready"
-      defective: "defective"
 
   - block: text
     cell: [0, 7]

@@ -75,6 +75,12 @@ static const char *const l_equipment[] = {
 	"heading", "anchors", "whistle", "radar", "arpa", "speed_log",
 	"rate_of_turn", "gyro", "vhf", "position_fixing", "echo_sounder",
 	"steering_gear", "ready", "defective", NULL};
+/* a card without the equipment boxes lists what is defective with the
+ * problems: the equipment's words */
+static const char *const l_text[] = {
+	"defective", "anchors", "whistle", "radar", "arpa", "speed_log",
+	"rate_of_turn", "gyro", "vhf", "position_fixing", "echo_sounder",
+	"steering_gear", NULL};
 static const char *const l_profile[] = {
 	"side_view", "plan_view", "loa", "bow_to_bridge", "bridge_to_stern",
 	"breadth", "parallel_body", "air_draft", "draft", "thruster",
@@ -87,7 +93,7 @@ const doc_block_spec doc_card_blocks[] = {
 	{"fields", l_fields, 0, field_names},
 	{"engine_orders", l_orders, 0, NULL},
 	{"equipment", l_equipment, 0, NULL},
-	{"text", NULL, 0, text_names},
+	{"text", l_text, 0, text_names},
 	{"profile", l_profile, 0, NULL},
 	{NULL, NULL, 0, NULL}};
 
@@ -96,6 +102,8 @@ typedef struct cctx {
 	const doc_card_src *src;
 	const vsl_vessel *v;
 	const vsl_now *now;   /* never NULL (an empty one for a blank card) */
+	int has_equipment;    /* the card has an equipment block: else the
+				 defective items go into the problems text */
 } cctx;
 
 static const char *L(const cctx *x, const char *key)
@@ -515,11 +523,22 @@ static void b_text(dbox *b, void *ctx)
 		dx_para_label(b, p, p->fields[i], "<b>%s</b>", 1);
 		const char *t = problems ? x->now->problems : x->now->remarks;
 		double before = b->cy;
-		if (t[0]) {
-			char *e = dl_escape(t);
+		wh_buf text = {0};
+		/* a card without the equipment boxes says what is defective here */
+		for (int q = 0; problems && !x->has_equipment && q < VSL_N_EQUIPMENT; q++)
+			if (x->now->equipment[q] == 0)
+				wh_buf_printf(&text, "%s%s", text.len ? ", " : "",
+					      L(x, vsl_equipment_names[q]));
+		if (text.len)
+			wh_buf_printf(&text, ": %s.%s", L(x, "defective"), t[0] ? " " : "");
+		if (t[0])
+			wh_buf_printf(&text, "%s", t);
+		if (text.len) {
+			char *e = dl_escape(text.data);
 			dx_para(b, e, 1, DL_REGULAR);
 			free(e);
 		}
+		wh_buf_free(&text);
 		/* ruled lines to write on below what was given */
 		double lh = 1.5 * dx_pt(b);
 		int used = (int)ceil((b->cy - before) / lh - 1e-9);
@@ -693,6 +712,64 @@ static void b_profile(dbox *b, void *ctx)
 static dx_draw_fn *const drawers[] = {b_heading, b_fields, b_orders,
 				      b_equipment, b_text, b_profile};
 
+/* Does a part of t of block `block` list field `name` (NULL: any part of
+ * that block)? */
+static int placed(const doc_template *t, int block, const char *name)
+{
+	for (int i = 0; i < t->n_parts; i++) {
+		const doc_part *p = &t->parts[i];
+		if (p->block != block)
+			continue;
+		if (!name)
+			return 1;
+		for (int f = 0; f < p->n_fields; f++)
+			if (!strcmp(p->fields[f], name))
+				return 1;
+	}
+	return 0;
+}
+
+/* Every value of the condition of the day that this layout has no place
+ * for: a warning naming it (nothing the master entered may vanish). */
+static void unplaced(const doc_template *t, const vsl_now *n, int has_equipment,
+		     wh_diag *d)
+{
+	const struct {
+		int given;
+		const char *key;   /* the condition file's and the field's */
+	} v[] = {{n->agent[0] != 0, "agent"},
+		 {isfinite(n->draft_fwd_m), "draft_fwd"},
+		 {isfinite(n->draft_aft_m), "draft_aft"},
+		 {isfinite(n->draft_mid_m), "draft_mid"},
+		 {isfinite(n->displacement_kg), "displacement"},
+		 {isfinite(n->air_draft_m), "air_draft"},
+		 {isfinite(n->gyro_error_rad), "gyro_error"},
+		 {n->anchors_ready >= 0, "anchors_ready"}};
+	const char *base = strrchr(t->path, '/') ? strrchr(t->path, '/') + 1 : t->path;
+	for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
+		if (v[i].given && !placed(t, C_FIELDS, v[i].key))
+			wh_diag_warn(d, NULL, 0, 0, "pilot card %s has no place for %s, "
+				     "which the condition of the day gives: it is not "
+				     "printed on this card", base, v[i].key);
+	if ((n->date[0] || n->port[0]) && !placed(t, C_HEADING, NULL))
+		wh_diag_warn(d, NULL, 0, 0, "pilot card %s has no heading: the date and "
+			     "port given are not printed on it", base);
+	static const char *const texts[] = {"problems", "remarks"};
+	const char *given[] = {n->problems, n->remarks};
+	for (int i = 0; i < 2; i++)
+		if (given[i][0] && !placed(t, C_TEXT, texts[i]))
+			wh_diag_warn(d, NULL, 0, 0, "pilot card %s has no place for %s, "
+				     "which the condition of the day gives: it is not "
+				     "printed on this card", base, texts[i]);
+	int any = 0, defective = 0;
+	for (int q = 0; q < VSL_N_EQUIPMENT; q++)
+		any |= n->equipment[q] >= 0, defective |= n->equipment[q] == 0;
+	if (any && !has_equipment && !(defective && placed(t, C_TEXT, "problems")))
+		wh_diag_warn(d, NULL, 0, 0, "pilot card %s has no place for the "
+			     "equipment status the condition of the day gives: it is "
+			     "not printed on this card", base);
+}
+
 int doc_pilot_card(dl_doc *doc, const doc_template *t, const doc_card_src *src,
 		   double w, double h, wh_diag *d)
 {
@@ -706,6 +783,9 @@ int doc_pilot_card(dl_doc *doc, const doc_template *t, const doc_card_src *src,
 	long unknown0 = dl_fonts_unknown_glyphs();
 	double smallest = INFINITY;
 	int e0 = d->errors;
+	int has_equipment = 0;
+	for (int i = 0; i < t->n_parts; i++)
+		has_equipment |= t->parts[i].block == C_EQUIPMENT;
 	for (int pgi = 0; pgi < t->n_pages; pgi++) {
 		char label[32];
 		snprintf(label, sizeof label, "Card %d", pgi + 1);
@@ -714,7 +794,8 @@ int doc_pilot_card(dl_doc *doc, const doc_template *t, const doc_card_src *src,
 			const doc_part *p = &t->parts[i];
 			if (p->page != pgi)
 				continue;
-			cctx x = {{p, d, warned, "pilot card"}, src, src->v, now};
+			cctx x = {{p, d, warned, "pilot card"}, src, src->v, now,
+				  has_equipment};
 			double r[4];
 			doc_part_rect(t, p, w, h, scale, r);
 			int fits;
@@ -735,6 +816,7 @@ int doc_pilot_card(dl_doc *doc, const doc_template *t, const doc_card_src *src,
 			     dl_fonts_cjk_dir()[0] ? "" : " (no CJK face: install the "
 			     "Debian package fonts-droid-fallback)");
 	dx_type_report(d, "pilot card", smallest);
+	unplaced(t, now, has_equipment, d);
 	wh_buf_free(&own);
 	return d->errors > e0 ? -1 : 0;
 }

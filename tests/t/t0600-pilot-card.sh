@@ -64,4 +64,30 @@ if command -v pdftotext >/dev/null 2>&1; then
 			"pdftotext -f $pg -l $pg '$tmp/cf/pilot-card-abs-double-sided.pdf' - | grep -q 'FORCED (--force)'"
 	done
 fi
+# nothing the master entered may disappear: every value of a full
+# condition of the day is on every card that has a place for it
+status_is "every layout, filled from the sample's condition of the day" 0 \
+	"$bin" pilot-card samples/abs-vlcc.yaml --layout all --condition samples/abs-vlcc-now.yaml \
+	--format pdf -o "$tmp/every"
+check "no layout says it has no place for a value" sh -c "! grep -q 'has no place for' '$tmp/err'"
+if command -v pdftotext >/dev/null 2>&1; then
+	for card in imo abs-one-sided abs-double-sided; do
+		pdftotext "$tmp/every/pilot-card-$card.pdf" "$tmp/$card.txt" 2>/dev/null
+		tr -s ' \n' '  ' <"$tmp/$card.txt" >"$tmp/$card.flat"
+		for v in "2026-12-12" "Rotterdam, Maasvlakte" "Example Shipping Agency B.V." \
+			"18.20" "19.00" "18.60" "330 000" "47.50" "0.5" \
+			"ARPA on radar 2 out of order" "Bow thruster limited to 80 % power." "ARPA"; do
+			check "the $card card prints '$v'" grep -qF -- "$v" "$tmp/$card.flat"
+		done
+	done
+	check "a card without equipment boxes says what is defective" grep -qF "ARPA: defective." "$tmp/abs-one-sided.flat"
+fi
+# a layout with no place for a value: a warning naming it
+sed -e '/^  - block: text$/,$d' -e '/^  defective: /,/^  steering_gear: /d' \
+	templates/pilot-card-abs-one-sided.yaml >"$tmp/no-text.yaml"
+status_is "a template without the text part still draws" 0 "$bin" pilot-card samples/abs-vlcc.yaml \
+	--template "$tmp/no-text.yaml" --condition samples/abs-vlcc-now.yaml --format pdf -o "$tmp/nt"
+check "the remarks it has no place for are named" grep -q "no-text.yaml has no place for remarks, which the condition of the day gives" "$tmp/err"
+check "so are the problems" grep -q "has no place for problems" "$tmp/err"
+check "and the equipment status" grep -q "has no place for the equipment status" "$tmp/err"
 t_done
