@@ -36,8 +36,10 @@ struct cJSON;
  *
  * Invariants:
  *   A1. 0 <= n <= v->n_conditions; entry i is of v->conditions[i].
- *   A2. figs[i] measures the runs of results[i] at midships
- *       (x_ref_m = -x_cg), and is what results.json, the assessment and
+ *   A2. figs[i] holds the figures of every run of results[i], at
+ *       midships (x_ref_m = -x_cg): measured from the runs (simulated),
+ *       or as results.json gives them with the CSVs' trajectories
+ *       attached (read back); what results.json, the assessment and
  *       every document of condition i take.
  */
 typedef struct app_sim {
@@ -190,6 +192,7 @@ typedef struct app_plot_opts {
 } app_plot_opts;
 /* Is `name` a figure `plot` draws? */
 int app_plot_known(const char *name);
+/* `plot`; an unknown manoeuvre is a usage error listing the known ones. */
 int app_plot_cmd(const app_plot_opts *a);
 
 /* `simulate`. */

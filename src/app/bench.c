@@ -39,7 +39,9 @@ static void bench_render(FILE *out, const app_sim *s)
 		dl_doc doc;
 		dl_doc_init(&doc, 0);
 		double t0 = wall_s();
-		doc_plot(&doc, &src, "turning_starboard", WH_CABLE_M, &d);
+		char first[64]; /* the table's first figure: a turning circle */
+		meas_plot_name(0, first, sizeof first);
+		doc_plot(&doc, &src, first, WH_CABLE_M, &d);
 		double t1 = wall_s();
 		unsigned char *b;
 		if (dl_render_png(&doc, 0, 150, &b, &png_n, &d) == 0)

@@ -34,9 +34,11 @@ static int app_sim_ok(const app_sim *s)
 	for (int i = 0; i < s->n; i++) {
 		if (s->results[i].cond != &s->v->conditions[i])
 			return 0; /* A1 */
-		if (s->figs[i].n_runs != s->results[i].n_runs ||
-		    s->figs[i].x_ref_m != app_midships_m(s->results[i].cond))
+		if (s->figs[i].x_ref_m != app_midships_m(s->results[i].cond))
 			return 0; /* A2 */
+		for (int k = 0; k < s->results[i].n_runs; k++)
+			if (!meas_figures_find(&s->figs[i], s->results[i].runs[k].name))
+				return 0; /* A2 */
 	}
 	return 1;
 }
@@ -301,20 +303,6 @@ static int read_condition(const vsl_vessel *v, const char *dir,
 	return rc;
 }
 
-/* The stability figures of a read-back condition: results.json's spiral. */
-static void curve_from_json(const cJSON *jc, meas_figures *f)
-{
-	const cJSON *sp = cJSON_GetObjectItemCaseSensitive(
-		cJSON_GetObjectItemCaseSensitive(jc, "manoeuvres"), "spiral");
-	const cJSON *st = cJSON_GetObjectItemCaseSensitive(sp, "stable");
-	const cJSON *w = cJSON_GetObjectItemCaseSensitive(sp, "loop_width_deg");
-	const cJSON *h = cJSON_GetObjectItemCaseSensitive(sp, "loop_height_rad_s");
-	f->curve_given = 1;
-	f->stable = cJSON_IsBool(st) ? cJSON_IsTrue(st) : -1;
-	f->loop_width_rad = cJSON_IsNumber(w) ? wh_deg2rad(w->valuedouble) : NAN;
-	f->loop_height_rad_s = cJSON_IsNumber(h) ? h->valuedouble : NAN;
-}
-
 int app_read_back(vsl_vessel *v, const char *file, int force, app_sim *s)
 {
 	alloc_sim(v, s, v->n_conditions);
@@ -350,10 +338,15 @@ int app_read_back(vsl_vessel *v, const char *file, int force, app_sim *s)
 		s->results[i].cond = c;
 		if (read_condition(v, dir, jc, &s->results[i], &d) < 0)
 			rc = WH_EXIT_DATA;
-		app_measure(s, i);
-		curve_from_json(jc, &s->figs[i]);
+		/* the figures as results.json gives them (what assess -r rates),
+		 * the trajectories of the CSVs to draw them */
+		s->views[i] = sim_runs_view(&s->results[i]);
+		if (app_figures_from_json(jc, v->lpp_m, file, &s->figs[i], &d) < 0)
+			rc = WH_EXIT_DATA;
+		s->figs[i].x_ref_m = app_midships_m(c);
+		meas_figures_attach(&s->figs[i], s->views[i], s->results[i].n_runs);
 	}
-	assert(app_sim_ok(s));
+	assert(rc != WH_EXIT_OK || app_sim_ok(s));
 	wh_diag_print(&d, stderr);
 	wh_diag_free(&d);
 	cJSON_Delete(root);
@@ -417,6 +410,9 @@ int app_queue_simulation(const app_sim *s, const char *dir, wh_out *o,
 		app_slug(r->cond->name, sub, sizeof sub);
 		for (int k = 0; k < r->n_runs && !bad; k++) {
 			const sim_run *run = &r->runs[k];
+			if (run->traj.n < 2)
+				continue; /* not run (a zig-zag the rudder cannot make):
+					     results.json says so; no empty file */
 			char file[160];
 			app_slug(run->name, file, sizeof file - 4);
 			strcat(file, ".csv");

@@ -20,6 +20,13 @@ int app_plot_known(const char *name)
 
 int app_plot_cmd(const app_plot_opts *a)
 {
+	if (!app_plot_known(a->manoeuvre)) { /* a usage error: before any work */
+		wh_error("plot: no manoeuvre '%s'; one of:", a->manoeuvre);
+		char name[64];
+		for (int i = 0; meas_plot_name(i, name, sizeof name) == 0; i++)
+			fprintf(stderr, "  %s\n", name);
+		return WH_EXIT_USAGE;
+	}
 	vsl_vessel *v;
 	int rc = app_load(a->ship, &v);
 	if (rc)

@@ -77,10 +77,9 @@ static cJSON *run_json(const meas_figures *f, const meas_run_fig *r)
 	return o;
 }
 
-static cJSON *spiral_points_json(const meas_run_fig *r)
+/* The direct spiral's points of one side (the Figures', pts[0..n)). */
+static cJSON *spiral_points_json(const meas_spiral_point *pts, int n)
 {
-	meas_spiral_point pts[MEAS_MAX_EXECUTES];
-	int n = meas_spiral_points(r->run.traj, pts, MEAS_MAX_EXECUTES);
 	cJSON *a = cJSON_CreateArray();
 	for (int i = 0; i < n; i++) {
 		cJSON *p = cJSON_CreateObject();
@@ -132,7 +131,9 @@ static cJSON *curve_json(const sim_curve *c, const meas_figures *f)
 		const meas_run_fig *r = meas_figures_side(f, MEAS_SPIRAL, s ? -1 : 1, 0);
 		if (r && r->run.traj)
 			cJSON_AddItemToObject(direct, s ? "port" : "starboard",
-					      spiral_points_json(r));
+					      s ? spiral_points_json(f->spiral + f->n_spiral_stbd,
+								     f->n_spiral - f->n_spiral_stbd)
+						: spiral_points_json(f->spiral, f->n_spiral_stbd));
 	}
 	cJSON_AddBoolToObject(direct, "stable", f->direct_loop.stable);
 	app_json_num(direct, "loop_width_deg", wh_rad2deg(f->direct_loop.width_rad), 3);
@@ -259,6 +260,18 @@ int app_read_results(const char *file, cJSON **out)
 		return WH_EXIT_DATA;
 	}
 	free(text);
+	const cJSON *sv = cJSON_GetObjectItemCaseSensitive(*out, "schema_version");
+	if (!cJSON_IsNumber(sv) || sv->valuedouble != APP_SCHEMA_VERSION) {
+		char got[32] = "none";
+		if (cJSON_IsNumber(sv))
+			snprintf(got, sizeof got, "%g", sv->valuedouble);
+		wh_error("%s: schema_version %s: this wheelhouse reads results.json of "
+			 "schema_version %d (simulate again)", file, got,
+			 APP_SCHEMA_VERSION);
+		cJSON_Delete(*out);
+		*out = NULL;
+		return WH_EXIT_DATA;
+	}
 	return WH_EXIT_OK;
 }
 
@@ -357,12 +370,18 @@ static int read_fields(const cJSON *o, meas_run_fig *r, char *missing, size_t n)
 		}
 		if (cJSON_IsNumber(x))
 			v = x->valuedouble;
+		else if ((fd->flags & MEAS_UNBOUNDED) && r->measured && !r->yaw_checked)
+			v = INFINITY; /* null: the counter-rudder never checked the yaw */
 		if (fd->conv == MEAS_DEG)
 			v = wh_deg2rad(v);
 		else if (fd->conv == MEAS_KN)
 			v = wh_kn2mps(v);
 		memcpy(base + fd->off, &v, sizeof v);
 	}
+	meas_kind k = r->run.m->kind;
+	if ((k == MEAS_CRASH_STOP || k == MEAS_STOPPING || k == MEAS_ENVELOPE) &&
+	    !isfinite(r->stop.time_to_stop_s))
+		r->measured = 0; /* the ship never stopped */
 	return 0;
 }
 
@@ -374,9 +393,19 @@ int app_figures_from_json(const cJSON *cond, double lpp_m, const char *file,
 	meas_figures_init(f, NAN, "midships", lpp_m);
 	const cJSON *man = cJSON_GetObjectItemCaseSensitive(cond, "manoeuvres");
 	char missing[96] = "", name[64];
+	if (!cJSON_IsObject(man)) {
+		wh_diag_error(d, file, 0, 0, "condition \"%s\": manoeuvres must be an "
+			      "object of runs", cname);
+		return -1;
+	}
 	const cJSON *it;
 	cJSON_ArrayForEach(it, man) {
 		const meas_manoeuvre *m = meas_manoeuvre_of_json(it->string);
+		if (m && m->json != MEAS_JSON_POINTS && !cJSON_IsObject(it)) {
+			wh_diag_error(d, file, 0, 0, "condition \"%s\": manoeuvres.%s must "
+				      "be an object", cname, it->string);
+			return -1;
+		}
 		if (!m) {
 			wh_diag_error(d, file, 0, 0, "condition \"%s\": manoeuvres.%s: no "
 				      "manoeuvre of wheelhouse has that name", cname,
@@ -396,6 +425,11 @@ int app_figures_from_json(const cJSON *cond, double lpp_m, const char *file,
 			break;
 		case MEAS_JSON_ORDERS:
 			cJSON_ArrayForEach(e, it) {
+				if (!cJSON_IsObject(e)) {
+					snprintf(name, sizeof name, "%s", it->string);
+					snprintf(missing, sizeof missing, "%s", e->string);
+					goto lacks;
+				}
 				meas_run_name(m, 0, 0, e->string, name, sizeof name);
 				if (read_fields(e, meas_figures_add(f, m, name, 0, 0), missing,
 						sizeof missing) < 0)
@@ -404,6 +438,11 @@ int app_figures_from_json(const cJSON *cond, double lpp_m, const char *file,
 			break;
 		case MEAS_JSON_POINTS:
 			pts = cJSON_GetObjectItemCaseSensitive(it, "points");
+			if (!cJSON_IsArray(pts)) {
+				snprintf(name, sizeof name, "%s", it->string);
+				snprintf(missing, sizeof missing, "points");
+				goto lacks;
+			}
 			cJSON_ArrayForEach(e, pts) {
 				const cJSON *deg = cJSON_GetObjectItemCaseSensitive(e, "rudder_deg");
 				param = cJSON_IsNumber(deg) ? wh_deg2rad(deg->valuedouble) : 0;
@@ -416,17 +455,24 @@ int app_figures_from_json(const cJSON *cond, double lpp_m, const char *file,
 		case MEAS_JSON_CURVE: {
 			const cJSON *st = cJSON_GetObjectItemCaseSensitive(it, "stable");
 			const cJSON *w = cJSON_GetObjectItemCaseSensitive(it, "loop_width_deg");
+			const cJSON *h = cJSON_GetObjectItemCaseSensitive(it, "loop_height_rad_s");
 			f->curve_given = 1;
 			f->stable = cJSON_IsBool(st) ? cJSON_IsTrue(st) : -1;
 			f->loop_width_rad = cJSON_IsNumber(w) ? wh_deg2rad(w->valuedouble) : NAN;
+			f->loop_height_rad_s = cJSON_IsNumber(h) ? h->valuedouble : NAN;
+			/* its runs, for their trajectories (the direct spiral) */
+			for (int k = 0; m->over == MEAS_EACH_SIDE && k < 2; k++) {
+				meas_run_name(m, k ? -1 : 1, 0, NULL, name, sizeof name);
+				meas_figures_add(f, m, name, k ? -1 : 1, 0)->measured = 1;
+			}
 			break;
 		}
 		}
 	}
-	/* every run a simulation makes once or to each side */
+	/* every run the criteria rate */
 	for (int i = 0; i < meas_n_manoeuvres; i++) {
 		const meas_manoeuvre *m = &meas_manoeuvres[i];
-		if (m->json != MEAS_JSON_RUN)
+		if (m->json != MEAS_JSON_RUN || !(m->flags & MEAS_RATED))
 			continue;
 		for (int s = 0; s < (m->over == MEAS_EACH_SIDE ? 2 : 1); s++) {
 			meas_run_name(m, s ? -1 : 1, 0, NULL, name, sizeof name);

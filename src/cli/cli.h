@@ -3,7 +3,7 @@
  * codes.  Nothing here computes anything: a command parses argv into its
  * app/ option struct and calls app/.
  *
- * The command table (main.c, in the manner of git's git.c) has one row
+ * The command table (table.c, in the manner of git's git.c) has one row
  * per command: its name, its function, a one-line summary, its usage, a
  * paragraph of help and its options.  `wheelhouse --help`, `wheelhouse
  * help CMD`, `wheelhouse CMD --help` and the COMMANDS section of

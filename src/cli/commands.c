@@ -156,13 +156,6 @@ int cli_cmd_plot(const cli_command *self, int argc, char **argv)
 	if (n != 1 || !a.p.dir || !a.p.manoeuvre)
 		return usage(self);
 	a.p.unit_m = a.metres ? 1 : WH_CABLE_M;
-	if (!app_plot_known(a.p.manoeuvre)) {
-		wh_error("plot: no manoeuvre '%s'; one of:", a.p.manoeuvre);
-		char name[64];
-		for (int i = 0; meas_plot_name(i, name, sizeof name) == 0; i++)
-			fprintf(stderr, "  %s\n", name);
-		return WH_EXIT_USAGE;
-	}
 	return app_plot_cmd(&a.p);
 }
 

@@ -24,8 +24,7 @@ const cli_command cli_commands[] = {
 	 "       [--displacement T] [--air-draft M] [--gyro-error DEG] [--anchors-ready yes|no]\n"
 	 "       [--agent TEXT] [--port TEXT] [--date TEXT] [--problems TEXT] [--remarks TEXT]\n"
 	 "       [--paper A4|Letter] [--template FILE] [-r results.json [--force]]\n"
-	 "       [--format pdf,png,svg]"
-	 "       [--dpi 150]",
+	 "       [--format pdf,png,svg] [--dpi 150]",
 	 "Draw the pilot card: the IMO A.601(15) card (default), or the Guide's\n"
 	 "one-sided or double-sided card (Appendix 7 Figures 2 and 3), into\n"
 	 "DIR/pilot-card-LAYOUT.pdf and .png (-1.png, -2.png for two pages).\n"
@@ -79,11 +78,11 @@ const cli_command cli_commands[] = {
 	 "wheelhouse plot SHIP.yaml --manoeuvre NAME -o DIR [--condition C]\n"
 	 "       [--format png,pdf,svg] [--dpi 150] [--units cables|m]\n"
 	 "       [--paper A5|A4|A3|...|Letter|Tabloid|WxHmm] [--portrait]",
-	 "Draw one figure of one manoeuvre: turning_starboard, turning_port,\n"
-	 "zigzag_10_starboard ... (results.json names), spiral, stopping,\n"
-	 "stopping_envelope, williamson_starboard, williamson_port, crash_stop.\n"
-	 "Writes DIR/NAME.png (at --dpi) and/or .pdf, .svg, on A5 landscape\n"
-	 "unless --paper says otherwise.\n",
+	 "Draw one figure of one manoeuvre: a run by its results.json name\n"
+	 "(turning_starboard, zigzag_10_port ...), or a figure of all runs of a\n"
+	 "kind (spiral, stopping, stopping_envelope); an unknown name lists\n"
+	 "them all.  Writes DIR/NAME.png (at --dpi) and/or .pdf, .svg, on A5\n"
+	 "landscape unless --paper says otherwise.\n",
 	 cli_plot_opts},
 	{"bench", cli_cmd_bench, "timings of the simulation and the rendering",
 	 "wheelhouse bench SHIP.yaml",

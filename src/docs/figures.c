@@ -308,7 +308,9 @@ void doc_envelope_of(const doc_source *src, doc_envelope *e)
 		int stopped = run->measured;
 		double t_end = stopped ? t->execute_s[0] + run->stop.time_to_stop_s : INFINITY;
 		e->runs[e->n] = run;
-		doc_track_of(t, 0, t_end, &e->tracks[e->n++]);
+		/* the track of the point whose dead-in-water positions the
+		 * envelope joins (midships), so it ends on the envelope */
+		doc_track_of(t, src->fig->x_ref_m, t_end, &e->tracks[e->n++]);
 		if (stopped) /* the execute frame: head reach, lateral deviation */
 			e->ex[e->ne] = run->stop.x_m, e->ey[e->ne++] = run->stop.y_m;
 	}

@@ -151,6 +151,24 @@ meas_run_fig *meas_figures_add(meas_figures *f, const meas_manoeuvre *m,
 	return r;
 }
 
+/* The direct spiral's steady points from the spiral runs' trajectories:
+ * starboard holds, then port. */
+static void direct_spiral(meas_figures *f)
+{
+	free(f->spiral);
+	f->spiral = wh_xcalloc(2 * MEAS_MAX_EXECUTES, sizeof *f->spiral);
+	f->n_spiral = f->n_spiral_stbd = 0;
+	for (int s = 0; s < 2; s++) {
+		const meas_run_fig *r = meas_figures_side(f, MEAS_SPIRAL, s ? -1 : 1, 0);
+		if (r && r->run.traj && r->run.traj->n >= 2)
+			f->n_spiral += meas_spiral_points(r->run.traj, f->spiral + f->n_spiral,
+							  MEAS_MAX_EXECUTES);
+		if (s == 0)
+			f->n_spiral_stbd = f->n_spiral;
+	}
+	meas_spiral_loop(f->spiral, f->n_spiral, &f->direct_loop);
+}
+
 void meas_figures_of(const meas_run *runs, int n, double x_ref_m,
 		     const char *ref_name, double lpp_m, meas_figures *f)
 {
@@ -160,15 +178,16 @@ void meas_figures_of(const meas_run *runs, int n, double x_ref_m,
 		assert(runs[i].m); /* F1 */
 		meas_measure_run(&runs[i], x_ref_m, &f->runs[f->n_runs++]);
 	}
-	/* the direct spiral: starboard holds, then port */
-	f->spiral = wh_xcalloc(2 * MEAS_MAX_EXECUTES, sizeof *f->spiral);
-	for (int s = 0; s < 2; s++) {
-		const meas_run_fig *r = meas_figures_side(f, MEAS_SPIRAL, s ? -1 : 1, 0);
-		if (r && r->run.traj && r->run.traj->n >= 2)
-			f->n_spiral += meas_spiral_points(r->run.traj, f->spiral + f->n_spiral,
-							  MEAS_MAX_EXECUTES);
-	}
-	meas_spiral_loop(f->spiral, f->n_spiral, &f->direct_loop);
+	direct_spiral(f);
+}
+
+void meas_figures_attach(meas_figures *f, const meas_run *runs, int n)
+{
+	for (int i = 0; i < f->n_runs; i++)
+		for (int k = 0; k < n; k++)
+			if (!strcmp(f->runs[i].run.name, runs[k].name))
+				f->runs[i].run.traj = runs[k].traj;
+	direct_spiral(f);
 }
 
 void meas_figures_free(meas_figures *f)

@@ -236,6 +236,8 @@ typedef enum meas_conv {
 /* Flags of a field. */
 #define MEAS_UNBOUNDED 1u /* read back: null with "yaw_checked": false is an
 			     unbounded overshoot (INFINITY) */
+#define MEAS_RATED 1u     /* of a row: Section 2 rates it, so results.json
+			     read back must hold its runs */
 
 typedef struct meas_field {
 	const char *key;  /* path in the run's object; '.' nests objects */
@@ -258,6 +260,7 @@ typedef struct meas_manoeuvre {
 				  ENVELOPE); NULL: one figure per run */
 	const char *plot_title;/* its title; NULL: from title and side */
 	const meas_field *fields; /* ended by a NULL key */
+	unsigned flags;        /* MEAS_RATED */
 } meas_manoeuvre;
 
 /* The rows in the order sim/ runs them; meas_n_manoeuvres of them. */
@@ -327,9 +330,10 @@ typedef struct meas_figures {
 				  compared at the printed precision */
 	meas_run_fig *runs;
 	int n_runs;
-	/* the direct spiral: the steady points of its holds, both sides */
+	/* the direct spiral: the steady points of its holds, starboard's
+	 * n_spiral_stbd first, then port's */
 	meas_spiral_point *spiral;
-	int n_spiral;
+	int n_spiral, n_spiral_stbd;
 	meas_loop direct_loop;
 	/* path stability from the steady-turn curve (or a trial's spiral):
 	 * set by whoever has it; curve_given 0 leaves them unknown */
@@ -355,6 +359,10 @@ void meas_figures_init(meas_figures *f, double x_ref_m, const char *ref_name,
 /* Room for one more run's figures, zeroed and NAN-filled, of row m. */
 meas_run_fig *meas_figures_add(meas_figures *f, const meas_manoeuvre *m,
 			       const char *name, double side, double param_rad);
+/* Figures read back (results.json) given the trajectories of their runs
+ * (CSV), for drawing: each run of f gets the trajectory of the run of
+ * that name, and the direct spiral's points are taken from them. */
+void meas_figures_attach(meas_figures *f, const meas_run *runs, int n);
 void meas_figures_free(meas_figures *f);
 /* The run of that name, or NULL. */
 const meas_run_fig *meas_figures_find(const meas_figures *f, const char *name);

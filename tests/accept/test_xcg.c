@@ -159,12 +159,19 @@ static void test_assessment_agrees(void **state)
 	assert_int_equal(seen, 3);
 }
 
-/* Does the document's display list print `text`? */
-static int prints(const char *dump, const char *text)
+/* Does the document's display list print `text` as a whole run of text,
+ * or as the end of one (end != 0: after bold words, as in a hull mark's
+ * "<b>90°</b> 2 min 50 s, 7.8 kn")? */
+static int prints_as(const char *dump, const char *text, int end)
 {
 	char q[256];
-	snprintf(q, sizeof q, "\"%s", text);
-	return strstr(dump, q) != NULL || strstr(dump, text) != NULL;
+	snprintf(q, sizeof q, "%s%s\"\n", end ? "" : "\"", text);
+	return strstr(dump, q) != NULL;
+}
+
+static int prints(const char *dump, const char *text)
+{
+	return prints_as(dump, text, 0);
 }
 
 /* The poster prints results.json's crash stop, Williamson turn and the
@@ -195,21 +202,46 @@ static void test_poster_agrees(void **state)
 	       fabs(json_fig("williamson_starboard", "lateral_offset_m")) / WH_CABLE_M, 2);
 	snprintf(b, sizeof b, "%s cables", want);
 	assert_true(prints(dump, b));
-	/* Part 5: time and speed at 90 deg, as results.json has them */
-	for (int side = 0; side < 2; side++) {
-		const cJSON *tr = cJSON_GetObjectItemCaseSensitive(
-			manoeuvres(), side ? "turning_port" : "turning_starboard");
-		double t90 = cJSON_GetObjectItemCaseSensitive(
-				     cJSON_GetObjectItemCaseSensitive(tr, "time_to_heading_s"), "90")
-				     ->valuedouble;
-		double v90 = cJSON_GetObjectItemCaseSensitive(
-				     cJSON_GetObjectItemCaseSensitive(tr, "speed_at_heading_kn"),
-				     "90")
-				     ->valuedouble;
-		dx_mmss(want, sizeof want, t90);
-		snprintf(b, sizeof b, "%s, %.1f kn", want, v90);
+	/* Part 5: time and speed at each hull mark, as results.json has them */
+	static const char *const at[4] = {"90", "180", "270", "360"};
+	for (int side = 0; side < 2; side++)
+		for (int q = 0; q < 4; q++) {
+			const cJSON *tr = cJSON_GetObjectItemCaseSensitive(
+				manoeuvres(), side ? "turning_port" : "turning_starboard");
+			double tq = cJSON_GetObjectItemCaseSensitive(
+					    cJSON_GetObjectItemCaseSensitive(tr, "time_to_heading_s"),
+					    at[q])->valuedouble;
+			double vq = cJSON_GetObjectItemCaseSensitive(
+					    cJSON_GetObjectItemCaseSensitive(tr, "speed_at_heading_kn"),
+					    at[q])->valuedouble;
+			dx_mmss(want, sizeof want, tq);
+			snprintf(b, sizeof b, " %s, %.1f kn", want, vq);
+			if (!prints_as(dump, b, 1))
+				print_error("no hull mark '%s'\n", b);
+			assert_true(prints_as(dump, b, 1));
+		}
+	/* Part 8: every engine order's stop */
+	const cJSON *o;
+	int orders = 0;
+	cJSON_ArrayForEach(o, cJSON_GetObjectItemCaseSensitive(manoeuvres(), "stopping")) {
+		const cJSON *hr = cJSON_GetObjectItemCaseSensitive(o, "head_reach_m");
+		const cJSON *trr = cJSON_GetObjectItemCaseSensitive(o, "track_reach_m");
+		const cJSON *sp = cJSON_GetObjectItemCaseSensitive(o, "approach_speed_kn");
+		const cJSON *ts = cJSON_GetObjectItemCaseSensitive(o, "time_to_stop_s");
+		dx_num(want, sizeof want, hr->valuedouble / WH_CABLE_M, 1);
+		snprintf(b, sizeof b, "%s cbl", want);
 		assert_true(prints(dump, b));
+		dx_num(want, sizeof want, trr->valuedouble / WH_CABLE_M, 1);
+		snprintf(b, sizeof b, "%s cbl", want);
+		assert_true(prints(dump, b));
+		dx_num(want, sizeof want, sp->valuedouble, 1);
+		snprintf(b, sizeof b, "%s kn", want);
+		assert_true(prints(dump, b));
+		dx_mmss(b, sizeof b, ts->valuedouble);
+		assert_true(prints(dump, b));
+		orders++;
 	}
+	assert_true(orders >= 3);
 	free(dump);
 	dl_doc_free(&doc);
 	doc_template_free(t);
@@ -244,6 +276,60 @@ static void test_card_agrees(void **state)
 	wh_diag_free(&d);
 }
 
+/* Read back: `assess -r` rates and `poster -r` prints what results.json
+ * says, from the same Figures. */
+static void test_read_back_agrees(void **state)
+{
+	char dir[] = "build/test_xcg.XXXXXX";
+	assert_non_null(mkdtemp(dir));
+	wh_diag d;
+	wh_diag_init(&d);
+	wh_out o;
+	wh_out_init(&o);
+	assert_int_equal(app_queue_simulation(&sim, dir, &o, &d), 0);
+	assert_int_equal(wh_out_commit(&o, &d), 0);
+	wh_out_abort(&o);
+	char file[64];
+	snprintf(file, sizeof file, "%s/results.json", dir);
+	app_sim back;
+	assert_int_equal(app_read_back(ship, file, 0, &back), 0);
+	/* the read-back Figures are results.json's numbers */
+	const meas_run_fig *ts = meas_figures_find(&back.figs[0], "turning_starboard");
+	assert_non_null(ts);
+	assert_true(ts->turn.advance_m == json_fig("turning_starboard", "advance_m"));
+	assert_non_null(ts->run.traj); /* with the CSV's track to draw */
+	/* and rate as the fresh ones do */
+	crit_ship s;
+	crit_result a, b;
+	app_assess(&sim, 0, CRIT_SIDES_BOTH, &s, &a);
+	app_assess(&back, 0, CRIT_SIDES_BOTH, &s, &b);
+	for (int i = 0; i < a.n_rows; i++)
+		assert_true(a.rows[i].value == b.rows[i].value ||
+			    (isnan(a.rows[i].value) && isnan(b.rows[i].value)));
+	/* `assess -r` prints results.json's advance */
+	char *text = NULL;
+	size_t n = 0;
+	FILE *f = open_memstream(&text, &n);
+	fprintf(f, "%.2f m", 0.5 * (json_fig("turning_starboard", "advance_m") +
+				   json_fig("turning_port", "advance_m")));
+	fclose(f);
+	crit_ship s2;
+	crit_result r;
+	app_assess(&back, 0, CRIT_SIDES_BOTH, &s2, &r);
+	char *out = NULL;
+	size_t on = 0;
+	FILE *g = open_memstream(&out, &on);
+	app_assessment_text(g, "read back", &s2, &r);
+	fclose(g);
+	assert_non_null(strstr(out, text));
+	free(out), free(text);
+	app_sim_free(&back);
+	wh_diag_free(&d);
+	char rm[128];
+	snprintf(rm, sizeof rm, "rm -rf '%s'", dir);
+	assert_int_equal(system(rm), 0);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -252,6 +338,7 @@ int main(void)
 		cmocka_unit_test(test_assessment_agrees),
 		cmocka_unit_test(test_poster_agrees),
 		cmocka_unit_test(test_card_agrees),
+		cmocka_unit_test(test_read_back_agrees),
 	};
 	return cmocka_run_group_tests(tests, setup, teardown);
 }

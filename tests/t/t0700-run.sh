@@ -21,4 +21,11 @@ if command -v pdftotext >/dev/null 2>&1; then
 	check "and prints the same as a fresh simulation" sh -c "pdftotext '$tmp/preuse/poster.pdf' - | cmp -s - '$tmp/poster.txt'"
 fi
 
+# a rudder that cannot reach 20 deg: no 20/20 zig-zag, no empty CSV, and
+# what run wrote reads back
+sed 's/^  max_angle: 35 deg/  max_angle: 15 deg/' samples/abs-vlcc.yaml >"$tmp/r15.yaml"
+status_is "run with a 15 deg rudder (20/20 not run: a mandatory criterion fails)" 1 "$bin" run "$tmp/r15.yaml" -o "$tmp/r15"
+check "no CSV for the zig-zag not run" test ! -e "$tmp/r15/full-load/zigzag_20_starboard.csv"
+status_is "poster -r reads back what run wrote" 0 "$bin" poster "$tmp/r15.yaml" -r "$tmp/r15/results.json" --format pdf -o "$tmp/r15p"
+status_is "pilot-card -r reads back what run wrote" 0 "$bin" pilot-card "$tmp/r15.yaml" -r "$tmp/r15/results.json" --format pdf -o "$tmp/r15c"
 t_done

@@ -50,7 +50,7 @@ if $py -c 'import jsonschema' 2>/dev/null; then
 		check "a zig-zag not run still validates" $py scripts/validate-results.py $schema \
 			"$tmp/small/results.json"
 	else
-		no "the sample's rudder.max_angle line moved: fix tests/docs.sh"
+		no "the sample's rudder.max_angle line moved: fix tests/t/t0900-docs.sh"
 	fi
 	sed 's/"schema_version":[[:space:]]*1/"schema_version": 2/' "$tmp/one/results.json" >"$tmp/v2.json"
 	if $py scripts/validate-results.py $schema "$tmp/v2.json" >/dev/null 2>&1; then
@@ -67,7 +67,7 @@ fi
 # the repository stands alone
 check "README.md is under 250 lines" test "$(wc -l <README.md)" -lt 250
 check "nothing cites files outside the repository" sh -c \
-	"! git grep -nE 'NOTES\\.md|DESIGN\\.md|\\.\\./shared' -- . ':!tests/docs.sh' | grep ."
+	"! git grep -nE 'NOTES\\.md|DESIGN\\.md|\\.\\./shared' -- . ':!tests/t/t0900-docs.sh' | grep ."
 check "a LICENSE" test -s LICENSE
 
 t_done
