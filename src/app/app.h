@@ -57,16 +57,22 @@ typedef struct app_sim {
  * coefficient names and the mass matrix).  0, or 65 / 66 with messages
  * printed. */
 int app_load(const char *path, vsl_vessel **out);
-/* Simulate every condition.  0, or 65 / 70 with messages printed. */
+/* Simulate every condition.  0, or 65 / 70 with messages printed.  On a
+ * terminal a progress line says how far it is, unless quiet. */
 int app_simulate(vsl_vessel *v, app_sim *s);
-/* Simulate condition c only (plot): s holds one entry. */
-int app_simulate_one(vsl_vessel *v, const vsl_condition *c, app_sim *s);
+int app_simulate_q(vsl_vessel *v, int quiet, app_sim *s);
+/* Simulate condition c only, the rows i of the manoeuvre table with
+ * want[i] (NULL: all) and the steady-turn curve when curve: s holds one
+ * entry (plot simulates what it draws). */
+int app_simulate_one(vsl_vessel *v, const vsl_condition *c, const int *want,
+		     int curve, int quiet, app_sim *s);
 /* Read back results_json and the CSVs beside it; results of another
  * vessel file are refused (65) unless force.  0, or an exit code. */
 int app_read_back(vsl_vessel *v, const char *results_json, int force,
 		  app_sim *s);
 /* A fresh simulation, or (results_json not NULL) app_read_back. */
-int app_sim_get(vsl_vessel *v, const char *results_json, int force, app_sim *s);
+int app_sim_get(vsl_vessel *v, const char *results_json, int force, int quiet,
+		app_sim *s);
 void app_sim_free(app_sim *s);
 /* The reference point of IMO's figures, forward of the centre of gravity:
  * the midship point. */
@@ -84,9 +90,10 @@ int app_queue_text(wh_out *o, const char *dir, const char *sub,
 int app_queue_simulation(const app_sim *s, const char *dir, wh_out *o,
 			 wh_diag *d);
 /* The end of a command that writes files: commit the output set when rc
- * is 0 (else, or if that fails, write nothing), print and free d.
+ * is 0 (else, or if that fails, write nothing), print and free d, and,
+ * unless quiet, list what was written on stdout, one path a line.
  * Returns rc, or 73 when the commit failed. */
-int app_finish(wh_out *o, wh_diag *d, int rc);
+int app_finish(wh_out *o, wh_diag *d, int rc, int quiet);
 
 /* ---- results.json (results.c) ------------------------------------------- */
 
@@ -168,6 +175,7 @@ int app_queue_cards(const app_sim *s, int layouts, const char *template_path,
 typedef struct app_doc_opts {
 	const char *ship, *dir, *paper, *template_path, *ballast, *results;
 	int force;           /* use results of another vessel file, said so */
+	int quiet;           /* no list of the files written, no progress */
 	int formats;
 	int orientation;     /* 0 the template's, 1 landscape, 2 portrait */
 	double dpi;
@@ -179,15 +187,24 @@ int app_poster_cmd(const app_doc_opts *a, int is_run);
 typedef struct app_card_opts {
 	const char *ship, *dir, *paper, *template_path, *condition, *results;
 	int force;           /* use results of another vessel file, said so */
+	int quiet;           /* no list of the files written, no progress */
 	int layouts, formats;
 	double dpi;
 	vsl_now opt;         /* values given as options (they win) */
 } app_card_opts;
 int app_pilot_card_cmd(const app_card_opts *a);
 
+/* Names an option may give more than once. */
+#define APP_MAX_NAMES 32
+typedef struct app_names {
+	const char *v[APP_MAX_NAMES];
+	int n;
+} app_names;
+
 typedef struct app_plot_opts {
-	const char *ship, *dir, *manoeuvre, *condition, *paper;
-	int formats, portrait;
+	const char *ship, *dir, *condition, *paper, *results;
+	app_names manoeuvres; /* --manoeuvre, repeatable */
+	int formats, portrait, quiet, force;
 	double dpi, unit_m;
 } app_plot_opts;
 /* Is `name` a figure `plot` draws? */
@@ -195,8 +212,8 @@ int app_plot_known(const char *name);
 /* `plot`; an unknown manoeuvre is a usage error listing the known ones. */
 int app_plot_cmd(const app_plot_opts *a);
 
-/* `simulate`. */
-int app_simulate_cmd(const char *ship, const char *dir);
+/* `simulate`; quiet: no list of the files written. */
+int app_simulate_cmd(const char *ship, const char *dir, int quiet);
 /* `bench`: timings on out. */
 int app_bench_cmd(const char *ship, FILE *out);
 

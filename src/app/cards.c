@@ -121,14 +121,14 @@ int app_pilot_card_cmd(const app_card_opts *a)
 		return rc;
 	}
 	app_sim s;
-	rc = app_sim_get(v, a->results, a->force, &s);
+	rc = app_sim_get(v, a->results, a->force, a->quiet, &s);
 	wh_out o;
 	wh_out_init(&o);
 	if (rc == WH_EXIT_OK)
 		rc = app_queue_cards(&s, a->layouts, a->template_path,
 				     vsl_now_given(&now) ? &now : NULL, a->paper, a->formats,
 				     a->dpi, a->dir, &o, &d);
-	rc = app_finish(&o, &d, rc);
+	rc = app_finish(&o, &d, rc, a->quiet);
 	dl_fonts_done();
 	app_sim_free(&s);
 	vsl_free(v);

@@ -186,7 +186,7 @@ int app_poster_cmd(const app_doc_opts *a, int is_run)
 		return WH_EXIT_DATA;
 	}
 	app_sim s;
-	rc = app_sim_get(v, is_run ? NULL : a->results, a->force, &s);
+	rc = app_sim_get(v, is_run ? NULL : a->results, a->force, a->quiet, &s);
 	wh_out o;
 	wh_out_init(&o);
 	int criterion = 0;
@@ -198,7 +198,7 @@ int app_poster_cmd(const app_doc_opts *a, int is_run)
 	if (rc == WH_EXIT_OK && is_run)
 		rc = app_queue_cards(&s, (1 << APP_N_CARDS) - 1, NULL, NULL, NULL,
 				     DL_PDF | DL_PNG, a->dpi, a->dir, &o, &d);
-	rc = app_finish(&o, &d, rc);
+	rc = app_finish(&o, &d, rc, a->quiet);
 	dl_fonts_done();
 	app_sim_free(&s);
 	doc_template_free(t);

@@ -25,6 +25,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 /* A1 and A2 for the entries made so far. */
 static int app_sim_ok(const app_sim *s)
@@ -103,8 +104,19 @@ void app_measure(app_sim *s, int i)
 	}
 }
 
-/* Simulate condition c as entry i of s. */
-static int simulate_into(app_sim *s, int i, const vsl_condition *c, wh_diag *d)
+/* A progress line on a terminal: what is being simulated now. */
+static void progress(void *arg, const char *condition, const char *what)
+{
+	(void)arg;
+	fprintf(stderr, "\r\033[Ksimulating \"%s\": %s ...", condition, what);
+	fflush(stderr);
+}
+
+
+/* Simulate condition c as entry i of s (want, curve: which rows, and the
+ * steady-turn curve, as sim_condition_rows). */
+static int simulate_into(app_sim *s, int i, const vsl_condition *c,
+			 const int *want, int curve, int quiet, wh_diag *d)
 {
 	if (hyd_build(s->v, c, &s->models[i], d) < 0)
 		return WH_EXIT_DATA;
@@ -112,8 +124,12 @@ static int simulate_into(app_sim *s, int i, const vsl_condition *c, wh_diag *d)
 	sim_ctx x;
 	int rc = WH_EXIT_SOFTWARE;
 	if (sim_ctx_init(&x, s->v, c, &s->models[i], d) == 0) {
-		if (sim_condition(&x, &s->results[i]) == 0)
+		if (!quiet && isatty(STDERR_FILENO)) /* a terminal: say how far */
+			x.progress = progress;
+		if (sim_condition_rows(&x, want, curve, &s->results[i]) == 0)
 			rc = WH_EXIT_OK;
+		if (x.progress)
+			fputs("\r\033[K", stderr);
 		sim_ctx_free(&x);
 	}
 	s->results[i].cond = c;
@@ -123,33 +139,40 @@ static int simulate_into(app_sim *s, int i, const vsl_condition *c, wh_diag *d)
 
 int app_simulate(vsl_vessel *v, app_sim *s)
 {
+	return app_simulate_q(v, 0, s);
+}
+
+int app_simulate_q(vsl_vessel *v, int quiet, app_sim *s)
+{
 	alloc_sim(v, s, v->n_conditions);
 	wh_diag d;
 	wh_diag_init(&d);
 	int rc = WH_EXIT_OK;
 	for (int i = 0; i < v->n_conditions && rc == WH_EXIT_OK; i++)
-		rc = simulate_into(s, i, &v->conditions[i], &d);
+		rc = simulate_into(s, i, &v->conditions[i], NULL, 1, quiet, &d);
 	assert(app_sim_ok(s));
 	wh_diag_print(&d, stderr);
 	wh_diag_free(&d);
 	return rc;
 }
 
-int app_simulate_one(vsl_vessel *v, const vsl_condition *c, app_sim *s)
+int app_simulate_one(vsl_vessel *v, const vsl_condition *c, const int *want,
+		     int curve, int quiet, app_sim *s)
 {
 	alloc_sim(v, s, 1);
 	wh_diag d;
 	wh_diag_init(&d);
-	int rc = simulate_into(s, 0, c, &d);
+	int rc = simulate_into(s, 0, c, want, curve, quiet, &d);
 	wh_diag_print(&d, stderr);
 	wh_diag_free(&d);
 	return rc;
 }
 
-int app_sim_get(vsl_vessel *v, const char *results_json, int force, app_sim *s)
+int app_sim_get(vsl_vessel *v, const char *results_json, int force, int quiet,
+		app_sim *s)
 {
 	return results_json ? app_read_back(v, results_json, force, s)
-			    : app_simulate(v, s);
+			    : app_simulate_q(v, quiet, s);
 }
 
 void app_sim_free(app_sim *s)
@@ -429,24 +452,30 @@ int app_queue_simulation(const app_sim *s, const char *dir, wh_out *o,
 	return bad;
 }
 
-int app_finish(wh_out *o, wh_diag *d, int rc)
+int app_finish(wh_out *o, wh_diag *d, int rc, int quiet)
 {
+	wh_buf list = {0}; /* what is written, for a script or a look */
+	for (size_t i = 0; rc == WH_EXIT_OK && i < o->n; i++)
+		wh_buf_printf(&list, "%s\n", o->final_paths[i]);
 	if (rc == WH_EXIT_OK && wh_out_commit(o, d) < 0)
 		rc = WH_EXIT_CANTCREAT;
+	if (rc == WH_EXIT_OK && !quiet && list.data)
+		fputs(list.data, stdout);
+	wh_buf_free(&list);
 	wh_out_abort(o); /* nothing left after a commit; else all undone */
 	wh_diag_print(d, stderr);
 	wh_diag_free(d);
 	return rc;
 }
 
-int app_simulate_cmd(const char *ship, const char *dir)
+int app_simulate_cmd(const char *ship, const char *dir, int quiet)
 {
 	vsl_vessel *v;
 	int rc = app_load(ship, &v);
 	if (rc)
 		return rc;
 	app_sim s;
-	rc = app_simulate(v, &s);
+	rc = app_simulate_q(v, quiet, &s);
 	if (rc == WH_EXIT_OK) {
 		wh_diag d;
 		wh_diag_init(&d);
@@ -454,7 +483,7 @@ int app_simulate_cmd(const char *ship, const char *dir)
 		wh_out_init(&o);
 		int bad = app_queue_simulation(&s, dir, &o, &d);
 		rc = bad == -2 ? WH_EXIT_DATA : bad ? WH_EXIT_CANTCREAT : WH_EXIT_OK;
-		rc = app_finish(&o, &d, rc);
+		rc = app_finish(&o, &d, rc, quiet);
 	}
 	app_sim_free(&s);
 	vsl_free(v);

@@ -1,7 +1,9 @@
 /*
- * plot.c - `plot`: one figure of one manoeuvre, as PNG, PDF and/or SVG,
- * for a user's own report (and the look of every figure the documents
- * use).  The names are the manoeuvre table's (meas_plot_name).
+ * plot.c - `plot`: figures of manoeuvres, as PNG, PDF and/or SVG, for a
+ * user's own report (and the look of every figure the documents use).
+ * The names are the manoeuvre table's (meas_plot_name); several may be
+ * asked at once.  Only the runs the figures draw are simulated, or they
+ * are read back from -r results.json.
  */
 #include "app/app.h"
 
@@ -18,14 +20,54 @@ int app_plot_known(const char *name)
 	return 0;
 }
 
+/* The row of the manoeuvre table a figure name draws from, or -1. */
+static int row_of_figure(const char *name)
+{
+	for (int i = 0; i < meas_n_manoeuvres; i++)
+		if (meas_manoeuvres[i].plot_name &&
+		    !strcmp(meas_manoeuvres[i].plot_name, name))
+			return i;
+	const meas_manoeuvre *m;
+	double side, p;
+	return meas_run_parse(name, &m, &side, &p) == 0 ? (int)(m - meas_manoeuvres) : -1;
+}
+
+/* One figure of source src into the output set. */
+static int plot_one(const app_plot_opts *a, const vsl_vessel *v,
+		    const doc_source *src0, const char *name, const char *caveat,
+		    wh_out *o, wh_diag *d)
+{
+	doc_source src = *src0;
+	if (a->paper)
+		dl_paper(a->paper, !a->portrait, &src.page_w_pt, &src.page_h_pt);
+	dl_doc doc;
+	dl_doc_init(&doc, (long long)time(NULL));
+	snprintf(doc.title, sizeof doc.title, "%s: %s", v->name, name);
+	int rc = doc_plot(&doc, &src, name, a->unit_m, d) < 0 ? WH_EXIT_DATA : WH_EXIT_OK;
+	if (rc == WH_EXIT_OK && caveat[0])
+		doc_stamp(&doc, caveat);
+	if (rc == WH_EXIT_OK &&
+	    dl_render_files(&doc, a->dir, name, a->formats, a->dpi, o, d) < 0)
+		rc = WH_EXIT_CANTCREAT;
+	dl_doc_free(&doc);
+	return rc;
+}
+
 int app_plot_cmd(const app_plot_opts *a)
 {
-	if (!app_plot_known(a->manoeuvre)) { /* a usage error: before any work */
-		wh_error("plot: no manoeuvre '%s'; one of:", a->manoeuvre);
-		char name[64];
-		for (int i = 0; meas_plot_name(i, name, sizeof name) == 0; i++)
-			fprintf(stderr, "  %s\n", name);
-		return WH_EXIT_USAGE;
+	int want[64] = {0}, curve = 0;
+	for (int k = 0; k < a->manoeuvres.n; k++) {
+		const char *name = a->manoeuvres.v[k];
+		if (!app_plot_known(name)) { /* a usage error: before any work */
+			wh_error("plot: no manoeuvre '%s'; one of:", name);
+			char n[64];
+			for (int i = 0; meas_plot_name(i, n, sizeof n) == 0; i++)
+				fprintf(stderr, "  %s\n", n);
+			return WH_EXIT_USAGE;
+		}
+		int row = row_of_figure(name);
+		want[row] = 1;
+		curve |= meas_manoeuvres[row].plot == MEAS_PLOT_CURVE;
 	}
 	vsl_vessel *v;
 	int rc = app_load(a->ship, &v);
@@ -42,30 +84,24 @@ int app_plot_cmd(const app_plot_opts *a)
 		return WH_EXIT_USAGE;
 	}
 	app_sim s;
-	rc = app_simulate_one(v, c, &s);
+	rc = a->results ? app_read_back(v, a->results, a->force, &s)
+			: app_simulate_one(v, c, want, curve, a->quiet, &s);
+	int ci = 0;
+	while (a->results && ci < s.n && s.results[ci].cond != c)
+		ci++;
 	wh_diag d;
 	wh_diag_init(&d);
-	dl_doc doc;
-	dl_doc_init(&doc, (long long)time(NULL));
-	snprintf(doc.title, sizeof doc.title, "%s: %s", v->name, a->manoeuvre);
 	wh_out o;
 	wh_out_init(&o);
-	if (rc == WH_EXIT_OK) {
-		rc = WH_EXIT_SOFTWARE;
+	if (rc == WH_EXIT_OK && ci < s.n) {
 		doc_source src;
-		app_doc_source(&s, 0, &src);
-		if (a->paper)
-			dl_paper(a->paper, !a->portrait, &src.page_w_pt, &src.page_h_pt);
-		if (dl_fonts_init(NULL, &d) == 0 &&
-		    doc_plot(&doc, &src, a->manoeuvre, a->unit_m, &d) == 0)
-			rc = dl_render_files(&doc, a->dir, a->manoeuvre, a->formats, a->dpi,
-					     &o, &d) == 0
-				     ? WH_EXIT_OK
-				     : WH_EXIT_CANTCREAT;
+		app_doc_source(&s, ci, &src);
+		rc = dl_fonts_init(NULL, &d) < 0 ? WH_EXIT_SOFTWARE : WH_EXIT_OK;
+		for (int k = 0; k < a->manoeuvres.n && rc == WH_EXIT_OK; k++)
+			rc = plot_one(a, v, &src, a->manoeuvres.v[k], s.caveat, &o, &d);
 		app_doc_source_free(&src);
 	}
-	rc = app_finish(&o, &d, rc);
-	dl_doc_free(&doc);
+	rc = app_finish(&o, &d, rc, a->quiet);
 	app_sim_free(&s);
 	dl_fonts_done();
 	vsl_free(v);

@@ -27,7 +27,8 @@ typedef enum cli_kind {
 	CLI_FORMATS,  /* an int at off: DL_* flags of "png,pdf,svg" */
 	CLI_ENUM,     /* an int at off: values[i] for the word words[i] */
 	CLI_QTY,      /* a double at off in SI: a quantity of dim (unit) */
-	CLI_TEXT      /* a char[size] at off: text for a document */
+	CLI_TEXT,     /* a char[size] at off: text for a document */
+	CLI_LIST      /* an app_names at off: each use of the option adds one */
 } cli_kind;
 
 #define CLI_DPI_MIN 36.0

@@ -33,6 +33,8 @@
 			 NULL, 0, NULL, 0, "FILE", "a template instead of the bundled one"}
 #define OPT_JSON(T, P) {"--json", NULL, CLI_FLAG, OFF(T, P json), 1, NULL, NULL, 0, NULL, 0, \
 		     NULL, "JSON on standard output instead of text"}
+#define OPT_QUIET(T, P) {"--quiet", "-q", CLI_FLAG, OFF(T, P quiet), 1, NULL, NULL, 0, \
+			 NULL, 0, NULL, "no list of the files written, no progress"}
 #define OPT_END {NULL, NULL, 0, 0, 0, NULL, NULL, 0, NULL, 0, NULL, NULL}
 
 /* Text after a usage error about arguments: the usage. */
@@ -52,9 +54,10 @@ static int parsed(int rc)
 
 typedef struct ship_dir {
 	const char *dir;
+	int quiet;
 } ship_dir;
 
-const cli_opt cli_simulate_opts[] = {OPT_OUT(ship_dir, ), OPT_END};
+const cli_opt cli_simulate_opts[] = {OPT_OUT(ship_dir, ), OPT_QUIET(ship_dir, ), OPT_END};
 
 int cli_cmd_simulate(const cli_command *self, int argc, char **argv)
 {
@@ -65,7 +68,7 @@ int cli_cmd_simulate(const cli_command *self, int argc, char **argv)
 		return parsed(rc);
 	if (n != 1 || !a.dir)
 		return usage(self);
-	return app_simulate_cmd(ship, a.dir);
+	return app_simulate_cmd(ship, a.dir, a.quiet);
 }
 
 int cli_cmd_bench(const cli_command *self, int argc, char **argv)
@@ -134,8 +137,10 @@ typedef struct plot_args {
 
 const cli_opt cli_plot_opts[] = {
 	OPT_OUT(plot_args, p.),
-	{"--manoeuvre", NULL, CLI_STR, OFF(plot_args, p.manoeuvre), 0, NULL, NULL, 0, NULL,
-	 0, "NAME", "the figure: a run (turning_starboard ...), spiral, stopping ..."},
+	{"--manoeuvre", NULL, CLI_LIST, OFF(plot_args, p.manoeuvres), 0, NULL, NULL, 0,
+	 NULL, 0, "NAME", "a figure: a run (turning_starboard ...), spiral, stopping ...; "
+	 "again for more"},
+	OPT_RESULTS(plot_args, p.), OPT_FORCE(plot_args, p.), OPT_QUIET(plot_args, p.),
 	{"--condition", NULL, CLI_STR, OFF(plot_args, p.condition), 0, NULL, NULL, 0, NULL,
 	 0, "NAME", "the loading condition (the first)"},
 	OPT_FORMAT(plot_args, p.),
@@ -153,7 +158,7 @@ int cli_cmd_plot(const cli_command *self, int argc, char **argv)
 	int n, rc = cli_parse(self, argc, argv, &a, &a.p.ship, 1, &n);
 	if (rc)
 		return parsed(rc);
-	if (n != 1 || !a.p.dir || !a.p.manoeuvre)
+	if (n != 1 || !a.p.dir || !a.p.manoeuvres.n)
 		return usage(self);
 	a.p.unit_m = a.metres ? 1 : WH_CABLE_M;
 	return app_plot_cmd(&a.p);
@@ -174,13 +179,14 @@ const cli_opt cli_poster_opts[] = {
 	OPT_PAPER(app_doc_opts, , "A2 (the template's), A0 to A5, Letter, ... or WxHmm"),
 	OPT_ORIENTATION(app_doc_opts), OPT_TEMPLATE(app_doc_opts, ),
 	OPT_BALLAST(app_doc_opts), OPT_FORMAT(app_doc_opts, ), OPT_DPI(app_doc_opts, ),
-	OPT_END};
+	OPT_QUIET(app_doc_opts, ), OPT_END};
 
 const cli_opt cli_run_opts[] = {
 	OPT_OUT(app_doc_opts, ),
 	OPT_PAPER(app_doc_opts, , "the poster's: A2 (the template's), A0 to A5, ..."),
 	OPT_ORIENTATION(app_doc_opts), OPT_TEMPLATE(app_doc_opts, ),
-	OPT_BALLAST(app_doc_opts), OPT_DPI(app_doc_opts, ), OPT_END};
+	OPT_BALLAST(app_doc_opts), OPT_DPI(app_doc_opts, ), OPT_QUIET(app_doc_opts, ),
+	OPT_END};
 
 static int doc_command(const cli_command *self, int argc, char **argv, int is_run)
 {
@@ -239,7 +245,7 @@ const cli_opt cli_card_opts[] = {
 	OPT_NOW_TEXT("--problems", problems, "equipment defects"),
 	OPT_NOW_TEXT("--remarks", remarks, "other remarks"),
 	OPT_PAPER(T, , "A4 (the template's), Letter, ... or WxHmm"),
-	OPT_TEMPLATE(T, ), OPT_RESULTS(T, ), OPT_FORCE(T, ), OPT_FORMAT(T, ), OPT_DPI(T, ), OPT_END};
+	OPT_TEMPLATE(T, ), OPT_RESULTS(T, ), OPT_FORCE(T, ), OPT_QUIET(T, ), OPT_FORMAT(T, ), OPT_DPI(T, ), OPT_END};
 #undef T
 
 int cli_cmd_pilot_card(const cli_command *self, int argc, char **argv)

@@ -135,6 +135,15 @@ static int value(const cli_command *self, const cli_opt *o, const char *val,
 		memcpy(at, &x, sizeof x);
 		return 0;
 	}
+	case CLI_LIST: {
+		app_names *l = (app_names *)(void *)at;
+		if (l->n == APP_MAX_NAMES) {
+			wh_error("%s: %s at most %d times", cmd, o->name, APP_MAX_NAMES);
+			return WH_EXIT_USAGE;
+		}
+		l->v[l->n++] = val;
+		return 0;
+	}
 	case CLI_TEXT:
 		/* refused when longer than the field holds, never cut short
 		 * mid-character */

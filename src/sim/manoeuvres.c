@@ -535,6 +535,12 @@ meas_run *sim_runs_view(const sim_result *r)
 
 int sim_condition(const sim_ctx *x, sim_result *r)
 {
+	return sim_condition_rows(x, NULL, 1, r);
+}
+
+int sim_condition_rows(const sim_ctx *x, const int *want, int with_curve,
+		       sim_result *r)
+{
 	memset(r, 0, sizeof *r);
 	r->cond = x->c;
 	double uc = x->c->test_speed_mps;
@@ -557,8 +563,17 @@ int sim_condition(const sim_ctx *x, sim_result *r)
 	r->neutral_helm_rad = eq.helm_rad;
 	int cap = 0, rc = 0;
 	/* every row of the table in its order; the first failure ends the set */
-	for (int i = 0; i < meas_n_manoeuvres && !rc; i++)
+	for (int i = 0; i < meas_n_manoeuvres && !rc; i++) {
+		if (want && !want[i])
+			continue;
+		if (x->progress)
+			x->progress(x->progress_arg, x->c->name, meas_manoeuvres[i].title);
 		rc = run_row(x, &meas_manoeuvres[i], r, &cap);
+	}
+	if (!with_curve)
+		return rc ? -1 : 0;
+	if (x->progress && !rc)
+		x->progress(x->progress_arg, x->c->name, "steady-turn curve");
 	int curve = rc ? 0 : sim_steady_curve(x, uc, &r->curve);
 	if (curve == -2) { /* a SUNDIALS call failed: reported */
 		free(r->curve.p);
@@ -602,6 +617,8 @@ int sim_ctx_init(sim_ctx *x, const vsl_vessel *v, const vsl_condition *c,
 	x->c = c;
 	x->m = m;
 	x->d = d;
+	x->progress = NULL;
+	x->progress_arg = NULL;
 	SUNContext ctx;
 	if (SUNContext_Create(NULL, &ctx) != 0) {
 		wh_diag_error(d, NULL, 0, 0, "cannot create a SUNDIALS context");

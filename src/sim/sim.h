@@ -70,6 +70,10 @@ typedef struct sim_ctx {
 	const hyd_model *m;
 	void *sunctx;         /* SUNContext */
 	wh_diag *d;
+	/* told before each row of the manoeuvre table (and the curve) is run,
+	 * for a progress line; NULL: nothing */
+	void (*progress)(void *arg, const char *condition, const char *what);
+	void *progress_arg;
 } sim_ctx;
 
 int sim_ctx_init(sim_ctx *x, const vsl_vessel *v, const vsl_condition *c,
@@ -127,6 +131,10 @@ int sim_williamson(const sim_ctx *x, double side, sim_run *out);
 /* All standard manoeuvres of condition c: the runs of every row of the
  * manoeuvre table, in its order.  0, or -1 (message in d). */
 int sim_condition(const sim_ctx *x, sim_result *out);
+/* The same for the rows i of the table with want[i] (NULL: all), and the
+ * steady-turn curve when with_curve (plot draws only what it needs). */
+int sim_condition_rows(const sim_ctx *x, const int *want, int with_curve,
+		       sim_result *out);
 /* The runs of r as the measure/ view of them (n_runs of them; free()). */
 meas_run *sim_runs_view(const sim_result *r);
 void sim_result_free(sim_result *r);

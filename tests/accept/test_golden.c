@@ -48,7 +48,7 @@ static int setup(void **state)
 	wh_diag d;
 	wh_diag_init(&d);
 	vessel = vsl_load("samples/abs-vlcc.yaml", &d);
-	int rc = !vessel || app_simulate_one(vessel, &vessel->conditions[0], &sim) ||
+	int rc = !vessel || app_simulate_one(vessel, &vessel->conditions[0], NULL, 1, 1, &sim) ||
 		 dl_fonts_init("fonts", &d);
 	if (!rc)
 		app_doc_source(&sim, 0, &source);

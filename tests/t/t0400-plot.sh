@@ -33,4 +33,13 @@ status_is "plot an unknown format is a usage error" 64 "$bin" plot samples/abs-v
 WHEELHOUSE_FONTS=/nonexistent status_is "missing fonts are a clear error" 70 "$bin" plot samples/abs-vlcc.yaml --manoeuvre spiral -o "$tmp/nofonts"
 check "missing fonts are named" grep -q 'WHEELHOUSE_FONTS' "$tmp/err"
 
+# several figures at once, only what they draw simulated, or -r
+status_is "plot two figures in one call" 0 "$bin" plot samples/abs-vlcc.yaml --manoeuvre turning_port \
+	--manoeuvre stopping --format png --dpi 72 -o "$tmp/two"
+check "both written" sh -c "test -s '$tmp/two/turning_port.png' && test -s '$tmp/two/stopping.png'"
+check "plot lists what it wrote" grep -qx "$tmp/two/stopping.png" "$tmp/out"
+status_is "simulate for plot -r" 0 "$bin" simulate samples/abs-vlcc.yaml -q -o "$tmp/res"
+status_is "plot -r draws from the results" 0 "$bin" plot samples/abs-vlcc.yaml -r "$tmp/res/results.json" \
+	--manoeuvre crash_stop --format svg -o "$tmp/pr"
+check "plot -r writes the figure" test -s "$tmp/pr/crash_stop.svg"
 t_done

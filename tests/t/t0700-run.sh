@@ -12,7 +12,14 @@ for f in results.json assessment.txt poster.pdf poster.png full-load/turning_sta
 	check "run writes $f" test -s "$tmp/run/$f"
 done
 check "run prints the notation" grep -q 'MAN' "$tmp/out"
-check "run's assessment file is what it printed" cmp -s "$tmp/out" "$tmp/run/assessment.txt"
+grep -v "^$tmp/run/" "$tmp/out" >"$tmp/printed"
+check "run's assessment file is what it printed" cmp -s "$tmp/printed" "$tmp/run/assessment.txt"
+check "run lists every file it wrote, one path a line" sh -c \
+	"[ \$(grep -c '^$tmp/run/' '$tmp/out') -eq \$(find '$tmp/run' -type f | wc -l) ]"
+check "the list names results.json" grep -qx "$tmp/run/results.json" "$tmp/out"
+status_is "run -q" 0 "$bin" run samples/abs-vlcc.yaml -q -o "$tmp/runq"
+check "run -q lists nothing" sh -c "! grep -q '^$tmp/runq/' '$tmp/out'"
+check "progress is not shown when stderr is not a terminal" sh -c "! grep -q 'simulating' '$tmp/err'"
 
 # the poster from the files of an earlier run, the same as run's own
 if command -v pdftotext >/dev/null 2>&1; then
