@@ -220,6 +220,7 @@ static int assess_vessel(const app_assess_opts *a, FILE *f)
 	if (rc == WH_EXIT_OK && s.caveat[0])
 		cJSON_AddStringToObject(out, "forced", s.caveat);
 	cJSON *conds = cJSON_AddArrayToObject(out, "conditions");
+	int criterion = 0;
 	for (int i = 0; i < s.n && rc == WH_EXIT_OK; i++) {
 		const vsl_condition *c = &v->conditions[i];
 		crit_ship ship;
@@ -245,10 +246,13 @@ static int assess_vessel(const app_assess_opts *a, FILE *f)
 			app_assessment_text(f, title.data, &ship, &res);
 			wh_buf_free(&title);
 		}
-		/* the notation is for full load (conditions[0], V3) */
+		/* the notation is for full load (conditions[0], V3); the other
+		 * conditions are still assessed */
 		if (i == 0 && res.mandatory_failed)
-			rc = WH_EXIT_CRITERION;
+			criterion = 1;
 	}
+	if (rc == WH_EXIT_OK && criterion)
+		rc = WH_EXIT_CRITERION;
 	if (a->json && (rc == WH_EXIT_OK || rc == WH_EXIT_CRITERION)) {
 		char *t = cJSON_Print(out);
 		fprintf(f, "%s\n", t);
