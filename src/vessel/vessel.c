@@ -61,7 +61,8 @@ static const char *const engine_keys[] = {
 	"time_limit_astern", "time_limit_minimum_rpm", "ahead_to_astern",
 	"stop_to_astern", "astern_power", "max_consecutive_starts", NULL};
 static const char *const order_keys[] = {
-	"name", "rpm", "pitch", "speed_loaded", "speed_ballast", NULL};
+	"name", "rpm", "pitch", "speed_loaded", "speed_ballast",
+	"time_to_stop", "time_to_full_reverse", NULL};
 static const char *const condition_keys[] = {
 	"name", "data", "draft_fwd", "draft_aft", "displacement", "x_cg",
 	"k_zz", "test_speed", "speeds", "role", "source", "coefficients",
@@ -533,6 +534,31 @@ static void check_order_engine(const wh_ysect *s, const wh_ynode *rpm_at,
 			    "is fixed)");
 }
 
+/* The order's own crash-stop times: only on an ahead order (the stops
+ * start from those), and the shaft cannot stop before the engine has
+ * answered the order. */
+static void check_order_stop(const wh_ysect *s, const wh_ynode *stop_at,
+			     const wh_ynode *rev_at, const vsl_engine_order *o,
+			     const vsl_vessel *v)
+{
+	char got[64];
+	double dir = wh_sign(o->rpm) *
+		     (isnan(o->pitch) ? 1 : wh_sign(o->pitch));
+	const wh_ynode *at = stop_at ? stop_at : rev_at;
+	if (at && isfinite(o->rpm) && !(dir > 0)) {
+		wh_yaml_err(s, at, stop_at ? "time_to_stop" : "time_to_full_reverse",
+			    " is only for an ahead order: the crash stops start "
+			    "from those (rpm %g)", o->rpm);
+		return;
+	}
+	if (stop_at && isfinite(v->engine.reaction_delay_s) &&
+	    !(o->time_to_stop_s >= v->engine.reaction_delay_s))
+		wh_yaml_err(s, stop_at, "time_to_stop", " must be >= "
+			    "engine.reaction_delay = %g s (got %s)",
+			    v->engine.reaction_delay_s,
+			    wh_yaml_desc(stop_at, 0, got, sizeof got));
+}
+
 /* One order; returns its name node (for the duplicate check) or NULL. */
 static wh_ynode *load_order(const wh_ysect *top, wh_ynode *n, size_t i,
 			    const vsl_vessel *v, vsl_engine_order *o)
@@ -543,9 +569,14 @@ static wh_ynode *load_order(const wh_ysect *top, wh_ynode *n, size_t i,
 	static const wh_ynum sl = {"speed_loaded", WH_DIM_SPEED, "kn", 0, 0, 0};
 	static const wh_ynum sb = {"speed_ballast", WH_DIM_SPEED, "kn", 0, 0,
 				   0};
+	static const wh_ynum stop = {"time_to_stop", WH_DIM_TIME, "s", WH_YGE,
+				     0, 0};
+	static const wh_ynum rev = {"time_to_full_reverse", WH_DIM_TIME, "s",
+				    WH_YGE, 0, 0};
 	wh_ysect s;
 	o->rpm = NAN;
 	o->pitch = o->speed_loaded_mps = o->speed_ballast_mps = NAN;
+	o->time_to_stop_s = o->time_to_full_reverse_s = NAN;
 	o->mark = mark_of(n);
 	if (wh_yaml_open_item(&s, top, "engine_orders", i, n, order_keys) < 0)
 		return NULL;
@@ -554,7 +585,10 @@ static wh_ynode *load_order(const wh_ysect *top, wh_ynode *n, size_t i,
 	wh_ynode *pitch_at = wh_yaml_num(&s, &pitch, &o->pitch);
 	wh_ynode *sl_at = wh_yaml_num(&s, &sl, &o->speed_loaded_mps);
 	wh_ynode *sb_at = wh_yaml_num(&s, &sb, &o->speed_ballast_mps);
+	wh_ynode *stop_at = wh_yaml_num(&s, &stop, &o->time_to_stop_s);
+	wh_ynode *rev_at = wh_yaml_num(&s, &rev, &o->time_to_full_reverse_s);
 	check_order_engine(&s, rpm_at, pitch_at, o, v);
+	check_order_stop(&s, stop_at, rev_at, o, v);
 	check_order_speed(&s, sl_at, "speed_loaded", o->speed_loaded_mps, o);
 	check_order_speed(&s, sb_at, "speed_ballast", o->speed_ballast_mps, o);
 	return name;

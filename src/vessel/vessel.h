@@ -75,6 +75,10 @@ typedef struct vsl_engine_order {
 	double pitch;       /* controllable pitch, ratio; NAN when not given */
 	double speed_loaded_mps;  /* signed; NAN when not given */
 	double speed_ballast_mps; /* signed; NAN when not given */
+	/* the yard's own figures for a crash stop from this (ahead) order;
+	 * NAN when not given (hyd_crash_schedule derives them) */
+	double time_to_stop_s;         /* order to 0 rpm */
+	double time_to_full_reverse_s; /* 0 rpm to full reverse */
 	vsl_mark mark;
 } vsl_engine_order;
 

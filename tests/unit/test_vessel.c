@@ -328,6 +328,52 @@ static void test_order_speed_column(void **state)
 	vsl_free(v);
 }
 
+static void test_order_stop_times(void **state)
+{
+	/* not given: NAN, the simulation derives them from the engine */
+	wh_diag d;
+	vsl_vessel *v = load(base, &d);
+	assert_non_null(v);
+	for (int i = 0; i < v->n_orders; i++) {
+		assert_true(isnan(v->orders[i].time_to_stop_s));
+		assert_true(isnan(v->orders[i].time_to_full_reverse_s));
+	}
+	wh_diag_free(&d);
+	vsl_free(v);
+	v = accepted("  - {name: full, rpm: 110, speed_loaded: 14}",
+		     "  - {name: full, rpm: 110, speed_loaded: 14, "
+		     "time_to_stop: 2 min, time_to_full_reverse: 90}", &d);
+	assert_true(v->orders[0].time_to_stop_s == 120.0);
+	assert_true(v->orders[0].time_to_full_reverse_s == 90.0);
+	assert_true(isnan(v->orders[1].time_to_stop_s));
+	wh_diag_free(&d);
+	vsl_free(v);
+	/* the time to stop may be the reaction delay itself */
+	v = accepted("  - {name: full, rpm: 110, speed_loaded: 14}",
+		     "  - {name: full, rpm: 110, speed_loaded: 14, "
+		     "time_to_stop: 10 s}", &d);
+	assert_true(v->orders[0].time_to_stop_s == 10.0);
+	wh_diag_free(&d);
+	vsl_free(v);
+	refused("speed_loaded: 14}", "speed_loaded: 14, time_to_stop: 5}",
+		"t.yaml:20:60: engine_orders[0].time_to_stop must be >= "
+		"engine.reaction_delay = 10 s (got 5)");
+	refused("speed_loaded: 14}", "speed_loaded: 14, time_to_stop: -5}",
+		"t.yaml:20:60: engine_orders[0].time_to_stop must be >= 0 "
+		"(got -5)");
+	refused("speed_loaded: 14}", "speed_loaded: 14, "
+		"time_to_full_reverse: 1 kn}",
+		"t.yaml:20:68: engine_orders[0].time_to_full_reverse: 'kn' is "
+		"for a speed, not a time");
+	refused("speed_loaded: -6}", "speed_loaded: -6, time_to_stop: 60}",
+		"t.yaml:21:62: engine_orders[1].time_to_stop is only for an "
+		"ahead order: the crash stops start from those (rpm -80)");
+	refused("speed_loaded: -6}", "speed_loaded: -6, "
+		"time_to_full_reverse: 60}",
+		"t.yaml:21:70: engine_orders[1].time_to_full_reverse is only for "
+		"an ahead order: the crash stops start from those (rpm -80)");
+}
+
 static void test_units_in_file(void **state)
 {
 	wh_diag d;
@@ -991,6 +1037,7 @@ int main(void)
 		cmocka_unit_test(test_base_defaults),
 		cmocka_unit_test(test_full_load_first),
 		cmocka_unit_test(test_order_speed_column),
+		cmocka_unit_test(test_order_stop_times),
 		cmocka_unit_test(test_units_in_file),
 		cmocka_unit_test(test_simulation_section),
 		cmocka_unit_test(test_controllable_pitch),
