@@ -431,20 +431,29 @@ void hyd_const_schedule(double rpm, hyd_schedule *s)
 	s->rpm[0] = rpm;
 }
 
-void hyd_crash_schedule(const vsl_vessel *v, double rpm0, hyd_schedule *s)
+void hyd_crash_schedule(const vsl_vessel *v, const hyd_stop_from *f,
+			hyd_schedule *s)
 {
 	double react = v->engine.reaction_delay_s;
-	double run = v->engine.time_to_stop_s - react;
-	if (run < 0)
-		run = 0;
-	double t_zero = react + run * fabs(rpm0) / v->engine.ncr_rpm;
+	double t_zero;
+	if (isfinite(f->time_to_stop_s)) {
+		t_zero = fmax(f->time_to_stop_s, react);
+	} else {
+		double run = v->engine.time_to_stop_s - react;
+		if (run < 0)
+			run = 0;
+		t_zero = react + run * fabs(f->speed_ratio);
+	}
 	double t_rev = t_zero + v->engine.camshaft_reversal_s;
+	double build = isfinite(f->time_to_full_reverse_s)
+			       ? f->time_to_full_reverse_s
+			       : v->engine.time_to_full_reverse_s;
 	int n = 0;
-	s->t_s[n] = 0, s->rpm[n++] = rpm0;
-	s->t_s[n] = react, s->rpm[n++] = rpm0;
+	s->t_s[n] = 0, s->rpm[n++] = f->rpm0;
+	s->t_s[n] = react, s->rpm[n++] = f->rpm0;
 	s->t_s[n] = t_zero, s->rpm[n++] = 0;
 	s->t_s[n] = t_rev, s->rpm[n++] = 0;
-	s->t_s[n] = t_rev + v->engine.time_to_full_reverse_s;
+	s->t_s[n] = t_rev + build;
 	s->rpm[n++] = -v->engine.reverse_rpm;
 	s->n = n;
 }

@@ -117,11 +117,21 @@ double hyd_uc_from_rpm(const hyd_model *m, double rpm);
 double hyd_rpm_for_uc(const hyd_model *m, double uc_mps);
 
 /*
- * The rpm schedule of a crash stop (Appendix 1 3.8, docs/model.md section 3), piecewise
- * linear in time since the order: rpm0 held for the reaction delay; linear
- * run-down to 0 rpm, reached at time_to_stop scaled by rpm0/NCR; camshaft
- * reversal at 0 rpm; linear build-up to -reverse_rpm in
- * time_to_full_reverse; then held.
+ * The rpm schedule of a crash stop (Appendix 1 3.8, docs/model.md section 9),
+ * piecewise linear in time since the order:
+ *   rpm0 held for engine.reaction_delay;
+ *   a linear run-down to 0 rpm, reached at
+ *       t_0 = the order's own time_to_stop when given, else
+ *       t_0 = reaction_delay + (engine.time_to_stop - reaction_delay) * q
+ *   with q = speed_ratio, the approach speed over the condition's test
+ *   speed (the propeller windmills in proportion to the ship's speed, and
+ *   engine.time_to_stop is the time from the test speed);
+ *   0 rpm for engine.camshaft_reversal;
+ *   a linear build-up to -engine.reverse_rpm in the order's own
+ *   time_to_full_reverse when given, else engine.time_to_full_reverse;
+ *   then held.
+ * From the test speed (q = 1, no per-order times) this is the Guide's
+ * schedule from the engine data alone.
  */
 #define HYD_SCHED_MAX 6
 typedef struct hyd_schedule {
@@ -130,7 +140,16 @@ typedef struct hyd_schedule {
 	double rpm[HYD_SCHED_MAX];
 } hyd_schedule;
 
-void hyd_crash_schedule(const vsl_vessel *v, double rpm0, hyd_schedule *s);
+/* What a crash stop starts from. */
+typedef struct hyd_stop_from {
+	double rpm0;        /* the approach rpm, held until the engine answers */
+	double speed_ratio; /* approach speed / test speed, >= 0 */
+	double time_to_stop_s;         /* the order's own, or NAN */
+	double time_to_full_reverse_s; /* the order's own, or NAN */
+} hyd_stop_from;
+
+void hyd_crash_schedule(const vsl_vessel *v, const hyd_stop_from *f,
+			hyd_schedule *s);
 /* A constant schedule (rpm held). */
 void hyd_const_schedule(double rpm, hyd_schedule *s);
 double hyd_schedule_rpm(const hyd_schedule *s, double t_s);

@@ -318,7 +318,8 @@ int sim_spiral(const sim_ctx *x, double side, const vsl_spiral_step *steps,
 /* ---- stopping ---------------------------------------------------------- */
 
 typedef struct st_d {
-	double rpm0, helm;
+	hyd_stop_from from;
+	double helm;
 	int executed, stopped;
 } st_d;
 
@@ -338,14 +339,24 @@ static int st_timer(integ *g, double t, double *y)
 {
 	st_d *d = g->user;
 	hyd_schedule s;
-	hyd_crash_schedule(g->x->v, d->rpm0, &s);
+	hyd_crash_schedule(g->x->v, &d->from, &s);
 	integ_engine(g, t, &s);
 	integ_helm(g, t, y, d->helm, 1);
 	d->executed = 1;
 	return 0;
 }
 
-int sim_stop(const sim_ctx *x, double rpm0, double helm, sim_run *run)
+/* The approach speed of a stop from rpm0 over the test speed: both as the
+ * commanded speed of their rpm, so that a stop from the test rpm has
+ * exactly 1. */
+static double speed_ratio(const sim_ctx *x, double rpm0)
+{
+	double test_rpm = hyd_rpm_for_uc(x->m, x->c->test_speed_mps);
+	return hyd_uc_from_rpm(x->m, rpm0) / hyd_uc_from_rpm(x->m, test_rpm);
+}
+
+static int stop_run(const sim_ctx *x, const hyd_stop_from *from, double helm,
+		    sim_run *run)
 {
 	if (!run->name[0])
 		name_run(run, row_of(MEAS_CRASH_STOP, 0), 0);
@@ -354,8 +365,8 @@ int sim_stop(const sim_ctx *x, double rpm0, double helm, sim_run *run)
 	run->param_rad = helm;
 	integ g;
 	double y0[IY_N];
-	st_d d = {.rpm0 = rpm0, .helm = helm};
-	if (start(x, hyd_uc_from_rpm(x->m, rpm0), run, &g, y0, &d) < 0)
+	st_d d = {.from = *from, .helm = helm};
+	if (start(x, hyd_uc_from_rpm(x->m, from->rpm0), run, &g, y0, &d) < 0)
 		return -1;
 	g.nroots = 1;
 	g.roots = st_roots;
@@ -369,6 +380,21 @@ int sim_stop(const sim_ctx *x, double rpm0, double helm, sim_run *run)
 			     "%.0f h after the astern order; no stopping figures",
 			     run->name, x->c->name, MAX_AFTER_S / 3600);
 	return rc;
+}
+
+int sim_stop(const sim_ctx *x, double rpm0, double helm, sim_run *run)
+{
+	hyd_stop_from f = {rpm0, speed_ratio(x, rpm0), NAN, NAN};
+	return stop_run(x, &f, helm, run);
+}
+
+int sim_stop_order(const sim_ctx *x, const vsl_engine_order *o, double helm,
+		   sim_run *run)
+{
+	double rpm0 = vsl_order_drive_rpm(x->v, o);
+	hyd_stop_from f = {rpm0, speed_ratio(x, rpm0), o->time_to_stop_s,
+			   o->time_to_full_reverse_s};
+	return stop_run(x, &f, helm, run);
 }
 
 /* ---- Williamson turn --------------------------------------------------- */
@@ -454,10 +480,11 @@ static sim_run *next_run(sim_result *r, int *cap)
 	return run;
 }
 
-/* The controller of one run of row m (to side; from rpm0 with the rudder
- * to helm_rad for the stops). */
+/* The controller of one run of row m (to side; from rpm0, or from engine
+ * order o when not NULL, with the rudder to helm_rad for the stops). */
 static int control(const sim_ctx *x, const meas_manoeuvre *m, double side,
-		   double rpm0, double helm_rad, sim_run *run)
+		   double rpm0, const vsl_engine_order *o, double helm_rad,
+		   sim_run *run)
 {
 	switch (m->kind) {
 	case MEAS_TURNING: return sim_turning(x, side, run);
@@ -468,7 +495,9 @@ static int control(const sim_ctx *x, const meas_manoeuvre *m, double side,
 	case MEAS_WILLIAMSON: return sim_williamson(x, side, run);
 	case MEAS_CRASH_STOP:
 	case MEAS_STOPPING:
-	case MEAS_ENVELOPE: return sim_stop(x, rpm0, helm_rad, run);
+	case MEAS_ENVELOPE:
+		return o ? sim_stop_order(x, o, helm_rad, run)
+			 : sim_stop(x, rpm0, helm_rad, run);
 	}
 	return -1;
 }
@@ -483,12 +512,13 @@ static int run_row(const sim_ctx *x, const meas_manoeuvre *m, sim_result *r,
 	case MEAS_ONCE: {
 		sim_run *run = next_run(r, cap);
 		name_run(run, m, 0);
-		rc = control(x, m, 0, r->test_rpm, 0.0, run);
+		rc = control(x, m, 0, r->test_rpm, NULL, 0.0, run);
 		break;
 	}
 	case MEAS_EACH_SIDE:
 		for (int s = 0; s < 2 && !rc; s++)
-			rc = control(x, m, s ? -1 : 1, r->test_rpm, 0.0, next_run(r, cap));
+			rc = control(x, m, s ? -1 : 1, r->test_rpm, NULL, 0.0,
+				     next_run(r, cap));
 		break;
 	case MEAS_EACH_ORDER:
 		for (int i = 0; i < v->n_orders && !rc; i++) {
@@ -501,7 +531,7 @@ static int run_row(const sim_ctx *x, const meas_manoeuvre *m, sim_result *r,
 			sim_run *run = next_run(r, cap);
 			name_run(run, m, 0);
 			meas_run_name(m, 0, 0, o->name, run->name, sizeof run->name);
-			rc = control(x, m, 0, rpm0, 0.0, run);
+			rc = control(x, m, 0, rpm0, o, 0.0, run);
 		}
 		break;
 	case MEAS_EACH_HELM: {
@@ -514,7 +544,7 @@ static int run_row(const sim_ctx *x, const meas_manoeuvre *m, sim_result *r,
 			sim_run *run = next_run(r, cap);
 			name_run(run, m, wh_sign(h));
 			meas_run_name(m, 0, h, NULL, run->name, sizeof run->name);
-			rc = control(x, m, 0, r->test_rpm, h, run);
+			rc = control(x, m, 0, r->test_rpm, NULL, h, run);
 		}
 		break;
 	}

@@ -120,8 +120,13 @@ int sim_pullout(const sim_ctx *x, double side, sim_run *out);
 int sim_spiral(const sim_ctx *x, double side, const vsl_spiral_step *steps,
 	       int n_steps, sim_run *out);
 /* Crash stop from commanded rpm0 (at its own equilibrium), rudder ordered
- * to helm_rad at the execute. */
+ * to helm_rad at the execute; the engine's schedule (hyd_crash_schedule)
+ * with the run-down scaled by the approach speed over the test speed. */
 int sim_stop(const sim_ctx *x, double rpm0, double helm_rad, sim_run *out);
+/* The same from engine order o (its drive rpm), with the order's own
+ * time_to_stop and time_to_full_reverse where the file gives them. */
+int sim_stop_order(const sim_ctx *x, const vsl_engine_order *o,
+		   double helm_rad, sim_run *out);
 int sim_williamson(const sim_ctx *x, double side, sim_run *out);
 
 /* All standard manoeuvres of condition c: the runs of every row of the

@@ -2,7 +2,8 @@
  * test_model.c - the model against the Guide's formulas: term names and
  * their prime-system scaling (docs/model.md section 1, A3.59/A3.68/A3.76), the
  * thrust-resistance regions (A3.55) at their boundaries and near u = 0,
- * the crash-stop rpm schedule (Appendix 1 3.8) and u_c from rpm.
+ * the crash-stop rpm schedule (Appendix 1 3.8 with Table 1's engine, and
+ * its run-down scaled by the approach speed) and u_c from rpm.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -26,8 +27,10 @@ static vsl_tr_set sample_sets[4] = {
 };
 
 static vsl_engine_order orders[2] = {
-	{.name = "full sea", .rpm = 87, .speed_loaded_mps = 15 * WH_KN_MPS},
-	{.name = "half ahead", .rpm = 43.5, .speed_loaded_mps = 7.5 * WH_KN_MPS},
+	{.name = "full sea", .rpm = 87, .speed_loaded_mps = 15 * WH_KN_MPS,
+	 .time_to_stop_s = NAN, .time_to_full_reverse_s = NAN},
+	{.name = "half ahead", .rpm = 43.5, .speed_loaded_mps = 7.5 * WH_KN_MPS,
+	 .time_to_stop_s = NAN, .time_to_full_reverse_s = NAN},
 };
 
 /* A vessel with one condition holding the given coefficients. */
@@ -277,25 +280,98 @@ static void test_thrust_near_zero_speed(void **state)
 	hyd_free(&m);
 }
 
+/* The breakpoints of s must be exactly (t[i], rpm[i]). */
+static void schedule_is(const hyd_schedule *s, const double *t,
+			const double *rpm, int n)
+{
+	assert_int_equal(s->n, n);
+	for (int i = 0; i < n; i++) {
+		if (s->t_s[i] != t[i] || s->rpm[i] != rpm[i])
+			print_error("breakpoint %d: (%.17g s, %.17g rpm), want "
+				    "(%g s, %g rpm)\n",
+				    i, s->t_s[i], s->rpm[i], t[i], rpm[i]);
+		assert_true(s->t_s[i] == t[i]);
+		assert_true(s->rpm[i] == rpm[i]);
+	}
+}
+
 static void test_crash_schedule(void **state)
 {
 	vsl_vessel v;
 	vsl_condition c;
 	make(&v, &c, NULL, 0);
+	/* The Guide's engine: Table 1 (NCR 87 rpm, time to stop engine
+	 * 7 min, time to achieve full reverse power from 0 rpm 2 min,
+	 * camshaft 10 s, reverse rating 65 rpm) and Appendix 1 3.8 (10 s to
+	 * comprehend the order). */
+	v.engine.ncr_rpm = 87;
+	v.engine.time_to_stop_s = 7 * 60;
+	v.engine.time_to_full_reverse_s = 2 * 60;
+	v.engine.camshaft_reversal_s = 10;
+	v.engine.reaction_delay_s = 10;
+	v.engine.reverse_rpm = 65;
 	hyd_schedule s;
-	hyd_crash_schedule(&v, 87, &s);
-	/* docs/model.md section 3: 87 rpm to 10 s, 0 at 420 s, reversal to 430 s,
-	 * -65 rpm at 550 s, then held */
+	/* From the test speed (the 15 kn of NCR): 87 rpm held to 10 s, 0 rpm
+	 * at 7 min, the camshaft to 7 min 10 s, -65 rpm 2 min later (550 s),
+	 * then held: exactly these numbers, so that Table 10 stands. */
+	hyd_stop_from full = {87, 1.0, NAN, NAN};
+	hyd_crash_schedule(&v, &full, &s);
+	schedule_is(&s, (double[]){0, 10, 420, 430, 550},
+		    (double[]){87, 87, 0, 0, -65}, 5);
 	struct {
 		double t, rpm;
 	} p[] = {{0, 87},     {10, 87},  {215, 43.5}, {420, 0}, {425, 0},
 		 {430, 0},    {490, -32.5}, {550, -65}, {2000, -65}};
 	for (size_t i = 0; i < sizeof p / sizeof p[0]; i++)
 		assert_true(fabs(hyd_schedule_rpm(&s, p[i].t) - p[i].rpm) < 1e-9);
-	/* from half the NCR the run-down takes half as long */
-	hyd_crash_schedule(&v, 43.5, &s);
-	assert_true(fabs(hyd_schedule_rpm(&s, 10 + 205) - 0) < 1e-9);
-	assert_true(fabs(hyd_schedule_rpm(&s, 10 + 102.5) - 21.75) < 1e-9);
+
+	/* From half the test speed the propeller windmills half as long:
+	 * the 410 s between the engine's answer and 0 rpm become 205 s; the
+	 * reaction, the camshaft and the build-up to full astern are the
+	 * engine's and stay. */
+	hyd_stop_from half = {43.5, 0.5, NAN, NAN};
+	hyd_crash_schedule(&v, &half, &s);
+	schedule_is(&s, (double[]){0, 10, 215, 225, 345},
+		    (double[]){43.5, 43.5, 0, 0, -65}, 5);
+	/* from (nearly) dead in the water the shaft stops when the engine
+	 * answers */
+	hyd_stop_from none = {5, 0.0, NAN, NAN};
+	hyd_crash_schedule(&v, &none, &s);
+	schedule_is(&s, (double[]){0, 10, 10, 20, 140},
+		    (double[]){5, 5, 0, 0, -65}, 5);
+
+	/* The later the shaft stops, the faster the approach; full astern
+	 * follows the stop of the shaft by the same 130 s from any speed. */
+	double t0_before = 0;
+	for (int k = 0; k <= 20; k++) {
+		hyd_stop_from f = {87 * k / 20.0, k / 20.0, NAN, NAN};
+		hyd_crash_schedule(&v, &f, &s);
+		assert_true(s.t_s[2] > t0_before || k == 0);
+		assert_true(fabs(s.t_s[2] - (10 + 410 * k / 20.0)) < 1e-9);
+		assert_true(fabs(s.t_s[4] - s.t_s[2] - 130) < 1e-9);
+		t0_before = s.t_s[2];
+	}
+
+	/* The yard's own figures for an order replace the derived ones:
+	 * 0 rpm 150 s after the order, full astern 60 s after the camshaft. */
+	hyd_stop_from own = {40, 0.46, 150, 60};
+	hyd_crash_schedule(&v, &own, &s);
+	schedule_is(&s, (double[]){0, 10, 150, 160, 220},
+		    (double[]){40, 40, 0, 0, -65}, 5);
+	/* each on its own */
+	hyd_stop_from own_stop = {40, 0.46, 150, NAN};
+	hyd_crash_schedule(&v, &own_stop, &s);
+	schedule_is(&s, (double[]){0, 10, 150, 160, 280},
+		    (double[]){40, 40, 0, 0, -65}, 5);
+	hyd_stop_from own_rev = {43.5, 0.5, NAN, 60};
+	hyd_crash_schedule(&v, &own_rev, &s);
+	schedule_is(&s, (double[]){0, 10, 215, 225, 285},
+		    (double[]){43.5, 43.5, 0, 0, -65}, 5);
+	/* a time to stop shorter than the reaction (the loader refuses it)
+	 * cannot stop the shaft before the engine answers */
+	hyd_stop_from early = {40, 0.46, 4, NAN};
+	hyd_crash_schedule(&v, &early, &s);
+	assert_true(s.t_s[2] == 10);
 }
 
 static void test_uc_from_rpm(void **state)

@@ -359,6 +359,122 @@ static void test_crash_stop_ends_dead_in_water(void **state)
 	meas_traj_free(&run.traj);
 }
 
+/* The stopping figures of a stop from each ahead order of f, fastest
+ * first (the table is sorted by drive rpm); checks the rpm history on the
+ * way: 0 rpm once the engine has answered and the propeller has
+ * windmilled for the engine's run-down scaled by the approach speed. */
+static int stops_from_orders(fixture *f, meas_stop_fig *fig, double *uc0,
+			     int cap)
+{
+	const vsl_vessel *v = f->v;
+	const vsl_condition *c = &v->conditions[0];
+	double react = v->engine.reaction_delay_s;
+	double run_down = v->engine.time_to_stop_s - react;
+	int n = 0;
+	for (int i = 0; i < v->n_orders && n < cap; i++) {
+		const vsl_engine_order *o = &v->orders[i];
+		double rpm0 = vsl_order_drive_rpm(v, o);
+		if (!(rpm0 > 0) || !(vsl_order_speed_mps(o, c) > 0))
+			continue;
+		sim_run run;
+		memset(&run, 0, sizeof run);
+		assert_int_equal(sim_stop_order(&f->x, o, 0, &run), 0);
+		const meas_traj *t = &run.traj;
+		double te = t->execute_s[0];
+		uc0[n] = hyd_uc_from_rpm(&f->m, rpm0);
+		double t0 = react + run_down * uc0[n] / f->uc;
+		near("rpm before the engine answers", meas_at(t, te + react / 2).rpm,
+		     rpm0, 1e-9);
+		near("rpm when the shaft stops", meas_at(t, te + t0).rpm, 0, 1e-6);
+		assert_true(meas_at(t, te + t0 - 1).rpm > 0);
+		assert_int_equal(meas_stop(t, &fig[n]), 0);
+		meas_traj_free(&run.traj);
+		n++;
+	}
+	return n;
+}
+
+static void test_stopping_from_each_order(void **state)
+{
+	meas_stop_fig fig[16];
+	double uc0[16];
+	/* The sample's five ahead orders: from full sea to dead slow ahead,
+	 * each slower, each stopping in a shorter head reach. */
+	int n = stops_from_orders(&sample, fig, uc0, 16);
+	assert_int_equal(n, 5);
+	for (int k = 1; k < n; k++) {
+		assert_true(uc0[k] < uc0[k - 1]);
+		if (!(fig[k].head_reach_m < fig[k - 1].head_reach_m)) {
+			print_error("head reach from order %d: %.1f m, not below "
+				    "%.1f m from the faster order %d\n",
+				    k, fig[k].head_reach_m,
+				    fig[k - 1].head_reach_m, k - 1);
+			fail();
+		}
+	}
+	/* The order at the test speed is the crash stop: the same schedule,
+	 * the same figures, to the bit. */
+	sim_run run;
+	memset(&run, 0, sizeof run);
+	double test_rpm = hyd_rpm_for_uc(&sample.m, sample.uc);
+	assert_true(uc0[0] == hyd_uc_from_rpm(&sample.m, test_rpm));
+	assert_int_equal(sim_stop(&sample.x, test_rpm, 0, &run), 0);
+	meas_stop_fig crash;
+	assert_int_equal(meas_stop(&run.traj, &crash), 0);
+	assert_true(crash.time_to_stop_s == fig[0].time_to_stop_s);
+	assert_true(crash.head_reach_m == fig[0].head_reach_m);
+	meas_traj_free(&run.traj);
+
+	/* Time to stop.  On a straight track - the hull without the
+	 * propeller's side force, which keeps its heading - a slower
+	 * approach stops sooner, as well as shorter.  The sample itself
+	 * swings (to port, up to 190 deg from full sea, 20 deg the other way
+	 * from dead slow), and u changes sign when the swing has turned the
+	 * way off the bow, not when the ship has no way on; its times to
+	 * stop from the five orders (10.6 to 11.5 min) follow the swing, not
+	 * the approach speed, and are not checked for an order here. */
+	n = stops_from_orders(&sym, fig, uc0, 16);
+	assert_int_equal(n, 5);
+	for (int k = 1; k < n; k++) {
+		if (!(fig[k].time_to_stop_s < fig[k - 1].time_to_stop_s) ||
+		    !(fig[k].head_reach_m < fig[k - 1].head_reach_m)) {
+			print_error("straight stop from order %d: %.1f s, %.1f m; "
+				    "from the faster order before: %.1f s, %.1f m\n",
+				    k, fig[k].time_to_stop_s, fig[k].head_reach_m,
+				    fig[k - 1].time_to_stop_s,
+				    fig[k - 1].head_reach_m);
+			fail();
+		}
+		near("lateral deviation of a straight stop",
+		     fig[k].lateral_deviation_m, 0, 1e-3);
+	}
+}
+
+/* An order's own time to stop and time to full reverse (the yard's table)
+ * replace the derived ones in its stop. */
+static void test_stopping_with_the_orders_own_times(void **state)
+{
+	vsl_engine_order o = sample.v->orders[3]; /* slow ahead, 40 rpm */
+	assert_true(vsl_order_drive_rpm(sample.v, &o) == 40);
+	o.time_to_stop_s = 90;
+	o.time_to_full_reverse_s = 45;
+	sim_run run;
+	memset(&run, 0, sizeof run);
+	assert_int_equal(sim_stop_order(&sample.x, &o, 0, &run), 0);
+	const meas_traj *t = &run.traj;
+	double te = t->execute_s[0], cam = sample.v->engine.camshaft_reversal_s;
+	double full = -sample.v->engine.reverse_rpm;
+	assert_true(meas_at(t, te + 89).rpm > 0);
+	near("0 rpm at the order's time to stop", meas_at(t, te + 90).rpm, 0,
+	     1e-6);
+	near("still 0 rpm at the end of the camshaft's reversal",
+	     meas_at(t, te + 90 + cam).rpm, 0, 1e-6);
+	assert_true(meas_at(t, te + 90 + cam + 44).rpm > full);
+	near("full astern after the order's time to full reverse",
+	     meas_at(t, te + 90 + cam + 45).rpm, full, 1e-6);
+	meas_traj_free(&run.traj);
+}
+
 static void test_pullout_of_an_unstable_ship(void **state)
 {
 	/* rudder to midships after a steady turn: a straight-line unstable
@@ -415,6 +531,8 @@ int main(void)
 		cmocka_unit_test(test_symmetric_hull_mirrors),
 		cmocka_unit_test(test_zigzag_reverses_at_the_switch_heading),
 		cmocka_unit_test(test_crash_stop_ends_dead_in_water),
+		cmocka_unit_test(test_stopping_from_each_order),
+		cmocka_unit_test(test_stopping_with_the_orders_own_times),
 		cmocka_unit_test(test_pullout_of_an_unstable_ship),
 		cmocka_unit_test(test_condition_runs_every_manoeuvre),
 	};
