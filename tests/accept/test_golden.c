@@ -296,17 +296,20 @@ static void filled(vsl_now *n)
 	snprintf(n->remarks, sizeof n->remarks, "Bow thruster limited to 80 %% power.");
 }
 
-static void card(const char *layout, const vsl_now *now)
+/* The card of layout for vessel v (its source src), golden `prefix`-LAYOUT-
+ * blank|filled. */
+static void card_of(const char *prefix, const vsl_vessel *v,
+		    const doc_source *src, const char *layout, const vsl_now *now)
 {
 	wh_diag d;
 	wh_diag_init(&d);
 	char path[128], name[128];
 	snprintf(path, sizeof path, "templates/pilot-card-%s.yaml", layout);
-	snprintf(name, sizeof name, "card-%s-%s", layout, now ? "filled" : "blank");
+	snprintf(name, sizeof name, "%s-%s-%s", prefix, layout, now ? "filled" : "blank");
 	doc_template *t = doc_template_load(path, "pilot_card", doc_card_blocks, 2, &d);
 	wh_diag_print(&d, stderr);
 	assert_non_null(t);
-	doc_card_src cs = {vessel, &source, now, NULL};
+	doc_card_src cs = {v, src, now, NULL};
 	dl_doc doc;
 	dl_doc_init(&doc, 1700000000);
 	doc.epoch = 1700000000;
@@ -322,6 +325,37 @@ static void card(const char *layout, const vsl_now *now)
 	}
 	dl_doc_free(&doc);
 	doc_template_free(t);
+	wh_diag_free(&d);
+}
+
+static void card(const char *layout, const vsl_now *now)
+{
+	card_of("card", vessel, &source, layout, now);
+}
+
+/* A ship that is not the sample (tests/ships/product-tanker.yaml: 174 m,
+ * a ballast condition, x_cg 0.03 L aft): its poster and its cards filled
+ * for the day. */
+static void test_other_ship(void **state)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	vsl_vessel *v = vsl_load("tests/ships/product-tanker.yaml", &d);
+	wh_diag_print(&d, stderr);
+	assert_non_null(v);
+	poster("tanker-poster", v, "templates/poster.yaml", NULL);
+	vsl_now now;
+	assert_int_equal(vsl_now_load("tests/ships/product-tanker-now.yaml", v, &now, &d), 0);
+	app_sim s;
+	assert_int_equal(app_simulate_q(v, 1, &s), 0);
+	doc_source src;
+	app_doc_source(&s, 0, &src);
+	static const char *const layouts[] = {"imo", "abs-one-sided", "abs-double-sided"};
+	for (int i = 0; i < 3; i++)
+		card_of("tanker-card", v, &src, layouts[i], &now);
+	app_doc_source_free(&src);
+	app_sim_free(&s);
+	vsl_free(v);
 	wh_diag_free(&d);
 }
 
@@ -344,6 +378,7 @@ int main(void)
 		cmocka_unit_test(test_figures),
 		cmocka_unit_test(test_poster),
 		cmocka_unit_test(test_poster_ballast),
+		cmocka_unit_test(test_other_ship),
 		cmocka_unit_test(test_deterministic),
 	};
 	return cmocka_run_group_tests_name("golden", tests, setup, teardown);
