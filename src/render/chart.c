@@ -90,7 +90,7 @@ static void extent(const dl_chart *c, const dl_series *s, int n, double *h0,
 		*h0 = fmin(*h0, c->include[0]), *h1 = fmax(*h1, c->include[1]);
 		*v0 = fmin(*v0, c->include[2]), *v1 = fmax(*v1, c->include[3]);
 	}
-	if (c->trajectory) { /* the execute point, and room for the hull */
+	if (c->trajectory && isfinite(*h0)) { /* the execute, room for the hull */
 		double r = 0.6 * c->ship_length_m / u;
 		*h0 = fmin(*h0, 0) - r, *h1 = fmax(*h1, 0) + r;
 		*v0 = fmin(*v0, 0) - r, *v1 = fmax(*v1, 0) + r;
@@ -103,6 +103,26 @@ static void extent(const dl_chart *c, const dl_series *s, int n, double *h0,
 		*h0 -= 0.5, *h1 += 0.5;
 	if (*v1 - *v0 < 1e-9)
 		*v0 -= 0.5, *v1 += 0.5;
+}
+
+/* The widest a trajectory may grow beyond its data (with the margin) in
+ * the direction the frame does not bind. */
+#define EQUAL_SLACK 1.3
+
+/* Width of the legend box of the series (0: no legend). */
+static double legend_width(const dl_chart *c, const dl_series *s, int n)
+{
+	double wmax = 0;
+	int shown = 0;
+	for (int i = 0; i < n; i++) {
+		if (!s[i].label)
+			continue;
+		dl_extent e;
+		dl_text_measure(0, &c->font, s[i].label, &e);
+		wmax = fmax(wmax, e.w_pt);
+		shown++;
+	}
+	return shown && c->legend == 1 ? wmax + 4.2 * fs(c) : 0;
 }
 
 static void snap(double *lo, double *hi, double step)
@@ -126,15 +146,50 @@ void dl_axes_fit(const dl_chart *c, const dl_series *s, int n, int equal,
 	extent(c, s, n, &a->x0, &a->x1, &a->y0, &a->y1);
 	int want_x = (int)fmax(2, pw / (7 * f)), want_y = (int)fmax(2, ph / (4 * f));
 	if (equal) {
-		/* one scale for both axes, the smaller range grown to fill */
-		double k = fmax((a->x1 - a->x0) / pw, (a->y1 - a->y0) / ph);
-		double step = dl_nice_step(fmax(pw, ph) * k, want_x > want_y ? want_x : want_y);
-		double sx = step * ceil(((a->x1 - a->x0) / step) + 1e-9);
-		double sy = step * ceil(((a->y1 - a->y0) / step) + 1e-9);
-		k = fmax(sx / pw, sy / ph);
+		/* one scale for both axes, the data and a margin filling the
+		 * binding direction; the other direction grows to fill only up
+		 * to EQUAL_SLACK times the data's span (room for labels), and
+		 * beyond that the plot area itself narrows around the data, so
+		 * a short wide frame does not show a range many times the
+		 * track's.  Never grown by whole tick steps. */
+		double m = 0.04 * fmax(a->x1 - a->x0, a->y1 - a->y0);
+		a->x0 -= m, a->x1 += m, a->y0 -= m, a->y1 += m;
+		double dx = a->x1 - a->x0, dy = a->y1 - a->y0;
+		double k = fmax(dx / pw, dy / ph);
 		double cx = 0.5 * (a->x0 + a->x1), cy = 0.5 * (a->y0 + a->y1);
-		a->x0 = cx - 0.5 * pw * k, a->x1 = cx + 0.5 * pw * k;
-		a->y0 = cy - 0.5 * ph * k, a->y1 = cy + 0.5 * ph * k;
+		double sx = fmin(pw * k, EQUAL_SLACK * dx);
+		double sy = fmin(ph * k, EQUAL_SLACK * dy);
+		double npw = sx / k, nph = sy / k;
+		double lw = legend_width(c, s, n), lg = lw > 0 ? lw + 1.2 * f : 0;
+		if (npw < pw - 0.5 && lg > pw - npw) {
+			/* the legend beside the plot, if that costs the plot
+			 * less than a quarter of its scale; else the range
+			 * fills the frame and the legend goes inside */
+			double k2 = sx / (pw - lg);
+			if (pw - lg > 0 && k2 < 1.25 * k) {
+				k = k2;
+				npw = sx / k;
+				sy = fmin(ph * k, EQUAL_SLACK * dy);
+				nph = sy / k;
+			} else {
+				sx = pw * k;
+				npw = pw;
+			}
+		}
+		if (npw < pw - 0.5) {
+			double spare = pw - npw;
+			double rs = lg > 0 && lg <= spare + 0.5 ? lg : 0.5 * spare;
+			a->px0 += spare - rs;
+			a->px1 = a->px0 + npw;
+		}
+		if (nph < ph - 0.5) {
+			a->py0 += 0.5 * (ph - nph);
+			a->py1 = a->py0 + nph;
+		}
+		a->x0 = cx - 0.5 * sx, a->x1 = cx + 0.5 * sx;
+		a->y0 = cy - 0.5 * sy, a->y1 = cy + 0.5 * sy;
+		/* ticks about 5 type sizes apart (the scale k is pt to data) */
+		double step = dl_nice_step(5.5 * f * k, 1);
 		a->xstep = a->ystep = step;
 		return;
 	}
@@ -228,7 +283,7 @@ static void frame_titles(dl_page *pg, const dl_chart *c, const dl_axes *a)
 		label(pg, a->px0, a->py1 + 1.7 * f, a->px1 - a->px0, DL_CENTER,
 		      &c->font, f, c->x_title);
 	if (c->y_title)
-		rotated_label(pg, c->x + 0.1 * f, 0.5 * (a->py0 + a->py1),
+		rotated_label(pg, a->px0 - 4.7 * f, 0.5 * (a->py0 + a->py1),
 			      a->py1 - a->py0, &c->font, f, c->y_title);
 	if (c->caption) {
 		dl_font it = c->font;
@@ -329,7 +384,11 @@ static void legend(dl_page *pg, const dl_chart *c, const dl_axes *a,
 		return;
 	double bw = wmax + 4.2 * f, bh = shown * row + 0.6 * f;
 	double x = a->px1 - bw - 0.5 * f, y = a->py0 + 0.5 * f;
-	if (c->legend == 2) {
+	if (c->legend == 1 && c->trajectory &&
+	    c->x + c->w - a->px1 >= bw + 1.1 * f) {
+		/* beside a plot narrowed to its data */
+		x = a->px1 + 0.8 * f, y = a->py0;
+	} else if (c->legend == 2) {
 		x = a->px0, y = c->y + c->h - (c->caption ? 1.8 * f : 0) - bh;
 	} else {
 		/* the inside corner that hides the fewest data points */
@@ -390,9 +449,9 @@ static void ship_outline(dl_page *pg, const dl_chart *c, const dl_axes *a,
 	dl_draw(pg, &p, &st);
 }
 
-/* How much of the rect (x, y, w, h) the chart already uses: track points
- * inside it, labels placed before it, and a large count when it leaves
- * the plot area. */
+/* How much of the rect (x, y, w, h) the chart already uses: points along
+ * the tracks inside it, the hulls drawn, labels placed before it, and a
+ * large count when it leaves the plot area. */
 static double crowding(const dl_chart *c, const dl_axes *a, const dl_series *s,
 		       int n, const double *placed, int n_placed, double x,
 		       double y, double w, double h)
@@ -401,23 +460,28 @@ static double crowding(const dl_chart *c, const dl_axes *a, const dl_series *s,
 	if (x < a->px0 + 0.3 * f || x + w > a->px1 - 0.3 * f || y < a->py0 ||
 	    y + h > a->py1)
 		score += 1e6;
-	for (int i = 0; i < n; i++)
-		for (int k = 0; k < s[i].n; k++) {
-			double X = px(a, s[i].y[k] / u), Y = py(a, s[i].x[k] / u);
-			score += X >= x && X <= x + w && Y >= y && Y <= y + h;
-		}
+	/* a little air around the text */
+	double g = 0.25 * f;
+	score += 100 * covered(c, a, s, n, x - g, y - g, w + 2 * g, h + 2 * g);
+	double r = 0.55 * c->ship_length_m / u / (a->x1 - a->x0) * (a->px1 - a->px0);
+	for (int i = 0; i < c->n_marks; i++) {
+		double X = px(a, c->marks[i].y / u), Y = py(a, c->marks[i].x / u);
+		if (x < X + r && X - r < x + w && y < Y + r && Y - r < y + h)
+			score += 1e3;
+	}
 	for (int i = 0; i < n_placed; i++) {
-		const double *r = placed + 4 * i;
-		if (x < r[0] + r[2] && r[0] < x + w && y < r[1] + r[3] && r[1] < y + h)
+		const double *q = placed + 4 * i;
+		if (x < q[0] + q[2] + g && q[0] < x + w + g && y < q[1] + q[3] + g &&
+		    q[1] < y + h + g)
 			score += 1e4;
 	}
 	return score;
 }
 
-/* A hull's label beside it: right, left, above or below, wherever it
- * covers the fewest track points and no other label (away from the plot
- * centre when all are free), kept inside the plot.  The label's rect goes
- * into placed[]. */
+/* A hull's label beside it: around it at growing distances, wherever it
+ * covers no track, hull or other label (the nearest such place, the side
+ * away from the plot centre first), kept inside the plot.  The label's
+ * rect goes into placed[]. */
 static void ship_label(dl_page *pg, const dl_chart *c, const dl_axes *a,
 		       const dl_ship_mark *m, const dl_series *s, int n,
 		       double *placed, int *n_placed)
@@ -426,33 +490,49 @@ static void ship_label(dl_page *pg, const dl_chart *c, const dl_axes *a,
 		return;
 	double f = fs(c), u = c->unit_m;
 	double X = px(a, m->y / u), Y = py(a, m->x / u);
-	double cx = 0.5 * (a->px0 + a->px1);
+	double cx = 0.5 * (a->px0 + a->px1), cy = 0.5 * (a->py0 + a->py1);
 	double off = 0.6 * c->ship_length_m / u / (a->x1 - a->x0) *
-			     (a->px1 - a->px0) + 0.5 * f;
+			     (a->px1 - a->px0) + 0.4 * f;
 	dl_font lf = c->font;
 	lf.size_pt = 0.9 * f;
 	dl_extent e;
 	dl_text_measure(0, &lf, m->label, &e);
 	double w = e.w_pt + 0.4 * f, h = e.h_pt;
-	double out = X < cx ? -1 : 1; /* the side away from the centre first */
-	double cand[4][2] = {
-		{out > 0 ? X + off - 0.2 * f : X - off - w + 0.2 * f, Y - 0.5 * h},
-		{out > 0 ? X - off - w + 0.2 * f : X + off - 0.2 * f, Y - 0.5 * h},
-		{X - 0.5 * w, Y - off - h},
-		{X - 0.5 * w, Y + off}};
-	int best = 0;
-	double best_score = INFINITY;
-	for (int i = 0; i < 4; i++) {
-		double sc = crowding(c, a, s, n, placed, *n_placed, cand[i][0],
-				     cand[i][1], w, h);
-		if (sc < best_score - 1e-9)
-			best = i, best_score = sc;
+	double out = X < cx ? -1 : 1, up = Y < cy ? -1 : 1;
+	double bx = 0, by = 0, best_score = INFINITY;
+	for (int ring = 0; ring < 6; ring++) {
+		double d = off + ring * 0.9 * f;
+		/* right/left of the hull, above/below, then the corners;
+		 * the side away from the centre first */
+		double cand[8][2] = {
+			{out > 0 ? X + d : X - d - w, Y - 0.5 * h},
+			{out > 0 ? X - d - w : X + d, Y - 0.5 * h},
+			{X - 0.5 * w, up < 0 ? Y - d - h : Y + d},
+			{X - 0.5 * w, up < 0 ? Y + d : Y - d - h},
+			{out > 0 ? X + 0.7 * d : X - 0.7 * d - w, up < 0 ? Y - 0.7 * d - h : Y + 0.7 * d},
+			{out > 0 ? X + 0.7 * d : X - 0.7 * d - w, up < 0 ? Y + 0.7 * d : Y - 0.7 * d - h},
+			{out > 0 ? X - 0.7 * d - w : X + 0.7 * d, up < 0 ? Y - 0.7 * d - h : Y + 0.7 * d},
+			{out > 0 ? X - 0.7 * d - w : X + 0.7 * d, up < 0 ? Y + 0.7 * d : Y - 0.7 * d - h}};
+		for (int i = 0; i < 8; i++) {
+			double sc = crowding(c, a, s, n, placed, *n_placed, cand[i][0],
+					     cand[i][1], w, h) + ring + 0.1 * i;
+			if (sc < best_score - 1e-9)
+				bx = cand[i][0], by = cand[i][1], best_score = sc;
+		}
 	}
-	double lx = wh_clamp(cand[best][0], a->px0 + 0.3 * f, a->px1 - 0.3 * f - w);
-	double ly = wh_clamp(cand[best][1], a->py0, a->py1 - h);
+	double lx = wh_clamp(bx, a->px0 + 0.3 * f, a->px1 - 0.3 * f - w);
+	double ly = wh_clamp(by, a->py0, a->py1 - h);
 	double *r = placed + 4 * (*n_placed)++;
 	r[0] = lx, r[1] = ly, r[2] = w, r[3] = h;
-	/* a white ground, so the label reads where it crosses a track */
+	/* a thin leader to the hull when the label stands off from it */
+	double qx = wh_clamp(X, lx, lx + w), qy = wh_clamp(Y, ly, ly + h);
+	double dist = hypot(qx - X, qy - Y);
+	if (dist > off + 0.5 * f) {
+		double t0 = (off - 0.4 * f) / dist;
+		dl_style ld = dl_line_style(DL_THIN, 0.8);
+		dl_line(pg, X + (qx - X) * t0, Y + (qy - Y) * t0, qx, qy, &ld);
+	}
+	/* a white ground, so the label reads where it crosses a grid line */
 	dl_style ground = {.fill = 1, .fill_color = DL_WHITE};
 	dl_rect(pg, lx, ly, w, h, &ground);
 	dl_text(pg, lx + 0.2 * f, ly, 0, 0, &lf, m->label, NULL);

@@ -106,6 +106,41 @@ static void test_axes_equal_aspect(void **state)
 		    a.py1 < c.y + c.h);
 }
 
+/* A small track in a short wide frame: the range shown fits the data
+ * (within 1.5 times its extent on both axes), not the frame's shape; the
+ * plot area narrows instead, and keeps one scale on both axes. */
+static void test_axes_fit_small_track(void **state)
+{
+	/* a turning circle of about 5 cables' diameter */
+	enum { N = 73 };
+	double x[N], y[N];
+	for (int i = 0; i < N; i++) {
+		double t = 2 * 3.14159265358979 * i / (N - 1);
+		x[i] = 2.5 * 185.2 * sin(t);
+		y[i] = 2.5 * 185.2 * (1 - cos(t));
+	}
+	dl_series s = {NULL, x, y, N, DL_SOLID, 0, 0};
+	dl_chart c = {.x = 0, .y = 0, .w = 1600, .h = 260, .trajectory = 1,
+		      .unit_m = 185.2, .ship_length_m = 100};
+	c.font.size_pt = 8;
+	/* an include box of the data's own extent does not widen it */
+	c.include[0] = 0, c.include[1] = 5, c.include[2] = -2.5, c.include[3] = 2.5;
+	c.has_include = 1;
+	dl_axes a;
+	dl_axes_fit(&c, &s, 1, 1, &a);
+	double ex = 5.0 + 2 * 0.6 * 100 / 185.2, ey = 5.0 + 2 * 0.6 * 100 / 185.2;
+	assert_true(a.x1 - a.x0 <= 1.5 * ex);
+	assert_true(a.y1 - a.y0 <= 1.5 * ey);
+	assert_true(a.x0 <= -0.3 && a.x1 >= 5.3 && a.y0 <= -2.5 && a.y1 >= 2.5);
+	double kx = (a.px1 - a.px0) / (a.x1 - a.x0);
+	double ky = (a.py1 - a.py0) / (a.y1 - a.y0);
+	assert_true(fabs(kx - ky) < 1e-9 * kx);
+	assert_true(a.px1 - a.px0 < 0.5 * c.w); /* narrowed, inside the frame */
+	assert_true(a.px0 >= c.x && a.px1 <= c.x + c.w);
+	/* ticks at least one a cable or two */
+	assert_true(a.xstep <= 2);
+}
+
 /* The series are clipped to the plot area, the frame and labels are not. */
 static void test_chart_clips(void **state)
 {
@@ -285,6 +320,7 @@ int main(void)
 		cmocka_unit_test(test_dump_format),
 		cmocka_unit_test(test_text_layout),
 		cmocka_unit_test(test_ellipsis_long_name),
+		cmocka_unit_test(test_axes_fit_small_track),
 		cmocka_unit_test(test_png_is_deterministic),
 		cmocka_unit_test(test_pdf_outline_labels),
 	};
