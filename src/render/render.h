@@ -184,7 +184,11 @@ char *dl_escape(const char *text);
 
 typedef enum dl_format { DL_PNG = 1, DL_PDF = 2, DL_SVG = 4 } dl_format;
 
-/* Render one page as PNG at dpi (into memory; caller frees *out). */
+/* Insert a pHYs chunk for dpi after the IHDR of the PNG in *png (*n
+ * bytes; reallocated).  Returns 0, -1 if *png is not a PNG. */
+int dl_png_set_dpi(unsigned char **png, size_t *n, double dpi);
+/* Render one page as PNG at dpi (into memory; caller frees *out), with
+ * its resolution in a pHYs chunk (pixels per metre = dpi / 0.0254). */
 int dl_render_png(const dl_doc *d, int page, double dpi, unsigned char **out,
 		  size_t *n, wh_diag *diag);
 /* Render the whole document as PDF or SVG (SVG: first page). */

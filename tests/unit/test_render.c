@@ -266,6 +266,85 @@ static void test_png_is_deterministic(void **state)
 	dl_doc_free(&d);
 }
 
+static uint32_t be32(const unsigned char *p)
+{
+	return (uint32_t)p[0] << 24 | (uint32_t)p[1] << 16 | (uint32_t)p[2] << 8 | p[3];
+}
+
+/* The CRC-32 of PNG chunks, bit by bit (the polynomial of ISO 3309). */
+static uint32_t crc_bits(const unsigned char *p, size_t n)
+{
+	uint32_t c = 0xffffffffu;
+	for (size_t i = 0; i < n; i++)
+		for (int k = 0; k < 8; k++) {
+			uint32_t bit = (c ^ (p[i] >> k)) & 1;
+			c = (c >> 1) ^ (bit ? 0xedb88320u : 0);
+		}
+	return ~c;
+}
+
+/* The pHYs chunk of the PNG (its pixels per metre in x and y, unit), by
+ * walking the chunks; every chunk's CRC is checked.  0 if none. */
+static int png_phys(const unsigned char *png, size_t n, uint32_t *px, uint32_t *py,
+		    int *unit)
+{
+	size_t i = 8;
+	int found = 0, k = 0;
+	while (i + 12 <= n) {
+		uint32_t len = be32(png + i);
+		assert_true(i + 12 + len <= n);
+		assert_true(be32(png + i + 8 + len) == crc_bits(png + i + 4, 4 + len));
+		if (k == 0)
+			assert_memory_equal(png + i + 4, "IHDR", 4);
+		if (!memcmp(png + i + 4, "pHYs", 4)) {
+			assert_int_equal(len, 9);
+			assert_int_equal(k, 1); /* right after IHDR */
+			*px = be32(png + i + 8), *py = be32(png + i + 12);
+			*unit = png[i + 16];
+			found = 1;
+		}
+		if (!memcmp(png + i + 4, "IEND", 4))
+			break;
+		i += 12 + len, k++;
+	}
+	return found;
+}
+
+/* A PNG carries its resolution: pHYs in pixels per metre, dpi / 0.0254. */
+static void test_png_resolution(void **state)
+{
+	dl_doc d;
+	dl_doc_init(&d, 0);
+	dl_page *pg = dl_page_add(&d, 144, 72, NULL);
+	dl_style st = {.width_pt = 1, .stroke = DL_BLACK};
+	dl_line(pg, 10, 10, 100, 50, &st);
+	wh_diag diag;
+	wh_diag_init(&diag);
+	const double dpi[2] = {150, 300};
+	const uint32_t ppm[2] = {5906, 11811};
+	for (int i = 0; i < 2; i++) {
+		unsigned char *a;
+		size_t na;
+		assert_int_equal(dl_render_png(&d, 0, dpi[i], &a, &na, &diag), 0);
+		uint32_t x = 0, y = 0;
+		int unit = 0;
+		assert_true(png_phys(a, na, &x, &y, &unit));
+		assert_int_equal(x, ppm[i]);
+		assert_int_equal(y, ppm[i]);
+		assert_int_equal(unit, 1);
+		/* the pixel size too: 144 pt at dpi */
+		assert_int_equal(be32(a + 16), (uint32_t)ceil(144 * dpi[i] / 72 - 1e-6));
+		free(a);
+	}
+	unsigned char junk[4] = {1, 2, 3, 4}, *j = wh_xcalloc(4, 1);
+	memcpy(j, junk, 4);
+	size_t nj = 4;
+	assert_int_equal(dl_png_set_dpi(&j, &nj, 150), -1);
+	free(j);
+	wh_diag_free(&diag);
+	dl_doc_free(&d);
+}
+
 /* A PDF of several pages carries the list's outline, destinations, page
  * labels and document information. */
 static void test_pdf_outline_labels(void **state)
@@ -322,6 +401,7 @@ int main(void)
 		cmocka_unit_test(test_ellipsis_long_name),
 		cmocka_unit_test(test_axes_fit_small_track),
 		cmocka_unit_test(test_png_is_deterministic),
+		cmocka_unit_test(test_png_resolution),
 		cmocka_unit_test(test_pdf_outline_labels),
 	};
 	return cmocka_run_group_tests_name("render", tests, setup, teardown);
