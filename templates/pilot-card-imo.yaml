@@ -11,7 +11,7 @@ margin: 9 mm
 gap: 2 mm
 type_size: 7.5
 columns: [1.0, 1.0]
-rows: [0.36, 0.5, 0.9, 1.7, 0.92, 1.5, 1.05, 0.7]
+rows: [0.36, 0.5, 0.9, 1.4, 1.22, 1.5, 1.05, 0.7]
 
 labels:
   yes: "yes"
@@ -114,12 +114,13 @@ parts:
   - block: fields
     cell: [1, 4]
     title: "STEERING"
-    fields: [rudder_type, max_rudder_angle, hard_over, rudder_rate,
-             steady_turn_diameter]
+    fields: [rudder_type, max_rudder_angle, hard_over, hard_over_one,
+             rudder_rate, steady_turn_diameter]
     labels:
       rudder_type: "Type of rudder"
       max_rudder_angle: "Maximum angle"
-      hard_over: "Hard over to hard over"
+      hard_over: "Hard over to hard over (two steering units)"
+      hard_over_one: "Hard over to hard over (one steering unit)"
       rudder_rate: "Rudder rate"
       steady_turn_diameter: "Steady turning diameter (deep water)"
 

@@ -145,6 +145,8 @@ parts:
       turn_heading: "Williamson turn to starboard, full sea speed, loaded"
       time_to_reciprocal: "On the reciprocal course after"
       lateral_offset: "offset"
+      to_port: "to port"
+      to_starboard: "to starboard"
       x_axis: "Transfer, cables"
       y_axis: "Advance, cables"
       no_run: "No Williamson turn was simulated for this condition."
@@ -162,7 +164,7 @@ parts:
       stern_track: "Stern (furthest from the centre of gravity)"
       x_axis: "Transfer, cables (1 cable = 185.2 m)"
       y_axis: "Advance, cables"
-      no_condition: "The vessel file has no ballast condition: no turning data."
+      no_condition: "The vessel file has no ballast condition."
       source: "Source:"
 
   - block: stopping
@@ -180,8 +182,11 @@ parts:
       head_reach: "Head reach"
       track_reach: "Track reach"
       lateral_deviation: "Lateral deviation"
+      to_port: "to port"
+      to_starboard: "to starboard"
       time_to_stop: "Time to stop"
       no_condition: "No loaded condition."
+      no_ballast: "Part 7: the vessel file has no ballast condition."
       source: "Source:"
 
   - block: stopping_table
@@ -214,8 +219,11 @@ parts:
       head_reach: "Head reach"
       track_reach: "Track reach"
       lateral_deviation: "Lateral deviation"
+      to_port: "to port"
+      to_starboard: "to starboard"
       time_to_stop: "Time to stop"
       no_condition: "The vessel file has no ballast condition: no stopping data."
+      no_ballast: "Part 7: the vessel file has no ballast condition."
       source: "Source:"
 
   - block: visibility

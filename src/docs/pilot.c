@@ -43,7 +43,7 @@ enum {
 	F_POWER_AHEAD, F_POWER_ASTERN, F_ASTERN_POWER, F_TIME_LIMIT_ASTERN,
 	F_AHEAD_TO_ASTERN, F_STARTS, F_CRITICAL_RPM, F_MAX_RPM_AHEAD,
 	F_MAX_RPM_ASTERN, F_RUDDER_TYPE, F_RUDDER_RATE, F_MAX_RUDDER,
-	F_HARD_OVER, F_STEADY_TURN, F_ANCHORS_PORT, F_ANCHORS_STBD, F_SHACKLE,
+	F_HARD_OVER, F_HARD_OVER_ONE, F_STEADY_TURN, F_ANCHORS_PORT, F_ANCHORS_STBD, F_SHACKLE,
 	F_ANCHORS_READY, F_GYRO_ERROR, F_THRUSTER_BOW, F_THRUSTER_STERN,
 	F_THRUSTER_COMBINED, F_N
 };
@@ -57,7 +57,7 @@ static const char *const field_names[F_N + 1] = {
 	"power_ahead", "power_astern", "astern_power", "time_limit_astern",
 	"ahead_to_astern", "max_starts", "critical_rpm", "max_rpm_ahead",
 	"max_rpm_astern", "rudder_type", "rudder_rate", "max_rudder_angle",
-	"hard_over", "steady_turn_diameter", "anchors_port",
+	"hard_over", "hard_over_one", "steady_turn_diameter", "anchors_port",
 	"anchors_starboard", "shackle", "anchors_ready", "gyro_error",
 	"thruster_bow", "thruster_stern", "thruster_combined", NULL};
 
@@ -285,9 +285,14 @@ static void field(const cctx *x, dx_cells *c, int f)
 	case F_RUDDER_TYPE: text_cell(x, c, v->rudder.type, "rudder type (rudder.type)"); break;
 	case F_RUDDER_RATE: dx_value(&x->c, c, wh_rad2deg(v->rudder.rate_rad_s), 2, "\u00b0/s", NULL); break;
 	case F_MAX_RUDDER: dx_value(&x->c, c, wh_rad2deg(v->rudder.max_angle_rad), 0, "\u00b0", NULL); break;
-	case F_HARD_OVER:
+	case F_HARD_OVER: /* with two steering units, checked against the rate */
 		dx_value(&x->c, c, v->rudder.hard_over_two_units_s, 0, "s",
 			 "hard-over time (rudder.hard_over_two_units)");
+		dx_hard_over_check(&x->c, v);
+		break;
+	case F_HARD_OVER_ONE:
+		dx_value(&x->c, c, v->rudder.hard_over_one_unit_s, 0, "s",
+			 "hard-over time with one steering unit (rudder.hard_over_one_unit)");
 		break;
 	case F_STEADY_TURN: {
 		char *u = dl_escape(L(x, "ship_lengths"));
@@ -322,8 +327,8 @@ static void field(const cctx *x, dx_cells *c, int f)
 		if (isfinite(n->gyro_error_rad)) {
 			double e = wh_rad2deg(n->gyro_error_rad);
 			char *side = dl_escape(fabs(e) < 0.05 ? "" : L(x, e > 0 ? "starboard" : "port"));
-			dx_cell(c, "%s", dx_num(b2, sizeof b2, fabs(e), 1));
-			dx_cell(c, "\u00b0 %s", side);
+			dx_cell(c, "%s\u00b0", dx_num(b2, sizeof b2, fabs(e), 1));
+			dx_cell(c, "%s", side);
 			free(side);
 		} else {
 			char *a = dl_escape(L(x, "port")), *s = dl_escape(L(x, "starboard"));
@@ -437,19 +442,25 @@ static void b_orders(dbox *b, void *ctx)
 			    "speed_ballast"};
 	for (int i = 0; i < 4; i++)
 		dx_label_cell(&c, x->c.p, h[i]);
-	for (int astern = 0; astern < 2; astern++) {
-		char *g = dl_escape(L(x, astern ? "astern" : "ahead"));
-		dx_cell(&c, "<b>%s</b>", g);
-		dx_cell(&c, "%s", ""), dx_cell(&c, "%s", ""), dx_cell(&c, "%s", "");
-		free(g);
+	/* ahead, then the stop orders (pitch 0, or rpm 0) on their own rows,
+	 * bold as a group, then astern */
+	for (int group = 0; group < 3; group++) {
+		int want = group == 0 ? 1 : group == 1 ? 0 : -1;
+		if (group != 1) {
+			char *g = dl_escape(L(x, group ? "astern" : "ahead"));
+			dx_cell(&c, "<b>%s</b>", g);
+			dx_cell(&c, "%s", ""), dx_cell(&c, "%s", ""), dx_cell(&c, "%s", "");
+			free(g);
+		}
 		for (int i = 0; i < v->n_orders; i++) {
 			const vsl_engine_order *o = &v->orders[i];
-			/* astern: rpm, or pitch on a controllable-pitch propeller */
+			/* astern: rpm, or pitch on a controllable-pitch propeller;
+			 * neither (0): a stop order */
 			double dir = wh_sign(o->rpm) * (isnan(o->pitch) ? 1 : wh_sign(o->pitch));
-			if ((dir < 0) != astern)
+			if ((int)dir != want)
 				continue;
 			char *nm = dl_escape(o->name), n[32];
-			dx_cell(&c, "%s", nm);
+			dx_cell(&c, want ? "%s" : "<b>%s</b>", nm);
 			free(nm);
 			if (cp && isfinite(o->pitch))
 				dx_cell(&c, "%s", dx_num(n, sizeof n, o->pitch, 2));

@@ -60,7 +60,8 @@ static const char *const l_particulars[] = {
 	"draft_increase", "heel_method", "from_file", NULL};
 static const char *const l_mob[] = {
 	"actions_heading", "actions", "turn_heading", "time_to_reciprocal",
-	"lateral_offset", "x_axis", "y_axis", "no_run", "source", NULL};
+	"lateral_offset", "to_port", "to_starboard", "x_axis", "y_axis", "no_run",
+	"source", NULL};
 static const char *const l_anchors[] = {
 	"anchor", "shackles", "heaving_rate", "port", "starboard", "stern",
 	"not_fitted", "shackle", "fathoms", "standard", NULL};
@@ -70,7 +71,8 @@ static const char *const l_turning[] = {
 static const char *const l_stopping[] = {
 	"heading", "crash_stop", "crash_stops_rudder", "envelope",
 	"turning_circles", "x_axis", "y_axis", "head_reach", "track_reach",
-	"lateral_deviation", "time_to_stop", "no_condition", "source", NULL};
+	"lateral_deviation", "to_port", "to_starboard", "time_to_stop",
+	"no_condition", "no_ballast", "source", NULL};
 static const char *const l_stop_table[] = {
 	"engine_order", "approach_speed", "track_reach", "head_reach",
 	"time_to_stop", "speed_decay_heading", "x_axis", "y_axis",
@@ -528,6 +530,8 @@ static void b_particulars(dbox *b, void *ctx)
 	row_label(&c, x, "hard_over_two");
 	value(x, &c, v->rudder.hard_over_two_units_s, 0, "s",
 	      "hard-over time with two power units (rudder.hard_over_two_units)");
+	dx_ctx hk = C(x);
+	dx_hard_over_check(&hk, v);
 	row_label(&c, x, "min_speed_course");
 	value(x, &c, wh_mps2kn(v->rudder.min_speed_course_mps), 1, "kn",
 	      "minimum speed to keep course (rudder.min_speed_course)");
@@ -536,9 +540,9 @@ static void b_particulars(dbox *b, void *ctx)
 	char side[96], n[32];
 	if (isfinite(nh)) {
 		char *sd = ML(x, nh >= 0 ? "starboard" : "port");
-		snprintf(side, sizeof side, "\u00b0 %s", sd);
+		snprintf(side, sizeof side, "%s", sd);
 		free(sd);
-		dx_cell(&c, "%s", dx_num(n, sizeof n, wh_rad2deg(fabs(nh)), 1));
+		dx_cell(&c, "%s\u00b0", dx_num(n, sizeof n, wh_rad2deg(fabs(nh)), 1));
 		dx_cell(&c, "%s", side);
 	} else {
 		dx_cell(&c, NULL);
@@ -563,7 +567,8 @@ static void b_particulars(dbox *b, void *ctx)
 		int dec[5] = {0, 0, 0, 0, 1};
 		for (int k = 0; k < 5; k++) {
 			if (dx_num(n, sizeof n, vals[k], dec[k]))
-				dx_cell(&c, "%s %s", n, u[k]);
+				dx_cell(&c, "%s%s%s", n, strncmp(u[k], "\u00b0", 2) ? " " : "",
+					u[k]);
 			else {
 				missing(x, "thruster effect figures (thrusters[]: time_to_full_thrust, "
 					"turning_rate_at_zero_speed, time_to_reverse, max_effective_speed)");
@@ -620,10 +625,11 @@ static void b_mob(dbox *b, void *ctx)
 		const meas_williamson_fig w = run->williamson;
 		char t[32], o[32];
 		char *a = ML(x, "time_to_reciprocal"), *c = ML(x, "lateral_offset");
-		snprintf(buf, sizeof buf, "%s <b>%s</b>;  %s <b>%s cables</b>", a,
+		char *sd = ML(x, w.lateral_offset_m < 0 ? "to_port" : "to_starboard");
+		snprintf(buf, sizeof buf, "%s <b>%s</b>;  %s <b>%s cables %s</b>", a,
 			 dx_mmss(t, sizeof t, w.time_to_reciprocal_s), c,
-			 dx_num(o, sizeof o, fabs(w.lateral_offset_m) / WH_CABLE_M, 2));
-		free(a), free(c);
+			 dx_num(o, sizeof o, fabs(w.lateral_offset_m) / WH_CABLE_M, 2), sd);
+		free(a), free(c), free(sd);
 		dx_para(b, buf, 0.9, DL_REGULAR);
 	}
 	double r[4];
@@ -841,7 +847,10 @@ static void b_stopping(dbox *b, void *ctx)
 		dx_cell(&c, "cables");
 		row_label(&c, x, "lateral_deviation");
 		dx_cell(&c, "%s", dx_num(n, sizeof n, fabs(m.lateral_deviation_m) / WH_CABLE_M, 1));
-		dx_cell(&c, "cables");
+		/* its side: + starboard */
+		char *sd = ML(x, m.lateral_deviation_m < 0 ? "to_port" : "to_starboard");
+		dx_cell(&c, "cables %s", sd);
+		free(sd);
 		row_label(&c, x, "time_to_stop");
 		dx_cell(&c, "%s", dx_mmss(n, sizeof n, m.time_to_stop_s));
 		dx_cell(&c, "%s", "");

@@ -342,6 +342,111 @@ static void test_card_names(void **state)
 	}
 }
 
+/* ---- wording: hard over, stop orders, degrees ---------------------------------- */
+
+/* All the text runs of a document, one a line (free it). */
+static char *texts_of(const dl_doc *doc)
+{
+	wh_buf b = {0};
+	for (int p = 0; p < doc->n_pages; p++)
+		for (int i = 0; i < doc->pages[p].n_ops; i++) {
+			const dl_op *o = &doc->pages[p].ops[i];
+			if (o->kind != DL_OP_TEXT)
+				continue;
+			wh_buf_add(&b, o->text, strlen(o->text));
+			wh_buf_add(&b, "\n", 1);
+		}
+	return b.data;
+}
+
+/* The IMO card of the vessel text s (blank: no condition of the day):
+ * its text runs, the warnings into d. */
+static char *imo_card(const char *s, wh_diag *d)
+{
+	vsl_vessel *v = vsl_load_text("card.yaml", s, strlen(s), d);
+	assert_non_null(v);
+	doc_template *t = doc_template_load("templates/pilot-card-imo.yaml", "pilot_card",
+					    doc_card_blocks, 2, d);
+	assert_non_null(t);
+	doc_card_src cs = {v, NULL, NULL, NULL};
+	dl_doc doc;
+	dl_doc_init(&doc, 0);
+	assert_int_equal(doc_pilot_card(&doc, t, &cs, 0, 0, d), 0);
+	char *out = texts_of(&doc);
+	dl_doc_free(&doc);
+	doc_template_free(t);
+	vsl_free(v);
+	return out;
+}
+
+/* The hard-over time says it is with two steering units, one unit beside
+ * it; it is checked against the rudder rate (2 max_angle / rate, 20 %):
+ * the sample's 14 s against 0.04 rad/s (30.5 s) is warned about, naming
+ * both keys; 27 s is not. */
+static void test_hard_over_wording(void **state)
+{
+	char *text = sample_text();
+	wh_diag d;
+	wh_diag_init(&d);
+	char *out = imo_card(text, &d);
+	/* (wrapped: one run a line) */
+	const char *two = strstr(out, "Hard over to hard over (two");
+	assert_non_null(two);
+	assert_non_null(strstr(two, "steering units)"));
+	assert_non_null(strstr(out, "Hard over to hard over (one"));
+	assert_non_null(strstr(out, "\n35\u00b0\n")); /* no space before the degree */
+	assert_null(strstr(out, " \u00b0"));
+	const char *msg = text_of(&d);
+	const char *w = strstr(msg, "rudder.hard_over_two_units is 14 s");
+	assert_non_null(w);
+	assert_non_null(strstr(w, "rudder.rate"));
+	assert_non_null(strstr(w, "implies 31 s"));
+	free(out);
+	wh_diag_free(&d);
+	char *s = replaced(text, "hard_over_two_units: 14 s", "hard_over_two_units: 27 s");
+	wh_diag_init(&d);
+	out = imo_card(s, &d);
+	assert_null(strstr(text_of(&d), "rudder.hard_over_two_units is"));
+	free(out), free(s);
+	wh_diag_free(&d);
+	/* the check itself, at the edges of 20 % */
+	vsl_vessel v = {0};
+	v.rudder.max_angle_rad = wh_deg2rad(35);
+	v.rudder.rate_rad_s = wh_deg2rad(2.5); /* 28 s */
+	wh_buf warned = {0};
+	for (int k = 0; k < 3; k++) {
+		static const double t[] = {24, 33, 36};
+		v.rudder.hard_over_two_units_s = t[k];
+		wh_diag_init(&d);
+		dx_ctx x = {NULL, &d, &warned, "poster"};
+		dx_hard_over_check(&x, &v);
+		assert_int_equal(d.warnings, k == 2);
+		wh_diag_free(&d);
+		wh_buf_free(&warned);
+	}
+	free(text);
+}
+
+/* A stop order (revolutions 0) is not listed under "Ahead": it has its own
+ * row between the orders ahead and the orders astern. */
+static void test_stop_order(void **state)
+{
+	char *text = sample_text();
+	char *s = replaced(text, "  - { name: dead slow astern,",
+			   "  - { name: stop, rpm: 0, speed_loaded: 0 kn, speed_ballast: 0 kn }\n"
+			   "  - { name: dead slow astern,");
+	wh_diag d;
+	wh_diag_init(&d);
+	char *out = imo_card(s, &d);
+	wh_diag_print(&d, stderr);
+	const char *ahead = strstr(out, "\nAhead\n"), *astern = strstr(out, "\nAstern\n");
+	const char *dsa = strstr(out, "\ndead slow ahead\n"), *stop = strstr(out, "\nstop\n");
+	assert_non_null(ahead), assert_non_null(astern), assert_non_null(stop);
+	assert_true(ahead < dsa && dsa < stop && stop < astern);
+	free(out), free(s), free(text);
+	wh_diag_free(&d);
+}
+
 /* A character no bundled face has is counted, so the command can warn. */
 static void test_unknown_glyphs_counted(void **state)
 {
@@ -367,6 +472,8 @@ int main(void)
 		cmocka_unit_test(test_poster_blank_fields),
 		cmocka_unit_test(test_card_names),
 		cmocka_unit_test(test_unknown_glyphs_counted),
+		cmocka_unit_test(test_hard_over_wording),
+		cmocka_unit_test(test_stop_order),
 	};
 	return cmocka_run_group_tests_name("docs", tests, setup, teardown);
 }
