@@ -162,11 +162,11 @@ void dl_axes_fit(const dl_chart *c, const dl_series *s, int n, int equal,
 		double npw = sx / k, nph = sy / k;
 		double lw = legend_width(c, s, n), lg = lw > 0 ? lw + 1.2 * f : 0;
 		if (npw < pw - 0.5 && lg > pw - npw) {
-			/* the legend beside the plot, if that costs the plot
-			 * less than a quarter of its scale; else the range
-			 * fills the frame and the legend goes inside */
+			/* the legend beside the plot, if that leaves the plot
+			 * a third of the frame; else the range fills the frame
+			 * and the legend goes inside */
 			double k2 = sx / (pw - lg);
-			if (pw - lg > 0 && k2 < 1.25 * k) {
+			if (pw - lg > 0.35 * pw) {
 				k = k2;
 				npw = sx / k;
 				sy = fmin(ph * k, EQUAL_SLACK * dy);
@@ -178,8 +178,9 @@ void dl_axes_fit(const dl_chart *c, const dl_series *s, int n, int equal,
 		}
 		if (npw < pw - 0.5) {
 			double spare = pw - npw;
-			double rs = lg > 0 && lg <= spare + 0.5 ? lg : 0.5 * spare;
-			a->px0 += spare - rs;
+			/* the plot and the legend beside it centred in the frame */
+			double rs = lg > 0 && lg <= spare + 0.5 ? lg : 0;
+			a->px0 += 0.5 * (spare - rs);
 			a->px1 = a->px0 + npw;
 		}
 		if (nph < ph - 0.5) {
@@ -189,7 +190,7 @@ void dl_axes_fit(const dl_chart *c, const dl_series *s, int n, int equal,
 		a->x0 = cx - 0.5 * sx, a->x1 = cx + 0.5 * sx;
 		a->y0 = cy - 0.5 * sy, a->y1 = cy + 0.5 * sy;
 		/* ticks about 5 type sizes apart (the scale k is pt to data) */
-		double step = dl_nice_step(5.5 * f * k, 1);
+		double step = dl_nice_step(fmax(3.5 * f * k, fmin(sx, sy) / 5), 1);
 		a->xstep = a->ystep = step;
 		return;
 	}
@@ -279,9 +280,11 @@ static void frame_titles(dl_page *pg, const dl_chart *c, const dl_axes *a)
 	bold.face = DL_BOLD;
 	if (c->title)
 		label(pg, c->x, c->y, c->w, DL_CENTER, &bold, 1.25 * f, c->title);
-	if (c->x_title)
-		label(pg, a->px0, a->py1 + 1.7 * f, a->px1 - a->px0, DL_CENTER,
-		      &c->font, f, c->x_title);
+	if (c->x_title) { /* centred under the plot, as wide as it needs */
+		double tw = fmax(a->px1 - a->px0, fmin(c->w, 30 * f));
+		double tx = wh_clamp(0.5 * (a->px0 + a->px1 - tw), c->x, c->x + c->w - tw);
+		label(pg, tx, a->py1 + 1.7 * f, tw, DL_CENTER, &c->font, f, c->x_title);
+	}
 	if (c->y_title)
 		rotated_label(pg, a->px0 - 4.7 * f, 0.5 * (a->py0 + a->py1),
 			      a->py1 - a->py0, &c->font, f, c->y_title);
@@ -365,6 +368,21 @@ static int covered(const dl_chart *c, const dl_axes *a, const dl_series *s,
 			}
 		}
 	return hits;
+}
+
+/* The legend's box when it stands beside a plot narrowed to its data. */
+static int legend_beside(const dl_chart *c, const dl_axes *a, const dl_series *s,
+			 int n, double r[4])
+{
+	double f = fs(c), bw = legend_width(c, s, n);
+	int shown = 0;
+	for (int i = 0; i < n; i++)
+		shown += s[i].label != NULL;
+	if (!(bw > 0) || !c->trajectory || c->x + c->w - a->px1 < bw + 1.1 * f)
+		return 0;
+	r[0] = a->px1 + 0.8 * f, r[1] = a->py0;
+	r[2] = bw, r[3] = shown * 1.35 * f + 0.6 * f;
+	return 1;
 }
 
 static void legend(dl_page *pg, const dl_chart *c, const dl_axes *a,
@@ -457,12 +475,21 @@ static double crowding(const dl_chart *c, const dl_axes *a, const dl_series *s,
 		       double y, double w, double h)
 {
 	double f = fs(c), u = c->unit_m, score = 0;
-	if (x < a->px0 + 0.3 * f || x + w > a->px1 - 0.3 * f || y < a->py0 ||
-	    y + h > a->py1)
+	int inside = x >= a->px0 + 0.3 * f && x + w <= a->px1 - 0.3 * f &&
+		     y >= a->py0 && y + h <= a->py1;
+	/* or beside a plot narrowed to its data: in the frame, clear of the
+	 * plot, its tick labels and axis titles */
+	int beside = x >= c->x && x + w <= c->x + c->w && y >= c->y &&
+		     y + h <= a->py1 &&
+		     (x + w <= a->px0 - 5.0 * f || x >= a->px1 + 0.4 * f);
+	if (!inside && !beside)
 		score += 1e6;
+	else if (beside)
+		score += 2; /* inside, near its hull, when there is room */
 	/* a little air around the text */
 	double g = 0.25 * f;
-	score += 100 * covered(c, a, s, n, x - g, y - g, w + 2 * g, h + 2 * g);
+	/* a track under it costs, another label over it costs more */
+	score += fmin(5e4, 100.0 * covered(c, a, s, n, x - g, y - g, w + 2 * g, h + 2 * g));
 	double r = 0.55 * c->ship_length_m / u / (a->x1 - a->x0) * (a->px1 - a->px0);
 	for (int i = 0; i < c->n_marks; i++) {
 		double X = px(a, c->marks[i].y / u), Y = py(a, c->marks[i].x / u);
@@ -471,9 +498,8 @@ static double crowding(const dl_chart *c, const dl_axes *a, const dl_series *s,
 	}
 	for (int i = 0; i < n_placed; i++) {
 		const double *q = placed + 4 * i;
-		if (x < q[0] + q[2] + g && q[0] < x + w + g && y < q[1] + q[3] + g &&
-		    q[1] < y + h + g)
-			score += 1e4;
+		if (x < q[0] + q[2] && q[0] < x + w && y < q[1] + q[3] && q[1] < y + h)
+			score += 1e5;
 	}
 	return score;
 }
@@ -500,6 +526,20 @@ static void ship_label(dl_page *pg, const dl_chart *c, const dl_axes *a,
 	double w = e.w_pt + 0.4 * f, h = e.h_pt;
 	double out = X < cx ? -1 : 1, up = Y < cy ? -1 : 1;
 	double bx = 0, by = 0, best_score = INFINITY;
+	/* beside the plot, level with the hull, when the frame has room */
+	double side[2][2] = {{a->px0 - 5.0 * f - w, Y - 0.5 * h}, {a->px1 + 0.5 * f, Y - 0.5 * h}};
+	double pitch = h + 0.1 * f;
+	int slots = (int)((a->py1 - a->py0 - h) / pitch) + 1;
+	for (int i = 0; i < 2; i++) {
+		/* level with the hull first, then any free row */
+		for (int q = -1; q < slots; q++) {
+			double yy = q < 0 ? side[i][1] : a->py0 + q * pitch;
+			double sc = crowding(c, a, s, n, placed, *n_placed, side[i][0], yy, w,
+					     h) + 3 + 0.5 * fabs(yy - side[i][1]) / h;
+			if (sc < best_score - 1e-9)
+				bx = side[i][0], by = yy, best_score = sc;
+		}
+	}
 	for (int ring = 0; ring < 6; ring++) {
 		double d = off + ring * 0.9 * f;
 		/* right/left of the hull, above/below, then the corners;
@@ -520,8 +560,11 @@ static void ship_label(dl_page *pg, const dl_chart *c, const dl_axes *a,
 				bx = cand[i][0], by = cand[i][1], best_score = sc;
 		}
 	}
-	double lx = wh_clamp(bx, a->px0 + 0.3 * f, a->px1 - 0.3 * f - w);
-	double ly = wh_clamp(by, a->py0, a->py1 - h);
+	double lx = bx, ly = by;
+	if (best_score >= 1e6) { /* nowhere free: inside the plot */
+		lx = wh_clamp(bx, a->px0 + 0.3 * f, a->px1 - 0.3 * f - w);
+		ly = wh_clamp(by, a->py0, a->py1 - h);
+	}
 	double *r = placed + 4 * (*n_placed)++;
 	r[0] = lx, r[1] = ly, r[2] = w, r[3] = h;
 	/* a thin leader to the hull when the label stands off from it */
@@ -553,8 +596,13 @@ static int draw(dl_page *pg, const dl_chart *c, const dl_series *s, int n,
 	for (int i = 0; i < c->n_marks && c->trajectory; i++)
 		ship_outline(pg, c, &a, &c->marks[i]);
 	dl_restore(pg);
-	double *placed = wh_xcalloc((size_t)c->n_marks * 4 + 4, sizeof *placed);
+	double *placed = wh_xcalloc((size_t)c->n_marks * 4 + 8, sizeof *placed);
 	int n_placed = 0;
+	double lr[4];
+	if (with_legend && legend_beside(c, &a, s, n, lr)) { /* kept free */
+		memcpy(placed, lr, sizeof lr);
+		n_placed = 1;
+	}
 	for (int i = 0; i < c->n_marks && c->trajectory; i++)
 		ship_label(pg, c, &a, &c->marks[i], s, n, placed, &n_placed);
 	free(placed);
