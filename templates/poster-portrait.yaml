@@ -24,7 +24,7 @@ template: poster
 inherit: poster.yaml
 orientation: portrait
 columns: [1.0, 1.0]
-rows: [0.72, 2.45, 1.75, 1.75, 1.65, 0.55, 0.85]
+rows: [128, 462, 246, 247, 232, 130, 136]
 
 parts:
   - block: title
@@ -40,11 +40,12 @@ parts:
     span: [1, 1]
 
   - block: anchors
-    cell: [0, 5]
+    cell: [1, 5]
+    span: [1, 1]
 
   - block: man_overboard
     cell: [1, 4]
-    span: [1, 2]
+    span: [1, 1]
 
   - block: turning
     cell: [0, 2]
@@ -53,13 +54,16 @@ parts:
   - block: stopping
     condition: loaded
     cell: [0, 3]
+    span: [1, 1]
 
   - block: stopping_table
     cell: [0, 4]
+    span: [1, 2]
 
   - block: stopping
     condition: ballast
     cell: [1, 3]
+    span: [1, 1]
 
   - block: visibility
     cell: [0, 6]

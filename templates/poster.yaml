@@ -17,14 +17,14 @@ paper: A2
 orientation: landscape
 margin: 9 mm
 gap: 3 mm
-type_size: 8.5          # pt, the body text; titles and headings are larger
-columns: [1.0, 1.12, 0.95]
-rows: [0.62, 0.62, 1.78, 1.62, 1.78, 0.72]
+type_size: 12           # pt, the body text, read from two metres on A2 (figures, titles larger)
+columns: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+rows: [107, 336, 261, 252, 150]
 
 parts:
   - block: title
     cell: [0, 0]
-    span: [3, 1]
+    span: [12, 1]
     title: ""
     labels:
       heading: "WHEELHOUSE POSTER \u2014 MANOEUVRING CHARACTERISTICS"
@@ -42,12 +42,12 @@ parts:
 
   - block: drafts_propulsion
     cell: [0, 1]
-    span: [1, 2]
+    span: [6, 1]
     title: "Part 1  Drafts and propulsion"
     labels:
-      drafts_heading: "Drafts at which the manoeuvring data were obtained"
-      loaded: "Loaded condition"
-      ballast: "Ballast condition"
+      drafts_heading: "Drafts of the manoeuvring data"
+      loaded: "Loaded"
+      ballast: "Ballast"
       forward: "Forward"
       aft: "Aft"
       data: "Data"
@@ -66,21 +66,21 @@ parts:
       engine_order: "Engine order"
       rpm: "rpm"
       pitch: "Pitch"
-      speed_loaded: "Speed loaded, kn"
-      speed_ballast: "Speed ballast, kn"
+      speed_loaded: "Loaded, kn"
+      speed_ballast: "Ballast, kn"
       critical_rpm: "Critical revolutions"
       minimum_rpm: "Minimum revolutions"
       time_limit_astern: "Time limit astern"
-      time_limit_minimum_rpm: "Time limit at minimum revolutions"
-      ahead_to_astern: "Emergency full ahead to full astern"
+      time_limit_minimum_rpm: "Time limit at minimum rpm"
+      ahead_to_astern: "Emergency full ahead to astern"
       stop_to_astern: "Stop to full astern"
       astern_power: "Astern power"
-      of_ahead: "% of ahead"
-      consecutive_starts: "Maximum number of consecutive starts"
+      of_ahead: "% ahead"
+      consecutive_starts: "Max. consecutive starts"
 
   - block: particulars
-    cell: [1, 1]
-    span: [1, 2]
+    cell: [6, 1]
+    span: [6, 1]
     title: "Part 2  Ship's particulars, steering and loading conditions"
     labels:
       particulars_heading: "Ship's particulars"
@@ -88,23 +88,23 @@ parts:
       net_tonnage: "Net tonnage"
       displacement: "Displacement, maximum"
       deadweight: "Deadweight, maximum"
-      block_coefficient: "Block coefficient at summer full load draft"
+      block_coefficient: "Block coefficient, summer draft"
       steering_heading: "Steering particulars"
       rudder_type: "Type of rudder"
       max_rudder_angle: "Maximum rudder angle"
-      hard_over_one: "Hard-over to hard-over, one power unit"
-      hard_over_two: "Hard-over to hard-over, two power units"
-      min_speed_course: "Minimum speed to keep course, propeller stopped"
+      hard_over_one: "Hard over to hard over, one unit"
+      hard_over_two: "Hard over to hard over, two units"
+      min_speed_course: "Min. speed to keep course, engine stopped"
       neutral_rudder: "Rudder angle for neutral effect, loaded"
       starboard: "starboard"
       port: "port"
       thruster_heading: "Thruster effect"
       thruster: "Thruster"
       power: "Power"
-      time_to_full: "Delay to full thrust"
-      turning_rate: "Turning rate at zero speed"
-      time_to_reverse: "Delay to reverse full thrust"
-      max_effective_speed: "Not effective above"
+      time_to_full: "To full thrust"
+      turning_rate: "Turn rate at 0 kn"
+      time_to_reverse: "To reverse"
+      max_effective_speed: "Effective to"
       draft_heading: "Draft increase (loaded condition)"
       squat_heading: "Squat (sinkage), mean draft"
       ukc: "UKC"
@@ -118,12 +118,13 @@ parts:
       from_file: "From the vessel file:"
 
   - block: anchors
-    cell: [2, 1]
+    cell: [9, 4]
+    span: [3, 1]
     title: "Part 4  Anchor chain"
     labels:
       anchor: "Anchor"
       shackles: "Shackles"
-      heaving_rate: "Max. rate of heaving, per shackle"
+      heaving_rate: "Heaving, per shackle"
       port: "Port"
       starboard: "Starboard"
       stern: "Stern"
@@ -133,7 +134,8 @@ parts:
       standard: "(the standard length)"
 
   - block: man_overboard
-    cell: [2, 2]
+    cell: [8, 3]
+    span: [4, 1]
     title: "Part 3  Man-overboard rescue manoeuvre"
     labels:
       actions_heading: "Sequence of actions to be taken"
@@ -153,29 +155,30 @@ parts:
       source: "Source:"
 
   - block: turning
-    cell: [0, 3]
-    span: [3, 1]
+    cell: [0, 2]
+    span: [6, 1]
     title: "Part 5  Turning circles at maximum rudder angle (origin at the execute, approach heading up)"
     labels:
       loaded: "Loaded condition, full sea speed"
       ballast: "Ballast condition, full sea speed"
       cg_track: "Centre of gravity"
-      bow_track: "Bow (furthest from the centre of gravity)"
-      stern_track: "Stern (furthest from the centre of gravity)"
+      bow_track: "Bow (furthest from the CG)"
+      stern_track: "Stern (furthest from the CG)"
       x_axis: "Transfer, cables (1 cable = 185.2 m)"
       y_axis: "Advance, cables"
       no_condition: "The vessel file has no ballast condition."
       source: "Source:"
 
   - block: stopping
-    cell: [0, 4]
+    cell: [0, 3]
+    span: [4, 1]
     condition: loaded
     title: "Part 6  Emergency stopping, loaded"
     labels:
       heading: "Full astern from full sea speed, with the turning circles"
       crash_stop: "Crash stop, rudder amidships"
-      crash_stops_rudder: "Crash stops, rudder held at 5\u00b0 steps"
-      envelope: "Envelope of dead-in-water positions"
+      crash_stops_rudder: "Crash stops, rudder at 5\u00b0 steps"
+      envelope: "Dead-in-water envelope"
       turning_circles: "Turning circles, hard over"
       x_axis: "Transfer, cables"
       y_axis: "Advance, cables"
@@ -190,7 +193,8 @@ parts:
       source: "Source:"
 
   - block: stopping_table
-    cell: [1, 4]
+    cell: [6, 2]
+    span: [6, 1]
     title: "Part 8  Stopping characteristics (full astern, loaded)"
     labels:
       engine_order: "Approach at"
@@ -205,14 +209,15 @@ parts:
       source: "Source:"
 
   - block: stopping
-    cell: [2, 4]
+    cell: [4, 3]
+    span: [4, 1]
     condition: ballast
     title: "Part 7  Emergency stopping, ballast"
     labels:
       heading: "Full astern from full sea speed, with the turning circles"
       crash_stop: "Crash stop, rudder amidships"
-      crash_stops_rudder: "Crash stops, rudder held at 5\u00b0 steps"
-      envelope: "Envelope of dead-in-water positions"
+      crash_stops_rudder: "Crash stops, rudder at 5\u00b0 steps"
+      envelope: "Dead-in-water envelope"
       turning_circles: "Turning circles, hard over"
       x_axis: "Transfer, cables"
       y_axis: "Advance, cables"
@@ -227,8 +232,8 @@ parts:
       source: "Source:"
 
   - block: visibility
-    cell: [0, 5]
-    span: [3, 1]
+    cell: [0, 4]
+    span: [9, 1]
     title: "Part 9  Visibility characteristics (SOLAS V/22.1.1)"
     labels:
       condition: "Condition"
@@ -236,7 +241,7 @@ parts:
       ballast: "Ballast"
       draft_fwd: "Draft fwd"
       draft_aft: "Draft aft"
-      blind_distance: "Blind sector ahead of the bow"
+      blind_distance: "Blind sector ahead"
       solas_limit: "SOLAS limit (2 L or 500 m, the less):"
       verdict: "SOLAS V/22"
       met: "met"

@@ -60,6 +60,8 @@ typedef struct doc_block_spec {
 	int per_condition;              /* 1: the part names loaded|ballast */
 	const char *const *fields;      /* the fields a part may list (each
 					   then needs its label); NULL: none */
+	const char *const *optional;    /* labels a template may give: key,
+					   then the default, ..., NULL */
 } doc_block_spec;
 
 typedef struct doc_label_text {

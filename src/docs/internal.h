@@ -83,6 +83,14 @@ typedef struct dx_ctx {
 	const char *doc;     /* "poster", "pilot card": for messages */
 } dx_ctx;
 
+/* Figures in the tables (cells that are numbers) are this much larger
+ * than the body: 14 pt to 12 pt on the A2 poster. */
+#define DX_FIGURE_REL (14.0 / 12.0)
+/* The poster's body text on A2, read from two metres: its parts shrink no
+ * further; on another paper it scales with the square root of the area. */
+#define DX_POSTER_MIN_PT_A2 12.0
+double dx_poster_min_pt(double w_pt, double h_pt);
+
 /* Body text smaller than this is not read on a bridge (about 1.8 mm). */
 #define DX_MIN_READABLE_PT 5.0
 /* An error when a part did not fit (k, fits from dx_fit): it would run

@@ -53,6 +53,13 @@ void dx_fit_report(const dx_ctx *x, const char *what, double k, int fits,
 			     100 * k, path);
 }
 
+double dx_poster_min_pt(double w_pt, double h_pt)
+{
+	/* A2: 420 x 594 mm */
+	double a2 = (420 * 72 / 25.4) * (594 * 72 / 25.4);
+	return DX_POSTER_MIN_PT_A2 * sqrt(w_pt * h_pt / a2);
+}
+
 void dx_type_report(wh_diag *d, const char *doc, double smallest_pt)
 {
 	if (smallest_pt < DX_MIN_READABLE_PT)
@@ -139,14 +146,35 @@ void dx_space(dbox *b, double lines)
 	b->cy += lines * dx_pt(b);
 }
 
+/* A figure: a cell of the body whose text (after any markup tags) starts
+ * with a number, read from a distance: set at DX_FIGURE_REL. */
+static int is_figure(const char *s)
+{
+	if (!s)
+		return 0;
+	while (*s == '<') {
+		const char *e = strchr(s, '>');
+		if (!e)
+			return 0;
+		s = e + 1;
+	}
+	if (*s == '-')
+		s++;
+	else if (!strncmp(s, "\u2212", 3))
+		s += 3;
+	return *s >= '0' && *s <= '9';
+}
+
 void dx_table_draw(dbox *b, const dx_table *t)
 {
 	double sum = 0, fs = dx_pt(b) * (t->rel_size > 0 ? t->rel_size : 1);
+	double fig = fmax(fs, DX_FIGURE_REL * dx_pt(b));
 	for (int c = 0; c < t->ncols; c++)
 		sum += t->w[c];
 	double tw = b->w - 2 * b->pad, x0 = b->x + b->pad;
-	double cp = 0.35 * fs; /* cell padding */
+	double cp = 0.3 * fs; /* cell padding */
 	double *cx = wh_xcalloc((size_t)t->ncols + 1, sizeof *cx);
+	double *bl = wh_xcalloc((size_t)t->ncols, sizeof *bl);
 	cx[0] = x0;
 	for (int c = 0; c < t->ncols; c++)
 		cx[c + 1] = cx[c] + tw * t->w[c] / sum;
@@ -159,23 +187,33 @@ void dx_table_draw(dbox *b, const dx_table *t)
 		double rh = 0, base = 0;
 		dl_font f = {.face = head ? DL_BOLD : DL_REGULAR, .size_pt = fs,
 			     .color = DL_BLACK};
-		/* the row's height: its tallest cell */
+		/* the row's height: its tallest cell, the cells on one
+		 * baseline (figures are larger than their labels) */
 		for (int c = 0; c < t->ncols; c++) {
 			const char *s = t->cells[r * t->ncols + c];
 			dl_extent e = {0};
 			f.align = t->al[c];
+			f.size_pt = !head && is_figure(s) ? fig : fs;
 			dl_text_measure(cx[c + 1] - cx[c] - 2 * cp, &f, s ? s : "X", &e);
-			rh = fmax(rh, e.h_pt);
-			if (!base)
-				base = e.baseline_pt;
+			bl[c] = e.baseline_pt;
+			base = fmax(base, e.baseline_pt);
+		}
+		for (int c = 0; c < t->ncols; c++) {
+			const char *s = t->cells[r * t->ncols + c];
+			dl_extent e = {0};
+			f.align = t->al[c];
+			f.size_pt = !head && is_figure(s) ? fig : fs;
+			dl_text_measure(cx[c + 1] - cx[c] - 2 * cp, &f, s ? s : "X", &e);
+			rh = fmax(rh, e.h_pt + base - bl[c]);
 		}
 		double top = b->cy + 0.5 * cp;
 		for (int c = 0; c < t->ncols; c++) {
 			const char *s = t->cells[r * t->ncols + c];
 			f.align = t->al[c];
+			f.size_pt = !head && is_figure(s) ? fig : fs;
 			double w = cx[c + 1] - cx[c] - 2 * cp;
 			if (s)
-				dl_text(b->pg, cx[c] + cp, top, w, 0, &f, s, NULL);
+				dl_text(b->pg, cx[c] + cp, top + base - bl[c], w, 0, &f, s, NULL);
 			else /* a blank field: a rule to write on */
 				dl_line(b->pg, cx[c] + cp, top + base + 0.15 * fs,
 					cx[c + 1] - cp, top + base + 0.15 * fs, &blank);
@@ -188,6 +226,7 @@ void dx_table_draw(dbox *b, const dx_table *t)
 			b->overflow = 1;
 	}
 	free(cx);
+	free(bl);
 }
 
 void dx_cell(dx_cells *c, const char *fmt, ...)
@@ -347,7 +386,7 @@ void dx_table_cells(dbox *b, dx_cells *c, int ncols, int head, const double *w,
 
 void dx_kv_table(dbox *b, dx_cells *c)
 {
-	static const double w[] = {0.60, 0.25, 0.15};
+	static const double w[] = {0.52, 0.30, 0.18};
 	static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_LEFT};
 	dx_table_cells(b, c, 3, 0, w, al, 0);
 }

@@ -89,13 +89,13 @@ static const char *const l_profile[] = {
 enum { C_HEADING, C_FIELDS, C_ORDERS, C_EQUIPMENT, C_TEXT, C_PROFILE };
 
 const doc_block_spec doc_card_blocks[] = {
-	{"heading", l_heading, 0, NULL},
-	{"fields", l_fields, 0, field_names},
-	{"engine_orders", l_orders, 0, NULL},
-	{"equipment", l_equipment, 0, NULL},
-	{"text", l_text, 0, text_names},
-	{"profile", l_profile, 0, NULL},
-	{NULL, NULL, 0, NULL}};
+	{"heading", l_heading, 0, NULL, NULL},
+	{"fields", l_fields, 0, field_names, NULL},
+	{"engine_orders", l_orders, 0, NULL, NULL},
+	{"equipment", l_equipment, 0, NULL, NULL},
+	{"text", l_text, 0, text_names, NULL},
+	{"profile", l_profile, 0, NULL, NULL},
+	{NULL, NULL, 0, NULL, NULL}};
 
 typedef struct cctx {
 	dx_ctx c;

@@ -60,8 +60,7 @@ static const char *const l_particulars[] = {
 	"draft_increase", "heel_method", "from_file", NULL};
 static const char *const l_mob[] = {
 	"actions_heading", "actions", "turn_heading", "time_to_reciprocal",
-	"lateral_offset", "to_port", "to_starboard", "x_axis", "y_axis", "no_run",
-	"source", NULL};
+	"lateral_offset", "x_axis", "y_axis", "no_run", "source", NULL};
 static const char *const l_anchors[] = {
 	"anchor", "shackles", "heaving_rate", "port", "starboard", "stern",
 	"not_fitted", "shackle", "fathoms", "standard", NULL};
@@ -71,8 +70,14 @@ static const char *const l_turning[] = {
 static const char *const l_stopping[] = {
 	"heading", "crash_stop", "crash_stops_rudder", "envelope",
 	"turning_circles", "x_axis", "y_axis", "head_reach", "track_reach",
-	"lateral_deviation", "to_port", "to_starboard", "time_to_stop",
-	"no_condition", "no_ballast", "source", NULL};
+	"lateral_deviation", "time_to_stop", "no_condition", "source", NULL};
+/* the side of a lateral offset; the line a loaded part prints over the
+ * cell of a ballast part the vessel has no condition for */
+static const char *const o_side[] = {"to_port", "to port", "to_starboard",
+				     "to starboard", NULL};
+static const char *const o_stopping[] = {
+	"to_port", "to port", "to_starboard", "to starboard", "no_ballast",
+	"Part 7: the vessel file has no ballast condition.", NULL};
 static const char *const l_stop_table[] = {
 	"engine_order", "approach_speed", "track_reach", "head_reach",
 	"time_to_stop", "speed_decay_heading", "x_axis", "y_axis",
@@ -84,16 +89,16 @@ static const char *const l_visibility[] = {
 	NULL};
 
 const doc_block_spec doc_poster_blocks[] = {
-	{"title", l_title, 0, NULL},
-	{"drafts_propulsion", l_drafts, 0, NULL},
-	{"particulars", l_particulars, 0, NULL},
-	{"man_overboard", l_mob, 0, NULL},
-	{"anchors", l_anchors, 0, NULL},
-	{"turning", l_turning, 0, NULL},
-	{"stopping", l_stopping, 1, NULL},
-	{"stopping_table", l_stop_table, 0, NULL},
-	{"visibility", l_visibility, 0, NULL},
-	{NULL, NULL, 0, NULL}};
+	{"title", l_title, 0, NULL, NULL},
+	{"drafts_propulsion", l_drafts, 0, NULL, NULL},
+	{"particulars", l_particulars, 0, NULL, NULL},
+	{"man_overboard", l_mob, 0, NULL, o_side},
+	{"anchors", l_anchors, 0, NULL, NULL},
+	{"turning", l_turning, 0, NULL, NULL},
+	{"stopping", l_stopping, 1, NULL, o_stopping},
+	{"stopping_table", l_stop_table, 0, NULL, NULL},
+	{"visibility", l_visibility, 0, NULL, NULL},
+	{NULL, NULL, 0, NULL, NULL}};
 
 /* What one part is drawn from. */
 typedef struct pctx {
@@ -102,6 +107,8 @@ typedef struct pctx {
 	const doc_part *p;
 	wh_diag *d;
 	wh_buf *warned;  /* what has been warned about, one per line */
+	int took_ballast; /* a loaded stopping part drawn over the cell of
+			     the ballast one too (the vessel has none) */
 } pctx;
 
 /* The shared helpers of layout.c, for this part of the poster. */
@@ -171,7 +178,7 @@ static void source_line(dbox *b, const pctx *x, const doc_source *s)
 	char line[900];
 	snprintf(line, sizeof line, "<i>%s %s Condition \u201c%s\u201d%s%s.</i>", lab,
 		 s->provenance ? s->provenance : "", cond, from[0] ? ", " : "", from);
-	dx_para(b, line, 0.8, DL_REGULAR);
+	dx_para(b, line, 0.7, DL_REGULAR);
 	free(lab);
 	free(cond);
 	free(from);
@@ -220,7 +227,7 @@ static void b_title(dbox *b, void *ctx)
 	const pctx *x = ctx;
 	const vsl_vessel *v = x->v;
 	dx_title_bar(b, x->p->title);
-	dbox l = column(b, 0, 0.46), r = column(b, 0.46, 1);
+	dbox l = column(b, 0, 0.42), r = column(b, 0.42, 1);
 	char *h = ML(x, "heading"), *name = dl_escape(v->name);
 	dx_para(&l, h, 1.2, DL_BOLD);
 	dx_para(&l, name, 2.6, DL_BOLD);
@@ -254,7 +261,31 @@ static void b_title(dbox *b, void *ctx)
 	char buf[1024];
 	snprintf(buf, sizeof buf, "<b>%s</b> %s", wh, wt);
 	dx_para(&r, buf, 1.0, DL_REGULAR);
-	dx_list(&r, L(x, "conditions"));
+	/* the conditions in two columns when the box is wide */
+	if (r.w > 50 * dx_pt(b)) {
+		const char *all = L(x, "conditions");
+		int n = 1;
+		for (const char *q = all; *q; q++)
+			n += *q == '\n';
+		const char *mid = all;
+		for (int i = 0; i < (n + 1) / 2 && mid; i++) {
+			mid = strchr(mid, '\n');
+			if (mid)
+				mid++;
+		}
+		char *first = wh_xstrdup(all);
+		if (mid)
+			first[mid - all - 1] = 0;
+		dbox c0 = column(&r, 0, 0.5), c1 = column(&r, 0.5, 1);
+		c1.x -= r.pad; /* one inner margin between the two */
+		dx_list(&c0, first);
+		if (mid && *mid)
+			dx_list(&c1, mid);
+		join(&r, &c0);
+		join(&r, &c1);
+		free(first);
+	} else
+		dx_list(&r, L(x, "conditions"));
 	char *pf = ML(x, "performance");
 	dx_space(&r, 0.2);
 	dx_para(&r, pf, 1.15, DL_BOLD);
@@ -275,7 +306,12 @@ static void b_drafts(dbox *b, void *ctx)
 	const vsl_vessel *v = x->v;
 	const doc_source *ld = x->src->loaded, *bl = x->src->ballast;
 	dx_title_bar(b, x->p->title);
-	dx_heading(b, L(x, "drafts_heading"));
+	/* a wide part in two columns: drafts and the engine orders on the
+	 * left, propulsion and its limits on the right */
+	dbox lb = column(b, 0, 0.5), rb = column(b, 0.5, 1);
+	int wide = b->w > 45 * dx_pt(b);
+	dbox *lc = wide ? &lb : b, *rc = wide ? &rb : b;
+	dx_heading(lc, L(x, "drafts_heading"));
 	dx_cells c = {0};
 	char *lo = ML(x, "loaded"), *ba = ML(x, "ballast");
 	dx_cell(&c, "%s", "");
@@ -303,9 +339,9 @@ static void b_drafts(dbox *b, void *ctx)
 	}
 	static const double dw[] = {0.4, 0.3, 0.3};
 	static const dl_align da[] = {DL_LEFT, DL_RIGHT, DL_RIGHT};
-	table(b, &c, 3, 1, dw, da, 0);
+	table(lc, &c, 3, 1, dw, da, 0);
 
-	dx_heading(b, L(x, "propulsion_heading"));
+	dx_heading(rc, L(x, "propulsion_heading"));
 	row_label(&c, x, "engine_type");
 	char *et = ML(x, v->engine.type == VSL_ENGINE_DIESEL ? "diesel" : "steam_turbine");
 	dx_cell(&c, "%s", et);
@@ -319,8 +355,8 @@ static void b_drafts(dbox *b, void *ctx)
 	dx_cell(&c, "%d \u00d7 %s, %s", v->propellers.count, pt, hand);
 	dx_cell(&c, "%s", "");
 	free(pt), free(hand);
-	kv_table(b, &c);
-	dx_space(b, 0.3);
+	kv_table(rc, &c);
+	dx_space(rc, 0.3);
 
 	/* the engine-order table */
 	char *h[4] = {ML(x, "engine_order"),
@@ -354,8 +390,8 @@ static void b_drafts(dbox *b, void *ctx)
 		missing(x, "speed of some engine orders (engine_orders[].speed_*)");
 	static const double ow[] = {0.4, 0.18, 0.21, 0.21};
 	static const dl_align oa[] = {DL_LEFT, DL_RIGHT, DL_RIGHT, DL_RIGHT};
-	table(b, &c, 4, 1, ow, oa, 0);
-	dx_space(b, 0.3);
+	table(lc, &c, 4, 1, ow, oa, 0);
+	dx_space(lc, 0.3);
 
 	row_label(&c, x, "critical_rpm");
 	if (isfinite(v->engine.critical_rpm_lo))
@@ -386,7 +422,11 @@ static void b_drafts(dbox *b, void *ctx)
 	row_label(&c, x, "consecutive_starts");
 	value(x, &c, v->engine.max_consecutive_starts > 0 ? v->engine.max_consecutive_starts : NAN,
 	      0, "", "maximum number of consecutive starts (engine.max_consecutive_starts)");
-	kv_table(b, &c);
+	kv_table(rc, &c);
+	if (wide) {
+		join(b, &lb);
+		join(b, &rb);
+	}
 }
 
 /* ---- Part 2: particulars, steering, thrusters, draft increase ------------- */
@@ -497,7 +537,12 @@ static void b_particulars(dbox *b, void *ctx)
 	const vsl_vessel *v = x->v;
 	const doc_source *ld = x->src->loaded;
 	dx_title_bar(b, x->p->title);
-	dx_heading(b, L(x, "particulars_heading"));
+	/* a wide part in two columns: particulars and steering on the left,
+	 * thrusters and the draft increase on the right */
+	dbox lb = column(b, 0, 0.5), rb = column(b, 0.5, 1);
+	int wide = b->w > 45 * dx_pt(b);
+	dbox *lc = wide ? &lb : b, *rc = wide ? &rb : b;
+	dx_heading(lc, L(x, "particulars_heading"));
 	dx_cells c = {0};
 	row_label(&c, x, "gross_tonnage");
 	value(x, &c, v->doc.gross_tonnage, 0, "", "gross tonnage (vessel.gross_tonnage)");
@@ -509,9 +554,9 @@ static void b_particulars(dbox *b, void *ctx)
 	value(x, &c, v->doc.deadweight_kg / 1000, 0, "t", "deadweight (particulars.deadweight)");
 	row_label(&c, x, "block_coefficient");
 	value(x, &c, v->cb, 3, "", NULL);
-	kv_table(b, &c);
+	kv_table(lc, &c);
 
-	dx_heading(b, L(x, "steering_heading"));
+	dx_heading(lc, L(x, "steering_heading"));
 	row_label(&c, x, "rudder_type");
 	if (v->rudder.type[0]) {
 		char *e = dl_escape(v->rudder.type);
@@ -548,9 +593,9 @@ static void b_particulars(dbox *b, void *ctx)
 		dx_cell(&c, NULL);
 		dx_cell(&c, "\u00b0");
 	}
-	kv_table(b, &c);
+	kv_table(lc, &c);
 
-	dx_heading(b, L(x, "thruster_heading"));
+	dx_heading(rc, L(x, "thruster_heading"));
 	const char *th[] = {"thruster", "power", "time_to_full", "turning_rate",
 			    "time_to_reverse", "max_effective_speed"};
 	for (int i = 0; i < 6; i++)
@@ -581,19 +626,23 @@ static void b_particulars(dbox *b, void *ctx)
 		for (int k = 0; k < 6; k++)
 			dx_cell(&c, NULL);
 	}
-	static const double tw[] = {0.24, 0.14, 0.16, 0.16, 0.16, 0.14};
+	static const double tw[] = {0.2, 0.19, 0.15, 0.16, 0.15, 0.15};
 	static const dl_align ta[] = {DL_LEFT, DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_RIGHT};
-	table(b, &c, 6, 1, tw, ta, 0.85);
+	table(rc, &c, 6, 1, tw, ta, 0.85);
 
 	/* draft increase: squat (left) and heel (right), loaded condition */
-	dx_heading(b, L(x, "draft_heading"));
-	dbox l = column(b, 0, 0.6), r = column(b, 0.6, 1);
+	dx_heading(rc, L(x, "draft_heading"));
+	dbox l = column(rc, 0, 0.6), r = column(rc, 0.6, 1);
 	if (ld) {
 		squat_table(&l, x, ld->c);
 		heel_table(&r, x, ld->c);
 	}
-	join(b, &l);
-	join(b, &r);
+	join(rc, &l);
+	join(rc, &r);
+	if (wide) {
+		join(b, &lb);
+		join(b, &rb);
+	}
 }
 
 /* ---- Part 3: man overboard --------------------------------------------------- */
@@ -608,17 +657,22 @@ static void b_mob(dbox *b, void *ctx)
 	const pctx *x = ctx;
 	const doc_source *ld = x->src->loaded;
 	dx_title_bar(b, x->p->title);
-	dx_heading(b, L(x, "actions_heading"));
-	dx_list(b, L(x, "actions"));
+	/* a wide part: the actions on the left, the turn beside them */
+	dbox lb = column(b, 0, 0.5), rb = column(b, 0.5, 1);
+	int wide = b->w > 40 * dx_pt(b);
+	dbox *lc = wide ? &lb : b, *rc = wide ? &rb : b;
+	dx_heading(lc, L(x, "actions_heading"));
+	dx_list(lc, L(x, "actions"));
 	const meas_run_fig *run = ld ? doc_side_run(ld, MEAS_WILLIAMSON, 1) : NULL;
 	char buf[512];
 	char *th = ML(x, "turn_heading");
 	snprintf(buf, sizeof buf, "<b>%s</b>", th);
 	free(th);
-	dx_space(b, 0.2);
-	dx_para(b, buf, 1, DL_REGULAR);
+	dx_space(lc, 0.2);
+	dx_para(lc, buf, 1, DL_REGULAR);
 	if (!run) {
-		no_data(b, x, "no_run");
+		no_data(lc, x, "no_run");
+		join(b, lc);
 		return;
 	}
 	if (run->measured) {
@@ -630,10 +684,10 @@ static void b_mob(dbox *b, void *ctx)
 			 dx_mmss(t, sizeof t, w.time_to_reciprocal_s), c,
 			 dx_num(o, sizeof o, fabs(w.lateral_offset_m) / WH_CABLE_M, 2), sd);
 		free(a), free(c), free(sd);
-		dx_para(b, buf, 0.9, DL_REGULAR);
+		dx_para(lc, buf, 0.9, DL_REGULAR);
 	}
 	double r[4];
-	chart_room(b, 2.2 * dx_pt(b), 12 * dx_pt(b), r);
+	chart_room(rc, 2.2 * dx_pt(b), 12 * dx_pt(b), r);
 	doc_track k;
 	doc_track_of(run->run.traj, 0, INFINITY, &k);
 	dl_chart ch = {.x = r[0], .y = r[1], .w = r[2], .h = r[3], .trajectory = 1,
@@ -643,6 +697,10 @@ static void b_mob(dbox *b, void *ctx)
 	dl_series s = {NULL, k.a, k.c, k.n, DL_SOLID, 0, 0};
 	dl_chart_trajectory(b->pg, &ch, &s, 1);
 	doc_track_free(&k);
+	if (wide) {
+		join(b, &lb);
+		join(b, &rb);
+	}
 	source_line(b, x, ld);
 }
 
@@ -792,19 +850,27 @@ static void b_turning(dbox *b, void *ctx)
 			turning_extent(x, s, inc);
 	}
 	int shared = isfinite(inc[0]);
+	if (!x->src->ballast) {
+		/* no ballast condition: the loaded diagram takes the part, and
+		 * one line says why */
+		const doc_source *s = x->src->loaded;
+		para_label(b, x, "loaded", "<b>%s</b>", 1.1);
+		para_label(b, x, "no_condition", "<i>%s</i>", 0.9);
+		double r[4];
+		chart_room(b, 2.4 * dx_pt(b), 12 * dx_pt(b), r);
+		turning_chart(b, x, s, r, 1, DL_SOLID, 1, shared ? inc : NULL);
+		source_line(b, x, s);
+		return;
+	}
 	for (int i = 0; i < 2; i++) {
 		const doc_source *s = i ? x->src->ballast : x->src->loaded;
 		dbox c = column(b, i * 0.5, i * 0.5 + 0.5);
 		c.cy = top;
 		para_label(&c, x, i ? "ballast" : "loaded", "<b>%s</b>", 1.1);
-		if (!s) {
-			no_data(&c, x, "no_condition");
-		} else {
-			double r[4];
-			chart_room(&c, 2.4 * dx_pt(b), 14 * dx_pt(b), r);
-			turning_chart(&c, x, s, r, 1, DL_SOLID, 1, shared ? inc : NULL);
-			source_line(&c, x, s);
-		}
+		double r[4];
+		chart_room(&c, 2.4 * dx_pt(b), 12 * dx_pt(b), r);
+		turning_chart(&c, x, s, r, 1, DL_SOLID, 1, shared ? inc : NULL);
+		source_line(&c, x, s);
 		join(b, &c);
 	}
 }
@@ -828,7 +894,19 @@ static void b_stopping(dbox *b, void *ctx)
 	const pctx *x = ctx;
 	const doc_source *s = x->p->ballast ? x->src->ballast : x->src->loaded;
 	dx_title_bar(b, x->p->title);
-	para_label(b, x, "heading", "<b>%s</b>", 1);
+	/* the heading where there is room for it beside the diagram's, and
+	 * on its line why the part took the ballast one's cell */
+	char *hd = ML(x, "heading"), *nb = ML(x, "no_ballast"), line[1024];
+	if (b->w > 50 * dx_pt(b))
+		snprintf(line, sizeof line, "<b>%s</b>%s%s%s", hd,
+			 x->took_ballast ? "  <i>" : "", x->took_ballast ? nb : "",
+			 x->took_ballast ? "</i>" : "");
+	else
+		snprintf(line, sizeof line, x->took_ballast ? "<i>%s</i>" : "%s",
+			 x->took_ballast ? nb : "");
+	if (line[0])
+		dx_para(b, line, 1, DL_REGULAR);
+	free(hd), free(nb);
 	if (!s) {
 		no_data(b, x, "no_condition");
 		return;
@@ -841,26 +919,30 @@ static void b_stopping(dbox *b, void *ctx)
 		char n[32];
 		row_label(&c, x, "head_reach");
 		dx_cell(&c, "%s", dx_num(n, sizeof n, m.head_reach_m / WH_CABLE_M, 1));
-		dx_cell(&c, "cables");
+		dx_cell(&c, "cbl");
 		row_label(&c, x, "track_reach");
 		dx_cell(&c, "%s", dx_num(n, sizeof n, m.track_reach_m / WH_CABLE_M, 1));
-		dx_cell(&c, "cables");
+		dx_cell(&c, "cbl");
 		row_label(&c, x, "lateral_deviation");
 		dx_cell(&c, "%s", dx_num(n, sizeof n, fabs(m.lateral_deviation_m) / WH_CABLE_M, 1));
 		/* its side: + starboard */
 		char *sd = ML(x, m.lateral_deviation_m < 0 ? "to_port" : "to_starboard");
-		dx_cell(&c, "cables %s", sd);
+		dx_cell(&c, "cbl %s", sd);
 		free(sd);
 		row_label(&c, x, "time_to_stop");
 		dx_cell(&c, "%s", dx_mmss(n, sizeof n, m.time_to_stop_s));
 		dx_cell(&c, "%s", "");
-		static const double w[] = {0.3, 0.12, 0.08, 0.3, 0.12, 0.08};
+		static const double w[] = {0.19, 0.17, 0.14, 0.19, 0.17, 0.14};
 		static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_LEFT, DL_LEFT, DL_RIGHT, DL_LEFT};
-		/* the four label | value | unit triples, two a row */
+		static const double w3[] = {0.42, 0.25, 0.33};
+		/* the four label | value | unit triples, two a row when wide */
+		if (b->w > 42 * dx_pt(b))
 			table(b, &c, 6, 0, w, al, 0.85);
+		else
+			table(b, &c, 3, 0, w3, al, 0.85);
 	}
 	double r[4];
-	chart_room(b, 2.2 * dx_pt(b), 12 * dx_pt(b), r);
+	chart_room(b, 2.2 * dx_pt(b), 10 * dx_pt(b), r);
 	/* turning circles (dotted), crash stops, the envelope */
 	doc_envelope env;
 	doc_envelope_of(s, &env);
@@ -946,14 +1028,18 @@ static void b_stop_table(dbox *b, void *ctx)
 		no_data(b, x, "no_runs");
 		return;
 	}
-	static const double w[] = {0.28, 0.17, 0.18, 0.18, 0.19};
+	/* a wide part: the table on the left, the speed decay beside it */
+	dbox lb = column(b, 0, 0.55), rb = column(b, 0.55, 1);
+	int wide = b->w > 60 * dx_pt(b);
+	dbox *lc = wide ? &lb : b, *rc = wide ? &rb : b;
+	static const double w[] = {0.25, 0.15, 0.17, 0.17, 0.26};
 	static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_RIGHT};
-	table(b, &c, 5, 1, w, al, 0.9);
+	table(lc, &c, 5, 1, w, al, 0.9);
 	/* speed decay: speed against time from the astern order */
-	dx_space(b, 0.2);
-	para_label(b, x, "speed_decay_heading", "<b>%s</b>", 0.9);
+	dx_space(rc, wide ? 0 : 0.2);
+	para_label(rc, x, "speed_decay_heading", "<b>%s</b>", 0.9);
 	double r[4];
-	chart_room(b, 2.2 * dx_pt(b), 10 * dx_pt(b), r);
+	chart_room(rc, 2.2 * dx_pt(b), 10 * dx_pt(b), r);
 	dl_series ser[MAXR];
 	double *tx[MAXR], *sy[MAXR];
 	static const dl_line_kind kinds[] = {DL_SOLID, DL_DASHED, DL_DOTTED, DL_DASH_DOT, DL_THIN};
@@ -983,6 +1069,10 @@ static void b_stop_table(dbox *b, void *ctx)
 	dl_chart_xy(b->pg, &ch, ser, nr);
 	for (int i = 0; i < nr; i++)
 		free(tx[i]), free(sy[i]), free(names[i]);
+	if (wide) {
+		join(b, &lb);
+		join(b, &rb);
+	}
 	source_line(b, x, s);
 }
 
@@ -1112,7 +1202,7 @@ static void b_visibility(dbox *b, void *ctx)
 		no_data(b, x, "no_bridge");
 		return;
 	}
-	dbox l = column(b, 0, 0.42), r = column(b, 0.42, 1);
+	dbox l = column(b, 0, 0.5), r = column(b, 0.5, 1);
 	dx_cells c = {0};
 	const char *h[] = {"condition", "draft_fwd", "draft_aft", "blind_distance",
 			   "verdict"};
@@ -1176,19 +1266,56 @@ int doc_poster(dl_doc *doc, const doc_template *t, const doc_poster_src *src,
 	wh_buf warned = {0};
 	double smallest = INFINITY;
 	int e0 = d->errors;
+	/* no ballast condition: a ballast stopping part beside the loaded
+	 * one (same rows, next columns) gives it its cell */
+	int absorbed = -1, absorber = -1;
+	double merged[4];
+	for (int i = 0; !src->ballast && i < t->n_parts; i++) {
+		const doc_part *pb = &t->parts[i];
+		if (pb->block != B_STOPPING || !pb->ballast)
+			continue;
+		for (int j = 0; j < t->n_parts; j++) {
+			const doc_part *pl = &t->parts[j];
+			if (pl->block != B_STOPPING || pl->ballast || pl->page != pb->page)
+				continue;
+			double a[4], c[4];
+			doc_part_rect(t, pl, w, h, scale, a);
+			doc_part_rect(t, pb, w, h, scale, c);
+			double gap = t->gap_pt * scale + 0.5;
+			int same_rows = fabs(a[1] - c[1]) < 0.5 && fabs(a[3] - c[3]) < 0.5;
+			int next = fabs(a[0] + a[2] - c[0]) <= gap || fabs(c[0] + c[2] - a[0]) <= gap;
+			if (same_rows && next) {
+				absorbed = i, absorber = j;
+				merged[0] = fmin(a[0], c[0]), merged[1] = a[1];
+				merged[2] = fmax(a[0] + a[2], c[0] + c[2]) - merged[0];
+				merged[3] = a[3];
+			}
+		}
+	}
 	for (int i = 0; i < t->n_parts; i++) {
 		const doc_part *p = &t->parts[i];
-		pctx x = {src, src->v, p, d, &warned};
+		pctx x = {src, src->v, p, d, &warned, i == absorber};
 		double r[4];
 		doc_part_rect(t, p, w, h, scale, r);
+		if (i == absorber)
+			memcpy(r, merged, sizeof r);
 		char dest[32];
 		snprintf(dest, sizeof dest, "part-%d", i);
+		if (i == absorbed) { /* drawn by the loaded part */
+			snprintf(dest, sizeof dest, "part-%d", absorber);
+			if (p->title[0])
+				dl_outline(pg, 1, p->title, dest);
+			continue;
+		}
 		dl_dest(pg, dest);
 		if (p->title[0])
 			dl_outline(pg, 1, p->title, dest);
 		int fits;
-		double k = dx_fit(pg, r, t->type_pt * scale, 0.35, drawers[p->block], &x,
-				  &fits);
+		/* shrunk, if need be, only down to the body size read from
+		 * two metres on this paper */
+		double base = t->type_pt * scale;
+		double min_k = fmin(1, dx_poster_min_pt(w, h) / base);
+		double k = dx_fit(pg, r, base, min_k, drawers[p->block], &x, &fits);
 		char what[300];
 		snprintf(what, sizeof what, "%d (%s%s%s%s)", i, doc_poster_blocks[p->block].name,
 			 p->title[0] ? ", \u201c" : "", p->title, p->title[0] ? "\u201d" : "");

@@ -275,12 +275,18 @@ static void read_labels(const wh_ysect *ps, const doc_block_spec *spec,
 	int n_block = 0;
 	while (spec->labels && spec->labels[n_block])
 		n_block++;
-	int n_spec = n_block + p->n_fields;
+	int n_opt = 0;
+	while (spec->optional && spec->optional[2 * n_opt])
+		n_opt++;
+	int n_req = n_block + p->n_fields, n_spec = n_req + n_opt;
 	const char **need = wh_xcalloc((size_t)n_spec + 1, sizeof *need);
 	for (int i = 0; i < n_block; i++)
 		need[i] = spec->labels[i];
 	for (int i = 0; i < p->n_fields; i++)
 		need[n_block + i] = p->fields[i];
+	/* the optional ones last, so the fields keep their places */
+	for (int i = 0; i < n_opt; i++)
+		need[n_req + i] = spec->optional[2 * i];
 	p->labels = wh_xcalloc((size_t)(n_spec ? n_spec : 1), sizeof *p->labels);
 	p->n_labels = n_spec;
 	for (int i = 0; i < n_spec; i++)
@@ -322,6 +328,8 @@ static void read_labels(const wh_ysect *ps, const doc_block_spec *spec,
 		for (int i = 0; bp && !p->labels[j].text && i < bp->n_labels; i++)
 			if (!strcmp(bp->labels[i].key, need[j]) && bp->labels[i].text)
 				p->labels[j].text = wh_xstrdup(bp->labels[i].text);
+		if (!p->labels[j].text && j >= n_req) /* optional: its default */
+			p->labels[j].text = wh_xstrdup(spec->optional[2 * (j - n_req) + 1]);
 		if (!p->labels[j].text)
 			wh_yaml_err(ls.node ? &ls : ps, NULL, ls.node ? need[j] : "labels",
 				    ls.node ? " is required by %s '%s'"

@@ -342,6 +342,107 @@ static void test_card_names(void **state)
 	}
 }
 
+/* ---- type read from two metres ------------------------------------------------ */
+
+/* The size of the first text run that is exactly `text`; 0 if none. */
+static double size_of(const dl_doc *doc, const char *text)
+{
+	for (int i = 0; i < doc->pages[0].n_ops; i++) {
+		const dl_op *o = &doc->pages[0].ops[i];
+		if (o->kind == DL_OP_TEXT && !strcmp(o->text, text))
+			return o->size_pt;
+	}
+	return 0;
+}
+
+/* The A2 poster of the vessel text s: no text run below 8 pt, body text
+ * at 12 pt, the figures of the tables at 14 pt or more; every part fits
+ * (doc_poster fails when one does not). */
+static void poster_type(const char *s, int ballast)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	vsl_vessel *v = vsl_load_text("type.yaml", s, strlen(s), &d);
+	assert_non_null(v);
+	app_sim sim;
+	assert_int_equal(app_simulate(v, &sim), 0);
+	doc_template *t = doc_template_load("templates/poster.yaml", "poster",
+					    doc_poster_blocks, 1, &d);
+	assert_non_null(t);
+	dl_doc doc;
+	dl_doc_init(&doc, 0);
+	assert_int_equal(app_poster_doc(&sim, t, NULL, 0, 0, &doc, &d), 0);
+	wh_diag_print(&d, stderr);
+	assert_null(strstr(text_of(&d), "does not fit"));
+	assert_null(strstr(text_of(&d), "needed its type"));
+	/* A2 landscape */
+	assert_true(fabs(doc.pages[0].w_pt - 594 * 72 / 25.4) < 0.5);
+	int runs = 0;
+	double smallest = INFINITY;
+	for (int i = 0; i < doc.pages[0].n_ops; i++) {
+		const dl_op *o = &doc.pages[0].ops[i];
+		if (o->kind != DL_OP_TEXT)
+			continue;
+		runs++;
+		smallest = fmin(smallest, o->size_pt);
+		if (o->size_pt < 8)
+			fprintf(stderr, "%.2f pt: \"%s\"\n", o->size_pt, o->text);
+	}
+	assert_true(runs > 300);
+	assert_true(smallest >= 8 - 1e-9);
+	/* body text (labels of the tables) */
+	assert_true(size_of(&doc, "Gross tonnage") >= 12 - 1e-9);
+	assert_true(size_of(&doc, "Minimum revolutions") >= 12 - 1e-9);
+	/* figures of the tables: drafts, displacement, engine orders,
+	 * anchors, crash stop, stopping table, blind sector */
+	static const char *const figures[] = {
+		"19.40 m", "355\u202f600", "87", "-65", "15.0", "3 min 00 s",
+		"14.4", "11 min 18 s", "18.8 cbl", "2.06 m", "35\u00b0"};
+	for (size_t i = 0; i < sizeof figures / sizeof figures[0]; i++) {
+		double sz = size_of(&doc, figures[i]);
+		if (!(sz >= 14 - 1e-9))
+			fprintf(stderr, "figure \"%s\": %.2f pt\n", figures[i], sz);
+		assert_true(sz >= 14 - 1e-9);
+	}
+	/* the loaded diagrams take the ballast's room, and say why */
+	char *dump = dl_dump(&doc);
+	if (ballast) {
+		assert_non_null(strstr(dump, "Ballast condition, full sea speed"));
+		assert_null(strstr(dump, "has no ballast condition"));
+	} else {
+		assert_non_null(strstr(dump, "The vessel file has no ballast condition."));
+		assert_non_null(strstr(dump, "Part 7: the vessel file has no ballast condition."));
+		assert_null(strstr(dump, "Ballast condition, full sea speed"));
+		assert_null(strstr(dump, "no stopping data"));
+	}
+	free(dump);
+	dl_doc_free(&doc);
+	doc_template_free(t);
+	app_sim_free(&sim);
+	vsl_free(v);
+	wh_diag_free(&d);
+}
+
+/* The sample, and the sample with a ballast condition (as tests/t/lib.sh
+ * makes it). */
+static void test_poster_type_sizes(void **state)
+{
+	char *text = sample_text();
+	poster_type(text, 0);
+	const char *at = strstr(text, "  - name: full load");
+	assert_non_null(at);
+	char *cond = replaced(at, "name: full load", "name: ballast");
+	char *c2 = replaced(cond, "displacement: 355600 t", "displacement: 200000 t");
+	char *c3 = replaced(c2, "test_speed: 15 kn", "test_speed: 16 kn");
+	char *c4 = replaced(c3, "draft_fwd: 19.4 m", "draft_fwd: 9.0 m");
+	char *c5 = replaced(c4, "draft_aft: 19.4 m", "draft_aft: 11.5 m");
+	size_t n = strlen(text) + strlen(c5) + 2;
+	char *two = wh_xcalloc(n, 1);
+	snprintf(two, n, "%s%s", text, c5);
+	poster_type(two, 1);
+	free(two), free(c5), free(c4), free(c3), free(c2), free(cond), free(text);
+}
+
 /* ---- wording: hard over, stop orders, degrees ---------------------------------- */
 
 /* All the text runs of a document, one a line (free it). */
@@ -474,6 +575,7 @@ int main(void)
 		cmocka_unit_test(test_unknown_glyphs_counted),
 		cmocka_unit_test(test_hard_over_wording),
 		cmocka_unit_test(test_stop_order),
+		cmocka_unit_test(test_poster_type_sizes),
 	};
 	return cmocka_run_group_tests_name("docs", tests, setup, teardown);
 }
