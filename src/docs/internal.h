@@ -19,6 +19,7 @@ typedef struct dbox {
 	double x, y, w, h;   /* the frame */
 	double pad;          /* inner margin */
 	double base_pt, k;
+	double fig_rel;      /* figures of the tables to the body (>= 1) */
 	double cy;           /* top of the next item */
 	int overflow;        /* something did not fit */
 } dbox;
@@ -28,10 +29,11 @@ static inline double dx_bottom(const dbox *b) { return b->y + b->h - b->pad; }
 
 /* Draw fn(b, ctx) into the frame r; shrink the type (down to min_k) and
  * draw again until it fits.  Returns the k used; *fits 0 when even min_k
- * did not fit (the part then runs out of its cell). */
+ * did not fit (the part then runs out of its cell).  fig_rel: the size of
+ * the figures in the tables to the body's (1: the same). */
 typedef void dx_draw_fn(dbox *b, void *ctx);
 double dx_fit(dl_page *pg, const double r[4], double base_pt, double min_k,
-	      dx_draw_fn *fn, void *ctx, int *fits);
+	      double fig_rel, dx_draw_fn *fn, void *ctx, int *fits);
 
 /* The part's title bar (white on black, as a bridge poster needs to read
  * from a distance) and frame. */
@@ -83,8 +85,8 @@ typedef struct dx_ctx {
 	const char *doc;     /* "poster", "pilot card": for messages */
 } dx_ctx;
 
-/* Figures in the tables (cells that are numbers) are this much larger
- * than the body: 14 pt to 12 pt on the A2 poster. */
+/* Figures in the poster's tables (cells that are numbers) are this much
+ * larger than the body: 14 pt to 12 pt on A2. */
 #define DX_FIGURE_REL (14.0 / 12.0)
 /* The poster's body text on A2, read from two metres: its parts shrink no
  * further; on another paper it scales with the square root of the area. */

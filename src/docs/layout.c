@@ -16,14 +16,14 @@
 #define RULE_PT 0.5
 
 double dx_fit(dl_page *pg, const double r[4], double base_pt, double min_k,
-	      dx_draw_fn *fn, void *ctx, int *fits)
+	      double fig_rel, dx_draw_fn *fn, void *ctx, int *fits)
 {
 	double k = 1;
 	int mark = pg->n_ops;
 	*fits = 0;
 	for (int pass = 0; pass < 12; pass++) {
 		dbox b = {.pg = pg, .x = r[0], .y = r[1], .w = r[2], .h = r[3],
-			  .base_pt = base_pt, .k = k};
+			  .base_pt = base_pt, .k = k, .fig_rel = fig_rel};
 		b.pad = 0.5 * dx_pt(&b);
 		b.cy = b.y;
 		fn(&b, ctx);
@@ -168,7 +168,7 @@ static int is_figure(const char *s)
 void dx_table_draw(dbox *b, const dx_table *t)
 {
 	double sum = 0, fs = dx_pt(b) * (t->rel_size > 0 ? t->rel_size : 1);
-	double fig = fmax(fs, DX_FIGURE_REL * dx_pt(b));
+	double fig = fmax(fs, b->fig_rel * dx_pt(b));
 	for (int c = 0; c < t->ncols; c++)
 		sum += t->w[c];
 	double tw = b->w - 2 * b->pad, x0 = b->x + b->pad;

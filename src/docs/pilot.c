@@ -810,7 +810,7 @@ int doc_pilot_card(dl_doc *doc, const doc_template *t, const doc_card_src *src,
 			double r[4];
 			doc_part_rect(t, p, w, h, scale, r);
 			int fits;
-			double k = dx_fit(pg, r, t->type_pt * scale, 0.35, drawers[p->block],
+			double k = dx_fit(pg, r, t->type_pt * scale, 0.35, 1, drawers[p->block],
 					  &x, &fits);
 			char what[300];
 			snprintf(what, sizeof what, "%d (%s%s%s%s)", i,

@@ -680,7 +680,7 @@ static void b_mob(dbox *b, void *ctx)
 		char t[32], o[32];
 		char *a = ML(x, "time_to_reciprocal"), *c = ML(x, "lateral_offset");
 		char *sd = ML(x, w.lateral_offset_m < 0 ? "to_port" : "to_starboard");
-		snprintf(buf, sizeof buf, "%s <b>%s</b>;  %s <b>%s cables %s</b>", a,
+		snprintf(buf, sizeof buf, "%s <b>%s</b>;  %s <b>%s cables</b> %s", a,
 			 dx_mmss(t, sizeof t, w.time_to_reciprocal_s), c,
 			 dx_num(o, sizeof o, fabs(w.lateral_offset_m) / WH_CABLE_M, 2), sd);
 		free(a), free(c), free(sd);
@@ -1262,6 +1262,10 @@ int doc_poster(dl_doc *doc, const doc_template *t, const doc_poster_src *src,
 		wh_diag_error(d, NULL, 0, 0, "poster: no loaded condition to draw");
 		return -1;
 	}
+	double tw = w, th = h;
+	int other_shape = 0;
+	if (dl_paper(t->paper, t->landscape, &tw, &th) == 0)
+		other_shape = fabs((w / h) / (tw / th) - 1) > 0.02;
 	dl_page *pg = dl_page_add(doc, w, h, "Poster");
 	wh_buf warned = {0};
 	double smallest = INFINITY;
@@ -1312,10 +1316,13 @@ int doc_poster(dl_doc *doc, const doc_template *t, const doc_poster_src *src,
 			dl_outline(pg, 1, p->title, dest);
 		int fits;
 		/* shrunk, if need be, only down to the body size read from
-		 * two metres on this paper */
+		 * two metres on this paper; a paper of another shape than the
+		 * template's (Letter for A2) may shrink it further, and is
+		 * warned about below */
 		double base = t->type_pt * scale;
-		double min_k = fmin(1, dx_poster_min_pt(w, h) / base);
-		double k = dx_fit(pg, r, base, min_k, drawers[p->block], &x, &fits);
+		double min_k = other_shape ? 0.35 : fmin(1, dx_poster_min_pt(w, h) / base);
+		double k = dx_fit(pg, r, base, min_k, DX_FIGURE_REL, drawers[p->block],
+				  &x, &fits);
 		char what[300];
 		snprintf(what, sizeof what, "%d (%s%s%s%s)", i, doc_poster_blocks[p->block].name,
 			 p->title[0] ? ", \u201c" : "", p->title, p->title[0] ? "\u201d" : "");

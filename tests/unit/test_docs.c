@@ -153,19 +153,19 @@ static void test_fit_shrinks(void **state)
 	lines_ctx c = {4, 0, 0};
 	int fits;
 	/* fits at full size: k = 1, drawn once */
-	assert_true(dx_fit(pg, r, 10, 0.3, many_lines, &c, &fits) == 1 && fits);
+	assert_true(dx_fit(pg, r, 10, 0.3, 1, many_lines, &c, &fits) == 1 && fits);
 	int ops = pg->n_ops;
 	assert_int_equal(ops, 4);
 	/* 20 lines of 10 pt need more than 100 pt: shrunk until they fit,
 	 * and the page holds only the last, fitting, try */
 	c.n = 20;
-	double k = dx_fit(pg, r, 10, 0.3, many_lines, &c, &fits);
+	double k = dx_fit(pg, r, 10, 0.3, 1, many_lines, &c, &fits);
 	assert_true(k < 1 && k > 0.3 && fits);
 	assert_true(c.bottom <= r[1] + r[3] + 1e-6);
 	assert_int_equal(pg->n_ops, ops + 20);
 	/* never below min_k, even if it then overflows */
 	c.n = 500;
-	assert_true(dx_fit(pg, r, 10, 0.3, many_lines, &c, &fits) == 0.3);
+	assert_true(dx_fit(pg, r, 10, 0.3, 1, many_lines, &c, &fits) == 0.3);
 	assert_false(fits); /* and says so */
 	dl_doc_free(&doc);
 }
