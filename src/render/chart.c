@@ -535,7 +535,8 @@ static void ship_label(dl_page *pg, const dl_chart *c, const dl_axes *a,
 		for (int q = -1; q < slots; q++) {
 			double yy = q < 0 ? side[i][1] : a->py0 + q * pitch;
 			double sc = crowding(c, a, s, n, placed, *n_placed, side[i][0], yy, w,
-					     h) + 3 + 0.5 * fabs(yy - side[i][1]) / h;
+					     h) + 3 + 0.5 * fabs(yy - side[i][1]) / h +
+				    (i ? 0 : 8); /* the left: leaders cross the axis */
 			if (sc < best_score - 1e-9)
 				bx = side[i][0], by = yy, best_score = sc;
 		}
@@ -564,6 +565,20 @@ static void ship_label(dl_page *pg, const dl_chart *c, const dl_axes *a,
 	if (best_score >= 1e6) { /* nowhere free: inside the plot */
 		lx = wh_clamp(bx, a->px0 + 0.3 * f, a->px1 - 0.3 * f - w);
 		ly = wh_clamp(by, a->py0, a->py1 - h);
+	}
+	/* never over another label: down a row, or up, until free */
+	for (int tries = 0; tries < 40; tries++) {
+		int hit = -1;
+		for (int i = 0; i < *n_placed; i++) {
+			const double *q = placed + 4 * i;
+			if (lx < q[0] + q[2] && q[0] < lx + w && ly < q[1] + q[3] && q[1] < ly + h)
+				hit = i;
+		}
+		if (hit < 0)
+			break;
+		const double *q = placed + 4 * hit;
+		double down = q[1] + q[3] + 0.1 * f, above = q[1] - h - 0.1 * f;
+		ly = down + h <= c->y + c->h ? down : above;
 	}
 	double *r = placed + 4 * (*n_placed)++;
 	r[0] = lx, r[1] = ly, r[2] = w, r[3] = h;
