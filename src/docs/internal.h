@@ -19,6 +19,7 @@ typedef struct dbox {
 	double x, y, w, h;   /* the frame */
 	double pad;          /* inner margin */
 	double base_pt, k;
+	double fig_rel;      /* figures of the tables to the body (>= 1) */
 	double cy;           /* top of the next item */
 	int overflow;        /* something did not fit */
 } dbox;
@@ -28,10 +29,11 @@ static inline double dx_bottom(const dbox *b) { return b->y + b->h - b->pad; }
 
 /* Draw fn(b, ctx) into the frame r; shrink the type (down to min_k) and
  * draw again until it fits.  Returns the k used; *fits 0 when even min_k
- * did not fit (the part then runs out of its cell). */
+ * did not fit (the part then runs out of its cell).  fig_rel: the size of
+ * the figures in the tables to the body's (1: the same). */
 typedef void dx_draw_fn(dbox *b, void *ctx);
 double dx_fit(dl_page *pg, const double r[4], double base_pt, double min_k,
-	      dx_draw_fn *fn, void *ctx, int *fits);
+	      double fig_rel, dx_draw_fn *fn, void *ctx, int *fits);
 
 /* The part's title bar (white on black, as a bridge poster needs to read
  * from a distance) and frame. */
@@ -83,6 +85,14 @@ typedef struct dx_ctx {
 	const char *doc;     /* "poster", "pilot card": for messages */
 } dx_ctx;
 
+/* Figures in the poster's tables (cells that are numbers) are this much
+ * larger than the body: 14 pt to 12 pt on A2. */
+#define DX_FIGURE_REL (14.0 / 12.0)
+/* The poster's body text on A2, read from two metres: its parts shrink no
+ * further; on another paper it scales with the square root of the area. */
+#define DX_POSTER_MIN_PT_A2 12.0
+double dx_poster_min_pt(double w_pt, double h_pt);
+
 /* Body text smaller than this is not read on a bridge (about 1.8 mm). */
 #define DX_MIN_READABLE_PT 5.0
 /* An error when a part did not fit (k, fits from dx_fit): it would run
@@ -95,9 +105,14 @@ void dx_type_report(wh_diag *d, const char *doc, double smallest_pt);
 /* Warn once per document that the vessel file lacks `what`. */
 void dx_missing(const dx_ctx *x, const char *what);
 /* Value and unit cells; a blank field (warned about when what != NULL)
- * when v is not finite. */
+ * when v is not finite.  A unit starting with a degree sign is set close
+ * to its number ("35°", "2.3°/s"), the unit cell then empty. */
 void dx_value(const dx_ctx *x, dx_cells *c, double v, int dec,
 	      const char *unit, const char *what);
+/* Once per document: a warning when the hard-over to hard-over time with
+ * two units and the one implied by the rudder rate (2 max_angle / rate)
+ * differ by more than 20 %. */
+void dx_hard_over_check(const dx_ctx *x, const vsl_vessel *v);
 /* A time as "2 min 10 s" and an empty unit cell. */
 void dx_time_value(const dx_ctx *x, dx_cells *c, double t_s, const char *what);
 /* A label of part p as a cell. */

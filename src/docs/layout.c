@@ -16,14 +16,14 @@
 #define RULE_PT 0.5
 
 double dx_fit(dl_page *pg, const double r[4], double base_pt, double min_k,
-	      dx_draw_fn *fn, void *ctx, int *fits)
+	      double fig_rel, dx_draw_fn *fn, void *ctx, int *fits)
 {
 	double k = 1;
 	int mark = pg->n_ops;
 	*fits = 0;
 	for (int pass = 0; pass < 12; pass++) {
 		dbox b = {.pg = pg, .x = r[0], .y = r[1], .w = r[2], .h = r[3],
-			  .base_pt = base_pt, .k = k};
+			  .base_pt = base_pt, .k = k, .fig_rel = fig_rel};
 		b.pad = 0.5 * dx_pt(&b);
 		b.cy = b.y;
 		fn(&b, ctx);
@@ -51,6 +51,13 @@ void dx_fit_report(const dx_ctx *x, const char *what, double k, int fits,
 		wh_diag_warn(x->d, NULL, 0, 0, "%s: part %s needed its type at %.0f %% "
 			     "to fit; give it a larger cell in %s", x->doc, what,
 			     100 * k, path);
+}
+
+double dx_poster_min_pt(double w_pt, double h_pt)
+{
+	/* A2: 420 x 594 mm */
+	double a2 = (420 * 72 / 25.4) * (594 * 72 / 25.4);
+	return DX_POSTER_MIN_PT_A2 * sqrt(w_pt * h_pt / a2);
 }
 
 void dx_type_report(wh_diag *d, const char *doc, double smallest_pt)
@@ -139,14 +146,35 @@ void dx_space(dbox *b, double lines)
 	b->cy += lines * dx_pt(b);
 }
 
+/* A figure: a cell of the body whose text (after any markup tags) starts
+ * with a number, read from a distance: set at DX_FIGURE_REL. */
+static int is_figure(const char *s)
+{
+	if (!s)
+		return 0;
+	while (*s == '<') {
+		const char *e = strchr(s, '>');
+		if (!e)
+			return 0;
+		s = e + 1;
+	}
+	if (*s == '-')
+		s++;
+	else if (!strncmp(s, "\u2212", 3))
+		s += 3;
+	return *s >= '0' && *s <= '9';
+}
+
 void dx_table_draw(dbox *b, const dx_table *t)
 {
 	double sum = 0, fs = dx_pt(b) * (t->rel_size > 0 ? t->rel_size : 1);
+	double fig = fmax(fs, b->fig_rel * dx_pt(b));
 	for (int c = 0; c < t->ncols; c++)
 		sum += t->w[c];
 	double tw = b->w - 2 * b->pad, x0 = b->x + b->pad;
-	double cp = 0.35 * fs; /* cell padding */
+	double cp = 0.3 * fs; /* cell padding */
 	double *cx = wh_xcalloc((size_t)t->ncols + 1, sizeof *cx);
+	double *bl = wh_xcalloc((size_t)t->ncols, sizeof *bl);
 	cx[0] = x0;
 	for (int c = 0; c < t->ncols; c++)
 		cx[c + 1] = cx[c] + tw * t->w[c] / sum;
@@ -159,23 +187,33 @@ void dx_table_draw(dbox *b, const dx_table *t)
 		double rh = 0, base = 0;
 		dl_font f = {.face = head ? DL_BOLD : DL_REGULAR, .size_pt = fs,
 			     .color = DL_BLACK};
-		/* the row's height: its tallest cell */
+		/* the row's height: its tallest cell, the cells on one
+		 * baseline (figures are larger than their labels) */
 		for (int c = 0; c < t->ncols; c++) {
 			const char *s = t->cells[r * t->ncols + c];
 			dl_extent e = {0};
 			f.align = t->al[c];
+			f.size_pt = !head && is_figure(s) ? fig : fs;
 			dl_text_measure(cx[c + 1] - cx[c] - 2 * cp, &f, s ? s : "X", &e);
-			rh = fmax(rh, e.h_pt);
-			if (!base)
-				base = e.baseline_pt;
+			bl[c] = e.baseline_pt;
+			base = fmax(base, e.baseline_pt);
+		}
+		for (int c = 0; c < t->ncols; c++) {
+			const char *s = t->cells[r * t->ncols + c];
+			dl_extent e = {0};
+			f.align = t->al[c];
+			f.size_pt = !head && is_figure(s) ? fig : fs;
+			dl_text_measure(cx[c + 1] - cx[c] - 2 * cp, &f, s ? s : "X", &e);
+			rh = fmax(rh, e.h_pt + base - bl[c]);
 		}
 		double top = b->cy + 0.5 * cp;
 		for (int c = 0; c < t->ncols; c++) {
 			const char *s = t->cells[r * t->ncols + c];
 			f.align = t->al[c];
+			f.size_pt = !head && is_figure(s) ? fig : fs;
 			double w = cx[c + 1] - cx[c] - 2 * cp;
 			if (s)
-				dl_text(b->pg, cx[c] + cp, top, w, 0, &f, s, NULL);
+				dl_text(b->pg, cx[c] + cp, top + base - bl[c], w, 0, &f, s, NULL);
 			else /* a blank field: a rule to write on */
 				dl_line(b->pg, cx[c] + cp, top + base + 0.15 * fs,
 					cx[c + 1] - cp, top + base + 0.15 * fs, &blank);
@@ -188,6 +226,7 @@ void dx_table_draw(dbox *b, const dx_table *t)
 			b->overflow = 1;
 	}
 	free(cx);
+	free(bl);
 }
 
 void dx_cell(dx_cells *c, const char *fmt, ...)
@@ -276,7 +315,13 @@ void dx_value(const dx_ctx *x, dx_cells *c, double v, int dec,
 	      const char *unit, const char *what)
 {
 	char b[64];
+	int close = !strncmp(unit, "\u00b0", 2); /* no space before a degree */
 	if (dx_num(b, sizeof b, v, dec)) {
+		if (close) {
+			dx_cell(c, "%s%s", b, unit);
+			dx_cell(c, "%s", "");
+			return;
+		}
 		dx_cell(c, "%s", b);
 	} else {
 		if (what)
@@ -284,6 +329,31 @@ void dx_value(const dx_ctx *x, dx_cells *c, double v, int dec,
 		dx_cell(c, NULL);
 	}
 	dx_cell(c, "%s", unit);
+}
+
+void dx_hard_over_check(const dx_ctx *x, const vsl_vessel *v)
+{
+	double t = v->rudder.hard_over_two_units_s, r = v->rudder.rate_rad_s;
+	double a = v->rudder.max_angle_rad;
+	if (!(t > 0) || !isfinite(t) || !(r > 0) || !(a > 0))
+		return;
+	double ti = 2 * a / r;
+	if (fabs(ti - t) <= 0.2 * t)
+		return;
+	wh_buf *w = x->warned;
+	static const char key[] = "\nhard-over time against the rudder rate\n";
+	if (w->data && strstr(w->data, key))
+		return;
+	if (!w->data)
+		wh_buf_add(w, "\n", 1);
+	wh_buf_add(w, key + 1, strlen(key + 1));
+	char n1[32], n2[32], n3[32];
+	wh_diag_warn(x->d, NULL, 0, 0, "%s: rudder.hard_over_two_units is %s s, but "
+		     "rudder.rate (%s\u00b0/s) implies %s s hard over to hard over "
+		     "(2 \u00d7 rudder.max_angle / rudder.rate): they differ by more "
+		     "than 20 %%; check the vessel file", x->doc,
+		     dx_num(n1, sizeof n1, t, 0), dx_num(n2, sizeof n2, wh_rad2deg(r), 2),
+		     dx_num(n3, sizeof n3, ti, 0));
 }
 
 void dx_time_value(const dx_ctx *x, dx_cells *c, double t_s, const char *what)
@@ -316,7 +386,7 @@ void dx_table_cells(dbox *b, dx_cells *c, int ncols, int head, const double *w,
 
 void dx_kv_table(dbox *b, dx_cells *c)
 {
-	static const double w[] = {0.60, 0.25, 0.15};
+	static const double w[] = {0.52, 0.30, 0.18};
 	static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_LEFT};
 	dx_table_cells(b, c, 3, 0, w, al, 0);
 }

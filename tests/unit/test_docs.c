@@ -153,19 +153,19 @@ static void test_fit_shrinks(void **state)
 	lines_ctx c = {4, 0, 0};
 	int fits;
 	/* fits at full size: k = 1, drawn once */
-	assert_true(dx_fit(pg, r, 10, 0.3, many_lines, &c, &fits) == 1 && fits);
+	assert_true(dx_fit(pg, r, 10, 0.3, 1, many_lines, &c, &fits) == 1 && fits);
 	int ops = pg->n_ops;
 	assert_int_equal(ops, 4);
 	/* 20 lines of 10 pt need more than 100 pt: shrunk until they fit,
 	 * and the page holds only the last, fitting, try */
 	c.n = 20;
-	double k = dx_fit(pg, r, 10, 0.3, many_lines, &c, &fits);
+	double k = dx_fit(pg, r, 10, 0.3, 1, many_lines, &c, &fits);
 	assert_true(k < 1 && k > 0.3 && fits);
 	assert_true(c.bottom <= r[1] + r[3] + 1e-6);
 	assert_int_equal(pg->n_ops, ops + 20);
 	/* never below min_k, even if it then overflows */
 	c.n = 500;
-	assert_true(dx_fit(pg, r, 10, 0.3, many_lines, &c, &fits) == 0.3);
+	assert_true(dx_fit(pg, r, 10, 0.3, 1, many_lines, &c, &fits) == 0.3);
 	assert_false(fits); /* and says so */
 	dl_doc_free(&doc);
 }
@@ -342,6 +342,212 @@ static void test_card_names(void **state)
 	}
 }
 
+/* ---- type read from two metres ------------------------------------------------ */
+
+/* The size of the first text run that is exactly `text`; 0 if none. */
+static double size_of(const dl_doc *doc, const char *text)
+{
+	for (int i = 0; i < doc->pages[0].n_ops; i++) {
+		const dl_op *o = &doc->pages[0].ops[i];
+		if (o->kind == DL_OP_TEXT && !strcmp(o->text, text))
+			return o->size_pt;
+	}
+	return 0;
+}
+
+/* The A2 poster of the vessel text s: no text run below 8 pt, body text
+ * at 12 pt, the figures of the tables at 14 pt or more; every part fits
+ * (doc_poster fails when one does not). */
+static void poster_type(const char *s, int ballast)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	vsl_vessel *v = vsl_load_text("type.yaml", s, strlen(s), &d);
+	assert_non_null(v);
+	app_sim sim;
+	assert_int_equal(app_simulate(v, &sim), 0);
+	doc_template *t = doc_template_load("templates/poster.yaml", "poster",
+					    doc_poster_blocks, 1, &d);
+	assert_non_null(t);
+	dl_doc doc;
+	dl_doc_init(&doc, 0);
+	assert_int_equal(app_poster_doc(&sim, t, NULL, 0, 0, &doc, &d), 0);
+	wh_diag_print(&d, stderr);
+	assert_null(strstr(text_of(&d), "does not fit"));
+	assert_null(strstr(text_of(&d), "needed its type"));
+	/* A2 landscape */
+	assert_true(fabs(doc.pages[0].w_pt - 594 * 72 / 25.4) < 0.5);
+	int runs = 0;
+	double smallest = INFINITY;
+	for (int i = 0; i < doc.pages[0].n_ops; i++) {
+		const dl_op *o = &doc.pages[0].ops[i];
+		if (o->kind != DL_OP_TEXT)
+			continue;
+		runs++;
+		smallest = fmin(smallest, o->size_pt);
+		if (o->size_pt < 8)
+			fprintf(stderr, "%.2f pt: \"%s\"\n", o->size_pt, o->text);
+	}
+	assert_true(runs > 300);
+	assert_true(smallest >= 8 - 1e-9);
+	/* body text (labels of the tables) */
+	assert_true(size_of(&doc, "Gross tonnage") >= 12 - 1e-9);
+	assert_true(size_of(&doc, "Minimum revolutions") >= 12 - 1e-9);
+	/* figures of the tables: drafts, displacement, engine orders,
+	 * anchors, crash stop, stopping table, blind sector */
+	static const char *const figures[] = {
+		"19.40 m", "355\u202f600", "87", "-65", "15.0", "3 min 00 s",
+		"14.4", "11 min 18 s", "18.8 cbl", "2.06 m", "35\u00b0"};
+	for (size_t i = 0; i < sizeof figures / sizeof figures[0]; i++) {
+		double sz = size_of(&doc, figures[i]);
+		if (!(sz >= 14 - 1e-9))
+			fprintf(stderr, "figure \"%s\": %.2f pt\n", figures[i], sz);
+		assert_true(sz >= 14 - 1e-9);
+	}
+	/* the loaded diagrams take the ballast's room, and say why */
+	char *dump = dl_dump(&doc);
+	if (ballast) {
+		assert_non_null(strstr(dump, "Ballast condition, full sea speed"));
+		assert_null(strstr(dump, "has no ballast condition"));
+	} else {
+		assert_non_null(strstr(dump, "The vessel file has no ballast condition."));
+		assert_non_null(strstr(dump, "Part 7: the vessel file has no ballast condition."));
+		assert_null(strstr(dump, "Ballast condition, full sea speed"));
+		assert_null(strstr(dump, "no stopping data"));
+	}
+	free(dump);
+	dl_doc_free(&doc);
+	doc_template_free(t);
+	app_sim_free(&sim);
+	vsl_free(v);
+	wh_diag_free(&d);
+}
+
+/* The sample, and the sample with a ballast condition (as tests/t/lib.sh
+ * makes it). */
+static void test_poster_type_sizes(void **state)
+{
+	char *text = sample_text();
+	poster_type(text, 0);
+	const char *at = strstr(text, "  - name: full load");
+	assert_non_null(at);
+	char *cond = replaced(at, "name: full load", "name: ballast");
+	char *c2 = replaced(cond, "displacement: 355600 t", "displacement: 200000 t");
+	char *c3 = replaced(c2, "test_speed: 15 kn", "test_speed: 16 kn");
+	char *c4 = replaced(c3, "draft_fwd: 19.4 m", "draft_fwd: 9.0 m");
+	char *c5 = replaced(c4, "draft_aft: 19.4 m", "draft_aft: 11.5 m");
+	size_t n = strlen(text) + strlen(c5) + 2;
+	char *two = wh_xcalloc(n, 1);
+	snprintf(two, n, "%s%s", text, c5);
+	poster_type(two, 1);
+	free(two), free(c5), free(c4), free(c3), free(c2), free(cond), free(text);
+}
+
+/* ---- wording: hard over, stop orders, degrees ---------------------------------- */
+
+/* All the text runs of a document, one a line (free it). */
+static char *texts_of(const dl_doc *doc)
+{
+	wh_buf b = {0};
+	for (int p = 0; p < doc->n_pages; p++)
+		for (int i = 0; i < doc->pages[p].n_ops; i++) {
+			const dl_op *o = &doc->pages[p].ops[i];
+			if (o->kind != DL_OP_TEXT)
+				continue;
+			wh_buf_add(&b, o->text, strlen(o->text));
+			wh_buf_add(&b, "\n", 1);
+		}
+	return b.data;
+}
+
+/* The IMO card of the vessel text s (blank: no condition of the day):
+ * its text runs, the warnings into d. */
+static char *imo_card(const char *s, wh_diag *d)
+{
+	vsl_vessel *v = vsl_load_text("card.yaml", s, strlen(s), d);
+	assert_non_null(v);
+	doc_template *t = doc_template_load("templates/pilot-card-imo.yaml", "pilot_card",
+					    doc_card_blocks, 2, d);
+	assert_non_null(t);
+	doc_card_src cs = {v, NULL, NULL, NULL};
+	dl_doc doc;
+	dl_doc_init(&doc, 0);
+	assert_int_equal(doc_pilot_card(&doc, t, &cs, 0, 0, d), 0);
+	char *out = texts_of(&doc);
+	dl_doc_free(&doc);
+	doc_template_free(t);
+	vsl_free(v);
+	return out;
+}
+
+/* The hard-over time says it is with two steering units, one unit beside
+ * it; it is checked against the rudder rate (2 max_angle / rate, 20 %):
+ * the sample's 14 s against 0.04 rad/s (30.5 s) is warned about, naming
+ * both keys; 27 s is not. */
+static void test_hard_over_wording(void **state)
+{
+	char *text = sample_text();
+	wh_diag d;
+	wh_diag_init(&d);
+	char *out = imo_card(text, &d);
+	/* (wrapped: one run a line) */
+	const char *two = strstr(out, "Hard over to hard over (two");
+	assert_non_null(two);
+	assert_non_null(strstr(two, "steering units)"));
+	assert_non_null(strstr(out, "Hard over to hard over (one"));
+	assert_non_null(strstr(out, "\n35\u00b0\n")); /* no space before the degree */
+	assert_null(strstr(out, " \u00b0"));
+	const char *msg = text_of(&d);
+	const char *w = strstr(msg, "rudder.hard_over_two_units is 14 s");
+	assert_non_null(w);
+	assert_non_null(strstr(w, "rudder.rate"));
+	assert_non_null(strstr(w, "implies 31 s"));
+	free(out);
+	wh_diag_free(&d);
+	char *s = replaced(text, "hard_over_two_units: 14 s", "hard_over_two_units: 27 s");
+	wh_diag_init(&d);
+	out = imo_card(s, &d);
+	assert_null(strstr(text_of(&d), "rudder.hard_over_two_units is"));
+	free(out), free(s);
+	wh_diag_free(&d);
+	/* the check itself, at the edges of 20 % */
+	vsl_vessel v = {0};
+	v.rudder.max_angle_rad = wh_deg2rad(35);
+	v.rudder.rate_rad_s = wh_deg2rad(2.5); /* 28 s */
+	wh_buf warned = {0};
+	for (int k = 0; k < 3; k++) {
+		static const double t[] = {24, 33, 36};
+		v.rudder.hard_over_two_units_s = t[k];
+		wh_diag_init(&d);
+		dx_ctx x = {NULL, &d, &warned, "poster"};
+		dx_hard_over_check(&x, &v);
+		assert_int_equal(d.warnings, k == 2);
+		wh_diag_free(&d);
+		wh_buf_free(&warned);
+	}
+	free(text);
+}
+
+/* A stop order (revolutions 0) is not listed under "Ahead": it has its own
+ * row between the orders ahead and the orders astern. */
+static void test_stop_order(void **state)
+{
+	char *text = sample_text();
+	char *s = replaced(text, "  - { name: dead slow astern,",
+			   "  - { name: stop, rpm: 0, speed_loaded: 0 kn, speed_ballast: 0 kn }\n"
+			   "  - { name: dead slow astern,");
+	wh_diag d;
+	wh_diag_init(&d);
+	char *out = imo_card(s, &d);
+	wh_diag_print(&d, stderr);
+	const char *ahead = strstr(out, "\nAhead\n"), *astern = strstr(out, "\nAstern\n");
+	const char *dsa = strstr(out, "\ndead slow ahead\n"), *stop = strstr(out, "\nstop\n");
+	assert_non_null(ahead), assert_non_null(astern), assert_non_null(stop);
+	assert_true(ahead < dsa && dsa < stop && stop < astern);
+	free(out), free(s), free(text);
+	wh_diag_free(&d);
+}
+
 /* A character no bundled face has is counted, so the command can warn. */
 static void test_unknown_glyphs_counted(void **state)
 {
@@ -367,6 +573,9 @@ int main(void)
 		cmocka_unit_test(test_poster_blank_fields),
 		cmocka_unit_test(test_card_names),
 		cmocka_unit_test(test_unknown_glyphs_counted),
+		cmocka_unit_test(test_hard_over_wording),
+		cmocka_unit_test(test_stop_order),
+		cmocka_unit_test(test_poster_type_sizes),
 	};
 	return cmocka_run_group_tests_name("docs", tests, setup, teardown);
 }
