@@ -41,8 +41,8 @@ rudder:
   span: 15.2 m                         # Table 1, Sp
   max_angle: 35 deg                    # Appendix 1 3.3
   rate: 0.04 rad/s                     # Table 1, r_delta
-  hard_over_one_unit: 28 s             # illustrative, not from the Guide
-  hard_over_two_units: 14 s            # illustrative, not from the Guide
+  hard_over_one_unit: 56 s             # illustrative, not from the Guide
+  hard_over_two_units: 28 s            # illustrative (rate: 70 deg / 2.29 deg/s)
   min_speed_course: 4 kn               # illustrative, not from the Guide
 
 propellers:

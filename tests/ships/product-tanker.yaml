@@ -43,8 +43,8 @@ rudder:
   span: 7.5 m
   max_angle: 35 deg                    # Appendix 1 3.3
   rate: 0.04 rad/s                     # Table 1, r_delta
-  hard_over_one_unit: 30 s
-  hard_over_two_units: 17 s
+  hard_over_one_unit: 58 s
+  hard_over_two_units: 29 s
   min_speed_course: 4 kn               # illustrative, not from the Guide
 
 propellers:
@@ -114,7 +114,7 @@ conditions:
     draft_aft: 11.0 m
     displacement: 50500 t
     test_speed: 14.5 kn
-    source: the Guide's Appendix 1 Table 4 (prime system), used for a test ship
+    source: Guide App. 1 Table 4 (prime system), test ship
     # Table 4 as reconstructed in docs/model.md section 2: the OCR lost which of
     # each pair is the acceleration derivative; this assignment alone
     # reproduces Tables 5 to 10.  Naming grammar: wheelhouse-vessel(5).
@@ -169,7 +169,7 @@ conditions:
     draft_aft: 7.0 m
     displacement: 26500 t
     test_speed: 15.3 kn
-    source: the Guide's Appendix 1 Table 4 (prime system), used for a test ship
+    source: Guide App. 1 Table 4 (prime system), test ship
     # Table 4 as reconstructed in docs/model.md section 2: the OCR lost which of
     # each pair is the acceleration derivative; this assignment alone
     # reproduces Tables 5 to 10.  Naming grammar: wheelhouse-vessel(5).

@@ -27,7 +27,7 @@ if command -v pdftotext >/dev/null 2>&1; then
 	# the simulation's straight-line equilibrium (docs/model.md section 3:
 	# 0.87 deg to starboard for the sample), rounded as the poster prints it
 	nr=$(awk -F'\t' '/"neutral_rudder_deg"/ { gsub(/[ ,]/, "", $NF); printf "%.1f", $NF; exit }' "$tmp/a/results.json")
-	check "the poster prints the simulation's rudder angle for neutral effect ($nr deg starboard)" sh -c "grep -q '^$nr ° starboard$' '$tmp/poster.txt'"
+	check "the poster prints the simulation's rudder angle for neutral effect ($nr deg starboard)" sh -c "grep -q '^$nr° starboard$' '$tmp/poster.txt'"
 	check "which is docs/model.md section 3's 0.87 deg, rounded" test "$nr" = 0.9
 fi
 status_is "poster on A3, portrait, as SVG too" 0 "$bin" poster samples/abs-vlcc.yaml --paper A3 --portrait --format pdf,svg -o "$tmp/pa3"
@@ -38,11 +38,12 @@ fi
 status_is "poster --ballast names a condition that is not there" 64 "$bin" poster samples/abs-vlcc.yaml --ballast light -o "$tmp/pnob"
 check "the missing ballast condition is named" grep -q 'no condition "light"' "$tmp/err"
 check "and nothing is written" test ! -e "$tmp/pnob/poster.pdf"
-sed 's/^type_size: 8.5 /type_size: 30 /' templates/poster.yaml >"$tmp/bigtype.yaml"
+sed -e 's/^type_size: 12 /type_size: 40 /' -e 's/^paper: A2/paper: A5/' templates/poster.yaml >"$tmp/bigtype.yaml"
 status_is "a template whose parts cannot hold their type is refused" 65 "$bin" poster samples/abs-vlcc.yaml --template "$tmp/bigtype.yaml" -o "$tmp/pbig"
 check "it names the part that does not fit" grep -q 'part 1 (drafts_propulsion.*does not fit its cell' "$tmp/err"
 check "and writes nothing" test ! -e "$tmp/pbig/poster.pdf"
 status_is "a poster on Letter is drawn" 0 "$bin" poster samples/abs-vlcc.yaml --paper Letter --format pdf -o "$tmp/pletter"
+status_is "a poster on A5 is drawn" 0 "$bin" poster samples/abs-vlcc.yaml --paper A5 --format pdf -o "$tmp/pa5"
 check "with a warning that its text is too small to read" grep -q 'poster: text as small as .* pt, below the 5 pt' "$tmp/err"
 status_is "poster on an unknown paper is a usage error" 64 "$bin" poster samples/abs-vlcc.yaml --paper B9 -o "$tmp/x"
 sed -e '/^anchors:/,/^$/d' -e '/^shackle_length/d' samples/abs-vlcc.yaml >"$tmp/noanchor.yaml"

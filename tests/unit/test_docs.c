@@ -482,11 +482,12 @@ static char *imo_card(const char *s, wh_diag *d)
 
 /* The hard-over time says it is with two steering units, one unit beside
  * it; it is checked against the rudder rate (2 max_angle / rate, 20 %):
- * the sample's 14 s against 0.04 rad/s (30.5 s) is warned about, naming
- * both keys; 27 s is not. */
+ * 14 s against the sample's 0.04 rad/s (30.5 s) is warned about, naming
+ * both keys; the sample's own 28 s is not. */
 static void test_hard_over_wording(void **state)
 {
-	char *text = sample_text();
+	char *sample = sample_text();
+	char *text = replaced(sample, "hard_over_two_units: 28 s", "hard_over_two_units: 14 s");
 	wh_diag d;
 	wh_diag_init(&d);
 	char *out = imo_card(text, &d);
@@ -504,7 +505,7 @@ static void test_hard_over_wording(void **state)
 	assert_non_null(strstr(w, "implies 31 s"));
 	free(out);
 	wh_diag_free(&d);
-	char *s = replaced(text, "hard_over_two_units: 14 s", "hard_over_two_units: 27 s");
+	char *s = replaced(text, "hard_over_two_units: 14 s", "hard_over_two_units: 28 s");
 	wh_diag_init(&d);
 	out = imo_card(s, &d);
 	assert_null(strstr(text_of(&d), "rudder.hard_over_two_units is"));
@@ -525,7 +526,7 @@ static void test_hard_over_wording(void **state)
 		wh_diag_free(&d);
 		wh_buf_free(&warned);
 	}
-	free(text);
+	free(text), free(sample);
 }
 
 /* A stop order (revolutions 0) is not listed under "Ahead": it has its own
