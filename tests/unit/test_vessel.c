@@ -500,8 +500,8 @@ static void test_sample_documents(void **state)
 	assert_true(near(v->doc.deadweight_kg, 320000e3));
 	assert_true(v->doc.air_draft_m == 45);
 	assert_int_equal(v->doc.bulbous_bow, 1);
-	assert_true(v->rudder.hard_over_one_unit_s == 28);
-	assert_true(v->rudder.hard_over_two_units_s == 14);
+	assert_true(v->rudder.hard_over_one_unit_s == 56);
+	assert_true(v->rudder.hard_over_two_units_s == 28);
 	assert_true(near(v->rudder.min_speed_course_mps, 4 * WH_KN_MPS));
 	assert_string_equal(v->engine.maker, "ILLUSTRATIVE DIESEL WORKS");
 	assert_true(v->engine.critical_rpm_lo == 50);
