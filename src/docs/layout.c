@@ -175,6 +175,7 @@ void dx_table_draw(dbox *b, const dx_table *t)
 	double cp = 0.3 * fs; /* cell padding */
 	double *cx = wh_xcalloc((size_t)t->ncols + 1, sizeof *cx);
 	double *bl = wh_xcalloc((size_t)t->ncols, sizeof *bl);
+	double *hc = wh_xcalloc((size_t)t->ncols, sizeof *hc);
 	cx[0] = x0;
 	for (int c = 0; c < t->ncols; c++)
 		cx[c + 1] = cx[c] + tw * t->w[c] / sum;
@@ -196,16 +197,11 @@ void dx_table_draw(dbox *b, const dx_table *t)
 			f.size_pt = !head && is_figure(s) ? fig : fs;
 			dl_text_measure(cx[c + 1] - cx[c] - 2 * cp, &f, s ? s : "X", &e);
 			bl[c] = e.baseline_pt;
+			hc[c] = e.h_pt;
 			base = fmax(base, e.baseline_pt);
 		}
-		for (int c = 0; c < t->ncols; c++) {
-			const char *s = t->cells[r * t->ncols + c];
-			dl_extent e = {0};
-			f.align = t->al[c];
-			f.size_pt = !head && is_figure(s) ? fig : fs;
-			dl_text_measure(cx[c + 1] - cx[c] - 2 * cp, &f, s ? s : "X", &e);
-			rh = fmax(rh, e.h_pt + base - bl[c]);
-		}
+		for (int c = 0; c < t->ncols; c++)
+			rh = fmax(rh, hc[c] + base - bl[c]);
 		double top = b->cy + 0.5 * cp;
 		for (int c = 0; c < t->ncols; c++) {
 			const char *s = t->cells[r * t->ncols + c];
@@ -226,6 +222,7 @@ void dx_table_draw(dbox *b, const dx_table *t)
 			b->overflow = 1;
 	}
 	free(cx);
+	free(hc);
 	free(bl);
 }
 

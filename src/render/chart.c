@@ -109,19 +109,28 @@ static void extent(const dl_chart *c, const dl_series *s, int n, double *h0,
  * the direction the frame does not bind. */
 #define EQUAL_SLACK 1.3
 
-/* Width of the legend box of the series (0: no legend). */
-static double legend_width(const dl_chart *c, const dl_series *s, int n)
+/* The widest label of the series, and how many have one. */
+static double widest_label(const dl_chart *c, const dl_series *s, int n,
+			   int *shown)
 {
 	double wmax = 0;
-	int shown = 0;
+	*shown = 0;
 	for (int i = 0; i < n; i++) {
 		if (!s[i].label)
 			continue;
 		dl_extent e;
 		dl_text_measure(0, &c->font, s[i].label, &e);
 		wmax = fmax(wmax, e.w_pt);
-		shown++;
+		(*shown)++;
 	}
+	return wmax;
+}
+
+/* Width of the legend box of the series (0: no legend). */
+static double legend_width(const dl_chart *c, const dl_series *s, int n)
+{
+	int shown;
+	double wmax = widest_label(c, s, n, &shown);
 	return shown && c->legend == 1 ? wmax + 4.2 * fs(c) : 0;
 }
 
@@ -388,16 +397,9 @@ static int legend_beside(const dl_chart *c, const dl_axes *a, const dl_series *s
 static void legend(dl_page *pg, const dl_chart *c, const dl_axes *a,
 		   const dl_series *s, int n)
 {
-	double f = fs(c), row = 1.35 * f, wmax = 0;
-	int shown = 0;
-	for (int i = 0; i < n; i++) {
-		if (!s[i].label)
-			continue;
-		dl_extent e;
-		dl_text_measure(0, &c->font, s[i].label, &e);
-		wmax = fmax(wmax, e.w_pt);
-		shown++;
-	}
+	double f = fs(c), row = 1.35 * f;
+	int shown;
+	double wmax = widest_label(c, s, n, &shown);
 	if (!shown || !c->legend)
 		return;
 	double bw = wmax + 4.2 * f, bh = shown * row + 0.6 * f;
