@@ -31,6 +31,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 /* The keys each mapping may hold; NULL-terminated. */
 static const char *const top_keys[] = {
@@ -862,8 +863,8 @@ static wh_ynode *load_condition(const wh_ysect *top, wh_ynode *n, size_t i,
 	for (size_t j = 0; j < 6; j++)
 		at[j] = wh_yaml_num(&s, &spec[j], out[j]);
 	/* the role: as the file says, else by the name in any case */
-	role = vsl_name_is(k->name, "ballast") ? VSL_ROLE_BALLAST
-	       : vsl_name_is(k->name, "full load") ? VSL_ROLE_LOADED
+	role = !strcasecmp(k->name, "ballast") ? VSL_ROLE_BALLAST
+	       : !strcasecmp(k->name, "full load") ? VSL_ROLE_LOADED
 						    : VSL_ROLE_OTHER;
 	wh_yaml_enum(&s, "role", role_names, 0, &role);
 	k->role = (vsl_role)role;
@@ -1348,14 +1349,6 @@ void vsl_free(vsl_vessel *v)
 
 /* ---- queries ----------------------------------------------------------- */
 
-int vsl_name_is(const char *a, const char *b)
-{
-	for (; *a && *b; a++, b++)
-		if (tolower((unsigned char)*a) != tolower((unsigned char)*b))
-			return 0;
-	return !*a && !*b;
-}
-
 const vsl_condition *vsl_condition_by_name(const vsl_vessel *v,
 					   const char *name)
 {
@@ -1363,7 +1356,7 @@ const vsl_condition *vsl_condition_by_name(const vsl_vessel *v,
 		if (!strcmp(v->conditions[i].name, name))
 			return &v->conditions[i];
 	for (int i = 0; i < v->n_conditions; i++)
-		if (vsl_name_is(v->conditions[i].name, name))
+		if (!strcasecmp(v->conditions[i].name, name))
 			return &v->conditions[i];
 	return NULL;
 }

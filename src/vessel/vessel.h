@@ -275,8 +275,6 @@ vsl_vessel *vsl_load_text(const char *path, const char *text, size_t len,
 void vsl_free(vsl_vessel *v);
 
 /* Find a condition by name, NULL if none. */
-/* Names equal but for case (ASCII). */
-int vsl_name_is(const char *a, const char *b);
 /* The condition names, quoted, comma-separated, for "not found"
  * messages. */
 void vsl_condition_names(const vsl_vessel *v, char *out, size_t n);
