@@ -27,7 +27,6 @@
 #include "vessel/vessel.h"
 
 #include <assert.h>
-#include <ctype.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
