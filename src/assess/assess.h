@@ -66,8 +66,8 @@ enum { CRIT_SIDE_STBD = 1, CRIT_SIDE_PORT = 2, CRIT_SIDES_BOTH = 3 };
  * (a side left out is NAN, except the pull-out's residual yaw rates,
  * which are reported whatever the side).  Measured figures (f->exact 0)
  * are taken at their printed precision (MEAS_DEC_*): what results.json
- * and the documents say is what is rated.  A zig-zag whose counter-rudder
- * never checked the yaw has unbounded overshoots.
+ * and the documents say is what is rated.  An unbounded overshoot is the
+ * Figures' INFINITY (measure.h).
  */
 void crit_figures_of(const meas_figures *f, int sides, crit_figures *out);
 

@@ -12,16 +12,12 @@ static double as_printed(const meas_figures *f, double x, int decimals)
 	return f->exact ? x : meas_printed(x, decimals);
 }
 
-/* An overshoot of run r (NAN without one); unbounded when the yaw was
- * never checked. */
+/* An overshoot of run r in degrees (NAN without one, INFINITY unbounded:
+ * the Figures say so, measured or read back). */
 static double overshoot_deg(const meas_figures *f, const meas_run_fig *r,
 			    double os_rad)
 {
-	if (!r)
-		return NAN;
-	if (r->measured && !r->yaw_checked && !isfinite(os_rad))
-		return INFINITY;
-	return as_printed(f, wh_rad2deg(os_rad), MEAS_DEC_DEG);
+	return r ? as_printed(f, wh_rad2deg(os_rad), MEAS_DEC_DEG) : NAN;
 }
 
 void crit_figures_of(const meas_figures *f, int sides, crit_figures *g)

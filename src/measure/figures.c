@@ -82,9 +82,15 @@ void meas_measure_run(const meas_run *run, double x_ref_m, meas_run_fig *r)
 		r->measured = 1;
 		r->yaw_checked = !isinf(r->zigzag.first_overshoot_rad) &&
 				 !isinf(r->zigzag.second_overshoot_rad);
-		if (!r->yaw_checked)
+		if (!r->yaw_checked) {
+			/* the yaw never checked: no later overshoot is bounded */
+			if (!isfinite(r->zigzag.first_overshoot_rad))
+				r->zigzag.first_overshoot_rad = INFINITY;
+			if (!isfinite(r->zigzag.second_overshoot_rad))
+				r->zigzag.second_overshoot_rad = INFINITY;
 			r->error = "a counter-rudder never checked the yaw: the "
 				   "overshoot is unbounded";
+		}
 		executes(r, t);
 		break;
 	case MEAS_PULLOUT:

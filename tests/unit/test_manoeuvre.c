@@ -125,6 +125,34 @@ static void test_figures_by_side(void **state)
 	meas_figures_free(&f);
 }
 
+/* A zig-zag whose counter-rudder never checks the yaw (the heading keeps
+ * growing after the reversals): its overshoots are unbounded in the
+ * Figures, both of them, and the run says why. */
+static void test_unchecked_yaw(void **state)
+{
+	meas_traj t;
+	meas_traj_init(&t, "zigzag_10_starboard");
+	for (int i = 0; i <= 600; i++) {
+		double ts = i, psi = i > 60 ? 0.004 * (i - 60) : 0; /* never turns back */
+		double helm = i < 60 ? 0 : i < 100 ? wh_deg2rad(10) : -wh_deg2rad(10);
+		meas_sample smp = {ts, 7.0 * ts, 0, psi, 7, 0, i > 60 ? 0.004 : 0, helm, 80};
+		meas_traj_push(&t, &smp);
+	}
+	meas_traj_add_execute(&t, 60);  /* rudder to starboard */
+	meas_traj_add_execute(&t, 100); /* heading 10 deg: counter-rudder */
+	meas_traj_add_execute(&t, 300); /* a second reversal */
+	const meas_manoeuvre *m = meas_manoeuvre_named("zigzag_10");
+	meas_run run = {"zigzag_10_starboard", m, 1, wh_deg2rad(10), &t};
+	meas_run_fig f;
+	meas_measure_run(&run, 0, &f);
+	assert_true(f.measured);
+	assert_false(f.yaw_checked);
+	assert_true(isinf(f.zigzag.first_overshoot_rad));
+	assert_true(isinf(f.zigzag.second_overshoot_rad));
+	assert_non_null(f.error);
+	meas_traj_free(&t);
+}
+
 /* The printed precision: rounded half away from zero, no -0. */
 static void test_printed(void **state)
 {
@@ -145,6 +173,7 @@ int main(void)
 		cmocka_unit_test(test_json_keys),
 		cmocka_unit_test(test_plot_names),
 		cmocka_unit_test(test_figures_by_side),
+		cmocka_unit_test(test_unchecked_yaw),
 		cmocka_unit_test(test_printed),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
