@@ -109,10 +109,6 @@ void dx_missing(const dx_ctx *x, const char *what);
  * to its number ("35°", "2.3°/s"), the unit cell then empty. */
 void dx_value(const dx_ctx *x, dx_cells *c, double v, int dec,
 	      const char *unit, const char *what);
-/* Once per document: a warning when the hard-over to hard-over time with
- * two units and the one implied by the rudder rate (2 max_angle / rate)
- * differ by more than 20 %. */
-void dx_hard_over_check(const dx_ctx *x, const vsl_vessel *v);
 /* A time as "2 min 10 s" and an empty unit cell. */
 void dx_time_value(const dx_ctx *x, dx_cells *c, double t_s, const char *what);
 /* A label of part p as a cell. */

@@ -328,31 +328,6 @@ void dx_value(const dx_ctx *x, dx_cells *c, double v, int dec,
 	dx_cell(c, "%s", unit);
 }
 
-void dx_hard_over_check(const dx_ctx *x, const vsl_vessel *v)
-{
-	double t = v->rudder.hard_over_two_units_s, r = v->rudder.rate_rad_s;
-	double a = v->rudder.max_angle_rad;
-	if (!(t > 0) || !isfinite(t) || !(r > 0) || !(a > 0))
-		return;
-	double ti = 2 * a / r;
-	if (fabs(ti - t) <= 0.2 * t)
-		return;
-	wh_buf *w = x->warned;
-	static const char key[] = "\nhard-over time against the rudder rate\n";
-	if (w->data && strstr(w->data, key))
-		return;
-	if (!w->data)
-		wh_buf_add(w, "\n", 1);
-	wh_buf_add(w, key + 1, strlen(key + 1));
-	char n1[32], n2[32], n3[32];
-	wh_diag_warn(x->d, NULL, 0, 0, "%s: rudder.hard_over_two_units is %s s, but "
-		     "rudder.rate (%s\u00b0/s) implies %s s hard over to hard over "
-		     "(2 \u00d7 rudder.max_angle / rudder.rate): they differ by more "
-		     "than 20 %%; check the vessel file", x->doc,
-		     dx_num(n1, sizeof n1, t, 0), dx_num(n2, sizeof n2, wh_rad2deg(r), 2),
-		     dx_num(n3, sizeof n3, ti, 0));
-}
-
 void dx_time_value(const dx_ctx *x, dx_cells *c, double t_s, const char *what)
 {
 	char b[64];

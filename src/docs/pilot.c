@@ -285,10 +285,9 @@ static void field(const cctx *x, dx_cells *c, int f)
 	case F_RUDDER_TYPE: text_cell(x, c, v->rudder.type, "rudder type (rudder.type)"); break;
 	case F_RUDDER_RATE: dx_value(&x->c, c, wh_rad2deg(v->rudder.rate_rad_s), 2, "\u00b0/s", NULL); break;
 	case F_MAX_RUDDER: dx_value(&x->c, c, wh_rad2deg(v->rudder.max_angle_rad), 0, "\u00b0", NULL); break;
-	case F_HARD_OVER: /* with two steering units, checked against the rate */
+	case F_HARD_OVER: /* with two steering units (vessel.c checks the rate) */
 		dx_value(&x->c, c, v->rudder.hard_over_two_units_s, 0, "s",
 			 "hard-over time (rudder.hard_over_two_units)");
-		dx_hard_over_check(&x->c, v);
 		break;
 	case F_HARD_OVER_ONE:
 		dx_value(&x->c, c, v->rudder.hard_over_one_unit_s, 0, "s",

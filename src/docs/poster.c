@@ -575,8 +575,6 @@ static void b_particulars(dbox *b, void *ctx)
 	row_label(&c, x, "hard_over_two");
 	value(x, &c, v->rudder.hard_over_two_units_s, 0, "s",
 	      "hard-over time with two power units (rudder.hard_over_two_units)");
-	dx_ctx hk = C(x);
-	dx_hard_over_check(&hk, v);
 	row_label(&c, x, "min_speed_course");
 	value(x, &c, wh_mps2kn(v->rudder.min_speed_course_mps), 1, "kn",
 	      "minimum speed to keep course (rudder.min_speed_course)");

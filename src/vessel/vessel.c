@@ -327,6 +327,22 @@ static void load_rudder_doc(const wh_ysect *s, vsl_vessel *v)
 			    wh_yaml_desc(at, 0, got, sizeof got));
 }
 
+/* The hard-over time printed (two steering units) against the rate the
+ * simulation turns the rudder at: 2 max_angle / rate, within 20 %. */
+static void check_hard_over(const wh_ysect *s, const vsl_vessel *v)
+{
+	double t = v->rudder.hard_over_two_units_s, r = v->rudder.rate_rad_s;
+	double a = v->rudder.max_angle_rad, ti = 2 * a / r;
+	if (!(t > 0) || !isfinite(t) || !(r > 0) || !(a > 0) || fabs(ti - t) <= 0.2 * t)
+		return;
+	wh_yaml_warn(s, wh_yaml_value(s, "hard_over_two_units", 0),
+		     "hard_over_two_units", " is %.0f s, but rudder.rate (%.2f\u00b0/s) "
+		     "implies %.0f s hard over to hard over (2 \u00d7 max_angle / rate): "
+		     "they differ by more than 20 %%; the documents print the one, "
+		     "the simulation turns the rudder at the other",
+		     t, wh_rad2deg(r), ti);
+}
+
 static void load_rudder(const wh_ysect *top, vsl_vessel *v)
 {
 	static const wh_ynum area = {"area", WH_DIM_AREA, "m2",
@@ -352,6 +368,7 @@ static void load_rudder(const wh_ysect *top, vsl_vessel *v)
 	wh_yaml_num(&s, &max_angle, &v->rudder.max_angle_rad);
 	wh_yaml_num(&s, &rate, &v->rudder.rate_rad_s);
 	load_rudder_doc(&s, v);
+	check_hard_over(&s, v);
 }
 
 static void load_propellers(const wh_ysect *top, vsl_vessel *v)

@@ -511,21 +511,23 @@ static void test_hard_over_wording(void **state)
 	assert_null(strstr(text_of(&d), "rudder.hard_over_two_units is"));
 	free(out), free(s);
 	wh_diag_free(&d);
-	/* the check itself, at the edges of 20 % */
-	vsl_vessel v = {0};
-	v.rudder.max_angle_rad = wh_deg2rad(35);
-	v.rudder.rate_rad_s = wh_deg2rad(2.5); /* 28 s */
-	wh_buf warned = {0};
+	/* the check itself, at the edges of 20 %: 2 x 35 deg at 2.5 deg/s is
+	 * 28 s; 24 s and 33 s are within 20 % of the time given, 36 s is not */
+	char *r = replaced(sample, "  rate: 0.04 rad/s", "  rate: 2.5 deg/s");
 	for (int k = 0; k < 3; k++) {
-		static const double t[] = {24, 33, 36};
-		v.rudder.hard_over_two_units_s = t[k];
+		static const char *const t[] = {"24 s", "33 s", "36 s"};
+		char with[64];
+		snprintf(with, sizeof with, "hard_over_two_units: %s", t[k]);
+		char *e = replaced(r, "hard_over_two_units: 28 s", with);
 		wh_diag_init(&d);
-		dx_ctx x = {NULL, &d, &warned, "poster"};
-		dx_hard_over_check(&x, &v);
-		assert_int_equal(d.warnings, k == 2);
+		vsl_vessel *ve = vsl_load_text("rate.yaml", e, strlen(e), &d);
+		assert_non_null(ve);
+		assert_int_equal(strstr(text_of(&d), "implies 28 s") != NULL, k == 2);
+		vsl_free(ve);
 		wh_diag_free(&d);
-		wh_buf_free(&warned);
+		free(e);
 	}
+	free(r);
 	free(text), free(sample);
 }
 
