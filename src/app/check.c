@@ -3,8 +3,10 @@
  * vessel file checked; the Appendix 4 turning and stopping predictions
  * (A4.1)-(A4.9) from the particulars, with a warning for every parameter
  * outside its Table 1; the linear straight-line stability analysis of
- * Appendix 3; and the tables the poster prints beside the manoeuvres
- * (squat, draft increase with heel, the blind sector).
+ * Appendix 3; and the quantities the poster prints beside the manoeuvres
+ * (squat, draft increase with heel, the blind sector), from the same
+ * assess/ formulas, on a fixed grid of its own (the poster's grid is its
+ * engine orders' speeds and its template's angles).
  */
 #include "app/app.h"
 
@@ -36,7 +38,8 @@ static void a4_input(const vsl_vessel *v, const vsl_condition *c,
 	in->t_reverse_s = v->engine.time_to_stop_s + v->engine.time_to_full_reverse_s;
 }
 
-/* The tables the poster prints beside the manoeuvres, for condition c. */
+/* check's own grid of the squat and heel tables (the poster uses the
+ * engine orders' speeds instead). */
 static const double squat_ukc_m[] = {0.5, 1, 2, 3, 5};
 static const double squat_kn[] = {4, 6, 8, 10, 12, 14};
 static const double heel_deg[] = {1, 2, 3, 5, 10};
