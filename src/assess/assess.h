@@ -53,8 +53,6 @@ int crit_exact_lt(double x, const char *a, const char *b, double y, double l);
 int crit_exact_le(double x, const char *a, const char *b, double y, double l);
 /* x < y, both taken as decimals. */
 int crit_exact_lt_x(double x, double y);
-/* (a + b y) l, the nearest double of the exact decimal. */
-double crit_exact_lin(const char *a, const char *b, double y, double l);
 /* The mean of two decimals, exactly, as the nearest double (the sides of
  * a criterion are averaged in the quantity it is stated in). */
 double crit_exact_mean(double a, double b);

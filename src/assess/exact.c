@@ -146,14 +146,6 @@ static double dec_double(dec a)
 	return strtod(buf, NULL);
 }
 
-double crit_exact_lin(const char *a, const char *b, double x, double l)
-{
-	if (!isfinite(x) || !isfinite(l))
-		return NAN;
-	dec v = mul(add(dec_text(a), mul(dec_text(b), dec_of(x))), dec_of(l));
-	return dec_double(v); /* for the bands' printing only */
-}
-
 /* The comparison of x with (a + b y) l, exactly: -1, 0, 1; x and the
  * edge must be finite. */
 static int against(double x, const char *a, const char *b, double y, double l)
