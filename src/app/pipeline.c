@@ -340,10 +340,6 @@ int app_read_back(vsl_vessel *v, const char *file, int force, app_sim *s)
 		*slash = 0;
 	else
 		snprintf(dir, sizeof dir, ".");
-	struct stat sv, sr;
-	if (stat(v->path, &sv) == 0 && stat(file, &sr) == 0 && sv.st_mtime > sr.st_mtime)
-		wh_warn("%s is newer than %s: the results may not be of this file; "
-			"simulate again", v->path, file);
 	wh_diag d;
 	wh_diag_init(&d);
 	if (app_results_of(root, v, file, force, s->caveat, sizeof s->caveat, &d) < 0)
