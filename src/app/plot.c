@@ -7,6 +7,7 @@
  */
 #include "app/app.h"
 
+#include <assert.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -55,7 +56,8 @@ static int plot_one(const app_plot_opts *a, const vsl_vessel *v,
 
 int app_plot_cmd(const app_plot_opts *a)
 {
-	int want[64] = {0}, curve = 0;
+	int want[64] = {0}, curve = 0; /* per row of the table */
+	assert(meas_n_manoeuvres <= 64);
 	for (int k = 0; k < a->manoeuvres.n; k++) {
 		const char *name = a->manoeuvres.v[k];
 		if (!app_plot_known(name)) { /* a usage error: before any work */
