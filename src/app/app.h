@@ -176,6 +176,7 @@ typedef struct app_doc_opts {
 	const char *ship, *dir, *paper, *template_path, *ballast, *results;
 	int force;           /* use results of another vessel file, said so */
 	int quiet;           /* no list of the files written, no progress */
+	int no_wait;         /* fail (73) rather than wait for DIR's lock */
 	int formats;
 	int orientation;     /* 0 the template's, 1 landscape, 2 portrait */
 	double dpi;
@@ -188,6 +189,7 @@ typedef struct app_card_opts {
 	const char *ship, *dir, *paper, *template_path, *condition, *results;
 	int force;           /* use results of another vessel file, said so */
 	int quiet;           /* no list of the files written, no progress */
+	int no_wait;         /* fail (73) rather than wait for DIR's lock */
 	int layouts, formats;
 	double dpi;
 	vsl_now opt;         /* values given as options (they win) */
@@ -205,6 +207,7 @@ typedef struct app_plot_opts {
 	const char *ship, *dir, *condition, *paper, *results;
 	app_names manoeuvres; /* --manoeuvre, repeatable */
 	int formats, portrait, quiet, force;
+	int no_wait; /* fail (73) rather than wait for DIR's lock */
 	double dpi, unit_m;
 } app_plot_opts;
 /* Is `name` a figure `plot` draws? */

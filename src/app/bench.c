@@ -113,21 +113,17 @@ static void bench_cards(FILE *out, const app_sim *s)
 {
 	wh_diag d;
 	wh_diag_init(&d);
-	wh_out o;
-	wh_out_init(&o);
 	enum { N = 3 };
-	char dir[] = "/tmp/wheelhouse-bench-XXXXXX";
-	if (!mkdtemp(dir))
-		return;
 	double t0 = wall_s();
 	int rc = 0;
 	for (int i = 0; i < N && rc == 0; i++) {
+		wh_out o; /* queued in memory, then dropped: nothing is written */
+		wh_out_init(&o, "bench", 0);
 		rc = app_queue_cards(s, (1 << APP_N_CARDS) - 1, NULL, NULL, NULL,
-				     DL_PDF | DL_PNG, 150, dir, &o, &d);
-		wh_out_abort(&o); /* written to temporary files, then dropped */
+				     DL_PDF | DL_PNG, 150, "bench", &o, &d);
+		wh_out_abort(&o);
 	}
 	double t = (wall_s() - t0) / N;
-	rmdir(dir);
 	if (rc == 0)
 		fprintf(out, "rendering: the three pilot cards, A4, PDF and PNG at 150 dpi\n"
 		       "  %-32s %10.2f ms\n", "all three (mean of 3)", 1e3 * t);

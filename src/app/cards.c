@@ -123,7 +123,7 @@ int app_pilot_card_cmd(const app_card_opts *a)
 	app_sim s;
 	rc = app_sim_get(v, a->results, a->force, a->quiet, &s);
 	wh_out o;
-	wh_out_init(&o);
+	wh_out_init(&o, a->dir, 0);
 	if (rc == WH_EXIT_OK)
 		rc = app_queue_cards(&s, a->layouts, a->template_path,
 				     vsl_now_given(&now) ? &now : NULL, a->paper, a->formats,

@@ -188,7 +188,7 @@ int app_poster_cmd(const app_doc_opts *a, int is_run)
 	app_sim s;
 	rc = app_sim_get(v, is_run ? NULL : a->results, a->force, a->quiet, &s);
 	wh_out o;
-	wh_out_init(&o);
+	wh_out_init(&o, a->dir, is_run ? WH_OUT_WHOLE : 0);
 	int criterion = 0;
 	if (rc == WH_EXIT_OK && is_run)
 		rc = queue_results(a, &s, &o, &criterion, &d);

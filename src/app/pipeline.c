@@ -397,24 +397,19 @@ int app_queue_text(wh_out *o, const char *dir, const char *sub,
 		snprintf(path, sizeof path, "%s/%s", dir, sub);
 	else
 		snprintf(path, sizeof path, "%s", dir);
-	if (wh_mkdirs(path, d) < 0) {
-		free(text);
-		return -1;
-	}
 	size_t n = strlen(path);
 	snprintf(path + n, sizeof path - n, "/%s", file);
-	for (size_t i = 0; i < o->n; i++)
-		if (!strcmp(o->final_paths[i], path)) {
-			/* two names that make one file name: refuse, don't clobber */
-			wh_diag_error(d, NULL, 0, 0,
-				      "two outputs would both be written to '%s': "
-				      "give the conditions or engine orders names that "
-				      "differ in letters or digits",
-				      path);
-			free(text);
-			return -2;
-		}
-	int rc = wh_out_add(o, path, text, strlen(text), d);
+	if (wh_out_has(o, path)) {
+		/* two names that make one file name: refuse, don't clobber */
+		wh_diag_error(d, NULL, 0, 0,
+			      "two outputs would both be written to '%s': "
+			      "give the conditions or engine orders names that "
+			      "differ in letters or digits",
+			      path);
+		free(text);
+		return -2;
+	}
+	int rc = wh_out_add(o, path, "results", text, strlen(text), d);
 	free(text);
 	return rc;
 }
@@ -452,9 +447,9 @@ int app_finish(wh_out *o, wh_diag *d, int rc, int quiet)
 {
 	wh_buf list = {0}; /* what is written, for a script or a look */
 	for (size_t i = 0; rc == WH_EXIT_OK && i < o->n; i++)
-		wh_buf_printf(&list, "%s\n", o->final_paths[i]);
+		wh_buf_printf(&list, "%s\n", o->f[i].path);
 	if (rc == WH_EXIT_OK && wh_out_commit(o, d) < 0)
-		rc = WH_EXIT_CANTCREAT;
+		rc = wh_out_status();
 	if (rc == WH_EXIT_OK && !quiet && list.data)
 		fputs(list.data, stdout);
 	wh_buf_free(&list);
@@ -476,7 +471,7 @@ int app_simulate_cmd(const char *ship, const char *dir, int quiet)
 		wh_diag d;
 		wh_diag_init(&d);
 		wh_out o;
-		wh_out_init(&o);
+		wh_out_init(&o, dir, WH_OUT_WHOLE);
 		int bad = app_queue_simulation(&s, dir, &o, &d);
 		rc = bad == -2 ? WH_EXIT_DATA : bad ? WH_EXIT_CANTCREAT : WH_EXIT_OK;
 		rc = app_finish(&o, &d, rc, quiet);

@@ -94,7 +94,7 @@ int app_plot_cmd(const app_plot_opts *a)
 	wh_diag d;
 	wh_diag_init(&d);
 	wh_out o;
-	wh_out_init(&o);
+	wh_out_init(&o, a->dir, 0);
 	if (rc == WH_EXIT_OK && ci < s.n) {
 		doc_source src;
 		app_doc_source(&s, ci, &src);

@@ -16,7 +16,9 @@
 
 /* Options shared by several commands: one row each, one parser each. */
 #define OPT_OUT(T, P) {"--output", "-o", CLI_DIR, OFF(T, P dir), 0, NULL, NULL, 0, NULL, 0, \
-		    "DIR", "the folder to write into (made if needed)"}
+		    "DIR", "the folder to write into (made if needed)"}, \
+	{"--no-wait", NULL, CLI_FLAG, OFF(T, P no_wait), 1, NULL, NULL, 0, NULL, 0, NULL, \
+	 "fail (exit 73) if another wheelhouse is writing into DIR"}
 #define OPT_RESULTS(T, P) {"--results", "-r", CLI_STR, OFF(T, P results), 0, NULL, NULL, 0, \
 			NULL, 0, "results.json", \
 			"use the results of an earlier simulate or run"}
@@ -54,7 +56,7 @@ static int parsed(int rc)
 
 typedef struct ship_dir {
 	const char *dir;
-	int quiet;
+	int quiet, no_wait;
 } ship_dir;
 
 const cli_opt cli_simulate_opts[] = {OPT_OUT(ship_dir, ), OPT_QUIET(ship_dir, ), OPT_END};
@@ -68,6 +70,7 @@ int cli_cmd_simulate(const cli_command *self, int argc, char **argv)
 		return parsed(rc);
 	if (n != 1 || !a.dir)
 		return usage(self);
+	wh_out_set_wait(!a.no_wait);
 	return app_simulate_cmd(ship, a.dir, a.quiet);
 }
 
@@ -161,6 +164,7 @@ int cli_cmd_plot(const cli_command *self, int argc, char **argv)
 	if (n != 1 || !a.p.dir || !a.p.manoeuvres.n)
 		return usage(self);
 	a.p.unit_m = a.metres ? 1 : WH_CABLE_M;
+	wh_out_set_wait(!a.p.no_wait);
 	return app_plot_cmd(&a.p);
 }
 
@@ -196,6 +200,7 @@ static int doc_command(const cli_command *self, int argc, char **argv, int is_ru
 		return parsed(rc);
 	if (n != 1 || !a.dir)
 		return usage(self);
+	wh_out_set_wait(!a.no_wait);
 	return app_poster_cmd(&a, is_run);
 }
 
@@ -261,6 +266,7 @@ int cli_cmd_pilot_card(const cli_command *self, int argc, char **argv)
 		wh_error("pilot-card: --template draws one layout; drop --layout all");
 		return WH_EXIT_USAGE;
 	}
+	wh_out_set_wait(!a.no_wait);
 	return app_pilot_card_cmd(&a);
 }
 

@@ -147,30 +147,63 @@ static inline double wh_mps2kn(double mps) { return mps / WH_KN_MPS; }
  */
 char *wh_read_text(const char *path, size_t *len, wh_diag *d);
 
-/* ---- atomic output ----------------------------------------------------- */
+/* ---- the output set (outset.c) ----------------------------------------- */
 
 /*
- * An output set: every file of one run is first written to a temporary file
- * beside its final name, and only when all of them were written does
- * wh_out_commit() rename them into place.  wh_out_abort() (or a failure in
- * commit) removes the temporaries, leaving whatever was there before intact.
+ * An output set: the files one command writes into its output folder DIR,
+ * written all or nothing.  wh_out_add() only queues a file in memory;
+ * wh_out_commit() takes the folder's lock, writes the whole new set into a
+ * staging folder beside DIR, carries over the files of DIR the set does not
+ * replace (hard links), and swaps the staging folder in with one
+ * renameat2(RENAME_EXCHANGE).  After any failure or kill DIR holds exactly
+ * the old set or exactly the new one; a failed commit leaves nothing behind
+ * (no DIR, no staging folder, no lock file), and the next commit removes the
+ * staging folders of killed runs.  docs/output.md has the whole contract.
+ *
+ * Which earlier files a set replaces: every file DIR's manifest
+ * (DIR/.wheelhouse-set) lists, for a WH_OUT_WHOLE set (run, simulate: new
+ * results make every earlier document stale); for the others (poster,
+ * pilot-card, plot), the listed files of the groups the set writes (a
+ * group is one document, "poster", or "results").  Files wheelhouse did
+ * not write are always kept.
  */
+typedef struct wh_out_file {
+	char *path;   /* as given: DIR/sub/name */
+	char *group;  /* the document it belongs to */
+	unsigned char *data;
+	size_t len;
+} wh_out_file;
+
 typedef struct wh_out {
-	char **final_paths;
-	char **temp_paths;
+	char *dir;    /* DIR, as given */
+	int whole;    /* WH_OUT_WHOLE */
+	wh_out_file *f;
 	size_t n, cap;
 } wh_out;
 
-void wh_out_init(wh_out *o);
-/* Create DIR (and parents) if needed. 0 ok, -1 with a message in *d. */
-int wh_mkdirs(const char *dir, wh_diag *d);
-/* Queue `n` bytes for `path`. 0 ok, -1 with a message in *d. */
-int wh_out_add(wh_out *o, const char *path, const void *data, size_t n,
-	       wh_diag *d);
-/* Rename every queued file into place: 0, or -1 with a message in *d
- * (then nothing was changed). */
+enum { WH_OUT_WHOLE = 1 };
+
+/* An empty set for the folder `dir` (flags: 0 or WH_OUT_WHOLE). */
+void wh_out_init(wh_out *o, const char *dir, int flags);
+/* Queue `n` bytes for `path`, which lies inside the set's folder; a second
+ * file for one path replaces the first.  0 ok, -1 with a message in *d. */
+int wh_out_add(wh_out *o, const char *path, const char *group,
+	       const void *data, size_t n, wh_diag *d);
+/* Is `path` queued already? */
+int wh_out_has(const wh_out *o, const char *path);
+/* Write the set and swap it in: 0, or -1 with a message in *d (then DIR
+ * holds what it held before and nothing else was created).  The set is
+ * empty afterwards, either way. */
 int wh_out_commit(wh_out *o, wh_diag *d);
+/* Drop the queued files; nothing was written. */
 void wh_out_abort(wh_out *o);
+/* Whether a commit waits for another process's commit into the same folder
+ * (the default) or fails at once, naming it (--no-wait).  Process-wide, as
+ * set by the command line. */
+void wh_out_set_wait(int wait);
+/* The exit status for the last failed commit: WH_EXIT_IOERR for an I/O
+ * error, else WH_EXIT_CANTCREAT. */
+int wh_out_status(void);
 
 /*
  * Find the data folder `sub` ("fonts", "templates") holding file `probe`:

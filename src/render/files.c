@@ -36,8 +36,6 @@ int dl_render_files(const dl_doc *doc, const char *dir, const char *base,
 		int f;
 		const char *ext;
 	} kinds[] = {{DL_PNG, "png"}, {DL_PDF, "pdf"}, {DL_SVG, "svg"}};
-	if (wh_mkdirs(dir, d) < 0)
-		return -1;
 	for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++) {
 		if (!(formats & kinds[k].f))
 			continue;
@@ -61,7 +59,7 @@ int dl_render_files(const dl_doc *doc, const char *dir, const char *base,
 					 kinds[k].ext);
 			else
 				snprintf(path, sizeof path, "%s/%s.%s", dir, base, kinds[k].ext);
-			rc = wh_out_add(o, path, bytes, n, d);
+			rc = wh_out_add(o, path, base, bytes, n, d);
 			free(bytes);
 			if (rc < 0)
 				return -1;

@@ -285,7 +285,7 @@ static void test_read_back_agrees(void **state)
 	wh_diag d;
 	wh_diag_init(&d);
 	wh_out o;
-	wh_out_init(&o);
+	wh_out_init(&o, dir, WH_OUT_WHOLE);
 	assert_int_equal(app_queue_simulation(&sim, dir, &o, &d), 0);
 	assert_int_equal(wh_out_commit(&o, &d), 0);
 	wh_out_abort(&o);

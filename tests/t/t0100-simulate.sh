@@ -44,17 +44,8 @@ cp "$r" "$tmp/good.json"
 sed 's/^  lpp: 349.8 m/  lpp: -349.8 m/' samples/abs-vlcc.yaml >"$tmp/bad.yaml"
 status_is "a bad vessel file exits 65" 65 "$bin" simulate "$tmp/bad.yaml" -o "$tmp/a"
 check "the earlier results are intact" cmp -s "$r" "$tmp/good.json"
-check "no temporary files are left" sh -c "[ -z \"\$(find '$tmp/a' -name '*.tmp.*')\" ]"
-
-# a write that fails half-way puts back what it had replaced
-cp -r "$tmp/a" "$tmp/rb"
-echo "# marker" >>"$tmp/rb/full-load/turning_starboard.csv"
-rm "$tmp/rb/full-load/pullout_port.csv"
-mkdir "$tmp/rb/full-load/pullout_port.csv" # a folder where a file must go
-status_is "a write that cannot complete exits 73" 73 "$bin" simulate samples/abs-vlcc.yaml -o "$tmp/rb"
-check "the files replaced before the failure are put back" grep -q '^# marker' "$tmp/rb/full-load/turning_starboard.csv"
-check "results.json is untouched" cmp -s "$tmp/rb/results.json" "$tmp/good.json"
-check "no backup or temporary files are left" sh -c "[ -z \"\$(find '$tmp/rb' -name '*.old.*' -o -name '*.tmp.*')\" ]"
+check "nothing is left beside the folder" sh -c "[ -z \"\$(ls -A '$tmp' | grep '^\.a\.wh-')\" ]"
+check "simulate lists what it wrote in the folder's manifest" grep -qx 'results	full-load/turning_starboard.csv' "$tmp/a/.wheelhouse-set"
 
 # two engine orders whose names make one file name
 sed 's/{ name: slow ahead, /{ name: half-ahead, /' samples/abs-vlcc.yaml >"$tmp/clash.yaml"

@@ -15,7 +15,7 @@ check "run prints the notation" grep -q 'MAN' "$tmp/out"
 grep -v "^$tmp/run/" "$tmp/out" >"$tmp/printed"
 check "run's assessment file is what it printed" cmp -s "$tmp/printed" "$tmp/run/assessment.txt"
 check "run lists every file it wrote, one path a line" sh -c \
-	"[ \$(grep -c '^$tmp/run/' '$tmp/out') -eq \$(find '$tmp/run' -type f | wc -l) ]"
+	"[ \$(grep -c '^$tmp/run/' '$tmp/out') -eq \$(find '$tmp/run' -type f ! -name .wheelhouse-set | wc -l) ]"
 check "the list names results.json" grep -qx "$tmp/run/results.json" "$tmp/out"
 status_is "run -q" 0 "$bin" run samples/abs-vlcc.yaml -q -o "$tmp/runq"
 check "run -q lists nothing" sh -c "! grep -q '^$tmp/runq/' '$tmp/out'"

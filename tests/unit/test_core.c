@@ -5,9 +5,10 @@
  * The unit tests go through every dimension wh_parse_quantity() knows, each
  * with its default unit, every accepted spelling and the refusals a user
  * will meet (unknown unit, a unit of the wrong dimension, NaN, infinities,
- * junk).  The atomic-output tests run in a fresh mkdtemp() directory under
- * /tmp and check the promise of wh_out: commit replaces, abort and a failed
- * commit leave the old files as they were, and no temporary is left behind.
+ * junk).  The output-set tests run in a fresh mkdtemp() directory under
+ * /tmp and check the promise of wh_out (docs/output.md): nothing on disk
+ * before the commit, which files a set replaces, a failed commit creating
+ * nothing, the lock, and the removal of what killed commits left.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -21,7 +22,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "core/core.h"
@@ -358,52 +365,64 @@ static void test_units_foreign_locale(void **state)
 	assert_string_equal(out, "2.50");
 }
 
-/* ---- atomic output ----------------------------------------------------- */
+/* ---- the output set ---------------------------------------------------- */
 
-static void test_out_commit_replaces(void **state)
+/* path = dir/rest */
+static const char *at(char *buf, size_t n, const char *dir, const char *rest)
+{
+	snprintf(buf, n, "%s/%s", dir, rest);
+	return buf;
+}
+
+/* Queue `text` as dir/out/rel in group `g`. */
+static void queue(wh_out *o, const char *dir, const char *rel, const char *g,
+		  const char *text, wh_diag *d)
+{
+	char p[512];
+	snprintf(p, sizeof p, "%s/out/%s", dir, rel);
+	assert_int_equal(wh_out_add(o, p, g, text, strlen(text), d), 0);
+}
+
+static void test_out_commit_writes_the_set(void **state)
 {
 	const char *dir = *state;
-	char a[512], b[512];
+	char out[512], p[512];
 	wh_out o;
 	wh_diag d;
-	snprintf(a, sizeof a, "%s/poster.svg", dir);
-	snprintf(b, sizeof b, "%s/track.csv", dir);
-	spit(a, "old poster");
 	wh_diag_init(&d);
-	wh_out_init(&o);
-	assert_int_equal(wh_out_add(&o, a, "new poster", 10, &d), 0);
-	assert_int_equal(wh_out_add(&o, b, "t,x\n0,0\n", 8, &d), 0);
-	/* nothing final changes before the commit */
-	assert_string_equal(slurp(a), "old poster");
-	assert_null(slurp(b));
-	assert_int_equal(count_entries(dir), 3); /* poster + two temps */
+	wh_out_init(&o, at(out, sizeof out, dir, "out"), WH_OUT_WHOLE);
+	queue(&o, dir, "poster.svg", "poster", "new poster", &d);
+	queue(&o, dir, "full-load/track.csv", "results", "t,x\n0,0\n", &d);
+	assert_true(wh_out_has(&o, at(p, sizeof p, dir, "out/poster.svg")));
+	assert_false(wh_out_has(&o, at(p, sizeof p, dir, "out/other.svg")));
+	/* nothing is on disk before the commit */
+	assert_int_equal(count_entries(dir), 0);
 	assert_int_equal(wh_out_commit(&o, &d), 0);
-	assert_string_equal(slurp(a), "new poster");
-	assert_string_equal(slurp(b), "t,x\n0,0\n");
-	assert_int_equal(count_entries(dir), 2); /* no temporaries left */
+	assert_string_equal(slurp(at(p, sizeof p, dir, "out/poster.svg")), "new poster");
+	assert_string_equal(slurp(at(p, sizeof p, dir, "out/full-load/track.csv")),
+			    "t,x\n0,0\n");
+	/* the manifest, sorted by file */
+	assert_string_equal(slurp(at(p, sizeof p, dir, "out/.wheelhouse-set")),
+			    "# wheelhouse output set: group<TAB>file, one a line\n"
+			    "results\tfull-load/track.csv\nposter\tposter.svg\n");
+	assert_int_equal(count_entries(dir), 1); /* no lock, no staging left */
 	assert_int_equal(o.n, 0);
-	wh_out_abort(&o); /* harmless after a commit (C3) */
+	wh_out_abort(&o); /* harmless after a commit (O3) */
 	assert_int_equal(d.errors, 0);
 	wh_diag_free(&d);
 }
 
-static void test_out_abort_keeps_old(void **state)
+static void test_out_abort_writes_nothing(void **state)
 {
 	const char *dir = *state;
-	char a[512], b[512];
+	char out[512];
 	wh_out o;
 	wh_diag d;
-	snprintf(a, sizeof a, "%s/report.pdf", dir);
-	snprintf(b, sizeof b, "%s/new.png", dir);
-	spit(a, "old report");
 	wh_diag_init(&d);
-	wh_out_init(&o);
-	assert_int_equal(wh_out_add(&o, a, "half a report", 13, &d), 0);
-	assert_int_equal(wh_out_add(&o, b, "png", 3, &d), 0);
+	wh_out_init(&o, at(out, sizeof out, dir, "out/deep"), 0);
+	queue(&o, dir, "deep/report.pdf", "report", "half a report", &d);
 	wh_out_abort(&o);
-	assert_string_equal(slurp(a), "old report");
-	assert_null(slurp(b));
-	assert_int_equal(count_entries(dir), 1);
+	assert_int_equal(count_entries(dir), 0); /* no folder either */
 	wh_out_abort(&o); /* twice is harmless */
 	wh_diag_free(&d);
 }
@@ -411,125 +430,198 @@ static void test_out_abort_keeps_old(void **state)
 static void test_out_same_path_twice(void **state)
 {
 	const char *dir = *state;
-	char a[512];
+	char out[512], p[512];
 	wh_out o;
 	wh_diag d;
-	snprintf(a, sizeof a, "%s/x.txt", dir);
 	wh_diag_init(&d);
-	wh_out_init(&o);
-	assert_int_equal(wh_out_add(&o, a, "first", 5, &d), 0);
-	assert_int_equal(wh_out_add(&o, a, "second", 6, &d), 0);
+	wh_out_init(&o, at(out, sizeof out, dir, "out"), 0);
+	queue(&o, dir, "x.txt", "x", "first", &d);
+	queue(&o, dir, "x.txt", "x", "second", &d);
 	assert_int_equal(o.n, 1);
 	assert_int_equal(wh_out_commit(&o, &d), 0);
-	assert_string_equal(slurp(a), "second");
-	assert_int_equal(count_entries(dir), 1);
+	assert_string_equal(slurp(at(p, sizeof p, dir, "out/x.txt")), "second");
 	wh_diag_free(&d);
 }
 
 static void test_out_mode_follows_umask(void **state)
 {
 	const char *dir = *state;
-	char a[512];
+	char out[512], p[512];
 	struct stat st;
 	wh_out o;
 	wh_diag d;
 	mode_t old = umask(022);
-	snprintf(a, sizeof a, "%s/card.pdf", dir);
 	wh_diag_init(&d);
-	wh_out_init(&o);
-	assert_int_equal(wh_out_add(&o, a, "%PDF", 4, &d), 0);
+	wh_out_init(&o, at(out, sizeof out, dir, "out"), 0);
+	queue(&o, dir, "card.pdf", "card", "%PDF", &d);
 	assert_int_equal(wh_out_commit(&o, &d), 0);
 	umask(old);
-	assert_int_equal(stat(a, &st), 0);
+	assert_int_equal(stat(at(p, sizeof p, dir, "out/card.pdf"), &st), 0);
 	assert_int_equal(st.st_mode & 0777, 0644);
+	assert_int_equal(stat(out, &st), 0);
+	assert_int_equal(st.st_mode & 0777, 0755);
 	wh_diag_free(&d);
 }
 
-static void test_out_add_fails(void **state)
+/* Which earlier files a set replaces: a whole set, every file the manifest
+ * lists; another, the files of its groups; never the user's. */
+static void test_out_replaces_by_group(void **state)
 {
 	const char *dir = *state;
-	char a[512];
+	char out[512], p[512];
 	wh_out o;
 	wh_diag d;
-	snprintf(a, sizeof a, "%s/no/such/dir/x.png", dir);
 	wh_diag_init(&d);
-	wh_out_init(&o);
-	assert_int_equal(wh_out_add(&o, a, "x", 1, &d), -1);
-	assert_int_equal(d.errors, 1);
-	assert_non_null(strstr(d.text, "cannot write '"));
-	assert_non_null(strstr(d.text, "/no/such/dir/x.png': No such file"));
-	assert_int_equal(o.n, 0);
-	wh_out_abort(&o);
-	assert_int_equal(count_entries(dir), 0);
+	wh_out_init(&o, at(out, sizeof out, dir, "out"), WH_OUT_WHOLE);
+	queue(&o, dir, "results.json", "results", "{}", &d);
+	queue(&o, dir, "poster-1.png", "poster", "p1", &d);
+	queue(&o, dir, "poster-2.png", "poster", "p2", &d);
+	assert_int_equal(wh_out_commit(&o, &d), 0);
+	spit(at(p, sizeof p, dir, "out/notes.txt"), "mine");
+	assert_int_equal(mkdir(at(p, sizeof p, dir, "out/empty"), 0777), 0);
+
+	/* a one-page poster: both pages go, results.json stays */
+	wh_out_init(&o, out, 0);
+	queue(&o, dir, "poster.png", "poster", "p", &d);
+	assert_int_equal(wh_out_commit(&o, &d), 0);
+	assert_null(slurp(at(p, sizeof p, dir, "out/poster-1.png")));
+	assert_null(slurp(at(p, sizeof p, dir, "out/poster-2.png")));
+	assert_string_equal(slurp(at(p, sizeof p, dir, "out/poster.png")), "p");
+	assert_string_equal(slurp(at(p, sizeof p, dir, "out/results.json")), "{}");
+	assert_string_equal(slurp(at(p, sizeof p, dir, "out/notes.txt")), "mine");
+	assert_string_equal(slurp(at(p, sizeof p, dir, "out/.wheelhouse-set")),
+			    "# wheelhouse output set: group<TAB>file, one a line\n"
+			    "poster\tposter.png\nresults\tresults.json\n");
+
+	/* new results: every earlier file of wheelhouse's goes */
+	wh_out_init(&o, out, WH_OUT_WHOLE);
+	queue(&o, dir, "results.json", "results", "{\"new\": 1}", &d);
+	assert_int_equal(wh_out_commit(&o, &d), 0);
+	assert_null(slurp(at(p, sizeof p, dir, "out/poster.png")));
+	assert_string_equal(slurp(at(p, sizeof p, dir, "out/results.json")), "{\"new\": 1}");
+	assert_string_equal(slurp(at(p, sizeof p, dir, "out/notes.txt")), "mine");
+	struct stat st;
+	assert_int_equal(stat(at(p, sizeof p, dir, "out/empty"), &st), 0);
+	assert_true(S_ISDIR(st.st_mode)); /* the user's empty folder stays */
+	assert_int_equal(count_entries(out), 4); /* results, notes, empty, manifest */
+	assert_int_equal(count_entries(dir), 1);
+	assert_int_equal(d.errors, 0);
 	wh_diag_free(&d);
 }
 
-/* A rename that fails (onto a directory) leaves no temporaries behind,
- * and undoes the renames before it: a new file is removed again, a
- * replaced one gets its old contents back. */
+/* A commit that fails creates nothing: not the folder, not its parents,
+ * not the lock file. */
 static void test_out_commit_fails(void **state)
 {
 	const char *dir = *state;
-	char a[512], b[512], c[512];
+	char out[512], p[512];
 	wh_out o;
 	wh_diag d;
-	snprintf(a, sizeof a, "%s/a.txt", dir);
-	snprintf(b, sizeof b, "%s/b", dir);
-	snprintf(c, sizeof c, "%s/c.txt", dir);
-	assert_int_equal(mkdir(b, 0777), 0);
-	spit(c, "old c");
 	wh_diag_init(&d);
-	wh_out_init(&o);
-	assert_int_equal(wh_out_add(&o, a, "new a", 5, &d), 0);
-	assert_int_equal(wh_out_add(&o, b, "new b", 5, &d), 0);
-	assert_int_equal(wh_out_add(&o, c, "new c", 5, &d), 0);
+	spit(at(out, sizeof out, dir, "afile"), "x");
+	wh_out_init(&o, out, 0); /* -o naming a file */
+	assert_int_equal(wh_out_add(&o, at(p, sizeof p, dir, "afile/x.png"), "x", "x", 1,
+				    &d), 0);
 	assert_int_equal(wh_out_commit(&o, &d), -1);
-	assert_int_equal(d.errors, 1);
-	assert_non_null(strstr(d.text, "cannot replace '"));
-	assert_non_null(strstr(d.text, "/b': Is a directory (nothing was "
-				       "changed)"));
-	assert_string_equal(slurp(c), "old c");
-	assert_int_equal(count_entries(dir), 2); /* b/, c.txt; a.txt undone */
+	assert_int_equal(wh_out_status(), WH_EXIT_CANTCREAT);
+	assert_non_null(strstr(d.text, "/afile': it exists and is not a folder\n"));
+	assert_string_equal(slurp(out), "x");
+	assert_int_equal(count_entries(dir), 1);
 	wh_diag_free(&d);
 
-	/* the same with an old a.txt: it comes back */
-	spit(a, "old a");
+	/* a full disk (a file-size limit) half-way: the parents this commit
+	 * made, its lock and its staging folder are removed again */
 	wh_diag_init(&d);
-	assert_int_equal(wh_out_add(&o, c, "new c", 5, &d), 0);
-	assert_int_equal(wh_out_add(&o, a, "new a", 5, &d), 0);
-	assert_int_equal(wh_out_add(&o, b, "new b", 5, &d), 0);
-	assert_int_equal(wh_out_commit(&o, &d), -1);
-	assert_string_equal(slurp(a), "old a");
-	assert_string_equal(slurp(c), "old c");
-	assert_int_equal(count_entries(dir), 3); /* a.txt, b/, c.txt */
+	wh_out_init(&o, at(out, sizeof out, dir, "a/b/out"), 0);
+	static char big[65536];
+	memset(big, 'x', sizeof big);
+	assert_int_equal(wh_out_add(&o, at(p, sizeof p, dir, "a/b/out/small.txt"), "x",
+				    "x", 1, &d), 0);
+	assert_int_equal(wh_out_add(&o, at(p, sizeof p, dir, "a/b/out/big.png"), "x", big,
+				    sizeof big, &d), 0);
+	struct rlimit was, lim;
+	assert_int_equal(getrlimit(RLIMIT_FSIZE, &was), 0);
+	lim = was;
+	lim.rlim_cur = 4096;
+	assert_int_equal(setrlimit(RLIMIT_FSIZE, &lim), 0);
+	int rc = wh_out_commit(&o, &d);
+	assert_int_equal(setrlimit(RLIMIT_FSIZE, &was), 0);
+	assert_int_equal(rc, -1);
+	assert_non_null(strstr(d.text, "/a/b/out/big.png': File too large\n"));
+	assert_int_equal(count_entries(dir), 1); /* afile; no a/ */
+	wh_diag_free(&d);
+
+	/* '.' and '..' have no place in a file's name */
+	wh_diag_init(&d);
+	wh_out_init(&o, at(out, sizeof out, dir, "out"), 0);
+	assert_int_equal(wh_out_add(&o, at(p, sizeof p, dir, "out/../x"), "x", "x", 1, &d),
+			 -1);
+	assert_non_null(strstr(d.text, "have no place in an output file name"));
 	assert_int_equal(o.n, 0);
+	wh_out_abort(&o);
 	wh_diag_free(&d);
 }
 
-static void test_mkdirs(void **state)
+/* Another process holds the lock: --no-wait fails at once, naming it. */
+static void test_out_lock_held(void **state)
 {
 	const char *dir = *state;
-	char p[512], f[512];
-	struct stat st;
+	char out[512], p[512];
+	wh_out o;
 	wh_diag d;
+	int fd = open(at(p, sizeof p, dir, ".out.wh-lock"), O_RDWR | O_CREAT, 0666);
+	assert_true(fd >= 0);
+	assert_int_equal(write(fd, "4711\n", 5), 5);
+	pid_t child = fork(); /* flock is per open file: the holder is another */
+	assert_true(child >= 0);
+	if (child == 0) {
+		int c = open(p, O_RDWR);
+		_exit(c < 0 || flock(c, LOCK_EX) != 0 || (sleep(30), 0));
+	}
+	for (int i = 0; i < 500 && flock(fd, LOCK_EX | LOCK_NB) == 0; i++) {
+		flock(fd, LOCK_UN); /* the child has not got it yet */
+		nanosleep(&(struct timespec){0, 10000000}, NULL);
+	}
 	wh_diag_init(&d);
-	snprintf(p, sizeof p, "%s/out//abs-vlcc/figures/", dir);
-	assert_int_equal(wh_mkdirs(p, &d), 0);
-	assert_int_equal(wh_mkdirs(p, &d), 0); /* existing is fine */
-	snprintf(p, sizeof p, "%s/out/abs-vlcc/figures", dir);
-	assert_int_equal(stat(p, &st), 0);
-	assert_true(S_ISDIR(st.st_mode));
-	assert_int_equal(d.errors, 0);
-	snprintf(f, sizeof f, "%s/file", dir);
-	spit(f, "x");
-	snprintf(p, sizeof p, "%s/file/sub", dir);
-	/* the component that is in the way is the one named */
-	assert_int_equal(wh_mkdirs(p, &d), -1);
-	assert_non_null(strstr(d.text, "/file': it exists and is not a "
-				       "directory\n"));
-	assert_int_equal(wh_mkdirs(f, &d), -1);
-	assert_int_equal(wh_mkdirs("", &d), -1);
-	assert_int_equal(d.errors, 3);
+	wh_out_set_wait(0);
+	wh_out_init(&o, at(out, sizeof out, dir, "out"), 0);
+	queue(&o, dir, "poster.pdf", "poster", "%PDF", &d);
+	assert_int_equal(wh_out_commit(&o, &d), -1);
+	wh_out_set_wait(1);
+	assert_int_equal(wh_out_status(), WH_EXIT_CANTCREAT);
+	assert_non_null(strstr(d.text, "/out' is being written by another wheelhouse "
+				       "(pid 4711); try again, or leave out --no-wait"));
+	kill(child, SIGKILL);
+	waitpid(child, NULL, 0);
+	close(fd);
+	assert_int_equal(count_entries(dir), 1); /* only the holder's lock file */
+	wh_diag_free(&d);
+}
+
+/* What killed commits left beside the folder goes with the next commit;
+ * other names that only look alike stay. */
+static void test_out_cleans_stale(void **state)
+{
+	const char *dir = *state;
+	char out[512], p[512];
+	wh_out o;
+	wh_diag d;
+	assert_int_equal(mkdir(at(p, sizeof p, dir, ".out.wh-stage-999999"), 0777), 0);
+	spit(at(p, sizeof p, dir, ".out.wh-stage-999999/results.json"), "{}");
+	assert_int_equal(mkdir(at(p, sizeof p, dir, ".out.wh-old-12"), 0777), 0);
+	spit(at(p, sizeof p, dir, ".out.wh-stage-abc"), "not ours");
+	spit(at(p, sizeof p, dir, ".other.wh-stage-5"), "another folder's");
+	wh_diag_init(&d);
+	wh_out_init(&o, at(out, sizeof out, dir, "out"), 0);
+	queue(&o, dir, "poster.pdf", "poster", "%PDF", &d);
+	assert_int_equal(wh_out_commit(&o, &d), 0);
+	assert_null(slurp(at(p, sizeof p, dir, ".out.wh-stage-999999/results.json")));
+	struct stat st;
+	assert_int_equal(stat(at(p, sizeof p, dir, ".out.wh-old-12"), &st), -1);
+	assert_string_equal(slurp(at(p, sizeof p, dir, ".out.wh-stage-abc")), "not ours");
+	assert_string_equal(slurp(at(p, sizeof p, dir, ".other.wh-stage-5")),
+			    "another folder's");
+	assert_int_equal(count_entries(dir), 3);
 	wh_diag_free(&d);
 }
 
@@ -604,20 +696,22 @@ int main(void)
 		cmocka_unit_test(test_units_refused),
 		cmocka_unit_test(test_units_short_why),
 		cmocka_unit_test(test_units_foreign_locale),
-		cmocka_unit_test_setup_teardown(test_out_commit_replaces,
+		cmocka_unit_test_setup_teardown(test_out_commit_writes_the_set,
 						tmpdir_setup, tmpdir_teardown),
-		cmocka_unit_test_setup_teardown(test_out_abort_keeps_old,
+		cmocka_unit_test_setup_teardown(test_out_abort_writes_nothing,
 						tmpdir_setup, tmpdir_teardown),
 		cmocka_unit_test_setup_teardown(test_out_same_path_twice,
 						tmpdir_setup, tmpdir_teardown),
 		cmocka_unit_test_setup_teardown(test_out_mode_follows_umask,
 						tmpdir_setup, tmpdir_teardown),
-		cmocka_unit_test_setup_teardown(test_out_add_fails,
+		cmocka_unit_test_setup_teardown(test_out_replaces_by_group,
 						tmpdir_setup, tmpdir_teardown),
 		cmocka_unit_test_setup_teardown(test_out_commit_fails,
 						tmpdir_setup, tmpdir_teardown),
-		cmocka_unit_test_setup_teardown(test_mkdirs, tmpdir_setup,
-						tmpdir_teardown),
+		cmocka_unit_test_setup_teardown(test_out_lock_held,
+						tmpdir_setup, tmpdir_teardown),
+		cmocka_unit_test_setup_teardown(test_out_cleans_stale,
+						tmpdir_setup, tmpdir_teardown),
 		cmocka_unit_test(test_wrap_pi),
 		cmocka_unit_test(test_fmt_fixed),
 		cmocka_unit_test(test_conversions),
