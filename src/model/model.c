@@ -316,6 +316,18 @@ static int build_terms(const vsl_vessel *v, const vsl_condition *c,
 	return bad ? -1 : 0;
 }
 
+/* How much (A3.55)'s polynomial a + b eta + c eta^2 jumps where set i
+ * ends and set i + 1 begins (at set i's eta_min), or NAN when the two meet
+ * there within 2e-5 + 1e-3 of the value (docs/model.md section 7). */
+static double tr_jump(const hyd_model *m, int i)
+{
+	double e = m->tr[i].eta_min;
+	const hyd_tr_set *p = &m->tr[i], *q = &m->tr[i + 1];
+	double fp = p->a + p->b * e + p->c * e * e;
+	double fq = q->a + q->b * e + q->c * e * e;
+	return fabs(fp - fq) > 2e-5 + 1e-3 * fabs(fp) ? fp - fq : NAN;
+}
+
 static void build_tr(const vsl_condition *c, hyd_model *m, const char *path,
 		     wh_diag *d)
 {
@@ -342,17 +354,26 @@ static void build_tr(const vsl_condition *c, hyd_model *m, const char *path,
 			     c->name, at1);
 	/* Continuity where sets meet. */
 	for (int i = 0; i + 1 < m->n_tr; i++) {
-		double e = m->tr[i].eta_min;
-		const hyd_tr_set *p = &m->tr[i], *q = &m->tr[i + 1];
-		double fp = p->a + p->b * e + p->c * e * e;
-		double fq = q->a + q->b * e + q->c * e * e;
-		if (fabs(fp - fq) > 2e-5 + 1e-3 * fabs(fp))
+		double jump = tr_jump(m, i);
+		if (isfinite(jump))
 			wh_diag_warn(d, path, c->tr_sets[i].mark.line,
 				     c->tr_sets[i].mark.col,
 				     "conditions[\"%s\"].thrust_resistance: sets %d and "
 				     "%d jump by %.3g at eta = %g",
-				     c->name, i + 1, i + 2, fp - fq, e);
+				     c->name, i + 1, i + 2, jump, m->tr[i].eta_min);
 	}
+}
+
+int hyd_tr_jump_near(const hyd_model *m, double eta, double *jump)
+{
+	for (int i = 0; i + 1 < m->n_tr; i++) {
+		double e = m->tr[i].eta_min, j = tr_jump(m, i);
+		if (isfinite(j) && fabs(eta - e) <= 1e-3 * fmax(1.0, fabs(e))) {
+			*jump = j;
+			return i;
+		}
+	}
+	return -1;
 }
 
 int hyd_build(const vsl_vessel *v, const vsl_condition *c, hyd_model *m,

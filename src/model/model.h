@@ -105,6 +105,11 @@ void hyd_forces(const hyd_model *m, hyd_state s, double helm_rad,
 		double uc_mps, double f[3]);
 /* (A3.55) with the u <= 0 extension, in N. */
 double hyd_thrust_resistance(const hyd_model *m, double u_mps, double uc_mps);
+/* The boundary eta is at (within 1e-3 of it, relatively) where
+ * thrust-resistance sets i and i + 1 (0-based) do not meet: i, and in
+ * *jump by how much a + b eta + c eta^2 jumps there; -1 when eta is at no
+ * such boundary.  What a stalled integration names as its likely cause. */
+int hyd_tr_jump_near(const hyd_model *m, double eta, double *jump);
 /* Accelerations (A1.10): udot, vdot, rdot. */
 void hyd_accel(const hyd_model *m, hyd_state s, double helm_rad,
 	       double uc_mps, double acc[3]);

@@ -16,6 +16,20 @@ enum { IY_U, IY_V, IY_R, IY_PSI, IY_X, IY_Y, IY_HELM, IY_N };
 #define INTEG_MAX_ROOTS 4
 #define INTEG_MAX_SAMPLES 2000000 /* per manoeuvre: far above any real one */
 
+/*
+ * The bounds of a run (docs/model.md section 11, "Bounds"), in the ship's
+ * own time unit L / U (the time it takes to run its length at the run's
+ * reference speed u_ref_mps): the sample's 45 s.  A run ends by t_end_s,
+ * its plan; it may take INTEG_STEPS_PER_LU steps per L / U of that plan
+ * plus INTEG_STEPS_BASE (a normal run takes about 10 per L / U); and every
+ * INTEG_STALL_STEPS consecutive steps must advance t by INTEG_STALL_LU
+ * L / U at least (a mean step of 1e-4 L / U; a normal one is 0.1 L / U).
+ */
+#define INTEG_STEPS_PER_LU 200.0
+#define INTEG_STEPS_BASE 10000L
+#define INTEG_STALL_STEPS 1000L
+#define INTEG_STALL_LU 0.1
+
 typedef struct integ integ;
 struct integ {
 	const sim_ctx *x;
@@ -38,7 +52,7 @@ struct integ {
 	int (*on_root)(integ *g, int which, int dir, double t, double *y);
 	double t_timer_s; /* INFINITY: none; on_timer may set the next one */
 	int (*on_timer)(integ *g, double t, double *y);
-	double t_end_s;
+	double t_end_s;    /* the plan: the run ends here at the latest (I3) */
 	double max_step_s; /* integ_init's default guards heading roots */
 	double u_ref_mps;  /* the run's approach speed, for the range guard */
 	void *user;
@@ -48,6 +62,7 @@ struct integ {
 	int need_reinit;
 	int stop;
 	double y_end[IY_N];
+	long n_steps;      /* steps taken, for the bounds */
 	char solver_msg[256];
 };
 

@@ -22,6 +22,11 @@
  *       helm - helm_cmd; otherwise root 0 is the constant 1.
  *   I2. every sample pushed has t more than 1e-9 s after the previous one
  *       (integ_push drops one that is not: an event on an output time).
+ *   I3. a run is bounded (docs/model.md section 11, "Bounds"): it has a
+ *       finite plan t_end_s > 0 and t never passes it; it takes at most
+ *       step_budget() steps; and every INTEG_STALL_STEPS steps advance t
+ *       by INTEG_STALL_LU L / U at least.  A run that breaks the last two
+ *       fails (exit 70) naming the likely cause.
  */
 #include "sim/integ.h"
 
@@ -242,18 +247,93 @@ static int all_finite(const double *y)
 /*
  * The motion has left any range the model was fitted for (a diverging
  * model, or coefficients with a wrong sign): non-dimensional yaw rate
- * r L / U above 5 (a hard-over turn is below 1), or a speed over twice the
- * approach speed.  Stop with a message rather than spin for hours.
+ * r L / U above 5 (a hard-over turn is below 1), or a speed or the
+ * commanded speed over twice the approach speed.  Stop with a message rather than spin for hours.
  */
-static const char *out_of_range(const integ *g, const double *y)
+static const char *out_of_range(const integ *g, double t, const double *y)
 {
 	double U = fmax(g->u_ref_mps, 1.0);
 	if (fabs(y[IY_R]) * g->m->L_m / U > 5)
 		return "the yaw rate left the model's range (r L / U > 5)";
 	if (fabs(y[IY_U]) > 2 * U || fabs(y[IY_V]) > 2 * U)
 		return "the speed left the model's range (over twice the test speed)";
+	if (fabs(hyd_uc_from_rpm(g->m, integ_rpm(g, t))) > 2 * U)
+		return "the commanded speed left the model's range (over twice "
+		       "the test speed)";
 	if (g->run->traj.n > INTEG_MAX_SAMPLES)
 		return "too many output samples";
+	return NULL;
+}
+
+/* The ship's own time unit L / U at the run's reference speed (with the
+ * floor out_of_range uses). */
+static double ship_time_s(const integ *g)
+{
+	return g->m->L_m / fmax(g->u_ref_mps, 1.0);
+}
+
+/* I3: the steps a run may take, from its plan. */
+static long step_budget(const integ *g)
+{
+	return INTEG_STEPS_BASE +
+	       (long)(INTEG_STEPS_PER_LU * g->t_end_s / ship_time_s(g));
+}
+
+/* What most likely keeps the integrator from advancing, at state y: a
+ * thrust-resistance boundary where the force jumps, or in general. */
+static void likely_cause(const integ *g, double t, const double *y, char *buf,
+			 size_t n)
+{
+	double uc = hyd_uc_from_rpm(g->m, integ_rpm(g, t)), jump;
+	int i = y[IY_U] > 0 ? hyd_tr_jump_near(g->m, uc / y[IY_U], &jump) : -1;
+	double U = fmax(g->u_ref_mps, 1.0), uc_max = 0, rpm_max = 0;
+	for (int k = 0; k < g->sched.n; k++) {
+		double q = hyd_uc_from_rpm(g->m, g->sched.rpm[k]);
+		if (fabs(q) > fabs(uc_max))
+			uc_max = q, rpm_max = g->sched.rpm[k];
+	}
+	if (fabs(uc_max) > 2 * U)
+		snprintf(buf, n, "likely a value out of the model's range: the "
+			 "engine commands u_c = %.3g kn at %.4g rpm, over twice the "
+			 "test speed (check the engine orders' speeds)",
+			 wh_mps2kn(uc_max), rpm_max);
+	else if (i >= 0)
+		snprintf(buf, n, "likely a discontinuous force: eta = u_c / u = %.4g "
+			 "is where thrust-resistance sets %d and %d jump by %.3g "
+			 "(make them meet at eta = %g)", uc / y[IY_U], i + 1, i + 2,
+			 jump, g->m->tr[i].eta_min);
+	else
+		snprintf(buf, n, "likely a discontinuous force or a value out of "
+			 "the model's range (check the coefficients, the "
+			 "thrust-resistance sets and the engine orders' speeds)");
+}
+
+/* I3's step bounds after step number g->n_steps, ended at t: NULL, or
+ * what failed, with the details and the likely cause in buf. */
+static const char *unbounded(integ *g, double t, const double *y,
+			     double *t_window, char *buf, size_t n)
+{
+	double T = ship_time_s(g);
+	char cause[200];
+	if (g->n_steps % INTEG_STALL_STEPS == 0) {
+		double dt = t - *t_window;
+		*t_window = t;
+		if (dt < INTEG_STALL_LU * T) {
+			likely_cause(g, t, y, cause, sizeof cause);
+			snprintf(buf, n, "%ld steps advanced t by %.3g s, less than "
+				 "%g L / U = %.1f s; %s", INTEG_STALL_STEPS, dt,
+				 INTEG_STALL_LU, INTEG_STALL_LU * T, cause);
+			return "the integration stalled";
+		}
+	}
+	if (g->n_steps > step_budget(g)) {
+		likely_cause(g, t, y, cause, sizeof cause);
+		snprintf(buf, n, "more than %ld steps, the budget of a run planned "
+			 "for %.0f s (%g per L / U = %.1f s, + %ld); %s",
+			 step_budget(g), g->t_end_s, INTEG_STEPS_PER_LU, T,
+			 INTEG_STEPS_BASE, cause);
+		return "the integration took too many steps";
+	}
 	return NULL;
 }
 
@@ -269,8 +349,11 @@ int integ_run(integ *g, const double *y_init)
 	SUNNonlinearSolver nls = y ? SUNNonlinSol_FixedPoint(y, 0, ctx) : NULL;
 	double *yd = g->y_end; /* the state, once y exists */
 	int rc = -1;
-	double t = 0, t0_wall = now_s();
+	double t = 0, t0_wall = now_s(), t_window = 0;
+	char why_buf[512];
+	assert( isfinite(g->t_end_s) && g->t_end_s > 0 ); /* I3: a plan */
 	g->solver_msg[0] = 0;
+	g->n_steps = 0;
 	memcpy(g->y_end, y_init, sizeof g->y_end);
 
 	if (check_retval(g, y && atol ? CV_SUCCESS : CV_MEM_FAIL, "N_VNew_Serial",
@@ -325,10 +408,19 @@ int integ_run(integ *g, const double *y_init)
 		int flag = CVode(mem, tstop, y, &t, CV_ONE_STEP);
 		if ((rc = check_retval(g, flag, "CVode", t)))
 			break;
+		g->n_steps++;
 		const char *why = !all_finite(yd) ? "non-finite state"
-						  : out_of_range(g, yd);
+						  : out_of_range(g, t, yd);
 		if (why) {
 			rc = fail(g, t, why);
+			break;
+		}
+		if ((why = unbounded(g, t, yd, &t_window, why_buf,
+				     sizeof why_buf))) {
+			wh_diag_error(g->x->d, NULL, 0, 0,
+				      "%s: condition \"%s\": %s at t = %.1f s: %s",
+				      g->run->name, g->x->c->name, why, t, why_buf);
+			rc = -1;
 			break;
 		}
 		for (; k_out * dt < t - 1e-9; k_out++) {
