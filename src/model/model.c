@@ -386,7 +386,10 @@ int hyd_build(const vsl_vessel *v, const vsl_condition *c, hyd_model *m,
 	m->x_cg_m = c->x_cg_m;
 	m->iz_kg_m2 = c->displacement_kg * c->k_zz_m * c->k_zz_m;
 	m->rudder_rate_rad_s = v->rudder.rate_rad_s;
-	m->max_helm_rad = v->rudder.max_angle_rad;
+	/* the model's hard over: the file's, within the range the model
+	 * holds for (docs/model.md section 10; warned about when loaded) */
+	m->max_helm_rad = fmin(v->rudder.max_angle_rad,
+			       wh_deg2rad(VSL_MODEL_MAX_RUDDER_DEG));
 	int rc = build_terms(v, c, m, d);
 	build_tr(c, m, v->path, d);
 	build_speed_table(v, c, m);

@@ -365,7 +365,16 @@ static void load_rudder(const wh_ysect *top, vsl_vessel *v)
 	wh_yaml_num(&s, &area, &v->rudder.area_m2);
 	wh_yaml_num(&s, &chord, &v->rudder.chord_m);
 	wh_yaml_num(&s, &span, &v->rudder.span_m);
-	wh_yaml_num(&s, &max_angle, &v->rudder.max_angle_rad);
+	wh_ynode *max_at = wh_yaml_num(&s, &max_angle, &v->rudder.max_angle_rad);
+	if (max_at && v->rudder.max_angle_rad >
+			      wh_deg2rad(VSL_MODEL_MAX_RUDDER_DEG) + 1e-12) {
+		char got[64];
+		wh_yaml_warn(&s, max_at, "max_angle", " %s is beyond the %g deg "
+			     "the Guide's model holds for: the simulation puts the "
+			     "rudder hard over at %g deg, the documents print %s",
+			     wh_yaml_desc(max_at, 0, got, sizeof got),
+			     VSL_MODEL_MAX_RUDDER_DEG, VSL_MODEL_MAX_RUDDER_DEG, got);
+	}
 	wh_yaml_num(&s, &rate, &v->rudder.rate_rad_s);
 	load_rudder_doc(&s, v);
 	check_hard_over(&s, v);
@@ -933,6 +942,57 @@ static void load_conditions(const wh_ysect *top, vsl_vessel *v)
 	put_full_load_first(top, q, v);
 }
 
+/*
+ * Every engine order's speed within twice the fastest test speed of the
+ * conditions that read its column (docs/model.md section 9): a ship whose
+ * test speed is at least 90 % of what 85 % MCR gives (MSC.137(76)) cannot
+ * make twice it, and the model has no range there (a commanded speed of
+ * 1e30 kn stalls the integrator).  Reported at the order's speed.
+ */
+static void check_order_speeds(const wh_ysect *top, const vsl_vessel *v)
+{
+	static const char *const key[2] = {"speed_loaded", "speed_ballast"};
+	wh_ynode *q = v->n_orders ? wh_yaml_value(top, "engine_orders", 0)
+				  : NULL;
+	for (int col = 0; q && col < 2; col++) {
+		const vsl_condition *fast = NULL;
+		for (int i = 0; i < v->n_conditions; i++) {
+			const vsl_condition *k = &v->conditions[i];
+			if ((k->speeds == VSL_SPEEDS_BALLAST) == col &&
+			    isfinite(k->test_speed_mps) &&
+			    (!fast || k->test_speed_mps > fast->test_speed_mps))
+				fast = k;
+		}
+		if (!fast)
+			continue;
+		double lim = 2 * fast->test_speed_mps;
+		for (size_t i = 0; i < wh_yaml_len(q); i++) {
+			wh_ynode *it = wh_yaml_item(top->doc, q, i);
+			if (!wh_yaml_is_map(it))
+				continue; /* reported by load_order */
+			vsl_mark mk = mark_of(it);
+			const vsl_engine_order *o = NULL;
+			for (int j = 0; j < v->n_orders && !o; j++)
+				if (v->orders[j].mark.line == mk.line &&
+				    v->orders[j].mark.col == mk.col)
+					o = &v->orders[j];
+			double sp = !o ? NAN : col ? o->speed_ballast_mps
+						   : o->speed_loaded_mps;
+			if (!isfinite(sp) || fabs(sp) <= lim)
+				continue;
+			wh_ysect s = {top->doc, it, ""};
+			snprintf(s.path, sizeof s.path, "engine_orders[%zu]", i);
+			char got[64];
+			wh_ynode *at = wh_yaml_value(&s, key[col], 0);
+			wh_yaml_err(&s, at, key[col], " must be %s %g kn, %stwice the "
+				    "test_speed of condition \"%s\" (got %s)",
+				    sp > 0 ? "<=" : ">=", wh_mps2kn(sp > 0 ? lim : -lim),
+				    sp > 0 ? "" : "minus ", fast->name,
+				    wh_yaml_desc(at, 0, got, sizeof got));
+		}
+	}
+}
+
 /* ---- simulation -------------------------------------------------------- */
 
 static void load_spiral(const wh_ysect *ss, vsl_vessel *v)
@@ -1285,6 +1345,7 @@ static void load_root(wh_ydoc *doc, void *vessel)
 	load_engine(&top, v);
 	load_orders(&top, v);
 	load_conditions(&top, v);
+	check_order_speeds(&top, v);
 	load_simulation(&top, v);
 	load_anchors(&top, v);
 	load_draft_increase(&top, v);

@@ -49,6 +49,12 @@ typedef enum vsl_speed_column {
 	VSL_SPEEDS_BALLAST /* ... speed_ballast */
 } vsl_speed_column;
 
+/* The largest rudder angle the Guide's model holds for (docs/model.md
+ * section 10): its hard over (Appendix 1 3.3), the range its coefficients
+ * were fitted over.  A rudder.max_angle beyond it is simulated at it
+ * (hyd_build), with a warning where the file is read. */
+#define VSL_MODEL_MAX_RUDDER_DEG 35.0
+
 /* Where a value stood in the file (1-based; 0 = not from the file). */
 typedef struct vsl_mark {
 	int line, col;
@@ -175,7 +181,7 @@ typedef struct vsl_vessel {
 		char type[48];
 		int count;
 		double area_m2, chord_m, span_m;
-		double max_angle_rad;
+		double max_angle_rad; /* as the file says: the documents' */
 		double rate_rad_s;
 		double hard_over_one_unit_s;  /* hard over to hard over; NAN */
 		double hard_over_two_units_s; /* with two power units; NAN */

@@ -405,6 +405,59 @@ static void test_unknown_coefficient_is_an_error(void **state)
 	wh_diag_free(&d);
 }
 
+/* docs/model.md section 10: the model's hard over is the file's within
+ * the 35 deg the Guide's model holds for, and that angle beyond it. */
+static void test_rudder_within_the_model_range(void **state)
+{
+	const double file_deg[] = {20, 35, 45, 90}, want_deg[] = {20, 35, 35, 35};
+	for (int i = 0; i < 4; i++) {
+		vsl_vessel v;
+		vsl_condition c;
+		make(&v, &c, NULL, 0);
+		v.rudder.max_angle_rad = wh_deg2rad(file_deg[i]);
+		hyd_model m;
+		wh_diag d;
+		wh_diag_init(&d);
+		assert_int_equal(hyd_build(&v, &c, &m, &d), 0);
+		assert_true(fabs(m.max_helm_rad - wh_deg2rad(want_deg[i])) < 1e-12);
+		hyd_free(&m);
+		wh_diag_free(&d);
+	}
+}
+
+/* hyd_tr_jump_near: the sample's sets meet at every boundary (none is
+ * named); without set 2, sets 1 and 3 jump at 2.032 by the difference of
+ * their polynomials there, and only eta within 1e-3 of it is near. */
+static void test_jump_between_sets(void **state)
+{
+	vsl_vessel v;
+	vsl_condition c;
+	make(&v, &c, NULL, 0);
+	hyd_model m;
+	wh_diag d;
+	wh_diag_init(&d);
+	assert_int_equal(hyd_build(&v, &c, &m, &d), 0);
+	double jump = 0;
+	const double at[] = {2.032, 0, -1, 1.0};
+	for (int i = 0; i < 4; i++)
+		assert_int_equal(hyd_tr_jump_near(&m, at[i], &jump), -1);
+	hyd_free(&m);
+	vsl_tr_set three[3] = {sample_sets[0], sample_sets[2], sample_sets[3]};
+	c.tr_sets = three;
+	c.n_tr_sets = 3;
+	assert_int_equal(hyd_build(&v, &c, &m, &d), 0);
+	const vsl_tr_set *p = &three[0], *q = &three[1];
+	double e = 2.032;
+	double want = (p->a + p->b * e + p->c * e * e) - (q->a + q->b * e + q->c * e * e);
+	assert_int_equal(hyd_tr_jump_near(&m, 2.032, &jump), 0);
+	assert_true(fabs(jump - want) < 1e-15);
+	assert_int_equal(hyd_tr_jump_near(&m, 2.032 * (1 + 0.9e-3), &jump), 0);
+	assert_int_equal(hyd_tr_jump_near(&m, 2.032 + 3e-3, &jump), -1);
+	assert_int_equal(hyd_tr_jump_near(&m, -1, &jump), -1);
+	hyd_free(&m);
+	wh_diag_free(&d);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -417,6 +470,8 @@ int main(void)
 		cmocka_unit_test(test_crash_schedule),
 		cmocka_unit_test(test_uc_from_rpm),
 		cmocka_unit_test(test_unknown_coefficient_is_an_error),
+		cmocka_unit_test(test_rudder_within_the_model_range),
+		cmocka_unit_test(test_jump_between_sets),
 	};
 	return cmocka_run_group_tests_name("model", tests, NULL, NULL);
 }
