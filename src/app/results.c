@@ -482,7 +482,8 @@ int app_figures_from_json(const cJSON *cond, double lpp_m, const char *file,
 			}
 		}
 	}
-	return 0;
+	/* figures no manoeuvre measures (a negative diameter ...) */
+	return meas_figures_check(f, file, cname, d) ? -1 : 0;
 lacks:
 	wh_diag_error(d, file, 0, 0, "condition \"%s\" has no manoeuvres.%s%s%s: not "
 		      "a results file of 'wheelhouse simulate'", cname, name,

@@ -378,6 +378,23 @@ double meas_printed(double x, int decimals);
 double meas_field_value(const meas_figures *f, const meas_run_fig *r,
 			const meas_field *fd);
 
+/*
+ * The sign and sense of figures (check.c, docs/model.md section 15):
+ * what no real manoeuvre can measure (a starboard turn to port, a
+ * negative tactical diameter or overshoot, a track reach shorter than
+ * the straight line ...), each reported into d as an error, every one,
+ * not the first only.  file: the results.json they were read from
+ * (messages "FILE: condition "C": manoeuvres.RUN.KEY must be ... (got
+ * ...): why"), or NULL for a simulation (messages "RUN: condition "C":
+ * KEY must be ...: why; the model is likely out of its range ...").
+ * Returns the number of problems reported.
+ */
+int meas_run_check(const meas_figures *f, const meas_run_fig *r,
+		   const char *file, const char *condition, wh_diag *d);
+/* Every run of f, and the instability loop (under manoeuvres.spiral). */
+int meas_figures_check(const meas_figures *f, const char *file,
+		       const char *condition, wh_diag *d);
+
 /* ==== time histories as CSV =============================================
  *
  * The CSV of one run as `simulate` writes it: a commented header naming

@@ -480,11 +480,43 @@ static sim_run *next_run(sim_result *r, int *cap)
 	return run;
 }
 
+/* The figures of a run just simulated against the sign and sense every
+ * real manoeuvre has (meas_run_check, docs/model.md section 15): 0, or -1
+ * (reported) when the model gave what no ship does. */
+static int sane(const sim_ctx *x, const sim_run *run)
+{
+	if (run->traj.n < 2) /* a zig-zag not run */
+		return 0;
+	meas_run view = {"", run->m, run->side, run->param_rad, &run->traj};
+	snprintf(view.name, sizeof view.name, "%s", run->name);
+	double mid = -x->c->x_cg_m; /* the midship point, as app/ measures */
+	meas_figures f;
+	meas_figures_init(&f, mid, "midships", x->v->lpp_m);
+	meas_run_fig fig;
+	meas_measure_run(&view, mid, &fig);
+	int bad = meas_run_check(&f, &fig, NULL, x->c->name, x->d);
+	meas_figures_free(&f);
+	return bad ? -1 : 0;
+}
+
+static int run_of(const sim_ctx *x, const meas_manoeuvre *m, double side,
+		  double rpm0, const vsl_engine_order *o, double helm_rad,
+		  sim_run *run);
+
 /* The controller of one run of row m (to side; from rpm0, or from engine
- * order o when not NULL, with the rudder to helm_rad for the stops). */
+ * order o when not NULL, with the rudder to helm_rad for the stops), and
+ * the sanity of its figures. */
 static int control(const sim_ctx *x, const meas_manoeuvre *m, double side,
 		   double rpm0, const vsl_engine_order *o, double helm_rad,
 		   sim_run *run)
+{
+	int rc = run_of(x, m, side, rpm0, o, helm_rad, run);
+	return rc ? rc : sane(x, run);
+}
+
+static int run_of(const sim_ctx *x, const meas_manoeuvre *m, double side,
+		  double rpm0, const vsl_engine_order *o, double helm_rad,
+		  sim_run *run)
 {
 	switch (m->kind) {
 	case MEAS_TURNING: return sim_turning(x, side, run);
