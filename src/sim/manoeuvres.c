@@ -6,6 +6,9 @@
  * straight approach of vessel->sim.approach_s, then the execute (recorded as
  * the trajectory's first execute time), then its own rudder and engine
  * orders.  Helm angles are absolute (from midships), positive = starboard.
+ * Each sets its plan (g.t_end_s, the latest time it may end: integ.h I3),
+ * and each run the whole set makes (sim_condition) has its figures checked
+ * for sign and sense once it has ended (sane(), meas_run_check).
  */
 #include "sim/integ.h"
 
@@ -20,7 +23,9 @@
 #define STEADY_CHECK_S 60.0
 #define MIN_HOLD_S 600.0
 #define MAX_HOLD_S 3600.0
-#define MAX_AFTER_S 14400.0 /* a manoeuvre that has not ended by then has failed */
+/* Each controller sets its run's plan, g.t_end_s (integ.h I3), from these:
+ * the table of docs/model.md section 14. */
+#define MAX_AFTER_S 14400.0 /* most runs: 4 h after the approach */
 
 /* Common start: equilibrium at uc, state vector, integrator. */
 static int start(const sim_ctx *x, double uc, sim_run *run, integ *g,
