@@ -825,7 +825,8 @@ static size_t stale_of(const place *pl, const char *kind, char ***out)
 {
 	char prefix[NAME_MAX + 32];
 	snprintf(prefix, sizeof prefix, ".%s.%s", pl->name, kind);
-	int fd = dup(pl->pfd);
+	/* a new open file, not dup(): a dup shares the offset of readdir */
+	int fd = openat(pl->pfd, ".", O_RDONLY | O_DIRECTORY | O_CLOEXEC);
 	DIR *dp = fd >= 0 ? fdopendir(fd) : NULL;
 	*out = NULL;
 	if (!dp) {

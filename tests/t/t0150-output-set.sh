@@ -23,6 +23,11 @@ B=tests/ships/product-tanker.yaml
 stA=0
 stB=1
 
+# LeakSanitizer cannot run under ptrace: the sanitizer build's leak check
+# is off for the traced runs (the untraced ones keep it)
+traced() {
+	ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" strace "$@"
+}
 snap() { # the folder $1 as "sha256  ./file" lines, sorted
 	(cd "$1" && find . \( -type f -o -type l \) -print0 | LC_ALL=C sort -z |
 		xargs -0 sha256sum)
@@ -65,7 +70,7 @@ else
 		if [ $s = A ]; then o=B; else o=A; fi
 		cp -a "$tmp/ref$o/D" "$tmp/k/count"
 		eval ship=\$$s
-		strace -f -o "$tmp/trace" -e trace=fsync,unlinkat "$bin" run "$ship" -q \
+		traced -f -o "$tmp/trace" -e trace=fsync,unlinkat "$bin" run "$ship" -q \
 			-o "$tmp/k/count" >/dev/null 2>&1
 		eval "f$s=$(grep -c 'fsync(' "$tmp/trace")"
 		eval "u$s=$(grep -c 'unlinkat(' "$tmp/trace")"
@@ -95,7 +100,7 @@ else
 			last*) [ "$sc" = fsync ] && calls=$f || calls=$u
 				when=$((calls ${when#last})) ;;
 			esac
-			strace -f -o /dev/null -e trace="$sc" -e inject="$sc:signal=KILL:when=$when" \
+			traced -f -o /dev/null -e trace="$sc" -e inject="$sc:signal=KILL:when=$when" \
 				"$bin" run "$ship" -q -o "$tmp/k/D" >/dev/null 2>&1
 			st=$?
 			# killed (137), not run to its end: the point was reached
@@ -122,7 +127,7 @@ else
 
 	# an error at the swap changes nothing and leaves nothing
 	cp -a "$tmp/refA/D" "$tmp/k/E"
-	strace -f -o /dev/null -e trace=renameat2 -e inject=renameat2:error=EIO \
+	traced -f -o /dev/null -e trace=renameat2 -e inject=renameat2:error=EIO \
 		"$bin" run "$B" -q -o "$tmp/k/E" >"$tmp/out" 2>"$tmp/err"
 	check "an I/O error at the swap exits 74" test $? -eq 74
 	check "it says what it could not replace" grep -q "cannot replace '$tmp/k/E': Input/output error (nothing was changed)" "$tmp/err"
@@ -130,7 +135,7 @@ else
 	check "nothing is left beside it" sh -c "[ -z \"\$(leftovers '$tmp/k' E)\" ]"
 
 	# a file system without RENAME_EXCHANGE: the link fallback, same result
-	strace -f -o /dev/null -e trace=renameat2 -e inject=renameat2:error=EINVAL \
+	traced -f -o /dev/null -e trace=renameat2 -e inject=renameat2:error=EINVAL \
 		"$bin" run "$B" -q -o "$tmp/k/E" >/dev/null 2>&1
 	check "without RENAME_EXCHANGE the run still succeeds" test $? -eq $stB
 	check "the folder is then a link to a generation" sh -c "readlink '$tmp/k/E' | grep -q '^\.E\.wh-gen-'"
@@ -152,7 +157,7 @@ else
 	for w in 1 2 3; do
 		rm -rf "$tmp/k/L" "$tmp/k"/.L.wh-*
 		cp -a "$tmp/refA/D" "$tmp/k/L"
-		WHEELHOUSE_NO_EXCHANGE=1 strace -f -o /dev/null -e trace=renameat \
+		WHEELHOUSE_NO_EXCHANGE=1 traced -f -o /dev/null -e trace=renameat \
 			-e inject="renameat:signal=KILL:when=$w" "$bin" run "$B" -q -o "$tmp/k/L" >/dev/null 2>&1
 		check "the link path killed at rename $w" test $? -eq 137
 		(ulimit -f 1 && exec "$bin" simulate "$A" -q -o "$tmp/k/L") >/dev/null 2>&1
@@ -173,7 +178,7 @@ else
 	chmod 700 "$tmp/k/W/private"
 	pmode=$(stat -c %a "$tmp/k/W/private") # 2700: setgid comes from W
 	mkfifo "$tmp/k/W/fifo"
-	strace -f -o /dev/null -e trace=renameat2 -e inject=renameat2:delay_enter=3000000 \
+	traced -f -o /dev/null -e trace=renameat2 -e inject=renameat2:delay_enter=3000000 \
 		"$bin" simulate "$A" -q -o "$tmp/k/W" >/dev/null 2>&1 &
 	w=$!
 	j=0
@@ -193,7 +198,7 @@ else
 	# a held lock: --no-wait fails naming the holder; without it, a wait
 	mkdir "$tmp/l"
 	cp -a "$tmp/refA/D" "$tmp/l/D"
-	strace -f -o /dev/null -e trace=renameat2 -e inject=renameat2:delay_enter=10000000 \
+	traced -f -o /dev/null -e trace=renameat2 -e inject=renameat2:delay_enter=10000000 \
 		"$bin" run "$B" -q -o "$tmp/l/D" >/dev/null 2>&1 &
 	holder=$!
 	j=0
@@ -233,7 +238,7 @@ c=$(state "$tmp/c/D")
 check "the folder holds one complete set ($c)" sh -c "[ '$c' = A ] || [ '$c' = B ]"
 check "and nothing beside it" sh -c "[ -z \"\$(leftovers '$tmp/c' D)\" ]"
 if strace -f -o /dev/null true 2>/dev/null; then
-	strace -f -o /dev/null -e trace=renameat2 -e inject=renameat2:delay_enter=3000000 \
+	traced -f -o /dev/null -e trace=renameat2 -e inject=renameat2:delay_enter=3000000 \
 		"$bin" run "$A" -q -o "$tmp/c/D" >/dev/null 2>"$tmp/c/e1" &
 	p1=$!
 	j=0
