@@ -170,6 +170,17 @@ static void diag_add(wh_diag *d, const char *file, int line, int col,
 		fputc('\n', stderr);
 		return;
 	}
+	int said = d->errors + d->warnings;
+	if (warning)
+		d->warnings++;
+	else
+		d->errors++;
+	if (said == WH_DIAG_MAX) /* a hostile file: counted, no longer said */
+		append(&d->text, &d->len, &d->cap, "more than %d problems: "
+		       "only the first %d are shown\n", WH_DIAG_MAX,
+		       WH_DIAG_MAX);
+	if (said >= WH_DIAG_MAX)
+		return;
 	if (file)
 		append(&d->text, &d->len, &d->cap, "%s:", file);
 	if (line > 0)
@@ -182,10 +193,6 @@ static void diag_add(wh_diag *d, const char *file, int line, int col,
 		append(&d->text, &d->len, &d->cap, "warning: ");
 	vappend(&d->text, &d->len, &d->cap, fmt, ap);
 	append(&d->text, &d->len, &d->cap, "\n");
-	if (warning)
-		d->warnings++;
-	else
-		d->errors++;
 }
 
 void wh_diag_error(wh_diag *d, const char *file, int line, int col,
@@ -499,22 +506,35 @@ int wh_parse_quantity(const char *text, wh_dim dim, const char *default_unit,
 
 /* ---- files ------------------------------------------------------------- */
 
-/* The whole of f in a malloc'd buffer; NULL with errno set on failure. */
-static char *read_all(FILE *f, size_t *len_out)
+/* The whole of fd in a malloc'd buffer, up to max bytes: NULL with errno
+ * set on failure (EFBIG: more than max). */
+static char *read_all(int fd, size_t max, size_t *len_out)
 {
 	size_t len = 0, cap = 16384;
 	char *buf = wh_xmalloc(cap);
 	for (;;) {
-		len += fread(buf + len, 1, cap - 1 - len, f);
-		if (len < cap - 1 || len > (64u << 20))
+		if (len == cap - 1) {
+			if (len > max)
+				break;
+			cap *= 2;
+			buf = wh_xrealloc(buf, cap);
+		}
+		ssize_t r = read(fd, buf + len, cap - 1 - len);
+		if (r < 0 && errno == EINTR)
+			continue;
+		if (r < 0) {
+			int e = errno;
+			free(buf);
+			errno = e;
+			return NULL;
+		}
+		if (r == 0)
 			break;
-		cap *= 2;
-		buf = wh_xrealloc(buf, cap);
+		len += (size_t)r;
 	}
-	int e = ferror(f) ? errno : len > (64u << 20) ? EFBIG : 0;
-	if (e) {
+	if (len > max) {
 		free(buf);
-		errno = e;
+		errno = EFBIG;
 		return NULL;
 	}
 	buf[len] = '\0';
@@ -522,17 +542,30 @@ static char *read_all(FILE *f, size_t *len_out)
 	return buf;
 }
 
-char *wh_read_text(const char *path, size_t *len, wh_diag *d)
+char *wh_read_text_max(const char *path, size_t max, size_t *len,
+		       wh_diag *d)
 {
-	FILE *f = fopen(path, "rb");
-	char *text = f ? read_all(f, len) : NULL;
+	int fd = open(path, O_RDONLY | O_CLOEXEC);
+	char *text = fd >= 0 ? read_all(fd, max, len) : NULL;
 	int e = errno;
-	if (f)
-		fclose(f);
-	if (!text)
+	if (fd >= 0)
+		close(fd);
+	if (!text && e == EFBIG) {
+		wh_diag_error(d, path, 0, 0, "larger than %zu %s, the most "
+			      "wheelhouse reads from a file of its kind",
+			      max >= (1u << 20) ? max >> 20 : max,
+			      max >= (1u << 20) ? "MiB" : "bytes");
+	} else if (!text) {
 		wh_diag_error(d, NULL, 0, 0, "cannot read '%s': %s", path,
 			      strerror(e));
+		d->unreadable++;
+	}
 	return text;
+}
+
+char *wh_read_text(const char *path, size_t *len, wh_diag *d)
+{
+	return wh_read_text_max(path, WH_MAX_FILE_BYTES, len, d);
 }
 
 /* ---- atomic output ----------------------------------------------------- */

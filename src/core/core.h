@@ -55,13 +55,17 @@ enum {
  * instead of printing, so tests can read what was said and the command line
  * decides where it goes.  Each message is one line, already prefixed
  * "file:line:col: " when a position is known (line and col 1-based; 0 means
- * unknown).
+ * unknown).  Only the first WH_DIAG_MAX messages are kept (then one line
+ * says there were more); every one is counted.
  */
+#define WH_DIAG_MAX 200
 typedef struct wh_diag {
 	char *text;   /* all messages, each ending in '\n'; NUL-terminated */
 	size_t len, cap;
 	int errors;
 	int warnings;
+	int unreadable; /* inputs that could not be read at all (wh_read_text):
+			 * a command exits 66 for these, 65 for the rest */
 } wh_diag;
 
 void wh_diag_init(wh_diag *d);
@@ -142,10 +146,16 @@ static inline double wh_mps2kn(double mps) { return mps / WH_KN_MPS; }
 
 /*
  * The whole file at `path` in a malloc'd, NUL-terminated buffer (its length
- * without the NUL in *len).  NULL on failure, reported in *d as "cannot
- * read 'path': reason" (no position).  Files over 64 MiB are refused.
+ * without the NUL in *len), read through one open(2), so a FIFO or a pipe
+ * (/dev/fd/N) works and every input is opened once.  NULL on failure,
+ * reported in *d: "cannot read 'path': reason" (no position; d->unreadable
+ * counted, so the command exits 66), or, for a file over `max` bytes,
+ * "path: larger than N MiB, the most ..." (a data error, 65).
+ * wh_read_text caps at WH_MAX_FILE_BYTES.
  */
+#define WH_MAX_FILE_BYTES (64u << 20)
 char *wh_read_text(const char *path, size_t *len, wh_diag *d);
+char *wh_read_text_max(const char *path, size_t max, size_t *len, wh_diag *d);
 
 /* ---- atomic output ----------------------------------------------------- */
 
@@ -199,6 +209,24 @@ int wh_data_dir(const char *env, const char *sub, const char *probe,
  * section whose node is NULL (absent, or not a mapping: already reported)
  * every reader is quiet.  Key lists and name lists end in NULL.
  */
+/*
+ * Limits of every YAML input (vessel file, form, condition file, template),
+ * checked before the document is built, each refused with its position
+ * (man/wheelhouse-vessel.5 states them): the file's size, the keys of one
+ * mapping, the items of one sequence, how deep mappings and sequences
+ * nest, the bytes of one scalar, the anchors (&a), and the nodes of the
+ * whole document with every alias (*a) counted as the node it names (so
+ * that aliases cannot make a small file huge); an alias inside the node
+ * it names (a cycle) is refused.
+ */
+#define WH_YAML_MAX_BYTES (4u << 20)
+#define WH_YAML_MAX_KEYS 1000
+#define WH_YAML_MAX_ITEMS 1000
+#define WH_YAML_MAX_DEPTH 32
+#define WH_YAML_MAX_SCALAR 65536
+#define WH_YAML_MAX_ANCHORS 256
+#define WH_YAML_MAX_NODES (1 << 20)
+
 typedef struct yaml_node_s wh_ynode; /* libyaml's node, read through these */
 typedef struct wh_ydoc wh_ydoc;     /* a parsed document and its wh_diag */
 

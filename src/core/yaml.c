@@ -29,6 +29,11 @@
  *       (the problem, if any, was reported where the section was opened).
  *   Y2. Positions are 1-based; a message about no node at all (an empty
  *       file) is placed at 1:1.
+ *   Y3. A document a loader sees is within core.h's limits (WH_YAML_MAX_*:
+ *       size, keys per mapping, items per sequence, depth, scalar bytes,
+ *       anchors, nodes with aliases expanded), and no alias stands inside
+ *       the node it names: walking it, aliases followed, ends, and within
+ *       WH_YAML_MAX_NODES nodes.
  */
 #include "core/core.h"
 
@@ -305,22 +310,51 @@ static const char *where(const wh_ysect *s, char *buf, size_t cap)
 	return buf;
 }
 
-/* Report key i if it repeats one of the keys before it. */
-static void check_repeat(const wh_ysect *s, size_t i, const yaml_node_t *k)
+/* FNV-1a of a key's bytes (a key may hold a NUL: its length counts). */
+static size_t key_hash(const yaml_node_t *k)
+{
+	size_t h = (size_t)14695981039346656037ull;
+	for (size_t i = 0; i < k->data.scalar.length; i++)
+		h = (h ^ k->data.scalar.value[i]) * (size_t)1099511628211ull;
+	return h;
+}
+
+static int same_key(const yaml_node_t *a, const yaml_node_t *b)
+{
+	return a->data.scalar.length == b->data.scalar.length &&
+	       !memcmp(a->data.scalar.value, b->data.scalar.value,
+		       a->data.scalar.length);
+}
+
+/*
+ * Report every key that repeats one before it: one pass over the mapping
+ * with an open-addressing set of the keys seen (linear probing, at most
+ * half full), so a mapping of n keys costs O(n), not O(n^2).
+ */
+static void check_repeats(const wh_ysect *s)
 {
 	char w[160], got[64];
-	wh_ynode *o, *v;
-	for (size_t j = 0; j < i; j++) {
-		wh_yaml_pair(s->doc, s->node, j, &o, &v);
-		if (o->type == YAML_SCALAR_NODE && !strcmp(sval(o), sval(k))) {
-			wh_yaml_error_at(s->doc, k, "duplicate key '%s' %s "
-					 "(first at line %d)",
-					 wh_yaml_desc(k, 0, got, sizeof got),
-					 where(s, w, sizeof w),
-					 wh_yaml_line(o));
-			return;
+	size_t n = wh_yaml_len(s->node), cap = 16;
+	while (cap < 2 * n)
+		cap *= 2;
+	const yaml_node_t **seen = wh_xcalloc(cap, sizeof *seen);
+	wh_ynode *k, *v;
+	for (size_t i = 0; i < n; i++) {
+		wh_yaml_pair(s->doc, s->node, i, &k, &v);
+		if (k->type != YAML_SCALAR_NODE)
+			continue;
+		size_t h = key_hash(k) & (cap - 1);
+		while (seen[h] && !same_key(seen[h], k))
+			h = (h + 1) & (cap - 1);
+		if (!seen[h]) {
+			seen[h] = k;
+			continue;
 		}
+		wh_yaml_error_at(s->doc, k, "duplicate key '%s' %s (first at "
+				 "line %d)", wh_yaml_desc(k, 0, got, sizeof got),
+				 where(s, w, sizeof w), wh_yaml_line(seen[h]));
 	}
+	free(seen);
 }
 
 /* Report keys that are not names, not known (keys != NULL), or repeated. */
@@ -337,14 +371,16 @@ static void check_keys(const wh_ysect *s, const char *const *keys)
 			continue;
 		}
 		if (keys && !is_listed(sval(k), keys)) {
-			suggest(sval(k), keys, " (", hint, sizeof hint);
+			hint[0] = '\0';
+			if (s->doc->d->errors < WH_DIAG_MAX) /* else unsaid */
+				suggest(sval(k), keys, " (", hint, sizeof hint);
 			wh_yaml_error_at(s->doc, k, "unknown key '%s' %s%s%s",
 					 wh_yaml_desc(k, 0, got, sizeof got),
 					 where(s, w, sizeof w), hint,
 					 hint[0] ? ")" : "");
 		}
-		check_repeat(s, i, k);
 	}
+	check_repeats(s);
 }
 
 int wh_yaml_open(wh_ysect *s, wh_ydoc *doc, wh_ynode *n, const char *path,
@@ -691,6 +727,206 @@ static void check_one_document(yaml_parser_t *p, const wh_ydoc *doc,
 	yaml_document_delete(&doc2);
 }
 
+/* What check_limits() knows of an open mapping or sequence. */
+typedef struct lim_level {
+	int map;     /* a mapping (else a sequence) */
+	size_t n;    /* events inside it: keys and values, or items */
+	int line;    /* where it starts */
+	size_t size; /* its nodes, itself included, aliases expanded */
+	int height;  /* levels of nesting below and with it */
+	int anchor;  /* its anchor's index, or -1 */
+} lim_level;
+
+/* An anchored node: its name and, once it ended, its expanded size. */
+typedef struct lim_anchor {
+	char *name;
+	size_t size;
+	int height;
+	int open; /* its node has not ended: an alias to it is a cycle */
+} lim_anchor;
+
+typedef struct lim_state {
+	const char *file;
+	wh_diag *d;
+	lim_level st[WH_YAML_MAX_DEPTH];
+	int depth;
+	lim_anchor anchors[WH_YAML_MAX_ANCHORS];
+	int n_anchors;
+	size_t nodes; /* of the whole document, aliases expanded */
+} lim_state;
+
+static int lim_error(lim_state *L, const yaml_event_t *e, const char *fmt,
+		     ...) __attribute__((format(printf, 3, 4)));
+static int lim_error(lim_state *L, const yaml_event_t *e, const char *fmt,
+		     ...)
+{
+	char msg[300];
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(msg, sizeof msg, fmt, ap);
+	va_end(ap);
+	wh_diag_error(L->d, L->file, (int)e->start_mark.line + 1,
+		      (int)e->start_mark.column + 1, "%s", msg);
+	return -1;
+}
+
+/* A node of `size` nodes and `height` levels in the open level, if any:
+ * the counts of keys or items, the expanded size and depth. */
+static int lim_child(lim_state *L, const yaml_event_t *e, size_t size,
+		     int height)
+{
+	L->nodes += size;
+	if (L->nodes > WH_YAML_MAX_NODES)
+		return lim_error(L, e, "a YAML input may hold at most %d "
+				 "nodes (values, mappings and sequences, "
+				 "aliases expanded)", WH_YAML_MAX_NODES);
+	if (L->depth + height > WH_YAML_MAX_DEPTH)
+		return lim_error(L, e, "mappings and sequences may nest at "
+				 "most %d deep%s", WH_YAML_MAX_DEPTH,
+				 e->type == YAML_ALIAS_EVENT ? " (aliases "
+				 "expanded)" : "");
+	if (L->depth == 0)
+		return 0;
+	lim_level *l = &L->st[L->depth - 1];
+	l->n++;
+	l->size += size;
+	if (height + 1 > l->height)
+		l->height = height + 1;
+	if (l->map && l->n > 2u * WH_YAML_MAX_KEYS)
+		return lim_error(L, e, "a mapping may hold at most %d keys "
+				 "(the one from line %d holds more)",
+				 WH_YAML_MAX_KEYS, l->line);
+	if (!l->map && l->n > WH_YAML_MAX_ITEMS)
+		return lim_error(L, e, "a sequence may hold at most %d items "
+				 "(the one from line %d holds more)",
+				 WH_YAML_MAX_ITEMS, l->line);
+	return 0;
+}
+
+/* Register the anchor of a node starting at e: its index, -1 for none,
+ * -2 when there are too many (reported). */
+static int lim_anchor_new(lim_state *L, const yaml_event_t *e,
+			  const unsigned char *name)
+{
+	if (!name)
+		return -1;
+	if (L->n_anchors == WH_YAML_MAX_ANCHORS) {
+		lim_error(L, e, "a YAML input may hold at most %d anchors",
+			  WH_YAML_MAX_ANCHORS);
+		return -2;
+	}
+	lim_anchor *a = &L->anchors[L->n_anchors];
+	*a = (lim_anchor){wh_xstrdup((const char *)name), 1, 0, 1};
+	return L->n_anchors++;
+}
+
+/* One event of the stream: 0, or -1 with the limit it breaks reported. */
+static int lim_event(lim_state *L, const yaml_event_t *e)
+{
+	int a;
+	switch (e->type) {
+	case YAML_SCALAR_EVENT:
+		if (e->data.scalar.length > WH_YAML_MAX_SCALAR)
+			return lim_error(L, e, "a value may hold at most %d "
+					 "bytes (got %zu)", WH_YAML_MAX_SCALAR,
+					 e->data.scalar.length);
+		if ((a = lim_anchor_new(L, e, e->data.scalar.anchor)) == -2)
+			return -1;
+		if (a >= 0)
+			L->anchors[a].open = 0;
+		return lim_child(L, e, 1, 0);
+	case YAML_ALIAS_EVENT:
+		for (a = L->n_anchors - 1; a >= 0; a--)
+			if (!strcmp(L->anchors[a].name,
+				    (const char *)e->data.alias.anchor))
+				break;
+		if (a < 0)
+			return 0; /* undefined: parse() reports it */
+		if (L->anchors[a].open)
+			return lim_error(L, e, "an alias may not stand inside "
+					 "the node it names (got *%.40s)",
+					 L->anchors[a].name);
+		return lim_child(L, e, L->anchors[a].size, L->anchors[a].height);
+	case YAML_MAPPING_START_EVENT:
+	case YAML_SEQUENCE_START_EVENT: {
+		int map = e->type == YAML_MAPPING_START_EVENT;
+		if (L->depth == WH_YAML_MAX_DEPTH)
+			return lim_error(L, e, "mappings and sequences may nest "
+					 "at most %d deep", WH_YAML_MAX_DEPTH);
+		/* counted in its parent when it ends, at its full size; its
+		 * place among the parent's keys or items now */
+		if (L->depth > 0) {
+			lim_level *p = &L->st[L->depth - 1];
+			if (p->map && p->n + 1 > 2u * WH_YAML_MAX_KEYS)
+				return lim_child(L, e, 0, 0);
+			if (!p->map && p->n + 1 > WH_YAML_MAX_ITEMS)
+				return lim_child(L, e, 0, 0);
+		}
+		a = lim_anchor_new(L, e, map ? e->data.mapping_start.anchor
+					     : e->data.sequence_start.anchor);
+		if (a == -2)
+			return -1;
+		L->st[L->depth++] = (lim_level){map, 0,
+						(int)e->start_mark.line + 1, 1,
+						1, a};
+		return 0;
+	}
+	case YAML_MAPPING_END_EVENT:
+	case YAML_SEQUENCE_END_EVENT: {
+		assert(L->depth > 0);
+		lim_level l = L->st[--L->depth];
+		if (l.anchor >= 0)
+			L->anchors[l.anchor] = (lim_anchor){
+				L->anchors[l.anchor].name, l.size, l.height, 0};
+		L->nodes -= l.size - 1; /* its own node and its children's, */
+		return lim_child(L, e, l.size, l.height); /* counted once */
+	}
+	case YAML_DOCUMENT_START_EVENT:
+		L->depth = 0;
+		return 0;
+	default:
+		return 0;
+	}
+}
+
+/*
+ * Y3: the limits of core.h, checked on libyaml's event stream before any
+ * document is built, so a hostile file costs one linear pass: the first
+ * limit broken is reported at the event that breaks it and nothing is
+ * loaded.  An alias counts as the whole node it names, so a "billion
+ * laughs" is refused at the alias that makes it too big, and an alias
+ * inside the node it names (a cycle) is refused.  0 when within them (a
+ * syntax error is left to parse(), which reports it), -1 reported.
+ */
+static int check_limits(const char *file, const char *text, size_t len,
+			wh_diag *d)
+{
+	if (len > WH_YAML_MAX_BYTES) {
+		wh_diag_error(d, file, 0, 0, "larger than %u MiB, the most a "
+			      "YAML input may be", WH_YAML_MAX_BYTES >> 20);
+		return -1;
+	}
+	lim_state *L = wh_xcalloc(1, sizeof *L);
+	L->file = file;
+	L->d = d;
+	yaml_parser_t p;
+	yaml_event_t e;
+	int rc = 0, done = 0;
+	if (!yaml_parser_initialize(&p))
+		wh_die(WH_EXIT_SOFTWARE, "out of memory");
+	yaml_parser_set_input_string(&p, (const unsigned char *)text, len);
+	while (!done && rc == 0 && yaml_parser_parse(&p, &e)) {
+		rc = lim_event(L, &e);
+		done = e.type == YAML_STREAM_END_EVENT;
+		yaml_event_delete(&e);
+	}
+	yaml_parser_delete(&p);
+	for (int i = 0; i < L->n_anchors; i++)
+		free(L->anchors[i].name);
+	free(L);
+	return rc;
+}
+
 /* Parse text into a document; NULL after a syntax error (reported). */
 static wh_ydoc *parse(const char *file, const char *text, size_t len,
 		      const char *kind, wh_diag *d)
@@ -727,9 +963,12 @@ int wh_yaml_load(const char *file, const char *text, size_t len,
 {
 	int errors0 = d->errors;
 	char *own = NULL;
-	if (!text && !(text = own = wh_read_text(file, &len, d)))
+	if (!text && !(text = own = wh_read_text_max(file, WH_YAML_MAX_BYTES,
+						     &len, d)))
 		return -1;
-	wh_ydoc *doc = parse(file, text, len, kind, d);
+	wh_ydoc *doc = check_limits(file, text, len, d) == 0
+			       ? parse(file, text, len, kind, d)
+			       : NULL;
 	if (doc)
 		load(doc, obj);
 	doc_free(doc);

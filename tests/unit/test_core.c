@@ -159,14 +159,26 @@ static void test_diag_print(void **state)
 	wh_diag_free(&d);
 }
 
+/* The text grows to WH_DIAG_MAX messages; beyond, one line says so and
+ * the rest are counted, not kept (a hostile file's 100,000 mistakes). */
 static void test_diag_grows(void **state)
 {
 	wh_diag d;
 	wh_diag_init(&d);
 	for (int i = 0; i < 2000; i++)
 		wh_diag_error(&d, "f", i + 1, 1, "message number %d", i);
+	wh_diag_warn(&d, "f", 1, 1, "a warning too");
 	assert_int_equal(d.errors, 2000);
-	assert_non_null(strstr(d.text, "f:2000:1: message number 1999\n"));
+	assert_int_equal(d.warnings, 1);
+	char last[64], more[96];
+	snprintf(last, sizeof last, "f:%d:1: message number %d\n", WH_DIAG_MAX,
+		 WH_DIAG_MAX - 1);
+	snprintf(more, sizeof more, "\nmore than %d problems: only the first %d "
+		 "are shown\n", WH_DIAG_MAX, WH_DIAG_MAX);
+	assert_non_null(strstr(d.text, last));
+	assert_non_null(strstr(d.text, more));
+	assert_int_equal(strlen(strstr(d.text, more)), strlen(more)); /* last */
+	assert_null(strstr(d.text, "a warning too"));
 	assert_int_equal(strlen(d.text), d.len);
 	wh_diag_free(&d);
 }

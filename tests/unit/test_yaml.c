@@ -418,6 +418,151 @@ static void test_return_convention(void **state)
 	wh_diag_free(&d);
 }
 
+/* The text must be refused before the loader runs, saying exactly msg. */
+static void over_limit(const char *text, size_t len, const char *msg)
+{
+	wh_diag d;
+	rig r = {0};
+	wh_diag_init(&d);
+	int rc = wh_yaml_load("t.yaml", text, len, "a rig file", &d, load_rig, &r);
+	if (strcmp(text_of(&d), msg))
+		print_error("wanted: %s\ngot:    %s", msg, text_of(&d));
+	assert_int_equal(rc, -1);
+	assert_int_equal(r.loaded, 0); /* Y3: nothing beyond a limit is loaded */
+	assert_string_equal(text_of(&d), msg);
+	wh_diag_free(&d);
+}
+
+/* Y3: every limit of core.h refused at the event that breaks it, and a
+ * text just inside each limit loaded. */
+static void test_limits(void **state)
+{
+	wh_buf b = {0};
+	char msg[200];
+	/* keys: the pipe with WH_YAML_MAX_KEYS keys is read (unknown ones
+	 * reported), one more is refused at that key */
+	wh_buf_printf(&b, "name: x\npipe:\n");
+	for (int i = 0; i < WH_YAML_MAX_KEYS; i++)
+		wh_buf_printf(&b, "  k%d: 1\n", i);
+	wh_diag d;
+	rig r = {0};
+	wh_diag_init(&d);
+	assert_int_equal(wh_yaml_load("t.yaml", b.data, b.len, "a rig file", &d,
+				      load_rig, &r), -1);
+	assert_int_equal(r.loaded, 1);
+	wh_diag_free(&d);
+	wh_buf_printf(&b, "  one_more: 1\n");
+	snprintf(msg, sizeof msg, "t.yaml:%d:3: a mapping may hold at most %d keys "
+		 "(the one from line 3 holds more)\n", WH_YAML_MAX_KEYS + 3,
+		 WH_YAML_MAX_KEYS);
+	over_limit(b.data, b.len, msg);
+	wh_buf_free(&b);
+	/* items */
+	wh_buf_printf(&b, "stages:\n");
+	for (int i = 0; i <= WH_YAML_MAX_ITEMS; i++)
+		wh_buf_printf(&b, "  - 1\n");
+	snprintf(msg, sizeof msg, "t.yaml:%d:5: a sequence may hold at most %d "
+		 "items (the one from line 2 holds more)\n", WH_YAML_MAX_ITEMS + 2,
+		 WH_YAML_MAX_ITEMS);
+	over_limit(b.data, b.len, msg);
+	wh_buf_free(&b);
+	/* depth: WH_YAML_MAX_DEPTH levels of flow sequences, then one more */
+	wh_buf_printf(&b, "a: ");
+	for (int i = 1; i < WH_YAML_MAX_DEPTH; i++)
+		wh_buf_printf(&b, "[");
+	wh_buf_printf(&b, "[");
+	snprintf(msg, sizeof msg, "t.yaml:1:%d: mappings and sequences may nest at "
+		 "most %d deep\n", 3 + WH_YAML_MAX_DEPTH, WH_YAML_MAX_DEPTH);
+	over_limit(b.data, b.len, msg);
+	wh_buf_free(&b);
+	/* one scalar too long */
+	wh_buf_printf(&b, "name: ");
+	for (int i = 0; i <= WH_YAML_MAX_SCALAR; i++)
+		wh_buf_add(&b, "x", 1);
+	snprintf(msg, sizeof msg, "t.yaml:1:7: a value may hold at most %d bytes "
+		 "(got %d)\n", WH_YAML_MAX_SCALAR, WH_YAML_MAX_SCALAR + 1);
+	over_limit(b.data, b.len, msg);
+	wh_buf_free(&b);
+	/* the whole text too long: refused before it is parsed at all */
+	char *big = calloc(WH_YAML_MAX_BYTES + 2, 1);
+	assert_non_null(big);
+	memset(big, '#', WH_YAML_MAX_BYTES + 1);
+	snprintf(msg, sizeof msg, "t.yaml: larger than %u MiB, the most a YAML "
+		 "input may be\n", WH_YAML_MAX_BYTES >> 20);
+	over_limit(big, WH_YAML_MAX_BYTES + 1, msg);
+	free(big);
+	/* aliases: one naming its own node, a cycle */
+	over_limit("a: &x [1, *x]\n", 14, "t.yaml:1:11: an alias may not stand "
+		   "inside the node it names (got *x)\n");
+	/* a "billion laughs": each level ten aliases of the one before,
+	 * refused at the alias that makes the expanded document too big */
+	wh_buf_printf(&b, "l0: &l0 [x, x, x, x, x, x, x, x, x, x]\n");
+	for (int i = 1; i < 9; i++)
+		wh_buf_printf(&b, "l%d: &l%d [*l%d, *l%d, *l%d, *l%d, *l%d, *l%d, "
+			      "*l%d, *l%d, *l%d, *l%d]\n", i, i, i - 1, i - 1, i - 1,
+			      i - 1, i - 1, i - 1, i - 1, i - 1, i - 1, i - 1);
+	wh_diag_init(&d);
+	assert_int_equal(wh_yaml_load("t.yaml", b.data, b.len, "a rig file", &d,
+				      load_rig, &r), -1);
+	assert_non_null(strstr(text_of(&d), "nodes (values, mappings and "
+			       "sequences, aliases expanded)\n"));
+	assert_int_equal(d.errors, 1);
+	wh_diag_free(&d);
+	wh_buf_free(&b);
+	/* an alias deep enough to nest beyond the limit once expanded */
+	wh_buf_printf(&b, "a: &a ");
+	for (int i = 0; i < WH_YAML_MAX_DEPTH - 2; i++)
+		wh_buf_printf(&b, "[");
+	for (int i = 0; i < WH_YAML_MAX_DEPTH - 2; i++)
+		wh_buf_printf(&b, "]");
+	wh_buf_printf(&b, "\nb: [[[*a]]]\n");
+	snprintf(msg, sizeof msg, "t.yaml:2:7: mappings and sequences may nest at "
+		 "most %d deep (aliases expanded)\n", WH_YAML_MAX_DEPTH);
+	over_limit(b.data, b.len, msg);
+	wh_buf_free(&b);
+	/* anchors */
+	for (int i = 0; i <= WH_YAML_MAX_ANCHORS; i++)
+		wh_buf_printf(&b, "k%d: &a%d 1\n", i, i);
+	snprintf(msg, sizeof msg, "t.yaml:%d:%d: a YAML input may hold at most %d "
+		 "anchors\n", WH_YAML_MAX_ANCHORS + 1,
+		 (int)strlen("kNNN: ") + 1, WH_YAML_MAX_ANCHORS);
+	over_limit(b.data, b.len, msg);
+	wh_buf_free(&b);
+}
+
+/* A root of any keys (as a vessel file's coefficients). */
+static void load_any(wh_ydoc *doc, void *obj)
+{
+	wh_ysect top;
+	wh_yaml_open_root(&top, doc, NULL, "", "");
+	(void)obj;
+}
+
+/* Duplicates in a large mapping: each repeat found, with its first line
+ * (the set of keys seen, not a scan of those before). */
+static void test_many_duplicates(void **state)
+{
+	wh_buf b = {0};
+	for (int i = 0; i < 900; i++)
+		wh_buf_printf(&b, "k%d: 1\n", i);
+	for (int i = 0; i < 900; i += 100)
+		wh_buf_printf(&b, "k%d: 2\n", i);
+	wh_diag d;
+	wh_diag_init(&d);
+	assert_int_equal(wh_yaml_load("t.yaml", b.data, b.len, "a rig file", &d,
+				      load_any, NULL), -1);
+	assert_int_equal(d.errors, 9);
+	for (int i = 0; i < 900; i += 100) {
+		char msg[120];
+		snprintf(msg, sizeof msg, "t.yaml:%d:1: duplicate key 'k%d' at the "
+			 "top level (first at line %d)\n", 901 + i / 100, i, 1 + i);
+		assert_non_null(strstr(text_of(&d), msg));
+	}
+	assert_null(strstr(text_of(&d), "duplicate key 'k1'"));
+	wh_diag_free(&d);
+	wh_buf_free(&b);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -433,6 +578,8 @@ int main(void)
 		cmocka_unit_test(test_missing_file),
 		cmocka_unit_test(test_warn_and_positions),
 		cmocka_unit_test(test_return_convention),
+		cmocka_unit_test(test_limits),
+		cmocka_unit_test(test_many_duplicates),
 	};
 	return cmocka_run_group_tests_name("yaml", tests, NULL, NULL);
 }
