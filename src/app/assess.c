@@ -8,11 +8,9 @@
 #include "app/app.h"
 
 #include <cjson/cJSON.h>
-#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 void app_crit_ship(const vsl_vessel *v, const vsl_condition *c, crit_ship *s)
 {
@@ -277,18 +275,14 @@ static void form_ship(const trl_form *f, crit_ship *s)
 
 static int assess_form(const app_assess_opts *a, FILE *out)
 {
-	struct stat st;
-	if (stat(a->form, &st) != 0) {
-		wh_error("cannot read '%s': %s", a->form, strerror(errno));
-		return WH_EXIT_NOINPUT;
-	}
 	wh_diag d;
 	wh_diag_init(&d);
 	trl_form *f = trl_form_load(a->form, &d);
+	int unreadable = d.unreadable > 0;
 	wh_diag_print(&d, stderr);
 	wh_diag_free(&d);
 	if (!f)
-		return WH_EXIT_DATA;
+		return unreadable ? WH_EXIT_NOINPUT : WH_EXIT_DATA;
 	crit_ship ship;
 	crit_figures fig;
 	crit_result res;

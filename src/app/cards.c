@@ -6,7 +6,6 @@
  */
 #include "app/app.h"
 
-#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -33,7 +32,7 @@ int app_queue_cards(const app_sim *s, int layouts, const char *template_path,
 		doc_template *t = app_template(template_path, file, "pilot_card",
 					       doc_card_blocks, 2, d);
 		if (!t) {
-			rc = WH_EXIT_DATA;
+			rc = d->unreadable ? WH_EXIT_NOINPUT : WH_EXIT_DATA;
 			break;
 		}
 		double w = 0, h = 0;
@@ -97,16 +96,9 @@ int app_pilot_card_cmd(const app_card_opts *a)
 	wh_diag_init(&d);
 	vsl_now now;
 	vsl_now_init(&now);
-	FILE *cf = a->condition ? fopen(a->condition, "r") : NULL;
-	if (a->condition && !cf) {
-		wh_diag_error(&d, NULL, 0, 0, "cannot read the condition file '%s': %s",
-			      a->condition, strerror(errno));
-		rc = WH_EXIT_NOINPUT;
-	} else if (cf) {
-		fclose(cf);
-		if (vsl_now_read(a->condition, &now, &d) < 0)
-			rc = WH_EXIT_DATA;
-	}
+	/* opened once, by the loader: a FIFO or a pipe works */
+	if (a->condition && vsl_now_read(a->condition, &now, &d) < 0)
+		rc = d.unreadable ? WH_EXIT_NOINPUT : WH_EXIT_DATA;
 	/* the options over the file, then one check: a message names the
 	 * file's line or the option a value came from */
 	if (rc == 0) {

@@ -180,10 +180,11 @@ int app_poster_cmd(const app_doc_opts *a, int is_run)
 							   : "poster.yaml",
 				       "poster", doc_poster_blocks, 1, &d);
 	if (!t) {
+		rc = d.unreadable ? WH_EXIT_NOINPUT : WH_EXIT_DATA;
 		wh_diag_print(&d, stderr);
 		wh_diag_free(&d);
 		vsl_free(v);
-		return WH_EXIT_DATA;
+		return rc;
 	}
 	app_sim s;
 	rc = app_sim_get(v, is_run ? NULL : a->results, a->force, a->quiet, &s);

@@ -24,7 +24,6 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 /* A1 and A2 for the entries made so far. */
@@ -47,11 +46,6 @@ static int app_sim_ok(const app_sim *s)
 int app_load(const char *path, vsl_vessel **out)
 {
 	*out = NULL;
-	struct stat st;
-	if (stat(path, &st) != 0) {
-		wh_error("cannot read '%s': %s", path, strerror(errno));
-		return WH_EXIT_NOINPUT;
-	}
 	wh_diag d;
 	wh_diag_init(&d);
 	vsl_vessel *v = vsl_load(path, &d);
@@ -64,11 +58,11 @@ int app_load(const char *path, vsl_vessel **out)
 		}
 	}
 	wh_diag_print(&d, stderr);
-	int bad = d.errors > 0 || !v;
+	int bad = d.errors > 0 || !v, unreadable = d.unreadable > 0;
 	wh_diag_free(&d);
 	if (bad) {
 		vsl_free(v);
-		return WH_EXIT_DATA;
+		return unreadable ? WH_EXIT_NOINPUT : WH_EXIT_DATA;
 	}
 	*out = v;
 	return WH_EXIT_OK;

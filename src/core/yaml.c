@@ -902,8 +902,9 @@ static int check_limits(const char *file, const char *text, size_t len,
 			wh_diag *d)
 {
 	if (len > WH_YAML_MAX_BYTES) {
-		wh_diag_error(d, file, 0, 0, "larger than %u MiB, the most a "
-			      "YAML input may be", WH_YAML_MAX_BYTES >> 20);
+		wh_diag_error(d, file, 0, 0, "larger than %u MiB, the most "
+			      "wheelhouse reads from a file of its kind",
+			      WH_YAML_MAX_BYTES >> 20);
 		return -1;
 	}
 	lim_state *L = wh_xcalloc(1, sizeof *L);

@@ -487,8 +487,8 @@ static void test_limits(void **state)
 	char *big = calloc(WH_YAML_MAX_BYTES + 2, 1);
 	assert_non_null(big);
 	memset(big, '#', WH_YAML_MAX_BYTES + 1);
-	snprintf(msg, sizeof msg, "t.yaml: larger than %u MiB, the most a YAML "
-		 "input may be\n", WH_YAML_MAX_BYTES >> 20);
+	snprintf(msg, sizeof msg, "t.yaml: larger than %u MiB, the most wheelhouse "
+		 "reads from a file of its kind\n", WH_YAML_MAX_BYTES >> 20);
 	over_limit(big, WH_YAML_MAX_BYTES + 1, msg);
 	free(big);
 	/* aliases: one naming its own node, a cycle */

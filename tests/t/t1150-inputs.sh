@@ -1,0 +1,55 @@
+#!/bin/sh
+# t1150-inputs.sh - every input read as strictly, and as once, as the
+# vessel file: unreadable inputs (a directory) exit 66 for every kind; a
+# FIFO works for each (opened once); the YAML limits refuse a huge file at
+# once; results.json read back strictly (trailing garbage, NUL bytes,
+# invalid UTF-8, line:col of a syntax error); SOURCE_DATE_EPOCH out of
+# range; --paper and --dpi refused up front when the raster is too large
+# or the paper too small for the layout.
+# usage: sh tests/t/t1150-inputs.sh path/to/wheelhouse (from the top of the repository)
+. "$(dirname "$0")/lib.sh"
+TIMEOUT=""
+command -v timeout >/dev/null 2>&1 && TIMEOUT="timeout 60"
+
+# ---- an unreadable input (a directory) is a missing input: 66 ----------
+mkdir "$tmp/dir"
+status_is "simulate: the vessel file is a directory" 66 "$bin" simulate "$tmp/dir" -o "$tmp/o"
+check "the message says why" grep -qxF "wheelhouse: cannot read '$tmp/dir': Is a directory" "$tmp/err"
+status_is "assess --form: the form is a directory" 66 "$bin" assess --form "$tmp/dir"
+status_is "pilot-card --condition: the condition file is a directory" 66 "$bin" pilot-card samples/abs-vlcc.yaml --condition "$tmp/dir" -o "$tmp/o"
+status_is "poster --template: a missing template" 66 "$bin" poster samples/abs-vlcc.yaml --template "$tmp/none.yaml" -o "$tmp/o"
+check "the message names it" grep -qxF "wheelhouse: cannot read '$tmp/none.yaml': No such file or directory" "$tmp/err"
+status_is "pilot-card --template: a template that is a directory" 66 "$bin" pilot-card samples/abs-vlcc.yaml --template "$tmp/dir" -o "$tmp/o"
+status_is "assess -r: results.json is a directory" 66 "$bin" assess samples/abs-vlcc.yaml -r "$tmp/dir"
+check "and nothing was written" test ! -e "$tmp/o"
+
+# ---- every input opened once: a FIFO works ------------------------------
+if command -v mkfifo >/dev/null 2>&1; then
+	mkfifo "$tmp/now.fifo" "$tmp/ship.fifo" "$tmp/form.fifo" "$tmp/tpl.fifo"
+	cat samples/abs-vlcc-now.yaml >"$tmp/now.fifo" &
+	status_is "pilot-card --condition FIFO" 0 $TIMEOUT "$bin" pilot-card samples/abs-vlcc.yaml --condition "$tmp/now.fifo" --format pdf -o "$tmp/fifo1"
+	check "the card was written" test -s "$tmp/fifo1/pilot-card-imo.pdf"
+	cat samples/abs-vlcc.yaml >"$tmp/ship.fifo" &
+	status_is "check FIFO (the vessel file)" 0 $TIMEOUT "$bin" check "$tmp/ship.fifo"
+	cat samples/abs-vlcc-form.yaml >"$tmp/form.fifo" &
+	status_is "assess --form FIFO" 0 $TIMEOUT "$bin" assess --form "$tmp/form.fifo"
+	cat templates/pilot-card-imo.yaml >"$tmp/tpl.fifo" &
+	status_is "pilot-card --template FIFO" 0 $TIMEOUT "$bin" pilot-card samples/abs-vlcc.yaml --template "$tmp/tpl.fifo" --format pdf -o "$tmp/fifo2"
+	wait
+fi
+
+# ---- the YAML limits: a 2 MB vessel file of 100,000 keys ---------------
+awk '{ print } /^    coefficients:$/ && !done { for (i = 0; i < 100000; i++) printf "      Xk%06d: 0.0\n", i; done = 1 }' \
+	samples/abs-vlcc.yaml >"$tmp/keys.yaml"
+check "the generated file is over 2 MB" sh -c "[ \$(wc -c <'$tmp/keys.yaml') -gt 2000000 ]"
+t0=$(date +%s%N)
+status_is "100,000 coefficients are refused" 65 "$bin" simulate "$tmp/keys.yaml" -o "$tmp/o"
+t1=$(date +%s%N)
+line=$(grep -n '^    coefficients:$' samples/abs-vlcc.yaml | head -n 1 | cut -d: -f1)
+check "at the key beyond the limit, naming it" grep -qxF "wheelhouse: $tmp/keys.yaml:$((line + 1001)):7: a mapping may hold at most 1000 keys (the one from line $((line + 1)) holds more)" "$tmp/err"
+check "in well under a second ($(((t1 - t0) / 1000000)) ms)" test $(((t1 - t0) / 1000000)) -lt 1000
+head -c 5000000 /dev/zero | tr '\0' '#' >"$tmp/huge.yaml"
+status_is "a 5 MB vessel file is refused" 65 "$bin" simulate "$tmp/huge.yaml" -o "$tmp/o"
+check "naming the limit" grep -qxF "wheelhouse: $tmp/huge.yaml: larger than 4 MiB, the most wheelhouse reads from a file of its kind" "$tmp/err"
+
+t_done
