@@ -308,6 +308,8 @@ static void read_labels(const wh_ysect *ps, const doc_block_spec *spec,
 				    "field)" : "");
 			continue;
 		}
+		if (p->labels[at].text)
+			continue; /* a repeated key: reported when ls was opened */
 		p->labels[at].text = label_text(&ls, key, v);
 	}
 	wh_ynode *k0;
@@ -319,7 +321,8 @@ static void read_labels(const wh_ysect *ps, const doc_block_spec *spec,
 			wh_ynode *k, *v;
 			wh_yaml_pair(L->shared.doc, L->shared.node, i, &k, &v);
 			const char *key = wh_yaml_scalar(k, NULL);
-			if (key && !strcmp(key, need[j]) && L->shared_text[i]) {
+			if (key && !strcmp(key, need[j]) && L->shared_text[i] &&
+			    !p->labels[j].text) { /* the first, if repeated */
 				p->labels[j].text = wh_xstrdup(L->shared_text[i]);
 				L->shared_used[i] = 1;
 			}
@@ -352,7 +355,9 @@ static void read_shared(const wh_ysect *top, tload *L)
 		wh_ynode *k, *v;
 		wh_yaml_pair(L->shared.doc, L->shared.node, i, &k, &v);
 		const char *key = wh_yaml_scalar(k, NULL);
-		if (key)
+		wh_ynode *first;
+		wh_yaml_find(&L->shared, key ? key : "", &first);
+		if (key && first == k) /* a repeat was reported at opening */
 			L->shared_text[i] = label_text(&L->shared, key, v);
 	}
 }
