@@ -194,5 +194,16 @@ int cli_parse(const cli_command *self, int argc, char **argv, void *opts,
 			return WH_EXIT_USAGE;
 		}
 	}
+	/* a command that draws refuses a SOURCE_DATE_EPOCH it cannot write
+	 * into a PDF before it works, rather than date the PDF otherwise */
+	int draws = 0;
+	for (const cli_opt *o = self->opts; o && o->name; o++)
+		draws |= o->kind == CLI_DPI;
+	long long e;
+	char why[200];
+	if (draws && dl_source_date_epoch(&e, why, sizeof why) < 0) {
+		wh_error("%s: %s", self->name, why);
+		return WH_EXIT_USAGE;
+	}
 	return 0;
 }

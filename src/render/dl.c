@@ -15,13 +15,35 @@
 #include <string.h>
 #include <strings.h>
 
+int dl_source_date_epoch(long long *epoch, char *why, size_t n)
+{
+	const char *s = getenv("SOURCE_DATE_EPOCH");
+	if (!s || !*s)
+		return 0;
+	/* decimal digits only: no sign, space, "0x", exponent or fraction,
+	 * and few enough that strtoll cannot overflow */
+	size_t k = strspn(s, "0123456789");
+	long long e = k == strlen(s) && k <= 12 ? strtoll(s, NULL, 10) : -1;
+	if (e < 0 || e > DL_EPOCH_MAX) {
+		snprintf(why, n, "SOURCE_DATE_EPOCH must be a whole number of "
+			 "seconds from 0 to %lld (9999-12-31T23:59:59Z, the "
+			 "last date a PDF can hold) (got '%.40s')", DL_EPOCH_MAX, s);
+		return -1;
+	}
+	*epoch = e;
+	return 1;
+}
+
 void dl_doc_init(dl_doc *d, long long fallback)
 {
+	char why[200];
+	long long e;
 	memset(d, 0, sizeof *d);
-	const char *s = getenv("SOURCE_DATE_EPOCH");
-	char *end = NULL;
-	long long e = s && *s ? strtoll(s, &end, 10) : 0;
-	d->epoch = s && *s && end && !*end && e >= 0 ? e : fallback;
+	/* a command refuses a bad SOURCE_DATE_EPOCH before it works (cli);
+	 * whatever else calls this gets its fallback */
+	d->epoch = dl_source_date_epoch(&e, why, sizeof why) == 1 ? e : fallback;
+	if (d->epoch < 0 || d->epoch > DL_EPOCH_MAX)
+		d->epoch = 0;
 	snprintf(d->creator, sizeof d->creator, "wheelhouse %s", WH_VERSION);
 }
 

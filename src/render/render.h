@@ -90,9 +90,17 @@ typedef struct dl_doc {
 	long long epoch;      /* creation time, seconds; see dl_doc_init */
 } dl_doc;
 
-/* epoch from SOURCE_DATE_EPOCH when set, else `fallback` (tests pass a
- * fixed value; the program passes the current time). */
+/* epoch from SOURCE_DATE_EPOCH when set and valid, else `fallback` (tests
+ * pass a fixed value; the program passes the current time); always within
+ * 0 to DL_EPOCH_MAX. */
 void dl_doc_init(dl_doc *d, long long fallback_epoch);
+/* The last second whose date a PDF can hold (a four-digit year, and within
+ * what a struct tm holds): 9999-12-31T23:59:59Z. */
+#define DL_EPOCH_MAX 253402300799LL
+/* SOURCE_DATE_EPOCH: 1 with *epoch when set to a whole number of seconds
+ * from 0 to DL_EPOCH_MAX, 0 when unset or empty, -1 with the message in
+ * why when anything else (a sign, garbage, out of range). */
+int dl_source_date_epoch(long long *epoch, char *why, size_t n);
 void dl_doc_free(dl_doc *d);
 dl_page *dl_page_add(dl_doc *d, double w_pt, double h_pt, const char *label);
 /* Drop the operations added after the page had n_ops (a layout that did

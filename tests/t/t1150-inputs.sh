@@ -52,4 +52,16 @@ head -c 5000000 /dev/zero | tr '\0' '#' >"$tmp/huge.yaml"
 status_is "a 5 MB vessel file is refused" 65 "$bin" simulate "$tmp/huge.yaml" -o "$tmp/o"
 check "naming the limit" grep -qxF "wheelhouse: $tmp/huge.yaml: larger than 4 MiB, the most wheelhouse reads from a file of its kind" "$tmp/err"
 
+# ---- SOURCE_DATE_EPOCH: refused (64) unless 0 to 9999-12-31T23:59:59Z --
+for e in -1 abc 12x 0x10 1e9 " 5" 253402300800 99999999999999999999; do
+	SOURCE_DATE_EPOCH=$e status_is "SOURCE_DATE_EPOCH='$e' is refused" 64 "$bin" plot samples/abs-vlcc.yaml --manoeuvre turning_starboard --format pdf -o "$tmp/sde"
+done
+check "naming the range and the value" grep -qxF "wheelhouse: plot: SOURCE_DATE_EPOCH must be a whole number of seconds from 0 to 253402300799 (9999-12-31T23:59:59Z, the last date a PDF can hold) (got '99999999999999999999')" "$tmp/err"
+check "and nothing is written" test ! -e "$tmp/sde"
+SOURCE_DATE_EPOCH=253402300799 status_is "the last second a PDF can date is taken" 0 "$bin" plot samples/abs-vlcc.yaml --manoeuvre turning_starboard --format pdf -o "$tmp/sde1" -q
+SOURCE_DATE_EPOCH=253402300799 status_is "twice" 0 "$bin" plot samples/abs-vlcc.yaml --manoeuvre turning_starboard --format pdf -o "$tmp/sde2" -q
+check "the same bytes both times" cmp -s "$tmp/sde1/turning_starboard.pdf" "$tmp/sde2/turning_starboard.pdf"
+check "dated 9999-12-31 23:59:59 UTC" grep -aq "/CreationDate (99991231235959Z)" "$tmp/sde1/turning_starboard.pdf"
+SOURCE_DATE_EPOCH=abc status_is "a command that draws nothing does not care" 0 "$bin" check samples/abs-vlcc.yaml
+
 t_done
