@@ -104,7 +104,12 @@ struct cJSON *app_results_tree(const app_sim *s);
 char *app_results_json(const app_sim *s);
 /* Add a number rounded to `decimals`; null when not finite (never NaN). */
 void app_json_num(struct cJSON *o, const char *key, double x, int decimals);
-/* A results.json as a tree: 0, or 66 / 65 with a message. */
+/* A results.json as a tree: 0, or 66 / 65 with a message.  Read as
+ * strictly as the vessel file: UTF-8 text without NUL bytes, JSON's own
+ * number grammar, finite numbers, no repeated key, nothing after the
+ * value; at most APP_RESULTS_MAX_BYTES.  Errors in the text give
+ * file:line:col. */
+#define APP_RESULTS_MAX_BYTES (16u << 20)
 int app_read_results(const char *file, struct cJSON **out);
 /* Are the results of root those of v (the same fingerprint of the
  * vessel file's content)?  0 when they are; -1 with an error naming both

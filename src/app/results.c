@@ -14,6 +14,7 @@
 
 #include <cjson/cJSON.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -241,25 +242,167 @@ char *app_results_json(const app_sim *s)
 
 /* ---- reading back ---------------------------------------------------------- */
 
+/* "file:line:col: message" at offset off of text, as wh_error says it. */
+static void say_at(const char *file, const char *text, size_t off,
+		   const char *fmt, ...) __attribute__((format(printf, 4, 5)));
+static void say_at(const char *file, const char *text, size_t off,
+		   const char *fmt, ...)
+{
+	char msg[300];
+	int line, col;
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(msg, sizeof msg, fmt, ap);
+	va_end(ap);
+	wh_text_pos(text, off, &line, &col);
+	wh_error("%s:%d:%d: %s", file, line, col, msg);
+}
+
+/*
+ * Every number of the text as JSON writes it (RFC 8259 section 6:
+ * -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?) and finite; cJSON alone
+ * takes "+1", "01", "1." and "1e999" (infinity).  The scan skips strings;
+ * anything else it meets is cJSON's to judge.  0, or -1 said.
+ */
+static int check_numbers(const char *file, const char *t, size_t n)
+{
+	for (size_t i = 0; i < n; i++) {
+		if (t[i] == '"') { /* a string: to its closing quote */
+			for (i++; i < n && t[i] != '"'; i++)
+				if (t[i] == '\\' && i + 1 < n)
+					i++;
+			continue;
+		}
+		if (!strchr("-+.0123456789", t[i]) || !t[i])
+			continue;
+		size_t k = i + strspn(t + i, "-+.eE0123456789"), j = i;
+		if (t[j] == '-')
+			j++;
+		int ok = j < k && t[j] >= '0' && t[j] <= '9';
+		if (ok && t[j] == '0')
+			j++;
+		else
+			while (j < k && t[j] >= '0' && t[j] <= '9')
+				j++;
+		if (ok && j < k && t[j] == '.') {
+			size_t d = ++j;
+			while (j < k && t[j] >= '0' && t[j] <= '9')
+				j++;
+			ok = j > d;
+		}
+		if (ok && j < k && (t[j] == 'e' || t[j] == 'E')) {
+			j++;
+			if (j < k && (t[j] == '+' || t[j] == '-'))
+				j++;
+			size_t d = j;
+			while (j < k && t[j] >= '0' && t[j] <= '9')
+				j++;
+			ok = j > d;
+		}
+		char tok[48];
+		snprintf(tok, sizeof tok, "%.*s%s", (int)(k - i > 40 ? 40 : k - i),
+			 t + i, k - i > 40 ? "..." : "");
+		if (!ok || j != k) {
+			say_at(file, t, i, "a number must be written as JSON writes "
+			       "it (got '%s')", tok);
+			return -1;
+		}
+		if (!isfinite(strtod(t + i, NULL))) {
+			say_at(file, t, i, "a number must be finite (got '%s', "
+			       "beyond the range of a double)", tok);
+			return -1;
+		}
+		i = k - 1;
+	}
+	return 0;
+}
+
+static int by_name(const void *a, const void *b)
+{
+	const cJSON *x = *(const cJSON *const *)a, *y = *(const cJSON *const *)b;
+	return strcmp(x->string, y->string);
+}
+
+/* A key repeated in an object anywhere under j (path names j): 0, or -1
+ * said.  cJSON keeps both and finds the first; the vessel file refuses
+ * repeats, and so does its results file. */
+static int check_repeats(const char *file, const cJSON *j, const char *path)
+{
+	int n = 0;
+	for (const cJSON *c = j->child; c; c = c->next)
+		n++;
+	if (cJSON_IsObject(j) && n > 1) {
+		const cJSON **v = wh_xcalloc((size_t)n, sizeof *v);
+		int k = 0;
+		for (const cJSON *c = j->child; c; c = c->next)
+			v[k++] = c;
+		qsort(v, (size_t)n, sizeof *v, by_name);
+		for (k = 1; k < n && strcmp(v[k - 1]->string, v[k]->string); k++)
+			;
+		if (k < n)
+			wh_error("%s: duplicate key '%.60s' in %s", file, v[k]->string,
+				 path[0] ? path : "the top-level object");
+		free(v);
+		if (k < n)
+			return -1;
+	}
+	int i = 0;
+	for (const cJSON *c = j->child; c; c = c->next, i++) {
+		char sub[512];
+		if (cJSON_IsObject(j))
+			snprintf(sub, sizeof sub, "%s%s%.60s", path, path[0] ? "." : "",
+				 c->string);
+		else
+			snprintf(sub, sizeof sub, "%s[%d]", path, i);
+		if (check_repeats(file, c, sub) < 0)
+			return -1;
+	}
+	return 0;
+}
+
 int app_read_results(const char *file, cJSON **out)
 {
 	size_t n;
 	*out = NULL;
 	wh_diag d;
 	wh_diag_init(&d);
-	char *text = wh_read_text(file, &n, &d);
+	char *text = wh_read_text_max(file, APP_RESULTS_MAX_BYTES, &n, &d);
+	int unreadable = d.unreadable > 0;
 	wh_diag_print(&d, stderr);
 	wh_diag_free(&d);
 	if (!text)
-		return WH_EXIT_NOINPUT;
-	*out = cJSON_ParseWithLength(text, n);
-	if (!*out) {
-		wh_error("%s: not a JSON file (near byte %ld)", file,
-			 (long)(cJSON_GetErrorPtr() - text));
-		free(text);
-		return WH_EXIT_DATA;
+		return unreadable ? WH_EXIT_NOINPUT : WH_EXIT_DATA;
+	/* read back as strictly as the vessel file is read: text in UTF-8,
+	 * JSON's own numbers, one value and nothing after it */
+	size_t bad = wh_text_bad(text, n);
+	const char *end = NULL;
+	if (bad < n && !text[bad]) {
+		say_at(file, text, bad, "a NUL byte: results.json is text");
+	} else if (bad < n) {
+		say_at(file, text, bad, "not valid UTF-8 (byte 0x%02X): "
+		       "results.json is UTF-8 text", (unsigned char)text[bad]);
+	} else if (check_numbers(file, text, n) == 0) {
+		*out = cJSON_ParseWithLengthOpts(text, n + 1, &end, 0);
+		if (!*out) {
+			const char *at = cJSON_GetErrorPtr();
+			size_t off = at && at >= text && at <= text + n ? (size_t)(at - text) : n;
+			say_at(file, text, off, "not a JSON file: a syntax error here");
+		} else {
+			end += strspn(end, " \t\r\n");
+			if (end < text + n) {
+				say_at(file, text, (size_t)(end - text), "text after the "
+				       "end of the JSON document");
+				cJSON_Delete(*out);
+				*out = NULL;
+			} else if (check_repeats(file, *out, "") < 0) {
+				cJSON_Delete(*out);
+				*out = NULL;
+			}
+		}
 	}
 	free(text);
+	if (!*out)
+		return WH_EXIT_DATA;
 	const cJSON *sv = cJSON_GetObjectItemCaseSensitive(*out, "schema_version");
 	if (!cJSON_IsNumber(sv) || sv->valuedouble != APP_SCHEMA_VERSION) {
 		char got[32] = "none";

@@ -506,6 +506,59 @@ int wh_parse_quantity(const char *text, wh_dim dim, const char *default_unit,
 
 /* ---- files ------------------------------------------------------------- */
 
+size_t wh_text_bad(const char *text, size_t n)
+{
+	const unsigned char *s = (const unsigned char *)text;
+	size_t i = 0;
+	while (i < n) {
+		unsigned c = s[i];
+		if (c == 0)
+			return i;
+		if (c < 0x80) {
+			i++;
+			continue;
+		}
+		/* the length of the sequence and the range of its second byte
+		 * (RFC 3629 section 4), which excludes overlong forms,
+		 * surrogates and code points beyond U+10FFFF */
+		size_t k;
+		unsigned lo = 0x80, hi = 0xBF;
+		if (c >= 0xC2 && c <= 0xDF)
+			k = 2;
+		else if (c >= 0xE0 && c <= 0xEF) {
+			k = 3;
+			lo = c == 0xE0 ? 0xA0 : 0x80;
+			hi = c == 0xED ? 0x9F : 0xBF;
+		} else if (c >= 0xF0 && c <= 0xF4) {
+			k = 4;
+			lo = c == 0xF0 ? 0x90 : 0x80;
+			hi = c == 0xF4 ? 0x8F : 0xBF;
+		} else
+			return i;
+		if (i + k > n || s[i + 1] < lo || s[i + 1] > hi)
+			return i;
+		for (size_t j = 2; j < k; j++)
+			if ((s[i + j] & 0xC0) != 0x80)
+				return i;
+		i += k;
+	}
+	return n;
+}
+
+void wh_text_pos(const char *s, size_t off, int *line, int *col)
+{
+	*line = 1;
+	*col = 1;
+	for (size_t i = 0; i < off; i++) {
+		if (s[i] == '\n') {
+			++*line;
+			*col = 1;
+		} else if (((unsigned char)s[i] & 0xC0) != 0x80) {
+			++*col; /* a character, not a continuation byte */
+		}
+	}
+}
+
 /* The whole of fd in a malloc'd buffer, up to max bytes: NULL with errno
  * set on failure (EFBIG: more than max). */
 static char *read_all(int fd, size_t max, size_t *len_out)

@@ -153,6 +153,16 @@ static inline double wh_mps2kn(double mps) { return mps / WH_KN_MPS; }
  * "path: larger than N MiB, the most ..." (a data error, 65).
  * wh_read_text caps at WH_MAX_FILE_BYTES.
  */
+/*
+ * Text checks for readers of text files that are not YAML (results.json,
+ * the CSV time histories): wh_text_bad() is the offset of the first byte
+ * that is not strict UTF-8 (an overlong form, a surrogate, beyond
+ * U+10FFFF, a cut sequence) or a NUL, or n when there is none;
+ * wh_text_pos() the 1-based line and column (in characters) of offset off.
+ */
+size_t wh_text_bad(const char *s, size_t n);
+void wh_text_pos(const char *s, size_t off, int *line, int *col);
+
 #define WH_MAX_FILE_BYTES (64u << 20)
 char *wh_read_text(const char *path, size_t *len, wh_diag *d);
 char *wh_read_text_max(const char *path, size_t max, size_t *len, wh_diag *d);

@@ -389,7 +389,10 @@ char *meas_csv_write(const meas_traj *t, const char *vessel,
 		     const char *condition, const char *run, double x_bow_m,
 		     double x_stern_m);
 /* Read one back into t (initialised here), the run's name into name:
- * 0, or -1 with a message naming path:line:column. */
+ * 0, or -1 with a message naming path:line:column.  Values must be
+ * decimal numbers (-?digits[.digits]) within MEAS_CSV_MAX_ABS: a time
+ * history of 30 years, or a track of a million kilometres, is not one. */
+#define MEAS_CSV_MAX_ABS 1e9
 int meas_csv_read(const char *path, meas_traj *t, char *name, size_t n,
 		  wh_diag *d);
 

@@ -64,4 +64,72 @@ check "the same bytes both times" cmp -s "$tmp/sde1/turning_starboard.pdf" "$tmp
 check "dated 9999-12-31 23:59:59 UTC" grep -aq "/CreationDate (99991231235959Z)" "$tmp/sde1/turning_starboard.pdf"
 SOURCE_DATE_EPOCH=abc status_is "a command that draws nothing does not care" 0 "$bin" check samples/abs-vlcc.yaml
 
+# ---- results.json read back strictly ------------------------------------
+status_is "simulate the sample, to read it back" 0 "$bin" simulate samples/abs-vlcc.yaml -o "$tmp/sim" -q
+r=$tmp/sim/results.json
+status_is "the results read back as written" 0 "$bin" assess samples/abs-vlcc.yaml -r "$r"
+lines=$(wc -l <"$r")
+# bad_results NAME COMMAND...: a copy of the set in $tmp/NAME whose
+# results.json the command (run in that folder) breaks
+bad_results() {
+	rm -rf "$tmp/$1"
+	cp -r "$tmp/sim" "$tmp/$1"
+	into=$tmp/$1
+	shift
+	(cd "$into" && "$@")
+}
+bad_results trail sh -c 'echo "garbage" >>results.json'
+status_is "trailing garbage is refused" 65 "$bin" assess samples/abs-vlcc.yaml -r "$tmp/trail/results.json"
+check "at its line and column" grep -qxF "wheelhouse: $tmp/trail/results.json:$((lines + 1)):1: text after the end of the JSON document" "$tmp/err"
+bad_results ws sh -c 'printf "\n \t\n" >>results.json'
+status_is "trailing white space is not" 0 "$bin" assess samples/abs-vlcc.yaml -r "$tmp/ws/results.json"
+bad_results two sh -c 'echo "{}" >>results.json'
+status_is "a second JSON value is refused" 65 "$bin" assess samples/abs-vlcc.yaml -r "$tmp/two/results.json"
+# line 5 is '<TAB><TAB>"name":<TAB>"ABS SAMPLE VLCC",': the name's first
+# letter is at column 12, its fifth (after "ABS ") at 16
+check "line 5 holds the vessel's name" sh -c "sed -n 5p '$r' | grep -q '\"name\":.\"ABS SAMPLE VLCC\"'"
+bad_results nul sh -c 'sed "5s/ABS SAMPLE/ABS @SAMPLE/" results.json | tr "@" "\000" >r && mv r results.json'
+status_is "a NUL byte is refused" 65 "$bin" assess samples/abs-vlcc.yaml -r "$tmp/nul/results.json"
+check "at its line and column" grep -qxF "wheelhouse: $tmp/nul/results.json:5:16: a NUL byte: results.json is text" "$tmp/err"
+bad_results utf8 sh -c 'sed "5s/ABS SAMPLE/ABS \xff SAMPLE/" results.json >r && mv r results.json'
+status_is "invalid UTF-8 is refused" 65 "$bin" assess samples/abs-vlcc.yaml -r "$tmp/utf8/results.json"
+check "at its line and column" grep -qxF "wheelhouse: $tmp/utf8/results.json:5:16: not valid UTF-8 (byte 0xFF): results.json is UTF-8 text" "$tmp/err"
+bad_results surrogate sh -c 'sed "5s/ABS SAMPLE/ABS \xed\xa0\x80 SAMPLE/" results.json >r && mv r results.json'
+status_is "an encoded surrogate is refused" 65 "$bin" assess samples/abs-vlcc.yaml -r "$tmp/surrogate/results.json"
+printf '5s/VLCC"/VLCC \303\251 \\\\"1e999\\\\""/\n' >"$tmp/uni.sed"
+bad_results uni sed -i -f "$tmp/uni.sed" results.json
+check "an escaped quote and a number in a string are text" grep -q 'VLCC é \\"1e999\\"' "$tmp/uni/results.json"
+status_is "and are read" 0 "$bin" assess samples/abs-vlcc.yaml -r "$tmp/uni/results.json"
+al=$(grep -n '"advance_m"' "$r" | head -n 1 | cut -d: -f1)
+# (lib.sh keeps its counts in n and bad, and status_is uses want)
+for x in 1e999 -1e400 +936.22 0936.22 936. .5 0x3A8 NaN Infinity; do
+	bad_results num sed -i "${al}s/\"advance_m\":.[-0-9.]*/\"advance_m\":\t$x/" results.json
+	status_is "advance $x is refused" 65 "$bin" assess samples/abs-vlcc.yaml -r "$tmp/num/results.json"
+	at=19
+	case $x in
+	1e999 | -1e400) msg="a number must be finite (got '$x', beyond the range of a double)" ;;
+	NaN | Infinity) msg="not a JSON file: a syntax error here" ;;
+	0x3A8) msg="not a JSON file: a syntax error here" at=20 ;; # "0", then x
+	*) msg="a number must be written as JSON writes it (got '$x')" ;;
+	esac
+	check "at line $al, column $at: $msg" grep -qxF "wheelhouse: $tmp/num/results.json:$al:$at: $msg" "$tmp/err"
+done
+bad_results dup sed -i "${al}s/\"advance_m\":/\"advance_m\": 1, \"advance_m\":/" results.json
+status_is "a repeated key is refused" 65 "$bin" assess samples/abs-vlcc.yaml -r "$tmp/dup/results.json"
+check "naming its object" grep -qxF "wheelhouse: $tmp/dup/results.json: duplicate key 'advance_m' in conditions[0].manoeuvres.turning_starboard" "$tmp/err"
+bad_results comma sed -i "${al}s/,\$//" results.json
+status_is "a missing comma is refused" 65 "$bin" assess samples/abs-vlcc.yaml -r "$tmp/comma/results.json"
+check "at line:col, not a byte offset" grep -qxF "wheelhouse: $tmp/comma/results.json:$((al + 1)):6: not a JSON file: a syntax error here" "$tmp/err"
+# the CSVs beside it: a value strtod takes, but the writer never writes
+csv=$tmp/sim/full-load/turning_starboard.csv
+check "the time history has its header on line 6" sh -c "sed -n 6p '$csv' | grep -q '^t_s,x_m,'"
+bad_results csvnan sed -i '7s/^\([^,]*\),[^,]*,/\1,nan,/' full-load/turning_starboard.csv
+status_is "poster -r: nan in a time history is refused" 65 "$bin" poster samples/abs-vlcc.yaml -r "$tmp/csvnan/results.json" -o "$tmp/pn"
+check "at its line and column" grep -qF "wheelhouse: $tmp/csvnan/full-load/turning_starboard.csv:7:7: x_m must be a decimal number such as -12.5 (got 'nan')" "$tmp/err"
+check "and nothing is written" test ! -e "$tmp/pn"
+bad_results csvhex sed -i '7s/^\([^,]*\),[^,]*,/\1,0x1p3,/' full-load/turning_starboard.csv
+status_is "poster -r: a hex float in a time history is refused" 65 "$bin" poster samples/abs-vlcc.yaml -r "$tmp/csvhex/results.json" -o "$tmp/pn"
+bad_results csvbig sed -i '7s/^\([^,]*\),[^,]*,/\1,1e308,/' full-load/turning_starboard.csv
+status_is "poster -r: 1e308 in a time history is refused" 65 "$bin" poster samples/abs-vlcc.yaml -r "$tmp/csvbig/results.json" -o "$tmp/pn"
+
 t_done
