@@ -86,6 +86,34 @@ static void merge(vsl_now *n, const vsl_now *o)
 		n->anchors_ready = o->anchors_ready;
 }
 
+/* Does --paper suit every layout asked for (dl_paper_fits)?  0, or an
+ * exit code with the message said; before any work. */
+static int check_paper(const app_card_opts *a, wh_diag *d)
+{
+	if (!a->paper)
+		return 0;
+	for (int i = 0; i < APP_N_CARDS; i++) {
+		if (!(a->layouts & (1 << i)))
+			continue;
+		char file[64], why[300];
+		snprintf(file, sizeof file, "pilot-card-%s.yaml", app_card_layouts[i]);
+		doc_template *t = app_template(a->template_path, file, "pilot_card",
+					       doc_card_blocks, 2, d);
+		if (!t)
+			return d->unreadable ? WH_EXIT_NOINPUT : WH_EXIT_DATA;
+		double w, h;
+		int bad = dl_paper(a->paper, t->landscape, &w, &h) == 0 &&
+			  doc_paper_check(t, w, h, why, sizeof why) < 0;
+		doc_template_free(t);
+		if (bad) {
+			wh_diag_error(d, NULL, 0, 0, "pilot-card: --paper %s %s",
+				      a->paper, why);
+			return WH_EXIT_USAGE;
+		}
+	}
+	return 0;
+}
+
 int app_pilot_card_cmd(const app_card_opts *a)
 {
 	vsl_vessel *v;
@@ -94,10 +122,11 @@ int app_pilot_card_cmd(const app_card_opts *a)
 		return rc;
 	wh_diag d;
 	wh_diag_init(&d);
+	rc = check_paper(a, &d);
 	vsl_now now;
 	vsl_now_init(&now);
 	/* opened once, by the loader: a FIFO or a pipe works */
-	if (a->condition && vsl_now_read(a->condition, &now, &d) < 0)
+	if (rc == 0 && a->condition && vsl_now_read(a->condition, &now, &d) < 0)
 		rc = d.unreadable ? WH_EXIT_NOINPUT : WH_EXIT_DATA;
 	/* the options over the file, then one check: a message names the
 	 * file's line or the option a value came from */

@@ -186,6 +186,23 @@ int app_poster_cmd(const app_doc_opts *a, int is_run)
 		vsl_free(v);
 		return rc;
 	}
+	/* a paper the layout cannot take, or a PNG too large: before the work */
+	double pw = 0, ph = 0;
+	int landscape = a->orientation ? a->orientation == 1 : t->landscape;
+	const char *paper = a->paper ? a->paper : t->paper;
+	char why[300];
+	int formats = is_run ? DL_PDF | DL_PNG : a->formats;
+	if (dl_paper(paper, landscape, &pw, &ph) == 0 &&
+	    ((a->paper && doc_paper_check(t, pw, ph, why, sizeof why) < 0) ||
+	     ((formats & DL_PNG) && dl_raster_fits(pw, ph, a->dpi, why, sizeof why) < 0))) {
+		wh_error("%s: %s%s %s%s", is_run ? "run" : "poster",
+			 a->paper ? "--paper " : "the template's paper ", paper, why,
+			 strstr(why, "PNG") ? ": lower --dpi" : "");
+		wh_diag_free(&d);
+		doc_template_free(t);
+		vsl_free(v);
+		return WH_EXIT_USAGE;
+	}
 	app_sim s;
 	rc = app_sim_get(v, is_run ? NULL : a->results, a->force, a->quiet, &s);
 	wh_out o;

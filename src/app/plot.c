@@ -71,6 +71,13 @@ int app_plot_cmd(const app_plot_opts *a)
 		want[row] = 1;
 		curve |= meas_manoeuvres[row].plot == MEAS_PLOT_CURVE;
 	}
+	double pw, ph;
+	char why[300];
+	if (a->paper && dl_paper(a->paper, !a->portrait, &pw, &ph) == 0 &&
+	    doc_paper_check(NULL, pw, ph, why, sizeof why) < 0) {
+		wh_error("plot: --paper %s %s", a->paper, why);
+		return WH_EXIT_USAGE;
+	}
 	vsl_vessel *v;
 	int rc = app_load(a->ship, &v);
 	if (rc)

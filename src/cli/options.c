@@ -195,14 +195,37 @@ int cli_parse(const cli_command *self, int argc, char **argv, void *opts,
 		}
 	}
 	/* a command that draws refuses a SOURCE_DATE_EPOCH it cannot write
-	 * into a PDF before it works, rather than date the PDF otherwise */
-	int draws = 0;
-	for (const cli_opt *o = self->opts; o && o->name; o++)
-		draws |= o->kind == CLI_DPI;
+	 * into a PDF before it works, rather than date the PDF otherwise;
+	 * and a --paper whose PNG at --dpi would not fit in memory (the
+	 * template's own paper is the command's to check) */
+	const char *paper = NULL;
+	double dpi = 0;
+	int draws = 0, png = 1, formats = 0;
+	for (const cli_opt *o = self->opts; o && o->name; o++) {
+		const char *at = (const char *)opts + o->off;
+		if (o->kind == CLI_DPI) {
+			draws = 1;
+			memcpy(&dpi, at, sizeof dpi);
+		} else if (o->kind == CLI_PAPER) {
+			memcpy(&paper, at, sizeof paper);
+		} else if (o->kind == CLI_FORMATS) {
+			int f;
+			memcpy(&f, at, sizeof f);
+			png = (f & DL_PNG) != 0;
+			formats = 1;
+		}
+	}
 	long long e;
-	char why[200];
+	char why[300];
+	double w, h;
 	if (draws && dl_source_date_epoch(&e, why, sizeof why) < 0) {
 		wh_error("%s: %s", self->name, why);
+		return WH_EXIT_USAGE;
+	}
+	if (draws && png && paper && dl_paper(paper, 1, &w, &h) == 0 &&
+	    dl_raster_fits(w, h, dpi, why, sizeof why) < 0) {
+		wh_error("%s: --paper %s at --dpi %g %s: lower --dpi%s", self->name,
+			 paper, dpi, why, formats ? ", or leave png out of --format" : "");
 		return WH_EXIT_USAGE;
 	}
 	return 0;

@@ -105,6 +105,12 @@ typedef struct doc_template {
 	int n_parts;
 } doc_template;
 
+/* Whether a paper of w_pt x h_pt keeps the document's type legible
+ * (dl_paper_fits): the document of template t, or a figure (t NULL, type
+ * 8 pt on A5).  0, or -1 with the reason in why ("is too small: ..."). */
+int doc_paper_check(const doc_template *t, double w_pt, double h_pt, char *why,
+		    size_t n);
+
 /* Load a template of `kind` ("poster", "pilot_card") whose blocks are
  * specs[] (ended by a NULL name), of at most max_pages pages, and the
  * template it inherits from, if any (`inherit:`, template.c).  NULL with

@@ -16,6 +16,7 @@
 
 #define PAGE_MM_W 210.0 /* A5 landscape */
 #define PAGE_MM_H 148.0
+#define FIG_TYPE_PT 8.0 /* on A5, scaled with the page */
 #define MM (72 / 25.4)
 
 typedef struct fig {
@@ -44,8 +45,21 @@ static void fig_begin(fig *f, dl_doc *doc, const doc_source *src,
 	f->c = (dl_chart){.x = 10 * MM * k, .y = 8 * MM * k, .w = w - 20 * MM * k,
 			  .h = h - 16 * MM * k, .title = f->title,
 			  .caption = f->caption, .legend = 1};
-	f->c.font = (dl_font){.face = DL_REGULAR, .size_pt = 8 * k, .color = DL_BLACK};
+	f->c.font = (dl_font){.face = DL_REGULAR, .size_pt = FIG_TYPE_PT * k,
+			      .color = DL_BLACK};
 	doc_chart_ship(&f->c, src);
+}
+
+int doc_paper_check(const doc_template *t, double w_pt, double h_pt, char *why,
+		    size_t n)
+{
+	double bw = PAGE_MM_W * MM, bh = PAGE_MM_H * MM, type = FIG_TYPE_PT;
+	if (t) {
+		if (dl_paper(t->paper, t->landscape, &bw, &bh) < 0)
+			return 0; /* the template's own paper: reported when read */
+		type = t->type_pt;
+	}
+	return dl_paper_fits(w_pt, h_pt, bw, bh, type, why, n);
 }
 
 void doc_chart_ship(dl_chart *ch, const doc_source *src)

@@ -259,9 +259,24 @@ int dl_render_png(const dl_doc *d, int page, double dpi, unsigned char **out,
 		return -1;
 	}
 	const dl_page *pg = &d->pages[page];
+	char why[300];
+	/* the commands refuse this up front; what else calls this is told
+	 * here, before cairo tries to allocate it */
+	if (dl_raster_fits(pg->w_pt, pg->h_pt, dpi, why, sizeof why) < 0) {
+		wh_diag_error(diag, NULL, 0, 0, "page %d at %g dpi %s", page + 1,
+			      dpi, why);
+		return -1;
+	}
 	double k = dpi / 72;
 	int w = (int)ceil(pg->w_pt * k - 1e-6), h = (int)ceil(pg->h_pt * k - 1e-6);
 	cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+	if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+		wh_diag_error(diag, NULL, 0, 0, "cannot make the PNG of %d x %d "
+			      "pixels: %s", w, h,
+			      cairo_status_to_string(cairo_surface_status(s)));
+		cairo_surface_destroy(s);
+		return -1;
+	}
 	cairo_t *cr = cairo_create(s);
 	cairo_set_source_rgb(cr, 1, 1, 1);
 	cairo_paint(cr);

@@ -396,9 +396,16 @@ int dl_paper(const char *name, int landscape, double *w, double *h)
 		if (!strcasecmp(name, sizes[i].name))
 			wm = sizes[i].w_mm, hm = sizes[i].h_mm;
 	if (wm == 0) {
-		char x;
-		if (sscanf(name, "%lf%c%lfmm", &wm, &x, &hm) != 3 ||
-		    (x != 'x' && x != 'X') || !(wm > 0 && hm > 0 && wm < 5000 && hm < 5000))
+		/* WxHmm: decimal numbers only (no sign, exponent or hex) and the
+		 * "mm" itself, nothing after it */
+		size_t a = strspn(name, "0123456789.");
+		size_t b = name[a] == 'x' || name[a] == 'X'
+				   ? strspn(name + a + 1, "0123456789.") : 0;
+		if (!a || !b || strcmp(name + a + 1 + b, "mm"))
+			return -1;
+		wm = strtod(name, NULL);
+		hm = strtod(name + a + 1, NULL);
+		if (!(wm > 0 && hm > 0 && wm < 5000 && hm < 5000))
 			return -1;
 	}
 	if (landscape && wm < hm) {
@@ -409,4 +416,36 @@ int dl_paper(const char *name, int landscape, double *w, double *h)
 	*w = wm * 72 / 25.4;
 	*h = hm * 72 / 25.4;
 	return 0;
+}
+
+int dl_paper_fits(double w_pt, double h_pt, double base_w_pt,
+		  double base_h_pt, double base_type_pt, char *why, size_t n)
+{
+	/* the type scales with the square root of the area, and the layout
+	 * with each side: both sides at least k times the base's keep the
+	 * type at DL_MIN_TYPE_PT and the cells in proportion */
+	double k = DL_MIN_TYPE_PT / base_type_pt;
+	double s = fmin(w_pt, h_pt), l = fmax(w_pt, h_pt);
+	double bs = k * fmin(base_w_pt, base_h_pt), bl = k * fmax(base_w_pt, base_h_pt);
+	if (s >= bs - 1e-6 && l >= bl - 1e-6)
+		return 0;
+	snprintf(why, n, "is too small: its type of %.4g pt would print at %.3g "
+		 "pt, below %g pt; the paper must be at least %.0f x %.0f mm",
+		 base_type_pt, base_type_pt * sqrt(w_pt * h_pt / (base_w_pt * base_h_pt)),
+		 DL_MIN_TYPE_PT, ceil(bs * 25.4 / 72), ceil(bl * 25.4 / 72));
+	return -1;
+}
+
+int dl_raster_fits(double w_pt, double h_pt, double dpi, char *why, size_t n)
+{
+	double w = ceil(w_pt * dpi / 72 - 1e-6), h = ceil(h_pt * dpi / 72 - 1e-6);
+	if (w <= DL_RASTER_MAX_SIDE && h <= DL_RASTER_MAX_SIDE &&
+	    w * h <= DL_RASTER_MAX_PX)
+		return 0;
+	snprintf(why, n, "makes a PNG of %.0f x %.0f pixels (%.0f megapixels); "
+		 "a PNG may be at most %d pixels a side and %d megapixels (a "
+		 "%d MiB image)",
+		 w, h, w * h / 1e6, DL_RASTER_MAX_SIDE,
+		 (int)(DL_RASTER_MAX_PX / 1e6 + 0.5), (int)(DL_RASTER_MAX_PX * 4 / (1 << 20)));
+	return -1;
 }

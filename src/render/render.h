@@ -209,6 +209,26 @@ int dl_render_vector(const dl_doc *d, dl_format f, unsigned char **out,
  * 0, or -1 for an unknown name. */
 int dl_paper(const char *name, int landscape, double *w_pt, double *h_pt);
 
+/*
+ * Sizes a document may be drawn at.  A document scales its type with the
+ * square root of the paper's area from a base paper (a template's; A5 for
+ * a figure), and its layout with each side; the paper must keep the type
+ * at DL_MIN_TYPE_PT or more (the smallest type_size a template may give),
+ * so each side must be at least DL_MIN_TYPE_PT / base type of the base
+ * paper's (sides compared shorter with shorter).  A PNG is one image in
+ * memory: at most DL_RASTER_MAX_SIDE pixels a side (cairo's own limit)
+ * and DL_RASTER_MAX_PX pixels in all (1 GiB at 4 bytes a pixel; A1 at
+ * 600 dpi is 279 Mpx, A2 at 600 dpi and A0 at 300 dpi are 139 Mpx).
+ * Each: 0, or -1 with the reason in why, a phrase that follows the paper's
+ * name ("is too small: ...", "makes a PNG of ...").
+ */
+#define DL_MIN_TYPE_PT 4.0
+#define DL_RASTER_MAX_SIDE 32767
+#define DL_RASTER_MAX_PX 268435456.0
+int dl_paper_fits(double w_pt, double h_pt, double base_w_pt,
+		  double base_h_pt, double base_type_pt, char *why, size_t n);
+int dl_raster_fits(double w_pt, double h_pt, double dpi, char *why, size_t n);
+
 /* "png,pdf,svg" (any of them, comma-separated) into DL_* flags: 0, or -1
  * for anything else. */
 int dl_parse_formats(const char *s, int *out);

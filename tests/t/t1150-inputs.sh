@@ -132,4 +132,31 @@ status_is "poster -r: a hex float in a time history is refused" 65 "$bin" poster
 bad_results csvbig sed -i '7s/^\([^,]*\),[^,]*,/\1,1e308,/' full-load/turning_starboard.csv
 status_is "poster -r: 1e308 in a time history is refused" 65 "$bin" poster samples/abs-vlcc.yaml -r "$tmp/csvbig/results.json" -o "$tmp/pn"
 
+# ---- --paper and --dpi: refused up front (64), before any simulation ----
+t0=$(date +%s%N)
+status_is "poster --paper 4999x4999mm --dpi 600 is refused" 64 "$bin" poster samples/abs-vlcc.yaml --paper 4999x4999mm --dpi 600 -o "$tmp/pp"
+t1=$(date +%s%N)
+check "naming paper, dpi and the limit" grep -qxF "wheelhouse: poster: --paper 4999x4999mm at --dpi 600 makes a PNG of 118087 x 118087 pixels (13945 megapixels); a PNG may be at most 32767 pixels a side and 268 megapixels (a 1024 MiB image): lower --dpi, or leave png out of --format" "$tmp/err"
+check "at once ($(((t1 - t0) / 1000000)) ms), not after 37 s and 3.4 GB" test $(((t1 - t0) / 1000000)) -lt 1000
+check "writing nothing" test ! -e "$tmp/pp"
+# 600 dpi: A1 is 19867 x 14032 px (279 Mpx, over 2^28); A2 9921 x 14032 (139 Mpx)
+status_is "run --paper A1 --dpi 600 is refused (279 megapixels)" 64 "$bin" run samples/abs-vlcc.yaml --paper A1 --dpi 600 -o "$tmp/pp"
+check "run has no --format to suggest" grep -q "(a 1024 MiB image): lower --dpi\$" "$tmp/err"
+status_is "poster --paper A1 --dpi 600 as PDF alone is taken" 0 "$bin" poster samples/abs-vlcc.yaml --paper A1 --dpi 600 --format pdf -q -r "$r" -o "$tmp/pa1"
+# the smallest paper: the type (12 pt on the poster's A2, 7.5 pt on the
+# IMO card's A4, 8 pt on a figure's A5) kept at 4 pt or more, each side
+# at least 4/type of the document's own paper
+status_is "poster --paper 1x1mm is refused" 64 "$bin" poster samples/abs-vlcc.yaml --paper 1x1mm -o "$tmp/pp"
+check "saying why and the smallest it takes" grep -qxF "wheelhouse: poster: --paper 1x1mm is too small: its type of 12 pt would print at 0.024 pt, below 4 pt; the paper must be at least 140 x 198 mm" "$tmp/err"
+status_is "poster --paper A5 is taken" 0 "$bin" poster samples/abs-vlcc.yaml --paper A5 --format pdf -q -r "$r" -o "$tmp/pa5"
+status_is "pilot-card --paper 1x1mm is refused" 64 "$bin" pilot-card samples/abs-vlcc.yaml --paper 1x1mm -o "$tmp/pp"
+check "with the card's own minimum" grep -qxF "wheelhouse: pilot-card: --paper 1x1mm is too small: its type of 7.5 pt would print at 0.03 pt, below 4 pt; the paper must be at least 112 x 159 mm" "$tmp/err"
+status_is "plot --paper 73x105mm is refused" 64 "$bin" plot samples/abs-vlcc.yaml --manoeuvre turning_starboard --paper 73x105mm -o "$tmp/pp"
+check "a figure takes A7 (74 x 105 mm) at the least" grep -qxF "wheelhouse: plot: --paper 73x105mm is too small: its type of 8 pt would print at 3.97 pt, below 4 pt; the paper must be at least 74 x 105 mm" "$tmp/err"
+status_is "plot --paper 74x105mm is taken" 0 "$bin" plot samples/abs-vlcc.yaml --manoeuvre turning_starboard --paper 74x105mm --format pdf -q -r "$r" -o "$tmp/pa7"
+for p in 210x297 0x10x297mm 1e2x297mm 210x297mmm -210x297mm; do
+	status_is "--paper $p is not a paper" 64 "$bin" plot samples/abs-vlcc.yaml --manoeuvre turning_starboard --paper "$p" -o "$tmp/pp"
+done
+check "and nothing was written" test ! -e "$tmp/pp"
+
 t_done
