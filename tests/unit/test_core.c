@@ -185,6 +185,50 @@ static void test_diag_grows(void **state)
 
 /* ---- buffers and memory ------------------------------------------------ */
 
+/* wh_text_bad: strict UTF-8 (RFC 3629), the offset of the first bad
+ * byte; wh_text_pos: lines, and columns in characters. */
+static void test_text_checks(void **state)
+{
+	static const struct {
+		const char *s;
+		size_t n, bad;
+	} cases[] = {
+		{"plain ascii", 11, 11},
+		{"caf\xc3\xa9", 5, 5},             /* e acute, 2 bytes */
+		{"\xe2\x80\x94 \xf0\x9f\x9a\xa2", 8, 8}, /* em dash, a ship */
+		{"\xef\xbf\xbf", 3, 3},            /* U+FFFF */
+		{"\xf4\x8f\xbf\xbf", 4, 4},        /* U+10FFFF, the last */
+		{"a\0b", 3, 1},                     /* a NUL */
+		{"ab\xff", 3, 2},                   /* never in UTF-8 */
+		{"\x80", 1, 0},                     /* a lone continuation */
+		{"\xc0\xaf", 2, 0},                 /* overlong '/' */
+		{"\xc1\xbf", 2, 0},                 /* overlong */
+		{"\xe0\x9f\xbf", 3, 0},             /* overlong 3-byte */
+		{"\xf0\x8f\xbf\xbf", 4, 0},         /* overlong 4-byte */
+		{"\xed\xa0\x80", 3, 0},             /* a surrogate, U+D800 */
+		{"\xf4\x90\x80\x80", 4, 0},         /* beyond U+10FFFF */
+		{"\xf5\x80\x80\x80", 4, 0},
+		{"x\xc3", 2, 1},                    /* cut short at the end */
+		{"x\xe2\x80y", 4, 1},               /* cut short inside */
+	};
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		size_t got = wh_text_bad(cases[i].s, cases[i].n);
+		if (got != cases[i].bad)
+			print_error("case %zu: bad at %zu, want %zu\n", i, got, cases[i].bad);
+		assert_int_equal(got, cases[i].bad);
+	}
+	int line, col;
+	const char *t = "ab\n\xc3\xa9x\n";
+	wh_text_pos(t, 0, &line, &col);
+	assert_int_equal(line, 1), assert_int_equal(col, 1);
+	wh_text_pos(t, 2, &line, &col); /* the newline itself */
+	assert_int_equal(line, 1), assert_int_equal(col, 3);
+	wh_text_pos(t, 5, &line, &col); /* x, after one 2-byte character */
+	assert_int_equal(line, 2), assert_int_equal(col, 2);
+	wh_text_pos(t, 7, &line, &col);
+	assert_int_equal(line, 3), assert_int_equal(col, 1);
+}
+
 static void test_buf(void **state)
 {
 	wh_buf b = {0};
@@ -605,6 +649,7 @@ int main(void)
 		cmocka_unit_test(test_diag_positions),
 		cmocka_unit_test(test_diag_print),
 		cmocka_unit_test(test_diag_grows),
+		cmocka_unit_test(test_text_checks),
 		cmocka_unit_test(test_buf),
 		cmocka_unit_test(test_xalloc),
 		cmocka_unit_test(test_units_length),
