@@ -401,10 +401,15 @@ int dl_paper(const char *name, int landscape, double *w, double *h)
 		size_t a = strspn(name, "0123456789.");
 		size_t b = name[a] == 'x' || name[a] == 'X'
 				   ? strspn(name + a + 1, "0123456789.") : 0;
-		if (!a || !b || strcmp(name + a + 1 + b, "mm"))
+		char ws[32], hs[32];
+		if (!a || !b || a >= sizeof ws || b >= sizeof hs ||
+		    strcmp(name + a + 1 + b, "mm"))
 			return -1;
-		wm = strtod(name, NULL);
-		hm = strtod(name + a + 1, NULL);
+		/* each number alone: strtod would read "0x10" as hex */
+		memcpy(ws, name, a), ws[a] = '\0';
+		memcpy(hs, name + a + 1, b), hs[b] = '\0';
+		wm = strtod(ws, NULL);
+		hm = strtod(hs, NULL);
 		if (!(wm > 0 && hm > 0 && wm < 5000 && hm < 5000))
 			return -1;
 	}

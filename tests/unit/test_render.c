@@ -79,6 +79,68 @@ static void test_paper(void **state)
 	assert_true(fabs(w - 300 * 72 / 25.4) < 1e-9);
 	assert_int_equal(dl_paper("B7", 0, &w, &h), -1);
 	assert_int_equal(dl_paper("0x10mm", 0, &w, &h), -1);
+	/* WxHmm: decimal millimetres and "mm", nothing else */
+	assert_int_equal(dl_paper("0x10x297mm", 0, &w, &h), -1); /* not hex 16 */
+	assert_int_equal(dl_paper("1e2x297mm", 0, &w, &h), -1);
+	assert_int_equal(dl_paper("210x297", 0, &w, &h), -1);
+	assert_int_equal(dl_paper("210x297mmm", 0, &w, &h), -1);
+	assert_int_equal(dl_paper("-210x297mm", 0, &w, &h), -1);
+	assert_int_equal(dl_paper("210.5X297mm", 0, &w, &h), 0);
+	assert_true(fabs(w - 210.5 * 72 / 25.4) < 1e-9);
+}
+
+/* The smallest paper of a document keeps its type at DL_MIN_TYPE_PT:
+ * each side at least DL_MIN_TYPE_PT / type of the base paper's. */
+static void test_paper_fits(void **state)
+{
+	char why[300];
+	double aw, ah, w, h;
+	assert_int_equal(dl_paper("A2", 1, &aw, &ah), 0);
+	/* 12 pt on A2: k = 1/3, so 198 x 140 mm at the least */
+	double k = DL_MIN_TYPE_PT / 12;
+	assert_int_equal(dl_paper_fits(k * aw, k * ah, aw, ah, 12, why, sizeof why), 0);
+	assert_int_equal(dl_paper_fits(k * ah, k * aw, aw, ah, 12, why, sizeof why), 0);
+	assert_int_equal(dl_paper_fits(k * aw - 1, k * ah, aw, ah, 12, why, sizeof why), -1);
+	assert_int_equal(dl_paper_fits(10 * aw, k * ah - 1, aw, ah, 12, why, sizeof why), -1);
+	assert_non_null(strstr(why, "the paper must be at least 140 x 198 mm"));
+	/* the PNG: 32767 a side, 2^28 pixels */
+	assert_int_equal(dl_paper("A2", 1, &w, &h), 0);
+	assert_int_equal(dl_raster_fits(w, h, 600, why, sizeof why), 0);
+	assert_int_equal(dl_paper("A1", 1, &w, &h), 0);
+	assert_int_equal(dl_raster_fits(w, h, 600, why, sizeof why), -1);
+	assert_non_null(strstr(why, "makes a PNG of 19867 x 14032 pixels"));
+	assert_int_equal(dl_raster_fits(32767 * 72.0 / 600, 72, 600, why, sizeof why), 0);
+	assert_int_equal(dl_raster_fits(32768 * 72.0 / 600, 72, 600, why, sizeof why), -1);
+}
+
+/* SOURCE_DATE_EPOCH: decimal digits from 0 to 9999-12-31T23:59:59Z. */
+static void test_source_date_epoch(void **state)
+{
+	static const char *const bad[] = {"-1", "+5", " 5", "5 ", "0x10", "1e9",
+					  "1.5", "abc", "253402300800",
+					  "99999999999999999999", NULL};
+	char why[200];
+	long long e = -7;
+	unsetenv("SOURCE_DATE_EPOCH");
+	assert_int_equal(dl_source_date_epoch(&e, why, sizeof why), 0);
+	setenv("SOURCE_DATE_EPOCH", "", 1);
+	assert_int_equal(dl_source_date_epoch(&e, why, sizeof why), 0);
+	setenv("SOURCE_DATE_EPOCH", "0", 1);
+	assert_int_equal(dl_source_date_epoch(&e, why, sizeof why), 1);
+	assert_true(e == 0);
+	setenv("SOURCE_DATE_EPOCH", "253402300799", 1);
+	assert_int_equal(dl_source_date_epoch(&e, why, sizeof why), 1);
+	assert_true(e == DL_EPOCH_MAX);
+	dl_doc d;
+	for (int i = 0; bad[i]; i++) {
+		setenv("SOURCE_DATE_EPOCH", bad[i], 1);
+		assert_int_equal(dl_source_date_epoch(&e, why, sizeof why), -1);
+		dl_doc_init(&d, 42); /* a caller that did not check: its fallback */
+		assert_true(d.epoch == 42);
+		dl_doc_free(&d);
+	}
+	assert_non_null(strstr(why, "(got '99999999999999999999')"));
+	unsetenv("SOURCE_DATE_EPOCH");
 }
 
 /* Equal aspect: one data unit is the same length on both axes, the data
@@ -394,6 +456,8 @@ int main(void)
 		cmocka_unit_test(test_nice_step),
 		cmocka_unit_test(test_ticks),
 		cmocka_unit_test(test_paper),
+		cmocka_unit_test(test_paper_fits),
+		cmocka_unit_test(test_source_date_epoch),
 		cmocka_unit_test(test_axes_equal_aspect),
 		cmocka_unit_test(test_chart_clips),
 		cmocka_unit_test(test_dump_format),
