@@ -11,6 +11,10 @@
 TIMEOUT=""
 command -v timeout >/dev/null 2>&1 && TIMEOUT="timeout 60"
 
+# one simulation, read back (-r) wherever a check needs results
+status_is "simulate the sample, to read it back" 0 "$bin" simulate samples/abs-vlcc.yaml -o "$tmp/sim" -q
+r=$tmp/sim/results.json
+
 # ---- an unreadable input (a directory) is a missing input: 66 ----------
 mkdir "$tmp/dir"
 status_is "simulate: the vessel file is a directory" 66 "$bin" simulate "$tmp/dir" -o "$tmp/o"
@@ -27,14 +31,14 @@ check "and nothing was written" test ! -e "$tmp/o"
 if command -v mkfifo >/dev/null 2>&1; then
 	mkfifo "$tmp/now.fifo" "$tmp/ship.fifo" "$tmp/form.fifo" "$tmp/tpl.fifo"
 	cat samples/abs-vlcc-now.yaml >"$tmp/now.fifo" &
-	status_is "pilot-card --condition FIFO" 0 $TIMEOUT "$bin" pilot-card samples/abs-vlcc.yaml --condition "$tmp/now.fifo" --format pdf -o "$tmp/fifo1"
+	status_is "pilot-card --condition FIFO" 0 $TIMEOUT "$bin" pilot-card samples/abs-vlcc.yaml -r "$r" --condition "$tmp/now.fifo" --format pdf -o "$tmp/fifo1"
 	check "the card was written" test -s "$tmp/fifo1/pilot-card-imo.pdf"
 	cat samples/abs-vlcc.yaml >"$tmp/ship.fifo" &
 	status_is "check FIFO (the vessel file)" 0 $TIMEOUT "$bin" check "$tmp/ship.fifo"
 	cat samples/abs-vlcc-form.yaml >"$tmp/form.fifo" &
 	status_is "assess --form FIFO" 0 $TIMEOUT "$bin" assess --form "$tmp/form.fifo"
 	cat templates/pilot-card-imo.yaml >"$tmp/tpl.fifo" &
-	status_is "pilot-card --template FIFO" 0 $TIMEOUT "$bin" pilot-card samples/abs-vlcc.yaml --template "$tmp/tpl.fifo" --format pdf -o "$tmp/fifo2"
+	status_is "pilot-card --template FIFO" 0 $TIMEOUT "$bin" pilot-card samples/abs-vlcc.yaml -r "$r" --template "$tmp/tpl.fifo" --format pdf -o "$tmp/fifo2"
 	wait
 fi
 
@@ -65,8 +69,6 @@ check "dated 9999-12-31 23:59:59 UTC" grep -aq "/CreationDate (99991231235959Z)"
 SOURCE_DATE_EPOCH=abc status_is "a command that draws nothing does not care" 0 "$bin" check samples/abs-vlcc.yaml
 
 # ---- results.json read back strictly ------------------------------------
-status_is "simulate the sample, to read it back" 0 "$bin" simulate samples/abs-vlcc.yaml -o "$tmp/sim" -q
-r=$tmp/sim/results.json
 status_is "the results read back as written" 0 "$bin" assess samples/abs-vlcc.yaml -r "$r"
 lines=$(wc -l <"$r")
 # bad_results NAME COMMAND...: a copy of the set in $tmp/NAME whose
