@@ -6,7 +6,6 @@
  */
 #include "app/app.h"
 
-#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -33,7 +32,7 @@ int app_queue_cards(const app_sim *s, int layouts, const char *template_path,
 		doc_template *t = app_template(template_path, file, "pilot_card",
 					       doc_card_blocks, 2, d);
 		if (!t) {
-			rc = WH_EXIT_DATA;
+			rc = d->unreadable ? WH_EXIT_NOINPUT : WH_EXIT_DATA;
 			break;
 		}
 		double w = 0, h = 0;
@@ -87,6 +86,34 @@ static void merge(vsl_now *n, const vsl_now *o)
 		n->anchors_ready = o->anchors_ready;
 }
 
+/* Does --paper suit every layout asked for (dl_paper_fits)?  0, or an
+ * exit code with the message said; before any work. */
+static int check_paper(const app_card_opts *a, wh_diag *d)
+{
+	if (!a->paper)
+		return 0;
+	for (int i = 0; i < APP_N_CARDS; i++) {
+		if (!(a->layouts & (1 << i)))
+			continue;
+		char file[64], why[300];
+		snprintf(file, sizeof file, "pilot-card-%s.yaml", app_card_layouts[i]);
+		doc_template *t = app_template(a->template_path, file, "pilot_card",
+					       doc_card_blocks, 2, d);
+		if (!t)
+			return d->unreadable ? WH_EXIT_NOINPUT : WH_EXIT_DATA;
+		double w, h;
+		int bad = dl_paper(a->paper, t->landscape, &w, &h) == 0 &&
+			  doc_paper_check(t, w, h, why, sizeof why) < 0;
+		doc_template_free(t);
+		if (bad) {
+			wh_diag_error(d, NULL, 0, 0, "pilot-card: --paper %s %s",
+				      a->paper, why);
+			return WH_EXIT_USAGE;
+		}
+	}
+	return 0;
+}
+
 int app_pilot_card_cmd(const app_card_opts *a)
 {
 	vsl_vessel *v;
@@ -95,18 +122,12 @@ int app_pilot_card_cmd(const app_card_opts *a)
 		return rc;
 	wh_diag d;
 	wh_diag_init(&d);
+	rc = check_paper(a, &d);
 	vsl_now now;
 	vsl_now_init(&now);
-	FILE *cf = a->condition ? fopen(a->condition, "r") : NULL;
-	if (a->condition && !cf) {
-		wh_diag_error(&d, NULL, 0, 0, "cannot read the condition file '%s': %s",
-			      a->condition, strerror(errno));
-		rc = WH_EXIT_NOINPUT;
-	} else if (cf) {
-		fclose(cf);
-		if (vsl_now_read(a->condition, &now, &d) < 0)
-			rc = WH_EXIT_DATA;
-	}
+	/* opened once, by the loader: a FIFO or a pipe works */
+	if (rc == 0 && a->condition && vsl_now_read(a->condition, &now, &d) < 0)
+		rc = d.unreadable ? WH_EXIT_NOINPUT : WH_EXIT_DATA;
 	/* the options over the file, then one check: a message names the
 	 * file's line or the option a value came from */
 	if (rc == 0) {

@@ -164,6 +164,17 @@ static void diag_add(wh_diag *d, const char *file, int line, int col,
 		fputc('\n', stderr);
 		return;
 	}
+	int said = d->errors + d->warnings;
+	if (warning)
+		d->warnings++;
+	else
+		d->errors++;
+	if (said == WH_DIAG_MAX) /* a hostile file: counted, no longer said */
+		append(&d->text, &d->len, &d->cap, "more than %d problems: "
+		       "only the first %d are shown\n", WH_DIAG_MAX,
+		       WH_DIAG_MAX);
+	if (said >= WH_DIAG_MAX)
+		return;
 	if (file)
 		append(&d->text, &d->len, &d->cap, "%s:", file);
 	if (line > 0)
@@ -176,10 +187,6 @@ static void diag_add(wh_diag *d, const char *file, int line, int col,
 		append(&d->text, &d->len, &d->cap, "warning: ");
 	vappend(&d->text, &d->len, &d->cap, fmt, ap);
 	append(&d->text, &d->len, &d->cap, "\n");
-	if (warning)
-		d->warnings++;
-	else
-		d->errors++;
 }
 
 void wh_diag_error(wh_diag *d, const char *file, int line, int col,
@@ -493,22 +500,88 @@ int wh_parse_quantity(const char *text, wh_dim dim, const char *default_unit,
 
 /* ---- files ------------------------------------------------------------- */
 
-/* The whole of f in a malloc'd buffer; NULL with errno set on failure. */
-static char *read_all(FILE *f, size_t *len_out)
+size_t wh_text_bad(const char *text, size_t n)
+{
+	const unsigned char *s = (const unsigned char *)text;
+	size_t i = 0;
+	while (i < n) {
+		unsigned c = s[i];
+		if (c == 0)
+			return i;
+		if (c < 0x80) {
+			i++;
+			continue;
+		}
+		/* the length of the sequence and the range of its second byte
+		 * (RFC 3629 section 4), which excludes overlong forms,
+		 * surrogates and code points beyond U+10FFFF */
+		size_t k;
+		unsigned lo = 0x80, hi = 0xBF;
+		if (c >= 0xC2 && c <= 0xDF)
+			k = 2;
+		else if (c >= 0xE0 && c <= 0xEF) {
+			k = 3;
+			lo = c == 0xE0 ? 0xA0 : 0x80;
+			hi = c == 0xED ? 0x9F : 0xBF;
+		} else if (c >= 0xF0 && c <= 0xF4) {
+			k = 4;
+			lo = c == 0xF0 ? 0x90 : 0x80;
+			hi = c == 0xF4 ? 0x8F : 0xBF;
+		} else
+			return i;
+		if (i + k > n || s[i + 1] < lo || s[i + 1] > hi)
+			return i;
+		for (size_t j = 2; j < k; j++)
+			if ((s[i + j] & 0xC0) != 0x80)
+				return i;
+		i += k;
+	}
+	return n;
+}
+
+void wh_text_pos(const char *s, size_t off, int *line, int *col)
+{
+	*line = 1;
+	*col = 1;
+	for (size_t i = 0; i < off; i++) {
+		if (s[i] == '\n') {
+			++*line;
+			*col = 1;
+		} else if (((unsigned char)s[i] & 0xC0) != 0x80) {
+			++*col; /* a character, not a continuation byte */
+		}
+	}
+}
+
+/* The whole of fd in a malloc'd buffer, up to max bytes: NULL with errno
+ * set on failure (EFBIG: more than max). */
+static char *read_all(int fd, size_t max, size_t *len_out)
 {
 	size_t len = 0, cap = 16384;
 	char *buf = wh_xmalloc(cap);
 	for (;;) {
-		len += fread(buf + len, 1, cap - 1 - len, f);
-		if (len < cap - 1 || len > (64u << 20))
+		if (len == cap - 1) {
+			if (len > max)
+				break;
+			cap *= 2;
+			buf = wh_xrealloc(buf, cap);
+		}
+		ssize_t r = read(fd, buf + len, cap - 1 - len);
+		if (r < 0 && errno == EINTR)
+			continue;
+		if (r < 0) {
+			int e = errno;
+			free(buf);
+			errno = e;
+			return NULL;
+		}
+		if (r == 0)
 			break;
-		cap *= 2;
-		buf = wh_xrealloc(buf, cap);
+		len += (size_t)r;
 	}
-	int e = ferror(f) ? errno : len > (64u << 20) ? EFBIG : 0;
-	if (e) {
+	if (len > max) {
 		free(buf);
-		errno = e;
+		errno = EFBIG;
 		return NULL;
 	}
 	buf[len] = '\0';
@@ -516,17 +589,30 @@ static char *read_all(FILE *f, size_t *len_out)
 	return buf;
 }
 
-char *wh_read_text(const char *path, size_t *len, wh_diag *d)
+char *wh_read_text_max(const char *path, size_t max, size_t *len,
+		       wh_diag *d)
 {
-	FILE *f = fopen(path, "rb");
-	char *text = f ? read_all(f, len) : NULL;
+	int fd = open(path, O_RDONLY | O_CLOEXEC);
+	char *text = fd >= 0 ? read_all(fd, max, len) : NULL;
 	int e = errno;
-	if (f)
-		fclose(f);
-	if (!text)
+	if (fd >= 0)
+		close(fd);
+	if (!text && e == EFBIG) {
+		wh_diag_error(d, path, 0, 0, "larger than %zu %s, the most "
+			      "wheelhouse reads from a file of its kind",
+			      max >= (1u << 20) ? max >> 20 : max,
+			      max >= (1u << 20) ? "MiB" : "bytes");
+	} else if (!text) {
 		wh_diag_error(d, NULL, 0, 0, "cannot read '%s': %s", path,
 			      strerror(e));
+		d->unreadable++;
+	}
 	return text;
+}
+
+char *wh_read_text(const char *path, size_t *len, wh_diag *d)
+{
+	return wh_read_text_max(path, WH_MAX_FILE_BYTES, len, d);
 }
 
 /* ---- small maths ------------------------------------------------------- */

@@ -15,13 +15,35 @@
 #include <string.h>
 #include <strings.h>
 
+int dl_source_date_epoch(long long *epoch, char *why, size_t n)
+{
+	const char *s = getenv("SOURCE_DATE_EPOCH");
+	if (!s || !*s)
+		return 0;
+	/* decimal digits only: no sign, space, "0x", exponent or fraction,
+	 * and few enough that strtoll cannot overflow */
+	size_t k = strspn(s, "0123456789");
+	long long e = k == strlen(s) && k <= 12 ? strtoll(s, NULL, 10) : -1;
+	if (e < 0 || e > DL_EPOCH_MAX) {
+		snprintf(why, n, "SOURCE_DATE_EPOCH must be a whole number of "
+			 "seconds from 0 to %lld (9999-12-31T23:59:59Z, the "
+			 "last date a PDF can hold) (got '%.40s')", DL_EPOCH_MAX, s);
+		return -1;
+	}
+	*epoch = e;
+	return 1;
+}
+
 void dl_doc_init(dl_doc *d, long long fallback)
 {
+	char why[200];
+	long long e;
 	memset(d, 0, sizeof *d);
-	const char *s = getenv("SOURCE_DATE_EPOCH");
-	char *end = NULL;
-	long long e = s && *s ? strtoll(s, &end, 10) : 0;
-	d->epoch = s && *s && end && !*end && e >= 0 ? e : fallback;
+	/* a command refuses a bad SOURCE_DATE_EPOCH before it works (cli);
+	 * whatever else calls this gets its fallback */
+	d->epoch = dl_source_date_epoch(&e, why, sizeof why) == 1 ? e : fallback;
+	if (d->epoch < 0 || d->epoch > DL_EPOCH_MAX)
+		d->epoch = 0;
 	snprintf(d->creator, sizeof d->creator, "wheelhouse %s", WH_VERSION);
 }
 
@@ -374,9 +396,21 @@ int dl_paper(const char *name, int landscape, double *w, double *h)
 		if (!strcasecmp(name, sizes[i].name))
 			wm = sizes[i].w_mm, hm = sizes[i].h_mm;
 	if (wm == 0) {
-		char x;
-		if (sscanf(name, "%lf%c%lfmm", &wm, &x, &hm) != 3 ||
-		    (x != 'x' && x != 'X') || !(wm > 0 && hm > 0 && wm < 5000 && hm < 5000))
+		/* WxHmm: decimal numbers only (no sign, exponent or hex) and the
+		 * "mm" itself, nothing after it */
+		size_t a = strspn(name, "0123456789.");
+		size_t b = name[a] == 'x' || name[a] == 'X'
+				   ? strspn(name + a + 1, "0123456789.") : 0;
+		char ws[32], hs[32];
+		if (!a || !b || a >= sizeof ws || b >= sizeof hs ||
+		    strcmp(name + a + 1 + b, "mm"))
+			return -1;
+		/* each number alone: strtod would read "0x10" as hex */
+		memcpy(ws, name, a), ws[a] = '\0';
+		memcpy(hs, name + a + 1, b), hs[b] = '\0';
+		wm = strtod(ws, NULL);
+		hm = strtod(hs, NULL);
+		if (!(wm > 0 && hm > 0 && wm < 5000 && hm < 5000))
 			return -1;
 	}
 	if (landscape && wm < hm) {
@@ -387,4 +421,36 @@ int dl_paper(const char *name, int landscape, double *w, double *h)
 	*w = wm * 72 / 25.4;
 	*h = hm * 72 / 25.4;
 	return 0;
+}
+
+int dl_paper_fits(double w_pt, double h_pt, double base_w_pt,
+		  double base_h_pt, double base_type_pt, char *why, size_t n)
+{
+	/* the type scales with the square root of the area, and the layout
+	 * with each side: both sides at least k times the base's keep the
+	 * type at DL_MIN_TYPE_PT and the cells in proportion */
+	double k = DL_MIN_TYPE_PT / base_type_pt;
+	double s = fmin(w_pt, h_pt), l = fmax(w_pt, h_pt);
+	double bs = k * fmin(base_w_pt, base_h_pt), bl = k * fmax(base_w_pt, base_h_pt);
+	if (s >= bs - 1e-6 && l >= bl - 1e-6)
+		return 0;
+	snprintf(why, n, "is too small: its type of %.4g pt would print at %.3g "
+		 "pt, below %g pt; the paper must be at least %.0f x %.0f mm",
+		 base_type_pt, base_type_pt * sqrt(w_pt * h_pt / (base_w_pt * base_h_pt)),
+		 DL_MIN_TYPE_PT, ceil(bs * 25.4 / 72), ceil(bl * 25.4 / 72));
+	return -1;
+}
+
+int dl_raster_fits(double w_pt, double h_pt, double dpi, char *why, size_t n)
+{
+	double w = ceil(w_pt * dpi / 72 - 1e-6), h = ceil(h_pt * dpi / 72 - 1e-6);
+	if (w <= DL_RASTER_MAX_SIDE && h <= DL_RASTER_MAX_SIDE &&
+	    w * h <= DL_RASTER_MAX_PX)
+		return 0;
+	snprintf(why, n, "makes a PNG of %.0f x %.0f pixels (%.0f megapixels); "
+		 "a PNG may be at most %d pixels a side and %d megapixels (a "
+		 "%d MiB image)",
+		 w, h, w * h / 1e6, DL_RASTER_MAX_SIDE,
+		 (int)(DL_RASTER_MAX_PX / 1e6 + 0.5), (int)(DL_RASTER_MAX_PX * 4 / (1 << 20)));
+	return -1;
 }

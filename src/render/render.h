@@ -90,9 +90,17 @@ typedef struct dl_doc {
 	long long epoch;      /* creation time, seconds; see dl_doc_init */
 } dl_doc;
 
-/* epoch from SOURCE_DATE_EPOCH when set, else `fallback` (tests pass a
- * fixed value; the program passes the current time). */
+/* epoch from SOURCE_DATE_EPOCH when set and valid, else `fallback` (tests
+ * pass a fixed value; the program passes the current time); always within
+ * 0 to DL_EPOCH_MAX. */
 void dl_doc_init(dl_doc *d, long long fallback_epoch);
+/* The last second whose date a PDF can hold (a four-digit year, and within
+ * what a struct tm holds): 9999-12-31T23:59:59Z. */
+#define DL_EPOCH_MAX 253402300799LL
+/* SOURCE_DATE_EPOCH: 1 with *epoch when set to a whole number of seconds
+ * from 0 to DL_EPOCH_MAX, 0 when unset or empty, -1 with the message in
+ * why when anything else (a sign, garbage, out of range). */
+int dl_source_date_epoch(long long *epoch, char *why, size_t n);
 void dl_doc_free(dl_doc *d);
 dl_page *dl_page_add(dl_doc *d, double w_pt, double h_pt, const char *label);
 /* Drop the operations added after the page had n_ops (a layout that did
@@ -200,6 +208,26 @@ int dl_render_vector(const dl_doc *d, dl_format f, unsigned char **out,
 /* "A4", "A3", ..., "A0", "Letter", "Tabloid", or "WxHmm"; landscape swaps.
  * 0, or -1 for an unknown name. */
 int dl_paper(const char *name, int landscape, double *w_pt, double *h_pt);
+
+/*
+ * Sizes a document may be drawn at.  A document scales its type with the
+ * square root of the paper's area from a base paper (a template's; A5 for
+ * a figure), and its layout with each side; the paper must keep the type
+ * at DL_MIN_TYPE_PT or more (the smallest type_size a template may give),
+ * so each side must be at least DL_MIN_TYPE_PT / base type of the base
+ * paper's (sides compared shorter with shorter).  A PNG is one image in
+ * memory: at most DL_RASTER_MAX_SIDE pixels a side (cairo's own limit)
+ * and DL_RASTER_MAX_PX pixels in all (1 GiB at 4 bytes a pixel; A1 at
+ * 600 dpi is 279 Mpx, A2 at 600 dpi and A0 at 300 dpi are 139 Mpx).
+ * Each: 0, or -1 with the reason in why, a phrase that follows the paper's
+ * name ("is too small: ...", "makes a PNG of ...").
+ */
+#define DL_MIN_TYPE_PT 4.0
+#define DL_RASTER_MAX_SIDE 32767
+#define DL_RASTER_MAX_PX 268435456.0
+int dl_paper_fits(double w_pt, double h_pt, double base_w_pt,
+		  double base_h_pt, double base_type_pt, char *why, size_t n);
+int dl_raster_fits(double w_pt, double h_pt, double dpi, char *why, size_t n);
 
 /* "png,pdf,svg" (any of them, comma-separated) into DL_* flags: 0, or -1
  * for anything else. */
