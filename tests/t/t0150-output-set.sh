@@ -41,8 +41,10 @@ for s in A B; do
 	mkdir -p "$tmp/ref$s/D"
 	echo "the user's notes" >"$tmp/ref$s/D/notes.txt"
 	eval ship=\$$s st=\$st$s
+	t0=$(date +%s)
 	status_is "reference run of ship $s" "$st" "$bin" run "$ship" -q -o "$tmp/ref$s/D"
 	snap "$tmp/ref$s/D" >"$tmp/snap$s"
+	took=$(($(date +%s) - t0)) # the last: ship B's, for the meeting below
 done
 check "the two references differ" sh -c "! cmp -s '$tmp/snapA' '$tmp/snapB'"
 check "a reference keeps the user's file" test -s "$tmp/refA/D/notes.txt"
@@ -238,7 +240,10 @@ c=$(state "$tmp/c/D")
 check "the folder holds one complete set ($c)" sh -c "[ '$c' = A ] || [ '$c' = B ]"
 check "and nothing beside it" sh -c "[ -z \"\$(leftovers '$tmp/c' D)\" ]"
 if strace -f -o /dev/null true 2>/dev/null; then
-	traced -f -o /dev/null -e trace=renameat2 -e inject=renameat2:delay_enter=3000000 \
+	# the first holds the lock at its swap for twice as long as a whole run
+	# of the second takes here, so that the second meets it there
+	traced -f -o /dev/null -e trace=renameat2 \
+		-e inject=renameat2:delay_enter=$(((2 * took + 3) * 1000000)) \
 		"$bin" run "$A" -q -o "$tmp/c/D" >/dev/null 2>"$tmp/c/e1" &
 	p1=$!
 	j=0
