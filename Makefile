@@ -7,6 +7,8 @@
 #   make bench      timings and solver counts of the sample's manoeuvres
 #   make man        the COMMANDS section of man/wheelhouse.1 from the
 #                   command table (make test checks it is up to date)
+#   make fuzz       libFuzzer on every loader, FUZZ_SECONDS each (clang;
+#                   docs/HACKING.md "Fuzzing"); make test replays the corpus
 #   make install    PREFIX=/usr/local DESTDIR= (program, data, man pages)
 #   make clean
 
@@ -31,7 +33,15 @@ MAIN_OBJ := $(BUILD)/obj/cli/main.o
 UNIT_SRC := $(sort $(wildcard tests/unit/test_*.c tests/accept/test_*.c))
 UNIT_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(UNIT_SRC))
 
-.PHONY: all deps run test test-build bench install clean golden-update man
+# The fuzz targets (tests/fuzz/fuzz_NAME.c): each is also linked with
+# tests/fuzz/replay.c into a test binary that replays its corpus.
+FUZZ_TARGETS := csv form now quantity results template vessel
+FUZZ_DEF   := -DWH_FUZZ_TOP='"$(CURDIR)"' -Itests/fuzz
+FUZZ_DEPS  := tests/fuzz/common.c tests/fuzz/fuzz.h
+REPLAY_BIN := $(FUZZ_TARGETS:%=$(BUILD)/tests/fuzz/replay_%)
+
+.PHONY: all deps run test test-build bench install clean golden-update man \
+	fuzz fuzz-build fuzz-merge
 
 all: $(BUILD)/wheelhouse
 
@@ -52,7 +62,13 @@ $(BUILD)/tests/%: tests/%.c $(LIB_OBJ)
 	@echo "  LINK    $@"
 	@$(CC) $(CFLAGS_ALL) -Itests -MMD -MP -MF $@.d -MT $@ $(LDFLAGS) -o $@ $< $(LIB_OBJ) $(LIBS) $(TESTLIBS)
 
-test-build: $(BUILD)/wheelhouse $(UNIT_BIN)
+$(BUILD)/tests/fuzz/replay_%: tests/fuzz/replay.c tests/fuzz/fuzz_%.c $(FUZZ_DEPS) $(LIB_OBJ)
+	@mkdir -p $(dir $@)
+	@echo "  LINK    $@"
+	@$(CC) $(CFLAGS_ALL) $(FUZZ_DEF) $(LDFLAGS) -o $@ tests/fuzz/replay.c \
+		tests/fuzz/fuzz_$*.c tests/fuzz/common.c $(LIB_OBJ) $(LIBS)
+
+test-build: $(BUILD)/wheelhouse $(UNIT_BIN) $(REPLAY_BIN)
 
 # What each object and test binary includes, as the compiler found it
 # (-MMD -MP): a changed header rebuilds only what includes it.
@@ -77,6 +93,44 @@ golden-update: deps
 	@$(MAKE) --no-print-directory $(BUILD)/tests/accept/test_golden
 	WH_GOLDEN_UPDATE=1 WHEELHOUSE_FONT_CACHE=$(CURDIR)/build/fontcache \
 		$(BUILD)/tests/accept/test_golden
+
+# libFuzzer: all of src/ but main.c again with clang, instrumented, into
+# $(BUILD)/fuzz/, then each target for FUZZ_SECONDS (tests/fuzz/run.sh;
+# FUZZ_JOBS at once, FUZZ_TARGETS to pick).  clang warns about vessel.c's
+# deliberate '|' of two checks (both must report), gcc does not.
+FUZZ_CC      ?= clang
+FUZZ_SECONDS ?= 60
+FUZZ_JOBS    ?= 1
+FUZZ_SAN     := -fsanitize=address,undefined -fno-sanitize-recover=all \
+                -fno-omit-frame-pointer
+FUZZ_CFLAGS   = -std=c17 -D_POSIX_C_SOURCE=200809L $(WARN) \
+                -Wno-bitwise-instead-of-logical -O1 -g $(FUZZ_SAN) -Isrc \
+                $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
+FUZZ_OBJ     := $(LIB_SRC:src/%.c=$(BUILD)/fuzz/obj/%.o)
+
+$(BUILD)/fuzz/obj/%.o: src/%.c
+	@mkdir -p $(dir $@)
+	@echo "  CC      $@"
+	@$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link -MMD -MP -c $< -o $@
+
+$(BUILD)/fuzz/fuzz_%: tests/fuzz/fuzz_%.c $(FUZZ_DEPS) $(FUZZ_OBJ)
+	@echo "  LINK    $@"
+	@$(FUZZ_CC) $(FUZZ_CFLAGS) $(FUZZ_DEF) -fsanitize=fuzzer -o $@ \
+		tests/fuzz/fuzz_$*.c tests/fuzz/common.c $(FUZZ_OBJ) $(LIBS)
+
+# kept (make would delete them as intermediates of the pattern rule)
+.SECONDARY: $(FUZZ_OBJ)
+-include $(FUZZ_OBJ:.o=.d)
+
+fuzz-build: $(FUZZ_TARGETS:%=$(BUILD)/fuzz/fuzz_%)
+
+fuzz: fuzz-build
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) FUZZ_JOBS=$(FUZZ_JOBS) BUILD=$(BUILD) \
+		sh tests/fuzz/run.sh fuzz $(FUZZ_TARGETS)
+
+# The committed corpus again, minimised from what fuzzing found.
+fuzz-merge: fuzz-build
+	@BUILD=$(BUILD) sh tests/fuzz/run.sh merge $(FUZZ_TARGETS)
 
 bench: deps
 	@$(MAKE) --no-print-directory all
