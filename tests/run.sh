@@ -2,8 +2,9 @@
 # run.sh - run the whole suite once per build folder given (the plain build
 # and the ASan+UBSan one): cmocka unit and acceptance tests, the bad-input
 # fixtures (vessel files, Appendix 5 forms, templates, conditions of the
-# day), the command-line scripts tests/t/tNNNN-*.sh (one per command, two
-# at a time).  Ends with one line "N passed, N failed".
+# day), the fuzz corpus replayed through each fuzz target (one test per
+# target), the command-line scripts tests/t/tNNNN-*.sh (one per command,
+# two at a time).  Ends with one line "N passed, N failed".
 set -u
 # leaks inside third-party libraries are theirs, not ours (see the file)
 LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0"
@@ -51,6 +52,27 @@ tally() { # $1 = label; adds up the script output in $log, its status in $2
 	failed=$((failed + f))
 }
 
+# The committed fuzz corpus, tests/fuzz/corpus/NAME/, through the replay
+# binary of each target (tests/fuzz/replay.c): one test per target, failed
+# by a crash, a sanitizer's report (a leak, under ASan) or a hang.
+replay() { # $1 = the build folder
+	for bin in "$1"/tests/fuzz/replay_*; do
+		[ -x "$bin" ] || continue
+		name=${bin##*/replay_}
+		if [ ! -d "tests/fuzz/corpus/$name" ]; then
+			echo "fuzz-$name: 0 passed, 1 failed (no tests/fuzz/corpus/$name)"
+			failed=$((failed + 1))
+		elif "$bin" "tests/fuzz/corpus/$name" >"$log" 2>&1; then
+			echo "fuzz-$name: 1 passed, 0 failed ($(tail -n 1 "$log"))"
+			passed=$((passed + 1))
+		else
+			tail -20 "$log"
+			echo "fuzz-$name: 0 passed, 1 failed"
+			failed=$((failed + 1))
+		fi
+	done
+}
+
 # The command-line scripts, in two lanes at once (each script has its own
 # temporary folder; they share nothing but the font cache); their output
 # is then read in order, as if they had run one after the other.
@@ -89,6 +111,7 @@ for build in "$@"; do
 	script bad-form tests/check-bad.sh form "$build/wheelhouse"
 	script bad-template tests/check-bad.sh template "$build/wheelhouse"
 	script bad-now tests/check-bad.sh now "$build/wheelhouse"
+	replay "$build"
 	cli "$build/wheelhouse"
 done
 # the main job, and a filled pilot card, valgrind-clean (plain build only:

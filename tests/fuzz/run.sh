@@ -18,10 +18,11 @@
 # seconds, executions, executions per second, corpus files, findings;
 # exits 1 when anything was found.
 #
-# merge: tests/fuzz/corpus/NAME/ becomes the inputs of its current files,
-# the raw seeds and the working corpus that cover what all of them cover
-# (libFuzzer -merge=1), the smallest first; the reproducers in
-# tests/fuzz/corpus/NAME/ whose names start "repro-" are always kept.
+# merge: tests/fuzz/corpus/NAME/ becomes the fewest inputs of its current
+# files and of the working corpus that add to what the raw seeds and the
+# reproducers cover (libFuzzer -merge=1), the smallest FUZZ_KEEP (200) of
+# them; the seeds are made again on every run and not committed; the
+# reproducers, the files named "repro-*", are always kept.
 set -u
 mode=${1:-}
 [ $# -ge 1 ] && shift
@@ -35,11 +36,13 @@ B=${BUILD:-build}
 secs=${FUZZ_SECONDS:-60}
 jobs=${FUZZ_JOBS:-1}
 extra=${FUZZ_FLAGS:-}
+keep=${FUZZ_KEEP:-200}
 top=$(pwd)
 LSAN_OPTIONS="suppressions=$top/tests/lsan.supp:print_suppressions=0"
 export LSAN_OPTIONS
 WHEELHOUSE_FONT_CACHE="$top/build/fontcache"
-export WHEELHOUSE_FONT_CACHE
+FUZZ_SIM=$B/fuzz/sim
+export WHEELHOUSE_FONT_CACHE FUZZ_SIM
 
 # The string literals of the sources a target reads its keys and names
 # from, as a libFuzzer dictionary (YAML keys, enumeration values, JSON
@@ -89,11 +92,11 @@ summary() {
 		eps=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
 		tm=$(sed -n 's/^Done [0-9]* runs in \([0-9]*\) second.*/\1/p' "$log" | tail -1)
 		# -fork=1 prints no final stats: its last status line instead
-		# ("#N: cov: ... exec/s: E oom/timeout/crash: ... time: Ts ...")
+		# ("#N: cov: ... exec/s E oom/timeout/crash: ... time: Ts ...")
 		last=$(grep '^#[0-9]*: cov:' "$log" | tail -1)
 		if [ -z "$ex" ] && [ -n "$last" ]; then
 			ex=$(echo "$last" | sed -n 's/^#\([0-9]*\):.*/\1/p')
-			eps=$(echo "$last" | sed -n 's/.*exec\/s: \([0-9]*\).*/\1/p')
+			eps=$(echo "$last" | sed -n 's/.* exec\/s:* \([0-9]*\).*/\1/p')
 			tm=$(echo "$last" | sed -n 's/.* time: \([0-9]*\)s.*/\1/p')
 		fi
 		n=$(find "$B/fuzz/corpus/$t" -type f | wc -l)
@@ -114,22 +117,29 @@ if [ "$mode" = merge ]; then
 	for t in "$@"; do
 		c=tests/fuzz/corpus/$t
 		new=$B/fuzz/merge/$t
-		seeds=$B/fuzz/seeds/$t
-		rm -rf "$new" "$seeds"
-		mkdir -p "$new" "$seeds" "$c" "$B/fuzz/corpus/$t"
-		sh tests/fuzz/seed.sh "$t" "$seeds" "$B/wheelhouse"
+		rm -rf "$new"
+		mkdir -p "$new" "$c" "$B/fuzz/corpus/$t"
+		# what the seeds and the reproducers cover is covered already
+		sh tests/fuzz/seed.sh "$t" "$new" "$B/wheelhouse"
+		for r in "$c"/repro-*; do
+			[ -e "$r" ] && cp "$r" "$new"/
+		done
 		"$B/fuzz/fuzz_$t" -merge=1 -timeout=5 -rss_limit_mb=2048 -close_fd_mask=2 \
-			"$new" "$c" "$seeds" "$B/fuzz/corpus/$t" >"$B/fuzz/$t.merge.log" 2>&1 ||
+			"$new" "$c" "$B/fuzz/corpus/$t" >"$B/fuzz/$t.merge.log" 2>&1 ||
 			{ echo "merge: $t failed (see $B/fuzz/$t.merge.log)"; continue; }
+		rm -f "$new"/seed-* "$new"/repro-*
 		find "$c" -type f ! -name 'repro-*' -exec rm -f {} +
-		cp "$new"/* "$c"/ 2>/dev/null
-		echo "merge: $t: $(find "$c" -type f | wc -l) files, $(du -sk "$c" | cut -f1) kB"
+		# at most $keep, the smallest
+		ls -S -r "$new" | head -n "$keep" | while read -r f; do
+			cp "$new/$f" "$c/$f"
+		done
+		echo "merge: $t: $(find "$c" -type f | wc -l) files, $(du -sk "$c" | cut -f1) kB" \
+			"(of $(find "$new" -type f | wc -l) that add to the seeds)"
 	done
 	exit 0
 fi
 
-# two lanes at most, as tests/run.sh does
-i=0
+# FUZZ_JOBS lanes, each running its share of the targets one after another
 for t in "$@"; do
 	[ -x "$B/fuzz/fuzz_$t" ] || { echo "run.sh: no $B/fuzz/fuzz_$t (make fuzz-build)" >&2; exit 64; }
 done

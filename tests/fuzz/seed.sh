@@ -8,8 +8,8 @@
 # Usage: sh tests/fuzz/seed.sh TARGET OUTDIR [WHEELHOUSE_BINARY]
 #
 # results and csv need a simulation: the sample's, made with the binary
-# given (default build/wheelhouse) into OUTDIR/../sim/ once and kept; the
-# CSVs are cut to about 100 rows (every k-th) so that a seed stays small.
+# given (default build/wheelhouse) into $FUZZ_SIM (build/fuzz/sim) once and
+# kept; the CSVs are cut to about 100 rows (every k-th) so that a seed stays small.
 set -u
 if [ $# -lt 2 ]; then
 	echo "usage: sh tests/fuzz/seed.sh TARGET OUTDIR [WHEELHOUSE_BINARY]" >&2
@@ -33,7 +33,7 @@ fixtures() { # folder of NN-name.edit
 	done
 }
 simulated() { # the sample's results, simulated once
-	sim=$(dirname "$out")/sim
+	sim=${FUZZ_SIM:-build/fuzz/sim}
 	if [ ! -s "$sim/results.json" ]; then
 		if [ ! -x "$bin" ]; then
 			echo "seed.sh: $target: no $bin to simulate the sample with; committed corpus only" >&2
