@@ -133,7 +133,8 @@ if [ "$mode" = merge ]; then
 		ls -S -r "$new" | head -n "$keep" | while read -r f; do
 			cp "$new/$f" "$c/$f"
 		done
-		echo "merge: $t: $(find "$c" -type f | wc -l) files, $(du -sk "$c" | cut -f1) kB" \
+		echo "merge: $t: $(find "$c" -type f | wc -l) files," \
+			"$(find "$c" -type f -exec cat {} + | wc -c) bytes" \
 			"(of $(find "$new" -type f | wc -l) that add to the seeds)"
 	done
 	exit 0
