@@ -49,9 +49,13 @@ const char *fuzz_dir(void)
 {
 	if (dir[0])
 		return dir;
-	const char *tmp = getenv("TMPDIR");
-	snprintf(dir, sizeof dir, "/dev/shm/wh-fuzz.XXXXXX");
-	if (access("/dev/shm", W_OK) != 0 || !mkdtemp(dir)) {
+	/* WH_FUZZ_TMP: where run.sh wants them (it removes what a crashed or
+	 * killed process, which never gets to cleanup(), leaves there) */
+	const char *tmp = getenv("TMPDIR"), *base = getenv("WH_FUZZ_TMP");
+	if (!base || !*base)
+		base = "/dev/shm";
+	snprintf(dir, sizeof dir, "%s/wh-fuzz.XXXXXX", base);
+	if (access(base, W_OK) != 0 || !mkdtemp(dir)) {
 		snprintf(dir, sizeof dir, "%s/wh-fuzz.XXXXXX", tmp && *tmp ? tmp : "/tmp");
 		if (!mkdtemp(dir)) {
 			perror("fuzz: mkdtemp");

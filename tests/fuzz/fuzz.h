@@ -34,9 +34,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 /* The input as a NUL-terminated string (malloc'd; NULs inside kept). */
 char *fuzz_text(const uint8_t *data, size_t size);
 /* The input written to the file `name` in this process's own temporary
- * folder (made on first use, under /dev/shm when it can be, removed at
- * exit); its path, valid until the next call.  Loaders that take a path
- * read it there. */
+ * folder (made on first use under $WH_FUZZ_TMP, else /dev/shm when it
+ * can be, else $TMPDIR or /tmp; removed at exit); its path, valid until
+ * the next call.  Loaders that take a path read it there. */
 const char *fuzz_file(const char *name, const uint8_t *data, size_t size);
 /* That folder, made on first use, with a link to each bundled template
  * (templates/NAME.yaml), so that a template input may inherit one. */

@@ -43,6 +43,14 @@ export LSAN_OPTIONS
 WHEELHOUSE_FONT_CACHE="$top/build/fontcache"
 FUZZ_SIM=$B/fuzz/sim
 export WHEELHOUSE_FONT_CACHE FUZZ_SIM
+# the targets' input files (tests/fuzz/common.c), in one folder for the
+# run: a process killed by a finding or by -fork's end leaves its own
+shm=/dev/shm
+[ -w "$shm" ] || shm=${TMPDIR:-/tmp}
+WH_FUZZ_TMP=$(mktemp -d "$shm/wh-fuzz-run.XXXXXX") || exit 73
+export WH_FUZZ_TMP
+trap 'rm -rf "$WH_FUZZ_TMP"' EXIT
+trap 'exit 130' INT TERM HUP PIPE
 
 # The string literals of the sources a target reads its keys and names
 # from, as a libFuzzer dictionary (YAML keys, enumeration values, JSON
