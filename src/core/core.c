@@ -38,6 +38,7 @@
 #include <fcntl.h>
 #include <locale.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
@@ -627,20 +628,170 @@ double wh_wrap_pi(double a_rad)
 	return a - WH_PI;
 }
 
-void wh_fmt_fixed(char *out, size_t n, double x, int decimals)
+/* ---- fixed-point numbers ---------------------------------------------- */
+
+/*
+ * wh_fmt_fixed() writes what snprintf("%.*f") writes in the C locale, but
+ * without printf or a locale check for the numbers it can prove exact,
+ * which are all the CSV writer and the documents print (a time history is
+ * some 80,000 rows of 14 numbers).
+ *
+ * The fast path.  A finite double is m * 2^e with m < 2^53.  For
+ * decimals d <= 19 (10^d < 2^64) the scaled value x * 10^d = m * 10^d *
+ * 2^e is computed exactly in 128-bit integers: m * 10^d < 2^117; for e >= 0
+ * it is shifted left (taken only while e <= 10, so |x| < 2^63 and the
+ * product stays below 2^127); for e < 0 it is divided by 2^-e, and the
+ * quotient rounded by its exact remainder, a tie to even -- glibc's printf
+ * rounds the exact binary value the same way (round-to-nearest, the only
+ * rounding mode wheelhouse runs in).  The integer's digits with a point d
+ * from the right, at least one before it, are the text.  Anything else
+ * (NaN, infinities, |x| >= 2^63, d > 19) goes to snprintf in the C locale,
+ * as every number did before; tests/unit/test_fmt.c compares the two on
+ * millions of values.
+ *
+ * The sign is written only when the rounded digits are not all zero, so
+ * -0.0 and -0.004 with 2 decimals are "0.00" (snprintf writes "-0.00").
+ */
+
+__extension__ typedef unsigned __int128 fmt_u128;
+
+static const uint64_t fmt_pow10[20] = {
+	1ULL, 10ULL, 100ULL, 1000ULL, 10000ULL, 100000ULL, 1000000ULL,
+	10000000ULL, 100000000ULL, 1000000000ULL, 10000000000ULL,
+	100000000000ULL, 1000000000000ULL, 10000000000000ULL,
+	100000000000000ULL, 1000000000000000ULL, 10000000000000000ULL,
+	100000000000000000ULL, 1000000000000000000ULL,
+	10000000000000000000ULL};
+
+static const char fmt_pairs[201] =
+	"00010203040506070809101112131415161718192021222324252627282930313233"
+	"34353637383940414243444546474849505152535455565758596061626364656667"
+	"6869707172737475767778798081828384858687888990919293949596979899";
+
+/*
+ * |x| * 10^dec rounded half-even to an integer, exactly, into *q and its
+ * sign into *neg: 1, or 0 when the fast path does not cover x.
+ */
+static int fmt_scaled(double x, int dec, fmt_u128 *q, int *neg)
 {
-	if (n == 0)
-		return;
+	uint64_t bits;
+	memcpy(&bits, &x, sizeof bits);
+	int be = (int)((bits >> 52) & 0x7ff);
+	uint64_t m = bits & ((1ULL << 52) - 1);
+	*neg = (int)(bits >> 63);
+	if (be == 0x7ff || dec > 19)
+		return 0;
+	int e = be ? be - 1075 : -1074; /* subnormals: no hidden bit */
+	if (be)
+		m |= 1ULL << 52;
+	fmt_u128 num = (fmt_u128)m * fmt_pow10[dec]; /* < 2^117 */
+	if (e >= 0) {
+		if (e > 10) /* |x| >= 2^63: leave it to printf */
+			return 0;
+		*q = num << e;
+		return 1;
+	}
+	int k = -e;
+	if (k > 117) { /* num < 2^117 <= 2^(k-1): below one half */
+		*q = 0;
+		return 1;
+	}
+	fmt_u128 whole = num >> k;
+	fmt_u128 rest = num - (whole << k);
+	fmt_u128 half = (fmt_u128)1 << (k - 1);
+	if (rest > half || (rest == half && (whole & 1)))
+		whole++;
+	*q = whole;
+	return 1;
+}
+
+/* The decimal digits of v, written backwards ending before `end`: the first. */
+static char *fmt_digits(char *end, fmt_u128 v)
+{
+	char *p = end;
+	while (v >> 64) { /* 19 digits at a time from the top */
+		uint64_t low = (uint64_t)(v % fmt_pow10[19]);
+		v /= fmt_pow10[19];
+		for (int i = 0; i < 19; i++, low /= 10)
+			*--p = (char)('0' + low % 10);
+	}
+	uint64_t u = (uint64_t)v;
+	while (u >= 100) {
+		unsigned two = (unsigned)(u % 100);
+		u /= 100;
+		p -= 2;
+		memcpy(p, fmt_pairs + 2 * two, 2);
+	}
+	if (u >= 10) {
+		p -= 2;
+		memcpy(p, fmt_pairs + 2 * u, 2);
+	} else {
+		*--p = (char)('0' + u);
+	}
+	return p;
+}
+
+/* printf in "C" for what fmt_scaled() does not cover; the sign of an
+ * all-zero result dropped before the text is cut to n - 1 bytes. */
+static void fmt_printf(char *out, size_t n, double x, int decimals)
+{
 	c_numeric loc;
 	c_numeric_enter(&loc);
-	snprintf(out, n, "%.*f", decimals < 0 ? 0 : decimals, x);
+	int len = snprintf(out, n, "%.*f", decimals, x);
+	char *full = out;
+	if (len >= 0 && (size_t)len >= n && out[0] == '-') { /* cut: see all */
+		full = wh_xmalloc((size_t)len + 1);
+		snprintf(full, (size_t)len + 1, "%.*f", decimals, x);
+	}
 	c_numeric_leave(&loc);
-	if (out[0] != '-')
+	if (full[0] != '-')
 		return;
-	for (const char *p = out + 1; *p; p++)
-		if (*p != '0' && *p != '.')
-			return;
-	memmove(out, out + 1, strlen(out)); /* "-0.00" is "0.00" */
+	const char *p = full + 1;
+	while (*p == '0' || *p == '.')
+		p++;
+	if (!*p) { /* "-0.00" is "0.00" */
+		size_t k = strlen(full + 1);
+		k = k < n - 1 ? k : n - 1;
+		memmove(out, full + 1, k);
+		out[k] = '\0';
+	}
+	if (full != out)
+		free(full);
+}
+
+size_t wh_fmt_fixed(char *out, size_t n, double x, int decimals)
+{
+	if (n == 0)
+		return 0;
+	int dec = decimals < 0 ? 0 : decimals;
+	fmt_u128 q;
+	int neg;
+	if (!fmt_scaled(x, dec, &q, &neg)) {
+		fmt_printf(out, n, x, dec);
+		return strlen(out);
+	}
+	char tmp[64]; /* sign, 39 digits, 19 leading zeros, point */
+	char *end = tmp + sizeof tmp;
+	char *p = fmt_digits(end, q);
+	while (end - p < dec + 1)
+		*--p = '0';
+	size_t nd = (size_t)(end - p), ni = nd - (size_t)dec;
+	size_t len = (neg && q) + nd + (dec > 0);
+	size_t i = 0, room = n - 1;
+	char *o = out;
+	if (neg && q && i < room)
+		o[i++] = '-';
+	size_t k = ni < room - i ? ni : room - i;
+	memcpy(o + i, p, k);
+	i += k;
+	if (dec > 0 && i < room) {
+		o[i++] = '.';
+		k = (size_t)dec < room - i ? (size_t)dec : room - i;
+		memcpy(o + i, p + ni, k);
+		i += k;
+	}
+	o[i] = '\0';
+	return i < len ? i : len;
 }
 
 /* ---- data folders ------------------------------------------------------ */

@@ -413,7 +413,15 @@ static inline double wh_clamp(double x, double lo, double hi)
 static inline double wh_sign(double x) { return (x > 0) - (x < 0); }
 /* Wrap an angle to (-pi, pi]. */
 double wh_wrap_pi(double a_rad);
-/* Format a double with %.*f in the C locale, "-0" printed as "0". */
-void wh_fmt_fixed(char *out, size_t n, double x, int decimals);
+/*
+ * Format a double as snprintf("%.*f") does in the C locale (exact binary
+ * value, ties to even), except that a number whose digits are all zero has
+ * no sign ("-0.00" is "0.00"); decimals < 0 count as 0.  The text is cut to
+ * n - 1 bytes and always terminated (when n > 0).  Returns its length,
+ * strlen(out).  Exact integer arithmetic without printf or a locale check
+ * for |x| < 2^63 and decimals <= 19; printf in the C locale for the rest
+ * (NaN and infinities print as printf prints them: "nan", "-inf").
+ */
+size_t wh_fmt_fixed(char *out, size_t n, double x, int decimals);
 
 #endif

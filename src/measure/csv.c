@@ -22,15 +22,6 @@
 
 #define CSV_COLUMNS "t_s,x_m,y_m,heading_deg,u_mps,v_mps,r_rad_s,rudder_deg,rpm"
 
-/* One number with `dec` decimals and its separator; "-0.000" is "0.000". */
-static void csv_field(wh_buf *b, double x, int dec, char sep)
-{
-	char tmp[64];
-	wh_fmt_fixed(tmp, sizeof tmp, x, dec); /* C locale, no "-0.000" */
-	wh_buf_add(b, tmp, strlen(tmp));
-	wh_buf_add(b, &sep, 1);
-}
-
 char *meas_csv_write(const meas_traj *t, const char *vessel,
 		     const char *condition, const char *run, double x_bow_m,
 		     double x_stern_m)
@@ -67,8 +58,14 @@ char *meas_csv_write(const meas_traj *t, const char *vessel,
 				  wh_mps2kn(hypot(s->u_mps, s->v_mps)), xb[i], yb[i],
 				  xs[i], ys[i]};
 		static const int dec[14] = {3, 3, 3, 4, 5, 5, 7, 4, 3, 4, 3, 3, 3, 3};
-		for (int k = 0; k < 14; k++)
-			csv_field(&b, row[k], dec[k], k == 13 ? '\n' : ',');
+		/* One row into text, one append: each field at most 63 bytes
+		 * (as ever: a number wider is cut), "-0.000" as "0.000". */
+		char text[14 * 64], *p = text;
+		for (int k = 0; k < 14; k++) {
+			p += wh_fmt_fixed(p, 64, row[k], dec[k]);
+			*p++ = k == 13 ? '\n' : ',';
+		}
+		wh_buf_add(&b, text, (size_t)(p - text));
 	}
 	free(xb);
 	return b.data;
