@@ -23,7 +23,9 @@
  * setlocale(), so strtod() and printf() already use "C"; should a library
  * switch LC_NUMERIC anyway, the number routines here notice a decimal point
  * other than '.' and switch the calling thread to the C locale (uselocale)
- * for the one conversion.
+ * for the one conversion.  wh_fmt_fixed() makes the digits of nearly every
+ * number itself, with '.' whatever the locale, and asks printf (so the
+ * locale) only for the rare rest ("fixed-point numbers" below).
  *
  * Invariants:
  *   C1. wh_diag.text and wh_buf.data, once allocated, are NUL-terminated and

@@ -417,8 +417,11 @@ static void test_units_foreign_locale(void **state)
 	}
 	ok_qty("349.8 m", WH_DIM_LENGTH, "m", 349.8);
 	wh_fmt_fixed(out, sizeof out, 2.5, 2);
+	char wide[32]; /* more than 19 decimals: printf, in "C" */
+	wh_fmt_fixed(wide, sizeof wide, -2.5, 21);
 	setlocale(LC_NUMERIC, "C");
 	assert_string_equal(out, "2.50");
+	assert_string_equal(wide, "-2.500000000000000000000");
 }
 
 /* ---- the output set ---------------------------------------------------- */
