@@ -694,6 +694,16 @@ static int fmt_scaled(double x, int dec, fmt_u128 *q, int *neg)
 		return 1;
 	}
 	int k = -e;
+	if (k < 64) { /* the same in 64-bit halves, which is cheaper */
+		uint64_t hi = (uint64_t)(num >> 64), lo = (uint64_t)num;
+		uint64_t wlo = lo >> k | hi << (64 - k);
+		uint64_t rest = lo & ((1ULL << k) - 1), half = 1ULL << (k - 1);
+		fmt_u128 whole = (fmt_u128)(hi >> k) << 64 | wlo;
+		if (rest > half || (rest == half && (wlo & 1)))
+			whole++;
+		*q = whole;
+		return 1;
+	}
 	if (k > 117) { /* num < 2^117 <= 2^(k-1): below one half */
 		*q = 0;
 		return 1;
@@ -718,7 +728,14 @@ static char *fmt_digits(char *end, fmt_u128 v)
 			*--p = (char)('0' + low % 10);
 	}
 	uint64_t u = (uint64_t)v;
-	while (u >= 100) {
+	while (u >= 10000) { /* four at a time, split in 32 bits */
+		uint32_t four = (uint32_t)(u % 10000);
+		u /= 10000;
+		p -= 4;
+		memcpy(p, fmt_pairs + 2 * (four / 100), 2);
+		memcpy(p + 2, fmt_pairs + 2 * (four % 100), 2);
+	}
+	if (u >= 100) {
 		unsigned two = (unsigned)(u % 100);
 		u /= 100;
 		p -= 2;
@@ -772,28 +789,37 @@ size_t wh_fmt_fixed(char *out, size_t n, double x, int decimals)
 		fmt_printf(out, n, x, dec);
 		return strlen(out);
 	}
-	char tmp[64]; /* sign, 39 digits, 19 leading zeros, point */
-	char *end = tmp + sizeof tmp;
+	/* digits right-aligned at end (39 at most, or dec + 1), with room
+	 * after them for the fixed-size copies below */
+	char tmp[96];
+	memset(tmp, '0', sizeof tmp);
+	char *end = tmp + 64;
 	char *p = fmt_digits(end, q);
-	while (end - p < dec + 1)
-		*--p = '0';
+	if (end - p < dec + 1)
+		p = end - (dec + 1); /* leading zeros: tmp is all '0' */
 	size_t nd = (size_t)(end - p), ni = nd - (size_t)dec;
-	size_t len = (neg && q) + nd + (dec > 0);
-	size_t i = 0, room = n - 1;
-	char *o = out;
-	if (neg && q && i < room)
-		o[i++] = '-';
-	size_t k = ni < room - i ? ni : room - i;
-	memcpy(o + i, p, k);
-	i += k;
-	if (dec > 0 && i < room) {
-		o[i++] = '.';
-		k = (size_t)dec < room - i ? (size_t)dec : room - i;
-		memcpy(o + i, p + ni, k);
-		i += k;
+	size_t sign = neg && q;
+	size_t len = sign + ni + (dec > 0) + (size_t)dec;
+	if (n >= 48 && ni <= 20) { /* the usual case, straight into out */
+		char *o = out;
+		*o = '-';
+		o += sign;
+		memcpy(o, p, 20); /* the whole part, and more */
+		o += ni;
+		*o = '.';
+		memcpy(o + 1, p + ni, 20); /* the decimals, and more */
+		out[len] = '\0'; /* len <= 1 + 20 + 1 + 19 < 48 */
+		return len;
 	}
-	o[i] = '\0';
-	return i < len ? i : len;
+	char text[64]; /* sign, whole part, point, decimals: cut to fit */
+	text[0] = '-';
+	memcpy(text + sign, p, ni);
+	text[sign + ni] = '.';
+	memcpy(text + sign + ni + 1, p + ni, (size_t)dec);
+	size_t k = len < n - 1 ? len : n - 1;
+	memcpy(out, text, k);
+	out[k] = '\0';
+	return k;
 }
 
 /* ---- data folders ------------------------------------------------------ */
