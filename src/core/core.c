@@ -23,7 +23,9 @@
  * setlocale(), so strtod() and printf() already use "C"; should a library
  * switch LC_NUMERIC anyway, the number routines here notice a decimal point
  * other than '.' and switch the calling thread to the C locale (uselocale)
- * for the one conversion.
+ * for the one conversion.  wh_fmt_fixed() makes the digits of nearly every
+ * number itself, with '.' whatever the locale, and asks printf (so the
+ * locale) only for the rare rest ("fixed-point numbers" below).
  *
  * Invariants:
  *   C1. wh_diag.text and wh_buf.data, once allocated, are NUL-terminated and
@@ -38,6 +40,7 @@
 #include <fcntl.h>
 #include <locale.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
@@ -627,20 +630,196 @@ double wh_wrap_pi(double a_rad)
 	return a - WH_PI;
 }
 
-void wh_fmt_fixed(char *out, size_t n, double x, int decimals)
+/* ---- fixed-point numbers ---------------------------------------------- */
+
+/*
+ * wh_fmt_fixed() writes what snprintf("%.*f") writes in the C locale, but
+ * without printf or a locale check for the numbers it can prove exact,
+ * which are all the CSV writer and the documents print (a time history is
+ * some 80,000 rows of 14 numbers).
+ *
+ * The fast path.  A finite double is m * 2^e with m < 2^53.  For
+ * decimals d <= 19 (10^d < 2^64) the scaled value x * 10^d = m * 10^d *
+ * 2^e is computed exactly in 128-bit integers: m * 10^d < 2^117; for e >= 0
+ * it is shifted left (taken only while e <= 10, so |x| < 2^63 and the
+ * product stays below 2^127); for e < 0 it is divided by 2^-e, and the
+ * quotient rounded by its exact remainder, a tie to even -- glibc's printf
+ * rounds the exact binary value the same way (round-to-nearest, the only
+ * rounding mode wheelhouse runs in).  The integer's digits with a point d
+ * from the right, at least one before it, are the text.  Anything else
+ * (NaN, infinities, |x| >= 2^63, d > 19) goes to snprintf in the C locale,
+ * as every number did before; tests/unit/test_fmt.c compares the two on
+ * millions of values.
+ *
+ * The sign is written only when the rounded digits are not all zero, so
+ * -0.0 and -0.004 with 2 decimals are "0.00" (snprintf writes "-0.00").
+ */
+
+__extension__ typedef unsigned __int128 fmt_u128;
+
+static const uint64_t fmt_pow10[20] = {
+	1ULL, 10ULL, 100ULL, 1000ULL, 10000ULL, 100000ULL, 1000000ULL,
+	10000000ULL, 100000000ULL, 1000000000ULL, 10000000000ULL,
+	100000000000ULL, 1000000000000ULL, 10000000000000ULL,
+	100000000000000ULL, 1000000000000000ULL, 10000000000000000ULL,
+	100000000000000000ULL, 1000000000000000000ULL,
+	10000000000000000000ULL};
+
+static const char fmt_pairs[201] =
+	"00010203040506070809101112131415161718192021222324252627282930313233"
+	"34353637383940414243444546474849505152535455565758596061626364656667"
+	"6869707172737475767778798081828384858687888990919293949596979899";
+
+/*
+ * |x| * 10^dec rounded half-even to an integer, exactly, into *q and its
+ * sign into *neg: 1, or 0 when the fast path does not cover x.
+ */
+static int fmt_scaled(double x, int dec, fmt_u128 *q, int *neg)
 {
-	if (n == 0)
-		return;
+	uint64_t bits;
+	memcpy(&bits, &x, sizeof bits);
+	int be = (int)((bits >> 52) & 0x7ff);
+	uint64_t m = bits & ((1ULL << 52) - 1);
+	*neg = (int)(bits >> 63);
+	if (be == 0x7ff || dec > 19)
+		return 0;
+	int e = be ? be - 1075 : -1074; /* subnormals: no hidden bit */
+	if (be)
+		m |= 1ULL << 52;
+	fmt_u128 num = (fmt_u128)m * fmt_pow10[dec]; /* < 2^117 */
+	if (e >= 0) {
+		if (e > 10) /* |x| >= 2^63: leave it to printf */
+			return 0;
+		*q = num << e;
+		return 1;
+	}
+	int k = -e;
+	if (k < 64) { /* the same in 64-bit halves, which is cheaper */
+		uint64_t hi = (uint64_t)(num >> 64), lo = (uint64_t)num;
+		uint64_t wlo = lo >> k | hi << (64 - k);
+		uint64_t rest = lo & ((1ULL << k) - 1), half = 1ULL << (k - 1);
+		fmt_u128 whole = (fmt_u128)(hi >> k) << 64 | wlo;
+		if (rest > half || (rest == half && (wlo & 1)))
+			whole++;
+		*q = whole;
+		return 1;
+	}
+	if (k > 117) { /* num < 2^117 <= 2^(k-1): below one half */
+		*q = 0;
+		return 1;
+	}
+	fmt_u128 whole = num >> k;
+	fmt_u128 rest = num - (whole << k);
+	fmt_u128 half = (fmt_u128)1 << (k - 1);
+	if (rest > half || (rest == half && (whole & 1)))
+		whole++;
+	*q = whole;
+	return 1;
+}
+
+/* The decimal digits of v, written backwards ending before `end`: the first. */
+static char *fmt_digits(char *end, fmt_u128 v)
+{
+	char *p = end;
+	while (v >> 64) { /* 19 digits at a time from the top */
+		uint64_t low = (uint64_t)(v % fmt_pow10[19]);
+		v /= fmt_pow10[19];
+		for (int i = 0; i < 19; i++, low /= 10)
+			*--p = (char)('0' + low % 10);
+	}
+	uint64_t u = (uint64_t)v;
+	while (u >= 10000) { /* four at a time, split in 32 bits */
+		uint32_t four = (uint32_t)(u % 10000);
+		u /= 10000;
+		p -= 4;
+		memcpy(p, fmt_pairs + 2 * (four / 100), 2);
+		memcpy(p + 2, fmt_pairs + 2 * (four % 100), 2);
+	}
+	if (u >= 100) {
+		unsigned two = (unsigned)(u % 100);
+		u /= 100;
+		p -= 2;
+		memcpy(p, fmt_pairs + 2 * two, 2);
+	}
+	if (u >= 10) {
+		p -= 2;
+		memcpy(p, fmt_pairs + 2 * u, 2);
+	} else {
+		*--p = (char)('0' + u);
+	}
+	return p;
+}
+
+/* printf in "C" for what fmt_scaled() does not cover; the sign of an
+ * all-zero result dropped before the text is cut to n - 1 bytes. */
+static void fmt_printf(char *out, size_t n, double x, int decimals)
+{
 	c_numeric loc;
 	c_numeric_enter(&loc);
-	snprintf(out, n, "%.*f", decimals < 0 ? 0 : decimals, x);
+	int len = snprintf(out, n, "%.*f", decimals, x);
+	char *full = out;
+	if (len >= 0 && (size_t)len >= n && out[0] == '-') { /* cut: see all */
+		full = wh_xmalloc((size_t)len + 1);
+		snprintf(full, (size_t)len + 1, "%.*f", decimals, x);
+	}
 	c_numeric_leave(&loc);
-	if (out[0] != '-')
+	if (full[0] != '-')
 		return;
-	for (const char *p = out + 1; *p; p++)
-		if (*p != '0' && *p != '.')
-			return;
-	memmove(out, out + 1, strlen(out)); /* "-0.00" is "0.00" */
+	const char *p = full + 1;
+	while (*p == '0' || *p == '.')
+		p++;
+	if (!*p) { /* "-0.00" is "0.00" */
+		size_t k = strlen(full + 1);
+		k = k < n - 1 ? k : n - 1;
+		memmove(out, full + 1, k);
+		out[k] = '\0';
+	}
+	if (full != out)
+		free(full);
+}
+
+size_t wh_fmt_fixed(char *out, size_t n, double x, int decimals)
+{
+	if (n == 0)
+		return 0;
+	int dec = decimals < 0 ? 0 : decimals;
+	fmt_u128 q;
+	int neg;
+	if (!fmt_scaled(x, dec, &q, &neg)) {
+		fmt_printf(out, n, x, dec);
+		return strlen(out);
+	}
+	/* digits right-aligned at end (39 at most, or dec + 1), with room
+	 * after them for the fixed-size copies below */
+	char tmp[96];
+	memset(tmp, '0', sizeof tmp);
+	char *end = tmp + 64;
+	char *p = fmt_digits(end, q);
+	if (end - p < dec + 1)
+		p = end - (dec + 1); /* leading zeros: tmp is all '0' */
+	size_t nd = (size_t)(end - p), ni = nd - (size_t)dec;
+	size_t sign = neg && q;
+	size_t len = sign + ni + (dec > 0) + (size_t)dec;
+	if (n >= 48 && ni <= 20) { /* the usual case, straight into out */
+		char *o = out;
+		*o = '-';
+		o += sign;
+		memcpy(o, p, 20); /* the whole part, and more */
+		o += ni;
+		*o = '.';
+		memcpy(o + 1, p + ni, 20); /* the decimals, and more */
+		out[len] = '\0'; /* len <= 1 + 20 + 1 + 19 < 48 */
+		return len;
+	}
+	char text[64]; /* sign, whole part, point, decimals: cut to fit */
+	text[0] = '-';
+	memcpy(text + sign, p, ni);
+	text[sign + ni] = '.';
+	memcpy(text + sign + ni + 1, p + ni, (size_t)dec);
+	size_t k = len < n - 1 ? len : n - 1;
+	memcpy(out, text, k);
+	out[k] = '\0';
+	return k;
 }
 
 /* ---- data folders ------------------------------------------------------ */
