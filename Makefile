@@ -4,7 +4,9 @@
 #   make run        install missing packages (as root), build, run the main job
 #                   (results, assessment and poster of the sample in output/)
 #   make test       the whole suite, then again under ASan+UBSan
-#   make bench      timings and solver counts of the sample's manoeuvres
+#   make bench      the sample's cost: solver counts and times in process,
+#                   instructions (callgrind), CPU, wall time and memory of
+#                   simulate, run and a poster PNG; also in build/bench.json
 #   make man        the COMMANDS section of man/wheelhouse.1 from the
 #                   command table (make test checks it is up to date)
 #   make fuzz       libFuzzer on every loader, FUZZ_SECONDS each (clang;
@@ -134,7 +136,7 @@ fuzz-merge: fuzz-build
 
 bench: deps
 	@$(MAKE) --no-print-directory all
-	$(BUILD)/wheelhouse bench samples/abs-vlcc.yaml
+	sh scripts/bench.sh $(BUILD)/wheelhouse samples/abs-vlcc.yaml
 
 # The manual's command list, from the command table.
 man: $(BUILD)/wheelhouse

@@ -7,4 +7,19 @@
 status_is "bench runs" 0 "$bin" bench samples/abs-vlcc.yaml
 check "bench reports steps per manoeuvre" grep -q 'turning_starboard' "$tmp/out"
 
+# make bench's per-process figures and build/bench.json (without callgrind
+# here: that is make bench's own minute)
+BENCH_JSON="$tmp/bench.json" BENCH_NO_VALGRIND=1 sh scripts/bench.sh "$bin" >"$tmp/out" 2>"$tmp/err"
+check "scripts/bench.sh runs" test $? -eq 0
+check "it prints each process's CPU time" grep -q '^  run .* s CPU ' "$tmp/out"
+check "bench.json is JSON with the three processes" python3 -c "
+import json, sys
+b = json.load(open('$tmp/bench.json'))
+p = b['processes']
+assert set(p) == {'simulate', 'run', 'poster_png'}, p
+assert all(v['cpu_s'] >= 0 and v['wall_s'] > 0 and v['peak_kib'] > 0 for v in p.values())
+assert b['in_process_ms']['turning_zigzags_crash_stop'] > 0
+assert b['valgrind'] is False and p['run']['instructions'] is None
+"
+
 t_done
