@@ -6,7 +6,7 @@
 set -eu
 
 PKGS="gcc make pkg-config libyaml-dev libcjson-dev libsundials-dev libcmocka-dev valgrind
-libcairo2-dev libpango1.0-dev libfontconfig-dev poppler-utils fonts-droid-fallback strace
+libcairo2-dev libpango1.0-dev libfontconfig-dev libspng-dev poppler-utils fonts-droid-fallback strace
 python3-jsonschema"
 
 missing=""

@@ -3,9 +3,10 @@
  *
  * Text operations are single Pango runs; each is laid out again with the
  * same font map, font and attributes (kerning and ligatures off) and shown
- * at its baseline.  PNGs are the same bytes for the same list; the PDF's
- * creation date is the document's epoch (SOURCE_DATE_EPOCH), set
- * explicitly because cairo 1.16 ignores the variable.
+ * at its baseline.  A PNG page is rasterised here and encoded by png.c
+ * (the same bytes for the same list); the PDF's creation date is the
+ * document's epoch (SOURCE_DATE_EPOCH), set explicitly because cairo 1.16
+ * ignores the variable.
  */
 #include "render/render.h"
 #include "render/internal.h"
@@ -15,7 +16,6 @@
 #include <cairo-svg.h>
 #include <cairo.h>
 #include <math.h>
-#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -200,50 +200,6 @@ static void draw_page(cairo_t *cr, PangoContext *ctx, const dl_page *pg,
 	}
 }
 
-/* CRC-32 of PNG chunks (ISO 3309, as zlib's crc32). */
-static uint32_t png_crc(const unsigned char *p, size_t n)
-{
-	uint32_t c = 0xffffffffu;
-	for (size_t i = 0; i < n; i++) {
-		c ^= p[i];
-		for (int k = 0; k < 8; k++)
-			c = c & 1 ? 0xedb88320u ^ (c >> 1) : c >> 1;
-	}
-	return c ^ 0xffffffffu;
-}
-
-static void put_be32(unsigned char *p, uint32_t v)
-{
-	p[0] = (unsigned char)(v >> 24), p[1] = (unsigned char)(v >> 16);
-	p[2] = (unsigned char)(v >> 8), p[3] = (unsigned char)v;
-}
-
-int dl_png_set_dpi(unsigned char **png, size_t *n, double dpi)
-{
-	/* signature (8), IHDR: length, type, 13 bytes, CRC */
-	static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-	const size_t ihdr_end = 8 + 4 + 4 + 13 + 4;
-	if (!*png || *n < ihdr_end || memcmp(*png, sig, 8) ||
-	    memcmp(*png + 12, "IHDR", 4) || !(dpi > 0))
-		return -1;
-	uint32_t ppm = (uint32_t)lround(dpi / 0.0254);
-	unsigned char ch[4 + 4 + 9 + 4];
-	put_be32(ch, 9);
-	memcpy(ch + 4, "pHYs", 4);
-	put_be32(ch + 8, ppm);
-	put_be32(ch + 12, ppm);
-	ch[16] = 1; /* the unit is the metre */
-	put_be32(ch + 17, png_crc(ch + 4, 4 + 9));
-	unsigned char *o = wh_xcalloc(*n + sizeof ch, 1);
-	memcpy(o, *png, ihdr_end);
-	memcpy(o + ihdr_end, ch, sizeof ch);
-	memcpy(o + ihdr_end + sizeof ch, *png + ihdr_end, *n - ihdr_end);
-	free(*png);
-	*png = o;
-	*n += sizeof ch;
-	return 0;
-}
-
 static PangoContext *new_context(void)
 {
 	PangoContext *ctx = pango_font_map_create_context(dl_text_fontmap());
@@ -286,25 +242,13 @@ int dl_render_png(const dl_doc *d, int page, double dpi, unsigned char **out,
 	draw_page(cr, ctx, pg, NULL, parents);
 	g_object_unref(ctx);
 	cairo_destroy(cr);
-	wh_buf b = {0};
-	cairo_status_t st = cairo_surface_write_to_png_stream(s, to_buf, &b);
+	cairo_surface_flush(s);
+	/* RGB24: opaque by construction, the top byte of each pixel unused */
+	int rc = dl_png_encode(cairo_image_surface_get_data(s), w, h,
+			       cairo_image_surface_get_stride(s), 1, dpi, out, n,
+			       diag);
 	cairo_surface_destroy(s);
-	if (st != CAIRO_STATUS_SUCCESS) {
-		wh_diag_error(diag, NULL, 0, 0, "cannot make the PNG: %s",
-			      cairo_status_to_string(st));
-		wh_buf_free(&b);
-		return -1;
-	}
-	*out = (unsigned char *)b.data;
-	*n = b.len;
-	/* the resolution, so that the PNG prints at the page's size */
-	if (dl_png_set_dpi(out, n, dpi) < 0) {
-		wh_diag_error(diag, NULL, 0, 0, "cannot make the PNG: no IHDR chunk");
-		free(*out);
-		*out = NULL;
-		return -1;
-	}
-	return 0;
+	return rc;
 }
 
 static void pdf_metadata(cairo_surface_t *s, const dl_doc *d)

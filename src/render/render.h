@@ -192,9 +192,16 @@ char *dl_escape(const char *text);
 
 typedef enum dl_format { DL_PNG = 1, DL_PDF = 2, DL_SVG = 4 } dl_format;
 
-/* Insert a pHYs chunk for dpi after the IHDR of the PNG in *png (*n
- * bytes; reallocated).  Returns 0, -1 if *png is not a PNG. */
-int dl_png_set_dpi(unsigned char **png, size_t *n, double dpi);
+/* Encode w x h pixels laid out as cairo's image surfaces are (rows stride
+ * bytes apart, each pixel a host-endian 32-bit 0xAARRGGBB) as a PNG, into
+ * memory (caller frees *out): 8-bit greyscale when every pixel has
+ * R == G == B, else 8-bit RGB, with the resolution in pHYs (pixels per
+ * metre = dpi / 0.0254, rounded).  rgb24: the top byte is unused
+ * (CAIRO_FORMAT_RGB24); else it is alpha and every pixel must be opaque.
+ * Returns 0, or -1 with a message (not opaque, bad size or dpi). */
+int dl_png_encode(const unsigned char *px, int w, int h, int stride,
+		  int rgb24, double dpi, unsigned char **out, size_t *n,
+		  wh_diag *diag);
 /* Render one page as PNG at dpi (into memory; caller frees *out), with
  * its resolution in a pHYs chunk (pixels per metre = dpi / 0.0254). */
 int dl_render_png(const dl_doc *d, int page, double dpi, unsigned char **out,

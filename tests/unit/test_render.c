@@ -1,6 +1,7 @@
 /*
  * test_render.c - tick choice, scaling, clipping, paper sizes, the text
- * dump, text layout with the bundled fonts.
+ * dump, text layout with the bundled fonts, the PNG encoder (greyscale or
+ * RGB, pHYs, read back by libpng through cairo).
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -8,6 +9,7 @@
 #include <setjmp.h>
 #include <cmocka.h>
 
+#include <cairo.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -398,13 +400,224 @@ static void test_png_resolution(void **state)
 		assert_int_equal(be32(a + 16), (uint32_t)ceil(144 * dpi[i] / 72 - 1e-6));
 		free(a);
 	}
-	unsigned char junk[4] = {1, 2, 3, 4}, *j = wh_xcalloc(4, 1);
-	memcpy(j, junk, 4);
-	size_t nj = 4;
-	assert_int_equal(dl_png_set_dpi(&j, &nj, 150), -1);
-	free(j);
 	wh_diag_free(&diag);
 	dl_doc_free(&d);
+}
+
+/* The PNG read back by cairo (libpng, not the encoder's libspng) into an
+ * image surface. */
+typedef struct png_read {
+	const unsigned char *p;
+	size_t n, at;
+} png_read;
+
+static cairo_status_t read_mem(void *closure, unsigned char *data, unsigned int n)
+{
+	png_read *r = closure;
+	if (r->at + n > r->n)
+		return CAIRO_STATUS_READ_ERROR;
+	memcpy(data, r->p + r->at, n);
+	r->at += n;
+	return CAIRO_STATUS_SUCCESS;
+}
+
+static cairo_surface_t *decode_png(const unsigned char *png, size_t n)
+{
+	png_read r = {png, n, 0};
+	cairo_surface_t *s = cairo_image_surface_create_from_png_stream(read_mem, &r);
+	assert_int_equal(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+	assert_true(r.at == n); /* read up to IEND, nothing after it */
+	return s;
+}
+
+/* The number of pixels whose colour differs (alpha left out: both are
+ * opaque), 0 when the two are alike. */
+static long pixels_differ(cairo_surface_t *a, cairo_surface_t *b)
+{
+	cairo_surface_flush(a);
+	cairo_surface_flush(b);
+	int w = cairo_image_surface_get_width(a), h = cairo_image_surface_get_height(a);
+	assert_int_equal(cairo_image_surface_get_width(b), w);
+	assert_int_equal(cairo_image_surface_get_height(b), h);
+	long bad = 0;
+	for (int y = 0; y < h; y++) {
+		const unsigned char *ra = cairo_image_surface_get_data(a) +
+					  (size_t)y * cairo_image_surface_get_stride(a);
+		const unsigned char *rb = cairo_image_surface_get_data(b) +
+					  (size_t)y * cairo_image_surface_get_stride(b);
+		for (int x = 0; x < w; x++) {
+			uint32_t va, vb;
+			memcpy(&va, ra + 4 * x, 4);
+			memcpy(&vb, rb + 4 * x, 4);
+			bad += (va & 0xffffff) != (vb & 0xffffff);
+		}
+	}
+	return bad;
+}
+
+/* A page as cairo draws it: white, an antialiased black diagonal, grey
+ * text and, when colour is set, one red square. */
+static cairo_surface_t *test_page(cairo_format_t fmt, int colour)
+{
+	cairo_surface_t *s = cairo_image_surface_create(fmt, 301, 203);
+	cairo_t *cr = cairo_create(s);
+	cairo_set_source_rgb(cr, 1, 1, 1);
+	cairo_paint(cr);
+	cairo_set_source_rgb(cr, 0, 0, 0);
+	cairo_set_line_width(cr, 1.3);
+	cairo_move_to(cr, 3.2, 5.1);
+	cairo_line_to(cr, 290.7, 197.4);
+	cairo_stroke(cr);
+	cairo_set_source_rgb(cr, 0.4, 0.4, 0.4);
+	cairo_arc(cr, 150, 100, 60.5, 0, 6.283);
+	cairo_fill(cr);
+	if (colour) {
+		cairo_set_source_rgb(cr, 0.8, 0.1, 0.1);
+		cairo_rectangle(cr, 250.5, 10.5, 20, 20);
+		cairo_fill(cr);
+	}
+	cairo_destroy(cr);
+	cairo_surface_flush(s);
+	return s;
+}
+
+static unsigned char *encode_surface(cairo_surface_t *s, int rgb24, double dpi,
+				     size_t *n, int rc_wanted)
+{
+	unsigned char *png = (unsigned char *)"unset";
+	wh_diag diag;
+	wh_diag_init(&diag);
+	int rc = dl_png_encode(cairo_image_surface_get_data(s),
+			       cairo_image_surface_get_width(s),
+			       cairo_image_surface_get_height(s),
+			       cairo_image_surface_get_stride(s), rgb24, dpi, &png, n,
+			       &diag);
+	assert_int_equal(rc, rc_wanted);
+	assert_int_equal(diag.errors > 0, rc < 0);
+	if (rc < 0)
+		assert_null(png);
+	wh_diag_free(&diag);
+	return png;
+}
+
+/* A grey page is 8-bit greyscale (colour type 0), a coloured one 8-bit
+ * RGB (2); either decodes to exactly the surface's pixels. */
+static void test_png_grey_and_colour(void **state)
+{
+	for (int colour = 0; colour < 2; colour++)
+		for (int rgb24 = 0; rgb24 < 2; rgb24++) {
+			cairo_surface_t *s = test_page(rgb24 ? CAIRO_FORMAT_RGB24
+							     : CAIRO_FORMAT_ARGB32,
+						       colour);
+			size_t n;
+			unsigned char *png = encode_surface(s, rgb24, 150, &n, 0);
+			assert_true(n > 57 && !memcmp(png, "\x89PNG\r\n\x1a\n", 8));
+			assert_memory_equal(png + 12, "IHDR", 4);
+			assert_int_equal(be32(png + 16), 301);
+			assert_int_equal(be32(png + 20), 203);
+			assert_int_equal(png[24], 8);              /* bit depth */
+			assert_int_equal(png[25], colour ? 2 : 0); /* colour type */
+			assert_int_equal(png[28], 0);              /* not interlaced */
+			uint32_t x = 0, y = 0;
+			int unit = 0;
+			assert_true(png_phys(png, n, &x, &y, &unit));
+			assert_true(x == 5906 && y == 5906 && unit == 1);
+			cairo_surface_t *back = decode_png(png, n);
+			assert_int_equal(pixels_differ(s, back), 0);
+			/* and the page has the grey levels the test means */
+			if (!colour) {
+				const unsigned char *c = cairo_image_surface_get_data(s) +
+							 100 * cairo_image_surface_get_stride(s);
+				assert_true(c[4 * 150] == c[4 * 150 + 1] && c[4 * 150] == 102);
+			}
+			cairo_surface_destroy(back);
+			free(png);
+			cairo_surface_destroy(s);
+		}
+}
+
+/* One pixel off grey makes the whole page RGB; RGB24's unused top byte
+ * is ignored; a pixel short of opaque in ARGB32 is refused, as are
+ * sizes and resolutions a PNG cannot state. */
+static void test_png_encode_edges(void **state)
+{
+	cairo_surface_t *s = test_page(CAIRO_FORMAT_RGB24, 0);
+	unsigned char *px = cairo_image_surface_get_data(s);
+	int stride = cairo_image_surface_get_stride(s);
+	for (int y = 0; y < 203; y++)
+		px[(size_t)y * stride + 4 * 7 + 3] = (unsigned char)(y * 37);
+	cairo_surface_mark_dirty(s);
+	size_t n;
+	unsigned char *png = encode_surface(s, 1, 72, &n, 0);
+	assert_int_equal(png[25], 0);
+	uint32_t x = 0, y = 0;
+	int unit = 0;
+	assert_true(png_phys(png, n, &x, &y, &unit));
+	assert_true(x == 2835 && y == 2835 && unit == 1); /* 72 / 0.0254 = 2834.6 */
+	free(png);
+	/* the last pixel of the last row, blue by one step */
+	unsigned char *last = px + (size_t)202 * stride + 4 * 300;
+	last[0] ^= 1;
+	cairo_surface_mark_dirty(s);
+	png = encode_surface(s, 1, 150, &n, 0);
+	assert_int_equal(png[25], 2);
+	cairo_surface_t *back = decode_png(png, n);
+	assert_int_equal(pixels_differ(s, back), 0);
+	cairo_surface_destroy(back);
+	free(png);
+	cairo_surface_destroy(s);
+
+	s = test_page(CAIRO_FORMAT_ARGB32, 0);
+	px = cairo_image_surface_get_data(s);
+	stride = cairo_image_surface_get_stride(s);
+	px[(size_t)100 * stride + 4 * 200 + 3] = 254; /* premultiplied: also dim it */
+	px[(size_t)100 * stride + 4 * 200 + 2] = 254;
+	px[(size_t)100 * stride + 4 * 200 + 1] = 254;
+	px[(size_t)100 * stride + 4 * 200] = 254;
+	cairo_surface_mark_dirty(s);
+	assert_null(encode_surface(s, 0, 150, &n, -1));
+	/* as RGB24 the same bytes are an opaque grey page */
+	png = encode_surface(s, 1, 150, &n, 0);
+	assert_int_equal(png[25], 0);
+	free(png);
+	const double bad_dpi[] = {0, -150, NAN, INFINITY, 6e7};
+	for (size_t i = 0; i < sizeof bad_dpi / sizeof bad_dpi[0]; i++)
+		assert_null(encode_surface(s, 1, bad_dpi[i], &n, -1));
+	wh_diag diag;
+	wh_diag_init(&diag);
+	unsigned char *o = NULL;
+	assert_int_equal(dl_png_encode(px, 0, 10, stride, 1, 150, &o, &n, &diag), -1);
+	assert_int_equal(dl_png_encode(px, 10, 10, 39, 1, 150, &o, &n, &diag), -1);
+	assert_null(o);
+	wh_diag_free(&diag);
+	cairo_surface_destroy(s);
+}
+
+/* The pages: black text is greyscale, a coloured stroke makes RGB. */
+static void test_png_page_kind(void **state)
+{
+	for (int colour = 0; colour < 2; colour++) {
+		dl_doc d;
+		dl_doc_init(&d, 0);
+		dl_page *pg = dl_page_add(&d, 144, 72, NULL);
+		dl_font f = {.face = DL_REGULAR, .size_pt = 12};
+		dl_text(pg, 5, 5, 0, 0, &f, "Turning circle 2.74 L", NULL);
+		dl_style st = {.width_pt = 1,
+			       .stroke = colour ? (dl_color){0, 0.3, 0.8} : DL_GREY(0.5)};
+		dl_line(pg, 10, 60, 130, 40, &st);
+		unsigned char *a;
+		size_t na;
+		wh_diag diag;
+		wh_diag_init(&diag);
+		assert_int_equal(dl_render_png(&d, 0, 150, &a, &na, &diag), 0);
+		assert_int_equal(a[25], colour ? 2 : 0);
+		cairo_surface_t *back = decode_png(a, na);
+		assert_int_equal(cairo_image_surface_get_width(back), 300);
+		free(a);
+		cairo_surface_destroy(back);
+		wh_diag_free(&diag);
+		dl_doc_free(&d);
+	}
 }
 
 /* A PDF of several pages carries the list's outline, destinations, page
@@ -466,6 +679,9 @@ int main(void)
 		cmocka_unit_test(test_axes_fit_small_track),
 		cmocka_unit_test(test_png_is_deterministic),
 		cmocka_unit_test(test_png_resolution),
+		cmocka_unit_test(test_png_grey_and_colour),
+		cmocka_unit_test(test_png_encode_edges),
+		cmocka_unit_test(test_png_page_kind),
 		cmocka_unit_test(test_pdf_outline_labels),
 	};
 	return cmocka_run_group_tests_name("render", tests, setup, teardown);

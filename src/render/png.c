@@ -1,0 +1,155 @@
+/*
+ * png.c - a rendered page as a PNG, encoded for documents by libspng.
+ *
+ * A page is black, grey and a few colours on white, and is written once:
+ * the encoder is set for speed, not the last byte.  No row is filtered
+ * (no per-row search among the five filters) and zlib deflates at level 3,
+ * the best of its fast levels; the table below gives the measurements.
+ * When every pixel is grey (R == G == B) the PNG is 8-bit greyscale, a
+ * third of the RGB data; otherwise 8-bit RGB.  There is never an alpha
+ * channel: the pixels come opaque (cairo's RGB24) or are checked to be so.
+ * The resolution goes in a pHYs chunk through the encoder.  The same
+ * pixels give the same bytes.
+ */
+#include "render/render.h"
+
+#include <math.h>
+#include <spng.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+/*
+ * The encoding alone of the sample's A2 poster at 150 dpi (3508 x 2481
+ * pixels, all grey), in callgrind instructions, and its size:
+ *
+ *   cairo_surface_write_to_png_stream (libpng: RGB, adaptive filter,
+ *   level 6)                                         3961 M   857 kB
+ *   grey, all five filters tried per row, level 1    2038 M   495 kB
+ *   grey, UP, level 1 / 2 / 3 / 6          508 / 510 / 519 / 865 M
+ *                                          499 / 491 / 483 / 418 kB
+ *   grey, SUB, level 1                               509 M    522 kB
+ *   grey, UP, level 1, Z_RLE                         511 M    600 kB
+ *   grey, none, level 1 / 2 / 3            298 / 299 / 310 M
+ *                                          478 / 462 / 450 kB
+ *   grey, none, level 1, Z_RLE / Z_HUFFMAN_ONLY    312 / 806 M
+ *                                          620 / 1617 kB
+ *   RGB, UP, level 1                                 1428 M   916 kB
+ *
+ * Black-on-white antialiased lines and text deflate best unfiltered: the
+ * white runs are matched as they are, and filtering costs a pass.
+ */
+#define PNG_FILTER SPNG_FILTER_CHOICE_NONE
+#define PNG_LEVEL 3
+#define PNG_STRATEGY 0 /* Z_DEFAULT_STRATEGY */
+
+static uint32_t px_at(const unsigned char *row, int x)
+{
+	uint32_t v;
+	memcpy(&v, row + 4 * (size_t)x, 4);
+	return v;
+}
+
+/* 1 when every pixel is grey, 0 when some is coloured; -1 when some is
+ * not opaque (only looked at when rgb24 is 0). */
+static int page_kind(const unsigned char *px, int w, int h, int stride,
+		     int rgb24)
+{
+	int grey = 1;
+	for (int y = 0; y < h; y++) {
+		const unsigned char *row = px + (size_t)y * (size_t)stride;
+		for (int x = 0; x < w; x++) {
+			uint32_t v = px_at(row, x);
+			if (!rgb24 && v >> 24 != 0xff)
+				return -1;
+			uint32_t r = v >> 16 & 0xff, g = v >> 8 & 0xff, b = v & 0xff;
+			grey &= r == g && g == b;
+		}
+	}
+	return grey;
+}
+
+int dl_png_encode(const unsigned char *px, int w, int h, int stride,
+		  int rgb24, double dpi, unsigned char **out, size_t *n,
+		  wh_diag *diag)
+{
+	*out = NULL;
+	*n = 0;
+	double ppm = dpi / 0.0254; /* PNG: pixels per metre, an integer */
+	if (w < 1 || h < 1 || stride < 4 * w || !(ppm >= 1 && ppm <= 2147483647.0)) {
+		wh_diag_error(diag, NULL, 0, 0, "cannot make the PNG of %d x %d "
+			      "pixels at %g dpi", w, h, dpi);
+		return -1;
+	}
+	int grey = page_kind(px, w, h, stride, rgb24);
+	if (grey < 0) {
+		/* the pages are painted white first; a transparent pixel
+		 * would need un-premultiplying and an alpha channel */
+		wh_diag_error(diag, NULL, 0, 0, "cannot make the PNG: the page "
+			      "is not opaque");
+		return -1;
+	}
+	size_t bpp = grey ? 1 : 3, len = bpp * (size_t)w;
+	unsigned char *line = malloc(len);
+	spng_ctx *ctx = spng_ctx_new(SPNG_CTX_ENCODER);
+	struct spng_ihdr ihdr = {
+		.width = (uint32_t)w,
+		.height = (uint32_t)h,
+		.bit_depth = 8,
+		.color_type = grey ? SPNG_COLOR_TYPE_GRAYSCALE : SPNG_COLOR_TYPE_TRUECOLOR,
+	};
+	struct spng_phys phys = {
+		.ppu_x = (uint32_t)lround(ppm),
+		.ppu_y = (uint32_t)lround(ppm),
+		.unit_specifier = 1, /* the metre */
+	};
+	int err = !line || !ctx ? SPNG_EMEM : 0;
+	if (!err)
+		err = spng_set_option(ctx, SPNG_ENCODE_TO_BUFFER, 1);
+	if (!err)
+		err = spng_set_option(ctx, SPNG_FILTER_CHOICE, PNG_FILTER);
+	if (!err)
+		err = spng_set_option(ctx, SPNG_IMG_COMPRESSION_LEVEL, PNG_LEVEL);
+	if (!err)
+		err = spng_set_option(ctx, SPNG_IMG_COMPRESSION_STRATEGY, PNG_STRATEGY);
+	if (!err)
+		err = spng_set_ihdr(ctx, &ihdr);
+	if (!err)
+		err = spng_set_phys(ctx, &phys);
+	if (!err)
+		err = spng_encode_image(ctx, NULL, 0, SPNG_FMT_PNG,
+					SPNG_ENCODE_PROGRESSIVE | SPNG_ENCODE_FINALIZE);
+	/* row by row, so that only one converted row is held */
+	for (int y = 0; y < h && !err; y++) {
+		const unsigned char *row = px + (size_t)y * (size_t)stride;
+		if (grey)
+			for (int x = 0; x < w; x++)
+				line[x] = (unsigned char)px_at(row, x);
+		else
+			for (int x = 0; x < w; x++) {
+				uint32_t v = px_at(row, x);
+				line[3 * x] = (unsigned char)(v >> 16);
+				line[3 * x + 1] = (unsigned char)(v >> 8);
+				line[3 * x + 2] = (unsigned char)v;
+			}
+		err = spng_encode_row(ctx, line, len);
+		if (err == SPNG_EOI)
+			err = y == h - 1 ? 0 : SPNG_EOI;
+	}
+	if (!err) {
+		*out = spng_get_png_buffer(ctx, n, &err);
+		if (!*out && !err)
+			err = SPNG_EMEM;
+	}
+	spng_ctx_free(ctx);
+	free(line);
+	if (err) {
+		wh_diag_error(diag, NULL, 0, 0, "cannot make the PNG: %s",
+			      spng_strerror(err));
+		free(*out);
+		*out = NULL;
+		*n = 0;
+		return -1;
+	}
+	return 0;
+}
