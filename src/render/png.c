@@ -35,6 +35,8 @@
  *   grey, none, level 1, Z_RLE / Z_HUFFMAN_ONLY    312 / 806 M
  *                                          620 / 1617 kB
  *   RGB, UP, level 1                                 1428 M   916 kB
+ *   dl_png_encode as set here (the grey scan, rows converted, none,
+ *   level 3)                                          341 M   450 kB
  *
  * Black-on-white antialiased lines and text deflate best unfiltered: the
  * white runs are matched as they are, and filtering costs a pass.
@@ -51,22 +53,33 @@ static uint32_t px_at(const unsigned char *row, int x)
 }
 
 /* 1 when every pixel is grey, 0 when some is coloured; -1 when some is
- * not opaque (only looked at when rgb24 is 0). */
+ * not opaque (only looked at when rgb24 is 0).  Two pixels at a time:
+ * v ^ v >> 8 has B ^ G and G ^ R in the two low bytes of each half. */
 static int page_kind(const unsigned char *px, int w, int h, int stride,
 		     int rgb24)
 {
-	int grey = 1;
+	const uint64_t colour = 0x0000ffff0000ffffu;
+	uint64_t diff = 0, alpha = ~(uint64_t)0;
 	for (int y = 0; y < h; y++) {
 		const unsigned char *row = px + (size_t)y * (size_t)stride;
-		for (int x = 0; x < w; x++) {
-			uint32_t v = px_at(row, x);
-			if (!rgb24 && v >> 24 != 0xff)
-				return -1;
-			uint32_t r = v >> 16 & 0xff, g = v >> 8 & 0xff, b = v & 0xff;
-			grey &= r == g && g == b;
+		int x = 0;
+		for (; x + 2 <= w; x += 2) {
+			uint64_t v;
+			memcpy(&v, row + 4 * (size_t)x, 8);
+			diff |= v ^ v >> 8;
+			alpha &= v;
 		}
+		if (x < w) {
+			uint32_t v = px_at(row, x);
+			diff |= v ^ v >> 8;
+			alpha &= (uint64_t)v | 0xffffffff00000000u;
+		}
+		if (rgb24 && diff & colour)
+			return 0; /* the rest need not be looked at */
 	}
-	return grey;
+	if (!rgb24 && (alpha & 0xff000000ff000000u) != 0xff000000ff000000u)
+		return -1;
+	return !(diff & colour);
 }
 
 int dl_png_encode(const unsigned char *px, int w, int h, int stride,

@@ -555,31 +555,43 @@ static void test_png_encode_edges(void **state)
 	assert_true(png_phys(png, n, &x, &y, &unit));
 	assert_true(x == 2835 && y == 2835 && unit == 1); /* 72 / 0.0254 = 2834.6 */
 	free(png);
-	/* the last pixel of the last row, blue by one step */
-	unsigned char *last = px + (size_t)202 * stride + 4 * 300;
-	last[0] ^= 1;
-	cairo_surface_mark_dirty(s);
-	png = encode_surface(s, 1, 150, &n, 0);
-	assert_int_equal(png[25], 2);
-	cairo_surface_t *back = decode_png(png, n);
-	assert_int_equal(pixels_differ(s, back), 0);
-	cairo_surface_destroy(back);
-	free(png);
+	/* the last pixel of the last row bluer by one step; then, on a page
+	 * grey again, one in the middle redder */
+	const int off[2][3] = {{300, 202, 0}, {120, 50, 2}};
+	for (int k = 0; k < 2; k++) {
+		uint32_t *q = (uint32_t *)(px + (size_t)off[k][1] * stride) + off[k][0];
+		uint32_t was = *q;
+		*q ^= (uint32_t)1 << 8 * off[k][2];
+		cairo_surface_mark_dirty(s);
+		png = encode_surface(s, 1, 150, &n, 0);
+		assert_int_equal(png[25], 2);
+		cairo_surface_t *back = decode_png(png, n);
+		assert_int_equal(pixels_differ(s, back), 0);
+		cairo_surface_destroy(back);
+		free(png);
+		*q = was;
+	}
 	cairo_surface_destroy(s);
 
-	s = test_page(CAIRO_FORMAT_ARGB32, 0);
-	px = cairo_image_surface_get_data(s);
-	stride = cairo_image_surface_get_stride(s);
-	px[(size_t)100 * stride + 4 * 200 + 3] = 254; /* premultiplied: also dim it */
-	px[(size_t)100 * stride + 4 * 200 + 2] = 254;
-	px[(size_t)100 * stride + 4 * 200 + 1] = 254;
-	px[(size_t)100 * stride + 4 * 200] = 254;
-	cairo_surface_mark_dirty(s);
-	assert_null(encode_surface(s, 0, 150, &n, -1));
-	/* as RGB24 the same bytes are an opaque grey page */
-	png = encode_surface(s, 1, 150, &n, 0);
-	assert_int_equal(png[25], 0);
-	free(png);
+	/* a pixel short of opaque, one of a pair and the odd last one */
+	const int at[2][2] = {{200, 100}, {300, 202}};
+	for (int k = 0; k < 2; k++) {
+		s = test_page(CAIRO_FORMAT_ARGB32, 0);
+		png = encode_surface(s, 0, 150, &n, 0); /* opaque: fine */
+		free(png);
+		px = cairo_image_surface_get_data(s);
+		stride = cairo_image_surface_get_stride(s);
+		unsigned char *p = px + (size_t)at[k][1] * stride + 4 * at[k][0];
+		p[0] = p[1] = p[2] = p[3] = 254; /* premultiplied: dimmed too */
+		cairo_surface_mark_dirty(s);
+		assert_null(encode_surface(s, 0, 150, &n, -1));
+		/* as RGB24 the same bytes are an opaque grey page */
+		png = encode_surface(s, 1, 150, &n, 0);
+		assert_int_equal(png[25], 0);
+		free(png);
+		if (k == 0)
+			cairo_surface_destroy(s);
+	}
 	const double bad_dpi[] = {0, -150, NAN, INFINITY, 6e7};
 	for (size_t i = 0; i < sizeof bad_dpi / sizeof bad_dpi[0]; i++)
 		assert_null(encode_surface(s, 1, bad_dpi[i], &n, -1));
