@@ -536,7 +536,8 @@ static void settle(const carry *c, int pfd, const char *old, const char *name,
 		}
 		if (in_new && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino)
 			continue; /* carried over */
-		if (replaced(c, sub, man_find(c->old, sub)) || man_find(c->old, sub))
+		const entry *m = man_find(c->old, sub);
+		if (m || replaced(c, sub, m))
 			continue; /* wheelhouse's: goes with the old set */
 		if (!in_new || !S_ISDIR(sb.st_mode))
 			renameat(pfd, a, pfd, b); /* written while the set was built */
