@@ -1,5 +1,6 @@
 /*
- * model.c - forces and accelerations of the Guide's 3-DOF manoeuvring model.
+ * model.c - forces and accelerations of the Guide's 3-DOF manoeuvring model,
+ * and the interface of model.h that chooses between it and MMG (mmg.c).
  *
  * The equations are (A3.53), (A3.60), (A3.69) with the sign of docs/model.md section 1:
  *
@@ -192,8 +193,8 @@ double hyd_thrust_resistance(const hyd_model *m, double u, double uc)
 	return k * (a0 * u * fabs(u) + s->b * u * uc + s->c * uc * uc);
 }
 
-void hyd_forces(const hyd_model *m, hyd_state s, double helm_rad, double uc,
-		double f[3])
+void hyd_guide_forces(const hyd_model *m, hyd_state s, double helm_rad,
+		      double uc, double f[3])
 {
 	/* The one conversion from helm to the model's delta (ITTC, Fig. 6). */
 	double delta_rad = -helm_rad;
@@ -207,11 +208,54 @@ void hyd_forces(const hyd_model *m, hyd_state s, double helm_rad, double uc,
 	}
 }
 
-void hyd_accel(const hyd_model *m, hyd_state s, double helm_rad, double uc,
+void hyd_forces(const hyd_model *m, hyd_state s, double helm_rad, double rpm,
+		double f[3])
+{
+	if (m->kind == HYD_MMG)
+		hyd_mmg_forces(m, s, helm_rad, rpm, f); /* delta = helm */
+	else
+		hyd_guide_forces(m, s, helm_rad, hyd_uc_from_rpm(m, rpm), f);
+}
+
+double hyd_rpm_for_speed(const hyd_model *m, double U)
+{
+	return m->kind == HYD_MMG ? hyd_mmg_rpm_for_speed(m, U)
+				  : hyd_rpm_for_uc(m, U);
+}
+
+double hyd_speed_for_rpm(const hyd_model *m, double rpm)
+{
+	return m->kind == HYD_MMG ? hyd_mmg_speed_for_rpm(m, rpm)
+				  : hyd_uc_from_rpm(m, rpm);
+}
+
+double hyd_added_mass_prime(const hyd_model *m, hyd_eq eq, hyd_acc acc)
+{
+	if (m->kind == HYD_GUIDE) {
+		double s = 0;
+		for (int i = 0; i < m->n_terms; i++)
+			if (m->terms[i].eq == eq && m->terms[i].accel == acc)
+				s += m->terms[i].coef;
+		return s;
+	}
+	/* MMG: m_x on udot, m_y on vdot, J_z on rdot, no cross terms */
+	const hyd_mmg *p = &m->mmg;
+	double q = 0.5 * m->rho * pow(m->L_m, 3 + (acc == HYD_ACC_R) +
+					      (eq == HYD_N));
+	if (eq == HYD_X && acc == HYD_ACC_U)
+		return -p->mx_kg / q;
+	if (eq == HYD_Y && acc == HYD_ACC_V)
+		return -p->my_kg / q;
+	if (eq == HYD_N && acc == HYD_ACC_R)
+		return -p->jz_kg_m2 / q;
+	return 0;
+}
+
+void hyd_accel(const hyd_model *m, hyd_state s, double helm_rad, double rpm,
 	       double acc[3])
 {
 	double f[3];
-	hyd_forces(m, s, helm_rad, uc, f);
+	hyd_forces(m, s, helm_rad, rpm, f);
 	double u = s.u_mps, v = s.v_mps, r = s.r_rad_s;
 	/* rigid-body terms moved to the right (docs/model.md section 1: -m u r) */
 	f[HYD_X] += m->mass_kg * (v * r + m->x_cg_m * r * r);
@@ -380,6 +424,7 @@ int hyd_build(const vsl_vessel *v, const vsl_condition *c, hyd_model *m,
 	      wh_diag *d)
 {
 	memset(m, 0, sizeof *m);
+	m->kind = v->model == VSL_MODEL_MMG ? HYD_MMG : HYD_GUIDE;
 	m->rho = HYD_RHO_KG_M3;
 	m->L_m = v->lpp_m;
 	m->mass_kg = c->displacement_kg;
@@ -390,9 +435,11 @@ int hyd_build(const vsl_vessel *v, const vsl_condition *c, hyd_model *m,
 	 * holds for (docs/model.md section 10; warned about when loaded) */
 	m->max_helm_rad = fmin(v->rudder.max_angle_rad,
 			       wh_deg2rad(VSL_MODEL_MAX_RUDDER_DEG));
+	build_speed_table(v, c, m);
+	if (m->kind == HYD_MMG)
+		return hyd_mmg_build(v, c, m, d);
 	int rc = build_terms(v, c, m, d);
 	build_tr(c, m, v->path, d);
-	build_speed_table(v, c, m);
 	if (m->n_ahead < 2) {
 		wh_diag_error(d, v->path, c->mark.line, c->mark.col,
 			      "condition \"%s\": the engine-order table has no ahead "

@@ -1,9 +1,20 @@
 /*
- * model.h - the Guide's mathematical model of manoeuvring (Appendix 1 and
- * Appendix 3 section 4): hull, rudder and propeller forces as a generic
- * sum of prime-system terms, the thrust-resistance balance (A3.55), the
- * engine rpm schedule of a crash stop (Appendix 1 section 3.8) and the
- * commanded speed u_c from rpm.
+ * model.h - the mathematical models of manoeuvring behind one interface.
+ *
+ * Two kinds (the vessel file's `model:`, docs/model.md):
+ *   HYD_GUIDE  the Guide's model (Appendix 1 and Appendix 3 section 4):
+ *              hull, rudder and propeller forces as a generic sum of
+ *              prime-system terms, the thrust-resistance balance (A3.55)
+ *              and the commanded speed u_c from rpm (model.c);
+ *   HYD_MMG    the MMG standard method (Yasukawa & Yoshimura 2015):
+ *              hull, propeller and rudder modules (mmg.c).
+ * Everything outside model/ speaks the interface: forces and accelerations
+ * from the state, the helm and the shaft rpm (hyd_forces, hyd_accel); the
+ * rpm of straight running at a speed and back (hyd_rpm_for_speed,
+ * hyd_speed_for_rpm); the added masses in the prime system of Appendix 3
+ * for the linear stability analysis (hyd_added_mass_prime).  sim/ and
+ * what follows never ask which kind a model is.  The engine's rpm schedule
+ * of a crash stop (Appendix 1 section 3.8) is shared.
  *
  * Term grammar (docs/model.md section 7): a name is the force letter
  * X, Y or N followed by factors:
@@ -71,9 +82,31 @@ typedef struct hyd_tr_set {
 	double a, b, c;
 } hyd_tr_set;
 
+typedef enum hyd_kind { HYD_GUIDE = 0, HYD_MMG = 1 } hyd_kind;
+
+/*
+ * The MMG model of one condition, dimensional where the paper's symbols are
+ * (docs/model.md section 17): lengths in m, the rest non-dimensional as in
+ * YY2015.  mmg.c fills it from the vessel file.
+ */
+typedef struct hyd_mmg {
+	double d_m;                     /* mean draft of the condition */
+	double q_ld, q_l2d;             /* rho/2 L d, rho/2 L^2 d */
+	double R0, Xvv, Xvr, Xrr, Xvvvv;
+	double Yv, Yr, Yvvv, Yvvr, Yvrr, Yrrr;
+	double Nv, Nr, Nvvv, Nvvr, Nvrr, Nrrr;
+	double mx_kg, my_kg, jz_kg_m2;  /* added masses, dimensional */
+	double mx, my, jz;              /* the same, as the file gives them */
+	double D_m, tP, wP0, xP, k[3], k_astern[3], C1, C2_plus, C2_minus;
+	double A_R_m2, eta, f_alpha;
+	double tR, aH, xH, xR, gammaR_plus, gammaR_minus, lR, epsilon, kappa;
+	double u_floor_mps;             /* divisor floor for 1/U */
+} hyd_mmg;
+
 /* The model of one loading condition, ready for the integrator. */
 typedef struct hyd_model {
-	double L_m, mass_kg, x_cg_m, iz_kg_m2;
+	hyd_kind kind;
+	double L_m, mass_kg, x_cg_m, iz_kg_m2; /* iz about the origin */
 	double rho;
 	hyd_term *terms;
 	int n_terms;
@@ -87,6 +120,7 @@ typedef struct hyd_model {
 	int n_ahead;          /* table points incl. (0, 0), rpm ascending */
 	double astern_mps_per_rpm;
 	double ncr_rpm;
+	hyd_mmg mmg;          /* HYD_MMG only */
 } hyd_model;
 
 /* Build the model of condition `c`; errors (unknown coefficient names,
@@ -100,9 +134,30 @@ typedef struct hyd_state {
 	double u_mps, v_mps, r_rad_s;
 } hyd_state;
 
-/* Hull+rudder+propeller forces (X, Y in N; N in N m), without inertia. */
+/* Hull+rudder+propeller forces (X, Y in N; N in N m) at shaft speed rpm,
+ * without the rigid body's inertia and its velocity terms (hyd_accel adds
+ * those); the added masses' velocity terms (MMG: m_y v r, -m_x u r) are
+ * included. */
 void hyd_forces(const hyd_model *m, hyd_state s, double helm_rad,
-		double uc_mps, double f[3]);
+		double rpm, double f[3]);
+/* Accelerations (A1.10): udot, vdot, rdot. */
+void hyd_accel(const hyd_model *m, hyd_state s, double helm_rad,
+	       double rpm, double acc[3]);
+/* The shaft rpm of straight running at speed U > 0 (the Guide: the rpm
+ * whose commanded speed is U; MMG: the self-propulsion point), and the
+ * speed of straight running at rpm (its inverse for rpm >= 0; astern, the
+ * Guide's commanded speed, MMG 0). */
+double hyd_rpm_for_speed(const hyd_model *m, double U_mps);
+double hyd_speed_for_rpm(const hyd_model *m, double rpm);
+/* An added mass in the prime system of Appendix 3 (Yvdot: the Y force per
+ * vdot over rho/2 L^3, Yrdot and Nvdot over rho/2 L^4, Nrdot over
+ * rho/2 L^5), negative as the Guide writes them. */
+double hyd_added_mass_prime(const hyd_model *m, hyd_eq eq, hyd_acc acc);
+
+/* ---- the Guide's model only ---- */
+/* Its hull+rudder+propeller forces at commanded speed uc. */
+void hyd_guide_forces(const hyd_model *m, hyd_state s, double helm_rad,
+		      double uc_mps, double f[3]);
 /* (A3.55) with the u <= 0 extension, in N. */
 double hyd_thrust_resistance(const hyd_model *m, double u_mps, double uc_mps);
 /* The boundary eta is at (within 1e-3 of it, relatively) where
@@ -110,16 +165,25 @@ double hyd_thrust_resistance(const hyd_model *m, double u_mps, double uc_mps);
  * *jump by how much a + b eta + c eta^2 jumps there; -1 when eta is at no
  * such boundary.  What a stalled integration names as its likely cause. */
 int hyd_tr_jump_near(const hyd_model *m, double eta, double *jump);
-/* Accelerations (A1.10): udot, vdot, rdot. */
-void hyd_accel(const hyd_model *m, hyd_state s, double helm_rad,
-	       double uc_mps, double acc[3]);
-
-/* Commanded speed for shaft speed rpm: ahead, the engine-order table of the
+/* The Guide's commanded speed for shaft speed rpm: ahead, the engine-order table of the
  * condition interpolated through (0,0) (extrapolated with the top ratio);
  * astern, proportional to rpm with the ratio at NCR (Appendix 1 3.8). */
 double hyd_uc_from_rpm(const hyd_model *m, double rpm);
 /* Inverse for rpm >= 0: the rpm whose commanded speed is uc_mps >= 0. */
 double hyd_rpm_for_uc(const hyd_model *m, double uc_mps);
+
+/* ---- MMG only (mmg.c) ---- */
+/* Build m->mmg and the mass matrix of an MMG condition: 0, or -1 with
+ * errors in d. */
+int hyd_mmg_build(const vsl_vessel *v, const vsl_condition *c, hyd_model *m,
+		  wh_diag *d);
+void hyd_mmg_forces(const hyd_model *m, hyd_state s, double delta_rad,
+		    double rpm, double f[3]);
+/* Propeller thrust T (N) at shaft speed n_rps and inflow u_P (m/s). */
+double hyd_mmg_thrust(const hyd_mmg *p, double rho, double n_rps,
+		      double uP_mps);
+double hyd_mmg_rpm_for_speed(const hyd_model *m, double U_mps);
+double hyd_mmg_speed_for_rpm(const hyd_model *m, double rpm);
 
 /*
  * The rpm schedule of a crash stop (Appendix 1 3.8, docs/model.md section 9),

@@ -74,9 +74,8 @@ static double gear_rate(const integ *g, const double *y)
 void integ_derivs(const integ *g, double t, const double *y, double *dy)
 {
 	hyd_state s = {y[IY_U], y[IY_V], y[IY_R]};
-	double uc = hyd_uc_from_rpm(g->m, integ_rpm(g, t));
 	double acc[3];
-	hyd_accel(g->m, s, y[IY_HELM], uc, acc);
+	hyd_accel(g->m, s, y[IY_HELM], integ_rpm(g, t), acc);
 	double c = cos(y[IY_PSI]), sn = sin(y[IY_PSI]);
 	dy[IY_U] = acc[0];
 	dy[IY_V] = acc[1];
@@ -257,8 +256,8 @@ static const char *out_of_range(const integ *g, double t, const double *y)
 		return "the yaw rate left the model's range (r L / U > 5)";
 	if (fabs(y[IY_U]) > 2 * U || fabs(y[IY_V]) > 2 * U)
 		return "the speed left the model's range (over twice the test speed)";
-	if (fabs(hyd_uc_from_rpm(g->m, integ_rpm(g, t))) > 2 * U)
-		return "the commanded speed left the model's range (over twice "
+	if (fabs(hyd_speed_for_rpm(g->m, integ_rpm(g, t))) > 2 * U)
+		return "the engine's speed left the model's range (over twice "
 		       "the test speed)";
 	if (g->run->traj.n > INTEG_MAX_SAMPLES)
 		return "too many output samples";
@@ -284,11 +283,11 @@ static long step_budget(const integ *g)
 static void likely_cause(const integ *g, double t, const double *y, char *buf,
 			 size_t n)
 {
-	double uc = hyd_uc_from_rpm(g->m, integ_rpm(g, t)), jump;
+	double uc = hyd_speed_for_rpm(g->m, integ_rpm(g, t)), jump;
 	int i = y[IY_U] > 0 ? hyd_tr_jump_near(g->m, uc / y[IY_U], &jump) : -1;
 	double U = fmax(g->u_ref_mps, 1.0), uc_max = 0, rpm_max = 0;
 	for (int k = 0; k < g->sched.n; k++) {
-		double q = hyd_uc_from_rpm(g->m, g->sched.rpm[k]);
+		double q = hyd_speed_for_rpm(g->m, g->sched.rpm[k]);
 		if (fabs(q) > fabs(uc_max))
 			uc_max = q, rpm_max = g->sched.rpm[k];
 	}

@@ -18,7 +18,7 @@
 #include <string.h>
 
 /* d(force eq)/d(var) at straight motion; var 0: v, 1: r, 2: delta */
-static double deriv(const hyd_model *m, double U, int eq, int var)
+static double deriv(const hyd_model *m, double U, double rpm, int eq, int var)
 {
 	/* small steps: a |v| term's v|v| has a zero derivative at 0 that a
 	 * central difference sees as the step itself (its error ~ Y'v|v| h') */
@@ -26,19 +26,11 @@ static double deriv(const hyd_model *m, double U, int eq, int var)
 	double f_p[3], f_m[3];
 	hyd_state sp = {U, var == 0 ? h[0] : 0, var == 1 ? h[1] : 0};
 	hyd_state sm = {U, var == 0 ? -h[0] : 0, var == 1 ? -h[1] : 0};
-	/* helm = -delta (model.h): a +delta step is a -helm step */
-	hyd_forces(m, sp, var == 2 ? -h[2] : 0, U, f_p);
-	hyd_forces(m, sm, var == 2 ? h[2] : 0, U, f_m);
+	/* delta here is Appendix 3's (ITTC: +delta turns to port), whatever
+	 * the model's own: delta = -helm, a +delta step is a -helm step */
+	hyd_forces(m, sp, var == 2 ? -h[2] : 0, rpm, f_p);
+	hyd_forces(m, sm, var == 2 ? h[2] : 0, rpm, f_m);
 	return (f_p[eq] - f_m[eq]) / (2 * h[var]);
-}
-
-static double added_mass(const hyd_model *m, hyd_eq eq, hyd_acc acc)
-{
-	double s = 0;
-	for (int i = 0; i < m->n_terms; i++)
-		if (m->terms[i].eq == eq && m->terms[i].accel == acc)
-			s += m->terms[i].coef;
-	return s;
 }
 
 int sim_linearise(const sim_ctx *x, double U, sim_linear *o)
@@ -49,16 +41,18 @@ int sim_linearise(const sim_ctx *x, double U, sim_linear *o)
 	o->m = m->mass_kg / (q * L * L * L);
 	o->iz = m->iz_kg_m2 / (q * pow(L, 5));
 	o->xg = m->x_cg_m / L;
-	o->yvdot = added_mass(m, HYD_Y, HYD_ACC_V);
-	o->yrdot = added_mass(m, HYD_Y, HYD_ACC_R);
-	o->nvdot = added_mass(m, HYD_N, HYD_ACC_V);
-	o->nrdot = added_mass(m, HYD_N, HYD_ACC_R);
-	o->yv = deriv(m, U, HYD_Y, 0) / (q * L * L * U);
-	o->yr = deriv(m, U, HYD_Y, 1) / (q * pow(L, 3) * U);
-	o->nv = deriv(m, U, HYD_N, 0) / (q * pow(L, 3) * U);
-	o->nr = deriv(m, U, HYD_N, 1) / (q * pow(L, 4) * U);
-	o->yd = deriv(m, U, HYD_Y, 2) / (q * L * L * U * U);
-	o->nd = deriv(m, U, HYD_N, 2) / (q * pow(L, 3) * U * U);
+	o->yvdot = hyd_added_mass_prime(m, HYD_Y, HYD_ACC_V);
+	o->yrdot = hyd_added_mass_prime(m, HYD_Y, HYD_ACC_R);
+	o->nvdot = hyd_added_mass_prime(m, HYD_N, HYD_ACC_V);
+	o->nrdot = hyd_added_mass_prime(m, HYD_N, HYD_ACC_R);
+	/* at the shaft speed of straight running at U */
+	double rpm = hyd_rpm_for_speed(m, U);
+	o->yv = deriv(m, U, rpm, HYD_Y, 0) / (q * L * L * U);
+	o->yr = deriv(m, U, rpm, HYD_Y, 1) / (q * pow(L, 3) * U);
+	o->nv = deriv(m, U, rpm, HYD_N, 0) / (q * pow(L, 3) * U);
+	o->nr = deriv(m, U, rpm, HYD_N, 1) / (q * pow(L, 4) * U);
+	o->yd = deriv(m, U, rpm, HYD_Y, 2) / (q * L * L * U * U);
+	o->nd = deriv(m, U, rpm, HYD_N, 2) / (q * pow(L, 3) * U * U);
 
 	double mx = o->m * o->xg;
 	o->a = (o->m - o->yvdot) * (o->iz - o->nrdot) -

@@ -27,16 +27,23 @@
  * the table of docs/model.md section 14. */
 #define MAX_AFTER_S 14400.0 /* most runs: 4 h after the approach */
 
-/* Common start: equilibrium at uc, state vector, integrator. */
-static int start(const sim_ctx *x, double uc, sim_run *run, integ *g,
+/* The shaft speed of straight running at the condition's test speed. */
+static double test_rpm(const sim_ctx *x)
+{
+	return hyd_rpm_for_speed(x->m, x->c->test_speed_mps);
+}
+
+/* Common start: equilibrium at rpm, state vector, integrator. */
+static int start(const sim_ctx *x, double rpm, sim_run *run, integ *g,
 		 double y0[IY_N], void *user)
 {
 	sim_steady eq;
-	if (sim_equilibrium(x, uc, 0, NULL, &eq) < 0) {
+	double uc = hyd_speed_for_rpm(x->m, rpm);
+	if (sim_equilibrium(x, rpm, 0, NULL, &eq) < 0) {
 		wh_diag_error(x->d, NULL, 0, 0,
 			      "%s: condition \"%s\": no straight-line equilibrium "
-			      "at %.2f kn",
-			      run->name, x->c->name, wh_mps2kn(uc));
+			      "at %.1f rpm (%.2f kn)",
+			      run->name, x->c->name, rpm, wh_mps2kn(uc));
 		return -1;
 	}
 	meas_traj_init(&run->traj, run->name);
@@ -44,7 +51,7 @@ static int start(const sim_ctx *x, double uc, sim_run *run, integ *g,
 	double y[IY_N] = {eq.u_mps, eq.v_mps, 0, 0, 0, 0, eq.helm_rad};
 	memcpy(y0, y, sizeof y);
 	g->helm_cmd = eq.helm_rad;
-	hyd_const_schedule(hyd_rpm_for_uc(x->m, uc), &g->sched);
+	hyd_const_schedule(rpm, &g->sched);
 	g->t_timer_s = x->v->sim.approach_s;
 	g->u_ref_mps = fmax(fabs(uc), x->c->test_speed_mps);
 	g->user = user;
@@ -118,7 +125,7 @@ int sim_turning(const sim_ctx *x, double side, sim_run *run)
 	integ g;
 	double y0[IY_N];
 	turn_d d = {.side = side};
-	if (start(x, x->c->test_speed_mps, run, &g, y0, &d) < 0)
+	if (start(x, test_rpm(x), run, &g, y0, &d) < 0)
 		return -1;
 	g.nroots = 2;
 	g.roots = turn_roots;
@@ -185,7 +192,7 @@ int sim_zigzag(const sim_ctx *x, double side, double angle, sim_run *run)
 	integ g;
 	double y0[IY_N];
 	zz_d d = {.side = side, .angle = angle};
-	if (start(x, x->c->test_speed_mps, run, &g, y0, &d) < 0)
+	if (start(x, test_rpm(x), run, &g, y0, &d) < 0)
 		return -1;
 	g.nroots = 2;
 	g.roots = zz_roots;
@@ -239,7 +246,7 @@ int sim_pullout(const sim_ctx *x, double side, sim_run *run)
 	integ g;
 	double y0[IY_N];
 	po_d d = {.side = side};
-	if (start(x, x->c->test_speed_mps, run, &g, y0, &d) < 0)
+	if (start(x, test_rpm(x), run, &g, y0, &d) < 0)
 		return -1;
 	g.on_timer = po_timer;
 	g.max_step_s *= 20; /* no roots but the rudder's: let steady turns stride */
@@ -312,7 +319,7 @@ int sim_spiral(const sim_ctx *x, double side, const vsl_spiral_step *steps,
 	integ g;
 	double y0[IY_N];
 	sp_d d = {.side = side, .steps = steps, .n_steps = n_steps};
-	if (start(x, x->c->test_speed_mps, run, &g, y0, &d) < 0)
+	if (start(x, test_rpm(x), run, &g, y0, &d) < 0)
 		return -1;
 	g.on_timer = n_steps > 0 ? sp_timer_given : sp_timer_default;
 	g.max_step_s *= 20; /* no roots but the rudder's */
@@ -352,12 +359,12 @@ static int st_timer(integ *g, double t, double *y)
 }
 
 /* The approach speed of a stop from rpm0 over the test speed: both as the
- * commanded speed of their rpm, so that a stop from the test rpm has
- * exactly 1. */
+ * speed of straight running at their rpm, so that a stop from the test
+ * rpm has exactly 1. */
 static double speed_ratio(const sim_ctx *x, double rpm0)
 {
-	double test_rpm = hyd_rpm_for_uc(x->m, x->c->test_speed_mps);
-	return hyd_uc_from_rpm(x->m, rpm0) / hyd_uc_from_rpm(x->m, test_rpm);
+	return hyd_speed_for_rpm(x->m, rpm0) /
+	       hyd_speed_for_rpm(x->m, test_rpm(x));
 }
 
 static int stop_run(const sim_ctx *x, const hyd_stop_from *from, double helm,
@@ -371,7 +378,7 @@ static int stop_run(const sim_ctx *x, const hyd_stop_from *from, double helm,
 	integ g;
 	double y0[IY_N];
 	st_d d = {.from = *from, .helm = helm};
-	if (start(x, hyd_uc_from_rpm(x->m, from->rpm0), run, &g, y0, &d) < 0)
+	if (start(x, from->rpm0, run, &g, y0, &d) < 0)
 		return -1;
 	g.nroots = 1;
 	g.roots = st_roots;
@@ -458,7 +465,7 @@ int sim_williamson(const sim_ctx *x, double side, sim_run *run)
 	integ g;
 	double y0[IY_N];
 	wm_d d = {.side = side};
-	if (start(x, x->c->test_speed_mps, run, &g, y0, &d) < 0)
+	if (start(x, test_rpm(x), run, &g, y0, &d) < 0)
 		return -1;
 	/* PD course keeping: 2 deg of helm per deg of error, yaw damping with
 	 * a time constant of L/U. */
@@ -611,9 +618,9 @@ int sim_condition_rows(const sim_ctx *x, const int *want, int with_curve,
 	memset(r, 0, sizeof *r);
 	r->cond = x->c;
 	double uc = x->c->test_speed_mps;
-	r->test_rpm = hyd_rpm_for_uc(x->m, uc);
+	r->test_rpm = test_rpm(x);
 	sim_steady eq;
-	if (sim_equilibrium(x, uc, 0, NULL, &eq) < 0) {
+	if (sim_equilibrium(x, r->test_rpm, 0, NULL, &eq) < 0) {
 		wh_diag_error(x->d, NULL, 0, 0,
 			      "condition \"%s\": no straight-line equilibrium at "
 			      "the test speed %.2f kn",
@@ -623,7 +630,7 @@ int sim_condition_rows(const sim_ctx *x, const int *want, int with_curve,
 	if (r->test_rpm > x->v->engine.mcr_rpm)
 		wh_diag_warn(x->d, NULL, 0, 0,
 			     "condition \"%s\": the test speed %.2f kn needs %.1f rpm "
-			     "by the engine-order table, above the MCR's %.1f rpm",
+			     "by the model, above the MCR's %.1f rpm",
 			     x->c->name, wh_mps2kn(uc), r->test_rpm,
 			     x->v->engine.mcr_rpm);
 	r->approach = (hyd_state){eq.u_mps, eq.v_mps, 0};
@@ -641,7 +648,7 @@ int sim_condition_rows(const sim_ctx *x, const int *want, int with_curve,
 		return rc ? -1 : 0;
 	if (x->progress && !rc)
 		x->progress(x->progress_arg, x->c->name, "steady-turn curve");
-	int curve = rc ? 0 : sim_steady_curve(x, uc, &r->curve);
+	int curve = rc ? 0 : sim_steady_curve(x, r->test_rpm, &r->curve);
 	if (curve == -2) { /* a SUNDIALS call failed: reported */
 		free(r->curve.p);
 		memset(&r->curve, 0, sizeof r->curve);

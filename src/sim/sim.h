@@ -81,24 +81,24 @@ int sim_ctx_init(sim_ctx *x, const vsl_vessel *v, const vsl_condition *c,
 void sim_ctx_free(sim_ctx *x);
 
 /*
- * Straight-line or steady-turn equilibrium at commanded speed uc_mps:
- * solves udot = vdot = rdot = 0 for (u, v, helm) at the given yaw rate
- * (KINSOL).  `guess` seeds the solve (NULL: u = uc, v = 0, helm = 0).
+ * Straight-line or steady-turn equilibrium at shaft speed rpm (the model's
+ * own engine input: model.h): solves udot = vdot = rdot = 0 for
+ * (u, v, helm) at the given yaw rate (KINSOL).  `guess` seeds the solve (NULL: u = uc, v = 0, helm = 0).
  * 0 ok, -1 no convergence (the caller says what was not found), -2 a
  * SUNDIALS call failed (named in x->d: a software error).
  */
-int sim_equilibrium(const sim_ctx *x, double uc_mps, double r_rad_s,
+int sim_equilibrium(const sim_ctx *x, double rpm, double r_rad_s,
 		    const sim_steady *guess, sim_steady *out);
 /* Stability of the steady state (Routh-Hurwitz on the 3x3 Jacobian). */
-int sim_steady_stable(const hyd_model *m, const sim_steady *s, double uc_mps);
+int sim_steady_stable(const hyd_model *m, const sim_steady *s, double rpm);
 /* The whole steady-turn curve by continuation in r, both branches.  0, -1
  * when it did not converge, -2 when a SUNDIALS call failed (in x->d). */
-int sim_steady_curve(const sim_ctx *x, double uc_mps, sim_curve *out);
+int sim_steady_curve(const sim_ctx *x, double rpm, sim_curve *out);
 
 /*
  * The linear straight-line stability analysis of Appendix 3 section 2-3:
- * the model linearised about straight motion at speed U (u = u_c = U,
- * v = r = delta = 0) by central differences, so any term model gives its
+ * the model linearised about straight motion at speed U (u = U at the rpm
+ * of straight running there, v = r = delta = 0) by central differences, so any term model gives its
  * linear derivatives; prime system, delta in the model's (ITTC) sign.
  */
 typedef struct sim_linear {

@@ -1,7 +1,7 @@
 /*
  * steady.c - steady states of the model with SUNDIALS KINSOL.
  *
- * A steady state at commanded speed u_c and yaw rate r solves
+ * A steady state at shaft speed rpm and yaw rate r solves
  * udot = vdot = rdot = 0 for (u, v, helm).  At r = 0 it is the straight
  * line, whose helm is the "rudder angle for neutral effect" the poster
  * prints.  Taken over a range of r it is the steady-turn curve r(helm) of
@@ -33,7 +33,7 @@
  */
 typedef struct eq_data {
 	const hyd_model *m;
-	double uc, U;
+	double rpm, U;      /* the shaft speed; U the speed scale */
 	int arclength;      /* 0: r fixed at w_fix[2]; 1: arclength condition */
 	double w_fix[4];    /* the fixed r, or the predicted point */
 	double t[4];        /* the tangent of the continuation */
@@ -44,7 +44,7 @@ static void scaled_accel(const eq_data *e, const double w[4], double f[3])
 	double U = e->U, L = e->m->L_m;
 	hyd_state s = {w[0] * U, w[1] * U, w[2] * U / L};
 	double acc[3];
-	hyd_accel(e->m, s, w[3], e->uc, acc);
+	hyd_accel(e->m, s, w[3], e->rpm, acc);
 	f[0] = acc[0] / (U * U / L);
 	f[1] = acc[1] / (U * U / L);
 	f[2] = acc[2] / (U * U / (L * L));
@@ -184,13 +184,19 @@ static void to_steady(const eq_data *e, const double w[4], sim_steady *s)
 	s->v_mps = w[1] * e->U;
 	s->r_rad_s = w[2] * e->U / e->m->L_m;
 	s->helm_rad = w[3];
-	s->stable = sim_steady_stable(e->m, s, e->uc);
+	s->stable = sim_steady_stable(e->m, s, e->rpm);
 }
 
-int sim_equilibrium(const sim_ctx *x, double uc, double r,
+/* The speed scale of the steady states at rpm. */
+static double speed_scale(const hyd_model *m, double rpm)
+{
+	return fmax(fabs(hyd_speed_for_rpm(m, rpm)), 0.5);
+}
+
+int sim_equilibrium(const sim_ctx *x, double rpm, double r,
 		    const sim_steady *guess, sim_steady *out)
 {
-	eq_data e = {.m = x->m, .uc = uc, .U = fmax(fabs(uc), 0.5)};
+	eq_data e = {.m = x->m, .rpm = rpm, .U = speed_scale(x->m, rpm)};
 	e.w_fix[2] = r * x->m->L_m / e.U;
 	double z[3] = {1, 0, 0};
 	if (guess) {
@@ -206,7 +212,7 @@ int sim_equilibrium(const sim_ctx *x, double uc, double r,
 	return 0;
 }
 
-int sim_steady_stable(const hyd_model *m, const sim_steady *s, double uc)
+int sim_steady_stable(const hyd_model *m, const sim_steady *s, double rpm)
 {
 	double x0[3] = {s->u_mps, s->v_mps, s->r_rad_s};
 	double h[3] = {1e-5 * fmax(fabs(s->u_mps), 1), 1e-5, 1e-7};
@@ -217,8 +223,8 @@ int sim_steady_stable(const hyd_model *m, const sim_steady *s, double uc)
 		memcpy(xm, x0, sizeof xm);
 		xp[j] += h[j];
 		xm[j] -= h[j];
-		hyd_accel(m, (hyd_state){xp[0], xp[1], xp[2]}, s->helm_rad, uc, ap);
-		hyd_accel(m, (hyd_state){xm[0], xm[1], xm[2]}, s->helm_rad, uc, am);
+		hyd_accel(m, (hyd_state){xp[0], xp[1], xp[2]}, s->helm_rad, rpm, ap);
+		hyd_accel(m, (hyd_state){xm[0], xm[1], xm[2]}, s->helm_rad, rpm, am);
 		for (int i = 0; i < 3; i++)
 			J[i][j] = (ap[i] - am[i]) / (2 * h[j]);
 	}
@@ -315,14 +321,14 @@ static double branch_r_at(const sim_curve *c, double h, double sign)
 	return NAN;
 }
 
-int sim_steady_curve(const sim_ctx *x, double uc, sim_curve *c)
+int sim_steady_curve(const sim_ctx *x, double rpm, sim_curve *c)
 {
 	memset(c, 0, sizeof *c);
 	sim_steady s0;
-	int rc = sim_equilibrium(x, uc, 0, NULL, &s0);
+	int rc = sim_equilibrium(x, rpm, 0, NULL, &s0);
 	if (rc < 0)
 		return rc;
-	eq_data e = {.m = x->m, .uc = uc, .U = fmax(fabs(uc), 0.5)};
+	eq_data e = {.m = x->m, .rpm = rpm, .U = speed_scale(x->m, rpm)};
 	double w0[4] = {s0.u_mps / e.U, s0.v_mps / e.U, 0, s0.helm_rad};
 	enum { MAXP = 2000 };
 	sim_steady *up = wh_xcalloc(MAXP, sizeof *up);

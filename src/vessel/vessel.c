@@ -19,7 +19,7 @@
  * cross-checks here (which all test isfinite()) stay quiet instead of
  * adding a second message about the same mistake.
  *
- * Invariants established here: V1 to V5 of vessel.h, asserted on every
+ * Invariants established here: V1 to V6 of vessel.h, asserted on every
  * vessel returned (assert_invariants).  Errors are counted from the ones
  * already in the caller's wh_diag: a vessel is returned exactly when this
  * load added none.
@@ -36,7 +36,8 @@
 static const char *const top_keys[] = {
 	"vessel", "particulars", "rudder", "propellers", "engine",
 	"engine_orders", "conditions", "simulation", "anchors",
-	"shackle_length", "thrusters", "bridge", "draft_increase", NULL};
+	"shackle_length", "thrusters", "bridge", "draft_increase", "model",
+	NULL};
 static const char *const draft_increase_keys[] = {
 	"source", "squat", "heel", NULL};
 static const char *const squat_keys[] = {"ukc", "speed", "squat", NULL};
@@ -53,7 +54,7 @@ static const char *const rudder_keys[] = {
 	"type", "count", "area", "chord", "span", "max_angle", "rate",
 	"hard_over_one_unit", "hard_over_two_units", "min_speed_course", NULL};
 static const char *const propellers_keys[] = {
-	"count", "pitch", "turning", NULL};
+	"count", "pitch", "turning", "diameter", NULL};
 static const char *const engine_keys[] = {
 	"type", "mcr_rpm", "ncr_rpm", "reverse_rpm", "mcr_power",
 	"time_to_stop", "time_to_full_reverse", "camshaft_reversal",
@@ -66,7 +67,7 @@ static const char *const order_keys[] = {
 static const char *const condition_keys[] = {
 	"name", "data", "draft_fwd", "draft_aft", "displacement", "x_cg",
 	"k_zz", "test_speed", "speeds", "role", "source", "coefficients",
-	"thrust_resistance", NULL};
+	"thrust_resistance", "mmg", NULL};
 static const char *const tr_keys[] = {"eta_min", "a", "b", "c", NULL};
 static const char *const simulation_keys[] = {
 	"output_interval", "approach", "envelope_step", "spiral", NULL};
@@ -95,6 +96,7 @@ static const char *const role_names[] = {"loaded", "ballast", "other", NULL};
 static const char *const anchor_names[] = {"port", "starboard", "stern",
 					   NULL};
 static const char *const thruster_pos_names[] = {"bow", "stern", NULL};
+static const char *const model_names[] = {"abs-guide", "mmg", NULL};
 
 #define RHO_T_M3 1.025 /* sea water, t/m^3 (docs/model.md section 3) */
 #define SHACKLE_M 27.5 /* one shackle of chain, 15 fathoms */
@@ -370,7 +372,7 @@ static void load_rudder(const wh_ysect *top, vsl_vessel *v)
 			      wh_deg2rad(VSL_MODEL_MAX_RUDDER_DEG) + 1e-12) {
 		char got[64];
 		wh_yaml_warn(&s, max_at, "max_angle", " %s is beyond the %g deg "
-			     "the Guide's model holds for: the simulation puts the "
+			     "the simulation's models hold for: the simulation puts the "
 			     "rudder hard over at %g deg, the documents print %s",
 			     wh_yaml_desc(max_at, 0, got, sizeof got),
 			     VSL_MODEL_MAX_RUDDER_DEG, VSL_MODEL_MAX_RUDDER_DEG, got);
@@ -384,13 +386,30 @@ static void load_propellers(const wh_ysect *top, vsl_vessel *v)
 {
 	wh_ysect s;
 	int pitch = 0, turning = 0;
-	wh_yaml_child(top, "propellers", 0, propellers_keys, &s);
+	int opened = wh_yaml_child(top, "propellers", 0, propellers_keys, &s) == 0;
+	if (!opened && v->model == VSL_MODEL_MMG &&
+	    !wh_yaml_value(top, "propellers", 0))
+		wh_yaml_err(top, NULL, "propellers", " with its diameter is "
+			    "needed by model mmg");
 	v->propellers.count = 1;
 	wh_yaml_count(&s, "count", &v->propellers.count);
 	wh_yaml_enum(&s, "pitch", pitch_names, 0, &pitch);
 	wh_yaml_enum(&s, "turning", turning_names, 0, &turning);
 	v->propellers.controllable_pitch = pitch == 1;
 	v->propellers.right_handed = turning == 0;
+	static const wh_ynum dia = {"diameter", WH_DIM_LENGTH, "m", WH_YGT, 0, 0};
+	v->propellers.diameter_m = NAN;
+	wh_ynode *dia_at = wh_yaml_num(&s, &dia, &v->propellers.diameter_m);
+	if (opened && v->model == VSL_MODEL_MMG && !dia_at &&
+	    !wh_yaml_value(&s, "diameter", 0))
+		wh_yaml_err(&s, NULL, "diameter", " is needed by model mmg (the "
+			    "propeller's thrust and the rudder's inflow)");
+	else if (dia_at && isfinite(v->design_draft_m) &&
+		 !(v->propellers.diameter_m < v->design_draft_m))
+		wh_yaml_err(&s, dia_at, "diameter", " %g m is not below "
+			    "particulars.design_draft = %g m: the propeller "
+			    "would stand out of the water",
+			    v->propellers.diameter_m, v->design_draft_m);
 	if (v->propellers.count > 1)
 		wh_yaml_warn(&s, wh_yaml_value(&s, "count", 0), "count",
 			     " is %d, but the Guide's coefficient model has one "
@@ -778,6 +797,169 @@ static void load_tr_sets(const wh_ysect *cs, vsl_condition *k)
 	}
 }
 
+/* A key the condition may hold only under the other model. */
+static void only_for(const wh_ysect *s, const char *key, const char *model)
+{
+	wh_ynode *k, *n = wh_yaml_find(s, key, &k);
+	if (n)
+		wh_yaml_err(s, k, key, " belongs to model %s; this file says "
+			    "model: %s (wheelhouse-vessel(5))", model,
+			    !strcmp(model, "mmg") ? "abs-guide (the default)"
+						  : "mmg");
+}
+
+/*
+ * The MMG parameters of a condition (vessel.h vsl_mmg): section, key, the
+ * index into val[], flags and range.  The ranges are what a hull,
+ * propeller and rudder can have (docs/model.md section 17): a value out of
+ * them is bad input, most often a sign convention other than the paper's.
+ */
+typedef struct mmg_key {
+	const char *sect, *key;
+	int idx;
+	unsigned flags;
+	double lo, hi;
+	const char *why; /* what a value out of range means */
+} mmg_key;
+
+#define R WH_YREQ
+static const mmg_key mmg_keys[] = {
+	{"hull", "R0", VSL_MMG_R0, R | WH_YGT | WH_YLT, 0, 0.2,
+	 "the resistance coefficient R'0 = R / (rho/2 L d U^2) is positive"},
+	{"hull", "Xvv", VSL_MMG_XVV, R, 0, 0, NULL},
+	{"hull", "Xvr", VSL_MMG_XVR, R, 0, 0, NULL},
+	{"hull", "Xrr", VSL_MMG_XRR, R, 0, 0, NULL},
+	{"hull", "Xvvvv", VSL_MMG_XVVVV, R, 0, 0, NULL},
+	{"hull", "Yv", VSL_MMG_YV, R | WH_YLT, 0, 0,
+	 "a hull drifting to starboard is pushed back to port: Y'v < 0 "
+	 "(y to starboard, as YY2015)"},
+	{"hull", "Yr", VSL_MMG_YR, R, 0, 0, NULL},
+	{"hull", "Yvvv", VSL_MMG_YVVV, R, 0, 0, NULL},
+	{"hull", "Yvvr", VSL_MMG_YVVR, R, 0, 0, NULL},
+	{"hull", "Yvrr", VSL_MMG_YVRR, R, 0, 0, NULL},
+	{"hull", "Yrrr", VSL_MMG_YRRR, R, 0, 0, NULL},
+	{"hull", "Nv", VSL_MMG_NV, R, 0, 0, NULL},
+	{"hull", "Nr", VSL_MMG_NR, R | WH_YLT, 0, 0,
+	 "the hull damps its own yaw: N'r < 0"},
+	{"hull", "Nvvv", VSL_MMG_NVVV, R, 0, 0, NULL},
+	{"hull", "Nvvr", VSL_MMG_NVVR, R, 0, 0, NULL},
+	{"hull", "Nvrr", VSL_MMG_NVRR, R, 0, 0, NULL},
+	{"hull", "Nrrr", VSL_MMG_NRRR, R, 0, 0, NULL},
+	{"added_mass", "mx", VSL_MMG_MX, R | WH_YGE | WH_YLT, 0, 1,
+	 "an added mass is positive (over rho/2 L^2 d, as YY2015)"},
+	{"added_mass", "my", VSL_MMG_MY, R | WH_YGE | WH_YLT, 0, 2,
+	 "an added mass is positive (over rho/2 L^2 d, as YY2015)"},
+	{"added_mass", "Jz", VSL_MMG_JZ, R | WH_YGE | WH_YLT, 0, 0.5,
+	 "an added moment of inertia is positive (over rho/2 L^4 d)"},
+	{"propeller", "tP", VSL_MMG_TP, R | WH_YGE | WH_YLT, 0, 1,
+	 "the thrust deduction factor is a fraction: 0 <= t_P < 1"},
+	{"propeller", "wP0", VSL_MMG_WP0, R | WH_YGE | WH_YLT, 0, 1,
+	 "the wake fraction is a fraction: 0 <= w_P0 < 1"},
+	{"propeller", "xP", VSL_MMG_XP, R | WH_YGE | WH_YLE, -0.6, 0,
+	 "the propeller stands aft of midship, within the hull: "
+	 "-0.6 <= x'_P <= 0"},
+	{"propeller", "k0", VSL_MMG_K0, R | WH_YGT | WH_YLT, 0, 1,
+	 "K_T at J = 0 is positive and below 1"},
+	{"propeller", "k1", VSL_MMG_K1, R, 0, 0, NULL},
+	{"propeller", "k2", VSL_MMG_K2, R, 0, 0, NULL},
+	{"propeller", "C1", VSL_MMG_C1, R | WH_YGE, 0, 0,
+	 "the wake-change coefficient C1 of YY2015 Eq. 16 is >= 0"},
+	{"propeller", "C2_plus", VSL_MMG_C2_PLUS, R | WH_YGT, 0, 0,
+	 "(1 - w_P) / (1 - w_P0) tends to C2 > 0 at large drift"},
+	{"propeller", "C2_minus", VSL_MMG_C2_MINUS, R | WH_YGT, 0, 0,
+	 "(1 - w_P) / (1 - w_P0) tends to C2 > 0 at large drift"},
+	{"propeller", "k0_astern", VSL_MMG_K0_ASTERN, R | WH_YLT, 0, 0,
+	 "an astern-turning propeller at J = 0 pulls astern: K_T < 0"},
+	{"propeller", "k1_astern", VSL_MMG_K1_ASTERN, R, 0, 0, NULL},
+	{"propeller", "k2_astern", VSL_MMG_K2_ASTERN, R, 0, 0, NULL},
+	{"rudder", "tR", VSL_MMG_TR, R | WH_YGE | WH_YLT, 0, 1,
+	 "the steering resistance deduction is a fraction: 0 <= t_R < 1"},
+	{"rudder", "aH", VSL_MMG_AH, R | WH_YGE | WH_YLT, 0, 2,
+	 "the rudder force increase factor a_H is >= 0"},
+	{"rudder", "xH", VSL_MMG_XH, R | WH_YGE | WH_YLE, -0.6, 0,
+	 "the hull's share of the rudder force acts aft of midship: "
+	 "-0.6 <= x'_H <= 0"},
+	{"rudder", "xR", VSL_MMG_XR, R | WH_YGE | WH_YLE, -0.6, -0.3,
+	 "the rudder stands at the stern: -0.6 <= x'_R <= -0.3"},
+	{"rudder", "gammaR_plus", VSL_MMG_GAMMA_PLUS, R | WH_YGE | WH_YLE, 0, 2,
+	 "the flow-straightening coefficient is 0 <= gamma_R <= 2"},
+	{"rudder", "gammaR_minus", VSL_MMG_GAMMA_MINUS, R | WH_YGE | WH_YLE, 0, 2,
+	 "the flow-straightening coefficient is 0 <= gamma_R <= 2"},
+	{"rudder", "lR", VSL_MMG_LR, R | WH_YGE | WH_YLE, -2, 0,
+	 "the effective rudder position l'_R is aft: -2 <= l'_R <= 0"},
+	{"rudder", "epsilon", VSL_MMG_EPSILON, R | WH_YGT | WH_YLE, 0, 3,
+	 "epsilon = (1 - w_R) / (1 - w_P) is positive"},
+	{"rudder", "kappa", VSL_MMG_KAPPA, R | WH_YGE | WH_YLE, 0, 2,
+	 "kappa, the slipstream's share at the rudder, is 0 <= kappa <= 2"},
+	{"rudder", "f_alpha", VSL_MMG_F_ALPHA, WH_YGT | WH_YLE, 0, 6.2832,
+	 "the rudder lift gradient is positive and at most 2 pi"},
+};
+#undef R
+
+static const char *const mmg_sections[] = {"hull", "added_mass", "propeller",
+					   "rudder", NULL};
+
+/* The keys of one section of mmg: (NULL-terminated, in a static buffer). */
+static const char *const *mmg_section_keys(const char *sect)
+{
+	static const char *keys[4][24];
+	for (int j = 0; mmg_sections[j]; j++) {
+		if (strcmp(mmg_sections[j], sect))
+			continue;
+		int n = 0;
+		for (size_t i = 0; i < sizeof mmg_keys / sizeof mmg_keys[0]; i++)
+			if (!strcmp(mmg_keys[i].sect, sect)) {
+				assert(n < 23);
+				keys[j][n++] = mmg_keys[i].key;
+			}
+		keys[j][n] = NULL;
+		return keys[j];
+	}
+	assert(!"an mmg section");
+	return NULL;
+}
+
+static void load_mmg(const wh_ysect *cs, const vsl_vessel *v,
+		     vsl_condition *k)
+{
+	wh_ysect ms;
+	if (wh_yaml_child(cs, "mmg", 1, mmg_sections, &ms) < 0)
+		return;
+	k->mmg = wh_xcalloc(1, sizeof *k->mmg);
+	for (int i = 0; i < VSL_MMG_N; i++)
+		k->mmg->val[i] = NAN;
+	for (int j = 0; mmg_sections[j]; j++) {
+		wh_ysect s;
+		if (wh_yaml_child(&ms, mmg_sections[j], 1,
+				  mmg_section_keys(mmg_sections[j]), &s) < 0)
+			continue;
+		for (size_t i = 0; i < sizeof mmg_keys / sizeof mmg_keys[0]; i++) {
+			const mmg_key *mk = &mmg_keys[i];
+			if (strcmp(mk->sect, mmg_sections[j]))
+				continue;
+			/* the range is checked below, with what it means */
+			wh_ynum sp = {mk->key, WH_DIM_NONE, NULL,
+				      mk->flags & WH_YREQ, 0, 0};
+			double x = NAN;
+			wh_ynode *at = wh_yaml_num(&s, &sp, &x);
+			if (!at)
+				continue;
+			k->mmg->mark[mk->idx] = mark_of(at);
+			unsigned f = mk->flags;
+			int bad = ((f & WH_YGT) && !(x > mk->lo)) ||
+				  ((f & WH_YGE) && !(x >= mk->lo)) ||
+				  ((f & WH_YLT) && !(x < mk->hi)) ||
+				  ((f & WH_YLE) && !(x <= mk->hi));
+			if (bad) {
+				wh_yaml_err(&s, at, mk->key, " = %g: %s", x, mk->why);
+				continue;
+			}
+			k->mmg->val[mk->idx] = x;
+		}
+	}
+	(void)v;
+}
+
 /* One condition; returns its name node (for the duplicate check). */
 /* Off by how much: x / ref - 1. */
 static double off(double x, double ref)
@@ -897,8 +1079,15 @@ static wh_ynode *load_condition(const wh_ysect *top, wh_ynode *n, size_t i,
 	wh_yaml_enum(&s, "speeds", speeds_names, 0, &speeds);
 	k->speeds = speeds ? VSL_SPEEDS_BALLAST : VSL_SPEEDS_LOADED;
 	wh_yaml_str(&s, "source", 0, k->source, sizeof k->source);
-	load_coefs(&s, k);
-	load_tr_sets(&s, k);
+	if (v->model == VSL_MODEL_MMG) {
+		only_for(&s, "coefficients", "abs-guide");
+		only_for(&s, "thrust_resistance", "abs-guide");
+		load_mmg(&s, v, k);
+	} else {
+		only_for(&s, "mmg", "mmg");
+		load_coefs(&s, k);
+		load_tr_sets(&s, k);
+	}
 	check_condition(&s, at, v, k);
 	return name;
 }
@@ -1338,6 +1527,9 @@ static void load_root(wh_ydoc *doc, void *vessel)
 			      "particulars, ...)") < 0)
 		return;
 	wh_yaml_fingerprint(doc, top.node, v->fingerprint);
+	int model = VSL_MODEL_GUIDE;
+	wh_yaml_enum(&top, "model", model_names, 0, &model);
+	v->model = (vsl_model_kind)model;
 	load_identity(&top, v);
 	load_particulars(&top, v);
 	load_rudder(&top, v);
@@ -1353,7 +1545,7 @@ static void load_root(wh_ydoc *doc, void *vessel)
 	load_bridge(&top, v);
 }
 
-/* What a vessel without errors is (vessel.h V1 to V5). */
+/* What a vessel without errors is (vessel.h V1 to V6). */
 static void assert_invariants(const vsl_vessel *v)
 {
 	assert(v->lpp_m > 0 && v->breadth_m > 0 && v->design_draft_m > 0);
@@ -1365,7 +1557,17 @@ static void assert_invariants(const vsl_vessel *v)
 	       !strcmp(v->conditions[0].name, "full load"));            /* V3 */
 	for (int i = 0; i < v->n_conditions; i++) {
 		const vsl_condition *c = &v->conditions[i];
-		assert(c->test_speed_mps > 0 && c->n_tr_sets >= 1);
+		assert(c->test_speed_mps > 0);
+		if (v->model == VSL_MODEL_MMG) {                        /* V6 */
+			assert(c->mmg && !c->n_coefs && !c->n_tr_sets);
+			for (int j = 0; j < VSL_MMG_N; j++)
+				assert(j == VSL_MMG_F_ALPHA ||
+				       isfinite(c->mmg->val[j]));
+			assert(v->propellers.diameter_m > 0 &&
+			       v->rudder.area_m2 > 0 && v->rudder.span_m > 0);
+			continue;
+		}
+		assert(!c->mmg && c->n_tr_sets >= 1);
 		assert(!c->tr_sets[c->n_tr_sets - 1].has_eta_min);
 		for (int j = 1; j < c->n_tr_sets; j++)
 			assert(c->tr_sets[j - 1].has_eta_min &&
@@ -1411,6 +1613,7 @@ void vsl_free(vsl_vessel *v)
 	for (int i = 0; i < v->n_conditions; i++) {
 		free(v->conditions[i].coefs);
 		free(v->conditions[i].tr_sets);
+		free(v->conditions[i].mmg);
 	}
 	free(v->conditions);
 	free(v->orders);

@@ -20,6 +20,11 @@
  *       has_eta_min == 0 (it covers everything below).
  *   V5. engine orders are sorted by drive rpm (vsl_order_drive_rpm)
  *       descending; at least one has rpm > 0.
+ *   V6. model abs-guide: every condition has coefficients and mmg == NULL;
+ *       model mmg: every condition has mmg != NULL (all required values
+ *       finite), no coefficients or sets, and propellers.diameter_m,
+ *       rudder.area_m2, rudder.span_m > 0.
+ * V4 (the thrust-resistance sets) holds for model abs-guide only.
  */
 #ifndef VSL_VESSEL_H
 #define VSL_VESSEL_H
@@ -59,6 +64,44 @@ typedef enum vsl_speed_column {
 typedef struct vsl_mark {
 	int line, col;
 } vsl_mark;
+
+/* Which mathematical model the file's coefficients are for (`model:`). */
+typedef enum vsl_model_kind {
+	VSL_MODEL_GUIDE, /* "abs-guide": the Guide's term model (default) */
+	VSL_MODEL_MMG    /* "mmg": the MMG standard method (YY2015) */
+} vsl_model_kind;
+
+/*
+ * The MMG standard method's parameters of one condition, as the `mmg:`
+ * section of the condition gives them (wheelhouse-vessel(5), docs/model.md
+ * section 17): non-dimensional as in Yasukawa & Yoshimura 2015, hull
+ * forces over rho/2 L d U^2, moments over rho/2 L^2 d U^2, masses over
+ * rho/2 L^2 d, inertia over rho/2 L^4 d, positions over L (from midship,
+ * + forward).  NAN where the file leaves an optional one out.
+ */
+enum {
+	/* hull */
+	VSL_MMG_R0, VSL_MMG_XVV, VSL_MMG_XVR, VSL_MMG_XRR, VSL_MMG_XVVVV,
+	VSL_MMG_YV, VSL_MMG_YR, VSL_MMG_YVVV, VSL_MMG_YVVR, VSL_MMG_YVRR,
+	VSL_MMG_YRRR,
+	VSL_MMG_NV, VSL_MMG_NR, VSL_MMG_NVVV, VSL_MMG_NVVR, VSL_MMG_NVRR,
+	VSL_MMG_NRRR,
+	/* added masses */
+	VSL_MMG_MX, VSL_MMG_MY, VSL_MMG_JZ,
+	/* propeller */
+	VSL_MMG_TP, VSL_MMG_WP0, VSL_MMG_XP, VSL_MMG_K0, VSL_MMG_K1, VSL_MMG_K2,
+	VSL_MMG_C1, VSL_MMG_C2_PLUS, VSL_MMG_C2_MINUS,
+	VSL_MMG_K0_ASTERN, VSL_MMG_K1_ASTERN, VSL_MMG_K2_ASTERN,
+	/* rudder */
+	VSL_MMG_TR, VSL_MMG_AH, VSL_MMG_XH, VSL_MMG_XR, VSL_MMG_GAMMA_PLUS,
+	VSL_MMG_GAMMA_MINUS, VSL_MMG_LR, VSL_MMG_EPSILON, VSL_MMG_KAPPA,
+	VSL_MMG_F_ALPHA,
+	VSL_MMG_N
+};
+typedef struct vsl_mmg {
+	double val[VSL_MMG_N];
+	vsl_mark mark[VSL_MMG_N];
+} vsl_mmg;
 
 /* One hydrodynamic coefficient as written; its meaning is model/'s job. */
 typedef struct vsl_coef {
@@ -150,6 +193,7 @@ typedef struct vsl_condition {
 	int n_coefs;
 	vsl_tr_set *tr_sets;
 	int n_tr_sets;
+	vsl_mmg *mmg;           /* model mmg: its parameters; else NULL */
 	vsl_mark mark;
 } vsl_condition;
 
@@ -163,6 +207,7 @@ typedef struct vsl_vessel {
 	char call_sign[16];
 	char imo_number[16]; /* 7 digits, check digit verified; "" if none */
 	vsl_ship_type type;
+	vsl_model_kind model;
 
 	/* particulars (design full load) */
 	double lpp_m, loa_m; /* loa_m NAN when not given */
@@ -206,6 +251,7 @@ typedef struct vsl_vessel {
 		int count;
 		int controllable_pitch;
 		int right_handed; /* 1 right-handed (clockwise from aft) */
+		double diameter_m; /* NAN when not given (model mmg needs it) */
 	} propellers;
 
 	struct {

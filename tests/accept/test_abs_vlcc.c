@@ -83,7 +83,7 @@ static void near_either(const char *what, double got, double a, double b,
 static void test_neutral_rudder(void **state)
 {
 	sim_steady eq;
-	assert_int_equal(sim_equilibrium(&ctx, vessel->conditions[0].test_speed_mps,
+	assert_int_equal(sim_equilibrium(&ctx, hyd_rpm_for_speed(ctx.m, vessel->conditions[0].test_speed_mps),
 					 0, NULL, &eq),
 			 0);
 	/* docs/model.md section 3: the propeller bias needs about 0.87 deg of rudder. */
@@ -209,7 +209,7 @@ static void test_steady_curve_loop(void **state)
 {
 	sim_curve c;
 	assert_int_equal(
-		sim_steady_curve(&ctx, vessel->conditions[0].test_speed_mps, &c), 0);
+		sim_steady_curve(&ctx, hyd_rpm_for_speed(ctx.m, vessel->conditions[0].test_speed_mps), &c), 0);
 	/* docs/model.md section 4: folds near +4.3 and -2.5 deg of helm (model -4.3/+2.5)
 	 * and stable zero-rudder yaw rates near -0.0043 and +0.0038 rad/s. */
 	assert_false(c.stable);

@@ -37,7 +37,7 @@ static void with_nr(double nr, int want_stable)
 	assert_int_equal(sim_ctx_init(&x, v, c, &m, &d), 0);
 
 	sim_curve curve;
-	assert_int_equal(sim_steady_curve(&x, c->test_speed_mps, &curve), 0);
+	assert_int_equal(sim_steady_curve(&x, hyd_rpm_for_speed(&m, c->test_speed_mps), &curve), 0);
 	assert_int_equal(curve.stable, want_stable);
 
 	meas_spiral_point pts[128];

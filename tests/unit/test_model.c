@@ -145,7 +145,7 @@ static double force_of(const char *name, double coef, hyd_state s,
 	wh_diag_init(&d);
 	assert_int_equal(hyd_build(&v, &c, &m, &d), 0);
 	double f[3];
-	hyd_forces(&m, s, helm, uc, f);
+	hyd_guide_forces(&m, s, helm, uc, f);
 	double tr = eq == HYD_X ? hyd_thrust_resistance(&m, s.u_mps, uc) : 0;
 	hyd_free(&m);
 	wh_diag_free(&d);

@@ -27,7 +27,8 @@ typedef struct fixture {
 	vsl_vessel *v;
 	hyd_model m;
 	sim_ctx x;
-	double uc; /* the test speed */
+	double uc;  /* the test speed */
+	double rpm; /* of straight running at uc */
 } fixture;
 
 static fixture sample, sym;
@@ -48,6 +49,7 @@ static int load(fixture *f, int symmetric)
 	if (hyd_build(f->v, c, &f->m, &diag) < 0)
 		return -1;
 	f->uc = c->test_speed_mps;
+	f->rpm = hyd_rpm_for_speed(&f->m, f->uc);
 	return sim_ctx_init(&f->x, f->v, c, &f->m, &diag);
 }
 
@@ -94,11 +96,11 @@ static double force_scale(const fixture *f)
 
 /* At an equilibrium udot = vdot = rdot = 0: the model's forces, with the
  * rigid-body terms of a steady turn, balance. */
-static void assert_balanced(const fixture *f, const sim_steady *s, double uc)
+static void assert_balanced(const fixture *f, const sim_steady *s, double rpm)
 {
 	double acc[3];
 	hyd_state st = {s->u_mps, s->v_mps, s->r_rad_s};
-	hyd_accel(&f->m, st, s->helm_rad, uc, acc);
+	hyd_accel(&f->m, st, s->helm_rad, rpm, acc);
 	/* 1e-9 g forward and sideways; rdot as the sway at the bow */
 	near("udot", acc[0], 0, 1e-8);
 	near("vdot", acc[1], 0, 1e-8);
@@ -108,13 +110,13 @@ static void assert_balanced(const fixture *f, const sim_steady *s, double uc)
 static void test_straight_line_equilibrium(void **state)
 {
 	sim_steady eq;
-	assert_int_equal(sim_equilibrium(&sample.x, sample.uc, 0, NULL, &eq), 0);
+	assert_int_equal(sim_equilibrium(&sample.x, sample.rpm, 0, NULL, &eq), 0);
 	near("r", eq.r_rad_s, 0, 1e-12);
-	assert_balanced(&sample, &eq, sample.uc);
+	assert_balanced(&sample, &eq, sample.rpm);
 	/* straight ahead: the forces themselves vanish (no turn to balance) */
 	double f[3];
 	hyd_forces(&sample.m, (hyd_state){eq.u_mps, eq.v_mps, 0}, eq.helm_rad,
-		   sample.uc, f);
+		   sample.rpm, f);
 	double F = force_scale(&sample);
 	near("X / (rho/2 L^2 U^2)", f[HYD_X] / F, 0, 1e-9);
 	near("Y / (rho/2 L^2 U^2)", f[HYD_Y] / F, 0, 1e-9);
@@ -133,9 +135,10 @@ static void test_equilibrium_faster_for_higher_speed(void **state)
 	double u_prev = 0;
 	for (size_t i = 0; i < sizeof kn / sizeof kn[0]; i++) {
 		double uc = kn[i] * WH_KN_MPS;
+		double rpm = hyd_rpm_for_speed(&sample.m, uc);
 		sim_steady eq;
-		assert_int_equal(sim_equilibrium(&sample.x, uc, 0, NULL, &eq), 0);
-		assert_balanced(&sample, &eq, uc);
+		assert_int_equal(sim_equilibrium(&sample.x, rpm, 0, NULL, &eq), 0);
+		assert_balanced(&sample, &eq, rpm);
 		assert_true(eq.u_mps > u_prev);
 		u_prev = eq.u_mps;
 	}
@@ -149,9 +152,9 @@ static void test_steady_turn_equilibrium(void **state)
 	for (int side = -1; side <= 1; side += 2) {
 		sim_steady eq;
 		double r = side * 0.005;
-		assert_int_equal(sim_equilibrium(&sample.x, sample.uc, r, NULL, &eq), 0);
+		assert_int_equal(sim_equilibrium(&sample.x, sample.rpm, r, NULL, &eq), 0);
 		near("r", eq.r_rad_s, r, 1e-12);
-		assert_balanced(&sample, &eq, sample.uc);
+		assert_balanced(&sample, &eq, sample.rpm);
 		/* a turn to starboard needs starboard helm, and slows the ship */
 		assert_true(eq.helm_rad * side > 0);
 		assert_true(eq.u_mps < sample.uc);
@@ -163,15 +166,15 @@ static void test_stability_of_steady_states(void **state)
 	/* the sample is straight-line unstable (Table 11: loop width > 0):
 	 * the straight-line state is unstable, as the linear theory says */
 	sim_steady eq;
-	assert_int_equal(sim_equilibrium(&sample.x, sample.uc, 0, NULL, &eq), 0);
+	assert_int_equal(sim_equilibrium(&sample.x, sample.rpm, 0, NULL, &eq), 0);
 	sim_linear lin;
 	assert_int_equal(sim_linearise(&sample.x, sample.uc, &lin), 0);
 	assert_int_equal(lin.stable, 0);
-	assert_int_equal(sim_steady_stable(&sample.m, &eq, sample.uc), 0);
+	assert_int_equal(sim_steady_stable(&sample.m, &eq, sample.rpm), 0);
 	/* a hard-over turn settles: its steady state is stable */
 	sim_steady turn;
-	assert_int_equal(sim_equilibrium(&sample.x, sample.uc, 0.005, NULL, &turn), 0);
-	assert_int_equal(sim_steady_stable(&sample.m, &turn, sample.uc), 1);
+	assert_int_equal(sim_equilibrium(&sample.x, sample.rpm, 0.005, NULL, &turn), 0);
+	assert_int_equal(sim_steady_stable(&sample.m, &turn, sample.rpm), 1);
 }
 
 /* dF[eq]/d(var) by central differences at straight motion at U (v, r, or
@@ -182,8 +185,8 @@ static double slope(const hyd_model *m, double U, int eq, int var)
 	double fp[3], fm[3];
 	hyd_state sp = {U, var == 0 ? h : 0, var == 1 ? h : 0};
 	hyd_state sm = {U, var == 0 ? -h : 0, var == 1 ? -h : 0};
-	hyd_forces(m, sp, var == 2 ? -h : 0, U, fp);
-	hyd_forces(m, sm, var == 2 ? h : 0, U, fm);
+	hyd_guide_forces(m, sp, var == 2 ? -h : 0, U, fp);
+	hyd_guide_forces(m, sm, var == 2 ? h : 0, U, fm);
 	return (fp[eq] - fm[eq]) / (2 * h);
 }
 
@@ -268,7 +271,7 @@ static void test_turning_to_the_side_asked(void **state)
 static void test_symmetric_hull_mirrors(void **state)
 {
 	sim_steady eq;
-	assert_int_equal(sim_equilibrium(&sym.x, sym.uc, 0, NULL, &eq), 0);
+	assert_int_equal(sim_equilibrium(&sym.x, sym.rpm, 0, NULL, &eq), 0);
 	near("neutral helm of a symmetric hull", eq.helm_rad, 0, 1e-9);
 	near("drift of a symmetric hull", eq.v_mps, 0, 1e-9);
 	sim_run s, p;
@@ -495,7 +498,7 @@ static void test_condition_runs_every_manoeuvre(void **state)
 	sim_result r;
 	assert_int_equal(sim_condition(&sample.x, &r), 0);
 	sim_steady eq;
-	assert_int_equal(sim_equilibrium(&sample.x, sample.uc, 0, NULL, &eq), 0);
+	assert_int_equal(sim_equilibrium(&sample.x, sample.rpm, 0, NULL, &eq), 0);
 	near("neutral helm", r.neutral_helm_rad, eq.helm_rad, 1e-9);
 	near("approach u", r.approach.u_mps, eq.u_mps, 1e-9);
 	const char *names[] = {"turning_starboard", "turning_port",
