@@ -219,8 +219,10 @@ int app_check_cmd(const char *ship, int json, FILE *out)
 	if (rc)
 		return rc;
 	if (!json)
-		fprintf(out, "%s: vessel file is valid (\"%s\", %d loading condition%s)\n\n",
-		       ship, v->name, v->n_conditions, v->n_conditions == 1 ? "" : "s");
+		fprintf(out, "%s: vessel file is valid (\"%s\", %d loading condition%s)\n"
+			     "model: %s\n\n",
+		       ship, v->name, v->n_conditions, v->n_conditions == 1 ? "" : "s",
+		       hyd_equations(v->model));
 	cJSON *tree = cJSON_CreateObject();
 	cJSON_AddStringToObject(tree, "vessel", v->name);
 	cJSON *conds = cJSON_AddArrayToObject(tree, "conditions");

@@ -24,8 +24,8 @@ void app_doc_source(const app_sim *s, int i, doc_source *src)
 		curve[k] = (doc_curve_point){r->curve.p[k].helm_rad, r->curve.p[k].r_rad_s,
 					     r->curve.p[k].stable};
 	wh_buf prov = {0};
-	wh_buf_printf(&prov, "Simulation with the 3-DOF model of the ABS Guide, "
-		      "Appendices 1 and 3 (wheelhouse " WH_VERSION ").");
+	wh_buf_printf(&prov, "%s (wheelhouse " WH_VERSION ").",
+		      hyd_provenance(s->v->model));
 	if (s->v->propellers.count > 1)
 		wh_buf_printf(&prov, " The model has one propeller; this ship has %d, "
 			      "run on one engine order: no twin-screw manoeuvre is "

@@ -211,8 +211,7 @@ cJSON *app_results_tree(const app_sim *s)
 	app_json_num(v, "lpp_m", s->v->lpp_m, 3);
 	cJSON_AddStringToObject(v, "fingerprint", s->v->fingerprint);
 	cJSON *mo = cJSON_AddObjectToObject(root, "model");
-	cJSON_AddStringToObject(mo, "equations",
-				"ABS Guide (A1.1)-(A1.3), Cauchy form (A1.10)");
+	cJSON_AddStringToObject(mo, "equations", hyd_equations(s->v->model));
 	cJSON_AddStringToObject(mo, "integrator",
 				"SUNDIALS CVODE, Adams-Moulton, fixed-point "
 				"iteration, rtol 1e-7, max step 0.25 L/U");

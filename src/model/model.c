@@ -217,6 +217,23 @@ void hyd_forces(const hyd_model *m, hyd_state s, double helm_rad, double rpm,
 		hyd_guide_forces(m, s, helm_rad, hyd_uc_from_rpm(m, rpm), f);
 }
 
+const char *hyd_equations(vsl_model_kind k)
+{
+	return k == VSL_MODEL_MMG
+		       ? "MMG standard method (Yasukawa & Yoshimura 2015), "
+			 "Eqs. 4-26, about midship"
+		       : "ABS Guide (A1.1)-(A1.3), Cauchy form (A1.10)";
+}
+
+const char *hyd_provenance(vsl_model_kind k)
+{
+	return k == VSL_MODEL_MMG
+		       ? "Simulation with the MMG standard method (Yasukawa & "
+			 "Yoshimura 2015, J Mar Sci Technol 20:37-52)"
+		       : "Simulation with the 3-DOF model of the ABS Guide, "
+			 "Appendices 1 and 3";
+}
+
 double hyd_rpm_for_speed(const hyd_model *m, double U)
 {
 	return m->kind == HYD_MMG ? hyd_mmg_rpm_for_speed(m, U)

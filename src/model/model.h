@@ -154,6 +154,11 @@ double hyd_speed_for_rpm(const hyd_model *m, double rpm);
  * rho/2 L^5), negative as the Guide writes them. */
 double hyd_added_mass_prime(const hyd_model *m, hyd_eq eq, hyd_acc acc);
 
+/* What a model of the file's kind is, in words: for results.json's
+ * model.equations, and for the documents' source line. */
+const char *hyd_equations(vsl_model_kind k);
+const char *hyd_provenance(vsl_model_kind k);
+
 /* ---- the Guide's model only ---- */
 /* Its hull+rudder+propeller forces at commanded speed uc. */
 void hyd_guide_forces(const hyd_model *m, hyd_state s, double helm_rad,

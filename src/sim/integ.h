@@ -42,6 +42,7 @@ struct integ {
 	double gear_dir;
 	int autopilot;
 	double ap_target_psi, ap_kp, ap_kd;
+	double ap_lag_s;   /* the gear's lag behind the autopilot's order */
 	hyd_schedule sched;
 	double t_sched0_s;
 

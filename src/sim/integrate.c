@@ -13,7 +13,8 @@
  * and stops there (a root on helm - order ends the motion exactly), as the
  * Guide's "constant rate 0.04 rad/s to the commanded angle".  Under the
  * autopilot (Williamson's last phase) the order changes continuously and
- * the gear follows it with a 1 s lag, rate-limited.
+ * the gear follows it with a lag (ap_lag_s: 1 s for the sample, scaled by
+ * L / U), rate-limited.
  *
  * Invariants (integ_ok checks them; asserted wherever the state or an
  * input changes, once the events of a step have been handled):
@@ -41,7 +42,6 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #define RTOL 1e-7
-#define AP_LAG_S 1.0
 
 static double now_s(void)
 {
@@ -66,7 +66,7 @@ static double gear_rate(const integ *g, const double *y)
 {
 	double rate = g->m->rudder_rate_rad_s;
 	if (g->autopilot)
-		return wh_clamp((autopilot_cmd(g, y) - y[IY_HELM]) / AP_LAG_S,
+		return wh_clamp((autopilot_cmd(g, y) - y[IY_HELM]) / g->ap_lag_s,
 				-rate, rate);
 	return g->gear_moving ? g->gear_dir * rate : 0.0;
 }
@@ -161,6 +161,7 @@ void integ_helm(integ *g, double t, const double *y, double helm_rad,
 
 void integ_autopilot(integ *g, double t, double target_psi, int execute)
 {
+	assert(g->ap_lag_s > 0); /* the manoeuvre sets the autopilot's gains */
 	g->autopilot = 1;
 	g->gear_moving = 0;
 	g->ap_target_psi = target_psi;

@@ -20,12 +20,40 @@
 #include <sundials/sundials_context.h>
 
 #define TURN_LIMIT_RAD (3 * 2 * WH_PI) /* three full turns: >= 720 deg */
-#define STEADY_CHECK_S 60.0
-#define MIN_HOLD_S 600.0
-#define MAX_HOLD_S 3600.0
+/*
+ * The manoeuvres' own clocks scale with the ship's time unit L / U (its
+ * length over its test speed), so that a model-scale ship is judged as its
+ * full-scale self (Froude similarity; docs/model.md section 14): a 7 m
+ * model of a tanker has a time unit of 6 s where the ship has 40 s.  They
+ * were set on the Guide's sample VLCC, whose Tables 5 to 11 they
+ * reproduce; REF_LU_S is that ship's time unit (Appendix 1 Table 1: L
+ * 349.8 m at 15 kn, 45.3 s), and the seconds below are its seconds.  Yaw
+ * rates scale with U / L.
+ */
+#define REF_LU_S (349.8 / (15 * WH_KN_MPS))
+#define STEADY_CHECK_REF_S 60.0 /* a steadiness check every 60 s */
+#define MIN_HOLD_REF_S 600.0    /* a hold lasts at least this */
+#define MAX_HOLD_REF_S 3600.0   /* ... and at most this, steady or not */
+#define STEADY_REF_RAD_S 2e-7   /* steady: r changed by less between checks */
+#define WM_CHECK_REF_S 30.0     /* Williamson: course checks */
+#define WM_SETTLE_REF_S 120.0   /* ... at the earliest after the autopilot took over */
+#define WM_STEADY_REF_RAD_S 1e-4 /* ... with r below this */
+#define AP_LAG_REF_S 1.0        /* the steering gear's lag behind the autopilot */
 /* Each controller sets its run's plan, g.t_end_s (integ.h I3), from these:
  * the table of docs/model.md section 14. */
-#define MAX_AFTER_S 14400.0 /* most runs: 4 h after the approach */
+#define MAX_AFTER_REF_S 14400.0 /* most runs: 4 h after the approach */
+
+/* The condition's time unit over the reference one: 1 for the sample. */
+static double time_scale(const sim_ctx *x)
+{
+	return x->m->L_m / x->c->test_speed_mps / REF_LU_S;
+}
+#define LU(x, ref_s) ((ref_s) * time_scale(x))
+#define STEADY_CHECK_S(x) LU(x, STEADY_CHECK_REF_S)
+#define MIN_HOLD_S(x) LU(x, MIN_HOLD_REF_S)
+#define MAX_HOLD_S(x) LU(x, MAX_HOLD_REF_S)
+#define MAX_AFTER_S(x) LU(x, MAX_AFTER_REF_S)
+#define STEADY_R(x) (STEADY_REF_RAD_S / time_scale(x))
 
 /* The shaft speed of straight running at the condition's test speed. */
 static double test_rpm(const sim_ctx *x)
@@ -131,7 +159,7 @@ int sim_turning(const sim_ctx *x, double side, sim_run *run)
 	g.roots = turn_roots;
 	g.on_root = turn_root;
 	g.on_timer = turn_timer;
-	g.t_end_s = x->v->sim.approach_s + MAX_AFTER_S;
+	g.t_end_s = x->v->sim.approach_s + MAX_AFTER_S(x);
 	return integ_run(&g, y0);
 }
 
@@ -198,7 +226,7 @@ int sim_zigzag(const sim_ctx *x, double side, double angle, sim_run *run)
 	g.roots = zz_roots;
 	g.on_root = zz_root;
 	g.on_timer = zz_timer;
-	g.t_end_s = x->v->sim.approach_s + MAX_AFTER_S;
+	g.t_end_s = x->v->sim.approach_s + MAX_AFTER_S(x);
 	return integ_run(&g, y0);
 }
 
@@ -221,19 +249,21 @@ static int po_timer(integ *g, double t, double *y)
 {
 	po_d *d = g->user;
 	double held = t - d->t_stage;
-	int steady = settled(&d->r_prev, y[IY_R], 2e-7);
-	g->t_timer_s = t + STEADY_CHECK_S;
+	const sim_ctx *x = g->x;
+	int steady = settled(&d->r_prev, y[IY_R], STEADY_R(x));
+	g->t_timer_s = t + STEADY_CHECK_S(x);
 	switch (d->stage) {
 	case 0:
 		integ_helm(g, t, y, d->side * g->m->max_helm_rad, 1);
 		break;
 	case 1:
-		if ((!steady || held < MIN_HOLD_S) && held < MAX_HOLD_S)
+		if ((!steady || held < MIN_HOLD_S(x)) && held < MAX_HOLD_S(x))
 			return 0;
 		integ_helm(g, t, y, 0.0, 1); /* midships */
 		break;
 	default:
-		return (steady && held >= MIN_HOLD_S) || held >= 2 * MAX_HOLD_S;
+		return (steady && held >= MIN_HOLD_S(x)) ||
+		       held >= 2 * MAX_HOLD_S(x);
 	}
 	d->stage++;
 	d->t_stage = t;
@@ -250,7 +280,7 @@ int sim_pullout(const sim_ctx *x, double side, sim_run *run)
 		return -1;
 	g.on_timer = po_timer;
 	g.max_step_s *= 20; /* no roots but the rudder's: let steady turns stride */
-	g.t_end_s = x->v->sim.approach_s + 4 * MAX_AFTER_S;
+	g.t_end_s = x->v->sim.approach_s + 4 * MAX_AFTER_S(x);
 	return integ_run(&g, y0);
 }
 
@@ -285,18 +315,19 @@ static int sp_timer_given(integ *g, double t, double *y)
 	if (d->k < d->n_steps)
 		g->t_timer_s = d->t_exec + d->steps[d->k].t_s;
 	else
-		g->t_end_s = t + MAX_HOLD_S;
+		g->t_end_s = t + MAX_HOLD_S(g->x);
 	return 0;
 }
 
 static int sp_timer_default(integ *g, double t, double *y)
 {
 	sp_d *d = g->user;
-	g->t_timer_s = t + STEADY_CHECK_S;
+	const sim_ctx *x = g->x;
+	g->t_timer_s = t + STEADY_CHECK_S(x);
 	double held = t - d->t_stage;
-	int steady = settled(&d->r_prev, y[IY_R], 2e-7);
+	int steady = settled(&d->r_prev, y[IY_R], STEADY_R(x));
 	if (d->k > 0) {
-		if ((!steady || held < MIN_HOLD_S) && held < MAX_HOLD_S)
+		if ((!steady || held < MIN_HOLD_S(x)) && held < MAX_HOLD_S(x))
 			return 0;
 		/* reversed: the turn now follows the rudder's other side */
 		/* reversed: two holds in a row turning the other way */
@@ -323,7 +354,7 @@ int sim_spiral(const sim_ctx *x, double side, const vsl_spiral_step *steps,
 		return -1;
 	g.on_timer = n_steps > 0 ? sp_timer_given : sp_timer_default;
 	g.max_step_s *= 20; /* no roots but the rudder's */
-	g.t_end_s = x->v->sim.approach_s + 40 * MAX_HOLD_S;
+	g.t_end_s = x->v->sim.approach_s + 40 * MAX_HOLD_S(x);
 	return integ_run(&g, y0);
 }
 
@@ -384,13 +415,13 @@ static int stop_run(const sim_ctx *x, const hyd_stop_from *from, double helm,
 	g.roots = st_roots;
 	g.on_root = st_root;
 	g.on_timer = st_timer;
-	g.t_end_s = x->v->sim.approach_s + MAX_AFTER_S;
+	g.t_end_s = x->v->sim.approach_s + MAX_AFTER_S(x);
 	int rc = integ_run(&g, y0);
 	if (rc == 0 && !d.stopped)
 		wh_diag_warn(x->d, NULL, 0, 0,
 			     "%s: condition \"%s\": the ship was still moving ahead "
 			     "%.0f h after the astern order; no stopping figures",
-			     run->name, x->c->name, MAX_AFTER_S / 3600);
+			     run->name, x->c->name, MAX_AFTER_S(x) / 3600);
 	return rc;
 }
 
@@ -438,7 +469,7 @@ static int wm_root(integ *g, int which, int dir, double t, double *y)
 		integ_autopilot(g, t, d->psi0 - d->side * WH_PI, 1);
 		d->phase = 3;
 		d->t_stage = t;
-		g->t_timer_s = t + 30;
+		g->t_timer_s = t + LU(g->x, WM_CHECK_REF_S);
 	}
 	return 0;
 }
@@ -452,11 +483,13 @@ static int wm_timer(integ *g, double t, double *y)
 		integ_helm(g, t, y, d->side * g->m->max_helm_rad, 1);
 		return 0;
 	}
-	g->t_timer_s = t + 30;
+	const sim_ctx *x = g->x;
+	g->t_timer_s = t + LU(x, WM_CHECK_REF_S);
 	double err = fabs(y[IY_PSI] - g->ap_target_psi);
 	int settled_course = err < 0.5 * WH_DEG_RAD &&
-			     fabs(y[IY_R]) < 1e-4 && t - d->t_stage > 120;
-	return settled_course || t - d->t_stage > MAX_HOLD_S;
+			     fabs(y[IY_R]) * time_scale(x) < WM_STEADY_REF_RAD_S &&
+			     t - d->t_stage > LU(x, WM_SETTLE_REF_S);
+	return settled_course || t - d->t_stage > MAX_HOLD_S(x);
 }
 
 int sim_williamson(const sim_ctx *x, double side, sim_run *run)
@@ -471,11 +504,12 @@ int sim_williamson(const sim_ctx *x, double side, sim_run *run)
 	 * a time constant of L/U. */
 	g.ap_kp = 2.0;
 	g.ap_kd = 2.0 * x->m->L_m / x->c->test_speed_mps;
+	g.ap_lag_s = LU(x, AP_LAG_REF_S);
 	g.nroots = 2;
 	g.roots = wm_roots;
 	g.on_root = wm_root;
 	g.on_timer = wm_timer;
-	g.t_end_s = x->v->sim.approach_s + MAX_AFTER_S;
+	g.t_end_s = x->v->sim.approach_s + MAX_AFTER_S(x);
 	return integ_run(&g, y0);
 }
 
