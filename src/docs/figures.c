@@ -34,10 +34,11 @@ static void fig_begin(fig *f, dl_doc *doc, const doc_source *src,
 	double h = src->page_h_pt > 0 ? src->page_h_pt : PAGE_MM_H * MM;
 	f->pg = dl_page_add(doc, w, h, NULL);
 	char *name = dl_escape(v->name), *cond = dl_escape(src->c->name);
+	char *prov = dl_escape(src->provenance);
 	snprintf(f->title, sizeof f->title, "%s \u2014 %s", name, what);
 	snprintf(f->caption, sizeof f->caption, "Condition: %s, %.1f kn approach. %s",
-		 cond, wh_mps2kn(src->c->test_speed_mps),
-		 src->provenance ? src->provenance : "");
+		 cond, wh_mps2kn(src->c->test_speed_mps), prov);
+	free(prov);
 	free(name);
 	free(cond);
 	/* margins and type grow with the page (8 pt on A5) */

@@ -174,11 +174,12 @@ static void source_line(dbox *b, const pctx *x, const doc_source *s)
 	if (!s)
 		return;
 	char *lab = ML(x, "source"), *cond = dl_escape(s->c->name);
-	char *from = dl_escape(s->c->source);
+	char *from = dl_escape(s->c->source), *prov = dl_escape(s->provenance);
 	char line[900];
 	snprintf(line, sizeof line, "<i>%s %s Condition \u201c%s\u201d%s%s.</i>", lab,
-		 s->provenance ? s->provenance : "", cond, from[0] ? ", " : "", from);
+		 prov, cond, from[0] ? ", " : "", from);
 	dx_para(b, line, 0.7, DL_REGULAR);
+	free(prov);
 	free(lab);
 	free(cond);
 	free(from);

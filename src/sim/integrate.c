@@ -132,12 +132,16 @@ void integ_push(integ *g, double t, const double *y)
 	meas_traj *tr = &g->run->traj;
 	if (tr->n && t <= tr->s[tr->n - 1].t_s + 1e-9) /* keeps I2 */
 		return;
+	/* the state is the origin's (midship, where both models write their
+	 * equations); a trajectory is the centre of gravity's (measure.h),
+	 * x_cg_m forward of it */
+	double xg = g->m->x_cg_m;
 	meas_sample s = {.t_s = t,
-			 .x_m = y[IY_X],
-			 .y_m = y[IY_Y],
+			 .x_m = y[IY_X] + xg * cos(y[IY_PSI]),
+			 .y_m = y[IY_Y] + xg * sin(y[IY_PSI]),
 			 .psi_rad = y[IY_PSI],
 			 .u_mps = y[IY_U],
-			 .v_mps = y[IY_V],
+			 .v_mps = y[IY_V] + xg * y[IY_R],
 			 .r_rad_s = y[IY_R],
 			 .helm_rad = y[IY_HELM],
 			 .rpm = integ_rpm(g, t)};

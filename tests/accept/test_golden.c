@@ -359,6 +359,28 @@ static void test_other_ship(void **state)
 	wh_diag_free(&d);
 }
 
+/* A ship of the other model family (samples/kvlcc2.yaml, MMG): its poster
+ * and its pilot card, whose source lines name the MMG model. */
+static void test_mmg_ship(void **state)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	vsl_vessel *v = vsl_load("samples/kvlcc2.yaml", &d);
+	wh_diag_print(&d, stderr);
+	assert_non_null(v);
+	poster("kvlcc2-poster", v, "templates/poster.yaml", NULL);
+	app_sim s;
+	assert_int_equal(app_simulate_q(v, 1, &s), 0);
+	doc_source src;
+	app_doc_source(&s, 0, &src);
+	assert_non_null(strstr(src.provenance, "MMG standard method"));
+	card_of("kvlcc2-card", v, &src, "imo", NULL);
+	app_doc_source_free(&src);
+	app_sim_free(&s);
+	vsl_free(v);
+	wh_diag_free(&d);
+}
+
 static void test_cards(void **state)
 {
 	vsl_now now;
@@ -379,6 +401,7 @@ int main(void)
 		cmocka_unit_test(test_poster),
 		cmocka_unit_test(test_poster_ballast),
 		cmocka_unit_test(test_other_ship),
+		cmocka_unit_test(test_mmg_ship),
 		cmocka_unit_test(test_deterministic),
 	};
 	return cmocka_run_group_tests_name("golden", tests, setup, teardown);
