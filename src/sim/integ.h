@@ -76,4 +76,10 @@ void integ_helm(integ *g, double t, const double *y, double helm_rad,
 void integ_autopilot(integ *g, double t, double target_psi, int execute);
 void integ_engine(integ *g, double t, const hyd_schedule *s);
 
+/* nvec.c: the serial vector v's arithmetic replaced by the same operations
+ * compiled with the program (the library's are unoptimised); a clone of v
+ * has them too.  Every result is the double the library's gives. */
+struct _generic_N_Vector;
+void integ_nvec_fast(struct _generic_N_Vector *v);
+
 #endif

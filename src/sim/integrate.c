@@ -90,14 +90,14 @@ void integ_derivs(const integ *g, double t, const double *y, double *dy)
 static int rhs(sunrealtype t, N_Vector yv, N_Vector ydot, void *ud)
 {
 	integ *g = ud;
-	integ_derivs(g, t, N_VGetArrayPointer(yv), N_VGetArrayPointer(ydot));
+	integ_derivs(g, t, NV_DATA_S(yv), NV_DATA_S(ydot));
 	return 0;
 }
 
 static int roots(sunrealtype t, N_Vector yv, sunrealtype *gout, void *ud)
 {
 	integ *g = ud;
-	const double *y = N_VGetArrayPointer(yv);
+	const double *y = NV_DATA_S(yv);
 	gout[0] = g->gear_moving ? y[IY_HELM] - g->helm_cmd : 1.0; /* root 0 of I1 */
 	if (g->nroots)
 		g->roots(g, t, y, gout + 1);
@@ -343,7 +343,9 @@ int integ_run(integ *g, const double *y_init)
 {
 	SUNContext ctx = g->x->sunctx;
 	N_Vector y = N_VNew_Serial(IY_N, ctx);
-	N_Vector atol = N_VNew_Serial(IY_N, ctx);
+	if (y) /* before any clone: CVODE's vectors all copy its operations */
+		integ_nvec_fast(y);
+	N_Vector atol = y ? N_VClone(y) : NULL;
 	N_Vector yo = y ? N_VClone(y) : NULL;
 	void *mem = CVodeCreate(CV_ADAMS, ctx);
 	SUNNonlinearSolver nls = y ? SUNNonlinSol_FixedPoint(y, 0, ctx) : NULL;
@@ -356,9 +358,8 @@ int integ_run(integ *g, const double *y_init)
 	g->n_steps = 0;
 	memcpy(g->y_end, y_init, sizeof g->y_end);
 
-	if (check_retval(g, y && atol ? CV_SUCCESS : CV_MEM_FAIL, "N_VNew_Serial",
-			 0) ||
-	    check_retval(g, yo ? CV_SUCCESS : CV_MEM_FAIL, "N_VClone", 0) ||
+	if (check_retval(g, y ? CV_SUCCESS : CV_MEM_FAIL, "N_VNew_Serial", 0) ||
+	    check_retval(g, atol && yo ? CV_SUCCESS : CV_MEM_FAIL, "N_VClone", 0) ||
 	    check_retval(g, mem ? CV_SUCCESS : CV_MEM_FAIL, "CVodeCreate", 0) ||
 	    check_retval(g, nls ? CV_SUCCESS : CV_MEM_FAIL, "SUNNonlinSol_FixedPoint",
 			 0))

@@ -17,6 +17,8 @@
 
 #include "sim/integ.h"
 
+#include <nvector/nvector_serial.h>
+
 static vsl_vessel *vessel;
 static hyd_model model;
 static sim_ctx ctx;
@@ -191,6 +193,111 @@ static void test_a_jump_between_sets_is_named(void **state)
 	wh_diag_free(&d);
 }
 
+/* The program's vector operations (nvec.c) give the library's doubles, bit
+ * for bit, in every special case of the coefficients and with aliased
+ * vectors, as CVODE calls them. */
+enum { NV_N = IY_N, NV_K = 5 };
+
+static void nv_fill(N_Vector *v, unsigned *seed)
+{
+	for (int k = 0; k < NV_K; k++) {
+		double *d = NV_DATA_S(v[k]);
+		for (int i = 0; i < NV_N; i++) {
+			*seed = *seed * 1103515245u + 12345u;
+			d[i] = ((double)(*seed >> 8) / 16777216.0 - 0.5) *
+			       pow(10, (int)(*seed % 7) - 3);
+		}
+	}
+}
+
+static void nv_same(N_Vector *a, N_Vector *b)
+{
+	for (int k = 0; k < NV_K; k++)
+		assert_memory_equal(NV_DATA_S(a[k]), NV_DATA_S(b[k]),
+				    NV_N * sizeof(double));
+}
+
+static void test_fast_vectors_are_the_library_s(void **state)
+{
+	SUNContext sc = ctx.sunctx;
+	N_Vector lib[NV_K], fast[NV_K];
+	lib[0] = N_VNew_Serial(NV_N, sc);
+	fast[0] = N_VNew_Serial(NV_N, sc);
+	integ_nvec_fast(fast[0]);
+	for (int k = 1; k < NV_K; k++) {
+		lib[k] = N_VClone(lib[0]);
+		fast[k] = N_VClone(fast[0]); /* a clone has the fast operations */
+	}
+	assert_ptr_not_equal(lib[0]->ops->nvlinearsum, fast[1]->ops->nvlinearsum);
+	static const double coef[] = {1, -1, 0, 0.3, -0.3, 2.5, -7.25e-3};
+	int nc = (int)(sizeof coef / sizeof coef[0]);
+	unsigned s1 = 1, s2 = 1;
+	/* linear sums of every pair of coefficients, every aliasing */
+	static const int alias[][3] = {{0, 1, 2}, {0, 1, 1}, {0, 1, 0},
+				       {0, 0, 0}, {0, 0, 1}};
+	for (int i = 0; i < nc; i++)
+		for (int j = 0; j < nc; j++)
+			for (int w = 0; w < 5; w++) {
+				const int *al = alias[w];
+				nv_fill(lib, &s1);
+				nv_fill(fast, &s2);
+				N_VLinearSum(coef[i], lib[al[0]], coef[j], lib[al[1]],
+					     lib[al[2]]);
+				N_VLinearSum(coef[i], fast[al[0]], coef[j],
+					     fast[al[1]], fast[al[2]]);
+				nv_same(lib, fast);
+			}
+	for (int i = 0; i < nc; i++) {
+		nv_fill(lib, &s1);
+		nv_fill(fast, &s2);
+		N_VScale(coef[i], lib[0], lib[1]);
+		N_VScale(coef[i], fast[0], fast[1]);
+		N_VScale(coef[i], lib[2], lib[2]);
+		N_VScale(coef[i], fast[2], fast[2]);
+		N_VAddConst(lib[3], coef[i], lib[4]);
+		N_VAddConst(fast[3], coef[i], fast[4]);
+		nv_same(lib, fast);
+		N_VConst(coef[i], lib[0]);
+		N_VConst(coef[i], fast[0]);
+		N_VProd(lib[1], lib[2], lib[3]);
+		N_VProd(fast[1], fast[2], fast[3]);
+		N_VDiv(lib[2], lib[4], lib[1]);
+		N_VDiv(fast[2], fast[4], fast[1]);
+		N_VAbs(lib[2], lib[4]);
+		N_VAbs(fast[2], fast[4]);
+		N_VInv(lib[3], lib[2]);
+		N_VInv(fast[3], fast[2]);
+		nv_same(lib, fast);
+		double a = N_VWrmsNorm(lib[1], lib[3]), b = N_VWrmsNorm(fast[1], fast[3]);
+		assert_memory_equal(&a, &b, sizeof a);
+		a = N_VMaxNorm(lib[1]), b = N_VMaxNorm(fast[1]);
+		assert_memory_equal(&a, &b, sizeof a);
+		a = N_VWSqrSumLocal(lib[2], lib[4]);
+		b = N_VWSqrSumLocal(fast[2], fast[4]);
+		assert_memory_equal(&a, &b, sizeof a);
+	}
+	/* the fused operations, as CVODE calls them (CVodeGetDky: z apart;
+	 * the corrector: z among the inputs) */
+	double c[4] = {0.125, -1, 1, 3.5};
+	for (int w = 0; w < 2; w++) {
+		nv_fill(lib, &s1);
+		nv_fill(fast, &s2);
+		N_VLinearCombination(4, c, lib + w, lib[w ? 1 : 4]);
+		N_VLinearCombination(4, c, fast + w, fast[w ? 1 : 4]);
+		nv_same(lib, fast);
+		N_VScaleAddMulti(3, c, lib[0], lib + 1, w ? lib + 1 : lib + 2);
+		N_VScaleAddMulti(3, c, fast[0], fast + 1, w ? fast + 1 : fast + 2);
+		nv_same(lib, fast);
+		N_VScaleVectorArray(2, c + 1, lib + 1, w ? lib + 1 : lib + 3);
+		N_VScaleVectorArray(2, c + 1, fast + 1, w ? fast + 1 : fast + 3);
+		nv_same(lib, fast);
+	}
+	for (int k = 0; k < NV_K; k++) {
+		N_VDestroy(lib[k]);
+		N_VDestroy(fast[k]);
+	}
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -199,6 +306,7 @@ int main(void)
 		cmocka_unit_test(test_a_stalled_run_fails),
 		cmocka_unit_test(test_the_step_budget_follows_the_plan),
 		cmocka_unit_test(test_a_jump_between_sets_is_named),
+		cmocka_unit_test(test_fast_vectors_are_the_library_s),
 	};
 	return cmocka_run_group_tests_name("sim", tests, setup, teardown);
 }
