@@ -81,5 +81,10 @@ void integ_engine(integ *g, double t, const hyd_schedule *s);
  * has them too.  Every result is the double the library's gives. */
 struct _generic_N_Vector;
 void integ_nvec_fast(struct _generic_N_Vector *v);
+/* A clone of y to pass CVodeGetDky, which keeps the step's polynomial
+ * (or NULL: out of memory); then out = that polynomial at s = (t - tn) / h
+ * of the same step, the doubles CVodeGetDky gives (-1: none kept). */
+struct _generic_N_Vector *integ_nvec_dky(struct _generic_N_Vector *y);
+int integ_nvec_interp(struct _generic_N_Vector *dky, double s, double *out);
 
 #endif

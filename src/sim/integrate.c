@@ -27,6 +27,9 @@
  *       step_budget() steps; and every INTEG_STALL_STEPS steps advance t
  *       by INTEG_STALL_LU L / U at least.  A run that breaks the last two
  *       fails (exit 70) naming the likely cause.
+ *   I4. an output row interpolated from the step's polynomial
+ *       (integ_nvec_interp) is the one CVodeGetDky gives: checked on the
+ *       first row of every step, which CVodeGetDky gives.
  */
 #include "sim/integ.h"
 
@@ -337,6 +340,38 @@ static const char *unbounded(integ *g, double t, const double *y,
 	return NULL;
 }
 
+/*
+ * The fixed-interval output rows k_out * dt before t, all in the step
+ * CVode just took: the first by CVodeGetDky, which checks the time and
+ * keeps the step's polynomial in yo, the rest from that polynomial
+ * (integ_nvec_interp), the same doubles without a call each.  I4: the
+ * row CVodeGetDky gave equals the one interpolated here.
+ */
+static int output_rows(integ *g, void *mem, N_Vector yo, double dt,
+		       long *k_out, double t)
+{
+	double tn, h, row[IY_N];
+	int first = 1;
+	if (check_retval(g, CVodeGetCurrentTime(mem, &tn), "CVodeGetCurrentTime",
+			 t) ||
+	    check_retval(g, CVodeGetLastStep(mem, &h), "CVodeGetLastStep", t))
+		return -1;
+	for (; *k_out * dt < t - 1e-9; ++*k_out, first = 0) {
+		double tk = *k_out * dt;
+		if (first || integ_nvec_interp(yo, (tk - tn) / h, row) < 0) {
+			if (check_retval(g, CVodeGetDky(mem, tk, 0, yo), "CVodeGetDky",
+					 tk))
+				return -1;
+			memcpy(row, NV_DATA_S(yo), sizeof row);
+			/* I4 */
+			assert( integ_nvec_interp(yo, (tk - tn) / h, row) < 0 ||
+				!memcmp(row, NV_DATA_S(yo), sizeof row) );
+		}
+		integ_push(g, tk, row);
+	}
+	return 0;
+}
+
 static const double atol_of[IY_N] = {1e-6, 1e-6, 1e-9, 1e-9, 1e-4, 1e-4, 1e-9};
 
 int integ_run(integ *g, const double *y_init)
@@ -346,7 +381,7 @@ int integ_run(integ *g, const double *y_init)
 	if (y) /* before any clone: CVODE's vectors all copy its operations */
 		integ_nvec_fast(y);
 	N_Vector atol = y ? N_VClone(y) : NULL;
-	N_Vector yo = y ? N_VClone(y) : NULL;
+	N_Vector yo = y ? integ_nvec_dky(y) : NULL; /* the output rows */
 	void *mem = CVodeCreate(CV_ADAMS, ctx);
 	SUNNonlinearSolver nls = y ? SUNNonlinSol_FixedPoint(y, 0, ctx) : NULL;
 	double *yd = g->y_end; /* the state, once y exists */
@@ -424,12 +459,9 @@ int integ_run(integ *g, const double *y_init)
 			rc = -1;
 			break;
 		}
-		for (; k_out * dt < t - 1e-9; k_out++) {
-			if ((rc = check_retval(g, CVodeGetDky(mem, k_out * dt, 0, yo),
-					       "CVodeGetDky", k_out * dt)))
-				goto out;
-			integ_push(g, k_out * dt, N_VGetArrayPointer(yo));
-		}
+		if (k_out * dt < t - 1e-9 &&
+		    (rc = output_rows(g, mem, yo, dt, &k_out, t)))
+			break;
 		if (fabs(k_out * dt - t) <= 1e-9) {
 			integ_push(g, t, yd);
 			k_out++;

@@ -16,6 +16,8 @@
 #include "sim/integ.h"
 
 #include <math.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include <nvector/nvector_serial.h>
 
@@ -198,6 +200,79 @@ static int nv_scalevectorarray(int nvec, sunrealtype *c, N_Vector *X,
 {
 	for (int i = 0; i < nvec; i++)
 		nv_scale(c[i], X[i], Z[i]);
+	return 0;
+}
+
+/*
+ * The output vector of the integrator: a serial vector whose content also
+ * keeps the vectors CVodeGetDky last combined into it, the Nordsieck
+ * history zn[q] ... zn[0] of the step (CVODE's own, which stay in place
+ * until the next step), so that the further output times of the same
+ * step are interpolated here (integ_nvec_interp) without a call each.
+ */
+#define NV_MAX_TERMS 13 /* CVODE's Adams methods: order 12 at most */
+
+typedef struct nv_dky {
+	struct _N_VectorContent_Serial s; /* first: NV_DATA_S etc. work */
+	int nvec;                         /* 0: nothing kept */
+	N_Vector X[NV_MAX_TERMS];
+} nv_dky;
+
+static int nv_linearcombination_kept(int nvec, sunrealtype *c, N_Vector *X,
+				     N_Vector z)
+{
+	nv_dky *k = z->content;
+	k->nvec = nvec <= NV_MAX_TERMS ? nvec : 0;
+	memcpy(k->X, X, (size_t)k->nvec * sizeof *X);
+	return nv_linearcombination(nvec, c, X, z);
+}
+
+N_Vector integ_nvec_dky(N_Vector y)
+{
+	N_Vector v = N_VCloneEmpty(y);
+	nv_dky *k = calloc(1, sizeof *k);
+	double *data = malloc((size_t)NV_LENGTH_S(y) * sizeof *data);
+	if (!v || !k || !data) {
+		free(k);
+		free(data);
+		if (v)
+			N_VDestroy(v);
+		return NULL;
+	}
+	free(v->content); /* N_VDestroy frees k and data instead */
+	k->s.length = NV_LENGTH_S(y);
+	k->s.own_data = SUNTRUE;
+	k->s.data = data;
+	v->content = k;
+	v->ops->nvlinearcombination = nv_linearcombination_kept;
+	return v;
+}
+
+/*
+ * out = the polynomial CVodeGetDky(t, 0) last evaluated into dky, at the
+ * new s = (t - tn) / h: the same terms in the same order, c = s^j (j
+ * products, as CVODE forms it) times zn[j] from j = q down, so the same
+ * doubles as CVodeGetDky's.  -1 when nothing is kept.
+ */
+int integ_nvec_interp(N_Vector dky, double s, double *out)
+{
+	const nv_dky *k = dky->content;
+	if (k->nvec < 1)
+		return -1;
+	int q = k->nvec - 1;
+	double c[NV_MAX_TERMS];
+	c[0] = 1;
+	for (int j = 1; j <= q; j++)
+		c[j] = c[j - 1] * s;
+	sunindextype n = k->s.length;
+	const double *x = NV_DATA_S(k->X[0]);
+	for (sunindextype i = 0; i < n; i++)
+		out[i] = c[q] * x[i];
+	for (int m = 1; m <= q; m++) {
+		x = NV_DATA_S(k->X[m]);
+		for (sunindextype i = 0; i < n; i++)
+			out[i] += c[q - m] * x[i];
+	}
 	return 0;
 }
 
