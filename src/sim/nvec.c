@@ -21,6 +21,18 @@
 
 #include <nvector/nvector_serial.h>
 
+/* body for each i < n; for the state's length unrolled, which the
+ * compiler then keeps in registers (the same operations either way) */
+#define NV_EACH(n, body)                                             \
+	do {                                                         \
+		if ((n) == IY_N) {                                   \
+			_Pragma("GCC unroll 8")                      \
+			for (int i = 0; i < IY_N; i++) { body; }     \
+		} else {                                             \
+			for (sunindextype i = 0; i < (n); i++) { body; } \
+		}                                                    \
+	} while (0)
+
 /* z = a x + b y, with the library's special cases (N_VLinearSum_Serial) */
 static void nv_linearsum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y,
 			 N_Vector z)
@@ -31,54 +43,44 @@ static void nv_linearsum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y,
 		sunrealtype c = z == y && b == 1 ? a : b;
 		sunrealtype *src = z == y && b == 1 ? xd : yd;
 		if (c == 1)
-			for (sunindextype i = 0; i < n; i++)
-				zd[i] += src[i];
+			NV_EACH(n, zd[i] += src[i]);
 		else if (c == -1)
-			for (sunindextype i = 0; i < n; i++)
-				zd[i] -= src[i];
+			NV_EACH(n, zd[i] -= src[i]);
 		else
-			for (sunindextype i = 0; i < n; i++)
-				zd[i] += c * src[i];
+			NV_EACH(n, zd[i] += c * src[i]);
 		return;
 	}
 	if (a == 1 && b == 1) {
-		for (sunindextype i = 0; i < n; i++)
-			zd[i] = xd[i] + yd[i];
+		NV_EACH(n, zd[i] = xd[i] + yd[i]);
 		return;
 	}
 	int test;
 	if ((test = (a == 1 && b == -1)) || (a == -1 && b == 1)) {
 		sunrealtype *v1 = test ? yd : xd, *v2 = test ? xd : yd;
-		for (sunindextype i = 0; i < n; i++)
-			zd[i] = v2[i] - v1[i];
+		NV_EACH(n, zd[i] = v2[i] - v1[i]);
 		return;
 	}
 	if ((test = (a == 1)) || b == 1) { /* VLin1 */
 		sunrealtype c = test ? b : a;
 		sunrealtype *v1 = test ? yd : xd, *v2 = test ? xd : yd;
-		for (sunindextype i = 0; i < n; i++)
-			zd[i] = (c * v1[i]) + v2[i];
+		NV_EACH(n, zd[i] = (c * v1[i]) + v2[i]);
 		return;
 	}
 	if ((test = (a == -1)) || b == -1) { /* VLin2 */
 		sunrealtype c = test ? b : a;
 		sunrealtype *v1 = test ? yd : xd, *v2 = test ? xd : yd;
-		for (sunindextype i = 0; i < n; i++)
-			zd[i] = (c * v1[i]) - v2[i];
+		NV_EACH(n, zd[i] = (c * v1[i]) - v2[i]);
 		return;
 	}
 	if (a == b) {
-		for (sunindextype i = 0; i < n; i++)
-			zd[i] = a * (xd[i] + yd[i]);
+		NV_EACH(n, zd[i] = a * (xd[i] + yd[i]));
 		return;
 	}
 	if (a == -b) {
-		for (sunindextype i = 0; i < n; i++)
-			zd[i] = a * (xd[i] - yd[i]);
+		NV_EACH(n, zd[i] = a * (xd[i] - yd[i]));
 		return;
 	}
-	for (sunindextype i = 0; i < n; i++)
-		zd[i] = (a * xd[i]) + (b * yd[i]);
+	NV_EACH(n, zd[i] = (a * xd[i]) + (b * yd[i]));
 }
 
 /* z = c x (N_VScale_Serial: in place, copy, negation, product) */
@@ -87,17 +89,13 @@ static void nv_scale(sunrealtype c, N_Vector x, N_Vector z)
 	sunindextype n = NV_LENGTH_S(x);
 	sunrealtype *xd = NV_DATA_S(x), *zd = NV_DATA_S(z);
 	if (z == x) {
-		for (sunindextype i = 0; i < n; i++)
-			xd[i] *= c;
+		NV_EACH(n, xd[i] *= c);
 	} else if (c == 1) {
-		for (sunindextype i = 0; i < n; i++)
-			zd[i] = xd[i];
+		NV_EACH(n, zd[i] = xd[i]);
 	} else if (c == -1) {
-		for (sunindextype i = 0; i < n; i++)
-			zd[i] = -xd[i];
+		NV_EACH(n, zd[i] = -xd[i]);
 	} else {
-		for (sunindextype i = 0; i < n; i++)
-			zd[i] = c * xd[i];
+		NV_EACH(n, zd[i] = c * xd[i]);
 	}
 }
 
@@ -105,48 +103,42 @@ static void nv_const(sunrealtype c, N_Vector z)
 {
 	sunindextype n = NV_LENGTH_S(z);
 	sunrealtype *zd = NV_DATA_S(z);
-	for (sunindextype i = 0; i < n; i++)
-		zd[i] = c;
+	NV_EACH(n, zd[i] = c);
 }
 
 static void nv_prod(N_Vector x, N_Vector y, N_Vector z)
 {
 	sunindextype n = NV_LENGTH_S(x);
 	sunrealtype *xd = NV_DATA_S(x), *yd = NV_DATA_S(y), *zd = NV_DATA_S(z);
-	for (sunindextype i = 0; i < n; i++)
-		zd[i] = xd[i] * yd[i];
+	NV_EACH(n, zd[i] = xd[i] * yd[i]);
 }
 
 static void nv_div(N_Vector x, N_Vector y, N_Vector z)
 {
 	sunindextype n = NV_LENGTH_S(x);
 	sunrealtype *xd = NV_DATA_S(x), *yd = NV_DATA_S(y), *zd = NV_DATA_S(z);
-	for (sunindextype i = 0; i < n; i++)
-		zd[i] = xd[i] / yd[i];
+	NV_EACH(n, zd[i] = xd[i] / yd[i]);
 }
 
 static void nv_abs(N_Vector x, N_Vector z)
 {
 	sunindextype n = NV_LENGTH_S(x);
 	sunrealtype *xd = NV_DATA_S(x), *zd = NV_DATA_S(z);
-	for (sunindextype i = 0; i < n; i++)
-		zd[i] = fabs(xd[i]);
+	NV_EACH(n, zd[i] = fabs(xd[i]));
 }
 
 static void nv_inv(N_Vector x, N_Vector z)
 {
 	sunindextype n = NV_LENGTH_S(x);
 	sunrealtype *xd = NV_DATA_S(x), *zd = NV_DATA_S(z);
-	for (sunindextype i = 0; i < n; i++)
-		zd[i] = 1 / xd[i];
+	NV_EACH(n, zd[i] = 1 / xd[i]);
 }
 
 static void nv_addconst(N_Vector x, sunrealtype b, N_Vector z)
 {
 	sunindextype n = NV_LENGTH_S(x);
 	sunrealtype *xd = NV_DATA_S(x), *zd = NV_DATA_S(z);
-	for (sunindextype i = 0; i < n; i++)
-		zd[i] = xd[i] + b;
+	NV_EACH(n, zd[i] = xd[i] + b);
 }
 
 /* sum of (x w)^2 in index order (N_VWSqrSumLocal_Serial) */
@@ -266,6 +258,20 @@ int integ_nvec_interp(N_Vector dky, double s, double *out)
 		c[j] = c[j - 1] * s;
 	sunindextype n = k->s.length;
 	const double *x = NV_DATA_S(k->X[0]);
+	if (n == IY_N) { /* the state: each element's sum in a register */
+		double acc[IY_N];
+#pragma GCC unroll 8
+		for (int i = 0; i < IY_N; i++)
+			acc[i] = c[q] * x[i];
+		for (int m = 1; m <= q; m++) {
+			x = NV_DATA_S(k->X[m]);
+#pragma GCC unroll 8
+			for (int i = 0; i < IY_N; i++)
+				acc[i] += c[q - m] * x[i];
+		}
+		memcpy(out, acc, sizeof acc);
+		return 0;
+	}
 	for (sunindextype i = 0; i < n; i++)
 		out[i] = c[q] * x[i];
 	for (int m = 1; m <= q; m++) {
