@@ -428,7 +428,7 @@ int integ_run(integ *g, const double *y_init)
 	}
 	assert( integ_ok(g, yd) );
 	/* One step at a time; the fixed-interval samples a step passes are
-	 * interpolated from CVODE's own polynomial (CVodeGetDky). */
+	 * interpolated from CVODE's own polynomial (output_rows). */
 	double dt = g->dt_out_s;
 	long k_out = 1;
 	int rootsfound[1 + INTEG_MAX_ROOTS];
