@@ -15,6 +15,7 @@
  */
 #include "measure/measure.h"
 
+#include <assert.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -46,17 +47,18 @@ char *meas_csv_write(const meas_traj *t, const char *vessel,
 	wh_buf_printf(&b, "\n");
 	wh_buf_printf(&b, CSV_COLUMNS ",speed_kn,x_bow_m,y_bow_m,x_stern_m,"
 			  "y_stern_m\n");
-	double *xb = wh_xcalloc((size_t)(t->n ? t->n : 1) * 4, sizeof *xb);
-	double *yb = xb + t->n, *xs = yb + t->n, *ys = xs + t->n;
-	meas_point_track(t, x_bow_m, xb, yb);
-	meas_point_track(t, x_stern_m, xs, ys);
+	assert( t->n == 0 || meas_traj_ok(t) ); /* a zig-zag not run is empty */
 	for (int i = 0; i < t->n; i++) {
 		const meas_sample *s = &t->s[i];
+		/* the ends of the hull as meas_point_track() places them, with
+		 * one cosine and sine for both */
+		double c = cos(s->psi_rad), sn = sin(s->psi_rad);
 		double row[14] = {s->t_s, s->x_m, s->y_m, wh_rad2deg(s->psi_rad),
 				  s->u_mps, s->v_mps, s->r_rad_s,
 				  wh_rad2deg(s->helm_rad), s->rpm,
-				  wh_mps2kn(hypot(s->u_mps, s->v_mps)), xb[i], yb[i],
-				  xs[i], ys[i]};
+				  wh_mps2kn(hypot(s->u_mps, s->v_mps)),
+				  s->x_m + x_bow_m * c, s->y_m + x_bow_m * sn,
+				  s->x_m + x_stern_m * c, s->y_m + x_stern_m * sn};
 		static const int dec[14] = {3, 3, 3, 4, 5, 5, 7, 4, 3, 4, 3, 3, 3, 3};
 		/* One row into text, one append: each field at most 63 bytes
 		 * (as ever: a number wider is cut), "-0.000" as "0.000". */
@@ -67,7 +69,6 @@ char *meas_csv_write(const meas_traj *t, const char *vessel,
 		}
 		wh_buf_add(&b, text, (size_t)(p - text));
 	}
-	free(xb);
 	return b.data;
 }
 
