@@ -132,6 +132,44 @@ static void bench_cards(FILE *out, const app_sim *s)
 	wh_diag_free(&d);
 }
 
+/* The runs the Guide's Tables 5 to 11 check, whose in-process time has a
+ * target of its own (issue 13). */
+static int guide_run(const char *name)
+{
+	static const char *const four[] = {"turning_starboard",
+					   "zigzag_10_starboard",
+					   "zigzag_20_starboard", "crash_stop"};
+	for (size_t i = 0; i < sizeof four / sizeof four[0]; i++)
+		if (!strcmp(name, four[i]))
+			return 1;
+	return 0;
+}
+
+/* Each run's wall time the least of BENCH_REPEATS simulations of the
+ * whole set (the counts are the same every time): the first run of a
+ * process pays for its cold caches and page faults, and a loaded machine
+ * preempts some. */
+#define BENCH_REPEATS 3
+static void best_wall(vsl_vessel *v, app_sim *s)
+{
+	for (int rep = 1; rep < BENCH_REPEATS; rep++) {
+		app_sim again;
+		if (app_simulate(v, &again) != WH_EXIT_OK) {
+			app_sim_free(&again);
+			return;
+		}
+		for (int i = 0; i < s->n && i < again.n; i++)
+			for (int k = 0; k < s->results[i].n_runs &&
+					k < again.results[i].n_runs; k++) {
+				sim_stats *st = &s->results[i].runs[k].stats;
+				double w = again.results[i].runs[k].stats.wall_s;
+				if (w < st->wall_s)
+					st->wall_s = w;
+			}
+		app_sim_free(&again);
+	}
+}
+
 int app_bench_cmd(const char *ship, FILE *out)
 {
 	vsl_vessel *v;
@@ -140,12 +178,15 @@ int app_bench_cmd(const char *ship, FILE *out)
 		return rc;
 	app_sim s;
 	rc = app_simulate(v, &s);
+	if (rc == WH_EXIT_OK)
+		best_wall(v, &s);
 	if (rc == WH_EXIT_OK) {
+		fprintf(out, "wall time: the least of %d simulations\n", BENCH_REPEATS);
 		fprintf(out, "%-34s %10s %8s %9s %8s %7s\n", "manoeuvre", "wall_ms",
 		       "steps", "rhs_evals", "g_evals", "reinit");
 		for (int i = 0; i < s.n; i++) {
 			const sim_result *r = &s.results[i];
-			double total = 0;
+			double total = 0, guide = 0;
 			long steps = 0, rhs = 0;
 			fprintf(out, "condition \"%s\"\n", r->cond->name);
 			for (int k = 0; k < r->n_runs; k++) {
@@ -156,9 +197,13 @@ int app_bench_cmd(const char *ship, FILE *out)
 				total += st->wall_s;
 				steps += st->steps;
 				rhs += st->rhs_evals;
+				if (guide_run(r->runs[k].name))
+					guide += st->wall_s;
 			}
 			fprintf(out, "  %-32s %10.2f %8ld %9ld   (target < 50 ms)\n",
 			       "all manoeuvres", 1e3 * total, steps, rhs);
+			fprintf(out, "  %-32s %10.2f            (target < 3.2 ms)\n",
+			       "Guide's turning, zig-zags, stop", 1e3 * guide);
 			fprintf(out, "  %-32s %10d points\n", "steady-turn curve (KINSOL)",
 			       r->curve.n);
 		}
