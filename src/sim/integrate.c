@@ -28,6 +28,9 @@
  *       step_budget() steps; and every INTEG_STALL_STEPS steps advance t
  *       by INTEG_STALL_LU L / U at least.  A run that breaks the last two
  *       fails (exit 70) naming the likely cause.
+ *   I4. an output row interpolated from the step's polynomial
+ *       (integ_nvec_interp) is the one CVodeGetDky gives: checked on the
+ *       first row of every step, which CVodeGetDky gives.
  */
 #include "sim/integ.h"
 
@@ -89,14 +92,14 @@ void integ_derivs(const integ *g, double t, const double *y, double *dy)
 static int rhs(sunrealtype t, N_Vector yv, N_Vector ydot, void *ud)
 {
 	integ *g = ud;
-	integ_derivs(g, t, N_VGetArrayPointer(yv), N_VGetArrayPointer(ydot));
+	integ_derivs(g, t, NV_DATA_S(yv), NV_DATA_S(ydot));
 	return 0;
 }
 
 static int roots(sunrealtype t, N_Vector yv, sunrealtype *gout, void *ud)
 {
 	integ *g = ud;
-	const double *y = N_VGetArrayPointer(yv);
+	const double *y = NV_DATA_S(yv);
 	gout[0] = g->gear_moving ? y[IY_HELM] - g->helm_cmd : 1.0; /* root 0 of I1 */
 	if (g->nroots)
 		g->roots(g, t, y, gout + 1);
@@ -341,14 +344,48 @@ static const char *unbounded(integ *g, double t, const double *y,
 	return NULL;
 }
 
+/*
+ * The fixed-interval output rows k_out * dt before t, all in the step
+ * CVode just took: the first by CVodeGetDky, which checks the time and
+ * keeps the step's polynomial in yo, the rest from that polynomial
+ * (integ_nvec_interp), the same doubles without a call each.  I4: the
+ * row CVodeGetDky gave equals the one interpolated here.
+ */
+static int output_rows(integ *g, void *mem, N_Vector yo, double dt,
+		       long *k_out, double t)
+{
+	double tn, h, row[IY_N];
+	int first = 1;
+	if (check_retval(g, CVodeGetCurrentTime(mem, &tn), "CVodeGetCurrentTime",
+			 t) ||
+	    check_retval(g, CVodeGetLastStep(mem, &h), "CVodeGetLastStep", t))
+		return -1;
+	for (; *k_out * dt < t - 1e-9; ++*k_out, first = 0) {
+		double tk = *k_out * dt;
+		if (first || integ_nvec_interp(yo, (tk - tn) / h, row) < 0) {
+			if (check_retval(g, CVodeGetDky(mem, tk, 0, yo), "CVodeGetDky",
+					 tk))
+				return -1;
+			memcpy(row, NV_DATA_S(yo), sizeof row);
+			/* I4 */
+			assert( integ_nvec_interp(yo, (tk - tn) / h, row) < 0 ||
+				!memcmp(row, NV_DATA_S(yo), sizeof row) );
+		}
+		integ_push(g, tk, row);
+	}
+	return 0;
+}
+
 static const double atol_of[IY_N] = {1e-6, 1e-6, 1e-9, 1e-9, 1e-4, 1e-4, 1e-9};
 
 int integ_run(integ *g, const double *y_init)
 {
 	SUNContext ctx = g->x->sunctx;
 	N_Vector y = N_VNew_Serial(IY_N, ctx);
-	N_Vector atol = N_VNew_Serial(IY_N, ctx);
-	N_Vector yo = y ? N_VClone(y) : NULL;
+	if (y) /* before any clone: CVODE's vectors all copy its operations */
+		integ_nvec_fast(y);
+	N_Vector atol = y ? N_VClone(y) : NULL;
+	N_Vector yo = y ? integ_nvec_dky(y) : NULL; /* the output rows */
 	void *mem = CVodeCreate(CV_ADAMS, ctx);
 	SUNNonlinearSolver nls = y ? SUNNonlinSol_FixedPoint(y, 0, ctx) : NULL;
 	double *yd = g->y_end; /* the state, once y exists */
@@ -360,9 +397,8 @@ int integ_run(integ *g, const double *y_init)
 	g->n_steps = 0;
 	memcpy(g->y_end, y_init, sizeof g->y_end);
 
-	if (check_retval(g, y && atol ? CV_SUCCESS : CV_MEM_FAIL, "N_VNew_Serial",
-			 0) ||
-	    check_retval(g, yo ? CV_SUCCESS : CV_MEM_FAIL, "N_VClone", 0) ||
+	if (check_retval(g, y ? CV_SUCCESS : CV_MEM_FAIL, "N_VNew_Serial", 0) ||
+	    check_retval(g, atol && yo ? CV_SUCCESS : CV_MEM_FAIL, "N_VClone", 0) ||
 	    check_retval(g, mem ? CV_SUCCESS : CV_MEM_FAIL, "CVodeCreate", 0) ||
 	    check_retval(g, nls ? CV_SUCCESS : CV_MEM_FAIL, "SUNNonlinSol_FixedPoint",
 			 0))
@@ -396,7 +432,7 @@ int integ_run(integ *g, const double *y_init)
 	}
 	assert( integ_ok(g, yd) );
 	/* One step at a time; the fixed-interval samples a step passes are
-	 * interpolated from CVODE's own polynomial (CVodeGetDky). */
+	 * interpolated from CVODE's own polynomial (output_rows). */
 	double dt = g->dt_out_s;
 	long k_out = 1;
 	int rootsfound[1 + INTEG_MAX_ROOTS];
@@ -427,12 +463,9 @@ int integ_run(integ *g, const double *y_init)
 			rc = -1;
 			break;
 		}
-		for (; k_out * dt < t - 1e-9; k_out++) {
-			if ((rc = check_retval(g, CVodeGetDky(mem, k_out * dt, 0, yo),
-					       "CVodeGetDky", k_out * dt)))
-				goto out;
-			integ_push(g, k_out * dt, N_VGetArrayPointer(yo));
-		}
+		if (k_out * dt < t - 1e-9 &&
+		    (rc = output_rows(g, mem, yo, dt, &k_out, t)))
+			break;
 		if (fabs(k_out * dt - t) <= 1e-9) {
 			integ_push(g, t, yd);
 			k_out++;
