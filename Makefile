@@ -4,7 +4,8 @@
 #   make run        install missing packages (as root), build, run the main job
 #                   (results, assessment and poster of the sample in output/)
 #   make test       the whole suite, then again under ASan+UBSan
-#   make bench      the sample's cost: solver counts and times in process,
+#   make bench      the sample's cost: solver counts and times in process
+#                   (and an MMG turning circle, the KVLCC2's, against it),
 #                   instructions (callgrind), CPU, wall time and memory of
 #                   simulate, run and a poster PNG; also in build/bench.json
 #   make man        the COMMANDS section of man/wheelhouse.1 from the
@@ -95,6 +96,8 @@ golden-update: deps
 	@$(MAKE) --no-print-directory $(BUILD)/tests/accept/test_golden
 	WH_GOLDEN_UPDATE=1 WHEELHOUSE_FONT_CACHE=$(CURDIR)/build/fontcache \
 		$(BUILD)/tests/accept/test_golden
+	WH_GOLDEN_UPDATE=1 WHEELHOUSE_FONT_CACHE=$(CURDIR)/build/fontcache \
+		sh tests/t/t1010-mmg-ship.sh $(BUILD)/wheelhouse
 
 # libFuzzer: all of src/ but main.c again with clang, instrumented, into
 # $(BUILD)/fuzz/, then each target for FUZZ_SECONDS (tests/fuzz/run.sh;

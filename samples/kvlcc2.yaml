@@ -138,9 +138,8 @@ conditions:
         C1:      2.0                   # YY2015 Table 3, wake change with drift (Eq. 16)
         C2_plus: 1.6                   # beta_P > 0
         C2_minus: 1.1                  # beta_P < 0
-        k0_astern: -0.205              # illustrative, not from the paper: astern K_T(J), J <= 0
+        k0_astern: -0.205              # illustrative, not from the paper: astern K_T(J) = k0_astern + k1_astern J + k2 J^2, J <= 0
         k1_astern:  0.30               # illustrative (thrust grows with the ship's headway)
-        k2_astern:  0.0                # illustrative
       rudder:                          # YY2015 Table 3
         tR:      0.387
         aH:      0.312

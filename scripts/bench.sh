@@ -7,12 +7,15 @@
 # and wall time and peak memory (GNU time) of `simulate`, `run` and a
 # poster PNG.  All of it on the terminal and in build/bench.json.
 #
-#   sh scripts/bench.sh [WHEELHOUSE [SHIP.yaml]]
+#   sh scripts/bench.sh [WHEELHOUSE [SHIP.yaml [MMG_SHIP.yaml]]]
+#   (the MMG ship, samples/kvlcc2.yaml by default: its turning circle in
+#   process against the first ship's, the Guide model's)
 #   (BENCH_JSON=FILE writes elsewhere; BENCH_NO_VALGRIND=1 leaves out the
 #   instruction counts, for tests/t/t0800-bench.sh)
 set -eu
 bin=${1:-build/wheelhouse}
 ship=${2:-samples/abs-vlcc.yaml}
+mmg=${3:-samples/kvlcc2.yaml}
 json=${BENCH_JSON:-build/bench.json}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/wh-bench.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
@@ -58,12 +61,28 @@ awk '{ printf "  %-12s %14s instructions %8s s CPU %8s s wall %8.1f MiB\n",
 four=$(awk '$1 ~ /^(turning_starboard|zigzag_10_starboard|zigzag_20_starboard|crash_stop)$/ \
 	{ s += $2 } END { printf "%.3f", s }' "$tmp/bench.txt")
 total=$(awk '$1 == "all" && $2 == "manoeuvres" { print $3 }' "$tmp/bench.txt")
+
+# an MMG turning circle against the Guide model's (the issue's bound: at
+# most twice): wall time in process (least of three) and right-hand sides
+"$bin" bench "$mmg" >"$tmp/bench-mmg.txt"
+turn() { awk '$1 == "turning_starboard" { print $2, $4; exit }' "$1"; }
+read -r g_ms g_rhs <<EOF_T
+$(turn "$tmp/bench.txt")
+EOF_T
+read -r m_ms m_rhs <<EOF_T
+$(turn "$tmp/bench-mmg.txt")
+EOF_T
+ratio=$(awk "BEGIN { printf \"%.2f\", $m_ms / $g_ms }")
+echo "turning circle, starboard: Guide model ($ship) $g_ms ms, $g_rhs right-hand sides;"
+echo "  MMG ($mmg) $m_ms ms, $m_rhs right-hand sides: $ratio times the Guide model's time"
 mkdir -p "$(dirname "$json")"
 {
 	printf '{\n  "ship": "%s",\n  "date": "%s",\n  "valgrind": %s,\n' "$ship" \
 		"$(date -u +%Y-%m-%dT%H:%M:%SZ)" "$([ $have_vg -eq 1 ] && echo true || echo false)"
 	printf '  "in_process_ms": {"turning_zigzags_crash_stop": %s, "all_manoeuvres": %s},\n' \
 		"$four" "${total:-null}"
+	printf '  "mmg_turning": {"ship": "%s", "wall_ms": %s, "rhs_evals": %s, "guide_wall_ms": %s, "guide_rhs_evals": %s, "ratio": %s},\n' \
+		"$mmg" "$m_ms" "$m_rhs" "$g_ms" "$g_rhs" "$ratio"
 	printf '  "processes": {\n'
 	awk '{ if (NR > 1) printf ",\n"
 	       printf "    \"%s\": {\"instructions\": %s, \"cpu_s\": %s, \"wall_s\": %s, \"peak_kib\": %s}",

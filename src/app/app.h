@@ -98,6 +98,9 @@ int app_finish(wh_out *o, wh_diag *d, int rc, int quiet);
 /* ---- results.json (results.c) ------------------------------------------- */
 
 #define APP_SCHEMA_VERSION 1
+/* The length from which the Guide's criteria (MSC.137(76)) apply; the
+ * assessment of a shorter ship, such as a tank model, says so. */
+#define APP_MIN_SHIP_M 100.0
 
 /* results.json as a tree (cJSON_Delete it) and as text (free it). */
 struct cJSON *app_results_tree(const app_sim *s);

@@ -110,6 +110,11 @@ void app_assessment_text(FILE *f, const char *title, const crit_ship *s,
 		   "Cb = %.3f, displacement %.0f t\n\n",
 		s->lpp_m, wh_mps2kn(s->test_speed_mps), s->test_speed_mps,
 		r->l_over_v_s, r->froude, s->cb, s->displacement_t);
+	if (s->lpp_m < APP_MIN_SHIP_M)
+		fprintf(f, "note: L = %.1f m is below the %.0f m the Guide's criteria "
+			   "are for (MSC.137(76)); its limits in seconds of L/V and its "
+			   "rating tables apply as they stand, so a model's verdict is "
+			   "not its ship's\n\n", s->lpp_m, APP_MIN_SHIP_M);
 	fprintf(f, "%-44s %12s %9s  %-34s %s\n", "criterion", "value", "ships L",
 		"required", "result");
 	for (int i = 0; i < r->n_rows; i++) {

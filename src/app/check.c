@@ -212,6 +212,62 @@ static void check_text(FILE *out, const vsl_vessel *v, const vsl_condition *c,
 		       k->radius_L, k->drift_deg);
 }
 
+/* The speed of straight running at an ahead order's rpm by the model, and
+ * the file's: the Guide's model takes its speeds from the file, so only a
+ * model that has its own (MMG) can differ. */
+static double model_order_speed(const vsl_vessel *v, const hyd_model *m,
+				const vsl_engine_order *o)
+{
+	double rpm = vsl_order_drive_rpm(v, o);
+	return rpm > 0 ? hyd_speed_for_rpm(m, rpm) : NAN;
+}
+
+static void order_speeds_text(FILE *out, const vsl_vessel *v,
+			      const vsl_condition *c, const hyd_model *m)
+{
+	if (v->model == VSL_MODEL_GUIDE)
+		return;
+	fprintf(out, "engine orders ahead: straight running by the model\n");
+	fprintf(out, "  %-20s %8s %10s %10s\n", "order", "rpm", "model kn",
+		"file kn");
+	for (int i = 0; i < v->n_orders; i++) {
+		const vsl_engine_order *o = &v->orders[i];
+		double sp = model_order_speed(v, m, o);
+		if (!isfinite(sp))
+			continue;
+		double f = vsl_order_speed_mps(o, c);
+		char fk[16] = "-";
+		if (isfinite(f))
+			snprintf(fk, sizeof fk, "%.2f", wh_mps2kn(f));
+		fprintf(out, "  %-20s %8.1f %10.2f %10s\n", o->name,
+			vsl_order_drive_rpm(v, o), wh_mps2kn(sp), fk);
+	}
+}
+
+/* A warning where the file's speed of an order (printed on the poster and
+ * the cards) is more than 5 % off the model's own at the order's rpm
+ * (which the stopping runs from that order start from). */
+static void order_speeds_check(const vsl_vessel *v, const vsl_condition *c,
+			       const hyd_model *m, wh_diag *d)
+{
+	if (v->model == VSL_MODEL_GUIDE)
+		return;
+	for (int i = 0; i < v->n_orders; i++) {
+		const vsl_engine_order *o = &v->orders[i];
+		double sp = model_order_speed(v, m, o), f = vsl_order_speed_mps(o, c);
+		if (isfinite(sp) && isfinite(f) && f > 0 && fabs(sp / f - 1) > 0.05)
+			wh_diag_warn(d, v->path, o->mark.line, o->mark.col,
+				     "engine_orders[\"%s\"]: the file's %.2f kn %s is "
+				     "%+.0f %% off the model's %.2f kn at %.1f rpm: the "
+				     "documents print the file's, the stopping run "
+				     "starts from the model's", o->name, wh_mps2kn(f),
+				     c->speeds == VSL_SPEEDS_BALLAST ? "in ballast"
+								     : "loaded",
+				     100 * (f / sp - 1), wh_mps2kn(sp),
+				     vsl_order_drive_rpm(v, o));
+	}
+}
+
 int app_check_cmd(const char *ship, int json, FILE *out)
 {
 	vsl_vessel *v;
@@ -251,8 +307,10 @@ int app_check_cmd(const char *ship, int json, FILE *out)
 				cJSON_AddItemToArray(conds, o);
 			} else {
 				check_text(out, v, c, &p, &k);
+				order_speeds_text(out, v, c, &m);
 				poster_tables_text(out, v, c);
 			}
+			order_speeds_check(v, c, &m, &d);
 		} else {
 			rc = WH_EXIT_SOFTWARE;
 		}

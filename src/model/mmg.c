@@ -40,8 +40,11 @@ static double sq(double x)
 double hyd_mmg_thrust(const hyd_mmg *p, double rho, double n, double uP)
 {
 	/* T = rho n^2 D^4 K_T(J), J = u_P / (n D), multiplied out so that
-	 * n = 0 is no singularity; astern (n < 0) the file's second-quadrant
-	 * polynomial (docs/model.md section 17, "Astern"). */
+	 * n = 0 is no singularity: there the propeller is the drag
+	 * k2 rho D^2 u_P^2 from either side.  Astern (n < 0) the file's
+	 * second-quadrant k0_astern + k1_astern J with the ahead k2 J^2
+	 * (k_astern[2] = k[2]: the thrust is continuous in n; docs/model.md
+	 * section 17, "Astern"). */
 	const double *k = n >= 0 ? p->k : p->k_astern;
 	double D = p->D_m;
 	return rho * D * D *
@@ -78,7 +81,9 @@ void hyd_mmg_forces(const hyd_model *m, hyd_state s, double delta,
 	double NH = p->q_l2d * ((p->Nv * v + p->Nr * rL) * U + n3 / Ud);
 
 	/* propeller (Eqs. 13-16) */
-	double beta = atan2(-v, u), rp = rL / Ud;
+	/* drift angle; u < 0 (moving astern) is outside the model, whose
+	 * crash stop ends at u = 0: |u| keeps beta within +-90 deg there */
+	double beta = atan2(-v, fabs(u)), rp = rL / Ud;
 	double uP = u * one_minus_wP(p, beta - p->xP * rp);
 	double n = rpm / 60.0;
 	double T = hyd_mmg_thrust(p, m->rho, n, uP);
@@ -178,7 +183,7 @@ int hyd_mmg_build(const vsl_vessel *v, const vsl_condition *c, hyd_model *m,
 	p->k[0] = k[VSL_MMG_K0], p->k[1] = k[VSL_MMG_K1], p->k[2] = k[VSL_MMG_K2];
 	p->k_astern[0] = k[VSL_MMG_K0_ASTERN];
 	p->k_astern[1] = k[VSL_MMG_K1_ASTERN];
-	p->k_astern[2] = k[VSL_MMG_K2_ASTERN];
+	p->k_astern[2] = k[VSL_MMG_K2]; /* one drag at n = 0 (docs, "Astern") */
 	p->C1 = k[VSL_MMG_C1];
 	p->C2_plus = k[VSL_MMG_C2_PLUS], p->C2_minus = k[VSL_MMG_C2_MINUS];
 	p->A_R_m2 = v->rudder.area_m2;

@@ -154,6 +154,11 @@ double hyd_speed_for_rpm(const hyd_model *m, double rpm);
  * rho/2 L^5), negative as the Guide writes them. */
 double hyd_added_mass_prime(const hyd_model *m, hyd_eq eq, hyd_acc acc);
 
+/* The smallest speed the simulation divides by or scales with: a Froude
+ * number of 0.01, sqrt(g L) / 100 (0.59 m/s for a 350 m ship, 0.08 m/s
+ * for a 7 m model), so that a model-scale ship has its ship's floors. */
+double hyd_speed_floor_mps(const hyd_model *m);
+
 /* What a model of the file's kind is, in words: for results.json's
  * model.equations, and for the documents' source line. */
 const char *hyd_equations(vsl_model_kind k);

@@ -259,7 +259,7 @@ static int all_finite(const double *y)
  */
 static const char *out_of_range(const integ *g, double t, const double *y)
 {
-	double U = fmax(g->u_ref_mps, 1.0);
+	double U = fmax(g->u_ref_mps, hyd_speed_floor_mps(g->m));
 	if (fabs(y[IY_R]) * g->m->L_m / U > 5)
 		return "the yaw rate left the model's range (r L / U > 5)";
 	if (fabs(y[IY_U]) > 2 * U || fabs(y[IY_V]) > 2 * U)
@@ -276,7 +276,7 @@ static const char *out_of_range(const integ *g, double t, const double *y)
  * floor out_of_range uses). */
 static double ship_time_s(const integ *g)
 {
-	return g->m->L_m / fmax(g->u_ref_mps, 1.0);
+	return g->m->L_m / fmax(g->u_ref_mps, hyd_speed_floor_mps(g->m));
 }
 
 /* I3: the steps a run may take, from its plan. */
@@ -293,7 +293,8 @@ static void likely_cause(const integ *g, double t, const double *y, char *buf,
 {
 	double uc = hyd_speed_for_rpm(g->m, integ_rpm(g, t)), jump;
 	int i = y[IY_U] > 0 ? hyd_tr_jump_near(g->m, uc / y[IY_U], &jump) : -1;
-	double U = fmax(g->u_ref_mps, 1.0), uc_max = 0, rpm_max = 0;
+	double U = fmax(g->u_ref_mps, hyd_speed_floor_mps(g->m)), uc_max = 0,
+	       rpm_max = 0;
 	for (int k = 0; k < g->sched.n; k++) {
 		double q = hyd_speed_for_rpm(g->m, g->sched.rpm[k]);
 		if (fabs(q) > fabs(uc_max))
@@ -539,6 +540,7 @@ void integ_init(integ *g, const sim_ctx *x, sim_run *run)
 	/* A quarter of the time the ship takes to run its own length: even at
 	 * r L / U = 1 the heading moves 0.25 rad in a step, so no heading root
 	 * (zeros 90 deg apart at the closest) is stepped over. */
-	g->max_step_s = 0.25 * x->m->L_m / fmax(x->c->test_speed_mps, 0.5);
+	g->max_step_s = 0.25 * x->m->L_m /
+			fmax(x->c->test_speed_mps, hyd_speed_floor_mps(x->m));
 	g->u_ref_mps = x->c->test_speed_mps;
 }

@@ -190,7 +190,7 @@ static void to_steady(const eq_data *e, const double w[4], sim_steady *s)
 /* The speed scale of the steady states at rpm. */
 static double speed_scale(const hyd_model *m, double rpm)
 {
-	return fmax(fabs(hyd_speed_for_rpm(m, rpm)), 0.5);
+	return fmax(fabs(hyd_speed_for_rpm(m, rpm)), hyd_speed_floor_mps(m));
 }
 
 int sim_equilibrium(const sim_ctx *x, double rpm, double r,
@@ -215,6 +215,8 @@ int sim_equilibrium(const sim_ctx *x, double rpm, double r,
 int sim_steady_stable(const hyd_model *m, const sim_steady *s, double rpm)
 {
 	double x0[3] = {s->u_mps, s->v_mps, s->r_rad_s};
+	/* central differences: steps small against any ship's or model's
+	 * velocities, large against rounding */
 	double h[3] = {1e-5 * fmax(fabs(s->u_mps), 1), 1e-5, 1e-7};
 	double J[3][3];
 	for (int j = 0; j < 3; j++) {

@@ -355,8 +355,10 @@ static void load_rudder(const wh_ysect *top, vsl_vessel *v)
 				     WH_YREQ | WH_YGT, 0, 0};
 	static const wh_ynum max_angle = {"max_angle", WH_DIM_ANGLE, "deg",
 					  WH_YREQ | WH_YGT | WH_YLE, 0, 90};
+	/* up to 200 deg/s: a tank model's gear turns sqrt(scale) times a
+	 * ship's; how fast for its size check_condition judges */
 	static const wh_ynum rate = {"rate", WH_DIM_RATE, "deg/s",
-				     WH_YREQ | WH_YGT | WH_YLE, 0, 20};
+				     WH_YREQ | WH_YGT | WH_YLE, 0, 200};
 	wh_ysect s;
 	wh_yaml_child(top, "rudder", 1, rudder_keys, &s);
 	wh_yaml_str(&s, "type", 0, v->rudder.type, sizeof v->rudder.type);
@@ -410,7 +412,13 @@ static void load_propellers(const wh_ysect *top, vsl_vessel *v)
 			    "particulars.design_draft = %g m: the propeller "
 			    "would stand out of the water",
 			    v->propellers.diameter_m, v->design_draft_m);
-	if (v->propellers.count > 1)
+	if (v->propellers.count > 1 && v->model == VSL_MODEL_MMG)
+		wh_yaml_err(&s, wh_yaml_value(&s, "count", 0), "count",
+			    " is %d, but model mmg has one propeller on the "
+			    "centreline (YY2015): a twin-screw ship needs the "
+			    "thrust and the rudders' inflow of each screw, which "
+			    "it does not model", v->propellers.count);
+	else if (v->propellers.count > 1)
 		wh_yaml_warn(&s, wh_yaml_value(&s, "count", 0), "count",
 			     " is %d, but the Guide's coefficient model has one "
 			     "propeller: the simulation runs the coefficients as "
@@ -855,9 +863,9 @@ static const mmg_key mmg_keys[] = {
 	 "the thrust deduction factor is a fraction: 0 <= t_P < 1"},
 	{"propeller", "wP0", VSL_MMG_WP0, R | WH_YGE | WH_YLT, 0, 1,
 	 "the wake fraction is a fraction: 0 <= w_P0 < 1"},
-	{"propeller", "xP", VSL_MMG_XP, R | WH_YGE | WH_YLE, -0.6, 0,
-	 "the propeller stands aft of midship, within the hull: "
-	 "-0.6 <= x'_P <= 0"},
+	{"propeller", "xP", VSL_MMG_XP, R | WH_YGE | WH_YLE, -1, 0,
+	 "the propeller's effective position in the wake model is aft of "
+	 "midship: -1 <= x'_P <= 0"},
 	{"propeller", "k0", VSL_MMG_K0, R | WH_YGT | WH_YLT, 0, 1,
 	 "K_T at J = 0 is positive and below 1"},
 	{"propeller", "k1", VSL_MMG_K1, R, 0, 0, NULL},
@@ -871,7 +879,6 @@ static const mmg_key mmg_keys[] = {
 	{"propeller", "k0_astern", VSL_MMG_K0_ASTERN, R | WH_YLT, 0, 0,
 	 "an astern-turning propeller at J = 0 pulls astern: K_T < 0"},
 	{"propeller", "k1_astern", VSL_MMG_K1_ASTERN, R, 0, 0, NULL},
-	{"propeller", "k2_astern", VSL_MMG_K2_ASTERN, R, 0, 0, NULL},
 	{"rudder", "tR", VSL_MMG_TR, R | WH_YGE | WH_YLT, 0, 1,
 	 "the steering resistance deduction is a fraction: 0 <= t_R < 1"},
 	{"rudder", "aH", VSL_MMG_AH, R | WH_YGE | WH_YLT, 0, 2,
@@ -1021,6 +1028,16 @@ static void check_condition(const wh_ysect *s, wh_ynode *const at[],
 	else if (fabs(trim) > 0.02 * L)
 		wh_yaml_warn(s, at[1], "draft_aft", " and draft_fwd make a trim of "
 			     "%.2f m, %.1f %% of lpp = %g m", trim, 100 * trim / L, L);
+	/* the steering gear against the ship's own time unit L / U: the
+	 * sample's 2.29 deg/s is 104 deg in its 45 s; 900 deg (20 deg/s at
+	 * its size) is faster than any gear, at any scale */
+	double deg_lu = wh_rad2deg(v->rudder.rate_rad_s) * L / k->test_speed_mps;
+	if (isfinite(deg_lu) && deg_lu > 900)
+		wh_yaml_err(s, at[5], "test_speed", " with rudder.rate %.3g deg/s "
+			    "turns the rudder %.0f deg while the ship runs its own "
+			    "length: more than 900 deg is faster than any steering "
+			    "gear (check rudder.rate, its unit, and lpp)",
+			    wh_rad2deg(v->rudder.rate_rad_s), deg_lu);
 	/* the test speed against the fastest engine order of its column */
 	double top = NAN;
 	const char *order = NULL;
@@ -1221,7 +1238,7 @@ static void load_spiral(const wh_ysect *ss, vsl_vessel *v)
 static void load_simulation(const wh_ysect *top, vsl_vessel *v)
 {
 	static const wh_ynum spec[] = {
-		{"output_interval", WH_DIM_TIME, "s", WH_YGE | WH_YLE, 0.1, 60},
+		{"output_interval", WH_DIM_TIME, "s", WH_YGE | WH_YLE, 0.001, 60},
 		{"approach", WH_DIM_TIME, "s", WH_YGE, 0, 0},
 		{"envelope_step", WH_DIM_ANGLE, "deg", WH_YGT | WH_YLE, 0, 90},
 	};

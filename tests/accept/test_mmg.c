@@ -204,8 +204,11 @@ static void test_thrust_quadrants(void **state)
 	const hyd_mmg *p = &kv.m.mmg;
 	double D = p->D_m, uP = 5.0, rho = kv.m.rho;
 	near_frac("n = 0", hyd_mmg_thrust(p, rho, 0, uP), p->k[2] * rho * D * D * uP * uP, 1e-12);
+	/* continuous in n through 0: ahead and astern meet in the drag */
+	near_frac("n -> 0 from astern", hyd_mmg_thrust(p, rho, -1e-9, uP),
+		  hyd_mmg_thrust(p, rho, 1e-9, uP), 1e-6);
 	double n = -1.0, J = uP / (n * D);
-	double KT = p->k_astern[0] + p->k_astern[1] * J + p->k_astern[2] * J * J;
+	double KT = p->k_astern[0] + p->k_astern[1] * J + p->k[2] * J * J;
 	near_frac("astern", hyd_mmg_thrust(p, rho, n, uP), rho * n * n * pow(D, 4) * KT, 1e-12);
 	assert_true(hyd_mmg_thrust(p, rho, n, uP) < 0);
 }
@@ -278,9 +281,11 @@ static void test_full_scale_table6(void **state)
 }
 
 /* The 7 m model with the paper's model-scale values against YY2015
- * Tables 4 and 5 (its simulations of the L7 model): turns within 8 %,
- * overshoots within 2 deg (the paper's simulations differ from its
- * free-running tests by up to 6 % and 6 deg). */
+ * Tables 4 and 5 (its simulations of the L7 model): advances within 6 %
+ * and overshoots within 2 deg (the paper's simulations differ from its
+ * free-running tests by up to 6 % and 6 deg); the tactical diameters
+ * within 8 %, beyond the paper's own agreement: docs/model.md section 17
+ * says why that gap is not explained. */
 static void test_l7_tables4_5(void **state)
 {
 	figs f;
@@ -290,8 +295,8 @@ static void test_l7_tables4_5(void **state)
 		      "3.31 / 3.26, 3.36 / 3.26; 5.2, 15.8; 10.9\n",
 		      f.adv_L[0], f.adv_L[1], f.td_L[0], f.td_L[1], f.z10[0],
 		      f.z10[1], f.z20);
-	near_frac("advance, starboard", f.adv_L[0], 3.31, 0.08);
-	near_frac("advance, port", f.adv_L[1], 3.26, 0.08);
+	near_frac("advance, starboard", f.adv_L[0], 3.31, 0.06);
+	near_frac("advance, port", f.adv_L[1], 3.26, 0.06);
 	near_frac("tactical diameter, starboard", f.td_L[0], 3.36, 0.08);
 	near_frac("tactical diameter, port", f.td_L[1], 3.26, 0.08);
 	near_abs("10/10 first overshoot", f.z10[0], 5.2, 2.0);
@@ -299,59 +304,118 @@ static void test_l7_tables4_5(void **state)
 	near_abs("20/20 first overshoot", f.z20, 10.9, 2.0);
 }
 
-/* Froude similarity: the sample scaled by lambda = 320 / 7 (lengths /
- * lambda, masses / lambda^3, speeds and times by sqrt(lambda), rpm and
- * rudder rate times sqrt(lambda)) gives the same non-dimensional figures
- * within 0.5 % (the issue's bound; the model has no frictional scale
- * effect, so only the integration differs). */
+/* The factor a figure of key `key` (meas_field) scales by from the 7 m
+ * model to the ship, by its unit: lengths lambda, times and speeds
+ * sqrt(lambda), yaw rates and rpm 1 / sqrt(lambda), angles and ship
+ * lengths 1.  *unit: the ship's own unit of that quantity, for the
+ * absolute floor of the comparison. */
+static double froude_factor(const meas_field *fd, const char *key, double lam,
+			    double L, double U, double *unit)
+{
+	char stem[64];
+	snprintf(stem, sizeof stem, "%s", key);
+	char *dot = strchr(stem, '.');
+	if (dot)
+		*dot = 0; /* time_to_heading_s.90: the stem holds the unit */
+	size_t n = strlen(stem);
+#define ENDS(sfx) (n >= strlen(sfx) && !strcmp(stem + n - strlen(sfx), sfx))
+	double s = sqrt(lam);
+	if (fd->conv == MEAS_PER_L || fd->conv == MEAS_DEG || ENDS("_deg"))
+		return *unit = 1, 1;
+	if (fd->conv == MEAS_KN || ENDS("_kn"))
+		return *unit = U, s;
+	if (ENDS("_rad_s"))
+		return *unit = U / L, 1 / s;
+	if (ENDS("_rpm"))
+		return *unit = 60 * U / L, 1 / s;
+	if (ENDS("_s"))
+		return *unit = L / U, s;
+	if (ENDS("_m"))
+		return *unit = L, lam;
+#undef ENDS
+	print_error("%s: no unit known for the Froude comparison\n", key);
+	fail();
+	return 1;
+}
+
+/* Froude similarity: tests/ships/kvlcc2-froude.yaml is the sample scaled
+ * to 7 m by Froude's law (checked here first), and gives every figure of
+ * every run the full-scale sample gives, non-dimensionally, within 0.5 %
+ * (or 0.05 % of the ship's own unit of that quantity, for figures near
+ * zero such as a residual yaw rate): the model and the manoeuvres hold no
+ * full-scale number.  Frictional scale effects are outside the model. */
 static void test_froude_similarity(void **state)
 {
 	ship sm;
-	wh_diag_init(&sm.d);
-	sm.v = vsl_load("samples/kvlcc2.yaml", &sm.d);
-	assert_non_null(sm.v);
-	vsl_vessel *v = sm.v;
-	double lam = 320.0 / 7.0, s = sqrt(lam);
-	v->lpp_m /= lam;
-	v->breadth_m /= lam;
-	v->design_draft_m /= lam;
-	v->displacement_kg /= lam * lam * lam;
-	v->x_cg_m /= lam;
-	v->k_zz_m /= lam;
-	v->rudder.area_m2 /= lam * lam;
-	v->rudder.span_m /= lam;
-	v->rudder.chord_m /= lam;
-	v->rudder.rate_rad_s *= s;
-	v->propellers.diameter_m /= lam;
-	v->engine.mcr_rpm *= s, v->engine.ncr_rpm *= s, v->engine.reverse_rpm *= s;
-	v->engine.time_to_stop_s /= s, v->engine.time_to_full_reverse_s /= s;
-	v->engine.camshaft_reversal_s /= s, v->engine.reaction_delay_s /= s;
-	for (int i = 0; i < v->n_orders; i++) {
-		v->orders[i].rpm *= s;
-		v->orders[i].speed_loaded_mps /= s;
+	assert_int_equal(load(&sm, "tests/ships/kvlcc2-froude.yaml"), 0);
+	const vsl_vessel *a = kv.v, *b = sm.v;
+	const vsl_condition *ca = &a->conditions[0], *cb = &b->conditions[0];
+	double lam = a->lpp_m / b->lpp_m, s = sqrt(lam);
+	near_frac("lambda", lam, 320.0 / 7.0, 1e-12);
+	/* the file is the sample scaled */
+	near_frac("displacement", cb->displacement_kg * lam * lam * lam, ca->displacement_kg, 1e-9);
+	near_frac("draft", cb->draft_fwd_m * lam, ca->draft_fwd_m, 1e-9);
+	near_frac("x_cg", cb->x_cg_m * lam, ca->x_cg_m, 1e-9);
+	near_frac("k_zz", cb->k_zz_m * lam, ca->k_zz_m, 1e-9);
+	near_frac("test speed", cb->test_speed_mps * s, ca->test_speed_mps, 1e-9);
+	near_frac("rudder area", b->rudder.area_m2 * lam * lam, a->rudder.area_m2, 1e-9);
+	near_frac("rudder span", b->rudder.span_m * lam, a->rudder.span_m, 1e-9);
+	near_frac("rudder rate", b->rudder.rate_rad_s / s, a->rudder.rate_rad_s, 1e-9);
+	near_frac("propeller", b->propellers.diameter_m * lam, a->propellers.diameter_m, 1e-9);
+	near_frac("reverse rpm", b->engine.reverse_rpm / s, a->engine.reverse_rpm, 1e-9);
+	near_frac("time to stop", b->engine.time_to_stop_s * s, a->engine.time_to_stop_s, 1e-9);
+	near_frac("output interval", b->sim.output_interval_s * s, a->sim.output_interval_s, 1e-9);
+	near_frac("approach", b->sim.approach_s * s, a->sim.approach_s, 1e-9);
+	assert_int_equal(a->n_orders, b->n_orders);
+	for (int i = 0; i < a->n_orders; i++)
+		near_frac("order rpm", b->orders[i].rpm / s, a->orders[i].rpm, 1e-9);
+	for (int j = 0; j < VSL_MMG_N; j++)
+		assert_true(cb->mmg->val[j] == ca->mmg->val[j] ||
+			    (isnan(cb->mmg->val[j]) && isnan(ca->mmg->val[j])));
+
+	app_sim fa, fb;
+	assert_int_equal(app_simulate_q(kv.v, 1, &fa), 0);
+	assert_int_equal(app_simulate_q(sm.v, 1, &fb), 0);
+	const meas_figures *A = &fa.figs[0], *B = &fb.figs[0];
+	double L = a->lpp_m, U = ca->test_speed_mps;
+	int compared = 0;
+	assert_int_equal(A->n_runs, B->n_runs);
+	for (int i = 0; i < A->n_runs; i++) {
+		const meas_run_fig *ra = &A->runs[i], *rb = &B->runs[i];
+		assert_string_equal(ra->run.name, rb->run.name);
+		assert_int_equal(ra->measured, rb->measured);
+		for (const meas_field *fd = ra->run.m->fields; fd->key; fd++) {
+			if (fd->conv == MEAS_ERROR || fd->conv == MEAS_BOOL ||
+			    fd->conv == MEAS_EXECUTES)
+				continue;
+			double va = meas_field_value(A, ra, fd);
+			double vb = meas_field_value(B, rb, fd);
+			if (!isfinite(va) && !isfinite(vb))
+				continue;
+			double unit, k = froude_factor(fd, fd->key, lam, L, U, &unit);
+			double tol = fmax(0.005 * fabs(va), 0.0005 * unit);
+			if (!(fabs(vb * k - va) <= tol)) {
+				print_error("%s.%s: full scale %.6g, the 7 m model's %.6g "
+					    "scaled %.6g (tolerance %.3g)\n", ra->run.name,
+					    fd->key, va, vb, vb * k, tol);
+				fail();
+			}
+			compared++;
+		}
+		for (int e = 0; e < ra->n_execute && e < rb->n_execute; e++)
+			near_abs("execute time", rb->execute_s[e] * s, ra->execute_s[e],
+				 fmax(0.005 * ra->execute_s[e], 0.0005 * L / U));
 	}
-	v->sim.output_interval_s /= s;
-	v->sim.approach_s /= s;
-	vsl_condition *c = &v->conditions[0];
-	c->draft_fwd_m /= lam, c->draft_aft_m /= lam;
-	c->displacement_kg /= lam * lam * lam;
-	c->x_cg_m /= lam, c->k_zz_m /= lam;
-	c->test_speed_mps /= s;
-	assert_int_equal(hyd_build(v, c, &sm.m, &sm.d), 0);
-	assert_int_equal(sim_ctx_init(&sm.x, v, c, &sm.m, &sm.d), 0);
-	near_frac("rpm scales with sqrt(lambda)",
-		  hyd_rpm_for_speed(&sm.m, c->test_speed_mps),
-		  hyd_rpm_for_speed(&kv.m, kv.v->conditions[0].test_speed_mps) * s,
-		  1e-9);
-	figs a, b;
-	measure(&kv, &a);
-	measure(&sm, &b);
-	for (int k = 0; k < 2; k++) {
-		near_frac("advance / L", b.adv_L[k], a.adv_L[k], 0.005);
-		near_frac("tactical diameter / L", b.td_L[k], a.td_L[k], 0.005);
-		near_frac("10/10 overshoot", b.z10[k], a.z10[k], 0.005);
-	}
-	near_frac("20/20 overshoot", b.z20, a.z20, 0.005);
+	assert_int_equal(A->n_spiral, B->n_spiral);
+	for (int i = 0; i < A->n_spiral; i++)
+		near_abs("spiral: steady yaw rate", B->spiral[i].r_rad_s / s,
+			 A->spiral[i].r_rad_s,
+			 fmax(0.005 * fabs(A->spiral[i].r_rad_s), 0.0005 * U / L));
+	print_message("Froude: %d figures of %d runs and %d spiral points agree\n",
+		      compared, A->n_runs, A->n_spiral);
+	assert_true(compared > 100);
+	app_sim_free(&fa);
+	app_sim_free(&fb);
 	unload(&sm);
 }
 

@@ -20,6 +20,8 @@ assert set(p) == {'simulate', 'run', 'poster_png'}, p
 assert all(v['cpu_s'] >= 0 and v['wall_s'] > 0 and v['peak_kib'] > 0 for v in p.values())
 assert b['in_process_ms']['turning_zigzags_crash_stop'] > 0
 assert b['valgrind'] is False and p['run']['instructions'] is None
+m = b['mmg_turning']
+assert m['wall_ms'] > 0 and m['rhs_evals'] > 0 and m['ratio'] > 0
 "
 
 t_done

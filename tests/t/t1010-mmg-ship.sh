@@ -15,6 +15,12 @@ for f in results.json assessment.txt poster.pdf poster.png pilot-card-imo.pdf \
 	full-load/turning_starboard.csv full-load/crash_stop.csv; do
 	check "run wrote $f" test -s "$tmp/run/$f"
 done
+# golden: its results and assessment as they stand (make golden-update
+# rewrites them, WH_GOLDEN_UPDATE=1, after a change that means to move them)
+for g in results.json assessment.txt; do
+	[ -n "${WH_GOLDEN_UPDATE:-}" ] && cp "$tmp/run/$g" "tests/golden/kvlcc2-$g"
+	check "$g as tests/golden/kvlcc2-$g" cmp -s "$tmp/run/$g" "tests/golden/kvlcc2-$g"
+done
 check "results.json names the equations" grep -q '"equations":[[:space:]]*"MMG standard method' "$tmp/run/results.json"
 check "the self-propulsion rpm at 15.5 kn" grep -q '"test_rpm":[[:space:]]*73.7' "$tmp/run/results.json"
 pdftotext "$tmp/run/poster.pdf" "$tmp/poster.txt" 2>/dev/null

@@ -717,9 +717,9 @@ static void test_refused_numbers(void **state)
 	refused("max_angle: 35", "max_angle: 95",
 		"t.yaml:11:50: rudder.max_angle must be > 0 and <= 90 deg "
 		"(got 95)");
-	refused("rate: 2.3}", "rate: 21}",
-		"t.yaml:11:60: rudder.rate must be > 0 and <= 20 deg/s "
-		"(got 21)");
+	refused("rate: 2.3}", "rate: 201}",
+		"t.yaml:11:60: rudder.rate must be > 0 and <= 200 deg/s "
+		"(got 201)");
 	refused("  breadth: 16\n", "  breadth: .nan\n",
 		"t.yaml:4:12: particulars.breadth: not a finite number");
 	refused("  breadth: 16\n", "  breadth: -.inf\n",
