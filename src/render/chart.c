@@ -352,15 +352,32 @@ static void series_path(dl_page *pg, const dl_chart *c, const dl_axes *a,
 		}
 }
 
-/* How many data points (and segment midpoints) fall in the box. */
-static int covered(const dl_chart *c, const dl_axes *a, const dl_series *s,
-		   int n, double bx, double by, double bw, double bh)
+/* The points a label or legend box may cover, on the page: each data
+ * point and three more along the segment to the next, sorted by x, so
+ * that each box tried counts them by a binary search rather than by
+ * converting every point again (a poster's hull labels try hundreds). */
+typedef struct cover {
+	double *xy; /* x, y pairs, x ascending */
+	int n;
+} cover;
+
+static int by_x(const void *p, const void *q)
+{
+	double a = *(const double *)p, b = *(const double *)q;
+	return (a > b) - (a < b);
+}
+
+static void cover_make(const dl_chart *c, const dl_axes *a, const dl_series *s,
+		       int n, cover *cv)
 {
 	double u = c->trajectory ? c->unit_m : 1;
-	int hits = 0;
+	size_t cap = 1;
+	for (int i = 0; i < n; i++)
+		cap += 4 * (size_t)s[i].n;
+	cv->xy = wh_xcalloc(2 * cap, sizeof *cv->xy);
+	cv->n = 0;
 	for (int i = 0; i < n; i++)
 		for (int k = 0; k < s[i].n; k++) {
-			/* the point, and points along the segment to the next */
 			int k1 = k + 1 < s[i].n ? k + 1 : k;
 			for (int q = 0; q < 4; q++) {
 				double w = q / 4.0;
@@ -373,9 +390,32 @@ static int covered(const dl_chart *c, const dl_axes *a, const dl_series *s,
 				if (!isfinite(h) || !isfinite(v))
 					continue;
 				double X = px(a, h), Y = py(a, v);
-				hits += X >= bx && X <= bx + bw && Y >= by && Y <= by + bh;
+				if (!isfinite(X) || !isfinite(Y))
+					continue; /* in no finite box; unsortable */
+				cv->xy[2 * cv->n] = X;
+				cv->xy[2 * cv->n + 1] = Y;
+				cv->n++;
 			}
 		}
+	qsort(cv->xy, (size_t)cv->n, 2 * sizeof *cv->xy, by_x);
+}
+
+/* How many of the points fall in the box. */
+static int covered(const cover *cv, double bx, double by, double bw, double bh)
+{
+	int lo = 0, hi = cv->n; /* the first point with x >= bx */
+	while (lo < hi) {
+		int mid = lo + (hi - lo) / 2;
+		if (cv->xy[2 * mid] >= bx)
+			hi = mid;
+		else
+			lo = mid + 1;
+	}
+	int hits = 0;
+	for (int i = lo; i < cv->n && cv->xy[2 * i] <= bx + bw; i++) {
+		double Y = cv->xy[2 * i + 1];
+		hits += Y >= by && Y <= by + bh;
+	}
 	return hits;
 }
 
@@ -417,11 +457,14 @@ static void legend(dl_page *pg, const dl_chart *c, const dl_axes *a,
 		double cy[4] = {a->py0 + 0.5 * f, a->py0 + 0.5 * f,
 				a->py1 - bh - 0.5 * f, a->py1 - bh - 0.5 * f};
 		int best = 0, best_n = -1;
+		cover cv;
+		cover_make(c, a, s, n, &cv);
 		for (int k = 0; k < 4; k++) {
-			int hidden = covered(c, a, s, n, cx[k], cy[k], bw, bh);
+			int hidden = covered(&cv, cx[k], cy[k], bw, bh);
 			if (best_n < 0 || hidden < best_n)
 				best = k, best_n = hidden;
 		}
+		free(cv.xy);
 		x = cx[best], y = cy[best];
 	}
 	dl_style box = {.width_pt = 0.6, .stroke = DL_BLACK, .fill = 1,
@@ -472,8 +515,8 @@ static void ship_outline(dl_page *pg, const dl_chart *c, const dl_axes *a,
 /* How much of the rect (x, y, w, h) the chart already uses: points along
  * the tracks inside it, the hulls drawn, labels placed before it, and a
  * large count when it leaves the plot area. */
-static double crowding(const dl_chart *c, const dl_axes *a, const dl_series *s,
-		       int n, const double *placed, int n_placed, double x,
+static double crowding(const dl_chart *c, const dl_axes *a, const cover *cv,
+		       const double *placed, int n_placed, double x,
 		       double y, double w, double h)
 {
 	double f = fs(c), u = c->unit_m, score = 0;
@@ -491,7 +534,7 @@ static double crowding(const dl_chart *c, const dl_axes *a, const dl_series *s,
 	/* a little air around the text */
 	double g = 0.25 * f;
 	/* a track under it costs, another label over it costs more */
-	score += fmin(5e4, 100.0 * covered(c, a, s, n, x - g, y - g, w + 2 * g, h + 2 * g));
+	score += fmin(5e4, 100.0 * covered(cv, x - g, y - g, w + 2 * g, h + 2 * g));
 	double r = 0.55 * c->ship_length_m / u / (a->x1 - a->x0) * (a->px1 - a->px0);
 	for (int i = 0; i < c->n_marks; i++) {
 		double X = px(a, c->marks[i].y / u), Y = py(a, c->marks[i].x / u);
@@ -511,8 +554,8 @@ static double crowding(const dl_chart *c, const dl_axes *a, const dl_series *s,
  * away from the plot centre first), kept inside the plot.  The label's
  * rect goes into placed[]. */
 static void ship_label(dl_page *pg, const dl_chart *c, const dl_axes *a,
-		       const dl_ship_mark *m, const dl_series *s, int n,
-		       double *placed, int *n_placed)
+		       const dl_ship_mark *m, const cover *cv, double *placed,
+		       int *n_placed)
 {
 	if (!m->label)
 		return;
@@ -536,7 +579,7 @@ static void ship_label(dl_page *pg, const dl_chart *c, const dl_axes *a,
 		/* level with the hull first, then any free row */
 		for (int q = -1; q < slots; q++) {
 			double yy = q < 0 ? side[i][1] : a->py0 + q * pitch;
-			double sc = crowding(c, a, s, n, placed, *n_placed, side[i][0], yy, w,
+			double sc = crowding(c, a, cv, placed, *n_placed, side[i][0], yy, w,
 					     h) + 3 + 0.5 * fabs(yy - side[i][1]) / h +
 				    (i ? 0 : 8); /* the left: leaders cross the axis */
 			if (sc < best_score - 1e-9)
@@ -557,7 +600,7 @@ static void ship_label(dl_page *pg, const dl_chart *c, const dl_axes *a,
 			{out > 0 ? X - 0.7 * d - w : X + 0.7 * d, up < 0 ? Y - 0.7 * d - h : Y + 0.7 * d},
 			{out > 0 ? X - 0.7 * d - w : X + 0.7 * d, up < 0 ? Y + 0.7 * d : Y - 0.7 * d - h}};
 		for (int i = 0; i < 8; i++) {
-			double sc = crowding(c, a, s, n, placed, *n_placed, cand[i][0],
+			double sc = crowding(c, a, cv, placed, *n_placed, cand[i][0],
 					     cand[i][1], w, h) + ring + 0.1 * i;
 			if (sc < best_score - 1e-9)
 				bx = cand[i][0], by = cand[i][1], best_score = sc;
@@ -620,8 +663,13 @@ static int draw(dl_page *pg, const dl_chart *c, const dl_series *s, int n,
 		memcpy(placed, lr, sizeof lr);
 		n_placed = 1;
 	}
-	for (int i = 0; i < c->n_marks && c->trajectory; i++)
-		ship_label(pg, c, &a, &c->marks[i], s, n, placed, &n_placed);
+	if (c->n_marks && c->trajectory) {
+		cover cv;
+		cover_make(c, &a, s, n, &cv);
+		for (int i = 0; i < c->n_marks; i++)
+			ship_label(pg, c, &a, &c->marks[i], &cv, placed, &n_placed);
+		free(cv.xy);
+	}
 	free(placed);
 	frame_titles(pg, c, &a);
 	if (with_legend)
