@@ -271,6 +271,54 @@ static void pdf_metadata(cairo_surface_t *s, const dl_doc *d)
 	cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, d->creator);
 }
 
+/*
+ * cairo names an SVG's groups and images after its surfaces' serial
+ * numbers ("surface231", "image7"), counted over every surface the
+ * process has made, on whatever thread: the same page would come out
+ * differently after other documents, or rendered beside them.  Each such
+ * name becomes the order of its first use in the file ("surface1" ...).
+ */
+static void svg_renumber(wh_buf *b)
+{
+	static const char *const kinds[] = {"surface", "image"};
+	wh_buf out = {0};
+	long *seen[2] = {NULL, NULL};
+	int n_seen[2] = {0, 0};
+	size_t at = 0, copied = 0;
+	for (; at < b->len; at++) {
+		if (b->data[at] != '"' && b->data[at] != '#')
+			continue;
+		for (int k = 0; k < 2; k++) {
+			size_t pl = strlen(kinds[k]), q = at + 1 + pl;
+			if (q >= b->len || strncmp(b->data + at + 1, kinds[k], pl) ||
+			    b->data[q] < '0' || b->data[q] > '9')
+				continue;
+			long num = 0;
+			size_t e = q;
+			while (e < b->len && b->data[e] >= '0' && b->data[e] <= '9' &&
+			       num < 100000000)
+				num = 10 * num + (b->data[e++] - '0');
+			int i = 0;
+			while (i < n_seen[k] && seen[k][i] != num)
+				i++;
+			if (i == n_seen[k]) {
+				seen[k] = wh_xrealloc(seen[k], (size_t)(i + 1) * sizeof *seen[k]);
+				seen[k][n_seen[k]++] = num;
+			}
+			wh_buf_add(&out, b->data + copied, q - copied);
+			wh_buf_printf(&out, "%d", i + 1);
+			copied = e;
+			at = e - 1;
+			break;
+		}
+	}
+	wh_buf_add(&out, b->data + copied, b->len - copied);
+	free(seen[0]);
+	free(seen[1]);
+	wh_buf_free(b);
+	*b = out;
+}
+
 int dl_render_vector(const dl_doc *d, dl_format f, unsigned char **out,
 		     size_t *n, wh_diag *diag)
 {
@@ -316,6 +364,8 @@ int dl_render_vector(const dl_doc *d, dl_format f, unsigned char **out,
 		wh_buf_free(&b);
 		return -1;
 	}
+	if (f == DL_SVG)
+		svg_renumber(&b);
 	*out = (unsigned char *)b.data;
 	*n = b.len;
 	return 0;
