@@ -176,6 +176,14 @@ extern const char *const app_card_layouts[APP_N_CARDS + 1];
 int app_queue_cards(const app_sim *s, int layouts, const char *template_path,
 		    const vsl_now *now, const char *paper, int formats,
 		    double dpi, const char *dir, wh_out *o, wh_diag *d);
+/* The same into a batch, rendered on the batch's threads; its files reach
+ * the output set in app_batch_finish(), which ends the batch: rc, or
+ * WH_EXIT_CANTCREAT when a file could not be rendered (rc not OK: the
+ * files are dropped). */
+int app_batch_cards(const app_sim *s, int layouts, const char *template_path,
+		    const vsl_now *now, const char *paper, int formats,
+		    double dpi, const char *dir, dl_batch *b, wh_diag *d);
+int app_batch_finish(dl_batch *b, int rc, wh_out *o, wh_diag *d);
 
 typedef struct app_doc_opts {
 	const char *ship, *dir, *paper, *template_path, *ballast, *results;

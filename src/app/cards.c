@@ -13,9 +13,26 @@
 const char *const app_card_layouts[APP_N_CARDS + 1] = {
 	"imo", "abs-one-sided", "abs-double-sided", NULL};
 
+int app_batch_finish(dl_batch *b, int rc, wh_out *o, wh_diag *d)
+{
+	if (dl_batch_finish(b, rc == WH_EXIT_OK ? o : NULL, d) < 0)
+		rc = WH_EXIT_CANTCREAT;
+	return rc;
+}
+
 int app_queue_cards(const app_sim *s, int layouts, const char *template_path,
 		    const vsl_now *now, const char *paper, int formats,
 		    double dpi, const char *dir, wh_out *o, wh_diag *d)
+{
+	dl_batch *b = dl_batch_new(dl_jobs());
+	int rc = app_batch_cards(s, layouts, template_path, now, paper, formats,
+				 dpi, dir, b, d);
+	return app_batch_finish(b, rc, o, d);
+}
+
+int app_batch_cards(const app_sim *s, int layouts, const char *template_path,
+		    const vsl_now *now, const char *paper, int formats,
+		    double dpi, const char *dir, dl_batch *b, wh_diag *d)
 {
 	int rc = WH_EXIT_OK;
 	doc_source src = {0};
@@ -51,9 +68,8 @@ int app_queue_cards(const app_sim *s, int layouts, const char *template_path,
 			rc = WH_EXIT_DATA; /* a part the layout cannot hold */
 		if (rc == WH_EXIT_OK && s->caveat[0])
 			doc_stamp(&doc, s->caveat);
-		if (rc == WH_EXIT_OK &&
-		    dl_render_files(&doc, dir, base, formats, dpi, o, d) < 0)
-			rc = WH_EXIT_CANTCREAT;
+		if (rc == WH_EXIT_OK)
+			dl_batch_add(b, &doc, dir, base, formats, dpi);
 		dl_doc_free(&doc);
 		doc_template_free(t);
 	}

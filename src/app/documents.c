@@ -115,9 +115,9 @@ int app_poster_doc(const app_sim *s, const doc_template *t,
 	return rc;
 }
 
-/* Draw the poster of s into the output set. */
+/* Draw the poster of s into the batch. */
 static int queue_poster(const app_doc_opts *a, const doc_template *t,
-			const app_sim *s, int formats, wh_out *o, wh_diag *d)
+			const app_sim *s, int formats, dl_batch *b, wh_diag *d)
 {
 	double w = 0, h = 0;
 	int landscape = a->orientation ? a->orientation == 1 : t->landscape;
@@ -127,9 +127,7 @@ static int queue_poster(const app_doc_opts *a, const doc_template *t,
 	dl_doc_init(&doc, (long long)time(NULL));
 	int rc = app_poster_doc(s, t, a->ballast, w, h, &doc, d);
 	if (rc == WH_EXIT_OK)
-		rc = dl_render_files(&doc, a->dir, "poster", formats, a->dpi, o, d) == 0
-			     ? WH_EXIT_OK
-			     : WH_EXIT_CANTCREAT;
+		dl_batch_add(b, &doc, a->dir, "poster", formats, a->dpi);
 	dl_doc_free(&doc);
 	return rc;
 }
@@ -208,14 +206,19 @@ int app_poster_cmd(const app_doc_opts *a, int is_run)
 	wh_out o;
 	wh_out_init(&o, a->dir, is_run ? WH_OUT_WHOLE : 0);
 	int criterion = 0;
+	/* the poster first: it renders on the other threads while this one
+	 * writes the results and lays out the cards (the files still go
+	 * into the set results first, as queued) */
+	dl_batch *b = dl_batch_new(dl_jobs());
+	if (rc == WH_EXIT_OK)
+		rc = queue_poster(a, t, &s, is_run ? DL_PDF | DL_PNG : a->formats, b, &d);
 	if (rc == WH_EXIT_OK && is_run)
 		rc = queue_results(a, &s, &o, &criterion, &d);
-	if (rc == WH_EXIT_OK)
-		rc = queue_poster(a, t, &s, is_run ? DL_PDF | DL_PNG : a->formats, &o, &d);
 	/* the main job: the three pilot cards, blank, on A4 */
 	if (rc == WH_EXIT_OK && is_run)
-		rc = app_queue_cards(&s, (1 << APP_N_CARDS) - 1, NULL, NULL, NULL,
-				     DL_PDF | DL_PNG, a->dpi, a->dir, &o, &d);
+		rc = app_batch_cards(&s, (1 << APP_N_CARDS) - 1, NULL, NULL, NULL,
+				     DL_PDF | DL_PNG, a->dpi, a->dir, b, &d);
+	rc = app_batch_finish(b, rc, &o, &d);
 	rc = app_finish(&o, &d, rc, a->quiet);
 	dl_fonts_done();
 	app_sim_free(&s);

@@ -33,10 +33,10 @@ static int row_of_figure(const char *name)
 	return meas_run_parse(name, &m, &side, &p) == 0 ? (int)(m - meas_manoeuvres) : -1;
 }
 
-/* One figure of source src into the output set. */
+/* One figure of source src into the batch. */
 static int plot_one(const app_plot_opts *a, const vsl_vessel *v,
 		    const doc_source *src0, const char *name, const char *caveat,
-		    wh_out *o, wh_diag *d)
+		    dl_batch *b, wh_diag *d)
 {
 	doc_source src = *src0;
 	if (a->paper)
@@ -47,9 +47,8 @@ static int plot_one(const app_plot_opts *a, const vsl_vessel *v,
 	int rc = doc_plot(&doc, &src, name, a->unit_m, d) < 0 ? WH_EXIT_DATA : WH_EXIT_OK;
 	if (rc == WH_EXIT_OK && caveat[0])
 		doc_stamp(&doc, caveat);
-	if (rc == WH_EXIT_OK &&
-	    dl_render_files(&doc, a->dir, name, a->formats, a->dpi, o, d) < 0)
-		rc = WH_EXIT_CANTCREAT;
+	if (rc == WH_EXIT_OK)
+		dl_batch_add(b, &doc, a->dir, name, a->formats, a->dpi);
 	dl_doc_free(&doc);
 	return rc;
 }
@@ -106,8 +105,10 @@ int app_plot_cmd(const app_plot_opts *a)
 		doc_source src;
 		app_doc_source(&s, ci, &src);
 		rc = dl_fonts_init(NULL, &d) < 0 ? WH_EXIT_SOFTWARE : WH_EXIT_OK;
+		dl_batch *b = dl_batch_new(dl_jobs());
 		for (int k = 0; k < a->manoeuvres.n && rc == WH_EXIT_OK; k++)
-			rc = plot_one(a, v, &src, a->manoeuvres.v[k], s.caveat, &o, &d);
+			rc = plot_one(a, v, &src, a->manoeuvres.v[k], s.caveat, b, &d);
+		rc = app_batch_finish(b, rc, &o, &d);
 		app_doc_source_free(&src);
 	}
 	rc = app_finish(&o, &d, rc, a->quiet);

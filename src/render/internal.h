@@ -9,7 +9,11 @@
 
 #include "render/render.h"
 
+/* The calling thread's font map: its own between dl_fonts_thread_begin()
+ * and _end() (a rendering thread of files.c), else the program's. */
 PangoFontMap *dl_text_fontmap(void);
+void dl_fonts_thread_begin(void);
+void dl_fonts_thread_end(void);
 /* 72 units per inch, hinting and hint metrics off, grey antialias. */
 void dl_text_setup_context(PangoContext *ctx);
 PangoFontDescription *dl_text_font(dl_face face, double size_pt);

@@ -246,6 +246,25 @@ int dl_parse_formats(const char *s, int *out);
 int dl_render_files(const dl_doc *doc, const char *dir, const char *base,
 		    int formats, double dpi, wh_out *o, wh_diag *d);
 
+/*
+ * A batch: documents rendered into files on up to `jobs` threads (the
+ * caller's included; 1: serial, no thread), each file added to the
+ * output set in the order queued, so the set is byte for byte a serial
+ * one's.  dl_batch_add takes the document (*doc is left empty) and may
+ * start rendering it at once; the fonts must be loaded (dl_fonts_init)
+ * and stay so until dl_batch_finish, which renders what is left, waits
+ * for the rest, adds the files to o (NULL: drops them) and frees the
+ * batch: 0, or -1 with the first failed file's message in d.
+ */
+typedef struct dl_batch dl_batch;
+dl_batch *dl_batch_new(int jobs);
+void dl_batch_add(dl_batch *b, dl_doc *doc, const char *dir, const char *base,
+		  int formats, double dpi);
+int dl_batch_finish(dl_batch *b, wh_out *o, wh_diag *d);
+/* How many jobs to render with: $WHEELHOUSE_JOBS when it is a whole
+ * number from 1, else (or when more) the number of online CPUs. */
+int dl_jobs(void);
+
 /* ---- charts ------------------------------------------------------------ */
 
 /* Round tick step for a span to be cut in about `want` intervals:

@@ -10,7 +10,10 @@
  * its own in the first place.
  *
  * The font map is the program's only global mutable state (docs/HACKING.md): it
- * is created by dl_fonts_init() and read by everything else.
+ * is created by dl_fonts_init() and read by everything else.  A thread
+ * that renders beside the main one (files.c) draws with a font map of its
+ * own over the same fontconfig configuration, made by
+ * dl_fonts_thread_begin(): Pango's font maps are one per thread.
  */
 #define _XOPEN_SOURCE 700 /* realpath */
 #include "render/render.h"
@@ -112,6 +115,13 @@ static void cache_dir(char *out, size_t n)
 		snprintf(out, n, "/tmp/wheelhouse-fontconfig");
 }
 
+static PangoFontMap *new_map(void)
+{
+	PangoFontMap *m = pango_cairo_font_map_new_for_font_type(CAIRO_FONT_TYPE_FT);
+	pango_fc_font_map_set_config(PANGO_FC_FONT_MAP(m), fonts.config);
+	return m;
+}
+
 int dl_fonts_init(const char *dir, wh_diag *d)
 {
 	if (fonts.map)
@@ -141,8 +151,7 @@ int dl_fonts_init(const char *dir, wh_diag *d)
 		fonts.config = NULL;
 		return -1;
 	}
-	fonts.map = pango_cairo_font_map_new_for_font_type(CAIRO_FONT_TYPE_FT);
-	pango_fc_font_map_set_config(PANGO_FC_FONT_MAP(fonts.map), fonts.config);
+	fonts.map = new_map();
 	fonts.ctx = pango_font_map_create_context(fonts.map);
 	dl_text_setup_context(fonts.ctx);
 	return 0;
@@ -174,9 +183,24 @@ void dl_fonts_done(void)
 	memset(&fonts, 0, sizeof fonts);
 }
 
+static _Thread_local PangoFontMap *thread_map; /* a rendering thread's */
+
+void dl_fonts_thread_begin(void)
+{
+	if (fonts.config && !thread_map)
+		thread_map = new_map();
+}
+
+void dl_fonts_thread_end(void)
+{
+	if (thread_map)
+		g_object_unref(thread_map);
+	thread_map = NULL;
+}
+
 PangoFontMap *dl_text_fontmap(void)
 {
-	return fonts.map;
+	return thread_map ? thread_map : fonts.map;
 }
 
 void dl_text_setup_context(PangoContext *ctx)
