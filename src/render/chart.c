@@ -353,18 +353,23 @@ static void series_path(dl_page *pg, const dl_chart *c, const dl_axes *a,
 }
 
 /* The points a label or legend box may cover, on the page: each data
- * point and three more along the segment to the next, sorted by x, so
- * that each box tried counts them by a binary search rather than by
- * converting every point again (a poster's hull labels try hundreds). */
+ * point and three more along the segment to the next, in columns of x
+ * (a counting sort), so that each box tried looks at the columns it
+ * spans rather than converting every point again (a poster's hull
+ * labels try hundreds of boxes).  A column is monotonic in x, so a box
+ * finds every point it holds in its columns. */
+enum { COVER_COLS = 512 };
 typedef struct cover {
-	double *xy; /* x, y pairs, x ascending */
+	double *xy;          /* x, y pairs, column by column */
 	int n;
+	int start[COVER_COLS + 1]; /* column c: points start[c] .. start[c+1]-1 */
+	double x0, scale;
 } cover;
 
-static int by_x(const void *p, const void *q)
+static int cover_col(const cover *cv, double x)
 {
-	double a = *(const double *)p, b = *(const double *)q;
-	return (a > b) - (a < b);
+	double c = (x - cv->x0) * cv->scale;
+	return c <= 0 ? 0 : c >= COVER_COLS - 1 ? COVER_COLS - 1 : (int)c;
 }
 
 static void cover_make(const dl_chart *c, const dl_axes *a, const dl_series *s,
@@ -374,8 +379,9 @@ static void cover_make(const dl_chart *c, const dl_axes *a, const dl_series *s,
 	size_t cap = 1;
 	for (int i = 0; i < n; i++)
 		cap += 4 * (size_t)s[i].n;
+	double *xy = wh_xcalloc(2 * cap, sizeof *xy);
 	cv->xy = wh_xcalloc(2 * cap, sizeof *cv->xy);
-	cv->n = 0;
+	int m = 0;
 	for (int i = 0; i < n; i++)
 		for (int k = 0; k < s[i].n; k++) {
 			int k1 = k + 1 < s[i].n ? k + 1 : k;
@@ -391,30 +397,44 @@ static void cover_make(const dl_chart *c, const dl_axes *a, const dl_series *s,
 					continue;
 				double X = px(a, h), Y = py(a, v);
 				if (!isfinite(X) || !isfinite(Y))
-					continue; /* in no finite box; unsortable */
-				cv->xy[2 * cv->n] = X;
-				cv->xy[2 * cv->n + 1] = Y;
-				cv->n++;
+					continue; /* in no finite box */
+				xy[2 * m] = X;
+				xy[2 * m + 1] = Y;
+				m++;
 			}
 		}
-	qsort(cv->xy, (size_t)cv->n, 2 * sizeof *cv->xy, by_x);
+	double lo = INFINITY, hi = -INFINITY;
+	for (int i = 0; i < m; i++)
+		lo = fmin(lo, xy[2 * i]), hi = fmax(hi, xy[2 * i]);
+	cv->n = m;
+	cv->x0 = m ? lo : 0;
+	cv->scale = m && hi > lo ? COVER_COLS / (hi - lo) : 0;
+	memset(cv->start, 0, sizeof cv->start);
+	for (int i = 0; i < m; i++)
+		cv->start[cover_col(cv, xy[2 * i]) + 1]++;
+	for (int k = 0; k < COVER_COLS; k++)
+		cv->start[k + 1] += cv->start[k];
+	int fill[COVER_COLS];
+	memcpy(fill, cv->start, sizeof fill);
+	for (int i = 0; i < m; i++) {
+		int at = fill[cover_col(cv, xy[2 * i])]++;
+		cv->xy[2 * at] = xy[2 * i];
+		cv->xy[2 * at + 1] = xy[2 * i + 1];
+	}
+	free(xy);
 }
 
 /* How many of the points fall in the box. */
 static int covered(const cover *cv, double bx, double by, double bw, double bh)
 {
-	int lo = 0, hi = cv->n; /* the first point with x >= bx */
-	while (lo < hi) {
-		int mid = lo + (hi - lo) / 2;
-		if (cv->xy[2 * mid] >= bx)
-			hi = mid;
-		else
-			lo = mid + 1;
-	}
+	double x1 = bx + bw, y1 = by + bh;
 	int hits = 0;
-	for (int i = lo; i < cv->n && cv->xy[2 * i] <= bx + bw; i++) {
-		double Y = cv->xy[2 * i + 1];
-		hits += Y >= by && Y <= by + bh;
+	if (!cv->n)
+		return 0;
+	int c1 = cover_col(cv, x1);
+	for (int i = cv->start[cover_col(cv, bx)]; i < cv->start[c1 + 1]; i++) {
+		double X = cv->xy[2 * i], Y = cv->xy[2 * i + 1];
+		hits += X >= bx && X <= x1 && Y >= by && Y <= y1;
 	}
 	return hits;
 }
