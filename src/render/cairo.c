@@ -200,6 +200,32 @@ static void draw_page(cairo_t *cr, PangoContext *ctx, const dl_page *pg,
 	}
 }
 
+static int is_grey(dl_color c)
+{
+	return c.r == c.g && c.g == c.b;
+}
+
+/*
+ * 1 when every pixel of the page comes out grey: each colour it draws
+ * in has R == G == B and it holds no image.  Cairo composites the three
+ * channels of a grey source over a grey pixel with the same arithmetic
+ * and the text is antialiased in grey (dl_text_setup_context), so the
+ * PNG encoder need not look at the pixels to know; -1 otherwise.
+ */
+static int page_grey(const dl_page *pg)
+{
+	for (int i = 0; i < pg->n_ops; i++) {
+		const dl_op *o = &pg->ops[i];
+		if (o->kind == DL_OP_IMAGE ||
+		    (o->kind == DL_OP_TEXT && !is_grey(o->color)) ||
+		    (o->kind == DL_OP_PATH &&
+		     ((o->style.fill && !is_grey(o->style.fill_color)) ||
+		      (o->style.width_pt > 0 && !is_grey(o->style.stroke)))))
+			return -1;
+	}
+	return 1;
+}
+
 static PangoContext *new_context(void)
 {
 	PangoContext *ctx = pango_font_map_create_context(dl_text_fontmap());
@@ -244,9 +270,9 @@ int dl_render_png(const dl_doc *d, int page, double dpi, unsigned char **out,
 	cairo_destroy(cr);
 	cairo_surface_flush(s);
 	/* RGB24: opaque by construction, the top byte of each pixel unused */
-	int rc = dl_png_encode(cairo_image_surface_get_data(s), w, h,
-			       cairo_image_surface_get_stride(s), 1, dpi, out, n,
-			       diag);
+	int rc = dl_png_encode_grey(cairo_image_surface_get_data(s), w, h,
+				    cairo_image_surface_get_stride(s), 1, page_grey(pg),
+				    dpi, out, n, diag);
 	cairo_surface_destroy(s);
 	return rc;
 }

@@ -19,6 +19,11 @@ void dl_text_setup_context(PangoContext *ctx);
 PangoFontDescription *dl_text_font(dl_face face, double size_pt);
 /* Kerning and ligatures off (the haru backend cannot shape). */
 void dl_text_no_kerning(PangoLayout *l);
+/* dl_png_encode with what the caller knows: grey 1 when every pixel is
+ * grey by construction (rgb24 only; no scan then), else -1 (scanned). */
+int dl_png_encode_grey(const unsigned char *px, int w, int h, int stride,
+		       int rgb24, int grey, double dpi, unsigned char **out,
+		       size_t *n, wh_diag *diag);
 /* A new text operation on the page (text.c fills it). */
 dl_op *dl_text_op(dl_page *pg);
 

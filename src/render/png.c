@@ -12,6 +12,7 @@
  * pixels give the same bytes.
  */
 #include "render/render.h"
+#include "render/internal.h"
 
 #include <math.h>
 #include <spng.h>
@@ -82,9 +83,35 @@ static int page_kind(const unsigned char *px, int w, int h, int stride,
 	return !(diff & colour);
 }
 
+/* A row's grey values (the blue byte of each pixel; all three are equal):
+ * four pixels at a time where the host is little-endian. */
+static void grey_row(const unsigned char *row, int w, unsigned char *line)
+{
+	int x = 0;
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+	for (; x + 4 <= w; x += 4) {
+		uint64_t a, b;
+		memcpy(&a, row + 4 * (size_t)x, 8);
+		memcpy(&b, row + 4 * (size_t)x + 8, 8);
+		uint32_t g = (uint32_t)(a & 0xff) | (uint32_t)(a >> 24 & 0xff00) |
+			     (uint32_t)(b & 0xff) << 16 | (uint32_t)(b >> 8 & 0xff000000u);
+		memcpy(line + x, &g, 4);
+	}
+#endif
+	for (; x < w; x++)
+		line[x] = (unsigned char)px_at(row, x);
+}
+
 int dl_png_encode(const unsigned char *px, int w, int h, int stride,
 		  int rgb24, double dpi, unsigned char **out, size_t *n,
 		  wh_diag *diag)
+{
+	return dl_png_encode_grey(px, w, h, stride, rgb24, -1, dpi, out, n, diag);
+}
+
+int dl_png_encode_grey(const unsigned char *px, int w, int h, int stride,
+		       int rgb24, int grey, double dpi, unsigned char **out,
+		       size_t *n, wh_diag *diag)
 {
 	*out = NULL;
 	*n = 0;
@@ -94,7 +121,8 @@ int dl_png_encode(const unsigned char *px, int w, int h, int stride,
 			      "pixels at %g dpi", w, h, dpi);
 		return -1;
 	}
-	int grey = page_kind(px, w, h, stride, rgb24);
+	if (grey != 1 || !rgb24)
+		grey = page_kind(px, w, h, stride, rgb24);
 	if (grey < 0) {
 		/* the pages are painted white first; a transparent pixel
 		 * would need un-premultiplying and an alpha channel */
@@ -136,8 +164,7 @@ int dl_png_encode(const unsigned char *px, int w, int h, int stride,
 	for (int y = 0; y < h && !err; y++) {
 		const unsigned char *row = px + (size_t)y * (size_t)stride;
 		if (grey)
-			for (int x = 0; x < w; x++)
-				line[x] = (unsigned char)px_at(row, x);
+			grey_row(row, w, line);
 		else
 			for (int x = 0; x < w; x++) {
 				uint32_t v = px_at(row, x);

@@ -625,6 +625,15 @@ static void test_png_page_kind(void **state)
 		assert_int_equal(a[25], colour ? 2 : 0);
 		cairo_surface_t *back = decode_png(a, na);
 		assert_int_equal(cairo_image_surface_get_width(back), 300);
+		/* a page grey by construction is encoded without a scan of
+		 * its pixels: the bytes a scan gives */
+		size_t nb;
+		unsigned char *b = encode_surface(
+			back, cairo_image_surface_get_format(back) == CAIRO_FORMAT_RGB24,
+			150, &nb, 0);
+		assert_int_equal(nb, na);
+		assert_memory_equal(a, b, na);
+		free(b);
 		free(a);
 		cairo_surface_destroy(back);
 		wh_diag_free(&diag);
