@@ -172,8 +172,11 @@ long dl_fonts_unknown_glyphs(void)
 	return fonts.unknown_glyphs;
 }
 
+static void forget_last(void);
+
 void dl_fonts_done(void)
 {
+	forget_last(); /* its layout holds the font map */
 	if (fonts.ctx)
 		g_object_unref(fonts.ctx);
 	if (fonts.map)
@@ -285,12 +288,48 @@ static void extent_of(PangoLayout *l, double h, dl_extent *e)
 	e->clipped = h > 0 && e->h_pt > h + 0.01;
 }
 
+/* The layout dl_text_measure made last, kept for a dl_text of the same
+ * markup, width and font: a title bar or a field that fits measures what
+ * it then draws, and a layout is the same laid out once or twice. */
+static struct {
+	PangoLayout *l;
+	double w;
+	dl_font f;
+	char *markup;
+} last;
+
+static void forget_last(void)
+{
+	if (last.l)
+		g_object_unref(last.l);
+	free(last.markup);
+	memset(&last, 0, sizeof last);
+}
+
+/* What layout_for(w, 0, f, markup) would make: the kept one, taken. */
+static PangoLayout *layout_again(double w, const dl_font *f, const char *markup)
+{
+	if (last.l && last.w == w && last.f.face == f->face &&
+	    last.f.size_pt == f->size_pt && last.f.align == f->align &&
+	    last.f.line_spacing == f->line_spacing && !strcmp(last.markup, markup)) {
+		PangoLayout *l = last.l;
+		last.l = NULL;
+		forget_last();
+		return l;
+	}
+	return layout_for(w, 0, f, markup);
+}
+
 void dl_text_measure(double w, const dl_font *f, const char *markup,
 		     dl_extent *ext)
 {
 	PangoLayout *l = layout_for(w, 0, f, markup);
 	extent_of(l, 0, ext);
-	g_object_unref(l);
+	forget_last();
+	last.l = l;
+	last.w = w;
+	last.f = *f;
+	last.markup = wh_xstrdup(markup);
 }
 
 /*
@@ -335,7 +374,7 @@ void dl_text(dl_page *pg, double x, double y, double w, double h,
 	     const dl_font *f, const char *markup, dl_extent *ext)
 {
 	char *short_markup = f->ellipsize ? ellipsized(w, f, markup) : NULL;
-	PangoLayout *l = layout_for(w, h, f, short_markup ? short_markup : markup);
+	PangoLayout *l = layout_again(w, f, short_markup ? short_markup : markup);
 	fonts.unknown_glyphs += pango_layout_get_unknown_glyphs_count(l);
 	const char *text = pango_layout_get_text(l);
 	PangoLayoutIter *it = pango_layout_get_iter(l);
