@@ -83,23 +83,22 @@ static int page_kind(const unsigned char *px, int w, int h, int stride,
 	return !(diff & colour);
 }
 
-/* A row's grey values (the blue byte of each pixel; all three are equal):
- * four pixels at a time where the host is little-endian. */
-static void grey_row(const unsigned char *row, int w, unsigned char *line)
-{
-	int x = 0;
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
-	for (; x + 4 <= w; x += 4) {
-		uint64_t a, b;
-		memcpy(&a, row + 4 * (size_t)x, 8);
-		memcpy(&b, row + 4 * (size_t)x + 8, 8);
-		uint32_t g = (uint32_t)(a & 0xff) | (uint32_t)(a >> 24 & 0xff00) |
-			     (uint32_t)(b & 0xff) << 16 | (uint32_t)(b >> 8 & 0xff000000u);
-		memcpy(line + x, &g, 4);
-	}
+/* A row's grey values: one byte of each pixel (all three are equal), the
+ * blue one, first in memory on a little-endian host.  A strided copy that
+ * GCC vectorises when asked (about 1 instruction a pixel, not 5). */
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+#define BLUE_BYTE 3
+#else
+#define BLUE_BYTE 0
 #endif
-	for (; x < w; x++)
-		line[x] = (unsigned char)px_at(row, x);
+#if defined(__GNUC__) && !defined(__clang__)
+__attribute__((optimize("tree-vectorize")))
+#endif
+static void grey_row(const unsigned char *restrict row, int w,
+		     unsigned char *restrict line)
+{
+	for (int x = 0; x < w; x++)
+		line[x] = row[4 * (size_t)x + BLUE_BYTE];
 }
 
 int dl_png_encode(const unsigned char *px, int w, int h, int stride,
