@@ -196,6 +196,7 @@ void dl_fonts_thread_begin(void)
 
 void dl_fonts_thread_end(void)
 {
+	forget_last();
 	if (thread_map)
 		g_object_unref(thread_map);
 	thread_map = NULL;
@@ -290,8 +291,9 @@ static void extent_of(PangoLayout *l, double h, dl_extent *e)
 
 /* The layout dl_text_measure made last, kept for a dl_text of the same
  * markup, width and font: a title bar or a field that fits measures what
- * it then draws, and a layout is the same laid out once or twice. */
-static struct {
+ * it then draws, and a layout is the same laid out once or twice.  Per
+ * thread, as the font maps are. */
+static _Thread_local struct {
 	PangoLayout *l;
 	double w;
 	dl_font f;
