@@ -70,6 +70,11 @@ int app_simulate_one(vsl_vessel *v, const vsl_condition *c, const int *want,
  * vessel file are refused (65) unless force.  0, or an exit code. */
 int app_read_back(vsl_vessel *v, const char *results_json, int force,
 		  app_sim *s);
+/* The same reading only the CSVs of the rows i of the manoeuvre table with
+ * want[i] (NULL: all), found by their second header lines: plot reads
+ * what it draws. */
+int app_read_back_rows(vsl_vessel *v, const char *results_json, int force,
+		       const int *want, app_sim *s);
 /* A fresh simulation, or (results_json not NULL) app_read_back. */
 int app_sim_get(vsl_vessel *v, const char *results_json, int force, int quiet,
 		app_sim *s);

@@ -276,8 +276,29 @@ static int read_run(const char *path, sim_run *run, wh_diag *d)
 	return 0;
 }
 
+/* The run a CSV holds, from its second header line alone ("...;
+ * manoeuvre: NAME"): 0 with run's name and row, or -1 (then the whole
+ * file is read, and what is wrong with it said). */
+static int peek_run(const char *path, sim_run *run)
+{
+	memset(run, 0, sizeof *run);
+	FILE *f = fopen(path, "r");
+	char line[2][1024];
+	int ok = f && fgets(line[0], sizeof line[0], f) && fgets(line[1], sizeof line[1], f);
+	if (f)
+		fclose(f);
+	const char *key = "; manoeuvre: ", *at = NULL;
+	for (const char *p = ok ? line[1] : ""; (p = strstr(p, key)); p++)
+		at = p + strlen(key);
+	if (!at)
+		return -1;
+	snprintf(run->name, sizeof run->name, "%.*s", (int)strcspn(at, "\r\n"), at);
+	return meas_run_parse(run->name, &run->m, &run->side, &run->param_rad);
+}
+
 static int read_condition(const vsl_vessel *v, const char *dir,
-			  const cJSON *jc, sim_result *r, wh_diag *d)
+			  const cJSON *jc, const int *want, sim_result *r,
+			  wh_diag *d)
 {
 	char sub[128], path[4300];
 	app_slug(r->cond->name, sub, sizeof sub);
@@ -305,6 +326,12 @@ static int read_condition(const vsl_vessel *v, const char *dir,
 		sim_run *run = &r->runs[r->n_runs];
 		wh_buf file = {0};
 		wh_buf_printf(&file, "%s/%s/%s", dir, sub, e->d_name);
+		/* a run no figure asked for is not read (nor checked) */
+		if (want && peek_run(file.data, run) == 0 &&
+		    !want[run->m - meas_manoeuvres] && listed(jc, run)) {
+			wh_buf_free(&file);
+			continue;
+		}
 		rc = read_run(file.data, run, d);
 		if (rc == 0 && !listed(jc, run)) {
 			wh_diag_warn(d, file.data, 0, 0, "not in %s/results.json (left over "
@@ -321,6 +348,12 @@ static int read_condition(const vsl_vessel *v, const char *dir,
 }
 
 int app_read_back(vsl_vessel *v, const char *file, int force, app_sim *s)
+{
+	return app_read_back_rows(v, file, force, NULL, s);
+}
+
+int app_read_back_rows(vsl_vessel *v, const char *file, int force,
+		       const int *want, app_sim *s)
 {
 	alloc_sim(v, s, v->n_conditions);
 	cJSON *root;
@@ -349,7 +382,7 @@ int app_read_back(vsl_vessel *v, const char *file, int force, app_sim *s)
 		}
 		s->n = i + 1;
 		s->results[i].cond = c;
-		if (read_condition(v, dir, jc, &s->results[i], &d) < 0)
+		if (read_condition(v, dir, jc, want, &s->results[i], &d) < 0)
 			rc = WH_EXIT_DATA;
 		/* the figures as results.json gives them (what assess -r rates),
 		 * the trajectories of the CSVs to draw them */

@@ -2,8 +2,8 @@
  * plot.c - `plot`: figures of manoeuvres, as PNG, PDF and/or SVG, for a
  * user's own report (and the look of every figure the documents use).
  * The names are the manoeuvre table's (meas_plot_name); several may be
- * asked at once.  Only the runs the figures draw are simulated, or they
- * are read back from -r results.json.
+ * asked at once.  Only the runs the figures draw are simulated, or read
+ * back from the CSVs beside -r results.json (the others are not read).
  */
 #include "app/app.h"
 
@@ -92,7 +92,7 @@ int app_plot_cmd(const app_plot_opts *a)
 		return WH_EXIT_USAGE;
 	}
 	app_sim s;
-	rc = a->results ? app_read_back(v, a->results, a->force, &s)
+	rc = a->results ? app_read_back_rows(v, a->results, a->force, want, &s)
 			: app_simulate_one(v, c, want, curve, a->quiet, &s);
 	int ci = 0;
 	while (a->results && ci < s.n && s.results[ci].cond != c)

@@ -82,7 +82,9 @@ const cli_command cli_commands[] = {
 	 "(turning_starboard, zigzag_10_port ...), or a figure of all runs of a\n"
 	 "kind (spiral, stopping, stopping_envelope); an unknown name lists\n"
 	 "them all.  Writes DIR/NAME.png (at --dpi) and/or .pdf, .svg, on A5\n"
-	 "landscape unless --paper says otherwise.\n",
+	 "landscape unless --paper says otherwise.  Only the runs the figures\n"
+	 "draw are simulated, or with -r read from their CSVs (the others are\n"
+	 "not read).\n",
 	 cli_plot_opts},
 	{"bench", cli_cmd_bench, "timings of the simulation and the rendering",
 	 "wheelhouse bench SHIP.yaml",
