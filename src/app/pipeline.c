@@ -22,6 +22,7 @@
 #include <dirent.h>
 #include <errno.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -108,13 +109,16 @@ static void progress(void *arg, const char *condition, const char *what)
 
 
 /* Simulate condition c as entry i of s (want, curve: which rows, and the
- * steady-turn curve, as sim_condition_rows). */
+ * steady-turn curve, as sim_condition_rows); *built set once entry i holds
+ * what app_sim_free frees (s->n is the caller's to set). */
 static int simulate_into(app_sim *s, int i, const vsl_condition *c,
-			 const int *want, int curve, int quiet, wh_diag *d)
+			 const int *want, int curve, int quiet, int *built,
+			 wh_diag *d)
 {
+	*built = 0;
 	if (hyd_build(s->v, c, &s->models[i], d) < 0)
 		return WH_EXIT_DATA;
-	s->n = i + 1;
+	*built = 1;
 	sim_ctx x;
 	int rc = WH_EXIT_SOFTWARE;
 	if (sim_ctx_init(&x, s->v, c, &s->models[i], d) == 0) {
@@ -131,6 +135,84 @@ static int simulate_into(app_sim *s, int i, const vsl_condition *c,
 	return rc;
 }
 
+/* Entry i of s, freed. */
+static void free_entry(app_sim *s, int i)
+{
+	meas_figures_free(&s->figs[i]);
+	free(s->views[i]);
+	sim_result_free(&s->results[i]);
+	hyd_free(&s->models[i]);
+}
+
+/*
+ * The conditions on threads: each its own entry of s and its own
+ * messages; the main thread takes conditions too and alone shows its
+ * progress.  Then s is what the serial loop leaves: the entries up to
+ * the first that failed, and the messages of those in order.
+ */
+typedef struct cond_jobs {
+	app_sim *s;
+	int quiet, next;
+	pthread_mutex_t mu;
+	int *rc, *built;
+	wh_diag *d;
+} cond_jobs;
+
+static void cond_work(cond_jobs *j, int main_thread)
+{
+	for (;;) {
+		pthread_mutex_lock(&j->mu);
+		int i = j->next < j->s->v->n_conditions ? j->next++ : -1;
+		pthread_mutex_unlock(&j->mu);
+		if (i < 0)
+			return;
+		j->rc[i] = simulate_into(j->s, i, &j->s->v->conditions[i], NULL, 1,
+					 j->quiet || !main_thread, &j->built[i], &j->d[i]);
+	}
+}
+
+static void *cond_worker(void *arg)
+{
+	cond_work(arg, 0);
+	return NULL;
+}
+
+static int simulate_threads(app_sim *s, int quiet, int threads)
+{
+	int n = s->v->n_conditions, rc = WH_EXIT_OK;
+	cond_jobs j = {.s = s, .quiet = quiet};
+	pthread_mutex_init(&j.mu, NULL);
+	j.rc = wh_xcalloc((size_t)n, sizeof *j.rc);
+	j.built = wh_xcalloc((size_t)n, sizeof *j.built);
+	j.d = wh_xcalloc((size_t)n, sizeof *j.d);
+	for (int i = 0; i < n; i++)
+		wh_diag_init(&j.d[i]);
+	pthread_t *t = wh_xcalloc((size_t)threads, sizeof *t);
+	int started = 0;
+	while (started < threads - 1 &&
+	       pthread_create(&t[started], NULL, cond_worker, &j) == 0)
+		started++;
+	cond_work(&j, 1);
+	for (int k = 0; k < started; k++)
+		pthread_join(t[k], NULL);
+	for (int i = 0; i < n; i++) {
+		if (rc == WH_EXIT_OK) { /* the serial loop got this far */
+			wh_diag_print(&j.d[i], stderr);
+			rc = j.rc[i];
+			if (j.built[i])
+				s->n = i + 1;
+		} else if (j.built[i])
+			free_entry(s, i); /* the serial loop would not have run it */
+		wh_diag_free(&j.d[i]);
+	}
+	free(t);
+	free(j.d);
+	free(j.built);
+	free(j.rc);
+	pthread_mutex_destroy(&j.mu);
+	return rc;
+}
+
 int app_simulate(vsl_vessel *v, app_sim *s)
 {
 	return app_simulate_q(v, 0, s);
@@ -139,11 +221,21 @@ int app_simulate(vsl_vessel *v, app_sim *s)
 int app_simulate_q(vsl_vessel *v, int quiet, app_sim *s)
 {
 	alloc_sim(v, s, v->n_conditions);
+	int threads = dl_jobs() < v->n_conditions ? dl_jobs() : v->n_conditions;
+	if (threads > 1) {
+		int rc = simulate_threads(s, quiet, threads);
+		assert(app_sim_ok(s));
+		return rc;
+	}
 	wh_diag d;
 	wh_diag_init(&d);
 	int rc = WH_EXIT_OK;
-	for (int i = 0; i < v->n_conditions && rc == WH_EXIT_OK; i++)
-		rc = simulate_into(s, i, &v->conditions[i], NULL, 1, quiet, &d);
+	for (int i = 0; i < v->n_conditions && rc == WH_EXIT_OK; i++) {
+		int built;
+		rc = simulate_into(s, i, &v->conditions[i], NULL, 1, quiet, &built, &d);
+		if (built)
+			s->n = i + 1;
+	}
 	assert(app_sim_ok(s));
 	wh_diag_print(&d, stderr);
 	wh_diag_free(&d);
@@ -156,7 +248,9 @@ int app_simulate_one(vsl_vessel *v, const vsl_condition *c, const int *want,
 	alloc_sim(v, s, 1);
 	wh_diag d;
 	wh_diag_init(&d);
-	int rc = simulate_into(s, 0, c, want, curve, quiet, &d);
+	int built;
+	int rc = simulate_into(s, 0, c, want, curve, quiet, &built, &d);
+	s->n = built;
 	wh_diag_print(&d, stderr);
 	wh_diag_free(&d);
 	return rc;
@@ -171,12 +265,8 @@ int app_sim_get(vsl_vessel *v, const char *results_json, int force, int quiet,
 
 void app_sim_free(app_sim *s)
 {
-	for (int i = 0; i < s->n; i++) {
-		meas_figures_free(&s->figs[i]);
-		free(s->views[i]);
-		sim_result_free(&s->results[i]);
-		hyd_free(&s->models[i]);
-	}
+	for (int i = 0; i < s->n; i++)
+		free_entry(s, i);
 	free(s->figs);
 	free(s->views);
 	free(s->results);
