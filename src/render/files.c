@@ -51,7 +51,8 @@ typedef struct job {
 	char path[4096], group[64];
 	unsigned char *bytes;
 	size_t n;
-	int rc;
+	int rc, taken;
+	double cost; /* bytes of raster it holds while it runs */
 	wh_diag d;
 } job;
 
@@ -76,7 +77,17 @@ struct dl_batch {
 	int n_docs;
 	pthread_t *threads;
 	int n_threads, want_threads, closed;
+	double in_flight;     /* the cost of the jobs running */
 };
+
+/*
+ * The raster the running jobs may hold together: a job starts when the
+ * others running and it stay within this, or when it runs alone.  The
+ * sample's A2 poster at 150 dpi (35 MB) then rasterises beside vector
+ * work only, two A4 cards (9 MB each) side by side: run's peak memory
+ * stays near a serial run's.
+ */
+#define RASTER_BUDGET (40.0 * 1024 * 1024)
 
 dl_batch *dl_batch_new(int jobs)
 {
@@ -88,16 +99,44 @@ dl_batch *dl_batch_new(int jobs)
 	return b;
 }
 
-/* The next job nobody has taken, or NULL when there is none; wait for
- * one while the batch is open when `wait`. */
+/* The first job nobody has taken that the raster budget lets start, or
+ * NULL when none is left; while the batch is open (or a job waits for
+ * the budget) wait for one when `wait`. */
 static job *take(dl_batch *b, int wait)
 {
 	pthread_mutex_lock(&b->mu);
-	while (wait && b->next == b->n && !b->closed)
+	job *j = NULL;
+	for (;;) {
+		int left = 0;
+		for (int i = b->next; i < b->n && !j; i++) {
+			job *c = b->jobs[i];
+			left |= !c->taken;
+			if (!c->taken &&
+			    (b->in_flight == 0 || b->in_flight + c->cost <= RASTER_BUDGET))
+				j = c;
+		}
+		if (j || !wait || (!left && b->closed))
+			break;
 		pthread_cond_wait(&b->more, &b->mu);
-	job *j = b->next < b->n ? b->jobs[b->next++] : NULL;
+	}
+	if (j) {
+		j->taken = 1;
+		b->in_flight += j->cost;
+		while (b->next < b->n && b->jobs[b->next]->taken)
+			b->next++;
+	}
 	pthread_mutex_unlock(&b->mu);
 	return j;
+}
+
+/* Run j, then give its share of the budget back. */
+static void run_taken(dl_batch *b, job *j)
+{
+	run_job(j);
+	pthread_mutex_lock(&b->mu);
+	b->in_flight -= j->cost;
+	pthread_cond_broadcast(&b->more);
+	pthread_mutex_unlock(&b->mu);
 }
 
 static void *worker(void *arg)
@@ -105,7 +144,7 @@ static void *worker(void *arg)
 	dl_batch *b = arg;
 	dl_fonts_thread_begin();
 	for (job *j; (j = take(b, 1));)
-		run_job(j);
+		run_taken(b, j);
 	dl_fonts_thread_end();
 	return NULL;
 }
@@ -130,6 +169,9 @@ static void add(dl_batch *b, dl_doc *doc, int owned, const char *dir,
 		for (int pg = 0; pg < pages; pg++) {
 			job *j = wh_xcalloc(1, sizeof *j);
 			*j = (job){.doc = own, .format = kinds[k].f, .page = pg, .dpi = dpi};
+			if (kinds[k].f == DL_PNG)
+				j->cost = 4 * own->pages[pg].w_pt * own->pages[pg].h_pt *
+					  (dpi / 72) * (dpi / 72);
 			wh_diag_init(&j->d);
 			if (pages > 1)
 				snprintf(j->path, sizeof j->path, "%s/%s-%d.%s", dir, base,
@@ -147,7 +189,7 @@ static void add(dl_batch *b, dl_doc *doc, int owned, const char *dir,
 			pthread_cond_signal(&b->more);
 			pthread_mutex_unlock(&b->mu);
 			if (!b->want_threads) /* serial: now, in order */
-				run_job(take(b, 0));
+				run_taken(b, take(b, 0));
 		}
 	}
 	/* the workers start with the first job, one less than the jobs:
@@ -174,8 +216,15 @@ int dl_batch_finish(dl_batch *b, wh_out *o, wh_diag *d)
 	b->closed = 1;
 	pthread_cond_broadcast(&b->more);
 	pthread_mutex_unlock(&b->mu);
-	for (job *j; o && (j = take(b, 0));)
-		run_job(j);
+	if (!o) { /* dropped: nothing more to render */
+		pthread_mutex_lock(&b->mu);
+		for (int i = b->next; i < b->n; i++)
+			b->jobs[i]->taken = 1;
+		b->next = b->n;
+		pthread_mutex_unlock(&b->mu);
+	}
+	for (job *j; o && (j = take(b, 1));)
+		run_taken(b, j);
 	for (int i = 0; i < b->n_threads; i++)
 		pthread_join(b->threads[i], NULL);
 	int rc = 0;
