@@ -75,7 +75,8 @@ int app_read_back(vsl_vessel *v, const char *results_json, int force,
  * what it draws. */
 int app_read_back_rows(vsl_vessel *v, const char *results_json, int force,
 		       const int *want, app_sim *s);
-/* A fresh simulation, or (results_json not NULL) app_read_back. */
+/* A fresh simulation, or (results_json not NULL) app_read_back_rows of
+ * the runs whose tracks the poster and the cards draw (doc_draws_track). */
 int app_sim_get(vsl_vessel *v, const char *results_json, int force, int quiet,
 		app_sim *s);
 void app_sim_free(app_sim *s);

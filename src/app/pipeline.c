@@ -259,8 +259,13 @@ int app_simulate_one(vsl_vessel *v, const vsl_condition *c, const int *want,
 int app_sim_get(vsl_vessel *v, const char *results_json, int force, int quiet,
 		app_sim *s)
 {
-	return results_json ? app_read_back(v, results_json, force, s)
-			    : app_simulate_q(v, quiet, s);
+	if (!results_json)
+		return app_simulate_q(v, quiet, s);
+	int want[64] = {0}; /* the runs whose tracks the documents draw */
+	assert(meas_n_manoeuvres <= 64);
+	for (int i = 0; i < meas_n_manoeuvres; i++)
+		want[i] = doc_draws_track(meas_manoeuvres[i].kind);
+	return app_read_back_rows(v, results_json, force, want, s);
 }
 
 void app_sim_free(app_sim *s)

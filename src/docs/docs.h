@@ -133,6 +133,11 @@ void doc_part_rect(const doc_template *t, const doc_part *p, double page_w,
 /* ---- the wheelhouse poster ----------------------------------------------- */
 
 extern const doc_block_spec doc_poster_blocks[];
+/* Does the poster or a pilot card draw the time history of a run of kind
+ * k?  What else they print comes from the figures, so poster -r and
+ * pilot-card -r read the CSVs of these runs only.  A part that draws
+ * another kind's track must be added here. */
+int doc_draws_track(meas_kind k);
 
 /* What a poster draws: the loaded condition (full load) and, when the
  * vessel file has one, a ballast condition. */

@@ -88,6 +88,14 @@ static const char *const l_visibility[] = {
 	"behind", "eye", "no_bridge", "schematic", "heights", "method",
 	NULL};
 
+int doc_draws_track(meas_kind k)
+{
+	/* the turning circles (poster and cards), the Williamson turn, the
+	 * crash stop, the stopping runs and the crash stops of the envelope */
+	return k == MEAS_TURNING || k == MEAS_WILLIAMSON || k == MEAS_CRASH_STOP ||
+	       k == MEAS_STOPPING || k == MEAS_ENVELOPE;
+}
+
 const doc_block_spec doc_poster_blocks[] = {
 	{"title", l_title, 0, NULL, NULL},
 	{"drafts_propulsion", l_drafts, 0, NULL, NULL},

@@ -100,4 +100,21 @@ check "found by its role" sh -c "! grep -q 'no ballast condition' '$tmp/err'"
 status_is "--ballast in any case" 0 "$bin" poster "$tmp/capital.yaml" --ballast BALLAST --format pdf -o "$tmp/cap2"
 status_is "--ballast naming no condition" 64 "$bin" poster "$tmp/capital.yaml" --ballast heavy --format pdf -o "$tmp/cap3"
 check "the message lists the conditions" grep -q 'the conditions are "full load", "Ballast"' "$tmp/err"
+
+# -r reads the CSVs of the tracks the poster draws only (doc_draws_track):
+# a spoilt zig-zag or spiral, which it takes from results.json, changes
+# nothing; a spoilt turning circle is said
+status_is "poster -r" 0 env SOURCE_DATE_EPOCH=1700000000 "$bin" poster samples/abs-vlcc.yaml -r "$tmp/a/results.json" \
+	--format png,pdf --dpi 72 -q -o "$tmp/pk1"
+cp -r "$tmp/a" "$tmp/spoilt"
+for f in zigzag_10_port spiral_starboard pullout_port; do
+	printf 'not a number\n' >>"$tmp/spoilt/full-load/$f.csv"
+done
+status_is "poster -r with untracked runs' CSVs spoilt" 0 env SOURCE_DATE_EPOCH=1700000000 "$bin" poster samples/abs-vlcc.yaml \
+	-r "$tmp/spoilt/results.json" --format png,pdf --dpi 72 -q -o "$tmp/pk2"
+check "the same poster, byte for byte" diff -r "$tmp/pk1" "$tmp/pk2"
+printf 'not a number\n' >>"$tmp/spoilt/full-load/turning_port.csv"
+status_is "poster -r with a turning circle's CSV spoilt" 65 "$bin" poster samples/abs-vlcc.yaml \
+	-r "$tmp/spoilt/results.json" --format pdf -q -o "$tmp/pk3"
+check "names the file" grep -q "turning_port.csv" "$tmp/err"
 t_done
