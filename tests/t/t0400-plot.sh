@@ -44,11 +44,13 @@ status_is "plot -r draws from the results" 0 "$bin" plot samples/abs-vlcc.yaml -
 check "plot -r writes the figure" test -s "$tmp/pr/crash_stop.svg"
 # -r reads the CSVs of what it draws only: a spoilt spiral does not stop a
 # turning circle, which comes out as from the intact results
-status_is "plot -r turning_starboard" 0 "$bin" plot samples/abs-vlcc.yaml -r "$tmp/res/results.json" \
+status_is "plot -r turning_starboard" 0 env SOURCE_DATE_EPOCH=1700000000 "$bin" plot \
+	samples/abs-vlcc.yaml -r "$tmp/res/results.json" \
 	--manoeuvre turning_starboard --format png,pdf -q -o "$tmp/pr1"
 cp -r "$tmp/res" "$tmp/spoilt"
 printf 'not a number\n' >>"$tmp/spoilt/full-load/spiral_port.csv"
-status_is "plot -r with another run's CSV spoilt" 0 "$bin" plot samples/abs-vlcc.yaml \
+status_is "plot -r with another run's CSV spoilt" 0 env SOURCE_DATE_EPOCH=1700000000 "$bin" plot \
+	samples/abs-vlcc.yaml \
 	-r "$tmp/spoilt/results.json" --manoeuvre turning_starboard --format png,pdf -q -o "$tmp/pr2"
 check "draws the same figure, byte for byte" diff -r "$tmp/pr1" "$tmp/pr2"
 status_is "plot -r of the spoilt run itself fails" 65 "$bin" plot samples/abs-vlcc.yaml \
