@@ -70,7 +70,13 @@ int app_simulate_one(vsl_vessel *v, const vsl_condition *c, const int *want,
  * vessel file are refused (65) unless force.  0, or an exit code. */
 int app_read_back(vsl_vessel *v, const char *results_json, int force,
 		  app_sim *s);
-/* A fresh simulation, or (results_json not NULL) app_read_back. */
+/* The same reading only the CSVs of the rows i of the manoeuvre table with
+ * want[i] (NULL: all), found by their second header lines: plot reads
+ * what it draws. */
+int app_read_back_rows(vsl_vessel *v, const char *results_json, int force,
+		       const int *want, app_sim *s);
+/* A fresh simulation, or (results_json not NULL) app_read_back_rows of
+ * the runs whose tracks the poster and the cards draw (doc_draws_track). */
 int app_sim_get(vsl_vessel *v, const char *results_json, int force, int quiet,
 		app_sim *s);
 void app_sim_free(app_sim *s);
@@ -179,6 +185,14 @@ extern const char *const app_card_layouts[APP_N_CARDS + 1];
 int app_queue_cards(const app_sim *s, int layouts, const char *template_path,
 		    const vsl_now *now, const char *paper, int formats,
 		    double dpi, const char *dir, wh_out *o, wh_diag *d);
+/* The same into a batch, rendered on the batch's threads; its files reach
+ * the output set in app_batch_finish(), which ends the batch: rc, or
+ * WH_EXIT_CANTCREAT when a file could not be rendered (rc not OK: the
+ * files are dropped). */
+int app_batch_cards(const app_sim *s, int layouts, const char *template_path,
+		    const vsl_now *now, const char *paper, int formats,
+		    double dpi, const char *dir, dl_batch *b, wh_diag *d);
+int app_batch_finish(dl_batch *b, int rc, wh_out *o, wh_diag *d);
 
 typedef struct app_doc_opts {
 	const char *ship, *dir, *paper, *template_path, *ballast, *results;

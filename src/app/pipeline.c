@@ -22,6 +22,7 @@
 #include <dirent.h>
 #include <errno.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -108,13 +109,16 @@ static void progress(void *arg, const char *condition, const char *what)
 
 
 /* Simulate condition c as entry i of s (want, curve: which rows, and the
- * steady-turn curve, as sim_condition_rows). */
+ * steady-turn curve, as sim_condition_rows); *built set once entry i holds
+ * what app_sim_free frees (s->n is the caller's to set). */
 static int simulate_into(app_sim *s, int i, const vsl_condition *c,
-			 const int *want, int curve, int quiet, wh_diag *d)
+			 const int *want, int curve, int quiet, int *built,
+			 wh_diag *d)
 {
+	*built = 0;
 	if (hyd_build(s->v, c, &s->models[i], d) < 0)
 		return WH_EXIT_DATA;
-	s->n = i + 1;
+	*built = 1;
 	sim_ctx x;
 	int rc = WH_EXIT_SOFTWARE;
 	if (sim_ctx_init(&x, s->v, c, &s->models[i], d) == 0) {
@@ -131,6 +135,84 @@ static int simulate_into(app_sim *s, int i, const vsl_condition *c,
 	return rc;
 }
 
+/* Entry i of s, freed. */
+static void free_entry(app_sim *s, int i)
+{
+	meas_figures_free(&s->figs[i]);
+	free(s->views[i]);
+	sim_result_free(&s->results[i]);
+	hyd_free(&s->models[i]);
+}
+
+/*
+ * The conditions on threads: each its own entry of s and its own
+ * messages; the main thread takes conditions too and alone shows its
+ * progress.  Then s is what the serial loop leaves: the entries up to
+ * the first that failed, and the messages of those in order.
+ */
+typedef struct cond_jobs {
+	app_sim *s;
+	int quiet, next;
+	pthread_mutex_t mu;
+	int *rc, *built;
+	wh_diag *d;
+} cond_jobs;
+
+static void cond_work(cond_jobs *j, int main_thread)
+{
+	for (;;) {
+		pthread_mutex_lock(&j->mu);
+		int i = j->next < j->s->v->n_conditions ? j->next++ : -1;
+		pthread_mutex_unlock(&j->mu);
+		if (i < 0)
+			return;
+		j->rc[i] = simulate_into(j->s, i, &j->s->v->conditions[i], NULL, 1,
+					 j->quiet || !main_thread, &j->built[i], &j->d[i]);
+	}
+}
+
+static void *cond_worker(void *arg)
+{
+	cond_work(arg, 0);
+	return NULL;
+}
+
+static int simulate_threads(app_sim *s, int quiet, int threads)
+{
+	int n = s->v->n_conditions, rc = WH_EXIT_OK;
+	cond_jobs j = {.s = s, .quiet = quiet};
+	pthread_mutex_init(&j.mu, NULL);
+	j.rc = wh_xcalloc((size_t)n, sizeof *j.rc);
+	j.built = wh_xcalloc((size_t)n, sizeof *j.built);
+	j.d = wh_xcalloc((size_t)n, sizeof *j.d);
+	for (int i = 0; i < n; i++)
+		wh_diag_init(&j.d[i]);
+	pthread_t *t = wh_xcalloc((size_t)threads, sizeof *t);
+	int started = 0;
+	while (started < threads - 1 &&
+	       pthread_create(&t[started], NULL, cond_worker, &j) == 0)
+		started++;
+	cond_work(&j, 1);
+	for (int k = 0; k < started; k++)
+		pthread_join(t[k], NULL);
+	for (int i = 0; i < n; i++) {
+		if (rc == WH_EXIT_OK) { /* the serial loop got this far */
+			wh_diag_print(&j.d[i], stderr);
+			rc = j.rc[i];
+			if (j.built[i])
+				s->n = i + 1;
+		} else if (j.built[i])
+			free_entry(s, i); /* the serial loop would not have run it */
+		wh_diag_free(&j.d[i]);
+	}
+	free(t);
+	free(j.d);
+	free(j.built);
+	free(j.rc);
+	pthread_mutex_destroy(&j.mu);
+	return rc;
+}
+
 int app_simulate(vsl_vessel *v, app_sim *s)
 {
 	return app_simulate_q(v, 0, s);
@@ -139,11 +221,21 @@ int app_simulate(vsl_vessel *v, app_sim *s)
 int app_simulate_q(vsl_vessel *v, int quiet, app_sim *s)
 {
 	alloc_sim(v, s, v->n_conditions);
+	int threads = dl_jobs() < v->n_conditions ? dl_jobs() : v->n_conditions;
+	if (threads > 1) {
+		int rc = simulate_threads(s, quiet, threads);
+		assert(app_sim_ok(s));
+		return rc;
+	}
 	wh_diag d;
 	wh_diag_init(&d);
 	int rc = WH_EXIT_OK;
-	for (int i = 0; i < v->n_conditions && rc == WH_EXIT_OK; i++)
-		rc = simulate_into(s, i, &v->conditions[i], NULL, 1, quiet, &d);
+	for (int i = 0; i < v->n_conditions && rc == WH_EXIT_OK; i++) {
+		int built;
+		rc = simulate_into(s, i, &v->conditions[i], NULL, 1, quiet, &built, &d);
+		if (built)
+			s->n = i + 1;
+	}
 	assert(app_sim_ok(s));
 	wh_diag_print(&d, stderr);
 	wh_diag_free(&d);
@@ -156,7 +248,9 @@ int app_simulate_one(vsl_vessel *v, const vsl_condition *c, const int *want,
 	alloc_sim(v, s, 1);
 	wh_diag d;
 	wh_diag_init(&d);
-	int rc = simulate_into(s, 0, c, want, curve, quiet, &d);
+	int built;
+	int rc = simulate_into(s, 0, c, want, curve, quiet, &built, &d);
+	s->n = built;
 	wh_diag_print(&d, stderr);
 	wh_diag_free(&d);
 	return rc;
@@ -165,18 +259,19 @@ int app_simulate_one(vsl_vessel *v, const vsl_condition *c, const int *want,
 int app_sim_get(vsl_vessel *v, const char *results_json, int force, int quiet,
 		app_sim *s)
 {
-	return results_json ? app_read_back(v, results_json, force, s)
-			    : app_simulate_q(v, quiet, s);
+	if (!results_json)
+		return app_simulate_q(v, quiet, s);
+	int want[64] = {0}; /* the runs whose tracks the documents draw */
+	assert(meas_n_manoeuvres <= 64);
+	for (int i = 0; i < meas_n_manoeuvres; i++)
+		want[i] = doc_draws_track(meas_manoeuvres[i].kind);
+	return app_read_back_rows(v, results_json, force, want, s);
 }
 
 void app_sim_free(app_sim *s)
 {
-	for (int i = 0; i < s->n; i++) {
-		meas_figures_free(&s->figs[i]);
-		free(s->views[i]);
-		sim_result_free(&s->results[i]);
-		hyd_free(&s->models[i]);
-	}
+	for (int i = 0; i < s->n; i++)
+		free_entry(s, i);
 	free(s->figs);
 	free(s->views);
 	free(s->results);
@@ -276,8 +371,29 @@ static int read_run(const char *path, sim_run *run, wh_diag *d)
 	return 0;
 }
 
+/* The run a CSV holds, from its second header line alone ("...;
+ * manoeuvre: NAME"): 0 with run's name and row, or -1 (then the whole
+ * file is read, and what is wrong with it said). */
+static int peek_run(const char *path, sim_run *run)
+{
+	memset(run, 0, sizeof *run);
+	FILE *f = fopen(path, "r");
+	char line[2][1024];
+	int ok = f && fgets(line[0], sizeof line[0], f) && fgets(line[1], sizeof line[1], f);
+	if (f)
+		fclose(f);
+	const char *key = "; manoeuvre: ", *at = NULL;
+	for (const char *p = ok ? line[1] : ""; (p = strstr(p, key)); p++)
+		at = p + strlen(key);
+	if (!at)
+		return -1;
+	snprintf(run->name, sizeof run->name, "%.*s", (int)strcspn(at, "\r\n"), at);
+	return meas_run_parse(run->name, &run->m, &run->side, &run->param_rad);
+}
+
 static int read_condition(const vsl_vessel *v, const char *dir,
-			  const cJSON *jc, sim_result *r, wh_diag *d)
+			  const cJSON *jc, const int *want, sim_result *r,
+			  wh_diag *d)
 {
 	char sub[128], path[4300];
 	app_slug(r->cond->name, sub, sizeof sub);
@@ -305,6 +421,12 @@ static int read_condition(const vsl_vessel *v, const char *dir,
 		sim_run *run = &r->runs[r->n_runs];
 		wh_buf file = {0};
 		wh_buf_printf(&file, "%s/%s/%s", dir, sub, e->d_name);
+		/* a run no figure asked for is not read (nor checked) */
+		if (want && peek_run(file.data, run) == 0 &&
+		    !want[run->m - meas_manoeuvres] && listed(jc, run)) {
+			wh_buf_free(&file);
+			continue;
+		}
 		rc = read_run(file.data, run, d);
 		if (rc == 0 && !listed(jc, run)) {
 			wh_diag_warn(d, file.data, 0, 0, "not in %s/results.json (left over "
@@ -321,6 +443,12 @@ static int read_condition(const vsl_vessel *v, const char *dir,
 }
 
 int app_read_back(vsl_vessel *v, const char *file, int force, app_sim *s)
+{
+	return app_read_back_rows(v, file, force, NULL, s);
+}
+
+int app_read_back_rows(vsl_vessel *v, const char *file, int force,
+		       const int *want, app_sim *s)
 {
 	alloc_sim(v, s, v->n_conditions);
 	cJSON *root;
@@ -349,7 +477,7 @@ int app_read_back(vsl_vessel *v, const char *file, int force, app_sim *s)
 		}
 		s->n = i + 1;
 		s->results[i].cond = c;
-		if (read_condition(v, dir, jc, &s->results[i], &d) < 0)
+		if (read_condition(v, dir, jc, want, &s->results[i], &d) < 0)
 			rc = WH_EXIT_DATA;
 		/* the figures as results.json gives them (what assess -r rates),
 		 * the trajectories of the CSVs to draw them */

@@ -352,15 +352,38 @@ static void series_path(dl_page *pg, const dl_chart *c, const dl_axes *a,
 		}
 }
 
-/* How many data points (and segment midpoints) fall in the box. */
-static int covered(const dl_chart *c, const dl_axes *a, const dl_series *s,
-		   int n, double bx, double by, double bw, double bh)
+/* The points a label or legend box may cover, on the page: each data
+ * point and three more along the segment to the next, in columns of x
+ * (a counting sort), so that each box tried looks at the columns it
+ * spans rather than converting every point again (a poster's hull
+ * labels try hundreds of boxes).  A column is monotonic in x, so a box
+ * finds every point it holds in its columns. */
+enum { COVER_COLS = 512 };
+typedef struct cover {
+	double *xy;          /* x, y pairs, column by column */
+	int n;
+	int start[COVER_COLS + 1]; /* column c: points start[c] .. start[c+1]-1 */
+	double x0, scale;
+} cover;
+
+static int cover_col(const cover *cv, double x)
+{
+	double c = (x - cv->x0) * cv->scale;
+	return c <= 0 ? 0 : c >= COVER_COLS - 1 ? COVER_COLS - 1 : (int)c;
+}
+
+static void cover_make(const dl_chart *c, const dl_axes *a, const dl_series *s,
+		       int n, cover *cv)
 {
 	double u = c->trajectory ? c->unit_m : 1;
-	int hits = 0;
+	size_t cap = 1;
+	for (int i = 0; i < n; i++)
+		cap += 4 * (size_t)s[i].n;
+	double *xy = wh_xcalloc(2 * cap, sizeof *xy);
+	cv->xy = wh_xcalloc(2 * cap, sizeof *cv->xy);
+	int m = 0;
 	for (int i = 0; i < n; i++)
 		for (int k = 0; k < s[i].n; k++) {
-			/* the point, and points along the segment to the next */
 			int k1 = k + 1 < s[i].n ? k + 1 : k;
 			for (int q = 0; q < 4; q++) {
 				double w = q / 4.0;
@@ -373,9 +396,46 @@ static int covered(const dl_chart *c, const dl_axes *a, const dl_series *s,
 				if (!isfinite(h) || !isfinite(v))
 					continue;
 				double X = px(a, h), Y = py(a, v);
-				hits += X >= bx && X <= bx + bw && Y >= by && Y <= by + bh;
+				if (!isfinite(X) || !isfinite(Y))
+					continue; /* in no finite box */
+				xy[2 * m] = X;
+				xy[2 * m + 1] = Y;
+				m++;
 			}
 		}
+	double lo = INFINITY, hi = -INFINITY;
+	for (int i = 0; i < m; i++)
+		lo = fmin(lo, xy[2 * i]), hi = fmax(hi, xy[2 * i]);
+	cv->n = m;
+	cv->x0 = m ? lo : 0;
+	cv->scale = m && hi > lo ? COVER_COLS / (hi - lo) : 0;
+	memset(cv->start, 0, sizeof cv->start);
+	for (int i = 0; i < m; i++)
+		cv->start[cover_col(cv, xy[2 * i]) + 1]++;
+	for (int k = 0; k < COVER_COLS; k++)
+		cv->start[k + 1] += cv->start[k];
+	int fill[COVER_COLS];
+	memcpy(fill, cv->start, sizeof fill);
+	for (int i = 0; i < m; i++) {
+		int at = fill[cover_col(cv, xy[2 * i])]++;
+		cv->xy[2 * at] = xy[2 * i];
+		cv->xy[2 * at + 1] = xy[2 * i + 1];
+	}
+	free(xy);
+}
+
+/* How many of the points fall in the box. */
+static int covered(const cover *cv, double bx, double by, double bw, double bh)
+{
+	double x1 = bx + bw, y1 = by + bh;
+	int hits = 0;
+	if (!cv->n)
+		return 0;
+	int c1 = cover_col(cv, x1);
+	for (int i = cv->start[cover_col(cv, bx)]; i < cv->start[c1 + 1]; i++) {
+		double X = cv->xy[2 * i], Y = cv->xy[2 * i + 1];
+		hits += X >= bx && X <= x1 && Y >= by && Y <= y1;
+	}
 	return hits;
 }
 
@@ -417,11 +477,14 @@ static void legend(dl_page *pg, const dl_chart *c, const dl_axes *a,
 		double cy[4] = {a->py0 + 0.5 * f, a->py0 + 0.5 * f,
 				a->py1 - bh - 0.5 * f, a->py1 - bh - 0.5 * f};
 		int best = 0, best_n = -1;
+		cover cv;
+		cover_make(c, a, s, n, &cv);
 		for (int k = 0; k < 4; k++) {
-			int hidden = covered(c, a, s, n, cx[k], cy[k], bw, bh);
+			int hidden = covered(&cv, cx[k], cy[k], bw, bh);
 			if (best_n < 0 || hidden < best_n)
 				best = k, best_n = hidden;
 		}
+		free(cv.xy);
 		x = cx[best], y = cy[best];
 	}
 	dl_style box = {.width_pt = 0.6, .stroke = DL_BLACK, .fill = 1,
@@ -472,8 +535,8 @@ static void ship_outline(dl_page *pg, const dl_chart *c, const dl_axes *a,
 /* How much of the rect (x, y, w, h) the chart already uses: points along
  * the tracks inside it, the hulls drawn, labels placed before it, and a
  * large count when it leaves the plot area. */
-static double crowding(const dl_chart *c, const dl_axes *a, const dl_series *s,
-		       int n, const double *placed, int n_placed, double x,
+static double crowding(const dl_chart *c, const dl_axes *a, const cover *cv,
+		       const double *placed, int n_placed, double x,
 		       double y, double w, double h)
 {
 	double f = fs(c), u = c->unit_m, score = 0;
@@ -491,7 +554,7 @@ static double crowding(const dl_chart *c, const dl_axes *a, const dl_series *s,
 	/* a little air around the text */
 	double g = 0.25 * f;
 	/* a track under it costs, another label over it costs more */
-	score += fmin(5e4, 100.0 * covered(c, a, s, n, x - g, y - g, w + 2 * g, h + 2 * g));
+	score += fmin(5e4, 100.0 * covered(cv, x - g, y - g, w + 2 * g, h + 2 * g));
 	double r = 0.55 * c->ship_length_m / u / (a->x1 - a->x0) * (a->px1 - a->px0);
 	for (int i = 0; i < c->n_marks; i++) {
 		double X = px(a, c->marks[i].y / u), Y = py(a, c->marks[i].x / u);
@@ -511,8 +574,8 @@ static double crowding(const dl_chart *c, const dl_axes *a, const dl_series *s,
  * away from the plot centre first), kept inside the plot.  The label's
  * rect goes into placed[]. */
 static void ship_label(dl_page *pg, const dl_chart *c, const dl_axes *a,
-		       const dl_ship_mark *m, const dl_series *s, int n,
-		       double *placed, int *n_placed)
+		       const dl_ship_mark *m, const cover *cv, double *placed,
+		       int *n_placed)
 {
 	if (!m->label)
 		return;
@@ -536,7 +599,7 @@ static void ship_label(dl_page *pg, const dl_chart *c, const dl_axes *a,
 		/* level with the hull first, then any free row */
 		for (int q = -1; q < slots; q++) {
 			double yy = q < 0 ? side[i][1] : a->py0 + q * pitch;
-			double sc = crowding(c, a, s, n, placed, *n_placed, side[i][0], yy, w,
+			double sc = crowding(c, a, cv, placed, *n_placed, side[i][0], yy, w,
 					     h) + 3 + 0.5 * fabs(yy - side[i][1]) / h +
 				    (i ? 0 : 8); /* the left: leaders cross the axis */
 			if (sc < best_score - 1e-9)
@@ -557,7 +620,7 @@ static void ship_label(dl_page *pg, const dl_chart *c, const dl_axes *a,
 			{out > 0 ? X - 0.7 * d - w : X + 0.7 * d, up < 0 ? Y - 0.7 * d - h : Y + 0.7 * d},
 			{out > 0 ? X - 0.7 * d - w : X + 0.7 * d, up < 0 ? Y + 0.7 * d : Y - 0.7 * d - h}};
 		for (int i = 0; i < 8; i++) {
-			double sc = crowding(c, a, s, n, placed, *n_placed, cand[i][0],
+			double sc = crowding(c, a, cv, placed, *n_placed, cand[i][0],
 					     cand[i][1], w, h) + ring + 0.1 * i;
 			if (sc < best_score - 1e-9)
 				bx = cand[i][0], by = cand[i][1], best_score = sc;
@@ -620,8 +683,13 @@ static int draw(dl_page *pg, const dl_chart *c, const dl_series *s, int n,
 		memcpy(placed, lr, sizeof lr);
 		n_placed = 1;
 	}
-	for (int i = 0; i < c->n_marks && c->trajectory; i++)
-		ship_label(pg, c, &a, &c->marks[i], s, n, placed, &n_placed);
+	if (c->n_marks && c->trajectory) {
+		cover cv;
+		cover_make(c, &a, s, n, &cv);
+		for (int i = 0; i < c->n_marks; i++)
+			ship_label(pg, c, &a, &c->marks[i], &cv, placed, &n_placed);
+		free(cv.xy);
+	}
 	free(placed);
 	frame_titles(pg, c, &a);
 	if (with_legend)

@@ -12,6 +12,7 @@
  * pixels give the same bytes.
  */
 #include "render/render.h"
+#include "render/internal.h"
 
 #include <math.h>
 #include <spng.h>
@@ -82,9 +83,34 @@ static int page_kind(const unsigned char *px, int w, int h, int stride,
 	return !(diff & colour);
 }
 
+/* A row's grey values: one byte of each pixel (all three are equal), the
+ * blue one, first in memory on a little-endian host.  A strided copy that
+ * GCC vectorises when asked (about 1 instruction a pixel, not 5). */
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+#define BLUE_BYTE 3
+#else
+#define BLUE_BYTE 0
+#endif
+#if defined(__GNUC__) && !defined(__clang__)
+__attribute__((optimize("tree-vectorize")))
+#endif
+static void grey_row(const unsigned char *restrict row, int w,
+		     unsigned char *restrict line)
+{
+	for (int x = 0; x < w; x++)
+		line[x] = row[4 * (size_t)x + BLUE_BYTE];
+}
+
 int dl_png_encode(const unsigned char *px, int w, int h, int stride,
 		  int rgb24, double dpi, unsigned char **out, size_t *n,
 		  wh_diag *diag)
+{
+	return dl_png_encode_grey(px, w, h, stride, rgb24, -1, dpi, out, n, diag);
+}
+
+int dl_png_encode_grey(const unsigned char *px, int w, int h, int stride,
+		       int rgb24, int grey, double dpi, unsigned char **out,
+		       size_t *n, wh_diag *diag)
 {
 	*out = NULL;
 	*n = 0;
@@ -94,7 +120,8 @@ int dl_png_encode(const unsigned char *px, int w, int h, int stride,
 			      "pixels at %g dpi", w, h, dpi);
 		return -1;
 	}
-	int grey = page_kind(px, w, h, stride, rgb24);
+	if (grey != 1 || !rgb24)
+		grey = page_kind(px, w, h, stride, rgb24);
 	if (grey < 0) {
 		/* the pages are painted white first; a transparent pixel
 		 * would need un-premultiplying and an alpha channel */
@@ -136,8 +163,7 @@ int dl_png_encode(const unsigned char *px, int w, int h, int stride,
 	for (int y = 0; y < h && !err; y++) {
 		const unsigned char *row = px + (size_t)y * (size_t)stride;
 		if (grey)
-			for (int x = 0; x < w; x++)
-				line[x] = (unsigned char)px_at(row, x);
+			grey_row(row, w, line);
 		else
 			for (int x = 0; x < w; x++) {
 				uint32_t v = px_at(row, x);

@@ -10,7 +10,10 @@
  * its own in the first place.
  *
  * The font map is the program's only global mutable state (docs/HACKING.md): it
- * is created by dl_fonts_init() and read by everything else.
+ * is created by dl_fonts_init() and read by everything else.  A thread
+ * that renders beside the main one (files.c) draws with a font map of its
+ * own over the same fontconfig configuration, made by
+ * dl_fonts_thread_begin(): Pango's font maps are one per thread.
  */
 #define _XOPEN_SOURCE 700 /* realpath */
 #include "render/render.h"
@@ -112,6 +115,13 @@ static void cache_dir(char *out, size_t n)
 		snprintf(out, n, "/tmp/wheelhouse-fontconfig");
 }
 
+static PangoFontMap *new_map(void)
+{
+	PangoFontMap *m = pango_cairo_font_map_new_for_font_type(CAIRO_FONT_TYPE_FT);
+	pango_fc_font_map_set_config(PANGO_FC_FONT_MAP(m), fonts.config);
+	return m;
+}
+
 int dl_fonts_init(const char *dir, wh_diag *d)
 {
 	if (fonts.map)
@@ -141,8 +151,7 @@ int dl_fonts_init(const char *dir, wh_diag *d)
 		fonts.config = NULL;
 		return -1;
 	}
-	fonts.map = pango_cairo_font_map_new_for_font_type(CAIRO_FONT_TYPE_FT);
-	pango_fc_font_map_set_config(PANGO_FC_FONT_MAP(fonts.map), fonts.config);
+	fonts.map = new_map();
 	fonts.ctx = pango_font_map_create_context(fonts.map);
 	dl_text_setup_context(fonts.ctx);
 	return 0;
@@ -163,8 +172,11 @@ long dl_fonts_unknown_glyphs(void)
 	return fonts.unknown_glyphs;
 }
 
+static void forget_last(void);
+
 void dl_fonts_done(void)
 {
+	forget_last(); /* its layout holds the font map */
 	if (fonts.ctx)
 		g_object_unref(fonts.ctx);
 	if (fonts.map)
@@ -174,9 +186,25 @@ void dl_fonts_done(void)
 	memset(&fonts, 0, sizeof fonts);
 }
 
+static _Thread_local PangoFontMap *thread_map; /* a rendering thread's */
+
+void dl_fonts_thread_begin(void)
+{
+	if (fonts.config && !thread_map)
+		thread_map = new_map();
+}
+
+void dl_fonts_thread_end(void)
+{
+	forget_last();
+	if (thread_map)
+		g_object_unref(thread_map);
+	thread_map = NULL;
+}
+
 PangoFontMap *dl_text_fontmap(void)
 {
-	return fonts.map;
+	return thread_map ? thread_map : fonts.map;
 }
 
 void dl_text_setup_context(PangoContext *ctx)
@@ -261,12 +289,49 @@ static void extent_of(PangoLayout *l, double h, dl_extent *e)
 	e->clipped = h > 0 && e->h_pt > h + 0.01;
 }
 
+/* The layout dl_text_measure made last, kept for a dl_text of the same
+ * markup, width and font: a title bar or a field that fits measures what
+ * it then draws, and a layout is the same laid out once or twice.  Per
+ * thread, as the font maps are. */
+static _Thread_local struct {
+	PangoLayout *l;
+	double w;
+	dl_font f;
+	char *markup;
+} last;
+
+static void forget_last(void)
+{
+	if (last.l)
+		g_object_unref(last.l);
+	free(last.markup);
+	memset(&last, 0, sizeof last);
+}
+
+/* What layout_for(w, 0, f, markup) would make: the kept one, taken. */
+static PangoLayout *layout_again(double w, const dl_font *f, const char *markup)
+{
+	if (last.l && last.w == w && last.f.face == f->face &&
+	    last.f.size_pt == f->size_pt && last.f.align == f->align &&
+	    last.f.line_spacing == f->line_spacing && !strcmp(last.markup, markup)) {
+		PangoLayout *l = last.l;
+		last.l = NULL;
+		forget_last();
+		return l;
+	}
+	return layout_for(w, 0, f, markup);
+}
+
 void dl_text_measure(double w, const dl_font *f, const char *markup,
 		     dl_extent *ext)
 {
 	PangoLayout *l = layout_for(w, 0, f, markup);
 	extent_of(l, 0, ext);
-	g_object_unref(l);
+	forget_last();
+	last.l = l;
+	last.w = w;
+	last.f = *f;
+	last.markup = wh_xstrdup(markup);
 }
 
 /*
@@ -311,7 +376,7 @@ void dl_text(dl_page *pg, double x, double y, double w, double h,
 	     const dl_font *f, const char *markup, dl_extent *ext)
 {
 	char *short_markup = f->ellipsize ? ellipsized(w, f, markup) : NULL;
-	PangoLayout *l = layout_for(w, h, f, short_markup ? short_markup : markup);
+	PangoLayout *l = layout_again(w, f, short_markup ? short_markup : markup);
 	fonts.unknown_glyphs += pango_layout_get_unknown_glyphs_count(l);
 	const char *text = pango_layout_get_text(l);
 	PangoLayoutIter *it = pango_layout_get_iter(l);
