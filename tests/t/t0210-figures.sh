@@ -50,7 +50,7 @@ sed 's/^  max_angle: 35 deg/  max_angle: 90 deg/' samples/abs-vlcc.yaml >"$tmp/r
 check "the sample's max_angle line is there to edit" grep -q '^  max_angle: 90 deg' "$tmp/r90.yaml"
 status_is "a 90 deg rudder simulates" 0 "$bin" simulate "$tmp/r90.yaml" -o "$tmp/b"
 check "with a warning that it is simulated at 35 deg" grep -qF \
-	"r90.yaml:42:14: warning: rudder.max_angle 90 deg is beyond the 35 deg the Guide's model holds for: the simulation puts the rudder hard over at 35 deg, the documents print 90 deg" "$tmp/err"
+	"r90.yaml:42:14: warning: rudder.max_angle 90 deg is beyond the 35 deg the simulation's models hold for: the simulation puts the rudder hard over at 35 deg, the documents print 90 deg" "$tmp/err"
 grep '"tactical_diameter_m"\|"advance_m"' "$r" >"$tmp/td35"
 grep '"tactical_diameter_m"\|"advance_m"' "$tmp/b/results.json" >"$tmp/td90"
 check "its turns are the 35 deg sample's" cmp -s "$tmp/td35" "$tmp/td90"
