@@ -778,6 +778,42 @@ static void fmt_printf(char *out, size_t n, double x, int decimals)
 		free(full);
 }
 
+double wh_parse_fixed(const char *s, size_t n)
+{
+	static const double p10[23] = {
+		1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+		1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+	size_t i = s[0] == '-';
+	uint64_t m = 0;
+	int digits = 0, frac = -1;
+	for (; i < n; i++) {
+		if (s[i] == '.') {
+			frac = 0;
+			continue;
+		}
+		assert(s[i] >= '0' && s[i] <= '9'); /* the caller's syntax */
+		if (m == 0 && s[i] == '0') { /* leading zeros cost nothing */
+			frac += frac >= 0;
+			continue;
+		}
+		if (++digits > 19)
+			break;
+		m = 10 * m + (uint64_t)(s[i] - '0');
+		frac += frac >= 0;
+	}
+	int k = frac < 0 ? 0 : frac;
+	if (digits <= 19 && m <= (UINT64_C(1) << 53) && k <= 22) {
+		double x = (double)m / p10[k];
+		return s[0] == '-' ? -x : x;
+	}
+	char tmp[128];
+	if (n >= sizeof tmp)
+		return strtod(s, NULL); /* the caller's number ends at n */
+	memcpy(tmp, s, n);
+	tmp[n] = '\0';
+	return strtod(tmp, NULL); /* the C locale: core.c never sets another */
+}
+
 size_t wh_fmt_fixed(char *out, size_t n, double x, int decimals)
 {
 	if (n == 0)

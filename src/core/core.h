@@ -423,5 +423,13 @@ double wh_wrap_pi(double a_rad);
  * (NaN and infinities print as printf prints them: "nan", "-inf").
  */
 size_t wh_fmt_fixed(char *out, size_t n, double x, int decimals);
+/*
+ * The double nearest the decimal s[0..n): -?[0-9]+(.[0-9]+)?, which the
+ * caller has checked.  The same double strtod() gives in the C locale:
+ * exactly m / 10^k when the digits make an integer m <= 2^53 and k <= 22
+ * fraction digits (both exact doubles, and IEEE division rounds
+ * correctly: Clinger's fast path); strtod for the rest.
+ */
+double wh_parse_fixed(const char *s, size_t n);
 
 #endif

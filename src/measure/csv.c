@@ -102,7 +102,7 @@ static int strict_number(const char *p, const char *stops, double *x,
 	if (*q && *q != '\n' && !strchr(stops, *q))
 		return -1;
 	*end = q;
-	*x = strtod(p, NULL); /* the C locale: core.c never sets another */
+	*x = wh_parse_fixed(p, (size_t)(q - p));
 	return isfinite(*x) && fabs(*x) <= MEAS_CSV_MAX_ABS ? 0 : -2;
 }
 

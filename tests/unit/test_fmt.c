@@ -1,5 +1,6 @@
 /*
  * test_fmt.c - wh_fmt_fixed() (core/core.c) against its reference,
+ * wh_parse_fixed() against strtod(),
  * snprintf("%.*f") in the C locale with the sign of an all-zero result
  * dropped, and the CSV writer's rows (measure/csv.c) against rows made
  * with that reference.
@@ -186,6 +187,59 @@ static void test_random(void **state)
 	assert_int_equal(failures, 0);
 }
 
+/* wh_parse_fixed(s) is strtod(s), bit for bit (the sign of zero too). */
+static void parse_is_strtod(const char *s)
+{
+	double a = wh_parse_fixed(s, strlen(s)), b = strtod(s, NULL);
+	if (memcmp(&a, &b, sizeof a)) {
+		if (failures++ < 10)
+			print_error("wh_parse_fixed(\"%s\") = %.17g, strtod %.17g\n",
+				    s, a, b);
+	}
+}
+
+/* The decimals a CSV holds (wh_fmt_fixed's text of random doubles at
+ * 0 to 19 decimals), random digit strings of 1 to 24 digits on each side
+ * of the point (past the fast path's 19 digits, 2^53 and 10^22), leading
+ * zeros, negative zeros, and the fast path's edges. */
+static void test_parse(void **state)
+{
+	failures = 0;
+	rng_state = 20261218;
+	static const char *const edges[] = {
+		"0", "-0", "0.0", "-0.000", "9007199254740992", "9007199254740993",
+		"-9007199254740993", "0.9007199254740993", "1.0000000000000000000001",
+		"1234567890123456789", "12345678901234567890", "0.0000000000000000000001",
+		"0.00000000000000000000001", "000000000000000000000000123.5",
+		"4.35", "0.1", "0.3", "123456.789", "179769313486231570.5",
+	};
+	for (size_t i = 0; i < sizeof edges / sizeof edges[0]; i++)
+		parse_is_strtod(edges[i]);
+	char s[96];
+	for (long i = 0; i < 500000; i++) {
+		uint64_t r = rnd();
+		double x = ldexp((double)(r >> 11), (int)(rnd() % 60) - 60 + 20);
+		if (r & 1)
+			x = -x;
+		wh_fmt_fixed(s, sizeof s, x, (int)(rnd() % 20));
+		parse_is_strtod(s);
+		/* a random digit string */
+		int ni = 1 + (int)(rnd() % 24), nf = (int)(rnd() % 25), k = 0;
+		if (rnd() & 1)
+			s[k++] = '-';
+		for (int j = 0; j < ni; j++)
+			s[k++] = (char)('0' + rnd() % 10);
+		if (nf) {
+			s[k++] = '.';
+			for (int j = 0; j < nf; j++)
+				s[k++] = (char)('0' + rnd() % 10);
+		}
+		s[k] = 0;
+		parse_is_strtod(s);
+	}
+	assert_int_equal(failures, 0);
+}
+
 /* The text is cut to n - 1 bytes, always terminated, its length returned. */
 static void test_cut(void **state)
 {
@@ -291,6 +345,7 @@ int main(void)
 		cmocka_unit_test(test_edges),
 		cmocka_unit_test(test_random),
 		cmocka_unit_test(test_cut),
+		cmocka_unit_test(test_parse),
 		cmocka_unit_test(test_csv_rows),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
