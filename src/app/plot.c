@@ -33,6 +33,18 @@ static int row_of_figure(const char *name)
 	return meas_run_parse(name, &m, &side, &p) == 0 ? (int)(m - meas_manoeuvres) : -1;
 }
 
+/* The sides a figure of one run draws (turning_starboard: starboard only),
+ * for sim_condition_rows: a figure of all runs draws both. */
+static int sides_of_figure(const char *name)
+{
+	const meas_manoeuvre *m;
+	double side, p;
+	if (meas_run_parse(name, &m, &side, &p) == 0 && m->over == MEAS_EACH_SIDE &&
+	    side != 0)
+		return side > 0 ? SIM_WANT_STBD : SIM_WANT_PORT;
+	return SIM_WANT_ALL;
+}
+
 /* One figure of source src into the batch. */
 static int plot_one(const app_plot_opts *a, const vsl_vessel *v,
 		    const doc_source *src0, const char *name, const char *caveat,
@@ -67,7 +79,7 @@ int app_plot_cmd(const app_plot_opts *a)
 			return WH_EXIT_USAGE;
 		}
 		int row = row_of_figure(name);
-		want[row] = 1;
+		want[row] |= sides_of_figure(name);
 		curve |= meas_manoeuvres[row].plot == MEAS_PLOT_CURVE;
 	}
 	double pw, ph;

@@ -582,7 +582,7 @@ static int run_of(const sim_ctx *x, const meas_manoeuvre *m, double side,
 
 /* Every run of row m into r. */
 static int run_row(const sim_ctx *x, const meas_manoeuvre *m, sim_result *r,
-		   int *cap)
+		   int *cap, int sides)
 {
 	const vsl_vessel *v = x->v;
 	int rc = 0;
@@ -595,8 +595,9 @@ static int run_row(const sim_ctx *x, const meas_manoeuvre *m, sim_result *r,
 	}
 	case MEAS_EACH_SIDE:
 		for (int s = 0; s < 2 && !rc; s++)
-			rc = control(x, m, s ? -1 : 1, r->test_rpm, NULL, 0.0,
-				     next_run(r, cap));
+			if (sides & (s ? SIM_WANT_PORT : SIM_WANT_STBD))
+				rc = control(x, m, s ? -1 : 1, r->test_rpm, NULL,
+					     0.0, next_run(r, cap));
 		break;
 	case MEAS_EACH_ORDER:
 		for (int i = 0; i < v->n_orders && !rc; i++) {
@@ -676,7 +677,8 @@ int sim_condition_rows(const sim_ctx *x, const int *want, int with_curve,
 			continue;
 		if (x->progress)
 			x->progress(x->progress_arg, x->c->name, meas_manoeuvres[i].title);
-		rc = run_row(x, &meas_manoeuvres[i], r, &cap);
+		rc = run_row(x, &meas_manoeuvres[i], r, &cap,
+			     want ? want[i] : SIM_WANT_ALL);
 	}
 	if (!with_curve)
 		return rc ? -1 : 0;

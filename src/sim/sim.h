@@ -136,8 +136,11 @@ int sim_williamson(const sim_ctx *x, double side, sim_run *out);
 /* All standard manoeuvres of condition c: the runs of every row of the
  * manoeuvre table, in its order.  0, or -1 (message in d). */
 int sim_condition(const sim_ctx *x, sim_result *out);
-/* The same for the rows i of the table with want[i] (NULL: all), and the
- * steady-turn curve when with_curve (plot draws only what it needs). */
+/* The same for the rows i of the table with want[i] != 0 (NULL: all), and
+ * the steady-turn curve when with_curve (plot draws only what it needs).
+ * A row run to each side runs the sides want[i] holds: SIM_WANT_STBD,
+ * SIM_WANT_PORT, or both (SIM_WANT_ALL); other rows run whole. */
+enum { SIM_WANT_STBD = 1, SIM_WANT_PORT = 2, SIM_WANT_ALL = 3 };
 int sim_condition_rows(const sim_ctx *x, const int *want, int with_curve,
 		       sim_result *out);
 /* The runs of r as the measure/ view of them (n_runs of them; free()). */
