@@ -41,6 +41,13 @@ char *meas_csv_write(const meas_traj *t, const char *vessel,
 			  "speed_kn speed through the water (kn); x_bow_m, "
 			  "y_bow_m, x_stern_m, y_stern_m the ends of the hull "
 			  "(m)\n");
+	if (t->interval_s > 0)
+		wh_buf_printf(&b, "# rows: every %g s of the solver's dense output "
+				  "(simulation.output_interval) and at every event "
+				  "(an order, the rudder reaching it, a heading or "
+				  "speed the manoeuvre waits for)\n", t->interval_s);
+	else
+		wh_buf_printf(&b, "# rows: as recorded\n");
 	wh_buf_printf(&b, "# execute times (s):");
 	for (int i = 0; i < t->n_execute; i++)
 		wh_buf_printf(&b, " %.3f", t->execute_s[i]);
@@ -228,6 +235,10 @@ int meas_csv_read(const char *path, meas_traj *t, char *name, size_t name_n,
 				snprintf(name, name_n, "%.*s", (int)k, m + 13);
 			} else if (!strncmp(line, "# execute times (s):", 20)) {
 				rc = read_execute(path, line, lineno, line + 20, t, d);
+			} else if (!strncmp(line, "# rows: every ", 14)) {
+				/* the interval, as written: what it states only */
+				double iv = strtod(line + 14, NULL);
+				t->interval_s = isfinite(iv) && iv > 0 ? iv : 0;
 			}
 		} else if (!header) {
 			header = !strncmp(line, CSV_COLUMNS, strlen(CSV_COLUMNS));

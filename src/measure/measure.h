@@ -49,6 +49,8 @@ typedef struct meas_traj {
 	int n, cap;
 	double execute_s[MEAS_MAX_EXECUTES];
 	int n_execute;
+	double interval_s; /* the rows' fixed interval besides the events (a
+			      simulation's output interval); 0: as recorded */
 } meas_traj;
 
 void meas_traj_init(meas_traj *t, const char *name);

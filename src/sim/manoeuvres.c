@@ -75,6 +75,7 @@ static int start(const sim_ctx *x, double rpm, sim_run *run, integ *g,
 		return -1;
 	}
 	meas_traj_init(&run->traj, run->name);
+	run->traj.interval_s = x->v->sim.output_interval_s;
 	integ_init(g, x, run);
 	double y[IY_N] = {eq.u_mps, eq.v_mps, 0, 0, 0, 0, eq.helm_rad};
 	memcpy(y0, y, sizeof y);

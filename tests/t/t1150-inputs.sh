@@ -124,14 +124,14 @@ status_is "a missing comma is refused" 65 "$bin" assess samples/abs-vlcc.yaml -r
 check "at line:col, not a byte offset" grep -qxF "wheelhouse: $tmp/comma/results.json:$((al + 1)):6: not a JSON file: a syntax error here" "$tmp/err"
 # the CSVs beside it: a value strtod takes, but the writer never writes
 csv=$tmp/sim/full-load/turning_starboard.csv
-check "the time history has its header on line 6" sh -c "sed -n 6p '$csv' | grep -q '^t_s,x_m,'"
-bad_results csvnan sed -i '7s/^\([^,]*\),[^,]*,/\1,nan,/' full-load/turning_starboard.csv
+check "the time history has its header on line 7" sh -c "sed -n 7p '$csv' | grep -q '^t_s,x_m,'"
+bad_results csvnan sed -i '8s/^\([^,]*\),[^,]*,/\1,nan,/' full-load/turning_starboard.csv
 status_is "poster -r: nan in a time history is refused" 65 "$bin" poster samples/abs-vlcc.yaml -r "$tmp/csvnan/results.json" -o "$tmp/pn"
-check "at its line and column" grep -qF "wheelhouse: $tmp/csvnan/full-load/turning_starboard.csv:7:7: x_m must be a decimal number such as -12.5 (got 'nan')" "$tmp/err"
+check "at its line and column" grep -qF "wheelhouse: $tmp/csvnan/full-load/turning_starboard.csv:8:7: x_m must be a decimal number such as -12.5 (got 'nan')" "$tmp/err"
 check "and nothing is written" test ! -e "$tmp/pn"
-bad_results csvhex sed -i '7s/^\([^,]*\),[^,]*,/\1,0x1p3,/' full-load/turning_starboard.csv
+bad_results csvhex sed -i '8s/^\([^,]*\),[^,]*,/\1,0x1p3,/' full-load/turning_starboard.csv
 status_is "poster -r: a hex float in a time history is refused" 65 "$bin" poster samples/abs-vlcc.yaml -r "$tmp/csvhex/results.json" -o "$tmp/pn"
-bad_results csvbig sed -i '7s/^\([^,]*\),[^,]*,/\1,1e308,/' full-load/turning_starboard.csv
+bad_results csvbig sed -i '8s/^\([^,]*\),[^,]*,/\1,1e308,/' full-load/turning_starboard.csv
 status_is "poster -r: 1e308 in a time history is refused" 65 "$bin" poster samples/abs-vlcc.yaml -r "$tmp/csvbig/results.json" -o "$tmp/pn"
 
 # ---- --paper and --dpi: refused up front (64), before any simulation ----

@@ -93,43 +93,43 @@ static void refused(const char *from, const char *to, const char *msg)
 
 static void test_refused(void **state)
 {
-	refused("\n5.000,", "\n3.000,", ":12:1: time goes back");
+	refused("\n5.000,", "\n3.000,", ":13:1: time goes back");
 	/* every value as the writer writes it, -?digits[.digits]: the
 	 * first row (line 7) is t_s,x_m,y_m of 5 characters and a comma
 	 * each, so heading_deg starts at column 19 */
 	refused(",0.0000,5.00000,", ",nan,5.00000,",
-		":7:19: heading_deg must be a decimal number such as -12.5 (got 'nan')");
+		":8:19: heading_deg must be a decimal number such as -12.5 (got 'nan')");
 	refused(",0.0000,5.00000,", ",inf,5.00000,",
-		":7:19: heading_deg must be a decimal number such as -12.5 (got 'inf')");
+		":8:19: heading_deg must be a decimal number such as -12.5 (got 'inf')");
 	refused(",0.0000,5.00000,", ",-INF,5.00000,",
-		":7:19: heading_deg must be a decimal number such as -12.5 (got '-INF')");
+		":8:19: heading_deg must be a decimal number such as -12.5 (got '-INF')");
 	refused(",0.0000,5.00000,", ",1e308,5.00000,",
-		":7:19: heading_deg must be a decimal number such as -12.5 (got '1e308')");
+		":8:19: heading_deg must be a decimal number such as -12.5 (got '1e308')");
 	refused(",0.0000,5.00000,", ",0x1p3,5.00000,",
-		":7:19: heading_deg must be a decimal number such as -12.5 (got '0x1p3')");
+		":8:19: heading_deg must be a decimal number such as -12.5 (got '0x1p3')");
 	refused(",0.0000,5.00000,", ",+1.0,5.00000,",
-		":7:19: heading_deg must be a decimal number such as -12.5 (got '+1.0')");
+		":8:19: heading_deg must be a decimal number such as -12.5 (got '+1.0')");
 	refused(",0.0000,5.00000,", ",1.,5.00000,",
-		":7:19: heading_deg must be a decimal number such as -12.5 (got '1.')");
+		":8:19: heading_deg must be a decimal number such as -12.5 (got '1.')");
 	refused(",0.0000,5.00000,", ",.5,5.00000,",
-		":7:19: heading_deg must be a decimal number such as -12.5 (got '.5')");
+		":8:19: heading_deg must be a decimal number such as -12.5 (got '.5')");
 	refused(",0.0000,5.00000,", ", 0.0000,5.00000,",
-		":7:19: heading_deg must be a decimal number such as -12.5 (got ' 0.0000')");
+		":8:19: heading_deg must be a decimal number such as -12.5 (got ' 0.0000')");
 	refused(",0.0000,5.00000,", ",,5.00000,",
-		":7:19: heading_deg must be a decimal number such as -12.5 (got '')");
+		":8:19: heading_deg must be a decimal number such as -12.5 (got '')");
 	/* decimal, but beyond MEAS_CSV_MAX_ABS (1e9), or beyond a double */
 	refused(",0.0000,5.00000,", ",1000000000.5,5.00000,",
-		":7:19: heading_deg must be within -1e+09 and 1e+09 (got '1000000000.5')");
+		":8:19: heading_deg must be within -1e+09 and 1e+09 (got '1000000000.5')");
 	char huge[400];
 	memset(huge, '9', 350);
 	strcpy(huge + 350, ",5.00000,");
 	huge[0] = ',';
 	refused(",0.0000,5.00000,", huge,
-		":7:19: heading_deg must be within -1e+09 and 1e+09 (got '");
+		":8:19: heading_deg must be within -1e+09 and 1e+09 (got '");
 	/* the extra columns are numbers too: speed_kn, the tenth field, after
 	 * 0.000,0.000,0.000,0.0000,5.00000,-0.20000,0.0100000,35.0000,80.000, */
 	refused(",80.000,", ",80.000,fast,",
-		":7:68: speed_kn must be a decimal number such as -12.5 (got 'fast')");
+		":8:68: speed_kn must be a decimal number such as -12.5 (got 'fast')");
 	/* text: UTF-8, no NUL */
 	refused("\"Ship\"", "\"Sh\xffip\"", ":2:14: not valid UTF-8 (byte 0xFF): a "
 		"time history is UTF-8 text");
@@ -146,9 +146,9 @@ static void test_refused(void **state)
 	refused("t_s,x_m,", "time,x_m,", "not a time history of 'wheelhouse simulate'");
 	refused("; manoeuvre: turning_starboard", "", "no manoeuvre name");
 	refused("\n2.000,10.000,", "\n2.000;10.000,",
-		":9:1: t_s must be a decimal number such as -12.5 (got '2.000;10.000')");
+		":10:1: t_s must be a decimal number such as -12.5 (got '2.000;10.000')");
 	refused("\n2.000,10.000,1.000,", "\n2.000,10.000,1.000\n",
-		":9:19: expected 9 or more numbers separated by commas");
+		":10:19: expected 9 or more numbers separated by commas");
 }
 
 /* A NUL byte in the text (which fputs cannot write) is refused where it
