@@ -26,26 +26,39 @@ export SOURCE_DATE_EPOCH
 
 have_vg=0 # BENCH_NO_VALGRIND=1: without instructions (the suite's quick check)
 [ -z "${BENCH_NO_VALGRIND:-}" ] && command -v valgrind >/dev/null 2>&1 && have_vg=1
-# one process: "name instructions cpu_s wall_s peak_kib" into $tmp/rows
+# one process: "name instructions cpu_s wall_s peak_kib" into $tmp/rows;
+# CPU and wall the least of three runs (another process's load only adds),
+# memory the largest
 measure() {
 	name=$1
 	shift
-	rm -rf "$tmp/o"
-	/usr/bin/time -f '%e %U %S %M' -o "$tmp/time" "$@" >/dev/null 2>"$tmp/err" || {
-		cat "$tmp/err" >&2
-		echo "bench: '$*' failed" >&2
-		exit 70
-	}
-	read -r wall user sys kib <"$tmp/time"
+	best_wall= best_cpu= kib_max=0
+	for k in 1 2 3; do
+		rm -rf "$tmp/o"
+		/usr/bin/time -f '%e %U %S %M' -o "$tmp/time" "$@" >/dev/null 2>"$tmp/err" || {
+			cat "$tmp/err" >&2
+			echo "bench: '$*' failed" >&2
+			exit 70
+		}
+		read -r wall user sys kib <"$tmp/time"
+		cpu=$(awk "BEGIN { printf \"%.3f\", $user + $sys }")
+		best_wall=$(awk "BEGIN { w = \"$best_wall\"; print (w == \"\" || $wall < w) ? $wall : w }")
+		best_cpu=$(awk "BEGIN { c = \"$best_cpu\"; print (c == \"\" || $cpu < c) ? $cpu : c }")
+		[ "$kib" -gt "$kib_max" ] && kib_max=$kib
+	done
 	ins=null
 	if [ $have_vg -eq 1 ]; then
 		rm -rf "$tmp/o"
-		valgrind --tool=callgrind --callgrind-out-file="$tmp/cg" "$@" \
-			>/dev/null 2>&1
-		ins=$(sed -n 's/^summary: //p' "$tmp/cg")
+		if valgrind --tool=callgrind --callgrind-out-file="$tmp/cg" "$@" \
+			>/dev/null 2>"$tmp/vg"; then
+			ins=$(sed -n 's/^summary: //p' "$tmp/cg")
+		else
+			echo "bench: callgrind failed on '$*'; no instruction count" >&2
+			tail -5 "$tmp/vg" >&2
+		fi
+		[ -n "$ins" ] || ins=null
 	fi
-	cpu=$(awk "BEGIN { printf \"%.3f\", $user + $sys }")
-	echo "$name $ins $cpu $wall $kib" >>"$tmp/rows"
+	echo "$name $ins $best_cpu $best_wall $kib_max" >>"$tmp/rows"
 }
 : >"$tmp/rows"
 measure simulate "$bin" simulate "$ship" -q -o "$tmp/o"
@@ -53,7 +66,7 @@ measure run "$bin" run "$ship" -q -o "$tmp/o"
 "$bin" simulate "$ship" -q -o "$tmp/r"
 measure poster_png "$bin" poster "$ship" -r "$tmp/r/results.json" --format png -q -o "$tmp/o"
 
-echo "processes (instructions: callgrind; CPU and wall: GNU time; memory: peak RSS)"
+echo "processes (instructions: callgrind; CPU and wall: GNU time, least of 3; memory: peak RSS)"
 awk '{ printf "  %-12s %14s instructions %8s s CPU %8s s wall %8.1f MiB\n",
 	$1, $2 == "null" ? "-" : $2, $3, $4, $5 / 1024 }' "$tmp/rows"
 

@@ -252,7 +252,13 @@ void wh_die(int code, const char *fmt, ...)
 	va_start(ap, fmt);
 	vreport("", fmt, ap);
 	va_end(ap);
-	exit(code);
+	/* from any thread (a render or simulation worker runs out of memory
+	 * too): no atexit handler or stdio flush racing the other threads;
+	 * nothing of the output set is in place before its commit, and the
+	 * lock is the descriptor's */
+	fflush(stdout);
+	fflush(stderr);
+	_exit(code);
 }
 
 /* ---- C locale for numbers ---------------------------------------------- */
@@ -806,12 +812,7 @@ double wh_parse_fixed(const char *s, size_t n)
 		double x = (double)m / p10[k];
 		return s[0] == '-' ? -x : x;
 	}
-	char tmp[128];
-	if (n >= sizeof tmp)
-		return strtod(s, NULL); /* the caller's number ends at n */
-	memcpy(tmp, s, n);
-	tmp[n] = '\0';
-	return strtod(tmp, NULL); /* the C locale: core.c never sets another */
+	return to_double(s, n); /* strtod in the C locale, whatever is set */
 }
 
 size_t wh_fmt_fixed(char *out, size_t n, double x, int decimals)

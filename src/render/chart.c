@@ -369,7 +369,8 @@ typedef struct cover {
 static int cover_col(const cover *cv, double x)
 {
 	double c = (x - cv->x0) * cv->scale;
-	return c <= 0 ? 0 : c >= COVER_COLS - 1 ? COVER_COLS - 1 : (int)c;
+	/* NaN (a gap in a series) to the first column: no int of a NaN */
+	return !(c > 0) ? 0 : c >= COVER_COLS - 1 ? COVER_COLS - 1 : (int)c;
 }
 
 static void cover_make(const dl_chart *c, const dl_axes *a, const dl_series *s,

@@ -13,10 +13,12 @@
  * are those of a serial run.  With one job no thread is started and each
  * file is rendered when it is queued.
  */
+#define _GNU_SOURCE /* sched_getaffinity, CPU_COUNT */
 #include "render/render.h"
 #include "render/internal.h"
 
 #include <pthread.h>
+#include <sched.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -52,7 +54,7 @@ typedef struct job {
 	unsigned char *bytes;
 	size_t n;
 	int rc, taken;
-	double cost; /* bytes of raster it holds while it runs */
+	size_t cost; /* bytes of raster it holds while it runs */
 	wh_diag d;
 } job;
 
@@ -77,7 +79,8 @@ struct dl_batch {
 	int n_docs;
 	pthread_t *threads;
 	int n_threads, want_threads, closed;
-	double in_flight;     /* the cost of the jobs running */
+	size_t in_flight;     /* the cost of the jobs running: whole bytes,
+				 so that it is 0 again when they have ended */
 };
 
 /*
@@ -87,7 +90,7 @@ struct dl_batch {
  * work only, two A4 cards (9 MB each) side by side: run's peak memory
  * stays near a serial run's.
  */
-#define RASTER_BUDGET (40.0 * 1024 * 1024)
+#define RASTER_BUDGET ((size_t)40 * 1024 * 1024)
 
 dl_batch *dl_batch_new(int jobs)
 {
@@ -170,8 +173,9 @@ static void add(dl_batch *b, dl_doc *doc, int owned, const char *dir,
 			job *j = wh_xcalloc(1, sizeof *j);
 			*j = (job){.doc = own, .format = kinds[k].f, .page = pg, .dpi = dpi};
 			if (kinds[k].f == DL_PNG)
-				j->cost = 4 * own->pages[pg].w_pt * own->pages[pg].h_pt *
-					  (dpi / 72) * (dpi / 72);
+				j->cost = (size_t)(4 * own->pages[pg].w_pt *
+						   own->pages[pg].h_pt * (dpi / 72) *
+						   (dpi / 72));
 			wh_diag_init(&j->d);
 			if (pages > 1)
 				snprintf(j->path, sizeof j->path, "%s/%s-%d.%s", dir, base,
@@ -270,7 +274,12 @@ int dl_render_files(const dl_doc *doc, const char *dir, const char *base,
 
 int dl_jobs(void)
 {
+	/* the CPUs this process may run on (affinity, cpusets), not all
+	 * the machine's */
 	long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+	cpu_set_t set;
+	if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0)
+		cpus = CPU_COUNT(&set);
 	if (cpus < 1)
 		cpus = 1;
 	const char *e = getenv("WHEELHOUSE_JOBS");

@@ -36,7 +36,8 @@ static struct {
 	char dir[PATH_MAX];
 	char tree_cache[PATH_MAX]; /* build/fontcache when run from a tree */
 	char cjk_dir[PATH_MAX];    /* the CJK fallback's folder; "" none */
-	long unknown_glyphs;       /* laid out with no font to draw them */
+	_Atomic long unknown_glyphs; /* laid out with no font to draw them
+				      (from any thread that lays out) */
 } fonts;
 
 /* DejaVu has no CJK ideographs: Droid Sans Fallback (Debian package

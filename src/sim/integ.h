@@ -64,6 +64,7 @@ struct integ {
 	int stop;
 	double y_end[IY_N];
 	long n_steps;      /* steps taken, for the bounds */
+	int no_interp;     /* 1: every output row from CVodeGetDky (I4) */
 	char solver_msg[256];
 };
 

@@ -30,9 +30,17 @@
  *       fails (exit 70) naming the likely cause.
  *   I4. an output row interpolated from the step's polynomial
  *       (integ_nvec_interp) is the one CVodeGetDky gives: checked on the
- *       first row of every step, which CVodeGetDky gives.
+ *       first row of every step, which CVodeGetDky gives.  It rests on how
+ *       SUNDIALS 6 evaluates the polynomial (checked at build time); a
+ *       mismatch all the same turns the interpolation off for the rest of
+ *       the run (every row from CVodeGetDky), so a row is never wrong.
  */
 #include "sim/integ.h"
+
+#include <sundials/sundials_config.h>
+#if SUNDIALS_VERSION_MAJOR != 6
+#error "integrate.c and nvec.c follow SUNDIALS 6's CVodeGetDky and serial vector"
+#endif
 
 #include <assert.h>
 #include <math.h>
@@ -357,20 +365,24 @@ static int output_rows(integ *g, void *mem, N_Vector yo, double dt,
 {
 	double tn, h, row[IY_N];
 	int first = 1;
+	double check[IY_N];
 	if (check_retval(g, CVodeGetCurrentTime(mem, &tn), "CVodeGetCurrentTime",
 			 t) ||
 	    check_retval(g, CVodeGetLastStep(mem, &h), "CVodeGetLastStep", t))
 		return -1;
 	for (; *k_out * dt < t - 1e-9; ++*k_out, first = 0) {
 		double tk = *k_out * dt;
-		if (first || integ_nvec_interp(yo, (tk - tn) / h, row) < 0) {
+		if (first || g->no_interp ||
+		    integ_nvec_interp(yo, (tk - tn) / h, row) < 0) {
 			if (check_retval(g, CVodeGetDky(mem, tk, 0, yo), "CVodeGetDky",
 					 tk))
 				return -1;
 			memcpy(row, NV_DATA_S(yo), sizeof row);
-			/* I4 */
-			assert( integ_nvec_interp(yo, (tk - tn) / h, row) < 0 ||
-				!memcmp(row, NV_DATA_S(yo), sizeof row) );
+			/* I4: else the rest of the run takes CVodeGetDky's */
+			if (!g->no_interp &&
+			    integ_nvec_interp(yo, (tk - tn) / h, check) == 0 &&
+			    memcmp(check, row, sizeof row))
+				g->no_interp = 1;
 		}
 		integ_push(g, tk, row);
 	}
@@ -514,6 +526,7 @@ int integ_run(integ *g, const double *y_init)
 		rc = -1;
 out:
 	g->run->stats.wall_s += now_s() - t0_wall;
+	g->run->stats.interp_off |= g->no_interp;
 	if (yd != g->y_end)
 		memcpy(g->y_end, yd, sizeof g->y_end);
 	CVodeFree(&mem);

@@ -237,6 +237,11 @@ N_Vector integ_nvec_dky(N_Vector y)
 	k->s.data = data;
 	v->content = k;
 	v->ops->nvlinearcombination = nv_linearcombination_kept;
+	/* its content is an nv_dky: a clone would be a plain serial vector
+	 * with this operation, which writes past it; CVODE never clones the
+	 * output vector, and now nothing can */
+	v->ops->nvclone = NULL;
+	v->ops->nvcloneempty = NULL;
 	return v;
 }
 

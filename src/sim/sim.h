@@ -21,6 +21,7 @@
 
 typedef struct sim_stats {
 	long steps, rhs_evals, root_evals, reinits;
+	int interp_off; /* 1: I4 failed and CVodeGetDky gave every row after */
 	double wall_s;
 } sim_stats;
 

@@ -516,6 +516,14 @@ static void test_condition_runs_every_manoeuvre(void **state)
 		near("u at the start", run->traj.s[0].u_mps, eq.u_mps, 1e-6 * eq.u_mps);
 		near("helm at the start", run->traj.s[0].helm_rad, eq.helm_rad, 1e-9);
 	}
+	/* I4 held in every run: the rows interpolated from each step's
+	 * polynomial were CVodeGetDky's, never switched off */
+	for (int i = 0; i < r.n_runs; i++)
+		if (r.runs[i].stats.interp_off) {
+			print_error("%s: I4 failed, rows from CVodeGetDky\n",
+				    r.runs[i].name);
+			fail();
+		}
 	/* the loop of an unstable ship: two folds, a width > 0 */
 	assert_int_equal(r.curve.stable, 0);
 	assert_true(r.curve.loop_width_rad > 0);
