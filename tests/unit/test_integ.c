@@ -195,14 +195,16 @@ static void test_a_jump_between_sets_is_named(void **state)
 
 /* The program's vector operations (nvec.c) give the library's doubles, bit
  * for bit, in every special case of the coefficients and with aliased
- * vectors, as CVODE calls them. */
-enum { NV_N = IY_N, NV_K = 5 };
+ * vectors, as CVODE calls them: at the state's length, unrolled, and at
+ * other lengths, which take the general loops. */
+enum { NV_K = 5 };
+static int nv_len = IY_N;
 
 static void nv_fill(N_Vector *v, unsigned *seed)
 {
 	for (int k = 0; k < NV_K; k++) {
 		double *d = NV_DATA_S(v[k]);
-		for (int i = 0; i < NV_N; i++) {
+		for (int i = 0; i < nv_len; i++) {
 			*seed = *seed * 1103515245u + 12345u;
 			d[i] = ((double)(*seed >> 8) / 16777216.0 - 0.5) *
 			       pow(10, (int)(*seed % 7) - 3);
@@ -214,15 +216,16 @@ static void nv_same(N_Vector *a, N_Vector *b)
 {
 	for (int k = 0; k < NV_K; k++)
 		assert_memory_equal(NV_DATA_S(a[k]), NV_DATA_S(b[k]),
-				    NV_N * sizeof(double));
+				    nv_len * sizeof(double));
 }
 
-static void test_fast_vectors_are_the_library_s(void **state)
+static void fast_vectors_at(int len)
 {
+	nv_len = len;
 	SUNContext sc = ctx.sunctx;
 	N_Vector lib[NV_K], fast[NV_K];
-	lib[0] = N_VNew_Serial(NV_N, sc);
-	fast[0] = N_VNew_Serial(NV_N, sc);
+	lib[0] = N_VNew_Serial(nv_len, sc);
+	fast[0] = N_VNew_Serial(nv_len, sc);
 	integ_nvec_fast(fast[0]);
 	for (int k = 1; k < NV_K; k++) {
 		lib[k] = N_VClone(lib[0]);
@@ -296,6 +299,14 @@ static void test_fast_vectors_are_the_library_s(void **state)
 		N_VDestroy(lib[k]);
 		N_VDestroy(fast[k]);
 	}
+}
+
+static void test_fast_vectors_are_the_library_s(void **state)
+{
+	static const int lengths[] = {IY_N, 1, 5, 8, 13};
+	for (size_t i = 0; i < sizeof lengths / sizeof lengths[0]; i++)
+		fast_vectors_at(lengths[i]);
+	nv_len = IY_N;
 }
 
 int main(void)
