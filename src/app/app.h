@@ -51,6 +51,12 @@ typedef struct app_sim {
 	int n;
 	char caveat[512];     /* "" or what every document must say of its
 				 source (results forced in with --force) */
+	/* a sea trial (import.c): the condition it is of (NULL: none), what
+	 * its documents say of their source, results.json's "trial" object
+	 * (owned) */
+	const vsl_condition *trial_of;
+	char trial_line[600];
+	struct cJSON *trial;
 } app_sim;
 
 /* Load `path` and build every condition's model (which checks the
@@ -236,6 +242,19 @@ typedef struct app_plot_opts {
 int app_plot_known(const char *name);
 /* `plot`; an unknown manoeuvre is a usage error listing the known ones. */
 int app_plot_cmd(const app_plot_opts *a);
+
+/* ---- sea trials (import.c) --------------------------------------------- */
+
+typedef struct app_import_opts {
+	const char *recording, *ship, *map, *segments, *dir, *condition;
+	int quiet, no_wait;
+} app_import_opts;
+/* `import`: a recording (NMEA 0183, or CSV with --map) into DIR as
+ * `simulate` writes it, the trial condition from the recording. */
+int app_import_cmd(const app_import_opts *a);
+/* The "trial" object of a results tree read back into s (none: 0; a
+ * malformed one: -1). */
+int app_trial_read(app_sim *s, const struct cJSON *root);
 
 /* `simulate`; quiet: no list of the files written. */
 int app_simulate_cmd(const char *ship, const char *dir, int quiet);

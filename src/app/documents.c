@@ -24,9 +24,12 @@ void app_doc_source(const app_sim *s, int i, doc_source *src)
 		curve[k] = (doc_curve_point){r->curve.p[k].helm_rad, r->curve.p[k].r_rad_s,
 					     r->curve.p[k].stable};
 	wh_buf prov = {0};
-	wh_buf_printf(&prov, "%s (wheelhouse " WH_VERSION ").",
-		      hyd_provenance(s->v->model));
-	if (s->v->propellers.count > 1)
+	if (s->trial_of == r->cond) /* a sea trial's figures */
+		wh_buf_printf(&prov, "%s", s->trial_line);
+	else
+		wh_buf_printf(&prov, "%s (wheelhouse " WH_VERSION ").",
+			      hyd_provenance(s->v->model));
+	if (s->v->propellers.count > 1 && s->trial_of != r->cond)
 		wh_buf_printf(&prov, " The model has one propeller; this ship has %d, "
 			      "run on one engine order: no twin-screw manoeuvre is "
 			      "modelled.", s->v->propellers.count);

@@ -272,6 +272,7 @@ void app_sim_free(app_sim *s)
 {
 	for (int i = 0; i < s->n; i++)
 		free_entry(s, i);
+	cJSON_Delete(s->trial);
 	free(s->figs);
 	free(s->views);
 	free(s->results);
@@ -466,6 +467,11 @@ int app_read_back_rows(vsl_vessel *v, const char *file, int force,
 	wh_diag_init(&d);
 	if (app_results_of(root, v, file, force, s->caveat, sizeof s->caveat, &d) < 0)
 		rc = WH_EXIT_DATA;
+	if (rc == WH_EXIT_OK && app_trial_read(s, root) < 0) {
+		wh_diag_error(&d, file, 0, 0, "trial must be an object with condition "
+			      "and source_line (results of 'wheelhouse import')");
+		rc = WH_EXIT_DATA;
+	}
 	for (int i = 0; i < v->n_conditions && rc == WH_EXIT_OK; i++) {
 		const vsl_condition *c = &v->conditions[i];
 		const cJSON *jc = app_results_condition(root, c->name);

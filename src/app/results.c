@@ -219,6 +219,8 @@ cJSON *app_results_tree(const app_sim *s)
 				"x north, y east, heading clockwise; x_m/y_m of "
 				"stopping points: ahead / to starboard of the "
 				"execute point");
+	if (s->trial) /* imported: the sea trial (import.c) */
+		cJSON_AddItemToObject(root, "trial", cJSON_Duplicate(s->trial, 1));
 	cJSON *conds = cJSON_AddArrayToObject(root, "conditions");
 	for (int i = 0; i < s->n; i++)
 		cJSON_AddItemToArray(conds, condition_json(s, i));

@@ -304,3 +304,33 @@ int cli_cmd_help(const cli_command *self, int argc, char **argv)
 	wh_error("no subcommand '%s' (see 'wheelhouse --help')", name);
 	return WH_EXIT_USAGE;
 }
+
+/* ---- import -------------------------------------------------------------------- */
+
+const cli_opt cli_import_opts[] = {
+	{"--ship", NULL, CLI_STR, OFF(app_import_opts, ship), 0, NULL, NULL, 0, NULL, 0,
+	 "SHIP.yaml", "the vessel file of the ship tried (required)"},
+	{"--map", NULL, CLI_STR, OFF(app_import_opts, map), 0, NULL, NULL, 0, NULL, 0,
+	 "MAP.yaml", "the recording's map: format, antennas, CSV columns and units"},
+	{"--segments", NULL, CLI_STR, OFF(app_import_opts, segments), 0, NULL, NULL, 0,
+	 NULL, 0, "SEG.yaml",
+	 "the manoeuvres, their execute times and the trial's conditions "
+	 "(else found from the rudder and the shaft)"},
+	{"--condition", NULL, CLI_STR, OFF(app_import_opts, condition), 0, NULL, NULL, 0,
+	 NULL, 0, "NAME",
+	 "the loading condition tried (the first with data: trial, else the first)"},
+	OPT_OUT(app_import_opts, ), OPT_QUIET(app_import_opts, ), OPT_END};
+
+int cli_cmd_import(const cli_command *self, int argc, char **argv)
+{
+	app_import_opts a = {0};
+	const char *rec;
+	int n, rc = cli_parse(self, argc, argv, &a, &rec, 1, &n);
+	if (rc)
+		return parsed(rc);
+	if (n != 1 || !a.dir || !a.ship)
+		return usage(self);
+	a.recording = rec;
+	wh_out_set_wait(!a.no_wait);
+	return app_import_cmd(&a);
+}

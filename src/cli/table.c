@@ -86,6 +86,22 @@ const cli_command cli_commands[] = {
 	 "draw are simulated, or with -r read from their CSVs (the others are\n"
 	 "not read).\n",
 	 cli_plot_opts},
+	{"import", cli_cmd_import, "a sea-trial recording as results and time histories",
+	 "wheelhouse import TRIALS.(nmea|csv) --ship SHIP.yaml [--map MAP.yaml]\n"
+	 "       [--segments SEG.yaml] [--condition C] -o DIR",
+	 "Read a sea-trial recording, an NMEA 0183 log (checksums verified; GGA,\n"
+	 "RMC, GLL, VTG, HDT, THS, ROT, RSA, RPM, MWV, VHW, VBW, ZDA) or a CSV\n"
+	 "time history with its --map, cut it into manoeuvres (--segments, or\n"
+	 "found from the rudder and the shaft), estimate the current from a\n"
+	 "turning circle of 720 deg (the Guide's Appendix 6) and correct every\n"
+	 "trajectory for it, and write DIR/results.json (the trial condition\n"
+	 "marked data: trial, with a trial object: date, place, current, the\n"
+	 "Section 4/2 checks, prediction vs trial and the MSC/Circ.1053 full-load\n"
+	 "estimate), a CSV per manoeuvre under DIR/<condition>/ and\n"
+	 "DIR/import.txt, the summary printed.  poster, plot and assess take\n"
+	 "-r DIR/results.json as from a simulation.  Exit 65 on bad input\n"
+	 "(nothing is written).  Formats: docs/trials.md.\n",
+	 cli_import_opts},
 	{"bench", cli_cmd_bench, "timings of the simulation and the rendering",
 	 "wheelhouse bench SHIP.yaml",
 	 "Run the manoeuvre set of every condition and print, per manoeuvre,\n"
