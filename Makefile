@@ -71,7 +71,14 @@ $(BUILD)/tests/fuzz/replay_%: tests/fuzz/replay.c tests/fuzz/fuzz_%.c $(FUZZ_DEP
 	@$(CC) $(CFLAGS_ALL) $(FUZZ_DEF) $(LDFLAGS) -o $@ tests/fuzz/replay.c \
 		tests/fuzz/fuzz_$*.c tests/fuzz/common.c $(LIB_OBJ) $(LIBS)
 
-test-build: $(BUILD)/wheelhouse $(UNIT_BIN) $(REPLAY_BIN)
+# The sea-trial generator of the import's tests and bench (not a test).
+TRIALGEN := $(BUILD)/tests/trials/trialgen
+$(TRIALGEN): tests/trials/trialgen.c
+	@mkdir -p $(dir $@)
+	@echo "  LINK    $@"
+	@$(CC) $(CFLAGS_ALL) $(LDFLAGS) -o $@ $< -lm
+
+test-build: $(BUILD)/wheelhouse $(UNIT_BIN) $(REPLAY_BIN) $(TRIALGEN)
 
 # What each object and test binary includes, as the compiler found it
 # (-MMD -MP): a changed header rebuilds only what includes it.
@@ -138,7 +145,7 @@ fuzz-merge: fuzz-build
 	@BUILD=$(BUILD) sh tests/fuzz/run.sh merge $(FUZZ_TARGETS)
 
 bench: deps
-	@$(MAKE) --no-print-directory all
+	@$(MAKE) --no-print-directory all $(TRIALGEN)
 	sh scripts/bench.sh $(BUILD)/wheelhouse samples/abs-vlcc.yaml
 
 # The manual's command list, from the command table.

@@ -96,9 +96,10 @@ static cJSON *prediction_json(const meas_figures *trial, const meas_figures *pb,
 {
 	cJSON *a = cJSON_CreateArray();
 	wh_buf_printf(sum, "\nprediction vs trial (Section 3/5)%s:\n"
-		      "  %-22s %-24s %10s %10s %10s %10s\n",
-		      same ? "" : "; full load by MSC/Circ.1053 option 1, R = T F / B",
-		      "run", "figure", "trial", "predicted", "diff", same ? "" : "full load");
+		      "  %-22s %-24s %10s %10s %10s", same ? ""
+		      : "; full load by MSC/Circ.1053 option 1, R = T F / B",
+		      "run", "figure", "trial T", "pred. B", "T - B");
+	wh_buf_printf(sum, same ? "\n" : " %10s %10s\n", "full F", "R");
 	for (int i = 0; i < trial->n_runs; i++) {
 		const meas_run_fig *t = &trial->runs[i];
 		if (!t->measured || !t->run.traj)
@@ -128,7 +129,7 @@ static cJSON *prediction_json(const meas_figures *trial, const meas_figures *pb,
 				      f->key, f->decimals, tv, f->decimals, b, f->decimals,
 				      tv - b);
 			if (!same)
-				wh_buf_printf(sum, " %10.*f", f->decimals, r);
+				wh_buf_printf(sum, " %10.*f %10.*f", f->decimals, fl, f->decimals, r);
 			wh_buf_printf(sum, "\n");
 		}
 	}

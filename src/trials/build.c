@@ -183,7 +183,8 @@ void trl_check_approach(const trl_log *l, const trl_plan *p,
 	*rpm = sr / n;
 	*helm_rad = sh / n;
 	double span = t->s[0].t_s > ta ? te - t->s[0].t_s : p->approach_s;
-	if (span < p->approach_s - 1)
+	double step = t->n > 1 ? t->s[1].t_s - t->s[0].t_s : 0;
+	if (span < p->approach_s - fmax(1, 2 * step)) /* a fix or two lost */
 		wh_diag_warn(d, file, line, 1, "%s: the approach recorded is %.0f s, "
 			     "not the %.0f s of steady running asked for", s->name, span,
 			     p->approach_s);

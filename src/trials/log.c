@@ -85,6 +85,36 @@ static void smooth(trl_log *l, size_t off, double half_s)
 	free(sum);
 }
 
+/* Add sign x the running integral (trapezoids) of the field at rate_off
+ * to the field at off. */
+static void add_integral(trl_log *l, size_t rate_off, size_t off, double sign)
+{
+#define R(i) (*(double *)((char *)&l->e[i] + rate_off))
+	double a = 0;
+	for (int i = 0; i < l->n; i++) {
+		if (i)
+			a += 0.5 * (l->e[i].t_s - l->e[i - 1].t_s) * (R(i) + R(i - 1));
+		*(double *)((char *)&l->e[i] + off) += sign * a;
+	}
+#undef R
+}
+
+/* A heading from the antennas' baseline holds their noise over a short
+ * baseline: the rate of turn's integral (ROT) plus the baseline's
+ * difference from it averaged over TRL_SMOOTH_S either side, or without
+ * ROT the heading averaged over TRL_SMOOTH_BARE_S either side. */
+static void baseline_filter(trl_log *l)
+{
+	if (!l->has_rot) {
+		smooth(l, offsetof(trl_epoch, psi_rad), TRL_SMOOTH_BARE_S);
+		return;
+	}
+	size_t r = offsetof(trl_epoch, r_rad_s), p = offsetof(trl_epoch, psi_rad);
+	add_integral(l, r, p, -1);
+	smooth(l, p, TRL_SMOOTH_S);
+	add_integral(l, r, p, 1);
+}
+
 /* The velocity over ground of the centre of gravity, and the positions
  * filtered by it (trials.h, trl_log_locate). */
 static void ground(trl_log *l, const trl_map *map)
@@ -109,28 +139,14 @@ static void ground(trl_log *l, const trl_map *map)
 		fill(l, offsetof(trl_epoch, gx_mps));
 		fill(l, offsetof(trl_epoch, gy_mps));
 		/* residual of the positions from the velocity's integral */
-		double dx = 0, dy = 0;
-		for (int i = 0; i < l->n; i++) {
-			if (i) {
-				double dt = l->e[i].t_s - l->e[i - 1].t_s;
-				dx += 0.5 * dt * (l->e[i].gx_mps + l->e[i - 1].gx_mps);
-				dy += 0.5 * dt * (l->e[i].gy_mps + l->e[i - 1].gy_mps);
-			}
-			l->e[i].x_m -= dx;
-			l->e[i].y_m -= dy;
-		}
-		smooth(l, offsetof(trl_epoch, x_m), TRL_SMOOTH_S);
-		smooth(l, offsetof(trl_epoch, y_m), TRL_SMOOTH_S);
-		dx = dy = 0;
-		for (int i = 0; i < l->n; i++) {
-			if (i) {
-				double dt = l->e[i].t_s - l->e[i - 1].t_s;
-				dx += 0.5 * dt * (l->e[i].gx_mps + l->e[i - 1].gx_mps);
-				dy += 0.5 * dt * (l->e[i].gy_mps + l->e[i - 1].gy_mps);
-			}
-			l->e[i].x_m += dx;
-			l->e[i].y_m += dy;
-		}
+		size_t gx = offsetof(trl_epoch, gx_mps), gy = offsetof(trl_epoch, gy_mps);
+		size_t x = offsetof(trl_epoch, x_m), y = offsetof(trl_epoch, y_m);
+		add_integral(l, gx, x, -1);
+		add_integral(l, gy, y, -1);
+		smooth(l, x, TRL_SMOOTH_S);
+		smooth(l, y, TRL_SMOOTH_S);
+		add_integral(l, gx, x, 1);
+		add_integral(l, gy, y, 1);
 		return;
 	}
 	smooth(l, offsetof(trl_epoch, x_m), TRL_SMOOTH_BARE_S);
@@ -212,7 +228,7 @@ int trl_log_locate(trl_log *l, const trl_map *map, wh_diag *d)
 	l->two_antennas = n_ant == 2;
 	int bow = n_ant == 2 && map->ant[1].x_m > map->ant[0].x_m;
 	double sum = 0, maxd = 0;
-	int nchk = 0;
+	int nchk = 0, n_gyro = 0;
 	for (int i = 0; i < l->n; i++) {
 		trl_epoch *e = &l->e[i];
 		double base = NAN;
@@ -223,6 +239,7 @@ int trl_log_locate(trl_log *l, const trl_map *map, wh_diag *d)
 			base = atan2(dy, dx) - atan2(f->y_m - s->y_m, f->x_m - s->x_m);
 		}
 		e->psi_rad = isfinite(e->gyro_rad) ? e->gyro_rad : base;
+		n_gyro += isfinite(e->gyro_rad);
 		if (isfinite(e->gyro_rad) && isfinite(base)) {
 			double diff = wh_wrap_pi(e->gyro_rad - base);
 			sum += diff;
@@ -241,6 +258,10 @@ int trl_log_locate(trl_log *l, const trl_map *map, wh_diag *d)
 			      "antennas in the map");
 		return -1;
 	}
+	if (l->has_rot)
+		fill(l, offsetof(trl_epoch, r_rad_s));
+	if (n_gyro < l->n / 2)
+		baseline_filter(l);
 	/* the centre of gravity, from each antenna's position */
 	for (int i = 0; i < l->n; i++) {
 		trl_epoch *e = &l->e[i];
@@ -265,8 +286,6 @@ int trl_log_locate(trl_log *l, const trl_map *map, wh_diag *d)
 		fill(l, offsetof(trl_epoch, helm_rad));
 	if (l->has_rpm)
 		fill(l, offsetof(trl_epoch, rpm));
-	if (l->has_rot)
-		fill(l, offsetof(trl_epoch, r_rad_s));
 	if (l->has_stw)
 		fill(l, offsetof(trl_epoch, stw_mps));
 	double gap = 0;

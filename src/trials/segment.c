@@ -13,8 +13,8 @@
  *     rudder began to move; a rudder that reverses about the approach
  *     angle is a zig-zag (10/10 or 20/20, by the angle it holds), one that
  *     stays over is a turning circle;
- *   - a crash stop where the shaft goes from ahead to astern, executed
- *     where its speed began to fall.
+ *   - a crash stop where the shaft slows by more than 10 % and goes on
+ *     to astern, executed where its speed began to fall.
  * A manoeuvre ends when the rudder has been back at its approach angle for
  * the approach time (the next approach), when the shaft goes ahead again
  * after a crash stop, or at the end of the log.
@@ -257,9 +257,15 @@ int trl_detect(const trl_log *l, trl_plan *p, wh_diag *d)
 				kind = 1;
 				break;
 			}
-			if (n0 > 0 && l->e[j].rpm < 0) {
-				kind = 2;
-				break;
+			if (n0 > 0 && l->e[j].rpm < 0.9 * n0) {
+				/* the shaft slowing: a crash stop if it goes astern */
+				int q = j;
+				while (q < l->n && l->e[q].rpm >= 0 && l->e[q].rpm <= l->e[j].rpm + 1)
+					q++;
+				if (q < l->n && l->e[q].rpm < 0) {
+					kind = 2;
+					break;
+				}
 			}
 		}
 		if (!kind)
@@ -273,8 +279,10 @@ int trl_detect(const trl_log *l, trl_plan *p, wh_diag *d)
 		int k = j, end = l->n - 1, reversals = 0;
 		double side = 0, peak = 0;
 		if (kind == 2) {
+			while (k < l->n && l->e[k].rpm >= 0)
+				k++; /* to astern */
 			while (k < l->n && !(l->e[k].rpm > 0))
-				k++;
+				k++; /* until ahead again */
 			end = k < l->n ? k - 1 : l->n - 1;
 			s->m = meas_manoeuvre_named("crash_stop");
 		} else {
@@ -328,7 +336,7 @@ int trl_detect(const trl_log *l, trl_plan *p, wh_diag *d)
 		} else {
 			p->n++;
 		}
-		i = end + 1 > i + 1 ? end : i + 1;
+		i = end > j ? end : j; /* on past this one */
 		if (kind == 2 && k >= l->n)
 			break;
 	}

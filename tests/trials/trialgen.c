@@ -29,7 +29,8 @@
  *   -g FILE      also write the segments file of the runs to FILE
  *   -e S         stop S seconds after the start; -T cut the last
  *                sentence in the middle (a truncated file)
- *   -k S         time goes back by S seconds half way through
+ *   -k S         time goes back by S seconds after half the -e time
+ *   -F           no fix: every GGA of quality 0 (the receiver lost it)
  *
  * The projection back to latitude and longitude is WGS-84 through
  * earth-centred coordinates, each point refined until the forward
@@ -105,11 +106,11 @@ static int read_run(const char *path, run *r)
 	row p = r->s[r->n - 2], q = r->s[r->n - 1];
 	for (int k = 1; k <= 30; k++) {
 		row *w = &r->s[r->n + k - 1];
-		double f = k / (q.t - p.t);
+		double fr = k / (q.t - p.t);
 		double *pw = &w->t;
 		const double *pp = &p.t, *pq = &q.t;
 		for (int i = 0; i < 9; i++)
-			pw[i] = pq[i] + f * (pq[i] - pp[i]);
+			pw[i] = pq[i] + fr * (pq[i] - pp[i]);
 		w->x = q.x + k * (q.u * cos(q.psi * PI / 180) - q.v * sin(q.psi * PI / 180));
 		w->y = q.y + k * (q.u * sin(q.psi * PI / 180) + q.v * cos(q.psi * PI / 180));
 		w->t = q.t + k;
@@ -221,9 +222,9 @@ int main(int argc, char **argv)
 {
 	double hz = 1, cur_kn = 0, cur_deg = 0, noise = 0, lat0d = 35, lon0d = 129;
 	double xb = NAN, xs = NAN, xa = 0, stop_s = INFINITY, back_s = 0;
-	int t0 = 100000, gyro = 1, stw = 0, ch;
+	int t0 = 100000, gyro = 1, stw = 0, nofix = 0, ch;
 	const char *date = "140326", *segfile = NULL;
-	while ((ch = getopt(argc, argv, "r:c:n:s:d:x:t:D:L:2:a:Nwg:e:Tk:")) != -1) {
+	while ((ch = getopt(argc, argv, "r:c:n:s:d:x:t:D:L:2:a:Nwg:e:Tk:F")) != -1) {
 		switch (ch) {
 		case 'r': hz = atof(optarg); break;
 		case 'c': sscanf(optarg, "%lf,%lf", &cur_kn, &cur_deg); break;
@@ -242,6 +243,7 @@ int main(int argc, char **argv)
 		case 'e': stop_s = atof(optarg); break;
 		case 'T': stop_cut = 1; break;
 		case 'k': back_s = atof(optarg); break;
+		case 'F': nofix = 1; break;
 		default:
 			fprintf(stderr, "usage: trialgen [options] RUN.csv ...\n");
 			return 64;
@@ -307,8 +309,8 @@ int main(int argc, char **argv)
 				double lat, lon;
 				inverse(lat0, lon0, an, ae, &lat, &lon);
 				latlon(lat, lon, pos, sizeof pos);
-				snprintf(body, sizeof body, "%sGGA,%s,%s,1,12,0.7,15.0,M,27.0,M,,",
-					 a ? "GN" : "GP", tod, pos);
+				snprintf(body, sizeof body, "%sGGA,%s,%s,%s,15.0,M,27.0,M,,",
+					 a ? "GN" : "GP", tod, pos, nofix ? "0,00,99.9" : "1,12,0.7");
 				emit(body);
 			}
 			/* VTG is the first antenna's: the centre's velocity and the
