@@ -38,7 +38,7 @@ UNIT_BIN := $(patsubst tests/%.c,$(BUILD)/tests/%,$(UNIT_SRC))
 
 # The fuzz targets (tests/fuzz/fuzz_NAME.c): each is also linked with
 # tests/fuzz/replay.c into a test binary that replays its corpus.
-FUZZ_TARGETS := csv form now quantity results template vessel
+FUZZ_TARGETS := csv form nmea now quantity results template trialmap vessel
 FUZZ_DEF   := -DWH_FUZZ_TOP='"$(CURDIR)"' -Itests/fuzz
 FUZZ_DEPS  := tests/fuzz/common.c tests/fuzz/fuzz.h
 REPLAY_BIN := $(FUZZ_TARGETS:%=$(BUILD)/tests/fuzz/replay_%)
@@ -158,7 +158,7 @@ install: $(BUILD)/wheelhouse
 		$(DESTDIR)$(PREFIX)/share/man/man1 $(DESTDIR)$(PREFIX)/share/man/man5 \
 		$(DESTDIR)$(PREFIX)/share/doc/wheelhouse
 	install -m 755 $(BUILD)/wheelhouse $(DESTDIR)$(PREFIX)/bin/wheelhouse
-	install -m 644 samples/*.yaml $(DESTDIR)$(PREFIX)/share/wheelhouse/samples/
+	install -m 644 samples/*.yaml samples/*.nmea $(DESTDIR)$(PREFIX)/share/wheelhouse/samples/
 	install -m 644 fonts/*.ttf fonts/LICENSE-DejaVu.txt $(DESTDIR)$(PREFIX)/share/wheelhouse/fonts/
 	install -m 644 templates/*.yaml $(DESTDIR)$(PREFIX)/share/wheelhouse/templates/
 	install -m 644 man/*.1 $(DESTDIR)$(PREFIX)/share/man/man1/

@@ -70,6 +70,46 @@ echo "processes (instructions: callgrind; CPU and wall: GNU time, least of 3; me
 awk '{ printf "  %-12s %14s instructions %8s s CPU %8s s wall %8.1f MiB\n",
 	$1, $2 == "null" ? "-" : $2, $3, $4, $5 / 1024 }' "$tmp/rows"
 
+# a sea trial: a log of 3.2 hours at 1 Hz, rendered from the simulation by the
+# tests' generator (every standard trial manoeuvre, a current, GPS noise),
+# imported with its manoeuvres found from the rudder and the shaft: each
+# of three runs' CPU and wall time, the least wall time reported
+gen=$(dirname "$bin")/tests/trials/trialgen
+trial=null
+if [ -x "$gen" ]; then
+	f=$tmp/r/full-load
+	"$gen" -c 0.5,45 -n 3 -d 0.001 -x 0.001 $f/turning_starboard.csv \
+		$f/turning_port.csv $f/zigzag_10_starboard.csv $f/zigzag_10_port.csv \
+		$f/zigzag_20_starboard.csv $f/zigzag_20_port.csv $f/crash_stop.csv \
+		>"$tmp/trial.nmea"
+	: >"$tmp/trows"
+	for k in 1 2 3; do
+		rm -rf "$tmp/o"
+		/usr/bin/time -f '%e %U %S %M' -o "$tmp/time" "$bin" import "$tmp/trial.nmea" \
+			--ship "$ship" -q -o "$tmp/o" >/dev/null 2>"$tmp/err" || {
+			cat "$tmp/err" >&2
+			echo "bench: import of the 3-hour log failed" >&2
+			exit 70
+		}
+		cat "$tmp/time" >>"$tmp/trows"
+	done
+	lines=$(wc -l <"$tmp/trial.nmea")
+	bytes=$(wc -c <"$tmp/trial.nmea")
+	span=$(awk -F, '/GGA/ { t = $2 } NR == 1 { t0 = $2 } END {
+		h0 = int(t0 / 10000); m0 = int(t0 / 100) % 100; s0 = t0 % 100
+		h = int(t / 10000); m = int(t / 100) % 100; s = t % 100
+		printf "%.0f", (h - h0) * 3600 + (m - m0) * 60 + s - s0 }' "$tmp/trial.nmea")
+	trial=$(sort -n "$tmp/trows" | head -1 | awk -v l="$lines" -v b="$bytes" -v s="$span" '{
+		printf "{\"log_s\": %s, \"sentences\": %s, \"bytes\": %s, \"wall_s\": %s, \"cpu_s\": %.3f, \"peak_kib\": %s, \"target_s\": 0.5}",
+			s, l, b, $1, $2 + $3, $4 }')
+	echo "sea-trial import: $(awk '{ printf "%.1f h", $0 / 3600 }' <<EOF_S
+$span
+EOF_S
+) of NMEA at 1 Hz, $lines sentences, $bytes bytes:"
+	sort -n "$tmp/trows" | head -1 | awk '{ printf "  import %8s s wall (least of three) %6.3f s CPU %8.1f MiB (target: under 0.5 s)\n",
+		$1, $2 + $3, $4 / 1024 }'
+fi
+
 # the in-process figures of the four manoeuvres the Guide's tables check
 four=$(awk '$1 ~ /^(turning_starboard|zigzag_10_starboard|zigzag_20_starboard|crash_stop)$/ \
 	{ s += $2 } END { printf "%.3f", s }' "$tmp/bench.txt")
@@ -96,6 +136,7 @@ mkdir -p "$(dirname "$json")"
 		"$four" "${total:-null}"
 	printf '  "mmg_turning": {"ship": "%s", "wall_ms": %s, "rhs_evals": %s, "guide_wall_ms": %s, "guide_rhs_evals": %s, "ratio": %s},\n' \
 		"$mmg" "$m_ms" "$m_rhs" "$g_ms" "$g_rhs" "$ratio"
+	printf '  "trial_import": %s,\n' "$trial"
 	printf '  "processes": {\n'
 	awk '{ if (NR > 1) printf ",\n"
 	       printf "    \"%s\": {\"instructions\": %s, \"cpu_s\": %s, \"wall_s\": %s, \"peak_kib\": %s}",

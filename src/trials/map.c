@@ -166,6 +166,11 @@ int trl_map_load_text(const char *path, const char *text, size_t len,
 	for (int i = 0; i < TRL_N_COLS; i++)
 		assert(!m->col[i].name[0] ||
 		       (isfinite(m->col[i].scale) && m->col[i].scale > 0)); /* P1 */
+	const trl_column *c = m->col;
+	assert(m->format != TRL_FMT_CSV ||
+	       (c[TRL_COL_TIME].name[0] && c[TRL_COL_HEADING].name[0] &&
+		((c[TRL_COL_X].name[0] && c[TRL_COL_Y].name[0]) ||
+		 (c[TRL_COL_LAT].name[0] && c[TRL_COL_LON].name[0])))); /* P2 */
 	return 0;
 }
 

@@ -278,11 +278,13 @@ static int sentence(parser *p, const char *talker, const char *ty, fields *f)
 	}
 	if (!strcmp(ty, "ZDA")) {
 		NEED(4);
-		long y = (long)num(v[3]);
-		int dd = (int)num(v[1]), mo = (int)num(v[2]);
-		if (!isfinite(num(v[3])) || mo < 1 || mo > 12 || dd < 1 || dd > 31 ||
-		    y < 1980 || y > 2200)
+		double yd = num(v[3]), dd_d = num(v[1]), mo_d = num(v[2]);
+		/* checked as doubles: a NAN or a huge one has no integer */
+		if (!(mo_d >= 1 && mo_d <= 12 && dd_d >= 1 && dd_d <= 31 && yd >= 1980 &&
+		      yd <= 2200))
 			return -1;
+		long y = (long)yd;
+		int dd = (int)dd_d, mo = (int)mo_d;
 		return at_time(p, tod(v[0]), y, mo, dd) || p->bad ? 0 : -1;
 	}
 	if (!strcmp(ty, "VTG")) {

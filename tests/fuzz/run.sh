@@ -64,11 +64,13 @@ dict() { # target, output file
 	results) src="src/app/results.c src/measure/manoeuvre.c" ;;
 	csv) src="src/measure/csv.c src/measure/manoeuvre.c" ;;
 	quantity) src=src/core/core.c ;;
+	nmea) src="src/trials/nmea.c" ;;
+	trialmap) src="src/trials/map.c src/trials/segment.c src/measure/manoeuvre.c" ;;
 	esac
 	# shellcheck disable=SC2086
 	grep -ho '"[A-Za-z_][A-Za-z0-9_ ./^-]\{0,30\}"' $src | sort -u >"$2"
 	case $1 in
-	results | csv) ;;
+	results | csv | nmea) ;;
 	*) printf '%s\n' '": "' '"\x0A  - "' '"\x0A    "' '"{}"' '"[]"' '"- "' '"&a"' '"*a"' \
 		'"!!str"' '"---"' '"~"' '"null"' >>"$2" ;;
 	esac

@@ -67,6 +67,18 @@ csv)
 				"$f" >"$out/seed-$(basename "$f")"
 		done
 	fi ;;
+nmea)
+	# the sample recording in pieces of a few minutes
+	for k in 1 2 3 4; do
+		sed -n "$((k * 7000)),$((k * 7000 + 1500))p" samples/abs-vlcc-trial.nmea \
+			>"$out/seed-trial-$k.nmea"
+	done ;;
+trialmap)
+	copy samples/abs-vlcc-trial.yaml
+	printf 'format: nmea\nantennas:\n  - {talker: GP, x: 150 m}\n  - {talker: GN, x: -150 m}\n' \
+		>"$out/seed-map-two.yaml"
+	printf 'format: csv\ndelimiter: ";"\ncolumns:\n  time: {column: t, unit: s}\n  lat: {column: la, unit: deg}\n  lon: {column: lo, unit: deg}\n  heading: {column: h, unit: deg}\n  rudder: {column: r, unit: deg, positive: port}\n' \
+		>"$out/seed-map-csv.yaml" ;;
 quantity)
 	# the first byte picks the dimension (fuzz_quantity.c's table)
 	i=0

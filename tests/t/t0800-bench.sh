@@ -12,6 +12,7 @@ check "bench reports steps per manoeuvre" grep -q 'turning_starboard' "$tmp/out"
 BENCH_JSON="$tmp/bench.json" BENCH_NO_VALGRIND=1 sh scripts/bench.sh "$bin" >"$tmp/out" 2>"$tmp/err"
 check "scripts/bench.sh runs" test $? -eq 0
 check "it prints each process's CPU time" grep -q '^  run .* s CPU ' "$tmp/out"
+check "it times the import of a 3-hour sea-trial log" grep -q '^  import .* s wall' "$tmp/out"
 check "bench.json is JSON with the three processes" python3 -c "
 import json, sys
 b = json.load(open('$tmp/bench.json'))
@@ -22,6 +23,9 @@ assert b['in_process_ms']['turning_zigzags_crash_stop'] > 0
 assert b['valgrind'] is False and p['run']['instructions'] is None
 m = b['mmg_turning']
 assert m['wall_ms'] > 0 and m['rhs_evals'] > 0 and m['ratio'] > 0
+t = b['trial_import']
+assert t['log_s'] >= 3 * 3600 and t['sentences'] > 0 and t['bytes'] > 0, t
+assert t['wall_s'] >= 0 and t['cpu_s'] >= 0 and t['peak_kib'] > 0, t
 "
 
 t_done

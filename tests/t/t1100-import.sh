@@ -58,6 +58,17 @@ check "results.json and a CSV per manoeuvre" test -s "$tmp/a/results.json" -a \
 check "the condition is marked as trials" grep -Eq '"data":[[:space:]]*"trial"' "$tmp/a/results.json"
 check "with the trial's date and place" grep -Eq '"date":[[:space:]]*"2026-03-14"' "$tmp/a/results.json"
 check "the summary is printed" grep -q 'prediction vs trial' "$tmp/out"
+py=$(command -v python3 || true)
+if [ -n "$py" ] && $py -c 'import jsonschema' 2>/dev/null; then
+	check "a trial's results.json validates against the schema" \
+		$py scripts/validate-results.py docs/results.schema.json "$tmp/a/results.json"
+fi
+
+# the bundled recording
+status_is "import the sample recording" 0 "$bin" import samples/abs-vlcc-trial.nmea \
+	--ship "$ship" --segments samples/abs-vlcc-trial.yaml -q -o "$tmp/sample"
+check "its figures and current come back" close_enough "$tmp/sample/import.txt"
+check "it warns of nothing" test ! -s "$tmp/err"
 
 # 0.2 Hz, the manoeuvres found from the rudder and the shaft
 "$gen" -r 0.2 -c 0.5,45 -n 3 -d 0.005 -x 0.005 -s 8 $all >"$tmp/b.nmea"
