@@ -4,7 +4,8 @@
  *
  * Positions are those of the centre of gravity, corrected by (A6.6):
  * Q1(t) = Q(t) - Vc (t - t0), t0 the segment's first epoch, so that
- * Q1 = Q there.  Velocities are through the water: u and v from the log's
+ * Q1 = Q there; then taken from Q(t0), so that a trajectory starts at the
+ * origin as a simulated one does (the CSV's frame).  Velocities are through the water: u and v from the log's
  * STW (VBW's two components, or VHW's along the heading) where recorded,
  * otherwise from the velocity over ground (SOG and COG, or the positions'
  * central differences) less the current, turned into the ship's axes.
@@ -62,6 +63,7 @@ int trl_trajectory(const trl_log *l, const trl_segment *s,
 	if (hi >= l->n)
 		hi = l->n - 1;
 	double t0 = l->e[lo].t_s;
+	double turns = 2 * WH_PI * floor(l->e[lo].psi_rad / (2 * WH_PI));
 	double cx = c && c->found ? c->vx_mps : 0, cy = c && c->found ? c->vy_mps : 0;
 	for (int i = lo; i <= hi; i++) {
 		const trl_epoch *e = &l->e[i];
@@ -69,9 +71,10 @@ int trl_trajectory(const trl_log *l, const trl_segment *s,
 		double cp = cos(e->psi_rad), sp = sin(e->psi_rad);
 		meas_sample m = {0};
 		m.t_s = e->t_s - t0;
-		m.x_m = e->x_m - cx * m.t_s; /* (A6.6) */
-		m.y_m = e->y_m - cy * m.t_s;
-		m.psi_rad = e->psi_rad;
+		/* (A6.6), from the start of the approach as a simulation is */
+		m.x_m = e->x_m - l->e[lo].x_m - cx * m.t_s;
+		m.y_m = e->y_m - l->e[lo].y_m - cy * m.t_s;
+		m.psi_rad = e->psi_rad - turns; /* starting within 0 to 360 deg */
 		m.u_mps = isfinite(e->stw_mps) ? e->stw_mps : wx * cp + wy * sp;
 		m.v_mps = isfinite(e->stw_trans_mps) ? e->stw_trans_mps : -wx * sp + wy * cp;
 		if (isfinite(e->r_rad_s)) {

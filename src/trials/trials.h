@@ -254,8 +254,9 @@ int trl_current_of(const meas_traj *const *t, int n, trl_current *c,
 /* ==== trajectories (build.c) ============================================ */
 
 /* The trajectory of segment s of log l, positions corrected by (A6.6) for
- * current c (NULL: none) with Q1 = Q at the segment's start, velocities
- * through the water: out initialised here.  0, or -1 with a message
+ * current c (NULL: none) with Q1 = Q at the segment's start and taken
+ * from there (the origin), velocities through the water: out
+ * initialised here.  0, or -1 with a message
  * (a manoeuvre cut short). */
 int trl_trajectory(const trl_log *l, const trl_segment *s,
 		   const trl_current *c, meas_traj *out, wh_diag *d);

@@ -308,7 +308,7 @@ static void test_current_rms(void **state)
 }
 
 /* (A6.6) on a located log: a ship at rest in a current of 1 m/s north is
- * corrected back to rest, Q1 = Q at the segment's start. */
+ * corrected back to rest, Q1 = Q at the segment's start, the origin. */
 static void test_correction(void **state)
 {
 	(void)state;
@@ -337,7 +337,7 @@ static void test_correction(void **state)
 	assert_int_equal(trl_trajectory(&l, &s, &c, &t, &d), 0); /* at rest: stopped */
 	assert_true(t.n == 81);
 	for (int i = 0; i < t.n; i++) {
-		assert_true(fabs(t.s[i].x_m - 110) < 1e-12 && fabs(t.s[i].y_m - 50) < 1e-12);
+		assert_true(fabs(t.s[i].x_m) < 1e-12 && fabs(t.s[i].y_m) < 1e-12);
 		assert_true(fabs(t.s[i].u_mps) < 1e-12);
 	}
 	meas_traj_free(&t);
