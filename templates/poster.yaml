@@ -151,7 +151,7 @@ parts:
       to_starboard: "to starboard"
       x_axis: "Transfer, cables"
       y_axis: "Advance, cables"
-      no_run: "No Williamson turn was simulated for this condition."
+      no_run: "No Williamson turn in the results of this condition."
       source: "Source:"
 
   - block: turning

@@ -315,7 +315,12 @@ void doc_envelope_of(const doc_source *src, doc_envelope *e)
 			    .ex = wh_xcalloc(cap, sizeof *e->ex),
 			    .ey = wh_xcalloc(cap, sizeof *e->ey)};
 	const meas_run_fig *run;
-	for (int k = 0; src->fig && (run = meas_figures_nth(src->fig, MEAS_ENVELOPE, k));
+	/* a trial has no envelope runs: its crash stop stands for them (the
+	 * straight stop, and its dead-in-water position) */
+	meas_kind kind = src->fig && meas_figures_nth(src->fig, MEAS_ENVELOPE, 0)
+				 ? MEAS_ENVELOPE
+				 : MEAS_CRASH_STOP;
+	for (int k = 0; src->fig && (run = meas_figures_nth(src->fig, kind, k));
 	     k++) {
 		if (!drawable(run))
 			continue;

@@ -1014,13 +1014,18 @@ static void b_stop_table(dbox *b, void *ctx)
 	const meas_run_fig *runs[MAXR];
 	int nr = 0;
 	const meas_run_fig *run;
+	/* the stops from the engine orders; a trial has its crash stop only */
+	meas_kind kind = s && s->fig && meas_figures_nth(s->fig, MEAS_STOPPING, 0)
+				 ? MEAS_STOPPING
+				 : MEAS_CRASH_STOP;
 	for (int i = 0; s && s->fig && nr < MAXR &&
-			(run = meas_figures_nth(s->fig, MEAS_STOPPING, i)); i++) {
+			(run = meas_figures_nth(s->fig, kind, i)); i++) {
 		if (!run->measured || !run->run.traj || run->run.traj->n < 2)
 			continue;
 		const meas_stop_fig m = run->stop;
 		runs[nr++] = run;
-		const char *rn = run->run.name;
+		const char *rn = kind == MEAS_STOPPING ? run->run.name
+						       : run->run.m->title;
 		char n[32], *nm = dl_escape(strchr(rn, '/') ? strchr(rn, '/') + 1 : rn);
 		dx_cell(&c, "%s", nm);
 		free(nm);
@@ -1066,7 +1071,8 @@ static void b_stop_table(dbox *b, void *ctx)
 			sy[i][n] = wh_mps2kn(tr->s[j].u_mps);
 			n++;
 		}
-		const char *rn = runs[i]->run.name;
+		const char *rn = kind == MEAS_STOPPING ? runs[i]->run.name
+						       : runs[i]->run.m->title;
 		names[i] = dl_escape(strchr(rn, '/') ? strchr(rn, '/') + 1 : rn);
 		ser[i] = (dl_series){names[i], tx[i], sy[i], n, kinds[i % 5], 0, 0};
 	}
