@@ -497,9 +497,18 @@ int app_import_cmd(const app_import_opts *a)
 	cJSON *segs = cJSON_CreateArray();
 	if (rc == WH_EXIT_OK) {
 		const trl_log *l = &x.log;
-		wh_buf_printf(&x.sum, "%s: %s, %d epochs over %.0f s from %s UTC", a->recording,
+		char start[40] = "an unknown time";
+		if (isfinite(l->utc0_s)) {
+			long ts = (long)floor(l->utc0_s);
+			snprintf(start, sizeof start, "%02ld:%02ld:%02ld UTC%s%s",
+				 ts / 3600 % 24, ts / 60 % 60, ts % 60,
+				 l->date[0] ? " on " : "", l->date);
+		} else if (l->date[0]) {
+			snprintf(start, sizeof start, "%s", l->date);
+		}
+		wh_buf_printf(&x.sum, "%s: %s, %d epochs over %.0f s from %s", a->recording,
 			      l->format == TRL_FMT_CSV ? "CSV" : "NMEA 0183", l->n,
-			      l->e[l->n - 1].t_s, l->date[0] ? l->date : "?");
+			      l->e[l->n - 1].t_s, start);
 		if (l->format == TRL_FMT_NMEA)
 			wh_buf_printf(&x.sum, "\n  sentences %ld: used %ld, bad checksum %ld, "
 				      "no checksum %ld, malformed %ld, unknown %ld, no fix "

@@ -21,7 +21,7 @@
 #include <string.h>
 
 int trl_current_add(trl_current *c, const meas_traj *t, double *sx,
-		    double *sy, double *sv2, char *why, size_t n)
+		    double *sy, const double *vc, double *sd2, char *why, size_t n)
 {
 	double t0 = t->n_execute ? t->execute_s[0] : t->s[0].t_s;
 	meas_sample e = meas_at(t, t0);
@@ -52,9 +52,12 @@ int trl_current_add(trl_current *c, const meas_traj *t, double *sx,
 		meas_sample b = meas_at(t, t2);
 		double vx = (b.x_m - a->x_m) / (t2 - a->t_s); /* (A6.1) */
 		double vy = (b.y_m - a->y_m) / (t2 - a->t_s);
-		*sx += vx;
-		*sy += vy;
-		*sv2 += vx * vx + vy * vy;
+		if (vc) { /* (A6.5), as written: the second pass */
+			*sd2 += (vx - vc[0]) * (vx - vc[0]) + (vy - vc[1]) * (vy - vc[1]);
+		} else {
+			*sx += vx;
+			*sy += vy;
+		}
 		k++;
 	}
 	if (!k) {
@@ -62,6 +65,8 @@ int trl_current_add(trl_current *c, const meas_traj *t, double *sx,
 			 "first 180 deg", t->name);
 		return -1;
 	}
+	if (vc)
+		return 0;
 	c->n += k;
 	size_t len = strlen(c->from);
 	snprintf(c->from + len, sizeof c->from - len, "%s%s", len ? ", " : "", t->name);
@@ -72,12 +77,12 @@ int trl_current_of(const meas_traj *const *t, int n, trl_current *c,
 		   char *why, size_t why_n)
 {
 	memset(c, 0, sizeof *c);
-	double sx = 0, sy = 0, sv2 = 0;
+	double sx = 0, sy = 0, sd2 = 0;
 	int ok = 0;
 	why[0] = 0;
 	for (int i = 0; i < n; i++) {
 		char w[200];
-		if (trl_current_add(c, t[i], &sx, &sy, &sv2, w, sizeof w) == 0)
+		if (trl_current_add(c, t[i], &sx, &sy, NULL, NULL, w, sizeof w) == 0)
 			ok++;
 		else if (!why[0])
 			snprintf(why, why_n, "%s", w);
@@ -91,8 +96,13 @@ int trl_current_of(const meas_traj *const *t, int n, trl_current *c,
 	c->dir_rad = atan2(c->vy_mps, c->vx_mps);
 	if (c->dir_rad < 0)
 		c->dir_rad += 2 * WH_PI;
-	/* (A6.5): (1/n) sum |Vi - Vc|^2 = (1/n) sum |Vi|^2 - |Vc|^2 */
-	double ms = sv2 / c->n - c->speed_mps * c->speed_mps;
-	c->rms_mps = sqrt(ms > 0 ? ms : 0);
+	/* (A6.5): [(1/n) sum |Vi - Vc|^2]^(1/2), a second pass over the same
+	 * pairs (the turns that gave none fail again, and are skipped) */
+	double vc[2] = {c->vx_mps, c->vy_mps};
+	for (int i = 0; i < n; i++) {
+		char w[200];
+		(void)trl_current_add(c, t[i], NULL, NULL, vc, &sd2, w, sizeof w);
+	}
+	c->rms_mps = sqrt(sd2 / c->n);
 	return 0;
 }

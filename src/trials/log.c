@@ -115,6 +115,74 @@ static void baseline_filter(trl_log *l)
 	add_integral(l, r, p, 1);
 }
 
+/*
+ * Without a recorded velocity: position and velocity at every epoch from a
+ * least-squares parabola through the positions within TRL_FIT_S either
+ * side (a local polynomial fit: unbiased for a steady acceleration, and
+ * over +-15 s at 1 Hz it leaves 0.06 m/s of 3 m position noise in the
+ * velocity, where a difference over +-5 s left 0.4).  Written into
+ * x_m/y_m and gx/gy; the raw positions are read from a copy.
+ */
+static void fit_positions(trl_log *l)
+{
+	double *px = wh_xmalloc((size_t)l->n * sizeof *px);
+	double *py = wh_xmalloc((size_t)l->n * sizeof *py);
+	for (int i = 0; i < l->n; i++)
+		px[i] = l->e[i].x_m, py[i] = l->e[i].y_m;
+	int a = 0, b = 0;
+	for (int i = 0; i < l->n; i++) {
+		double ti = l->e[i].t_s;
+		while (l->e[a].t_s < ti - TRL_FIT_S)
+			a++;
+		while (b + 1 < l->n && l->e[b + 1].t_s <= ti + TRL_FIT_S)
+			b++;
+		/* normal equations of x = c0 + c1 s + c2 s^2, s = t - ti */
+		double S[5] = {0}, X[3] = {0}, Y[3] = {0};
+		for (int j = a; j <= b; j++) {
+			double s = l->e[j].t_s - ti, p = 1;
+			for (int k = 0; k < 5; k++, p *= s) {
+				S[k] += p;
+				if (k < 3)
+					X[k] += p * px[j], Y[k] += p * py[j];
+			}
+		}
+		double M[3][3] = {{S[0], S[1], S[2]}, {S[1], S[2], S[3]},
+				  {S[2], S[3], S[4]}};
+		double det = M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+			     M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+			     M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+		trl_epoch *e = &l->e[i];
+		if (b - a < 3 || !(fabs(det) > 1e-12 * S[0] * S[2] * S[4])) {
+			/* too few points: the chord of the neighbours */
+			int u = i ? i - 1 : i, w = i + 1 < l->n ? i + 1 : i;
+			double dt = l->e[w].t_s - l->e[u].t_s;
+			e->gx_mps = dt > 0 ? (px[w] - px[u]) / dt : 0;
+			e->gy_mps = dt > 0 ? (py[w] - py[u]) / dt : 0;
+			continue;
+		}
+		/* Cramer's rule for c0 (the position) and c1 (the velocity) */
+		double c[2][2];
+		for (int q = 0; q < 2; q++) {
+			const double *r = q ? Y : X;
+			double m0[3][3], m1[3][3];
+			memcpy(m0, M, sizeof M);
+			memcpy(m1, M, sizeof M);
+			for (int k = 0; k < 3; k++)
+				m0[k][0] = r[k], m1[k][1] = r[k];
+			c[q][0] = (m0[0][0] * (m0[1][1] * m0[2][2] - m0[1][2] * m0[2][1]) -
+				   m0[0][1] * (m0[1][0] * m0[2][2] - m0[1][2] * m0[2][0]) +
+				   m0[0][2] * (m0[1][0] * m0[2][1] - m0[1][1] * m0[2][0])) / det;
+			c[q][1] = (m1[0][0] * (m1[1][1] * m1[2][2] - m1[1][2] * m1[2][1]) -
+				   m1[0][1] * (m1[1][0] * m1[2][2] - m1[1][2] * m1[2][0]) +
+				   m1[0][2] * (m1[1][0] * m1[2][1] - m1[1][1] * m1[2][0])) / det;
+		}
+		e->x_m = c[0][0], e->y_m = c[1][0];
+		e->gx_mps = c[0][1], e->gy_mps = c[1][1];
+	}
+	free(px);
+	free(py);
+}
+
 /* The velocity over ground of the centre of gravity, and the positions
  * filtered by it (trials.h, trl_log_locate). */
 static void ground(trl_log *l, const trl_map *map)
@@ -149,14 +217,7 @@ static void ground(trl_log *l, const trl_map *map)
 		add_integral(l, gy, y, 1);
 		return;
 	}
-	smooth(l, offsetof(trl_epoch, x_m), TRL_SMOOTH_BARE_S);
-	smooth(l, offsetof(trl_epoch, y_m), TRL_SMOOTH_BARE_S);
-	for (int i = 0; i < l->n; i++) {
-		int a = i ? i - 1 : i, b = i + 1 < l->n ? i + 1 : i;
-		double dt = l->e[b].t_s - l->e[a].t_s;
-		l->e[i].gx_mps = (l->e[b].x_m - l->e[a].x_m) / dt;
-		l->e[i].gy_mps = (l->e[b].y_m - l->e[a].y_m) / dt;
-	}
+	fit_positions(l);
 }
 
 /* Unwrap the finite values of the angle at off (NANs kept). */

@@ -222,6 +222,22 @@ static int set_pos(parser *p, trl_epoch *e, const char *talker, double lat,
 	return 0;
 }
 
+/* A position the receiver measured: GGA quality 1 (GPS), 2 (DGPS), 3 (PPS),
+ * 4 (RTK), 5 (float RTK) or 9 (SBAS); not 0 (invalid), 6 (estimated, dead
+ * reckoning), 7 (manual) or 8 (simulator). */
+static int measured_quality(const char *q)
+{
+	return q[0] && !q[1] && strchr("123459", q[0]) != NULL;
+}
+
+/* The NMEA 2.3 mode indicator of RMC, GLL and VTG (absent in older
+ * talkers: accepted): A autonomous, D differential, P precise, R and F
+ * RTK; not E (estimated), N (not valid), M (manual) or S (simulator). */
+static int measured_mode(const fields *f, int k)
+{
+	return f->n <= k || !f->f[k][0] || strchr("EeNnMmSs", f->f[k][0]) == NULL;
+}
+
 /* One sentence of type ty from talker, fields f: 0 used, 1 unknown type,
  * -1 malformed, -2 no fix. */
 static int sentence(parser *p, const char *talker, const char *ty, fields *f)
@@ -235,7 +251,7 @@ static int sentence(parser *p, const char *talker, const char *ty, fields *f)
 		e = at_time(p, tod(v[0]), 0, 0, 0);
 		if (!e)
 			return isfinite(tod(v[0])) ? 0 : -1;
-		if (!strcmp(v[5], "0") || !*v[5])
+		if (!measured_quality(v[5]))
 			return -2;
 		return set_pos(p, e, talker, lat, lon);
 	}
@@ -257,7 +273,7 @@ static int sentence(parser *p, const char *talker, const char *ty, fields *f)
 		e = at_time(p, t, y, mo, dd);
 		if (!e)
 			return isfinite(t) ? 0 : -1;
-		if (strcmp(v[1], "A"))
+		if (strcmp(v[1], "A") || !measured_mode(f, 11))
 			return -2;
 		if (set_pos(p, e, talker, angle(v[2], v[3], 2), angle(v[4], v[5], 3)) < 0)
 			return -1;
@@ -272,7 +288,7 @@ static int sentence(parser *p, const char *talker, const char *ty, fields *f)
 		e = at_time(p, tod(v[4]), 0, 0, 0);
 		if (!e)
 			return isfinite(tod(v[4])) ? 0 : -1;
-		if (strcmp(v[5], "A"))
+		if (strcmp(v[5], "A") || !measured_mode(f, 6))
 			return -2;
 		return set_pos(p, e, talker, angle(v[0], v[1], 2), angle(v[2], v[3], 3));
 	}
@@ -291,6 +307,8 @@ static int sentence(parser *p, const char *talker, const char *ty, fields *f)
 		NEED(5);
 		if (!(e = current(p)))
 			return 0;
+		if (!measured_mode(f, 8))
+			return -2;
 		double cog = num(v[0]), sog = num(v[4]);
 		if (!isfinite(sog) && f->n >= 7 && isfinite(num(v[6])))
 			sog = num(v[6]) / 1.852;
@@ -316,7 +334,7 @@ static int sentence(parser *p, const char *talker, const char *ty, fields *f)
 		NEED(2);
 		if (!(e = current(p)))
 			return 0;
-		if (strcmp(v[1], "A"))
+		if (strcmp(v[1], "A") || !measured_mode(f, 11))
 			return -2;
 		double r = num(v[0]);
 		if (!isfinite(r))

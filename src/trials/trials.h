@@ -178,6 +178,9 @@ int trl_csvlog_parse(const char *path, const char *text, size_t len,
  * are averaged over TRL_SMOOTH_BARE_S either side. */
 #define TRL_SMOOTH_S 30.0
 #define TRL_SMOOTH_BARE_S 5.0
+/* Without a recorded speed over ground, positions and velocity from a
+ * parabola fitted over TRL_FIT_S either side (log.c fit_positions). */
+#define TRL_FIT_S 15.0
 int trl_log_locate(trl_log *l, const trl_map *map, wh_diag *d);
 /* A new epoch at the end of l, every value NAN. */
 trl_epoch *trl_log_push(trl_log *l, double t_s, int line);
@@ -243,10 +246,13 @@ typedef struct trl_current {
 	char from[160];             /* the runs it was taken from */
 } trl_current;
 
-/* Add the pairs of turn t (a turning circle from execute_s[0]) to the
- * sums of c: 0, or -1 with why[] when the turn is under 720 deg. */
+/* The pairs of turn t (a turning circle from execute_s[0]), Vi of (A6.1):
+ * with vc NULL added to the sums of Vi and counted in c; with vc the
+ * current (A6.2), sum |Vi - Vc|^2 added to *sum_d2 for (A6.5).  0, or -1
+ * with why[] when the turn is under 720 deg. */
 int trl_current_add(trl_current *c, const meas_traj *t, double *sum_vx,
-		    double *sum_vy, double *sum_v2, char *why, size_t n);
+		    double *sum_vy, const double *vc, double *sum_d2, char *why,
+		    size_t n);
 /* The current of the turns t[0..n): 0 (c->found), or -1 with why[]. */
 int trl_current_of(const meas_traj *const *t, int n, trl_current *c,
 		   char *why, size_t why_n);

@@ -64,6 +64,25 @@ if [ -n "$py" ] && $py -c 'import jsonschema' 2>/dev/null; then
 		$py scripts/validate-results.py docs/results.schema.json "$tmp/a/results.json"
 fi
 
+# positions only (GGA, no VTG or RMC speed over ground): the velocity from
+# the positions' local fit; the crash stop's time and reaches too (the
+# generator's seams between runs make the approaches look unsteady: warned)
+grep -v 'VTG\|RMC' "$tmp/a.nmea" >"$tmp/gga.nmea"
+status_is "import a log of positions only" 0 \
+	"$bin" import "$tmp/gga.nmea" --ship "$ship" --segments "$tmp/seg.yaml" -o "$tmp/g"
+check "the figures and the current come back (positions only)" close_enough "$tmp/g/import.txt"
+check "the crash stop's time to stop within 2 %" awk '$1 == "crash_stop" && $2 == "time_to_stop_s" {
+	d = ($3 - $4) / $4; if (d < 0) d = -d; ok = d < 0.02 } END { exit !ok }' "$tmp/g/import.txt"
+check "and its track reach within 1 %" awk '$1 == "crash_stop" && $2 == "track_reach_m" {
+	d = ($3 - $4) / $4; if (d < 0) d = -d; ok = d < 0.01 } END { exit !ok }' "$tmp/g/import.txt"
+
+# across midnight: the ZDA date turns, the time of day starts again
+"$gen" -t 235500 -c 0.5,45 -n 3 -s 11 -g "$tmp/segm.yaml" $all >"$tmp/m.nmea"
+check "the log crosses midnight" grep -q '^\$GPZDA,000000.00,15,03,2026' "$tmp/m.nmea"
+status_is "import a log across midnight" 0 \
+	"$bin" import "$tmp/m.nmea" --ship "$ship" --segments "$tmp/segm.yaml" -o "$tmp/m"
+check "the figures and the current come back (across midnight)" close_enough "$tmp/m/import.txt"
+
 # the bundled recording
 status_is "import the sample recording" 0 "$bin" import samples/abs-vlcc-trial.nmea \
 	--ship "$ship" --segments samples/abs-vlcc-trial.yaml -q -o "$tmp/sample"

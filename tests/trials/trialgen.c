@@ -218,6 +218,40 @@ static void latlon(double lat, double lon, char *out, size_t n)
 		 lat < 0 ? 'S' : 'N', (int)floor(lo), lom, lon < 0 ? 'W' : 'E');
 }
 
+/* Days from 1970-01-01 of a civil date, and back (proleptic Gregorian;
+ * H. Hinnant's algorithms). */
+static long days_from_civil(int y, int m, int d)
+{
+	y -= m <= 2;
+	long era = (y >= 0 ? y : y - 399) / 400;
+	long yoe = y - era * 400;
+	long doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
+	long doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+	return era * 146097 + doe - 719468;
+}
+
+static void civil_from_days(long z, int *y, int *m, int *d)
+{
+	z += 719468;
+	long era = (z >= 0 ? z : z - 146096) / 146097;
+	long doe = z - era * 146097;
+	long yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
+	long doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+	long mp = (5 * doy + 2) / 153;
+	*d = (int)(doy - (153 * mp + 2) / 5 + 1);
+	*m = (int)(mp < 10 ? mp + 3 : mp - 9);
+	*y = (int)(yoe + era * 400 + (*m <= 2));
+}
+
+/* DDMMYY plus `days`. */
+static void date_after(const char *ddmmyy, long days, int *dd, int *mo, int *yy)
+{
+	int d = (ddmmyy[0] - '0') * 10 + (ddmmyy[1] - '0');
+	int m = (ddmmyy[2] - '0') * 10 + (ddmmyy[3] - '0');
+	int y = 2000 + (ddmmyy[4] - '0') * 10 + (ddmmyy[5] - '0');
+	civil_from_days(days_from_civil(y, m, d) + days, yy, mo, dd);
+}
+
 int main(int argc, char **argv)
 {
 	double hz = 1, cur_kn = 0, cur_deg = 0, noise = 0, lat0d = 35, lon0d = 129;
@@ -297,8 +331,12 @@ int main(int argc, char **argv)
 			snprintf(tod, sizeof tod, "%02d%02d%05.2f", (int)(ut / 3600),
 				 (int)fmod(ut / 60, 60), fmod(ut, 60));
 			if (first || fmod(tl, 60) < dt / 2) {
-				snprintf(body, sizeof body, "GPZDA,%s,%c%c,%c%c,20%c%c,00,00", tod,
-					 date[0], date[1], date[2], date[3], date[4], date[5]);
+				/* the date of this second: the start's, plus the
+				 * midnights passed */
+				int dd, mo, yy;
+				date_after(date, (long)floor((sec + tt) / 86400.0), &dd, &mo, &yy);
+				snprintf(body, sizeof body, "GPZDA,%s,%02d,%02d,%04d,00,00", tod,
+					 dd, mo, yy);
 				emit(body);
 				first = 0;
 			}

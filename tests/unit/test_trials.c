@@ -110,6 +110,38 @@ static void test_sentences(void **state)
 	wh_diag_free(&d);
 }
 
+/* Positions the receiver did not measure are no fix: GGA quality 6
+ * (estimated, dead reckoning), 7 (manual), 8 (simulator); RMC, GLL and VTG
+ * with the NMEA 2.3 mode E, N, M or S.  Quality 2 (DGPS) and mode D are
+ * measured. */
+static void test_estimated_is_no_fix(void **state)
+{
+	(void)state;
+	const char *b[] = {
+		"GPZDA,100000.00,14,03,2026,00,00",
+		"GPGGA,100000.00,5321.6802,N,00630.3372,W,6,8,1.03,61.7,M,55.2,M,,",
+		"GPGGA,100001.00,5321.6802,N,00630.3372,W,7,8,1.03,61.7,M,55.2,M,,",
+		"GPGGA,100002.00,5321.6802,N,00630.3372,W,8,8,1.03,61.7,M,55.2,M,,",
+		"GPRMC,100003.00,A,5321.6802,N,00630.3372,W,10.0,45.0,140326,,,E",
+		"GPGLL,5321.6802,N,00630.3372,W,100004.00,A,N",
+		"GPGGA,100005.00,5321.6802,N,00630.3372,W,2,8,1.03,61.7,M,55.2,M,,",
+		"GPVTG,45.0,T,,M,10.0,N,18.52,K,E",
+		"GPRMC,100006.00,A,5321.6802,N,00630.3372,W,10.0,45.0,140326,,,D",
+		NULL};
+	trl_log l;
+	wh_diag d;
+	assert_int_equal(parse(log_of(b), &l, &d), 0);
+	assert_int_equal(l.c.no_fix, 6);
+	int fixes = 0;
+	for (int i = 0; i < l.n; i++)
+		fixes += isfinite(l.e[i].lat_rad[0]);
+	assert_int_equal(fixes, 2); /* the DGPS GGA and the mode-D RMC */
+	for (int i = 0; i < l.n; i++)
+		assert_true(isnan(l.e[i].sog_mps) || fabs(l.e[i].t_s - 6) < 1e-9);
+	trl_log_free(&l);
+	wh_diag_free(&d);
+}
+
 static void test_midnight(void **state)
 {
 	(void)state;
@@ -430,6 +462,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_checksum),
 		cmocka_unit_test(test_sentences),
+		cmocka_unit_test(test_estimated_is_no_fix),
 		cmocka_unit_test(test_midnight),
 		cmocka_unit_test(test_time_back),
 		cmocka_unit_test(test_truncated),
