@@ -252,12 +252,18 @@ int trl_detect(const trl_log *l, trl_plan *p, wh_diag *d)
 		/* the next event: rudder off its approach angle, or the shaft
 		 * reversing */
 		int j = i + 1, kind = 0;
+		/* a scan for astern from j that failed at fail_q: one from a
+		 * later j below it, at no more rpm, fails there too (no
+		 * rescanning a long slow stretch: linear, not quadratic) */
+		int fail_q = -1;
+		double fail_rpm = -INFINITY;
 		for (; j < l->n; j++) {
 			if (fabs(l->e[j].helm_rad - h0) > thr) {
 				kind = 1;
 				break;
 			}
-			if (n0 > 0 && l->e[j].rpm < 0.9 * n0) {
+			if (n0 > 0 && l->e[j].rpm < 0.9 * n0 &&
+			    !(j < fail_q && l->e[j].rpm <= fail_rpm)) {
 				/* the shaft slowing: a crash stop if it goes astern */
 				int q = j;
 				while (q < l->n && l->e[q].rpm >= 0 && l->e[q].rpm <= l->e[j].rpm + 1)
@@ -266,6 +272,8 @@ int trl_detect(const trl_log *l, trl_plan *p, wh_diag *d)
 					kind = 2;
 					break;
 				}
+				fail_q = q;
+				fail_rpm = l->e[j].rpm;
 			}
 		}
 		if (!kind)
