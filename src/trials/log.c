@@ -270,8 +270,9 @@ int trl_log_locate(trl_log *l, const trl_map *map, wh_diag *d)
 	if (b - a < 2) {
 		if (l->format == TRL_FMT_NMEA)
 			wh_diag_error(d, l->path, 0, 0, "no position fix%s in %ld "
-				      "sentences (%ld without a fix: GGA quality 0, "
-				      "RMC or GLL status V)",
+				      "sentences (%ld without a fix: GGA quality 0 or "
+				      "an estimate, 6 to 8; RMC or GLL status V; "
+				      "an estimated, manual or simulated mode)",
 				      b > a ? " but one" : "", l->c.sentences, l->c.no_fix);
 		else
 			wh_diag_error(d, l->path, 0, 0, "fewer than two rows with a "
