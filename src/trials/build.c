@@ -75,7 +75,12 @@ int trl_trajectory(const trl_log *l, const trl_segment *s,
 		m.x_m = e->x_m - l->e[lo].x_m - cx * m.t_s;
 		m.y_m = e->y_m - l->e[lo].y_m - cy * m.t_s;
 		m.psi_rad = e->psi_rad - turns; /* starting within 0 to 360 deg */
-		m.u_mps = isfinite(e->stw_mps) ? e->stw_mps : wx * cp + wy * sp;
+		double along = wx * cp + wy * sp;
+		/* VHW's magnitude takes its sign from the track through the
+		 * water (moving astern after a crash stop) */
+		m.u_mps = !isfinite(e->stw_mps) ? along
+			  : e->stw_unsigned && along < 0 ? -e->stw_mps
+							 : e->stw_mps;
 		m.v_mps = isfinite(e->stw_trans_mps) ? e->stw_trans_mps : -wx * sp + wy * cp;
 		if (isfinite(e->r_rad_s)) {
 			m.r_rad_s = e->r_rad_s;

@@ -187,13 +187,16 @@ static void fit_positions(trl_log *l)
  * filtered by it (trials.h, trl_log_locate). */
 static void ground(trl_log *l, const trl_map *map)
 {
-	double ox = map->n_ant ? map->ant[0].x_m : 0, oy = map->n_ant ? map->ant[0].y_m : 0;
 	int nv = 0;
 	for (int i = 0; i < l->n; i++) {
 		trl_epoch *e = &l->e[i];
 		e->gx_mps = e->gy_mps = NAN;
 		if (!isfinite(e->sog_mps) || !isfinite(e->cog_rad))
 			continue;
+		/* the offset of the antenna whose speed it is (its talker) */
+		int ka = e->sog_ant < map->n_ant ? e->sog_ant : 0;
+		double ox = map->n_ant ? map->ant[ka].x_m : 0;
+		double oy = map->n_ant ? map->ant[ka].y_m : 0;
 		int a = i ? i - 1 : i, b = i + 1 < l->n ? i + 1 : i;
 		double r = isfinite(e->r_rad_s) ? e->r_rad_s
 			   : (l->e[b].psi_rad - l->e[a].psi_rad) / (l->e[b].t_s - l->e[a].t_s);

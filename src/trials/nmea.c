@@ -278,6 +278,8 @@ static int sentence(parser *p, const char *talker, const char *ty, fields *f)
 		if (set_pos(p, e, talker, angle(v[2], v[3], 2), angle(v[4], v[5], 3)) < 0)
 			return -1;
 		if (!isfinite(e->sog_mps) && isfinite(num(v[6]))) {
+			int k = antenna(p, talker);
+			e->sog_ant = k < 0 ? 0 : k;
 			e->sog_mps = wh_kn2mps(num(v[6]));
 			e->cog_rad = wh_deg2rad(num(v[7]));
 		}
@@ -314,6 +316,10 @@ static int sentence(parser *p, const char *talker, const char *ty, fields *f)
 			sog = num(v[6]) / 1.852;
 		if (!isfinite(sog))
 			return -1;
+		if (isfinite(e->sog_mps))
+			return 0; /* the first of the epoch: nearest its time */
+		int k = antenna(p, talker);
+		e->sog_ant = k < 0 ? 0 : k;
 		e->sog_mps = wh_kn2mps(sog);
 		e->cog_rad = isfinite(cog) ? wh_deg2rad(cog) : NAN;
 		return 0;
@@ -327,7 +333,8 @@ static int sentence(parser *p, const char *talker, const char *ty, fields *f)
 			return -1;
 		if (ty[0] == 'T' && strcmp(v[1], "A") && strcmp(v[1], "E"))
 			return -2; /* THS mode V (invalid), M, S */
-		e->gyro_rad = wh_deg2rad(h);
+		if (!isfinite(e->gyro_rad)) /* the first of the epoch */
+			e->gyro_rad = wh_deg2rad(h);
 		return 0;
 	}
 	if (!strcmp(ty, "ROT")) {
@@ -339,7 +346,8 @@ static int sentence(parser *p, const char *talker, const char *ty, fields *f)
 		double r = num(v[0]);
 		if (!isfinite(r))
 			return -1;
-		e->r_rad_s = wh_deg2rad(r) / 60;
+		if (!isfinite(e->r_rad_s))
+			e->r_rad_s = wh_deg2rad(r) / 60;
 		p->l->has_rot = 1;
 		return 0;
 	}
@@ -350,7 +358,8 @@ static int sentence(parser *p, const char *talker, const char *ty, fields *f)
 		double a = num(v[0]);
 		if (!isfinite(a) || strcmp(v[1], "A") || fabs(a) > 90)
 			return -1;
-		e->helm_rad = wh_deg2rad(a);
+		if (!isfinite(e->helm_rad))
+			e->helm_rad = wh_deg2rad(a);
 		p->l->has_helm = 1;
 		return 0;
 	}
@@ -369,7 +378,8 @@ static int sentence(parser *p, const char *talker, const char *ty, fields *f)
 		double n = num(v[2]);
 		if (!isfinite(n) || strcmp(v[4], "A"))
 			return -1;
-		e->rpm = n;
+		if (!isfinite(e->rpm))
+			e->rpm = n;
 		p->l->has_rpm = 1;
 		return 0;
 	}
@@ -397,7 +407,10 @@ static int sentence(parser *p, const char *talker, const char *ty, fields *f)
 		double s = num(v[4]);
 		if (!isfinite(s))
 			return -1;
-		e->stw_mps = wh_kn2mps(s);
+		if (!isfinite(e->stw_mps)) {
+			e->stw_mps = wh_kn2mps(s);
+			e->stw_unsigned = 1; /* VHW's speed is a magnitude */
+		}
 		p->l->has_stw = 1;
 		return 0;
 	}
@@ -410,8 +423,10 @@ static int sentence(parser *p, const char *talker, const char *ty, fields *f)
 			return -2;
 		if (!isfinite(a) || !isfinite(b))
 			return -1;
+		/* signed, and preferred to VHW's magnitude */
 		e->stw_mps = wh_kn2mps(a);
 		e->stw_trans_mps = wh_kn2mps(b);
+		e->stw_unsigned = 0;
 		p->l->has_stw = 1;
 		return 0;
 	}

@@ -127,7 +127,9 @@ typedef struct trl_epoch {
 	double sog_mps, cog_rad;
 	double gx_mps, gy_mps;      /* the centre of gravity's velocity over
 				       ground, after locate */
+	int sog_ant;                /* the antenna whose speed sog_mps is */
 	double stw_mps, stw_trans_mps;
+	int stw_unsigned;           /* 1: stw_mps is a magnitude (VHW) */
 	double r_rad_s, helm_rad, rpm;
 	double wind_mps, wind_rad;  /* as recorded (wind_true says which) */
 	int wind_true;

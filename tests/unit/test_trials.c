@@ -142,6 +142,36 @@ static void test_estimated_is_no_fix(void **state)
 	wh_diag_free(&d);
 }
 
+/* A sentence without a time belongs to the epoch open when it arrives; of
+ * several in one epoch (a 10 Hz gyro, a 1 Hz fix) the first is kept, the
+ * nearest the epoch's time; VBW's signed speed is preferred to VHW's
+ * magnitude, and a speed over ground is its talker's antenna's. */
+static void test_first_of_the_epoch(void **state)
+{
+	(void)state;
+	const char *b[] = {
+		"GPZDA,100000.00,14,03,2026,00,00",
+		"GPGGA,100000.00,5321.6802,N,00630.3372,W,1,8,1.03,61.7,M,55.2,M,,",
+		"HEHDT,10.0,T", "HEHDT,11.0,T", "HEHDT,12.0,T",
+		"AGRSA,5.0,A,,V", "AGRSA,6.0,A,,V",
+		"VWVHW,,T,,M,9.5,N,17.6,K",
+		"VWVBW,-0.5,0.1,A",
+		"GNVTG,45.0,T,,M,10.0,N,18.52,K,A",
+		"GPVTG,45.0,T,,M,11.0,N,20.37,K,A",
+		NULL};
+	trl_log l;
+	wh_diag d;
+	assert_int_equal(parse(log_of(b), &l, &d), 0);
+	assert_int_equal(l.n, 1);
+	const trl_epoch *e = &l.e[0];
+	assert_true(fabs(wh_rad2deg(e->gyro_rad) - 10) < 1e-12);
+	assert_true(fabs(wh_rad2deg(e->helm_rad) - 5) < 1e-12);
+	assert_true(fabs(e->stw_mps + 0.5 * 1852.0 / 3600) < 1e-12 && !e->stw_unsigned);
+	assert_true(fabs(e->sog_mps - 10 * 1852.0 / 3600) < 1e-12);
+	trl_log_free(&l);
+	wh_diag_free(&d);
+}
+
 static void test_midnight(void **state)
 {
 	(void)state;
@@ -463,6 +493,7 @@ int main(void)
 		cmocka_unit_test(test_checksum),
 		cmocka_unit_test(test_sentences),
 		cmocka_unit_test(test_estimated_is_no_fix),
+		cmocka_unit_test(test_first_of_the_epoch),
 		cmocka_unit_test(test_midnight),
 		cmocka_unit_test(test_time_back),
 		cmocka_unit_test(test_truncated),
