@@ -216,6 +216,29 @@ static void check_conditions(const trl_log *l, const trl_plan *p,
 		wh_diag_warn(d, f, 0, 0, "sea state %d with wind Beaufort %d: trials "
 			     "are not recommended above sea state 2 with Beaufort 3 "
 			     "(Section 4/2)", p->sea_state, bf);
+	/* Section 4/2: with a current, every kind of test both from an
+	 * initial following and an initial ahead current */
+	for (int i = 0; cur->found && wh_mps2kn(cur->speed_mps) > 0.1 && i < p->n; i++) {
+		int ahead = 0, following = 0, first = 1;
+		for (int j = 0; j < p->n; j++) {
+			if (p->seg[j].m->kind != p->seg[i].m->kind)
+				continue;
+			if (j < i) { /* this kind was looked at already */
+				first = 0;
+				break;
+			}
+			const trl_epoch *e = &l->e[trl_log_index(l, p->seg[j].execute_s)];
+			double along = cos(e->psi_rad - cur->dir_rad);
+			following += along > 0;
+			ahead += along < 0;
+		}
+		if (first && (!ahead || !following))
+			wh_diag_warn(d, f, p->seg[i].line, 0, "%s: every one began with "
+				     "the current %s: Section 4/2 asks for the tests both "
+				     "from an initial following and an initial ahead "
+				     "current", p->seg[i].m->title,
+				     ahead ? "from ahead" : "from astern (following)");
+	}
 	if (cur->found && wh_mps2kn(cur->rms_mps) > 0.1)
 		wh_diag_warn(d, l->path, 0, 0, "the current is not uniform: its RMS "
 			     "(A6.5) is %.2f kn about %.2f kn; Section 4/2 asks for a "

@@ -87,7 +87,11 @@ check "the figures and the current come back (across midnight)" close_enough "$t
 status_is "import the sample recording" 0 "$bin" import samples/abs-vlcc-trial.nmea \
 	--ship "$ship" --segments samples/abs-vlcc-trial.yaml -q -o "$tmp/sample"
 check "its figures and current come back" close_enough "$tmp/sample/import.txt"
-check "it warns of nothing" test ! -s "$tmp/err"
+# its runs all start heading north, the current setting 045: Section 4/2's
+# following-and-ahead rule is the one thing it is warned of
+check "it warns of one thing: the current always from astern" sh -c \
+	"grep -q 'began with the current from astern' '$tmp/err' &&
+	 ! grep -v 'Section 4/2 asks for the tests both' '$tmp/err' | grep -q ."
 
 # 0.2 Hz, the manoeuvres found from the rudder and the shaft
 "$gen" -r 0.2 -c 0.5,45 -n 3 -d 0.005 -x 0.005 -s 8 $all >"$tmp/b.nmea"
