@@ -149,31 +149,40 @@ static void hms(double sec, char *out, size_t n)
 	snprintf(out, n, "%02d:%02d:%05.2f", h, m, fmod(sec, 60));
 }
 
-/* The wind of the log as true wind: mean and largest speed. */
-static void true_wind(const trl_log *l, double *mean_mps, double *max_mps)
+/* The wind of the log as true wind: mean and largest speed, and the
+ * direction of the mean wind (where it blows from). */
+static void true_wind(const trl_log *l, double *mean_mps, double *max_mps,
+		      double *from_rad)
 {
-	double s = 0, mx = 0;
+	double s = 0, mx = 0, sx = 0, sy = 0; /* the air's velocity, summed */
 	int n = 0;
 	for (int i = 0; i < l->n; i++) {
 		const trl_epoch *e = &l->e[i];
 		if (!isfinite(e->wind_mps))
 			continue;
 		double w = e->wind_mps;
+		/* the air moves towards the bearing opposite the one the wind
+		 * comes from: heading + the angle off the bow + 180 deg */
+		double dir = e->psi_rad + e->wind_rad + WH_PI;
+		double ax = w * cos(dir), ay = w * sin(dir);
 		if (!e->wind_true) {
 			/* the air's velocity past the ship plus the ship's own */
 			int a = i ? i - 1 : i, b = i + 1 < l->n ? i + 1 : i;
 			double dt = l->e[b].t_s - l->e[a].t_s;
-			double gx = dt > 0 ? (l->e[b].x_m - l->e[a].x_m) / dt : 0;
-			double gy = dt > 0 ? (l->e[b].y_m - l->e[a].y_m) / dt : 0;
-			double dir = e->psi_rad + e->wind_rad + WH_PI;
-			w = hypot(w * cos(dir) + gx, w * sin(dir) + gy);
+			ax += dt > 0 ? (l->e[b].x_m - l->e[a].x_m) / dt : 0;
+			ay += dt > 0 ? (l->e[b].y_m - l->e[a].y_m) / dt : 0;
+			w = hypot(ax, ay);
 		}
+		sx += ax, sy += ay;
 		s += w;
 		mx = fmax(mx, w);
 		n++;
 	}
 	*mean_mps = n ? s / n : NAN;
 	*max_mps = n ? mx : NAN;
+	/* the mean direction it blows from (Section 4/5), of the mean vector */
+	double from = atan2(-sy, -sx);
+	*from_rad = n && hypot(sx, sy) > 0 ? (from < 0 ? from + 2 * WH_PI : from) : NAN;
 }
 
 /* Section 4/2's conditions, checked: warnings into d, values into o. */
@@ -189,8 +198,8 @@ static void check_conditions(const trl_log *l, const trl_plan *p,
 		cJSON_AddNumberToObject(o, "sea_state", p->sea_state);
 	else
 		cJSON_AddNullToObject(o, "sea_state");
-	double wm, wx;
-	true_wind(l, &wm, &wx);
+	double wm, wx, wfrom;
+	true_wind(l, &wm, &wx, &wfrom);
 	int bf = p->beaufort >= 0 ? p->beaufort : isfinite(wm) ? trl_beaufort(wm) : -1;
 	if (bf >= 0)
 		cJSON_AddNumberToObject(o, "beaufort", bf);
@@ -198,6 +207,7 @@ static void check_conditions(const trl_log *l, const trl_plan *p,
 		cJSON_AddNullToObject(o, "beaufort");
 	app_json_num(o, "wind_mean_kn", wh_mps2kn(wm), 1);
 	app_json_num(o, "wind_max_kn", wh_mps2kn(wx), 1);
+	app_json_num(o, "wind_from_deg", wh_rad2deg(wfrom), 0);
 	if (!isfinite(p->depth_m))
 		wh_diag_warn(d, f, 0, 0, "the depth of the trial site is not given "
 			     "(trial.depth): Section 4/2 asks for more than 4 x the "

@@ -55,6 +55,11 @@ check "the figures and the current come back (1 Hz)" close_enough "$tmp/a/import
 check "corrupt sentences are counted" grep -Eq 'bad checksum [1-9]' "$tmp/a/import.txt"
 check "results.json and a CSV per manoeuvre" test -s "$tmp/a/results.json" -a \
 	-s "$tmp/a/full-load/turning_port.csv" -a -s "$tmp/a/full-load/crash_stop.csv"
+# the generator's wind: 8 kn true from 200 deg, recorded relative (MWV R)
+check "the mean true wind and the direction it blows from" awk '
+	/"wind_mean_kn":/ { gsub(/[,\t ]/, ""); split($0, a, ":"); k = a[2] }
+	/"wind_from_deg":/ { gsub(/[,\t ]/, ""); split($0, a, ":"); f = a[2] }
+	END { exit !(k > 7.8 && k < 8.2 && f >= 197 && f <= 203) }' "$tmp/a/results.json"
 check "the condition is marked as trials" grep -Eq '"data":[[:space:]]*"trial"' "$tmp/a/results.json"
 check "with the trial's date and place" grep -Eq '"date":[[:space:]]*"2026-03-14"' "$tmp/a/results.json"
 check "the summary is printed" grep -q 'prediction vs trial' "$tmp/out"
