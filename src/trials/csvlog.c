@@ -127,6 +127,27 @@ int trl_csvlog_parse(const char *path, const char *text, size_t len,
 		}
 		if (bad)
 			break;
+		/* what no position on the earth is (radians, after the map's
+		 * units): a latitude beyond the poles, a longitude beyond a
+		 * turn (a heading may be continuous over many turns) */
+		static const struct {
+			int col;
+			double lim_deg;
+			const char *what;
+		} range[] = {{TRL_COL_LAT, 90, "a latitude is within -90 and 90 deg"},
+			     {TRL_COL_LON, 360, "a longitude is within -360 and 360 deg"}};
+		for (size_t k = 0; k < sizeof range / sizeof range[0]; k++) {
+			double x = v[range[k].col];
+			if (isfinite(x) && fabs(wh_rad2deg(x)) > range[k].lim_deg) {
+				wh_diag_error(d, path, line, 1, "column '%s' is %.6g deg: %s",
+					      map->col[range[k].col].name, wh_rad2deg(x),
+					      range[k].what);
+				bad++;
+				break;
+			}
+		}
+		if (bad)
+			break;
 		double t = v[TRL_COL_TIME];
 		if (!isfinite(t)) {
 			wh_diag_error(d, path, line, 1, "column '%s' (time) must not be "

@@ -200,6 +200,10 @@ bad_is "a unit missing in the map" "^wheelhouse: $tmp/e5.yaml:9:12: columns.head
 	"$bin" import "$tmp/d.csv" --ship "$ship" --map "$tmp/e5.yaml"
 bad_is "a CSV without a map" "^wheelhouse: $tmp/d.csv: a CSV recording needs a map" \
 	"$bin" import "$tmp/d.csv" --ship "$ship"
+printf 'time;lat;lon;hdg\n0;35.0;129.0;0\n1;95.0;129.0;0\n2;35.0;129.0;0\n' >"$tmp/e7.csv"
+printf 'format: csv\ndelimiter: ";"\ncolumns:\n  time: {column: time, unit: s}\n  lat: {column: lat, unit: deg}\n  lon: {column: lon, unit: deg}\n  heading: {column: hdg, unit: deg}\n' >"$tmp/e7.yaml"
+bad_is "a latitude beyond the poles" "^wheelhouse: $tmp/e7.csv:3:1: column 'lat' is 95 deg: a latitude is within -90 and 90 deg$" \
+	"$bin" import "$tmp/e7.csv" --ship "$ship" --map "$tmp/e7.yaml"
 printf 'manoeuvres:\n  - {run: turning_sideways, execute: 60 s}\n' >"$tmp/e6.yaml"
 bad_is "an unknown run in the segments" "^wheelhouse: $tmp/e6.yaml:2:11: manoeuvres\[0\]\.run must be a run a trial records" \
 	"$bin" import "$tmp/a.nmea" --ship "$ship" --segments "$tmp/e6.yaml"
