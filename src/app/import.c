@@ -473,7 +473,7 @@ static cJSON *trial_json(imp *x, const app_sim *s, int ci, cJSON *segs,
 	}
 	/* what every document drawn from it says of its source */
 	wh_buf src = {0};
-	wh_buf_printf(&src, "sea trial%s%s%s%s, recorded in %s", date[0] ? " of " : "",
+	wh_buf_printf(&src, "Sea trial%s%s%s%s, recorded in %s", date[0] ? " of " : "",
 		      date, place[0] ? ", " : "", place, x->a->recording);
 	if (x->cur.found)
 		wh_buf_printf(&src, "; positions corrected for a current of %.2f kn "

@@ -162,7 +162,7 @@ status_is "poster -r from a trial" 0 "$bin" poster "$ship" -r "$tmp/a/results.js
 	--format pdf -q -o "$tmp/p"
 if command -v pdftotext >/dev/null 2>&1; then
 	check "the poster's footers name the trial" sh -c \
-		"pdftotext '$tmp/p/poster.pdf' - | grep -q 'sea trial of 2026-03-14'"
+		"pdftotext '$tmp/p/poster.pdf' - | grep -q 'Sea trial of 2026-03-14'"
 fi
 "$bin" assess "$ship" -r "$tmp/a/results.json" >"$tmp/out" 2>"$tmp/err"
 check "assess -r from a trial rates it" grep -q '^ratings: Rtd' "$tmp/out"
