@@ -350,6 +350,7 @@ static int trial_entry(imp *x, app_sim *s, int ci, cJSON *segs)
 	r->cond = c;
 	r->runs = wh_xcalloc((size_t)x->plan.n, sizeof *r->runs);
 	double rpm = NAN, helm_sum = 0, speed = NAN;
+	int n_helm = 0;
 	int rc = WH_EXIT_OK;
 	for (int i = 0; i < x->plan.n && rc == WH_EXIT_OK; i++) {
 		const trl_segment *g = &x->plan.seg[i];
@@ -371,7 +372,12 @@ static int trial_entry(imp *x, app_sim *s, int ci, cJSON *segs)
 			rpm = n;
 			speed = sp;
 		}
-		helm_sum += h;
+		/* the neutral rudder from straight approaches: a pull-out's
+		 * holds the turn (its rudder hard over), as for rpm above */
+		if (g->m->kind != MEAS_PULLOUT && isfinite(h)) {
+			helm_sum += h;
+			n_helm++;
+		}
 		cJSON *o = cJSON_CreateObject();
 		cJSON_AddStringToObject(o, "run", g->name);
 		char t[32];
@@ -388,7 +394,7 @@ static int trial_entry(imp *x, app_sim *s, int ci, cJSON *segs)
 			      g->end_s - g->execute_s, wh_mps2kn(sp), n);
 	}
 	r->test_rpm = rpm;
-	r->neutral_helm_rad = r->n_runs ? helm_sum / r->n_runs : NAN;
+	r->neutral_helm_rad = n_helm ? helm_sum / n_helm : NAN;
 	r->approach.u_mps = isfinite(speed) ? speed : c->test_speed_mps;
 	app_measure(s, ci);
 	meas_figures *f = &s->figs[ci];

@@ -333,10 +333,10 @@ int trl_detect(const trl_log *l, trl_plan *p, wh_diag *d)
 		s->param_rad = wh_deg2rad(s->m->param_deg);
 		meas_run_name(s->m, s->side, 0, NULL, s->name, sizeof s->name);
 		s->end_s = l->e[end].t_s;
-		/* one run of each name: a repeat is numbered */
+		/* one run of each name: a repeat is warned of and dropped */
 		int same = 0;
 		for (int q = 0; q < p->n; q++)
-			if (!strncmp(p->seg[q].name, s->name, strlen(s->name)))
+			if (!strcmp(p->seg[q].name, s->name))
 				same++;
 		if (same) {
 			wh_diag_warn(d, l->path, s->line, 1, "a second %s: only the first "
