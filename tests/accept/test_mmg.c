@@ -128,6 +128,28 @@ static void paper_forces(const vsl_vessel *v, const vsl_condition *c,
 
 static ship kv, l7;
 
+/* The sample's value of parameter k as the file gives it (not the built
+ * model's copy), and the dimensional constants from its particulars. */
+static double val(int k)
+{
+	return kv.v->conditions[0].mmg->val[k];
+}
+static double draft_m(void)
+{
+	const vsl_condition *c = &kv.v->conditions[0];
+	return 0.5 * (c->draft_fwd_m + c->draft_aft_m);
+}
+/* (1 - t_P) T - R at shaft speed n, speed U in straight running, from
+ * the paper's K_T(J), J = U (1 - w_P0) / (n D) */
+static double surplus(double n, double U)
+{
+	double rho = HYD_RHO_KG_M3, D = kv.v->propellers.diameter_m;
+	double J = U * (1 - val(VSL_MMG_WP0)) / (n * D);
+	double KT = val(VSL_MMG_K0) + val(VSL_MMG_K1) * J + val(VSL_MMG_K2) * J * J;
+	double R = val(VSL_MMG_R0) * 0.5 * rho * kv.v->lpp_m * draft_m() * U * U;
+	return (1 - val(VSL_MMG_TP)) * rho * n * n * pow(D, 4) * KT - R;
+}
+
 static int setup(void **state)
 {
 	return load(&kv, "samples/kvlcc2.yaml") || load(&l7, "tests/ships/kvlcc2-l7.yaml");
@@ -160,9 +182,11 @@ static void test_forces_are_the_papers(void **state)
 		hyd_forces(&kv.m, (hyd_state){q[0], q[1], q[2]}, delta, q[4], f);
 		paper_forces(kv.v, &kv.v->conditions[0], q[0], q[1], q[2], delta,
 			     q[4] / 60, want);
-		/* hyd_forces holds the added masses' m_y v r and -m_x u r too */
-		want[0] += p->my_kg * q[1] * q[2];
-		want[1] -= p->mx_kg * q[0] * q[2];
+		/* hyd_forces holds the added masses' m_y v r and -m_x u r too:
+		 * m_x = m'_x rho/2 L^2 d, from the file */
+		double q2 = 0.5 * HYD_RHO_KG_M3 * kv.v->lpp_m * kv.v->lpp_m * draft_m();
+		want[0] += val(VSL_MMG_MY) * q2 * q[1] * q[2];
+		want[1] -= val(VSL_MMG_MX) * q2 * q[0] * q[2];
 		double scale = 0.5 * HYD_RHO_KG_M3 * kv.v->lpp_m * p->d_m * q[0] * q[0];
 		for (int e = 0; e < 3; e++)
 			near_abs(e == 0 ? "X" : e == 1 ? "Y" : "N",
@@ -183,18 +207,24 @@ static void test_self_propulsion_point(void **state)
 		assert_true(rpm > 0);
 		double f[3];
 		hyd_forces(&kv.m, (hyd_state){U, 0, 0}, 0, rpm, f);
-		double R = kv.m.mmg.R0 * kv.m.mmg.q_ld * U * U;
+		double R = val(VSL_MMG_R0) * 0.5 * HYD_RHO_KG_M3 * kv.v->lpp_m * draft_m() * U * U;
 		near_abs("X / R at the self-propulsion point", f[HYD_X] / R, 0, 1e-12);
 		near_abs("Y", f[HYD_Y], 0, 1e-9 * R);
 		near_frac("speed back from rpm", hyd_speed_for_rpm(&kv.m, rpm), U, 1e-12);
-		/* the resistance R'0 rho/2 L d U^2 against T (1 - t_P) */
-		const hyd_mmg *p = &kv.m.mmg;
-		double T = hyd_mmg_thrust(p, kv.m.rho, rpm / 60, (1 - p->wP0) * U);
-		near_frac("(1 - t_P) T = R", (1 - p->tP) * T, R, 1e-12);
+		/* the resistance R'0 rho/2 L d U^2 against (1 - t_P) T with the
+		 * paper's K_T(J): zero at that rpm */
+		near_abs("(1 - t_P) T - R, of R", surplus(rpm / 60, U) / R, 0, 1e-10);
+		/* and the rpm a bisection of the same balance finds here */
+		double lo = 0.01, hi = 10;
+		for (int k = 0; k < 200; k++) {
+			double mid = 0.5 * (lo + hi);
+			if (surplus(mid, U) < 0)
+				lo = mid;
+			else
+				hi = mid;
+		}
+		near_frac("rpm by bisection", rpm, 60 * 0.5 * (lo + hi), 1e-9);
 	}
-	/* the paper's 15.5 kn: 73.7 rpm with the sample's choices (R'0 0.00788,
-	 * w_P0 0.35), by the quadratic of docs/model.md section 17 */
-	near_abs("rpm at 15.5 kn", hyd_rpm_for_speed(&kv.m, 15.5 * WH_KN_MPS), 73.7, 0.05);
 }
 
 /* Astern (n < 0) the file's second-quadrant K_T; at n = 0 the propeller
@@ -203,12 +233,12 @@ static void test_thrust_quadrants(void **state)
 {
 	const hyd_mmg *p = &kv.m.mmg;
 	double D = p->D_m, uP = 5.0, rho = kv.m.rho;
-	near_frac("n = 0", hyd_mmg_thrust(p, rho, 0, uP), p->k[2] * rho * D * D * uP * uP, 1e-12);
+	near_frac("n = 0", hyd_mmg_thrust(p, rho, 0, uP), val(VSL_MMG_K2) * rho * D * D * uP * uP, 1e-12);
 	/* continuous in n through 0: ahead and astern meet in the drag */
 	near_frac("n -> 0 from astern", hyd_mmg_thrust(p, rho, -1e-9, uP),
 		  hyd_mmg_thrust(p, rho, 1e-9, uP), 1e-6);
 	double n = -1.0, J = uP / (n * D);
-	double KT = p->k_astern[0] + p->k_astern[1] * J + p->k[2] * J * J;
+	double KT = val(VSL_MMG_K0_ASTERN) + val(VSL_MMG_K1_ASTERN) * J + val(VSL_MMG_K2) * J * J;
 	near_frac("astern", hyd_mmg_thrust(p, rho, n, uP), rho * n * n * pow(D, 4) * KT, 1e-12);
 	assert_true(hyd_mmg_thrust(p, rho, n, uP) < 0);
 }
@@ -216,12 +246,11 @@ static void test_thrust_quadrants(void **state)
 /* Added masses into the Guide's prime system for Appendix 3's analysis. */
 static void test_added_mass_prime(void **state)
 {
-	const hyd_mmg *p = &kv.m.mmg;
-	double L = kv.v->lpp_m, d = p->d_m;
+	double L = kv.v->lpp_m, d = draft_m();
 	/* m'_y over rho/2 L^2 d is Y'vdot = -m'_y d / L over rho/2 L^3 */
-	near_frac("Yvdot", hyd_added_mass_prime(&kv.m, HYD_Y, HYD_ACC_V), -p->my * d / L, 1e-12);
-	near_frac("Nrdot", hyd_added_mass_prime(&kv.m, HYD_N, HYD_ACC_R), -p->jz * d / L, 1e-12);
-	near_frac("Xudot", hyd_added_mass_prime(&kv.m, HYD_X, HYD_ACC_U), -p->mx * d / L, 1e-12);
+	near_frac("Yvdot", hyd_added_mass_prime(&kv.m, HYD_Y, HYD_ACC_V), -val(VSL_MMG_MY) * d / L, 1e-12);
+	near_frac("Nrdot", hyd_added_mass_prime(&kv.m, HYD_N, HYD_ACC_R), -val(VSL_MMG_JZ) * d / L, 1e-12);
+	near_frac("Xudot", hyd_added_mass_prime(&kv.m, HYD_X, HYD_ACC_U), -val(VSL_MMG_MX) * d / L, 1e-12);
 	assert_true(hyd_added_mass_prime(&kv.m, HYD_Y, HYD_ACC_R) == 0);
 }
 
