@@ -26,7 +26,6 @@
 #include <math.h>
 #include <string.h>
 
-#define G_MPS2 9.80665
 /* 1/U is taken as 1/max(U, floor) in the hull's third- and fourth-order
  * terms (docs/model.md section 17): the floor is a Froude number, so a
  * model-scale ship has the same floor in its own units. */
@@ -199,7 +198,7 @@ int hyd_mmg_build(const vsl_vessel *v, const vsl_condition *c, hyd_model *m,
 	p->gammaR_minus = k[VSL_MMG_GAMMA_MINUS];
 	p->lR = k[VSL_MMG_LR], p->epsilon = k[VSL_MMG_EPSILON];
 	p->kappa = k[VSL_MMG_KAPPA];
-	p->u_floor_mps = MMG_U_FLOOR_FN * sqrt(G_MPS2 * L);
+	p->u_floor_mps = hyd_froude_speed_mps(m, MMG_U_FLOOR_FN);
 	assert(p->D_m > 0 && p->A_R_m2 > 0 && p->eta > 0 && p->eta <= 1 &&
 	       p->f_alpha > 0 && p->q_ld > 0); /* G1, from V6 */
 

@@ -217,9 +217,14 @@ void hyd_forces(const hyd_model *m, hyd_state s, double helm_rad, double rpm,
 		hyd_guide_forces(m, s, helm_rad, hyd_uc_from_rpm(m, rpm), f);
 }
 
+double hyd_froude_speed_mps(const hyd_model *m, double fn)
+{
+	return fn * sqrt(WH_G_MPS2 * m->L_m);
+}
+
 double hyd_speed_floor_mps(const hyd_model *m)
 {
-	return 0.01 * sqrt(WH_G_MPS2 * m->L_m);
+	return hyd_froude_speed_mps(m, 0.01);
 }
 
 const char *hyd_equations(vsl_model_kind k)

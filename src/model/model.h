@@ -158,6 +158,8 @@ double hyd_added_mass_prime(const hyd_model *m, hyd_eq eq, hyd_acc acc);
  * number of 0.01, sqrt(g L) / 100 (0.59 m/s for a 350 m ship, 0.08 m/s
  * for a 7 m model), so that a model-scale ship has its ship's floors. */
 double hyd_speed_floor_mps(const hyd_model *m);
+/* The speed of Froude number fn for this ship: fn sqrt(g L). */
+double hyd_froude_speed_mps(const hyd_model *m, double fn);
 
 /* What a model of the file's kind is, in words: for results.json's
  * model.equations, and for the documents' source line. */
