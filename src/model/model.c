@@ -435,6 +435,27 @@ static void build_tr(const vsl_condition *c, hyd_model *m, const char *path,
 	}
 }
 
+void hyd_stall_hint(const hyd_model *m, hyd_state s, double rpm, char *buf,
+		    size_t n)
+{
+	if (m->kind == HYD_MMG) {
+		snprintf(buf, n, "likely a value out of the model's range (check "
+			 "the mmg parameters and the engine orders' rpm)");
+		return;
+	}
+	double uc = hyd_uc_from_rpm(m, rpm), jump;
+	int i = s.u_mps > 0 ? hyd_tr_jump_near(m, uc / s.u_mps, &jump) : -1;
+	if (i >= 0)
+		snprintf(buf, n, "likely a discontinuous force: eta = u_c / u = %.4g "
+			 "is where thrust-resistance sets %d and %d jump by %.3g "
+			 "(make them meet at eta = %g)", uc / s.u_mps, i + 1, i + 2,
+			 jump, m->tr[i].eta_min);
+	else
+		snprintf(buf, n, "likely a discontinuous force or a value out of "
+			 "the model's range (check the coefficients, the "
+			 "thrust-resistance sets and the engine orders' speeds)");
+}
+
 int hyd_tr_jump_near(const hyd_model *m, double eta, double *jump)
 {
 	for (int i = 0; i + 1 < m->n_tr; i++) {

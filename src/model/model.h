@@ -161,6 +161,13 @@ double hyd_speed_floor_mps(const hyd_model *m);
 /* The speed of Froude number fn for this ship: fn sqrt(g L). */
 double hyd_froude_speed_mps(const hyd_model *m, double fn);
 
+/* What most likely keeps an integration from advancing at state s and
+ * rpm, in words (a "likely ..." sentence into buf): the Guide's model
+ * names thrust-resistance sets that jump where it is; else what to check
+ * in the file's data of the model's kind. */
+void hyd_stall_hint(const hyd_model *m, hyd_state s, double rpm, char *buf,
+		    size_t n);
+
 /* What a model of the file's kind is, in words: for results.json's
  * model.equations, and for the documents' source line. */
 const char *hyd_equations(vsl_model_kind k);

@@ -299,8 +299,6 @@ static long step_budget(const integ *g)
 static void likely_cause(const integ *g, double t, const double *y, char *buf,
 			 size_t n)
 {
-	double uc = hyd_speed_for_rpm(g->m, integ_rpm(g, t)), jump;
-	int i = y[IY_U] > 0 ? hyd_tr_jump_near(g->m, uc / y[IY_U], &jump) : -1;
 	double U = fmax(g->u_ref_mps, hyd_speed_floor_mps(g->m)), uc_max = 0,
 	       rpm_max = 0;
 	for (int k = 0; k < g->sched.n; k++) {
@@ -313,15 +311,9 @@ static void likely_cause(const integ *g, double t, const double *y, char *buf,
 			 "engine commands u_c = %.3g kn at %.4g rpm, over twice the "
 			 "test speed (check the engine orders' speeds)",
 			 wh_mps2kn(uc_max), rpm_max);
-	else if (i >= 0)
-		snprintf(buf, n, "likely a discontinuous force: eta = u_c / u = %.4g "
-			 "is where thrust-resistance sets %d and %d jump by %.3g "
-			 "(make them meet at eta = %g)", uc / y[IY_U], i + 1, i + 2,
-			 jump, g->m->tr[i].eta_min);
-	else
-		snprintf(buf, n, "likely a discontinuous force or a value out of "
-			 "the model's range (check the coefficients, the "
-			 "thrust-resistance sets and the engine orders' speeds)");
+	else /* what the model knows of its own discontinuities */
+		hyd_stall_hint(g->m, (hyd_state){y[IY_U], y[IY_V], y[IY_R]},
+			       integ_rpm(g, t), buf, n);
 }
 
 /* I3's step bounds after step number g->n_steps, ended at t: NULL, or
