@@ -626,6 +626,13 @@ char *wh_read_text(const char *path, size_t *len, wh_diag *d)
 
 /* ---- small maths ------------------------------------------------------- */
 
+double wh_det3(const double a[3][3])
+{
+	return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+	       a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+	       a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+}
+
 double wh_wrap_pi(double a_rad)
 {
 	if (!isfinite(a_rad))

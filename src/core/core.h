@@ -413,6 +413,8 @@ static inline double wh_clamp(double x, double lo, double hi)
 static inline double wh_sign(double x) { return (x > 0) - (x < 0); }
 /* Wrap an angle to (-pi, pi]. */
 double wh_wrap_pi(double a_rad);
+/* The determinant of a 3 x 3 matrix (cofactors along the first row). */
+double wh_det3(const double a[3][3]);
 /*
  * Format a double as snprintf("%.*f") does in the C locale (exact binary
  * value, ties to even), except that a number whose digits are all zero has

@@ -295,9 +295,7 @@ void hyd_accel(const hyd_model *m, hyd_state s, double helm_rad, double rpm,
 
 static int invert3(const double a[3][3], double inv[3][3])
 {
-	double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
-		     a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
-		     a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+	double det = wh_det3(a);
 	double norm = fabs(a[0][0]) * fabs(a[1][1]) * fabs(a[2][2]);
 	if (!(fabs(det) > 1e-9 * norm))
 		return -1;
@@ -510,9 +508,7 @@ int hyd_build(const vsl_vessel *v, const vsl_condition *c, hyd_model *m,
 	/* M must be positive definite: a body cannot have negative inertia.
 	 * Sylvester's criterion on the leading minors. */
 	double d1 = M[0][0], d2 = M[0][0] * M[1][1] - M[0][1] * M[1][0];
-	double d3 = M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
-		    M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
-		    M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+	double d3 = wh_det3((const double (*)[3])M);
 	if (!(d1 > 0 && d2 > 0 && d3 > 0)) {
 		wh_diag_error(d, v->path, c->mark.line, c->mark.col,
 			      "conditions[%d]: mass plus added mass is not positive "

@@ -234,9 +234,7 @@ int sim_steady_stable(const hyd_model *m, const sim_steady *s, double rpm)
 	double minors = J[0][0] * J[1][1] - J[0][1] * J[1][0] +
 			J[0][0] * J[2][2] - J[0][2] * J[2][0] +
 			J[1][1] * J[2][2] - J[1][2] * J[2][1];
-	double det = J[0][0] * (J[1][1] * J[2][2] - J[1][2] * J[2][1]) -
-		     J[0][1] * (J[1][0] * J[2][2] - J[1][2] * J[2][0]) +
-		     J[0][2] * (J[1][0] * J[2][1] - J[1][1] * J[2][0]);
+	double det = wh_det3((const double (*)[3])J);
 	double a2 = -tr, a1 = minors, a0 = -det;
 	return a2 > 0 && a0 > 0 && a2 * a1 > a0;
 }

@@ -148,9 +148,7 @@ static void fit_positions(trl_log *l)
 		}
 		double M[3][3] = {{S[0], S[1], S[2]}, {S[1], S[2], S[3]},
 				  {S[2], S[3], S[4]}};
-		double det = M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
-			     M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
-			     M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+		double det = wh_det3((const double (*)[3])M);
 		trl_epoch *e = &l->e[i];
 		if (b - a < 3 || !(fabs(det) > 1e-12 * S[0] * S[2] * S[4])) {
 			/* too few points: the chord of the neighbours */
@@ -169,12 +167,8 @@ static void fit_positions(trl_log *l)
 			memcpy(m1, M, sizeof M);
 			for (int k = 0; k < 3; k++)
 				m0[k][0] = r[k], m1[k][1] = r[k];
-			c[q][0] = (m0[0][0] * (m0[1][1] * m0[2][2] - m0[1][2] * m0[2][1]) -
-				   m0[0][1] * (m0[1][0] * m0[2][2] - m0[1][2] * m0[2][0]) +
-				   m0[0][2] * (m0[1][0] * m0[2][1] - m0[1][1] * m0[2][0])) / det;
-			c[q][1] = (m1[0][0] * (m1[1][1] * m1[2][2] - m1[1][2] * m1[2][1]) -
-				   m1[0][1] * (m1[1][0] * m1[2][2] - m1[1][2] * m1[2][0]) +
-				   m1[0][2] * (m1[1][0] * m1[2][1] - m1[1][1] * m1[2][0])) / det;
+			c[q][0] = wh_det3((const double (*)[3])m0) / det;
+			c[q][1] = wh_det3((const double (*)[3])m1) / det;
 		}
 		e->x_m = c[0][0], e->y_m = c[1][0];
 		e->gx_mps = c[0][1], e->gy_mps = c[1][1];
