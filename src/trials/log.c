@@ -345,8 +345,23 @@ int trl_log_locate(trl_log *l, const trl_map *map, wh_diag *d)
 		fill(l, offsetof(trl_epoch, helm_rad));
 	if (l->has_rpm)
 		fill(l, offsetof(trl_epoch, rpm));
-	if (l->has_stw)
+	if (l->has_stw) {
+		/* an epoch between two VHW readings is a magnitude too (the
+		 * flag of the reading before it, or after it at the start) */
+		int flag = -1;
+		for (int i = 0; i < l->n; i++)
+			if (isfinite(l->e[i].stw_mps)) {
+				flag = l->e[i].stw_unsigned;
+				break;
+			}
+		for (int i = 0; i < l->n; i++) {
+			if (isfinite(l->e[i].stw_mps))
+				flag = l->e[i].stw_unsigned;
+			else if (flag >= 0)
+				l->e[i].stw_unsigned = flag;
+		}
 		fill(l, offsetof(trl_epoch, stw_mps));
+	}
 	double gap = 0;
 	int at = 0;
 	for (int i = 1; i < l->n; i++)

@@ -122,6 +122,15 @@ static long days_from_civil(long y, unsigned m, unsigned dd)
 	return era * 146097 + (long)doe - 719468;
 }
 
+/* Is dd a day of month mo of year y (1 <= mo <= 12): 2026-02-31 is not. */
+static int day_of_month(long y, int mo, int dd)
+{
+	long first = days_from_civil(y, (unsigned)mo, 1);
+	long next = mo == 12 ? days_from_civil(y + 1, 1, 1)
+			     : days_from_civil(y, (unsigned)mo + 1, 1);
+	return dd >= 1 && dd <= next - first;
+}
+
 typedef struct parser {
 	const char *path;
 	const trl_map *map;
@@ -267,7 +276,7 @@ static int sentence(parser *p, const char *talker, const char *ty, fields *f)
 			y = 2000 + (dt[4] - '0') * 10 + (dt[5] - '0');
 			if (y >= 2080)
 				y -= 100;
-			if (mo < 1 || mo > 12 || dd < 1 || dd > 31)
+			if (mo < 1 || mo > 12 || !day_of_month(y, mo, dd))
 				return -1;
 		}
 		e = at_time(p, t, y, mo, dd);
@@ -303,6 +312,8 @@ static int sentence(parser *p, const char *talker, const char *ty, fields *f)
 			return -1;
 		long y = (long)yd;
 		int dd = (int)dd_d, mo = (int)mo_d;
+		if (!day_of_month(y, mo, dd))
+			return -1;
 		return at_time(p, tod(v[0]), y, mo, dd) || p->bad ? 0 : -1;
 	}
 	if (!strcmp(ty, "VTG")) {

@@ -172,6 +172,25 @@ static void test_first_of_the_epoch(void **state)
 	wh_diag_free(&d);
 }
 
+/* A date that is no day of its month is a malformed sentence, not the
+ * day it would run on to: 2026-02-31 is refused, 2028-02-29 taken. */
+static void test_day_of_month(void **state)
+{
+	(void)state;
+	const char *b[] = {
+		"GPZDA,100000.00,31,02,2026,00,00",
+		"GPZDA,100000.00,29,02,2028,00,00",
+		"GPGGA,100000.00,5321.6802,N,00630.3372,W,1,8,1.03,61.7,M,55.2,M,,",
+		NULL};
+	trl_log l;
+	wh_diag d;
+	assert_int_equal(parse(log_of(b), &l, &d), 0);
+	assert_int_equal(l.c.malformed, 1);
+	assert_string_equal(l.date, "2028-02-29");
+	trl_log_free(&l);
+	wh_diag_free(&d);
+}
+
 static void test_midnight(void **state)
 {
 	(void)state;
@@ -494,6 +513,7 @@ int main(void)
 		cmocka_unit_test(test_sentences),
 		cmocka_unit_test(test_estimated_is_no_fix),
 		cmocka_unit_test(test_first_of_the_epoch),
+		cmocka_unit_test(test_day_of_month),
 		cmocka_unit_test(test_midnight),
 		cmocka_unit_test(test_time_back),
 		cmocka_unit_test(test_truncated),
