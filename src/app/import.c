@@ -282,6 +282,11 @@ typedef struct imp {
 	trl_current cur;
 	wh_diag d;
 	wh_buf sum;
+	/* the trial condition's prediction, moved out of the simulation
+	 * before the trial takes its place (prediction vs trial) */
+	sim_result pred_r;
+	meas_run *pred_view;
+	meas_figures pred_f;
 } imp;
 
 /* The log, the plan and the current: 0, or an exit code. */
@@ -343,9 +348,12 @@ static int trial_entry(imp *x, app_sim *s, int ci, cJSON *segs)
 {
 	const vsl_condition *c = &x->v->conditions[ci];
 	sim_result *r = &s->results[ci];
-	sim_result_free(r);
-	free(s->views[ci]);
-	meas_figures_free(&s->figs[ci]);
+	/* the prediction of this condition is kept for the comparison */
+	x->pred_r = *r;
+	x->pred_view = s->views[ci];
+	x->pred_f = s->figs[ci];
+	s->views[ci] = NULL;
+	memset(&s->figs[ci], 0, sizeof s->figs[ci]);
 	memset(r, 0, sizeof *r);
 	r->cond = c;
 	r->runs = wh_xcalloc((size_t)x->plan.n, sizeof *r->runs);
@@ -417,8 +425,7 @@ static int trial_entry(imp *x, app_sim *s, int ci, cJSON *segs)
 }
 
 /* The "trial" object of results.json. */
-static cJSON *trial_json(imp *x, const app_sim *s, int ci, cJSON *segs,
-			 const app_sim *pred, int fi)
+static cJSON *trial_json(imp *x, const app_sim *s, int ci, cJSON *segs, int fi)
 {
 	const trl_log *l = &x->log;
 	const vsl_condition *c = &x->v->conditions[ci];
@@ -461,7 +468,8 @@ static cJSON *trial_json(imp *x, const app_sim *s, int ci, cJSON *segs,
 			 cJSON_AddObjectToObject(o, "conditions"), &x->d);
 	cJSON_AddItemToObject(o, "manoeuvres", segs);
 	cJSON_AddItemToObject(o, "prediction",
-			      prediction_json(&s->figs[ci], &pred->figs[ci], &pred->figs[fi],
+			      prediction_json(&s->figs[ci], &x->pred_f,
+					      fi == ci ? &x->pred_f : &s->figs[fi],
 					      fi == ci, &x->sum));
 	cJSON *w = cJSON_AddArrayToObject(o, "warnings");
 	for (const char *p = x->d.text; p && *p;) {
@@ -524,14 +532,13 @@ int app_import_cmd(const app_import_opts *a)
 	if (rc)
 		return rc;
 	wh_diag_init(&x.d);
-	app_sim s = {0}, pred = {0};
+	app_sim s = {0};
 	int ci = trial_condition(x.v, a->condition, &x.d);
 	rc = ci < 0 ? WH_EXIT_USAGE : read_inputs(&x);
 	if (rc == WH_EXIT_OK) {
-		/* the prediction: twice, one kept whole, one to take the trial */
-		rc = app_simulate_q(x.v, 1, &pred);
-		if (rc == WH_EXIT_OK)
-			rc = app_simulate_q(x.v, 1, &s);
+		/* the prediction; the trial then takes its condition's place
+		 * (trial_entry keeps that condition's prediction aside) */
+		rc = app_simulate_q(x.v, 1, &s);
 	}
 	cJSON *segs = cJSON_CreateArray();
 	if (rc == WH_EXIT_OK) {
@@ -573,7 +580,7 @@ int app_import_cmd(const app_import_opts *a)
 	}
 	if (rc == WH_EXIT_OK) {
 		mark_trial(&x.v->conditions[ci]);
-		s.trial = trial_json(&x, &s, ci, segs, &pred, full_load(x.v));
+		s.trial = trial_json(&x, &s, ci, segs, full_load(x.v));
 		segs = NULL;
 		s.trial_of = &x.v->conditions[ci];
 		snprintf(s.trial_line, sizeof s.trial_line, "%s",
@@ -593,7 +600,9 @@ int app_import_cmd(const app_import_opts *a)
 		printf("%s\n", x.sum.data);
 	rc = app_finish(&o, &x.d, rc, a->quiet);
 	wh_buf_free(&x.sum);
-	app_sim_free(&pred);
+	sim_result_free(&x.pred_r);
+	free(x.pred_view);
+	meas_figures_free(&x.pred_f);
 	app_sim_free(&s);
 	trl_log_free(&x.log);
 	vsl_free(x.v);
