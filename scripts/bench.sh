@@ -26,12 +26,9 @@ export SOURCE_DATE_EPOCH
 
 have_vg=0 # BENCH_NO_VALGRIND=1: without instructions (the suite's quick check)
 [ -z "${BENCH_NO_VALGRIND:-}" ] && command -v valgrind >/dev/null 2>&1 && have_vg=1
-# one process: "name instructions cpu_s wall_s peak_kib" into $tmp/rows;
-# CPU and wall the least of three runs (another process's load only adds),
-# memory the largest
-measure() {
-	name=$1
-	shift
+# three runs of a command: the least CPU and wall time (another process's
+# load only adds) in best_cpu, best_wall, the largest memory in kib_max
+timed() {
 	best_wall= best_cpu= kib_max=0
 	for k in 1 2 3; do
 		rm -rf "$tmp/o"
@@ -44,8 +41,14 @@ measure() {
 		cpu=$(awk "BEGIN { printf \"%.3f\", $user + $sys }")
 		best_wall=$(awk "BEGIN { w = \"$best_wall\"; print (w == \"\" || $wall < w) ? $wall : w }")
 		best_cpu=$(awk "BEGIN { c = \"$best_cpu\"; print (c == \"\" || $cpu < c) ? $cpu : c }")
-		[ "$kib" -gt "$kib_max" ] && kib_max=$kib
+		if [ "$kib" -gt "$kib_max" ]; then kib_max=$kib; fi
 	done
+}
+# one process: "name instructions cpu_s wall_s peak_kib" into $tmp/rows
+measure() {
+	name=$1
+	shift
+	timed "$@"
 	ins=null
 	if [ $have_vg -eq 1 ]; then
 		rm -rf "$tmp/o"
@@ -82,32 +85,21 @@ if [ -x "$gen" ]; then
 		$f/turning_port.csv $f/zigzag_10_starboard.csv $f/zigzag_10_port.csv \
 		$f/zigzag_20_starboard.csv $f/zigzag_20_port.csv $f/crash_stop.csv \
 		>"$tmp/trial.nmea"
-	: >"$tmp/trows"
-	for k in 1 2 3; do
-		rm -rf "$tmp/o"
-		/usr/bin/time -f '%e %U %S %M' -o "$tmp/time" "$bin" import "$tmp/trial.nmea" \
-			--ship "$ship" -q -o "$tmp/o" >/dev/null 2>"$tmp/err" || {
-			cat "$tmp/err" >&2
-			echo "bench: import of the 3-hour log failed" >&2
-			exit 70
-		}
-		cat "$tmp/time" >>"$tmp/trows"
-	done
+	timed "$bin" import "$tmp/trial.nmea" --ship "$ship" -q -o "$tmp/o"
 	lines=$(wc -l <"$tmp/trial.nmea")
 	bytes=$(wc -c <"$tmp/trial.nmea")
 	span=$(awk -F, '/GGA/ { t = $2 } NR == 1 { t0 = $2 } END {
 		h0 = int(t0 / 10000); m0 = int(t0 / 100) % 100; s0 = t0 % 100
 		h = int(t / 10000); m = int(t / 100) % 100; s = t % 100
 		printf "%.0f", (h - h0) * 3600 + (m - m0) * 60 + s - s0 }' "$tmp/trial.nmea")
-	trial=$(sort -n "$tmp/trows" | head -1 | awk -v l="$lines" -v b="$bytes" -v s="$span" '{
-		printf "{\"log_s\": %s, \"sentences\": %s, \"bytes\": %s, \"wall_s\": %s, \"cpu_s\": %.3f, \"peak_kib\": %s, \"target_s\": 0.5}",
-			s, l, b, $1, $2 + $3, $4 }')
+	trial=$(printf '{"log_s": %s, "sentences": %s, "bytes": %s, "wall_s": %s, "cpu_s": %s, "peak_kib": %s, "target_s": 0.5}' \
+		"$span" "$lines" "$bytes" "$best_wall" "$best_cpu" "$kib_max")
 	echo "sea-trial import: $(awk '{ printf "%.1f h", $0 / 3600 }' <<EOF_S
 $span
 EOF_S
 ) of NMEA at 1 Hz, $lines sentences, $bytes bytes:"
-	sort -n "$tmp/trows" | head -1 | awk '{ printf "  import %8s s wall (least of three) %6.3f s CPU %8.1f MiB (target: under 0.5 s)\n",
-		$1, $2 + $3, $4 / 1024 }'
+	awk "BEGIN { printf \"  import %8s s wall (least of three) %6s s CPU %8.1f MiB (target: under 0.5 s)\\n\", \
+		\"$best_wall\", \"$best_cpu\", $kib_max / 1024 }"
 fi
 
 # the in-process figures of the four manoeuvres the Guide's tables check
