@@ -16,12 +16,22 @@ all="$s/turning_starboard.csv $s/turning_port.csv $s/zigzag_10_starboard.csv
      $s/zigzag_10_port.csv $s/zigzag_20_starboard.csv $s/zigzag_20_port.csv
      $s/crash_stop.csv"
 
-# Acceptance (docs/trials.md "Accuracy"): against the prediction, which is
-# the simulation the log was made from, tactical diameter and advance
-# within 2 %, overshoots within 0.5 deg; the current within 0.05 kn and
-# 5 deg of 0.5 kn setting 045 deg.
+# The simulation's own figures, which the logs are made from: "run figure
+# value" from its results.json (not from what import prints beside them)
+awk '/^\t+"(turning|zigzag|crash)[a-z_0-9]*":\t\{$/ { r = $1; gsub(/[":]/, "", r) }
+	/^\t+"(advance_m|tactical_diameter_m|first_overshoot_deg|second_overshoot_deg)":/ {
+		k = $1; gsub(/[":]/, "", k); v = $2; gsub(/,/, "", v); print r, k, v }' \
+	"$tmp/sim/results.json" >"$tmp/ref.txt"
+check "the simulation's figures are read" test "$(wc -l <"$tmp/ref.txt")" -ge 12
+
+# Acceptance (docs/trials.md "Accuracy"): against the simulation the log
+# was made from, tactical diameter and advance within 2 %, overshoots
+# within 0.5 deg; the current within 0.05 kn and 5 deg of 0.5 kn setting
+# 045 deg.  The trial's figure T from import's table, the simulation's
+# from its own results.json.
 close_enough() { # import.txt
 	awk '
+	FILENAME == ref { want[$1 " " $2] = $3; next }
 	/^  current \(Appendix 6/ {
 		for (i = 1; i <= NF; i++) {
 			if ($i == "kn" && !kn) kn = $(i - 1)
@@ -30,12 +40,14 @@ close_enough() { # import.txt
 		cur = 1
 	}
 	$2 == "advance_m" || $2 == "tactical_diameter_m" {
-		rel = ($3 - $4) / $4; if (rel < 0) rel = -rel
+		b = want[$1 " " $2]; if (b == "") { print "no simulated " $1 " " $2; bad++; next }
+		rel = ($3 - b) / b; if (rel < 0) rel = -rel
 		if (rel > 0.02) { print "off by " rel * 100 " %: " $0; bad++ }
 		m++
 	}
 	$2 ~ /overshoot_deg$/ {
-		d = $3 - $4; if (d < 0) d = -d
+		b = want[$1 " " $2]; if (b == "") { print "no simulated " $1 " " $2; bad++; next }
+		d = $3 - b; if (d < 0) d = -d
 		if (d > 0.5) { print "off by " d " deg: " $0; bad++ }
 		o++
 	}
@@ -44,7 +56,7 @@ close_enough() { # import.txt
 		dd = dir - 45; if (dd < 0) dd = -dd
 		if (!cur || dk > 0.05 || dd > 5) { print "current " kn " kn " dir " deg"; bad++ }
 		exit !(bad == 0 && m >= 2 && o >= 2)
-	}' "$1"
+	}' ref="$tmp/ref.txt" "$tmp/ref.txt" "$1"
 }
 
 # 1 Hz, one antenna at the centre of gravity, gyro heading
