@@ -347,6 +347,10 @@ wh_ynode *wh_yaml_seq(const wh_ysect *s, const char *key, int required,
 
 /* s.key as a number in SI, checked against sp (see above). */
 wh_ynode *wh_yaml_num(const wh_ysect *s, const wh_ynum *sp, double *out);
+/* The same, with what the range means after a value out of it ("Y'v < 0
+ * ..."); why NULL: nothing more. */
+wh_ynode *wh_yaml_num_why(const wh_ysect *s, const wh_ynum *sp,
+			  const char *why, double *out);
 /* Node v (the value of s.key) as a quantity, without range: 0, or -1
  * (reported). */
 int wh_yaml_read_num(const wh_ysect *s, const char *key, const wh_ynode *v,

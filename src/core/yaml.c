@@ -559,6 +559,12 @@ static int is_in_range(double x, const wh_ynum *sp)
 
 wh_ynode *wh_yaml_num(const wh_ysect *s, const wh_ynum *sp, double *out)
 {
+	return wh_yaml_num_why(s, sp, NULL, out);
+}
+
+wh_ynode *wh_yaml_num_why(const wh_ysect *s, const wh_ynum *sp,
+			  const char *why, double *out)
+{
 	char rule[128], got[64];
 	wh_ynode *v = wh_yaml_value(s, sp->key, sp->flags & WH_YREQ);
 	double x;
@@ -570,8 +576,9 @@ wh_ynode *wh_yaml_num(const wh_ysect *s, const wh_ynum *sp, double *out)
 	}
 	if (!is_in_range(x, sp)) {
 		rule_text(rule, sizeof rule, sp);
-		wh_yaml_err(s, v, sp->key, " must be %s (got %s)", rule,
-			    wh_yaml_desc(v, 0, got, sizeof got));
+		wh_yaml_err(s, v, sp->key, " must be %s (got %s)%s%s", rule,
+			    wh_yaml_desc(v, 0, got, sizeof got), why ? ": " : "",
+			    why ? why : "");
 		*out = NAN;
 		return NULL;
 	}

@@ -944,27 +944,16 @@ static void load_mmg(const wh_ysect *cs, const vsl_vessel *v,
 			const mmg_key *mk = &mmg_keys[i];
 			if (strcmp(mk->sect, mmg_sections[j]))
 				continue;
-			/* the range is checked below, with what it means */
-			wh_ynum sp = {mk->key, WH_DIM_NONE, NULL,
-				      mk->flags & WH_YREQ, 0, 0};
+			wh_ynum sp = {mk->key, WH_DIM_NONE, NULL, mk->flags, mk->lo,
+				      mk->hi};
 			double x = NAN;
-			wh_ynode *at = wh_yaml_num(&s, &sp, &x);
+			wh_ynode *at = wh_yaml_num_why(&s, &sp, mk->why, &x);
 			if (!at)
 				continue;
 			k->mmg->mark[mk->idx] = mark_of(at);
-			unsigned f = mk->flags;
-			int bad = ((f & WH_YGT) && !(x > mk->lo)) ||
-				  ((f & WH_YGE) && !(x >= mk->lo)) ||
-				  ((f & WH_YLT) && !(x < mk->hi)) ||
-				  ((f & WH_YLE) && !(x <= mk->hi));
-			if (bad) {
-				wh_yaml_err(&s, at, mk->key, " = %g: %s", x, mk->why);
-				continue;
-			}
 			k->mmg->val[mk->idx] = x;
 		}
 	}
-	(void)v;
 }
 
 /* One condition; returns its name node (for the duplicate check). */
