@@ -27,7 +27,7 @@ CFLAGS_ALL = -std=c17 -D_POSIX_C_SOURCE=200809L -ffp-contract=off $(WARN) $(OPT)
            $(shell pkg-config --cflags $(PKGS) 2>/dev/null) $(CFLAGS)
 LIBS    := $(shell pkg-config --libs $(PKGS) 2>/dev/null) \
            -lsundials_cvode -lsundials_kinsol -lsundials_nvecserial \
-           -lsundials_sunmatrixdense -lsundials_sunlinsoldense -lm
+           -lsundials_sunmatrixdense -lsundials_sunlinsoldense -lhpdf -lm
 TESTLIBS := $(shell pkg-config --libs cmocka 2>/dev/null)
 
 LIB_SRC  := $(sort $(filter-out src/cli/main.c,$(wildcard src/*/*.c)))

@@ -210,6 +210,36 @@ int dl_render_png(const dl_doc *d, int page, double dpi, unsigned char **out,
 int dl_render_vector(const dl_doc *d, dl_format f, unsigned char **out,
 		     size_t *n, wh_diag *diag);
 
+/* ---- libharu backend ---------------------------------------------------- */
+
+/* A file embedded in the PDF (pdfdetach lists it by name). */
+typedef struct dl_attachment {
+	const char *name;        /* the file name the PDF shows, e.g.
+				    "abs-vlcc.yaml": no folders */
+	const unsigned char *data;
+	size_t len;
+	const char *description; /* shown by readers; may be NULL */
+	const char *mime;        /* e.g. "text/csv"; may be NULL */
+} dl_attachment;
+
+typedef struct dl_haru_opts {
+	const dl_attachment *attach;
+	int n_attach;
+	/* NULL: not encrypted.  Else the password the document opens with
+	 * (its user password); opened, it may only be printed (128-bit RC4,
+	 * R3).  The owner password, which would lift that, is random and
+	 * not kept. */
+	const char *password;
+} dl_haru_opts;
+
+/* Render the whole document as PDF through libharu (into memory; caller
+ * frees *out), with the same pages, text, outline, links, page labels and
+ * information as dl_render_vector, everything compressed; o may be NULL.
+ * Unencrypted, the same list and epoch give the same bytes.  0, or -1
+ * with a message. */
+int dl_render_haru(const dl_doc *d, const dl_haru_opts *o, unsigned char **out,
+		   size_t *n, wh_diag *diag);
+
 /* ---- paper ------------------------------------------------------------- */
 
 /* "A4", "A3", ..., "A0", "Letter", "Tabloid", or "WxHmm"; landscape swaps.

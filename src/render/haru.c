@@ -1,0 +1,949 @@
+/*
+ * haru.c - the libharu backend: the display list replayed into libhpdf
+ * 2.3.0 as one PDF, with embedded files and optional encryption.
+ *
+ * The list is y down from the top left, PDF y up from the bottom left.
+ * The flip is done per page on the numbers, not by a mirrored matrix
+ * (which would mirror the text): a point (x, y) is written as (x, h - y),
+ * and a TRANSFORM M as its conjugate F M F by the flip F, which keeps every
+ * later point written as (x, h - y) in the new space.  Text is therefore
+ * upright in both.
+ *
+ * Text operations are single Pango runs; each is laid out again exactly
+ * as cairo.c does (same font map, description, context, no kerning) and
+ * every glyph item is shown in the TrueType file Pango chose for it,
+ * embedded, with libharu's UTF-8 encoding.  The viewer advances by the
+ * font's /W widths (1/1000 em, rounded by libharu) while Pango advances by
+ * the unrounded ones; a piece of text is started again at Pango's own
+ * position wherever the two would drift apart by more than HARU_DRIFT_PT.
+ *
+ * Invariants:
+ *   H1. every libharu call's failure is caught by the error handler,
+ *       which keeps the first error; it is turned into a message after
+ *       each group of calls and nothing is drawn after it.
+ *   H2. every page and destination exists before any page is drawn, so a
+ *       link or an outline entry may name a destination on a later page.
+ *   H3. the same list and epoch give the same bytes when not encrypted
+ *       (libharu writes no /ID then; with encryption it makes the /ID
+ *       from time(), so an encrypted file differs from run to run).
+ *   H4. attachments live in a private temporary folder only while the
+ *       document is made; it is removed on every path.
+ */
+#include "render/render.h"
+#include "render/internal.h"
+
+#include <errno.h>
+#include <fontconfig/fontconfig.h>
+#include <fcntl.h>
+#include <hpdf.h>
+#include <hpdf_doc.h>
+#include <hpdf_namedict.h>
+#include <hpdf_objects.h>
+#include <math.h>
+#include <pango/pangofc-font.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <time.h>
+#include <unistd.h>
+
+char *mkdtemp(char *template); /* POSIX 2008, not in C17's stdlib.h */
+
+/* How far libharu's rounded advances may drift from Pango's before a
+ * text piece is started again at Pango's position. */
+#define HARU_DRIFT_PT 0.01
+
+typedef struct haru_font {
+	char *file;
+	int index;
+	HPDF_Font font;
+} haru_font;
+
+typedef struct haru_dest {
+	const char *name;
+	HPDF_Destination dst;
+} haru_dest;
+
+typedef struct haru {
+	HPDF_Doc pdf;
+	HPDF_STATUS err, detail; /* the first error libharu reported */
+	wh_diag *diag;
+	PangoContext *ctx;
+	HPDF_Encoder utf8;
+	haru_font *fonts;
+	int n_fonts;
+	haru_dest *dests;
+	int n_dests;
+	HPDF_Page *pages;
+	double h;        /* the page being drawn's height */
+	double ctm[6];   /* its user space (list coordinates), for link rects */
+	double (*stack)[6];
+	int depth, cap;
+	char tmpdir[64]; /* attachments; "" none */
+	char **tmpfiles;
+	int n_tmp;
+} haru;
+
+static void on_error(HPDF_STATUS error, HPDF_STATUS detail, void *user)
+{
+	haru *c = user;
+	if (!c->err) {
+		c->err = error;
+		c->detail = detail;
+	}
+}
+
+/* H1: 0, or -1 with "libharu error 0xNNNN (detail N) while <what>". */
+static int failed(haru *c, const char *what, ...)
+{
+	if (!c->err)
+		return 0;
+	char buf[512];
+	va_list ap;
+	va_start(ap, what);
+	vsnprintf(buf, sizeof buf, what, ap);
+	va_end(ap);
+	wh_diag_error(c->diag, NULL, 0, 0,
+		      "libharu error 0x%04X (detail %u) while %s",
+		      (unsigned)c->err, (unsigned)c->detail, buf);
+	return -1;
+}
+
+/* ---- coordinates -------------------------------------------------------- */
+
+static double fy(const haru *c, double y)
+{
+	return c->h - y;
+}
+
+static void mat_mul(double r[6], const double a[6], const double m[6])
+{
+	/* r = a * m (m applied first), as cairo_transform does */
+	double t[6] = {
+		a[0] * m[0] + a[2] * m[1], a[1] * m[0] + a[3] * m[1],
+		a[0] * m[2] + a[2] * m[3], a[1] * m[2] + a[3] * m[3],
+		a[0] * m[4] + a[2] * m[5] + a[4], a[1] * m[4] + a[3] * m[5] + a[5],
+	};
+	memcpy(r, t, sizeof t);
+}
+
+/*
+ * M = (a b c d e f) maps (x, y) to (a x + c y + e, b x + d y + f); the flip
+ * F maps (x, y) to (x, h - y) and is its own inverse.  F M F (x, y) =
+ * F (a x + c (h - y) + e, b x + d (h - y) + f)
+ *   = (a x - c y + c h + e, h - b x + d y - d h - f),
+ * i.e. (a, -b, -c, d, c h + e, h - d h - f).
+ */
+static void concat(haru *c, HPDF_Page pg, const double m[6])
+{
+	double h = c->h;
+	HPDF_Page_Concat(pg, (HPDF_REAL)m[0], (HPDF_REAL)-m[1], (HPDF_REAL)-m[2],
+			 (HPDF_REAL)m[3], (HPDF_REAL)(m[2] * h + m[4]),
+			 (HPDF_REAL)(h - m[3] * h - m[5]));
+	mat_mul(c->ctm, c->ctm, m);
+}
+
+static void save(haru *c, HPDF_Page pg)
+{
+	HPDF_Page_GSave(pg);
+	if (c->depth == c->cap) {
+		c->cap = c->cap ? 2 * c->cap : 8;
+		c->stack = wh_xrealloc(c->stack, (size_t)c->cap * sizeof *c->stack);
+	}
+	memcpy(c->stack[c->depth++], c->ctm, sizeof c->ctm);
+}
+
+static void restore(haru *c, HPDF_Page pg)
+{
+	if (c->depth == 0)
+		return; /* cairo ignores an unbalanced restore too (as an error
+			 * state of its own); drawing on is the closest */
+	HPDF_Page_GRestore(pg);
+	memcpy(c->ctm, c->stack[--c->depth], sizeof c->ctm);
+}
+
+/* ---- paths -------------------------------------------------------------- */
+
+/* The path with every coordinate times k (k != 1: a dashed stroke drawn
+ * in a space scaled by 1/k, see draw_path). */
+static void path_of(haru *c, HPDF_Page pg, const dl_op *o, double k)
+{
+	const double *p = o->pts;
+#define X(i) (HPDF_REAL)(k * p[i])
+#define Y(i) (HPDF_REAL)(k * fy(c, p[i]))
+	for (int i = 0; i < o->n_verbs; i++) {
+		switch (o->verbs[i]) {
+		case DL_MOVE:
+			HPDF_Page_MoveTo(pg, X(0), Y(1));
+			p += 2;
+			break;
+		case DL_LINE:
+			HPDF_Page_LineTo(pg, X(0), Y(1));
+			p += 2;
+			break;
+		case DL_CURVE:
+			HPDF_Page_CurveTo(pg, X(0), Y(1), X(2), Y(3), X(4), Y(5));
+			p += 6;
+			break;
+		case DL_CLOSE:
+			HPDF_Page_ClosePath(pg);
+			break;
+		}
+	}
+#undef X
+#undef Y
+}
+
+/*
+ * libharu 2.3.0 takes a dash pattern as whole numbers of 1 to
+ * HPDF_MAX_DASH_PATTERN (100) user units: a pattern in points (0.01 pt
+ * dots, 1.5 pt grids) is drawn in a space scaled by 1/k, k chosen so the
+ * longest entry is 100 units, with the path and width times k.  Rounding
+ * moves an entry by at most 0.5 / k pt.
+ */
+static void draw_path(haru *c, HPDF_Page pg, const dl_op *o)
+{
+	const dl_style *s = &o->style;
+	int nd = 0;
+	while (nd < 4 && s->dash_pt[nd] > 0)
+		nd++;
+	nd &= ~1;
+	int stroke = s->width_pt > 0;
+	if (!stroke && !s->fill)
+		return;
+	double k = 1;
+	HPDF_UINT16 dash[4];
+	if (stroke && nd) {
+		double mx = 0;
+		for (int i = 0; i < nd; i++)
+			mx = fmax(mx, s->dash_pt[i]);
+		k = HPDF_MAX_DASH_PATTERN / mx;
+		for (int i = 0; i < nd; i++) {
+			long v = lround(s->dash_pt[i] * k);
+			dash[i] = (HPDF_UINT16)(v < 1 ? 1 : v > 100 ? 100 : v);
+		}
+		HPDF_Page_GSave(pg);
+		HPDF_Page_Concat(pg, (HPDF_REAL)(1 / k), 0, 0, (HPDF_REAL)(1 / k), 0, 0);
+	}
+	path_of(c, pg, o, k);
+	if (s->fill)
+		HPDF_Page_SetRGBFill(pg, (HPDF_REAL)s->fill_color.r,
+				     (HPDF_REAL)s->fill_color.g,
+				     (HPDF_REAL)s->fill_color.b);
+	if (stroke) {
+		HPDF_Page_SetRGBStroke(pg, (HPDF_REAL)s->stroke.r,
+				       (HPDF_REAL)s->stroke.g, (HPDF_REAL)s->stroke.b);
+		HPDF_Page_SetLineWidth(pg, (HPDF_REAL)(s->width_pt * k));
+		HPDF_Page_SetLineCap(pg, s->round ? HPDF_ROUND_END : HPDF_BUTT_END);
+		HPDF_Page_SetLineJoin(pg, s->round ? HPDF_ROUND_JOIN : HPDF_MITER_JOIN);
+		HPDF_Page_SetDash(pg, nd ? dash : NULL, (HPDF_UINT)nd, 0);
+	}
+	if (s->fill && stroke)
+		HPDF_Page_FillStroke(pg);
+	else if (s->fill)
+		HPDF_Page_Fill(pg);
+	else
+		HPDF_Page_Stroke(pg);
+	if (k != 1)
+		HPDF_Page_GRestore(pg);
+}
+
+/* ---- text --------------------------------------------------------------- */
+
+/* The libharu font of Pango's font: its file (and face index), loaded
+ * once per document.  NULL on failure (reported). */
+static HPDF_Font font_of(haru *c, PangoFont *pf)
+{
+	FcPattern *pat = pango_fc_font_get_pattern(PANGO_FC_FONT(pf));
+	FcChar8 *file = NULL;
+	int index = 0;
+	if (FcPatternGetString(pat, FC_FILE, 0, &file) != FcResultMatch) {
+		wh_diag_error(c->diag, NULL, 0, 0, "a font Pango chose has no file");
+		return NULL;
+	}
+	FcPatternGetInteger(pat, FC_INDEX, 0, &index);
+	for (int i = 0; i < c->n_fonts; i++)
+		if (!strcmp(c->fonts[i].file, (const char *)file) &&
+		    c->fonts[i].index == index)
+			return c->fonts[i].font;
+	size_t len = strlen((const char *)file);
+	const char *name =
+		len > 4 && !strcasecmp((const char *)file + len - 4, ".ttc")
+			? HPDF_LoadTTFontFromFile2(c->pdf, (const char *)file,
+						   (HPDF_UINT)index, HPDF_TRUE)
+			: HPDF_LoadTTFontFromFile(c->pdf, (const char *)file, HPDF_TRUE);
+	HPDF_Font f = name ? HPDF_GetFont(c->pdf, name, "UTF-8") : NULL;
+	if (failed(c, "loading the font '%s'", (const char *)file) < 0)
+		return NULL;
+	if (!f) {
+		wh_diag_error(c->diag, NULL, 0, 0, "libharu cannot load the font '%s'",
+			      (const char *)file);
+		return NULL;
+	}
+	c->fonts = wh_xrealloc(c->fonts, (size_t)(c->n_fonts + 1) * sizeof *c->fonts);
+	c->fonts[c->n_fonts++] = (haru_font){wh_xstrdup((const char *)file), index, f};
+	return f;
+}
+
+/* Show bytes [a, b) of s at x, y (list space). */
+static void show(haru *c, HPDF_Page pg, const char *s, int a, int b, double x,
+		 double y)
+{
+	char *piece = g_strndup(s + a, (gsize)(b - a));
+	HPDF_Page_TextOut(pg, (HPDF_REAL)x, (HPDF_REAL)fy(c, y), piece);
+	g_free(piece);
+}
+
+/*
+ * One glyph item at x (its left, list space) on the baseline y: its text
+ * in pieces that each start where Pango puts their first cluster, a new
+ * piece wherever libharu's advance (the /W widths) would be more than
+ * HARU_DRIFT_PT away from Pango's.  Right-to-left items are shown whole.
+ */
+static void show_item(haru *c, HPDF_Page pg, HPDF_Font f, double size,
+		      const char *text, const PangoGlyphItem *gi, double x,
+		      double y)
+{
+	const PangoItem *it = gi->item;
+	const PangoGlyphString *gs = gi->glyphs;
+	const char *s = text + it->offset;
+	if (it->analysis.level & 1 || gs->num_glyphs == 0) {
+		show(c, pg, s, 0, it->length, x, y);
+		return;
+	}
+	int start = 0;        /* byte offset of the piece in the item */
+	double px = x;        /* where it starts */
+	double pango_x = x;   /* Pango's pen at the current glyph */
+	for (int g = 0; g < gs->num_glyphs; g++) {
+		int cl = gs->log_clusters[g];
+		int first = g == 0 || gs->log_clusters[g - 1] != cl;
+		if (first && cl > start) {
+			HPDF_TextWidth tw = HPDF_Font_TextWidth(
+				f, (const HPDF_BYTE *)s + start, (HPDF_UINT)(cl - start));
+			double haru_x = px + tw.width * size / 1000;
+			double at = pango_x + gs->glyphs[g].geometry.x_offset /
+						      (double)PANGO_SCALE;
+			if (fabs(haru_x - at) > HARU_DRIFT_PT) {
+				show(c, pg, s, start, cl, px, y);
+				start = cl;
+				px = at;
+			}
+		}
+		pango_x += gs->glyphs[g].geometry.width / (double)PANGO_SCALE;
+	}
+	show(c, pg, s, start, it->length, px, y);
+}
+
+static int draw_text(haru *c, HPDF_Page pg, const dl_op *o)
+{
+	PangoLayout *l = pango_layout_new(c->ctx);
+	PangoFontDescription *fd = dl_text_font(o->face, o->size_pt);
+	double size = pango_font_description_get_size(fd) / (double)PANGO_SCALE;
+	pango_layout_set_font_description(l, fd);
+	pango_font_description_free(fd);
+	pango_layout_set_text(l, o->text, -1);
+	dl_text_no_kerning(l);
+	const char *text = pango_layout_get_text(l);
+	/* cairo.c shows the layout with its top at y - baseline */
+	double top = o->y - pango_layout_get_baseline(l) / (double)PANGO_SCALE;
+	int rc = 0;
+	HPDF_Page_SetRGBFill(pg, (HPDF_REAL)o->color.r, (HPDF_REAL)o->color.g,
+			     (HPDF_REAL)o->color.b);
+	HPDF_Page_BeginText(pg);
+	PangoLayoutIter *it = pango_layout_get_iter(l);
+	do {
+		PangoLayoutRun *run = pango_layout_iter_get_run_readonly(it);
+		if (!run || run->item->length == 0)
+			continue;
+		PangoRectangle log;
+		pango_layout_iter_get_run_extents(it, NULL, &log);
+		double base = top + pango_layout_iter_get_baseline(it) / (double)PANGO_SCALE -
+			      run->y_offset / (double)PANGO_SCALE;
+		HPDF_Font f = font_of(c, run->item->analysis.font);
+		if (!f) {
+			rc = -1;
+			break;
+		}
+		HPDF_Page_SetFontAndSize(pg, f, (HPDF_REAL)size);
+		show_item(c, pg, f, size, text, run, o->x + log.x / (double)PANGO_SCALE,
+			  base);
+	} while (pango_layout_iter_next_run(it));
+	pango_layout_iter_free(it);
+	g_object_unref(l);
+	HPDF_Page_EndText(pg);
+	if (rc == 0 && failed(c, "showing the text '%.60s'", o->text) < 0)
+		rc = -1;
+	return rc;
+}
+
+/* ---- images, clips, links ----------------------------------------------- */
+
+static int draw_image(haru *c, HPDF_Page pg, const dl_op *o)
+{
+	HPDF_Image img = HPDF_LoadPngImageFromMem(c->pdf, o->png, (HPDF_UINT)o->png_len);
+	if (img)
+		HPDF_Page_DrawImage(pg, img, (HPDF_REAL)o->rect[0],
+				    (HPDF_REAL)fy(c, o->rect[1] + o->rect[3]),
+				    (HPDF_REAL)o->rect[2], (HPDF_REAL)o->rect[3]);
+	if (failed(c, "drawing a PNG image of %zu bytes", o->png_len) < 0)
+		return -1;
+	return img ? 0 : -1;
+}
+
+/* The rectangle o->rect in the page's default space: the box around its
+ * corners through the current transform, flipped.  Annotations are not
+ * transformed by the content's matrix. */
+static HPDF_Rect page_rect(const haru *c, const double r[4])
+{
+	double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+	for (int i = 0; i < 4; i++) {
+		double x = r[0] + (i & 1 ? r[2] : 0), y = r[1] + (i & 2 ? r[3] : 0);
+		double u = c->ctm[0] * x + c->ctm[2] * y + c->ctm[4];
+		double v = c->ctm[1] * x + c->ctm[3] * y + c->ctm[5];
+		x0 = fmin(x0, u), x1 = fmax(x1, u), y0 = fmin(y0, v), y1 = fmax(y1, v);
+	}
+	return (HPDF_Rect){(HPDF_REAL)x0, (HPDF_REAL)fy(c, y1), (HPDF_REAL)x1,
+			   (HPDF_REAL)fy(c, y0)};
+}
+
+static HPDF_Destination dest_named(const haru *c, const char *name)
+{
+	for (int i = 0; i < c->n_dests; i++)
+		if (!strcmp(c->dests[i].name, name))
+			return c->dests[i].dst;
+	return NULL;
+}
+
+static int draw_link(haru *c, HPDF_Page pg, const dl_op *o)
+{
+	HPDF_Rect r = page_rect(c, o->rect);
+	HPDF_Annotation a;
+	if (strchr(o->target, ':')) {
+		a = HPDF_Page_CreateURILinkAnnot(pg, r, o->target);
+	} else {
+		HPDF_Destination d = dest_named(c, o->target);
+		if (!d) {
+			wh_diag_error(c->diag, NULL, 0, 0, "a link to the destination "
+				      "'%s', which no page has", o->target);
+			return -1;
+		}
+		a = HPDF_Page_CreateLinkAnnot(pg, r, d);
+	}
+	if (a)
+		HPDF_LinkAnnot_SetBorderStyle(a, 0, 0, 0);
+	return failed(c, "making the link to '%s'", o->target);
+}
+
+static int draw_page(haru *c, int i, const dl_page *p)
+{
+	HPDF_Page pg = c->pages[i];
+	c->h = p->h_pt;
+	c->depth = 0;
+	memcpy(c->ctm, (double[6]){1, 0, 0, 1, 0, 0}, sizeof c->ctm);
+	for (int k = 0; k < p->n_ops; k++) {
+		const dl_op *o = &p->ops[k];
+		int rc = 0;
+		switch (o->kind) {
+		case DL_OP_PATH:
+			draw_path(c, pg, o);
+			break;
+		case DL_OP_TEXT:
+			rc = draw_text(c, pg, o);
+			break;
+		case DL_OP_SAVE:
+			save(c, pg);
+			break;
+		case DL_OP_RESTORE:
+			restore(c, pg);
+			break;
+		case DL_OP_TRANSFORM:
+			concat(c, pg, o->m);
+			break;
+		case DL_OP_CLIP:
+			HPDF_Page_Rectangle(pg, (HPDF_REAL)o->rect[0],
+					    (HPDF_REAL)fy(c, o->rect[1] + o->rect[3]),
+					    (HPDF_REAL)o->rect[2], (HPDF_REAL)o->rect[3]);
+			HPDF_Page_Clip(pg);
+			HPDF_Page_EndPath(pg);
+			break;
+		case DL_OP_IMAGE:
+			rc = draw_image(c, pg, o);
+			break;
+		case DL_OP_LINK:
+			rc = draw_link(c, pg, o);
+			break;
+		case DL_OP_DEST:
+		case DL_OP_OUTLINE:
+			break; /* made before drawing (H2) */
+		}
+		if (rc < 0 || failed(c, "drawing operation %d of page %d", k + 1, i + 1) < 0)
+			return -1;
+	}
+	/* an unbalanced SAVE: libharu refuses to write a page left in a
+	 * saved state? it does not check; close them for a clean stream */
+	while (c->depth > 0)
+		restore(c, pg);
+	return failed(c, "ending page %d", i + 1);
+}
+
+/* ---- pages, destinations, outlines -------------------------------------- */
+
+static int make_pages(haru *c, const dl_doc *d)
+{
+	c->pages = wh_xrealloc(NULL, (size_t)d->n_pages * sizeof *c->pages);
+	for (int i = 0; i < d->n_pages; i++) {
+		const dl_page *p = &d->pages[i];
+		HPDF_Page pg = c->pages[i] = HPDF_AddPage(c->pdf);
+		HPDF_Page_SetWidth(pg, (HPDF_REAL)p->w_pt);
+		HPDF_Page_SetHeight(pg, (HPDF_REAL)p->h_pt);
+		for (int k = 0; k < p->n_ops; k++) {
+			const dl_op *o = &p->ops[k];
+			if (o->kind != DL_OP_DEST || dest_named(c, o->target))
+				continue;
+			/* at the page's top left, zoom unchanged (as cairo) */
+			HPDF_Destination dst = HPDF_Page_CreateDestination(pg);
+			HPDF_Destination_SetXYZ(dst, 0, (HPDF_REAL)p->h_pt, 0);
+			c->dests = wh_xrealloc(c->dests, (size_t)(c->n_dests + 1) *
+							       sizeof *c->dests);
+			c->dests[c->n_dests++] = (haru_dest){o->target, dst};
+		}
+		if (failed(c, "making page %d (%g x %g pt)", i + 1, p->w_pt, p->h_pt) < 0)
+			return -1;
+	}
+	return 0;
+}
+
+/* The outline: an entry of level n goes under the last one of level n - 1
+ * (levels 1 to 4, as cairo.c); level 1 entries are open.  Titles are UTF-8
+ * through libharu's UTF-8 encoder, which writes them as UTF-16BE. */
+static int make_outline(haru *c, const dl_doc *d)
+{
+	HPDF_Outline parent[5] = {NULL};
+	int any = 0;
+	for (int i = 0; i < d->n_pages; i++)
+		for (int k = 0; k < d->pages[i].n_ops; k++) {
+			const dl_op *o = &d->pages[i].ops[k];
+			if (o->kind != DL_OP_OUTLINE)
+				continue;
+			int lv = o->level < 1 ? 1 : o->level > 4 ? 4 : o->level;
+			HPDF_Outline up = lv == 1 ? NULL : parent[lv - 1];
+			HPDF_Outline ol = HPDF_CreateOutline(c->pdf, up, o->text, c->utf8);
+			HPDF_Destination dst = dest_named(c, o->target);
+			if (ol && dst)
+				HPDF_Outline_SetDestination(ol, dst);
+			if (ol)
+				HPDF_Outline_SetOpened(ol, lv == 1);
+			parent[lv] = ol;
+			for (int j = lv + 1; j < 5; j++)
+				parent[j] = NULL;
+			any = 1;
+			if (failed(c, "making the outline entry '%.60s'", o->text) < 0)
+				return -1;
+		}
+	if (any)
+		HPDF_SetPageMode(c->pdf, HPDF_PAGE_MODE_USE_OUTLINE);
+	return failed(c, "setting the page mode");
+}
+
+/* ---- page labels -------------------------------------------------------- */
+
+/*
+ * A label's parts: prefix, style and number.  "12" is decimal 12; "iv" or
+ * "IV" (a roman numeral as it is written canonically) is roman 4; a label
+ * ending in decimal digits (no leading zero) is that prefix and number
+ * ("A-1": "A-", decimal 1); anything else is a prefix only, every page of
+ * its range labelled the same (no /S).  No label: the physical page
+ * number, decimal.
+ */
+typedef struct label {
+	char prefix[32];
+	int style; /* HPDF_PageNumStyle, or -1: prefix only */
+	unsigned num;
+} label;
+
+static unsigned roman_value(const char *s, int upper)
+{
+	static const char *const dig = "ivxlcdm";
+	static const unsigned val[] = {1, 5, 10, 50, 100, 500, 1000};
+	unsigned v = 0;
+	size_t n = strlen(s);
+	if (n == 0 || n > 15)
+		return 0;
+	for (size_t i = 0; i < n; i++) {
+		const char *p = strchr(dig, upper ? s[i] + ('a' - 'A') : s[i]);
+		if (!p || !*p || (upper ? s[i] < 'A' || s[i] > 'Z' : s[i] < 'a' || s[i] > 'z'))
+			return 0;
+		const char *q = i + 1 < n ? strchr(dig, upper ? s[i + 1] + ('a' - 'A')
+							     : s[i + 1])
+					  : NULL;
+		unsigned a = val[p - dig], b = q && *q ? val[q - dig] : 0;
+		v = a < b ? v - a : v + a;
+	}
+	/* canonical only: "iiii" or "vx" are words, not numbers */
+	static const char *const r[][10] = {
+		{"", "i", "ii", "iii", "iv", "v", "vi", "vii", "viii", "ix"},
+		{"", "x", "xx", "xxx", "xl", "l", "lx", "lxx", "lxxx", "xc"},
+		{"", "c", "cc", "ccc", "cd", "d", "dc", "dcc", "dccc", "cm"},
+	};
+	if (v == 0 || v >= 4000)
+		return 0;
+	char back[20] = "";
+	for (unsigned m = 0; m < v / 1000; m++)
+		strcat(back, "m");
+	strcat(back, r[2][v / 100 % 10]);
+	strcat(back, r[1][v / 10 % 10]);
+	strcat(back, r[0][v % 10]);
+	for (size_t i = 0; i < n; i++)
+		if ((upper ? s[i] + ('a' - 'A') : s[i]) != back[i])
+			return 0;
+	return back[n] ? 0 : v;
+}
+
+static label label_of(const dl_page *p, int i)
+{
+	label l = {"", HPDF_PAGE_NUM_STYLE_DECIMAL, (unsigned)i + 1};
+	const char *s = p->label;
+	if (!s[0])
+		return l;
+	size_t n = strlen(s), d = n;
+	while (d > 0 && s[d - 1] >= '0' && s[d - 1] <= '9')
+		d--;
+	if (d < n && s[d] != '0' && n - d <= 9) {
+		snprintf(l.prefix, sizeof l.prefix, "%.*s", (int)d, s);
+		l.num = (unsigned)strtoul(s + d, NULL, 10);
+		return l;
+	}
+	if ((l.num = roman_value(s, 0)) > 0) {
+		l.style = HPDF_PAGE_NUM_STYLE_LOWER_ROMAN;
+		return l;
+	}
+	if ((l.num = roman_value(s, 1)) > 0) {
+		l.style = HPDF_PAGE_NUM_STYLE_UPPER_ROMAN;
+		return l;
+	}
+	snprintf(l.prefix, sizeof l.prefix, "%s", s);
+	l.style = -1;
+	l.num = 0;
+	return l;
+}
+
+/*
+ * Consecutive pages with the same prefix and style and numbers one apart
+ * (or the same prefix-only label) form one range.  libharu's
+ * HPDF_AddPageLabel always writes a style (/S): a prefix-only range has
+ * it taken out again through the dictionary API.
+ */
+static int make_labels(haru *c, const dl_doc *d)
+{
+	int any = 0;
+	for (int i = 0; i < d->n_pages; i++)
+		any |= d->pages[i].label[0] != 0;
+	if (!any)
+		return 0;
+	label prev = {"", 0, 0};
+	for (int i = 0; i < d->n_pages; i++) {
+		label l = label_of(&d->pages[i], i);
+		if (i > 0 && l.style == prev.style && !strcmp(l.prefix, prev.prefix) &&
+		    (l.style < 0 || l.num == prev.num + 1)) {
+			prev = l;
+			continue;
+		}
+		prev = l;
+		HPDF_AddPageLabel(c->pdf, (HPDF_UINT)i,
+				  l.style < 0 ? HPDF_PAGE_NUM_STYLE_DECIMAL
+					      : (HPDF_PageNumStyle)l.style,
+				  l.style < 0 ? 1 : l.num, l.prefix[0] ? l.prefix : NULL);
+		if (failed(c, "labelling page %d '%s'", i + 1, d->pages[i].label) < 0)
+			return -1;
+		if (l.style >= 0)
+			continue;
+		HPDF_Dict labels = HPDF_Dict_GetItem(c->pdf->catalog, "PageLabels",
+						     HPDF_OCLASS_DICT);
+		HPDF_Array nums = labels ? HPDF_Dict_GetItem(labels, "Nums",
+							     HPDF_OCLASS_ARRAY)
+					 : NULL;
+		HPDF_Dict last = nums ? HPDF_Array_GetItem(nums, HPDF_Array_Items(nums) - 1,
+							   HPDF_OCLASS_DICT)
+				      : NULL;
+		if (!last) {
+			wh_diag_error(c->diag, NULL, 0, 0, "libharu wrote no page "
+				      "label dictionary for page %d", i + 1);
+			return -1;
+		}
+		HPDF_Dict_RemoveElement(last, "S");
+		HPDF_Dict_RemoveElement(last, "St");
+		if (failed(c, "making page %d's label '%s' a prefix only", i + 1,
+			   d->pages[i].label) < 0)
+			return -1;
+	}
+	return 0;
+}
+
+/* ---- document information ----------------------------------------------- */
+
+static int make_info(haru *c, const dl_doc *d)
+{
+	/* SetInfoAttr writes through the current encoder: UTF-8 becomes
+	 * UTF-16BE text strings (without it, raw UTF-8 bytes) */
+	HPDF_SetCurrentEncoder(c->pdf, "UTF-8");
+	const struct {
+		HPDF_InfoType t;
+		const char *v;
+	} info[] = {
+		{HPDF_INFO_TITLE, d->title},     {HPDF_INFO_AUTHOR, d->author},
+		{HPDF_INFO_SUBJECT, d->subject}, {HPDF_INFO_KEYWORDS, d->keywords},
+		{HPDF_INFO_CREATOR, d->creator},
+	};
+	for (size_t i = 0; i < sizeof info / sizeof info[0]; i++)
+		if (info[i].v[0])
+			HPDF_SetInfoAttr(c->pdf, info[i].t, info[i].v);
+	time_t t = (time_t)d->epoch;
+	struct tm tm;
+	if (!gmtime_r(&t, &tm))
+		memset(&tm, 0, sizeof tm);
+	HPDF_Date date = {tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday, tm.tm_hour,
+			  tm.tm_min, tm.tm_sec, 'Z', 0, 0};
+	HPDF_SetInfoDateAttr(c->pdf, HPDF_INFO_CREATION_DATE, date);
+	HPDF_SetInfoDateAttr(c->pdf, HPDF_INFO_MOD_DATE, date);
+	return failed(c, "setting the document information");
+}
+
+/* ---- attachments -------------------------------------------------------- */
+
+static int by_name(const void *a, const void *b)
+{
+	const dl_attachment *x = *(const dl_attachment *const *)a;
+	const dl_attachment *y = *(const dl_attachment *const *)b;
+	return strcmp(x->name, y->name);
+}
+
+static int write_file(const char *path, const unsigned char *p, size_t n)
+{
+	FILE *f = fopen(path, "wbx");
+	if (!f)
+		return -1;
+	size_t w = n ? fwrite(p, 1, n, f) : 0;
+	int rc = fclose(f);
+	return w == n && rc == 0 ? 0 : -1;
+}
+
+/*
+ * HPDF_AttachFile(pdf, path) reads the file when the document is saved
+ * and writes `path` itself as the file specification's /F and as its key
+ * in the EmbeddedFiles name tree.  Each attachment is written under its
+ * own name into a private folder; the /F and the key are then set to the
+ * bare name (with /UF, /Desc, the stream's /Subtype and /Params /Size)
+ * through the dictionary API.  libharu's name tree insertion sorts wrongly
+ * in some orders; attaching in sorted order only ever appends.
+ */
+static int attach(haru *c, const dl_haru_opts *o)
+{
+	if (!o || o->n_attach <= 0)
+		return 0;
+	const dl_attachment **a = wh_xrealloc(NULL, (size_t)o->n_attach * sizeof *a);
+	int rc = -1;
+	for (int i = 0; i < o->n_attach; i++) {
+		a[i] = &o->attach[i];
+		const char *nm = a[i]->name;
+		if (!nm || !nm[0] || strchr(nm, '/') || !strcmp(nm, ".") ||
+		    !strcmp(nm, "..") || strlen(nm) > 200) {
+			wh_diag_error(c->diag, NULL, 0, 0, "cannot attach a file named "
+				      "'%s': a name is a file name without folders",
+				      nm ? nm : "(null)");
+			goto out;
+		}
+	}
+	qsort(a, (size_t)o->n_attach, sizeof *a, by_name);
+	for (int i = 1; i < o->n_attach; i++)
+		if (!strcmp(a[i]->name, a[i - 1]->name)) {
+			wh_diag_error(c->diag, NULL, 0, 0, "two attachments are named '%s'",
+				      a[i]->name);
+			goto out;
+		}
+	const char *tmp = getenv("TMPDIR");
+	snprintf(c->tmpdir, sizeof c->tmpdir, "%s/wh-haru-XXXXXX",
+		 tmp && *tmp && strlen(tmp) < 40 ? tmp : "/tmp");
+	if (!mkdtemp(c->tmpdir)) {
+		wh_diag_error(c->diag, NULL, 0, 0, "cannot make a temporary folder "
+			      "for the attachments (%s): %s", c->tmpdir, strerror(errno));
+		c->tmpdir[0] = 0;
+		goto out;
+	}
+	c->tmpfiles = wh_xrealloc(NULL, (size_t)o->n_attach * sizeof *c->tmpfiles);
+	HPDF_MMgr mm = c->pdf->mmgr;
+	for (int i = 0; i < o->n_attach; i++) {
+		char path[300];
+		snprintf(path, sizeof path, "%s/%s", c->tmpdir, a[i]->name);
+		if (write_file(path, a[i]->data, a[i]->len) < 0) {
+			wh_diag_error(c->diag, NULL, 0, 0, "cannot write the attachment "
+				      "'%s' to %s: %s", a[i]->name, path, strerror(errno));
+			remove(path);
+			goto out;
+		}
+		c->tmpfiles[c->n_tmp++] = wh_xstrdup(path);
+		HPDF_EmbeddedFile ef = HPDF_AttachFile(c->pdf, path);
+		if (failed(c, "attaching '%s'", a[i]->name) < 0)
+			goto out;
+		HPDF_Dict eff = HPDF_Dict_GetItem(ef, "EF", HPDF_OCLASS_DICT);
+		HPDF_Dict stream = eff ? HPDF_Dict_GetItem(eff, "F", HPDF_OCLASS_DICT) : NULL;
+		HPDF_Dict names = HPDF_Catalog_GetNames(c->pdf->catalog);
+		HPDF_NameTree tree = HPDF_NameDict_GetNameTree(names, HPDF_NAME_EMBEDDED_FILES);
+		HPDF_Array items = tree ? HPDF_Dict_GetItem(tree, "Names", HPDF_OCLASS_ARRAY)
+					: NULL;
+		HPDF_String key = items ? HPDF_Array_GetItem(items, HPDF_Array_Items(items) - 2,
+							    HPDF_OCLASS_STRING)
+					: NULL;
+		if (!stream || !key) {
+			wh_diag_error(c->diag, NULL, 0, 0, "libharu's attachment of '%s' "
+				      "is not the dictionaries expected", a[i]->name);
+			goto out;
+		}
+		HPDF_String_SetValue(key, a[i]->name);
+		HPDF_Dict_Add(ef, "F", HPDF_String_New(mm, a[i]->name, NULL));
+		HPDF_Dict_Add(ef, "UF", HPDF_String_New(mm, a[i]->name, c->utf8));
+		if (a[i]->description)
+			HPDF_Dict_Add(ef, "Desc", HPDF_String_New(mm, a[i]->description,
+								  c->utf8));
+		HPDF_Dict_AddName(stream, "Type", "EmbeddedFile");
+		if (a[i]->mime)
+			HPDF_Dict_AddName(stream, "Subtype", a[i]->mime);
+		HPDF_Dict params = HPDF_Dict_New(mm);
+		if (params) {
+			HPDF_Dict_AddNumber(params, "Size", (HPDF_INT32)a[i]->len);
+			HPDF_Dict_Add(stream, "Params", params);
+		}
+		if (failed(c, "naming the attachment '%s'", a[i]->name) < 0)
+			goto out;
+	}
+	rc = 0;
+out:
+	free(a);
+	return rc;
+}
+
+static void remove_tmp(haru *c)
+{
+	for (int i = 0; i < c->n_tmp; i++) {
+		remove(c->tmpfiles[i]);
+		free(c->tmpfiles[i]);
+	}
+	free(c->tmpfiles);
+	c->tmpfiles = NULL;
+	c->n_tmp = 0;
+	if (c->tmpdir[0])
+		rmdir(c->tmpdir);
+	c->tmpdir[0] = 0;
+}
+
+/* ---- encryption --------------------------------------------------------- */
+
+/*
+ * A class submittal must open only with its password and then only
+ * print.  In PDF the owner password lifts every restriction, so the given
+ * password is the user password (the one the document opens with, print
+ * only), and the owner password is 32 random hex digits, never kept: no
+ * one can lift the restrictions (the author renders the report again).
+ */
+static int encrypt(haru *c, const char *password)
+{
+	unsigned char r[16];
+	int fd = open("/dev/urandom", O_RDONLY);
+	ssize_t got = fd >= 0 ? read(fd, r, sizeof r) : -1;
+	if (fd >= 0)
+		close(fd);
+	if (got != (ssize_t)sizeof r) {
+		wh_diag_error(c->diag, NULL, 0, 0, "cannot read /dev/urandom for "
+			      "the owner password");
+		return -1;
+	}
+	char owner[33];
+	for (int i = 0; i < 16; i++)
+		snprintf(owner + 2 * i, 3, "%02x", r[i]);
+	if (!strcmp(owner, password)) /* libharu refuses owner == user */
+		owner[0] = owner[0] == 'x' ? 'y' : 'x';
+	HPDF_SetPassword(c->pdf, owner, password);
+	HPDF_SetPermission(c->pdf, HPDF_ENABLE_PRINT);
+	HPDF_SetEncryptionMode(c->pdf, HPDF_ENCRYPT_R3, 16);
+	return failed(c, "setting the encryption");
+}
+
+/* ---- the document ------------------------------------------------------- */
+
+static int save_to(haru *c, unsigned char **out, size_t *n)
+{
+	HPDF_SaveToStream(c->pdf);
+	if (failed(c, "writing the PDF") < 0)
+		return -1;
+	HPDF_UINT32 size = HPDF_GetStreamSize(c->pdf);
+	unsigned char *b = wh_xrealloc(NULL, size ? size : 1);
+	HPDF_UINT32 got = 0;
+	while (got < size) {
+		HPDF_UINT32 len = size - got;
+		HPDF_STATUS st = HPDF_ReadFromStream(c->pdf, b + got, &len);
+		got += len;
+		if (st == HPDF_STREAM_EOF || len == 0)
+			break;
+	}
+	/* reading to the end "fails" with HPDF_STREAM_EOF; not an error */
+	if (c->err == HPDF_STREAM_EOF)
+		c->err = 0;
+	if (got != size || failed(c, "reading the PDF back") < 0) {
+		if (!c->err)
+			wh_diag_error(c->diag, NULL, 0, 0, "libharu gave %u of the "
+				      "PDF's %u bytes", (unsigned)got, (unsigned)size);
+		free(b);
+		return -1;
+	}
+	*out = b;
+	*n = size;
+	return 0;
+}
+
+int dl_render_haru(const dl_doc *d, const dl_haru_opts *o, unsigned char **out,
+		   size_t *n, wh_diag *diag)
+{
+	*out = NULL;
+	*n = 0;
+	if (!dl_text_fontmap() || d->n_pages == 0) {
+		wh_diag_error(diag, NULL, 0, 0, "nothing to render");
+		return -1;
+	}
+	if (o && o->password && !o->password[0]) {
+		wh_diag_error(diag, NULL, 0, 0, "an empty password");
+		return -1;
+	}
+	haru c = {.diag = diag};
+	c.pdf = HPDF_New(on_error, &c);
+	if (!c.pdf) {
+		wh_diag_error(diag, NULL, 0, 0, "libharu cannot make a document");
+		return -1;
+	}
+	c.ctx = pango_font_map_create_context(dl_text_fontmap());
+	dl_text_setup_context(c.ctx);
+	HPDF_SetCompressionMode(c.pdf, HPDF_COMP_ALL);
+	HPDF_UseUTFEncodings(c.pdf);
+	c.utf8 = HPDF_GetEncoder(c.pdf, "UTF-8");
+	int rc = -1;
+	if (failed(&c, "setting up the document") < 0 || make_info(&c, d) < 0 ||
+	    make_pages(&c, d) < 0 || make_outline(&c, d) < 0 ||
+	    make_labels(&c, d) < 0 || attach(&c, o) < 0 ||
+	    (o && o->password && encrypt(&c, o->password) < 0))
+		goto out;
+	for (int i = 0; i < d->n_pages; i++)
+		if (draw_page(&c, i, &d->pages[i]) < 0)
+			goto out;
+	rc = save_to(&c, out, n);
+out:
+	HPDF_Free(c.pdf);
+	remove_tmp(&c);
+	g_object_unref(c.ctx);
+	for (int i = 0; i < c.n_fonts; i++)
+		free(c.fonts[i].file);
+	free(c.fonts);
+	free(c.dests);
+	free(c.pages);
+	free(c.stack);
+	return rc;
+}
