@@ -163,6 +163,10 @@ typedef struct app_assess_opts {
  * full load), or an error exit code. */
 int app_assess_cmd(const app_assess_opts *a, FILE *out);
 
+/* Appendix 4's inputs from the vessel file for condition c. */
+void app_a4_input(const vsl_vessel *v, const vsl_condition *c,
+		  crit_a4_input *in);
+
 /* `check`: the early-design picture on out. */
 int app_check_cmd(const char *ship, int json, FILE *out);
 
@@ -199,6 +203,11 @@ int app_batch_cards(const app_sim *s, int layouts, const char *template_path,
 		    const vsl_now *now, const char *paper, int formats,
 		    double dpi, const char *dir, dl_batch *b, wh_diag *d);
 int app_batch_finish(dl_batch *b, int rc, wh_out *o, wh_diag *d);
+/* The pilot card of layout index `layout` (app_card_layouts) into doc:
+ * WH_EXIT_OK or an exit code, with messages in d. */
+int app_card_doc(const app_sim *s, const doc_card_src *cs, int layout,
+		 const char *template_path, const char *paper, dl_doc *doc,
+		 wh_diag *d);
 
 typedef struct app_doc_opts {
 	const char *ship, *dir, *paper, *template_path, *ballast, *results;
@@ -255,6 +264,27 @@ int app_import_cmd(const app_import_opts *a);
 /* The "trial" object of a results tree read back into s (none: 0; a
  * malformed one: -1). */
 int app_trial_read(app_sim *s, const struct cJSON *root);
+
+/* ---- the submittal report (report.c) ------------------------------------ */
+
+typedef struct app_report_opts {
+	const char *ship, *dir, *results, *trial, *form, *password_file;
+	int force;           /* -r of another vessel file, said on every page */
+	int quiet, no_wait;
+	int encrypt;         /* print-only, the password from the environment
+				(WHEELHOUSE_PDF_PASSWORD) or --password-file */
+} app_report_opts;
+/* The report of s into doc; *parts (free with app_report_parts_free once
+ * doc is rendered) owns what doc and the attachments *att (free()) point
+ * into.  WH_EXIT_OK or an exit code, with messages in d. */
+int app_report_doc(const app_sim *s, const app_report_opts *a, dl_doc *doc,
+		   void **parts, dl_attachment **att, int *n_att, wh_diag *d);
+void app_report_parts_free(void *parts);
+/* Queue a->dir/report.pdf (libharu) of s into o. */
+int app_queue_report(const app_sim *s, const app_report_opts *a, wh_out *o,
+		     wh_diag *d);
+/* `report`. */
+int app_report_cmd(const app_report_opts *a);
 
 /* `simulate`; quiet: no list of the files written. */
 int app_simulate_cmd(const char *ship, const char *dir, int quiet);

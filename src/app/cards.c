@@ -30,6 +30,35 @@ int app_queue_cards(const app_sim *s, int layouts, const char *template_path,
 	return app_batch_finish(b, rc, o, d);
 }
 
+int app_card_doc(const app_sim *s, const doc_card_src *cs, int layout,
+		 const char *template_path, const char *paper, dl_doc *doc,
+		 wh_diag *d)
+{
+	char file[64];
+	snprintf(file, sizeof file, "pilot-card-%s.yaml", app_card_layouts[layout]);
+	doc_template *t = app_template(template_path, file, "pilot_card",
+				       doc_card_blocks, 2, d);
+	if (!t)
+		return d->unreadable ? WH_EXIT_NOINPUT : WH_EXIT_DATA;
+	int rc = WH_EXIT_OK;
+	double w = 0, h = 0;
+	if (paper)
+		dl_paper(paper, t->landscape, &w, &h);
+	snprintf(doc->title, sizeof doc->title, "%s: pilot card", s->v->name);
+	snprintf(doc->subject, sizeof doc->subject, "Pilot card (%s)",
+		 layout == 0 ? "IMO A.601(15) Appendix 1"
+		 : layout == 1 ? "ABS Guide Appendix 7 Figure 2"
+			       : "ABS Guide Appendix 7 Figure 3");
+	if (dl_fonts_init(NULL, d) < 0)
+		rc = WH_EXIT_SOFTWARE;
+	else if (doc_pilot_card(doc, t, cs, w, h, d) < 0)
+		rc = WH_EXIT_DATA; /* a part the layout cannot hold */
+	if (rc == WH_EXIT_OK && s->caveat[0])
+		doc_stamp(doc, s->caveat);
+	doc_template_free(t);
+	return rc;
+}
+
 int app_batch_cards(const app_sim *s, int layouts, const char *template_path,
 		    const vsl_now *now, const char *paper, int formats,
 		    double dpi, const char *dir, dl_batch *b, wh_diag *d)
@@ -43,35 +72,14 @@ int app_batch_cards(const app_sim *s, int layouts, const char *template_path,
 	for (int i = 0; i < APP_N_CARDS && rc == WH_EXIT_OK; i++) {
 		if (!(layouts & (1 << i)))
 			continue;
-		char file[64], base[64];
-		snprintf(file, sizeof file, "pilot-card-%s.yaml", app_card_layouts[i]);
+		char base[64];
 		snprintf(base, sizeof base, "pilot-card-%s", app_card_layouts[i]);
-		doc_template *t = app_template(template_path, file, "pilot_card",
-					       doc_card_blocks, 2, d);
-		if (!t) {
-			rc = d->unreadable ? WH_EXIT_NOINPUT : WH_EXIT_DATA;
-			break;
-		}
-		double w = 0, h = 0;
-		if (paper)
-			dl_paper(paper, t->landscape, &w, &h);
 		dl_doc doc;
 		dl_doc_init(&doc, (long long)time(NULL));
-		snprintf(doc.title, sizeof doc.title, "%s: pilot card", s->v->name);
-		snprintf(doc.subject, sizeof doc.subject, "Pilot card (%s)",
-			 i == 0 ? "IMO A.601(15) Appendix 1"
-			 : i == 1 ? "ABS Guide Appendix 7 Figure 2"
-				  : "ABS Guide Appendix 7 Figure 3");
-		if (dl_fonts_init(NULL, d) < 0)
-			rc = WH_EXIT_SOFTWARE;
-		else if (doc_pilot_card(&doc, t, &cs, w, h, d) < 0)
-			rc = WH_EXIT_DATA; /* a part the layout cannot hold */
-		if (rc == WH_EXIT_OK && s->caveat[0])
-			doc_stamp(&doc, s->caveat);
+		rc = app_card_doc(s, &cs, i, template_path, paper, &doc, d);
 		if (rc == WH_EXIT_OK)
 			dl_batch_add(b, &doc, dir, base, formats, dpi);
 		dl_doc_free(&doc);
-		doc_template_free(t);
 	}
 	if (src.v)
 		app_doc_source_free(&src);

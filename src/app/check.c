@@ -16,8 +16,8 @@
 #include <string.h>
 
 
-static void a4_input(const vsl_vessel *v, const vsl_condition *c,
-		     crit_a4_input *in)
+void app_a4_input(const vsl_vessel *v, const vsl_condition *c,
+		  crit_a4_input *in)
 {
 	memset(in, 0, sizeof *in);
 	in->lpp_m = v->lpp_m;
@@ -288,7 +288,7 @@ int app_check_cmd(const char *ship, int json, FILE *out)
 		const vsl_condition *c = &v->conditions[i];
 		crit_a4_input in;
 		crit_a4_result p;
-		a4_input(v, c, &in);
+		app_a4_input(v, c, &in);
 		crit_appendix4(&in, &p);
 		hyd_model m;
 		sim_ctx x;

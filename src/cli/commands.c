@@ -334,3 +334,36 @@ int cli_cmd_import(const cli_command *self, int argc, char **argv)
 	wh_out_set_wait(!a.no_wait);
 	return app_import_cmd(&a);
 }
+
+/* ---- report -------------------------------------------------------------------- */
+
+#define T app_report_opts
+const cli_opt cli_report_opts[] = {
+	OPT_OUT(T, ), OPT_RESULTS(T, ), OPT_FORCE(T, ),
+	{"--trial", NULL, CLI_STR, OFF(T, trial), 0, NULL, NULL, 0, NULL, 0,
+	 "results.json", "the sea trial: the results.json of wheelhouse import"},
+	{"--form", NULL, CLI_STR, OFF(T, form), 0, NULL, NULL, 0, NULL, 0,
+	 "FORM.yaml", "an Appendix 5 form (wheelhouse-form(5)) to fill the forms from"},
+	{"--encrypt", NULL, CLI_FLAG, OFF(T, encrypt), 1, NULL, NULL, 0, NULL, 0, NULL,
+	 "open with a password, then print only; the password from "
+	 "WHEELHOUSE_PDF_PASSWORD or --password-file"},
+	{"--password-file", NULL, CLI_STR, OFF(T, password_file), 0, NULL, NULL, 0, NULL,
+	 0, "FILE", "with --encrypt: the password, the file's first line"},
+	OPT_QUIET(T, ), OPT_END};
+#undef T
+
+int cli_cmd_report(const cli_command *self, int argc, char **argv)
+{
+	app_report_opts a = {0};
+	int n, rc = cli_parse(self, argc, argv, &a, &a.ship, 1, &n);
+	if (rc)
+		return parsed(rc);
+	if (n != 1 || !a.dir)
+		return usage(self);
+	if (a.password_file && !a.encrypt) {
+		wh_error("report: --password-file is for --encrypt");
+		return WH_EXIT_USAGE;
+	}
+	wh_out_set_wait(!a.no_wait);
+	return app_report_cmd(&a);
+}

@@ -102,6 +102,21 @@ const cli_command cli_commands[] = {
 	 "-r DIR/results.json as from a simulation.  Exit 65 on bad input\n"
 	 "(nothing is written).  Formats: docs/trials.md.\n",
 	 cli_import_opts},
+	{"report", cli_cmd_report, "the submittal report (PDF) with its data embedded",
+	 "wheelhouse report SHIP.yaml -o DIR [-r results.json] [--trial T.json]\n"
+	 "       [--form FORM.yaml] [--encrypt [--password-file FILE]]",
+	 "Write DIR/report.pdf, the submittal report of the Guide's Section 1/3:\n"
+	 "ship data, the prediction method (equations and every coefficient),\n"
+	 "straight-line stability, each manoeuvre of Section 2 with its time\n"
+	 "histories, trajectory and figures, the Table 11 evaluation, the\n"
+	 "Appendix 4 estimate, the sea trial and the validation of the\n"
+	 "prediction (--trial, the results.json of import), the Appendix 5\n"
+	 "forms, and the poster and pilot card reduced; the vessel file,\n"
+	 "results.json and every time history attached.  Simulated afresh, or\n"
+	 "from -r.  --encrypt: opens with the password, then print only; the\n"
+	 "password comes from WHEELHOUSE_PDF_PASSWORD or --password-file, never\n"
+	 "from the command line.  run writes the same report beside the poster.\n",
+	 cli_report_opts},
 	{"bench", cli_cmd_bench, "timings of the simulation and the rendering",
 	 "wheelhouse bench SHIP.yaml",
 	 "Run the manoeuvre set of every condition and print, per manoeuvre,\n"

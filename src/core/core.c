@@ -80,6 +80,11 @@ char *wh_xstrdup(const char *s)
 	return memcpy(wh_xmalloc(n), s, n);
 }
 
+void *wh_xmemdup(const void *p, size_t n)
+{
+	return memcpy(wh_xmalloc(n), p, n);
+}
+
 /* ---- growable text ----------------------------------------------------- */
 
 /* Make room for `more` bytes plus the terminating NUL (C1). */

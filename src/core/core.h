@@ -88,6 +88,8 @@ void *wh_xmalloc(size_t n);
 void *wh_xcalloc(size_t n, size_t size);
 void *wh_xrealloc(void *p, size_t n);
 char *wh_xstrdup(const char *s);
+/* A copy of n > 0 bytes at p. */
+void *wh_xmemdup(const void *p, size_t n);
 
 /* A growable string buffer (for CSV and JSON text). */
 typedef struct wh_buf {
@@ -375,6 +377,8 @@ wh_ynode *wh_yaml_bool(const wh_ysect *s, const char *key, int required,
  * content in a canonical form (keys in order, scalars as written), so
  * comments and layout do not change it (fingerprint.c). */
 void wh_yaml_fingerprint(const wh_ydoc *doc, wh_ynode *root, char out[17]);
+/* 64-bit FNV-1a of n bytes, as 16 hex digits (the same hash). */
+void wh_bytes_fingerprint(const void *data, size_t n, char out[17]);
 
 /* Position of n, 1-based (1:1 for NULL). */
 int wh_yaml_line(const wh_ynode *n);

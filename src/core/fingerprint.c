@@ -13,6 +13,7 @@
 #include "core/core.h"
 
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -24,6 +25,13 @@ static void eat(uint64_t *h, const void *data, size_t n)
 	const unsigned char *p = data;
 	for (size_t i = 0; i < n; i++)
 		*h = (*h ^ p[i]) * FNV_PRIME;
+}
+
+void wh_bytes_fingerprint(const void *data, size_t n, char out[17])
+{
+	uint64_t h = FNV_OFFSET;
+	eat(&h, data, n);
+	snprintf(out, 17, "%016llx", (unsigned long long)h);
 }
 
 static void eat_text(uint64_t *h, char tag, const char *s, size_t n)

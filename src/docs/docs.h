@@ -13,7 +13,11 @@
 #include "assess/assess.h"
 #include "measure/measure.h"
 #include "render/render.h"
+#include "sim/sim.h"
+#include "trials/trials.h"
 #include "vessel/vessel.h"
+
+struct cJSON;
 
 /* A point of the steady-turn curve (yaw rate against rudder angle). */
 typedef struct doc_curve_point {
@@ -177,4 +181,55 @@ typedef struct doc_card_src {
 int doc_pilot_card(dl_doc *doc, const doc_template *t, const doc_card_src *src,
 		   double w_pt, double h_pt, wh_diag *d);
 
+/* ---- the submittal report ------------------------------------------------ */
+
+/* One loading condition as the report shows it: what its documents draw,
+ * its Section 2 assessment, the early-design estimate and the linear
+ * stability analysis (all computed by app/, printed here). */
+typedef struct doc_report_cond {
+	doc_source src;
+	const hyd_model *model;         /* the model simulated; NULL: read back */
+	crit_ship ship;
+	crit_result res;                /* both sides averaged (Section 2/1) */
+	crit_a4_result a4;              /* Appendix 4 */
+	crit_a4_input a4_in;
+	sim_linear lin;
+	int lin_given;                  /* lin holds (a model was at hand) */
+} doc_report_cond;
+
+/* A file embedded in the report, for its list in the appendix. */
+typedef struct doc_report_file {
+	const char *name, *description;
+	size_t bytes;
+	char fingerprint[17];           /* wh_fingerprint of its bytes */
+} doc_report_file;
+
+typedef struct doc_report_src {
+	const vsl_vessel *v;
+	const doc_report_cond *conds;   /* the vessel file's, in its order */
+	int n;
+	const char *integrator;         /* results.json model.integrator */
+	const char *frame;              /* ... model.frame */
+	const char *results_from;       /* "simulated by ..." or "read from FILE" */
+	/* a sea trial (report --trial): results.json's "trial" object and
+	 * the trial condition as measured; NULL: none */
+	const struct cJSON *trial;
+	const doc_report_cond *trial_cond;
+	const char *trial_file;
+	/* a surveyor's or shipyard's Appendix 5 form (report --form); NULL */
+	const trl_form *form;
+	const doc_report_file *files;
+	int n_files;
+	const char *csv_header;         /* the header lines of a time history */
+	const dl_doc *poster;           /* drawn reduced in the appendix */
+	const dl_doc *cards;            /* the pilot cards, one page each */
+	int n_cards;
+	const char *caveat;             /* "" or what every page must say */
+} doc_report_src;
+
+/* The report on A4, front matter (title, contents) and body.  0, or -1
+ * with a message in d. */
+int doc_report(dl_doc *doc, const doc_report_src *src, wh_diag *d);
+
 #endif
+

@@ -105,6 +105,30 @@ dl_op *dl_text_op(dl_page *pg)
 	return op_add(pg, DL_OP_TEXT);
 }
 
+void dl_page_embed(dl_page *dst, const dl_page *src, double x, double y,
+		   double scale)
+{
+	dl_save(dst);
+	dl_transform(dst, (const double[6]){scale, 0, 0, scale, x, y});
+	dl_clip_rect(dst, 0, 0, src->w_pt, src->h_pt);
+	for (int i = 0; i < src->n_ops; i++) {
+		const dl_op *o = &src->ops[i];
+		if (o->kind == DL_OP_LINK || o->kind == DL_OP_DEST ||
+		    o->kind == DL_OP_OUTLINE)
+			continue; /* the embedded page's own navigation is not ours */
+		dl_op *c = op_add(dst, o->kind);
+		*c = *o;
+		c->verbs = o->n_verbs ? wh_xmemdup(o->verbs, (size_t)o->n_verbs * sizeof *o->verbs)
+				      : NULL;
+		c->pts = o->n_pts ? wh_xmemdup(o->pts, (size_t)o->n_pts * 2 * sizeof *o->pts)
+				  : NULL;
+		c->text = o->text ? wh_xstrdup(o->text) : NULL;
+		c->png = o->png_len ? wh_xmemdup(o->png, o->png_len) : NULL;
+		c->target = NULL;
+	}
+	dl_restore(dst);
+}
+
 /* ---- paths ---------------------------------------------------------- */
 
 static void verb(dl_path *p, dl_verb v, int npts, const double *xy)

@@ -86,7 +86,7 @@ typedef struct dl_page {
 typedef struct dl_doc {
 	dl_page *pages;
 	int n_pages, cap;
-	char title[256], author[96], subject[160], creator[64], keywords[160];
+	char title[256], author[168], subject[160], creator[64], keywords[160];
 	long long epoch;      /* creation time, seconds; see dl_doc_init */
 } dl_doc;
 
@@ -106,6 +106,12 @@ dl_page *dl_page_add(dl_doc *d, double w_pt, double h_pt, const char *label);
 /* Drop the operations added after the page had n_ops (a layout that did
  * not fit, to be drawn again smaller). */
 void dl_page_rewind(dl_page *pg, int n_ops);
+
+/* Draw page src into dst with its top left at x, y, scaled by `scale`
+ * and clipped to its own size (a reduced copy: the poster in the
+ * report); src's links, destinations and outline entries are left out. */
+void dl_page_embed(dl_page *dst, const dl_page *src, double x, double y,
+		   double scale);
 
 /* Paths. */
 typedef struct dl_path {

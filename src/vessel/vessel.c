@@ -44,7 +44,8 @@ static const char *const squat_keys[] = {"ukc", "speed", "squat", NULL};
 static const char *const heel_keys[] = {"angle", "increase", NULL};
 static const char *const vessel_keys[] = {
 	"name", "call_sign", "imo_number", "type", "flag", "original_name",
-	"year_built", "gross_tonnage", "net_tonnage", NULL};
+	"year_built", "gross_tonnage", "net_tonnage", "builder", "hull_number",
+	NULL};
 static const char *const particulars_keys[] = {
 	"lpp", "loa", "breadth", "design_draft", "block_coefficient",
 	"displacement", "x_cg", "k_zz", "bow_profile_area", "stern_type",
@@ -142,6 +143,9 @@ static void load_identity_doc(const wh_ysect *s, vsl_vessel *v)
 	wh_yaml_str(s, "flag", 0, v->doc.flag, sizeof v->doc.flag);
 	wh_yaml_str(s, "original_name", 0, v->doc.original_name,
 		    sizeof v->doc.original_name);
+	wh_yaml_str(s, "builder", 0, v->doc.builder, sizeof v->doc.builder);
+	wh_yaml_str(s, "hull_number", 0, v->doc.hull_number,
+		    sizeof v->doc.hull_number);
 	wh_yaml_num(s, &year, &y);
 	v->doc.year_built = isfinite(y) ? (int)y : 0;
 	wh_yaml_num(s, &gt, &v->doc.gross_tonnage);

@@ -238,6 +238,8 @@ typedef struct vsl_vessel {
 	struct {
 		char flag[32];
 		char original_name[161];
+		char builder[161];      /* the shipyard: the report's author */
+		char hull_number[32];   /* the yard's hull (newbuilding) number */
 		int year_built;
 		double gross_tonnage, net_tonnage;  /* pure numbers */
 		double deadweight_kg;

@@ -1,0 +1,379 @@
+/*
+ * report.c - `report`: the submittal report of a vessel as one PDF
+ * (docs/report.c lays it out, the libharu backend writes it), with the
+ * vessel file, results.json and every time history embedded; `run`
+ * writes it beside the poster through app_report_doc().
+ *
+ * What the report prints is computed here, not in docs/: the assessment
+ * of each condition (both sides, Section 2/1), the Appendix 4 estimate,
+ * the linear stability analysis of the condition's model, and, with
+ * --trial, the trial condition's figures and assessment from the
+ * results.json `import` wrote.
+ */
+#include "app/app.h"
+
+#include <cjson/cJSON.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+/* One embedded file, its bytes owned. */
+typedef struct rfile {
+	char name[200], desc[200], mime[32];
+	unsigned char *data;
+	size_t len;
+} rfile;
+
+typedef struct rfiles {
+	rfile *f;
+	int n, cap;
+} rfiles;
+
+static void rfiles_add(rfiles *fs, const char *name, const char *desc,
+		       const char *mime, void *data, size_t len)
+{
+	if (fs->n == fs->cap) {
+		fs->cap = fs->cap ? 2 * fs->cap : 32;
+		fs->f = wh_xrealloc(fs->f, (size_t)fs->cap * sizeof *fs->f);
+	}
+	rfile *f = &fs->f[fs->n++];
+	snprintf(f->name, sizeof f->name, "%s", name);
+	snprintf(f->desc, sizeof f->desc, "%s", desc);
+	snprintf(f->mime, sizeof f->mime, "%s", mime);
+	f->data = data;
+	f->len = len;
+}
+
+static void rfiles_free(rfiles *fs)
+{
+	for (int i = 0; i < fs->n; i++)
+		free(fs->f[i].data);
+	free(fs->f);
+	memset(fs, 0, sizeof *fs);
+}
+
+/* The vessel file, results.json and a CSV per run with a time history,
+ * named CONDITION-RUN.csv (an attachment has no folders). */
+static int collect_files(const app_sim *s, const char *trial_file, rfiles *fs,
+			 char **csv_header, wh_diag *d)
+{
+	size_t n = 0;
+	char *text = wh_read_text(s->v->path, &n, d);
+	if (!text)
+		return -1;
+	const char *base = strrchr(s->v->path, '/') ? strrchr(s->v->path, '/') + 1
+						   : s->v->path;
+	rfiles_add(fs, base, "the vessel file (YAML) the figures are of", "text/yaml",
+		   text, n);
+	char *json = app_results_json(s);
+	rfiles_add(fs, "results.json", "every figure, rating and the notation (JSON, "
+		   "docs/results-json.md)", "application/json", json, strlen(json));
+	if (trial_file) {
+		char *t = wh_read_text(trial_file, &n, d);
+		if (!t)
+			return -1;
+		rfiles_add(fs, "trial-results.json", "the sea trial as imported "
+			   "(wheelhouse import)", "application/json", t, n);
+	}
+	for (int i = 0; i < s->n; i++) {
+		const sim_result *r = &s->results[i];
+		char sub[128];
+		app_slug(r->cond->name, sub, sizeof sub);
+		for (int k = 0; k < r->n_runs; k++) {
+			const sim_run *run = &r->runs[k];
+			if (run->traj.n < 2)
+				continue;
+			char file[160], name[300], desc[200];
+			app_slug(run->name, file, sizeof file - 4);
+			snprintf(name, sizeof name, "%s-%s.csv", sub, file);
+			snprintf(desc, sizeof desc, "time history of %s, condition \"%s\" "
+				 "(CSV)", run->name, r->cond->name);
+			char *csv = meas_csv_write(&run->traj, s->v->name, r->cond->name,
+						   run->name,
+						   vsl_end_from_cg_m(s->v, r->cond, 1),
+						   vsl_end_from_cg_m(s->v, r->cond, -1));
+			if (!*csv_header) { /* the first file's header lines */
+				wh_buf h = {0};
+				for (const char *p = csv; *p == '#';) {
+					const char *e = strchr(p, '\n');
+					if (!e)
+						break;
+					wh_buf_add(&h, p, (size_t)(e - p + 1));
+					p = e + 1;
+				}
+				*csv_header = h.data;
+			}
+			rfiles_add(fs, name, desc, "text/csv", csv, strlen(csv));
+		}
+	}
+	return 0;
+}
+
+/* Condition i of s as the report prints it (its model built into m). */
+static int report_cond(const app_sim *s, int i, hyd_model *m,
+		       doc_report_cond *k, wh_diag *d)
+{
+	memset(k, 0, sizeof *k);
+	const vsl_condition *c = s->results[i].cond;
+	app_doc_source(s, i, &k->src);
+	app_assess(s, i, CRIT_SIDES_BOTH, &k->ship, &k->res);
+	app_a4_input(s->v, c, &k->a4_in);
+	crit_appendix4(&k->a4_in, &k->a4);
+	if (c->trial && s->trial_of == c)
+		return 0; /* a trial's figures: no model of it */
+	if (hyd_build(s->v, c, m, d) < 0)
+		return -1;
+	k->model = m;
+	sim_ctx x;
+	if (sim_ctx_init(&x, s->v, c, m, d) < 0)
+		return -1;
+	k->lin_given = sim_linearise(&x, c->test_speed_mps, &k->lin) == 0;
+	sim_ctx_free(&x);
+	return 0;
+}
+
+typedef struct report_parts {
+	doc_report_cond *conds;
+	hyd_model *models;
+	int n;
+	rfiles files;
+	doc_report_file *list;
+	char *csv_header;
+	dl_doc poster, cards;
+	/* the trial */
+	vsl_vessel *tv;
+	app_sim ts;
+	int has_ts;
+	doc_report_cond tcond;
+	hyd_model tmodel;
+	int has_tcond;
+	trl_form *form;
+} report_parts;
+
+static void parts_free(report_parts *p)
+{
+	for (int i = 0; i < p->n; i++) {
+		app_doc_source_free(&p->conds[i].src);
+		hyd_free(&p->models[i]);
+	}
+	free(p->conds);
+	free(p->models);
+	rfiles_free(&p->files);
+	free(p->list);
+	free(p->csv_header);
+	dl_doc_free(&p->poster);
+	dl_doc_free(&p->cards);
+	if (p->has_tcond) {
+		app_doc_source_free(&p->tcond.src);
+		hyd_free(&p->tmodel);
+	}
+	if (p->has_ts)
+		app_sim_free(&p->ts);
+	if (p->tv)
+		vsl_free(p->tv);
+	if (p->form)
+		trl_form_free(p->form);
+	memset(p, 0, sizeof *p);
+}
+
+/* The trial condition of the results.json `import` wrote: read back
+ * with its CSVs, against a second copy of the vessel file (reading a
+ * trial marks its condition as one). */
+static int read_trial(const app_report_opts *a, report_parts *p, wh_diag *d)
+{
+	int rc = app_load(a->ship, &p->tv);
+	if (rc)
+		return rc;
+	rc = app_read_back(p->tv, a->trial, a->force, &p->ts);
+	if (rc)
+		return rc;
+	p->has_ts = 1;
+	if (!p->ts.trial || !p->ts.trial_of) {
+		wh_diag_error(d, a->trial, 0, 0, "holds no sea trial (no \"trial\" object): "
+			      "--trial takes the results.json of wheelhouse import");
+		return WH_EXIT_DATA;
+	}
+	for (int i = 0; i < p->ts.n; i++)
+		if (p->ts.results[i].cond == p->ts.trial_of) {
+			report_cond(&p->ts, i, &p->tmodel, &p->tcond, d);
+			p->tcond.ship.from_trials = 1;
+			crit_figures f;
+			crit_figures_of(&p->ts.figs[i], CRIT_SIDES_BOTH, &f);
+			crit_evaluate(&p->tcond.ship, &f, &p->tcond.res);
+			p->has_tcond = 1;
+		}
+	return WH_EXIT_OK;
+}
+
+int app_report_doc(const app_sim *s, const app_report_opts *a, dl_doc *doc,
+		   void **parts_out, dl_attachment **att, int *n_att, wh_diag *d)
+{
+	report_parts *p = wh_xcalloc(1, sizeof *p);
+	*parts_out = p;
+	int rc = WH_EXIT_OK;
+	if (a->trial)
+		rc = read_trial(a, p, d);
+	if (rc == WH_EXIT_OK && a->form) {
+		p->form = trl_form_load(a->form, d);
+		if (!p->form)
+			rc = d->unreadable ? WH_EXIT_NOINPUT : WH_EXIT_DATA;
+	}
+	if (rc != WH_EXIT_OK)
+		return rc;
+	p->n = s->n;
+	p->conds = wh_xcalloc((size_t)(s->n ? s->n : 1), sizeof *p->conds);
+	p->models = wh_xcalloc((size_t)(s->n ? s->n : 1), sizeof *p->models);
+	for (int i = 0; i < s->n && rc == WH_EXIT_OK; i++)
+		if (report_cond(s, i, &p->models[i], &p->conds[i], d) < 0)
+			rc = WH_EXIT_DATA;
+	if (rc == WH_EXIT_OK &&
+	    collect_files(s, a->trial, &p->files, &p->csv_header, d) < 0)
+		rc = d->unreadable ? WH_EXIT_NOINPUT : WH_EXIT_DATA;
+	if (rc != WH_EXIT_OK)
+		return rc;
+	p->list = wh_xcalloc((size_t)p->files.n + 1, sizeof *p->list);
+	*att = wh_xcalloc((size_t)p->files.n + 1, sizeof **att);
+	for (int i = 0; i < p->files.n; i++) {
+		const rfile *f = &p->files.f[i];
+		p->list[i] = (doc_report_file){f->name, f->desc, f->len, ""};
+		wh_bytes_fingerprint(f->data, f->len, p->list[i].fingerprint);
+		(*att)[i] = (dl_attachment){f->name, f->data, f->len, f->desc, f->mime};
+	}
+	*n_att = p->files.n;
+	/* the poster and the IMO pilot card (blank), to be drawn reduced */
+	dl_doc_init(&p->poster, doc->epoch);
+	dl_doc_init(&p->cards, doc->epoch);
+	doc_template *t = app_template(NULL, "poster.yaml", "poster", doc_poster_blocks,
+				       1, d);
+	if (!t)
+		return d->unreadable ? WH_EXIT_NOINPUT : WH_EXIT_DATA;
+	rc = app_poster_doc(s, t, NULL, 0, 0, &p->poster, d);
+	doc_template_free(t);
+	if (rc == WH_EXIT_OK) {
+		wh_buf warned = {0};
+		doc_card_src cs = {s->v, &p->conds[0].src, NULL, &warned};
+		rc = app_card_doc(s, &cs, 0, NULL, NULL, &p->cards, d);
+		wh_buf_free(&warned);
+	}
+	if (rc != WH_EXIT_OK)
+		return rc;
+	char from[700];
+	if (a->results)
+		snprintf(from, sizeof from, "read from %s (made by %s from this vessel file)",
+			 a->results, "wheelhouse");
+	else
+		snprintf(from, sizeof from, "simulated by wheelhouse " WH_VERSION " for this "
+			 "report");
+	doc_report_src src = {
+		.v = s->v, .conds = p->conds, .n = p->n,
+		.integrator = "SUNDIALS CVODE, Adams-Moulton, fixed-point iteration, rtol "
+			      "1e-7, max step 0.25 L/U",
+		.frame = "x north, y east, heading clockwise; stopping points ahead of / to "
+			 "starboard of the execute point",
+		.results_from = from,
+		.trial = p->has_ts ? p->ts.trial : NULL,
+		.trial_cond = p->has_tcond ? &p->tcond : NULL,
+		.trial_file = a->trial,
+		.form = p->form,
+		.files = p->list, .n_files = p->files.n,
+		.csv_header = p->csv_header,
+		.poster = &p->poster, .cards = &p->cards,
+		.caveat = s->caveat};
+	if (dl_fonts_init(NULL, d) < 0)
+		return WH_EXIT_SOFTWARE;
+	if (doc_report(doc, &src, d) < 0)
+		return WH_EXIT_SOFTWARE;
+	return WH_EXIT_OK;
+}
+
+void app_report_parts_free(void *parts)
+{
+	if (parts)
+		parts_free(parts);
+	free(parts);
+}
+
+/* The password: $WHEELHOUSE_PDF_PASSWORD, else the first line of
+ * --password-file.  NULL with a message when there is none. */
+static char *password_of(const app_report_opts *a, wh_diag *d)
+{
+	if (a->password_file) {
+		size_t n = 0;
+		char *t = wh_read_text(a->password_file, &n, d);
+		if (!t)
+			return NULL;
+		t[strcspn(t, "\r\n")] = 0;
+		if (!t[0]) {
+			wh_diag_error(d, a->password_file, 1, 1, "the password file's first "
+				      "line is empty");
+			free(t);
+			return NULL;
+		}
+		return t;
+	}
+	const char *e = getenv("WHEELHOUSE_PDF_PASSWORD");
+	if (e && *e)
+		return wh_xstrdup(e);
+	wh_diag_error(d, NULL, 0, 0, "--encrypt needs a password: set "
+		      "WHEELHOUSE_PDF_PASSWORD or give --password-file FILE (never on "
+		      "the command line itself)");
+	return NULL;
+}
+
+int app_queue_report(const app_sim *s, const app_report_opts *a, wh_out *o,
+		     wh_diag *d)
+{
+	char *password = NULL;
+	if (a->encrypt && !(password = password_of(a, d)))
+		return d->unreadable ? WH_EXIT_NOINPUT : WH_EXIT_USAGE;
+	dl_doc doc;
+	dl_doc_init(&doc, (long long)time(NULL));
+	void *parts = NULL;
+	dl_attachment *att = NULL;
+	int n_att = 0;
+	int rc = app_report_doc(s, a, &doc, &parts, &att, &n_att, d);
+	if (rc == WH_EXIT_OK) {
+		dl_haru_opts ho = {att, n_att, password};
+		unsigned char *pdf = NULL;
+		size_t n = 0;
+		if (dl_render_haru(&doc, &ho, &pdf, &n, d) < 0) {
+			rc = WH_EXIT_SOFTWARE;
+		} else {
+			char path[4200];
+			snprintf(path, sizeof path, "%s/report.pdf", a->dir);
+			if (wh_out_add(o, path, "report", pdf, n, d) < 0)
+				rc = WH_EXIT_CANTCREAT;
+		}
+		free(pdf);
+	}
+	free(att);
+	app_report_parts_free(parts);
+	dl_doc_free(&doc);
+	if (password) {
+		memset(password, 0, strlen(password));
+		free(password);
+	}
+	return rc;
+}
+
+int app_report_cmd(const app_report_opts *a)
+{
+	vsl_vessel *v;
+	int rc = app_load(a->ship, &v);
+	if (rc)
+		return rc;
+	wh_diag d;
+	wh_diag_init(&d);
+	app_sim s;
+	rc = a->results ? app_read_back(v, a->results, a->force, &s)
+			: app_simulate_q(v, a->quiet, &s);
+	wh_out o;
+	wh_out_init(&o, a->dir, 0);
+	if (rc == WH_EXIT_OK)
+		rc = app_queue_report(&s, a, &o, &d);
+	rc = app_finish(&o, &d, rc, a->quiet);
+	dl_fonts_done();
+	app_sim_free(&s);
+	vsl_free(v);
+	return rc;
+}

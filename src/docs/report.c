@@ -1,0 +1,1608 @@
+/*
+ * report.c - the submittal report (Guide Section 1/3 and 3/3.4): what the
+ * yard sends to class, written so that a reviewer can check every figure
+ * without the program.
+ *
+ * A4 portrait.  The body is laid out first, top to bottom, into pages of
+ * its own (a heading, a paragraph, a table row or a figure that does not
+ * fit what is left of a page starts the next; a table's head rows are
+ * repeated there); then the front matter (title block and contents, with
+ * the body's page numbers and links to its sections) is put before it,
+ * and every body page gets its running header (ship, report date) and
+ * "page N of M".  Page labels: i, ii ... for the front, 1 ... M for the
+ * body.  Every section and figure has a destination and an outline
+ * entry.
+ *
+ * Like every document, it computes no physics: the figures are the
+ * Figures (measure/) as results.json writes them (the same fields, the
+ * same decimals, no thousands grouping, so that a number in the PDF can
+ * be found in the attached results), the assessment is assess/'s and the
+ * stability analysis sim/'s, all handed in by app/report.c.
+ *
+ * Invariants:
+ *   P1. r->y is within the text area of r->pg: every item is placed only
+ *       after rp_room() made room for it.
+ *   P2. every contents entry names a destination put on the body page it
+ *       gives (rp_heading, rp_caption).
+ */
+#include "docs/internal.h"
+
+#include <assert.h>
+#include <cjson/cJSON.h>
+#include <stdio.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#define MM (72 / 25.4)
+#define PAGE_W (210 * MM)
+#define PAGE_H (297 * MM)
+#define LEFT (20 * MM)
+#define TEXT_W (PAGE_W - 40 * MM)
+#define TOP (24 * MM)
+#define BOTTOM (PAGE_H - 20 * MM)
+#define BODY_PT 9.0
+#define SMALL_PT 7.5
+#define MAX_TOC 400
+
+typedef struct toc_entry {
+	int level;
+	char title[200];
+	char dest[24];
+	int page; /* body page, 0-based */
+} toc_entry;
+
+typedef struct rp {
+	dl_doc *doc; /* the body */
+	dl_page *pg;
+	double y;
+	int sec, sub, fig, tab;
+	toc_entry toc[MAX_TOC];
+	int n_toc;
+	const doc_report_src *src;
+	wh_diag *d;
+} rp;
+
+/* ---- numbers --------------------------------------------------------- */
+
+/* x with `dec` decimals as results.json writes it; "–" when not finite. */
+static const char *fx(char *buf, size_t n, double x, int dec)
+{
+	if (isinf(x))
+		snprintf(buf, n, "unbounded");
+	else if (!isfinite(x))
+		snprintf(buf, n, "\u2013");
+	else
+		wh_fmt_fixed(buf, n, meas_printed(x, dec), dec);
+	return buf;
+}
+
+/* A number of results.json as it is written there (shortest form). */
+static const char *fj(char *buf, size_t n, const cJSON *j)
+{
+	if (cJSON_IsNumber(j))
+		snprintf(buf, n, "%.15g", j->valuedouble);
+	else if (cJSON_IsString(j))
+		snprintf(buf, n, "%s", j->valuestring);
+	else if (cJSON_IsBool(j))
+		snprintf(buf, n, "%s", cJSON_IsTrue(j) ? "yes" : "no");
+	else
+		snprintf(buf, n, "\u2013");
+	return buf;
+}
+
+/* ---- flow layout ------------------------------------------------------ */
+
+static dl_font font(dl_face face, double pt)
+{
+	return (dl_font){.face = face, .size_pt = pt, .color = DL_BLACK};
+}
+
+static void rp_page(rp *r)
+{
+	r->pg = dl_page_add(r->doc, PAGE_W, PAGE_H, NULL);
+	r->y = TOP;
+}
+
+/* Room for h points below the cursor, else a new page (P1). */
+static void rp_room(rp *r, double h)
+{
+	if (!r->pg || (r->y + h > BOTTOM && r->y > TOP + 1))
+		rp_page(r);
+}
+
+static double text_h(double w, const dl_font *f, const char *markup)
+{
+	dl_extent e;
+	dl_text_measure(w, f, markup, &e);
+	return e.h_pt;
+}
+
+static void rp_para_f(rp *r, dl_face face, double pt, const char *markup)
+{
+	dl_font f = font(face, pt);
+	double h = text_h(TEXT_W, &f, markup);
+	rp_room(r, h);
+	dl_text(r->pg, LEFT, r->y, TEXT_W, 0, &f, markup, NULL);
+	r->y += h + 0.45 * pt;
+}
+
+static void rp_para(rp *r, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void rp_para(rp *r, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	va_list aq;
+	va_copy(aq, ap);
+	int n = vsnprintf(NULL, 0, fmt, ap);
+	va_end(ap);
+	char *s = wh_xmalloc((size_t)(n > 0 ? n : 0) + 1);
+	vsnprintf(s, (size_t)(n > 0 ? n : 0) + 1, fmt, aq);
+	va_end(aq);
+	rp_para_f(r, DL_REGULAR, BODY_PT, s);
+	free(s);
+}
+
+static void toc_add(rp *r, int level, const char *title, const char *dest)
+{
+	assert(r->n_toc < MAX_TOC);
+	toc_entry *e = &r->toc[r->n_toc++];
+	e->level = level;
+	snprintf(e->title, sizeof e->title, "%s", title);
+	snprintf(e->dest, sizeof e->dest, "%s", dest);
+	e->page = r->doc->n_pages - 1;
+	dl_dest(r->pg, dest);
+	dl_outline(r->pg, level, title, dest);
+}
+
+/* A numbered heading: level 1 a section ("4 Manoeuvres"), 2 a subsection
+ * ("4.2 10/10 zig-zag"); kept with at least `keep` points of what
+ * follows. */
+static void rp_heading(rp *r, int level, const char *plain, double keep)
+{
+	char num[16], title[200], dest[24];
+	if (level == 1) {
+		r->sec++;
+		r->sub = 0;
+		snprintf(num, sizeof num, "%d", r->sec);
+		if (r->pg)
+			rp_page(r); /* a section starts a page */
+	} else {
+		r->sub++;
+		snprintf(num, sizeof num, "%d.%d", r->sec, r->sub);
+	}
+	snprintf(title, sizeof title, "%s %s", num, plain);
+	snprintf(dest, sizeof dest, "s%s", num);
+	double pt = level == 1 ? 15 : 11.5;
+	dl_font f = font(DL_BOLD, pt);
+	char *m = dl_escape(title);
+	double h = text_h(TEXT_W, &f, m);
+	rp_room(r, h + keep);
+	r->y += level == 1 ? 0 : 0.4 * pt;
+	toc_add(r, level, title, dest);
+	dl_text(r->pg, LEFT, r->y, TEXT_W, 0, &f, m, NULL);
+	free(m);
+	r->y += h + 0.5 * pt;
+}
+
+/* A figure's or a table's caption below it, with its destination and
+ * outline entry (level 3). */
+static void rp_caption(rp *r, const char *kind, int num, const char *plain)
+{
+	char title[200], dest[24];
+	snprintf(title, sizeof title, "%s %d. %s", kind, num, plain);
+	snprintf(dest, sizeof dest, "%c%d", kind[0] == 'F' ? 'f' : 't', num);
+	dl_font f = font(DL_ITALIC, SMALL_PT + 0.5);
+	char *m = dl_escape(title);
+	double h = text_h(TEXT_W, &f, m);
+	rp_room(r, h);
+	toc_add(r, 3, title, dest);
+	dl_text(r->pg, LEFT, r->y, TEXT_W, 0, &f, m, NULL);
+	free(m);
+	r->y += h + 0.8 * BODY_PT;
+}
+
+/*
+ * A table of ncols columns, relative widths w[], alignments al[], cells
+ * row-major (markup; NULL prints a dash), the first `head` rows bold and
+ * repeated on every page the table runs onto.
+ */
+typedef struct rp_tab {
+	int ncols, head;
+	const double *w;
+	const dl_align *al;
+	double pt;
+} rp_tab;
+
+static double row_h(const rp_tab *t, char *const *cells, const double *cw,
+		    int bold)
+{
+	double h = 0;
+	for (int k = 0; k < t->ncols; k++) {
+		dl_font f = font(bold ? DL_BOLD : DL_REGULAR, t->pt);
+		double e = text_h(cw[k] - 4, &f, cells[k] ? cells[k] : "\u2013");
+		if (e > h)
+			h = e;
+	}
+	return h + 3;
+}
+
+static void row_draw(rp *r, const rp_tab *t, char *const *cells,
+		     const double *cw, double h, int bold)
+{
+	double x = LEFT;
+	for (int k = 0; k < t->ncols; k++) {
+		dl_font f = font(bold ? DL_BOLD : DL_REGULAR, t->pt);
+		f.align = t->al ? t->al[k] : DL_LEFT;
+		dl_text(r->pg, x + 2, r->y + 1.5, cw[k] - 4, 0, &f,
+			cells[k] ? cells[k] : "\u2013", NULL);
+		x += cw[k];
+	}
+	r->y += h;
+	dl_style rule = {.width_pt = bold ? 0.6 : 0.25, .stroke = DL_GREY(bold ? 0 : 0.6)};
+	dl_line(r->pg, LEFT, r->y, LEFT + TEXT_W, r->y, &rule);
+}
+
+static void rp_table(rp *r, const rp_tab *t, dx_cells *c)
+{
+	assert(t->ncols > 0 && c->n % t->ncols == 0);
+	double cw[16], sum = 0;
+	assert(t->ncols <= 16);
+	for (int k = 0; k < t->ncols; k++)
+		sum += t->w ? t->w[k] : 1;
+	for (int k = 0; k < t->ncols; k++)
+		cw[k] = TEXT_W * (t->w ? t->w[k] : 1) / sum;
+	int nrows = c->n / t->ncols;
+	double head_h = 0;
+	for (int i = 0; i < t->head && i < nrows; i++)
+		head_h += row_h(t, c->s + i * t->ncols, cw, 1);
+	for (int i = 0; i < nrows; i++) {
+		int bold = i < t->head;
+		double h = row_h(t, c->s + i * t->ncols, cw, bold);
+		/* a head stays with the first body row */
+		double need = h + (i == t->head - 1 && i + 1 < nrows
+					   ? row_h(t, c->s + (i + 1) * t->ncols, cw, 0)
+					   : 0);
+		if (!bold && r->y + need > BOTTOM) {
+			rp_page(r);
+			for (int k = 0; k < t->head; k++)
+				row_draw(r, t, c->s + k * t->ncols, cw,
+					 row_h(t, c->s + k * t->ncols, cw, 1), 1);
+		} else if (bold) {
+			rp_room(r, (i == 0 ? head_h : 0) + need);
+		}
+		row_draw(r, t, c->s + i * t->ncols, cw, h, bold);
+	}
+	r->y += 0.6 * BODY_PT;
+	dx_cells_free(c);
+}
+
+/* A two-column table of quantity | value. */
+static void rp_kv(rp *r, dx_cells *c)
+{
+	static const double w[] = {1.3, 1};
+	rp_tab t = {2, 0, w, NULL, BODY_PT};
+	rp_table(r, &t, c);
+}
+
+/* A figure page drawn by doc_plot, reduced to the text width. */
+static void rp_plot(rp *r, const doc_source *src, const char *name,
+		    const char *caption)
+{
+	dl_doc tmp;
+	dl_doc_init(&tmp, 0);
+	doc_source s = *src;
+	s.page_w_pt = 210 * MM; /* A5 landscape, as `plot` draws it */
+	s.page_h_pt = 148 * MM;
+	wh_diag quiet;
+	wh_diag_init(&quiet);
+	if (doc_plot(&tmp, &s, name, WH_CABLE_M, &quiet) == 0 && tmp.n_pages == 1) {
+		double k = TEXT_W / tmp.pages[0].w_pt;
+		double h = tmp.pages[0].h_pt * k;
+		rp_room(r, h + 2 * SMALL_PT);
+		dl_page_embed(r->pg, &tmp.pages[0], LEFT, r->y, k);
+		r->y += h + 2;
+		rp_caption(r, "Figure", ++r->fig, caption);
+	}
+	wh_diag_free(&quiet);
+	dl_doc_free(&tmp);
+}
+
+/* ---- time histories ------------------------------------------------------ */
+
+typedef struct hist {
+	double *t, *y[6];
+	int n;
+} hist;
+
+/* The run's samples from its first execute: rudder, heading change, rpm,
+ * u, v (m/s), r (deg/s). */
+static void hist_of(const meas_traj *tr, double t_end_s, hist *h)
+{
+	int n = 0;
+	while (n < tr->n && tr->s[n].t_s <= t_end_s + 1e-9)
+		n++;
+	h->n = n;
+	h->t = wh_xcalloc((size_t)tr->n + 1, sizeof(double));
+	for (int k = 0; k < 6; k++)
+		h->y[k] = wh_xcalloc((size_t)tr->n + 1, sizeof(double));
+	double t0 = tr->n_execute ? tr->execute_s[0] : 0;
+	double psi0 = meas_at(tr, t0).psi_rad;
+	for (int i = 0; i < n; i++) {
+		const meas_sample *s = &tr->s[i];
+		h->t[i] = s->t_s - t0;
+		h->y[0][i] = wh_rad2deg(s->helm_rad);
+		h->y[1][i] = wh_rad2deg(s->psi_rad - psi0);
+		h->y[2][i] = s->rpm;
+		h->y[3][i] = s->u_mps;
+		h->y[4][i] = s->v_mps;
+		h->y[5][i] = wh_rad2deg(s->r_rad_s);
+	}
+}
+
+static void hist_free(hist *h)
+{
+	free(h->t);
+	for (int k = 0; k < 6; k++)
+		free(h->y[k]);
+}
+
+static void rp_history(rp *r, const meas_run_fig *run, const char *what)
+{
+	const meas_traj *tr = run->run.traj;
+	if (!tr || tr->n < 2)
+		return;
+	hist h;
+	/* a turning circle's first full turn, as its trajectory is drawn */
+	hist_of(tr, run->run.m->kind == MEAS_TURNING ? doc_turn_end_s(run) : INFINITY, &h);
+	double ch = 165;
+	rp_room(r, 2 * ch + 3 * SMALL_PT);
+	dl_chart c = {.x = LEFT, .y = r->y, .w = TEXT_W, .h = ch, .legend = 1,
+		      .title = "Control inputs and heading",
+		      .x_title = "Time from the execute, s",
+		      .y_title = "Rudder angle and heading change, deg (+ starboard)",
+		      .y2_title = "Shaft speed, 1/min"};
+	c.font = font(DL_REGULAR, 6.5);
+	dl_series s1[] = {{"Rudder angle", h.t, h.y[0], h.n, DL_DASHED, 0, 0},
+			  {"Heading change", h.t, h.y[1], h.n, DL_SOLID, 0, 0}};
+	dl_series s2[] = {{"Shaft speed (right axis)", h.t, h.y[2], h.n, DL_DOTTED, 0, 0}};
+	dl_chart_time(r->pg, &c, s1, 2, s2, 1);
+	r->y += ch + 4;
+	c.y = r->y;
+	c.title = "Responses";
+	c.y_title = "Surge u and sway v (+ starboard), m/s";
+	c.y2_title = "Yaw rate r, deg/s (+ starboard)";
+	dl_series s3[] = {{"Surge u", h.t, h.y[3], h.n, DL_SOLID, 0, 0},
+			  {"Sway v", h.t, h.y[4], h.n, DL_DASHED, 0, 0}};
+	dl_series s4[] = {{"Yaw rate r (right axis)", h.t, h.y[5], h.n, DL_DOTTED, 0, 0}};
+	dl_chart_time(r->pg, &c, s3, 2, s4, 1);
+	r->y += ch + 2;
+	hist_free(&h);
+	char cap[320];
+	snprintf(cap, sizeof cap, "%s: time histories of the control inputs and "
+		 "the responses", what);
+	rp_caption(r, "Figure", ++r->fig, cap);
+}
+
+/* ---- figures tables (the fields results.json writes) --------------------- */
+
+/* "time_to_heading_s.90" -> "time to heading 90°, s" (and the unit). */
+static void field_label(const char *key, char *out, size_t n)
+{
+	static const struct {
+		const char *suffix, *unit;
+	} units[] = {{"_rad_s", "rad/s"}, {"_deg", "deg"}, {"_kn", "kn"},
+		     {"_rpm", "1/min"}, {"_m", "m"}, {"_s", "s"}};
+	char head[96], tail[48] = "";
+	const char *dot = strchr(key, '.');
+	snprintf(head, sizeof head, "%.*s", dot ? (int)(dot - key) : (int)strlen(key), key);
+	if (dot)
+		snprintf(tail, sizeof tail, "%s", dot + 1);
+	const char *unit = "";
+	int per_l = !strcmp(head, "in_ship_lengths");
+	if (per_l) {
+		snprintf(head, sizeof head, "%s", tail);
+		tail[0] = 0;
+		unit = "L";
+	}
+	size_t hl = strlen(head);
+	for (size_t u = 0; !per_l && u < sizeof units / sizeof units[0]; u++) {
+		size_t sl = strlen(units[u].suffix);
+		if (hl > sl && !strcmp(head + hl - sl, units[u].suffix)) {
+			head[hl - sl] = 0;
+			unit = units[u].unit;
+			break;
+		}
+	}
+	if (!strcmp(head, "approach") || !strcmp(head, "approach_speed"))
+		snprintf(head, sizeof head, "approach speed");
+	for (char *p = head; *p; p++)
+		if (*p == '_')
+			*p = ' ';
+	head[0] = (char)(head[0] >= 'a' && head[0] <= 'z' ? head[0] - 32 : head[0]);
+	snprintf(out, n, "%s%s%s%s%s%s", head, tail[0] ? " " : "", tail,
+		 tail[0] && strchr("0123456789", tail[0]) ? "\u00b0" : "",
+		 unit[0] ? ", " : "", unit);
+}
+
+/* The value of field fd of run f as results.json writes it. */
+static const char *field_text(char *buf, size_t n, const meas_figures *figs,
+			      const meas_run_fig *f, const meas_field *fd)
+{
+	if (!f || !f->measured)
+		return snprintf(buf, n, "\u2013"), buf;
+	if (fd->conv == MEAS_BOOL)
+		return snprintf(buf, n, "%s", *(const int *)((const char *)f + fd->off)
+						     ? "yes" : "no"), buf;
+	return fx(buf, n, meas_field_value(figs, f, fd), fd->decimals);
+}
+
+/* The figures of one row of the manoeuvre table: a column per run. */
+static void rp_figures_table(rp *r, const meas_figures *figs,
+			     const meas_run_fig *const *runs, const char *const *heads,
+			     int nruns, const meas_manoeuvre *m, const char *caption)
+{
+	static const double w5[] = {2.2, 1, 1, 1, 1, 1, 1, 1};
+	static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_RIGHT, DL_RIGHT,
+				      DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_RIGHT};
+	assert(nruns >= 1 && nruns <= 7);
+	dx_cells c = {0};
+	dx_cell(&c, "<b>Figure</b>");
+	for (int k = 0; k < nruns; k++)
+		dx_cell(&c, "<b>%s</b>", heads[k]);
+	int rows = 0;
+	for (const meas_field *fd = m->fields; fd->key; fd++) {
+		if (fd->conv == MEAS_ERROR || fd->conv == MEAS_EXECUTES ||
+		    fd->conv == MEAS_BOOL)
+			continue;
+		char lab[160], b[64];
+		field_label(fd->key, lab, sizeof lab);
+		char *e = dl_escape(lab);
+		dx_cell(&c, "%s", e);
+		free(e);
+		for (int k = 0; k < nruns; k++)
+			dx_cell(&c, "%s", field_text(b, sizeof b, figs, runs[k], fd));
+		rows++;
+	}
+	/* the execute times, and why a run has no figures */
+	for (int k = 0; k < nruns; k++)
+		if (runs[k] && runs[k]->error) {
+			char *e = dl_escape(runs[k]->error);
+			rp_para(r, "<i>%s: %s</i>", heads[k], e);
+			free(e);
+		}
+	if (rows) {
+		rp_tab t = {nruns + 1, 1, w5, al, BODY_PT - 0.5};
+		rp_table(r, &t, &c);
+		rp_caption(r, "Table", ++r->tab, caption);
+	} else {
+		dx_cells_free(&c);
+	}
+}
+
+/* ---- the sections ---------------------------------------------------------- */
+
+static const char *yesno(int x)
+{
+	return x ? "yes" : "no";
+}
+
+static void kv(dx_cells *c, const char *label, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+static void kv(dx_cells *c, const char *label, const char *fmt, ...)
+{
+	char v[400];
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(v, sizeof v, fmt, ap);
+	va_end(ap);
+	char *l = dl_escape(label), *e = dl_escape(v);
+	dx_cell(c, "%s", l);
+	dx_cell(c, "%s", e);
+	free(l);
+	free(e);
+}
+
+/* A length, or a dash when not given. */
+static const char *len_m(char *b, size_t n, double x, int dec, const char *unit)
+{
+	if (!isfinite(x))
+		return snprintf(b, n, "not given"), b;
+	char t[48];
+	snprintf(b, n, "%s %s", fx(t, sizeof t, x, dec), unit);
+	return b;
+}
+
+static void sec_ship(rp *r)
+{
+	const vsl_vessel *v = r->src->v;
+	char b1[64];
+	rp_heading(r, 1, "General ship data", 80);
+	const char *base = strrchr(v->path, '/') ? strrchr(v->path, '/') + 1 : v->path;
+	char *be = dl_escape(base);
+	rp_para(r, "From the vessel file %s (fingerprint %s), embedded in this report.",
+		be, v->fingerprint);
+	free(be);
+	rp_heading(r, 2, "Ship", 60);
+	dx_cells c = {0};
+	kv(&c, "Name", "%s", v->name);
+	kv(&c, "IMO number", "%s", v->imo_number[0] ? v->imo_number : "not given");
+	kv(&c, "Call sign", "%s", v->call_sign[0] ? v->call_sign : "not given");
+	kv(&c, "Builder, hull number", "%s%s%s", v->doc.builder[0] ? v->doc.builder : "not given",
+	   v->doc.hull_number[0] ? ", " : "", v->doc.hull_number);
+	kv(&c, "Type (Appendix 4)", "%s", vsl_ship_type_name(v->type));
+	kv(&c, "Flag", "%s", v->doc.flag[0] ? v->doc.flag : "not given");
+	kv(&c, "Length between perpendiculars L", "%s", len_m(b1, sizeof b1, v->lpp_m, 2, "m"));
+	kv(&c, "Length overall", "%s", len_m(b1, sizeof b1, v->loa_m, 2, "m"));
+	kv(&c, "Breadth B", "%s", len_m(b1, sizeof b1, v->breadth_m, 2, "m"));
+	kv(&c, "Design draft T", "%s", len_m(b1, sizeof b1, v->design_draft_m, 2, "m"));
+	kv(&c, "Block coefficient Cb", "%s", fx(b1, sizeof b1, v->cb, 3));
+	kv(&c, "Displacement (design full load)", "%s",
+	   len_m(b1, sizeof b1, v->displacement_kg / 1000, 0, "t"));
+	kv(&c, "Centre of gravity x_G, forward of midships", "%s",
+	   len_m(b1, sizeof b1, v->x_cg_m, 2, "m"));
+	kv(&c, "Radius of gyration in yaw k_zz", "%s", len_m(b1, sizeof b1, v->k_zz_m, 2, "m"));
+	kv(&c, "Bow profile area A_B", "%s", len_m(b1, sizeof b1, v->bow_profile_area_m2, 1, "m\u00b2"));
+	kv(&c, "Stern type (Appendix 4 ST)", "%s", v->stern == VSL_STERN_OPEN ? "open (2)" : "closed (1)");
+	rp_kv(r, &c);
+	rp_heading(r, 2, "Steering devices", 60);
+	kv(&c, "Rudder type, number", "%s, %d", v->rudder.type[0] ? v->rudder.type : "not given",
+	   v->rudder.count);
+	kv(&c, "Rudder area A_R (each)", "%s", len_m(b1, sizeof b1, v->rudder.area_m2, 1, "m\u00b2"));
+	kv(&c, "Rudder chord, span", "%s, %s m", len_m(b1, sizeof b1, v->rudder.chord_m, 2, "m"),
+	   fx((char[48]){0}, 48, v->rudder.span_m, 2));
+	kv(&c, "Maximum rudder angle", "%s deg", fx(b1, sizeof b1, wh_rad2deg(v->rudder.max_angle_rad), 1));
+	kv(&c, "Rudder rate", "%s deg/s", fx(b1, sizeof b1, wh_rad2deg(v->rudder.rate_rad_s), 3));
+	kv(&c, "Hard over to hard over, one power unit", "%s",
+	   len_m(b1, sizeof b1, v->rudder.hard_over_one_unit_s, 0, "s"));
+	kv(&c, "Hard over to hard over, two power units", "%s",
+	   len_m(b1, sizeof b1, v->rudder.hard_over_two_units_s, 0, "s"));
+	for (int i = 0; i < v->n_thrusters; i++)
+		kv(&c, "Thruster", "%s (%s), %s", v->thrusters[i].name,
+		   v->thrusters[i].bow ? "bow" : "stern",
+		   len_m(b1, sizeof b1, v->thrusters[i].power_w / 1000, 0, "kW"));
+	rp_kv(r, &c);
+	rp_heading(r, 2, "Propulsion", 60);
+	kv(&c, "Propellers", "%d, %s pitch, %s-handed", v->propellers.count,
+	   v->propellers.controllable_pitch ? "controllable" : "fixed",
+	   v->propellers.right_handed ? "right" : "left");
+	kv(&c, "Propeller diameter", "%s", len_m(b1, sizeof b1, v->propellers.diameter_m, 2, "m"));
+	kv(&c, "Engine", "%s%s%s", vsl_engine_type_name(v->engine.type),
+	   v->engine.maker[0] ? ", " : "", v->engine.maker);
+	kv(&c, "MCR power", "%s", len_m(b1, sizeof b1, v->engine.mcr_power_w / 1000, 0, "kW"));
+	kv(&c, "MCR, NCR, full astern", "%s, %s, %s 1/min", fx(b1, sizeof b1, v->engine.mcr_rpm, 1),
+	   fx((char[48]){0}, 48, v->engine.ncr_rpm, 1), fx((char[48]){0}, 48, v->engine.reverse_rpm, 1));
+	kv(&c, "Time to stop the shaft, reaction delay", "%s, %s",
+	   len_m(b1, sizeof b1, v->engine.time_to_stop_s, 0, "s"),
+	   len_m((char[48]){0}, 48, v->engine.reaction_delay_s, 0, "s"));
+	kv(&c, "Camshaft reversal, time to full reverse", "%s, %s",
+	   len_m(b1, sizeof b1, v->engine.camshaft_reversal_s, 0, "s"),
+	   len_m((char[48]){0}, 48, v->engine.time_to_full_reverse_s, 0, "s"));
+	rp_kv(r, &c);
+	rp_heading(r, 2, "Loading conditions", 60);
+	static const double w[] = {1.4, 0.9, 0.9, 1.1, 0.8, 0.8, 0.9, 2.4};
+	static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_RIGHT, DL_RIGHT,
+				      DL_RIGHT, DL_RIGHT, DL_LEFT, DL_LEFT};
+	dx_cell(&c, "Condition");
+	dx_cell(&c, "T fwd, m");
+	dx_cell(&c, "T aft, m");
+	dx_cell(&c, "Displacement, t");
+	dx_cell(&c, "Test speed, kn");
+	dx_cell(&c, "Test rpm");
+	dx_cell(&c, "Data");
+	dx_cell(&c, "Source of the coefficients");
+	for (int i = 0; i < r->src->n; i++) {
+		const doc_report_cond *k = &r->src->conds[i];
+		const vsl_condition *cd = k->src.c;
+		char *nm = dl_escape(cd->name), *so = dl_escape(cd->source);
+		dx_cell(&c, "%s", nm);
+		dx_cell(&c, "%s", fx(b1, sizeof b1, cd->draft_fwd_m, 2));
+		dx_cell(&c, "%s", fx(b1, sizeof b1, cd->draft_aft_m, 2));
+		dx_cell(&c, "%s", fx(b1, sizeof b1, cd->displacement_kg / 1000, 0));
+		dx_cell(&c, "%s", fx(b1, sizeof b1, wh_mps2kn(cd->test_speed_mps), 2));
+		dx_cell(&c, "%s", k->model ? fx(b1, sizeof b1, hyd_rpm_for_speed(k->model,
+							       cd->test_speed_mps), 2) : "\u2013");
+		dx_cell(&c, "%s", cd->trial ? "trials" : "estimated");
+		dx_cell(&c, "%s", so[0] ? so : "not given");
+		free(nm);
+		free(so);
+	}
+	rp_tab t = {8, 1, w, al, BODY_PT - 1};
+	rp_table(r, &t, &c);
+	rp_caption(r, "Table", ++r->tab, "Loading conditions");
+}
+
+/* "v|v|(eta - 1)" of a term, as markup. */
+static void term_factors(const hyd_term *t, char *out, size_t n)
+{
+	static const char *const names[] = {"v", "r", "\u03b4"};
+	wh_buf b = {0};
+	for (int i = 0; i < t->n_factors; i++)
+		wh_buf_printf(&b, t->absval[i] ? "|%s|" : "%s", names[t->var[i]]);
+	if (t->star)
+		wh_buf_printf(&b, "%s(propeller constant)", b.len ? " " : "");
+	if (t->eta_minus_one)
+		wh_buf_printf(&b, "(\u03b7 \u2212 1)");
+	if (t->eta_power == 1)
+		wh_buf_printf(&b, "\u03b7");
+	else if (t->eta_power > 1)
+		wh_buf_printf(&b, "\u03b7<sup>%d</sup>", t->eta_power);
+	snprintf(out, n, "%s", b.len ? b.data : "1");
+	wh_buf_free(&b);
+}
+
+static void guide_equations(rp *r, const doc_report_cond *k)
+{
+	const hyd_model *m = k->model;
+	rp_para(r, "The Guide's model (Appendix 1, Appendix 3 section 4) in body axes, "
+		   "origin at midships, the centre of gravity x<sub>G</sub> forward of it:");
+	rp_para_f(r, DL_REGULAR, BODY_PT,
+		  "    m (u\u0307 \u2212 v r \u2212 x<sub>G</sub> r\u00b2) = X\n"
+		  "    m (v\u0307 + u r + x<sub>G</sub> r\u0307) = Y\n"
+		  "    I<sub>z</sub> r\u0307 + m x<sub>G</sub> (v\u0307 + u r) = N");
+	rp_para(r, "With every acceleration term moved to the left this is the Cauchy "
+		   "form solved (A1.10): (u\u0307, v\u0307, r\u0307)<sup>T</sup> = "
+		   "M<sup>\u22121</sup> f(u, v, r, \u03b4, u<sub>c</sub>), with");
+	rp_para_f(r, DL_REGULAR, BODY_PT,
+		  "    M = | m \u2212 A<sub>Xu</sub>   0   0 |\n"
+		  "          | 0   m \u2212 A<sub>Yv</sub>   m x<sub>G</sub> \u2212 A<sub>Yr</sub> |\n"
+		  "          | 0   m x<sub>G</sub> \u2212 A<sub>Nv</sub>   I<sub>z</sub> \u2212 A<sub>Nr</sub> |\n"
+		  "    f<sub>X</sub> = X<sub>H</sub> + m (v r + x<sub>G</sub> r\u00b2),   "
+		  "f<sub>Y</sub> = Y<sub>H</sub> \u2212 m u r,   "
+		  "f<sub>N</sub> = N<sub>H</sub> \u2212 m x<sub>G</sub> u r\n"
+		  "    \u03c8\u0307 = r,   x\u0307 = u cos \u03c8 \u2212 v sin \u03c8,   "
+		  "y\u0307 = u sin \u03c8 + v cos \u03c8   (A1.11), (A1.12)");
+	rp_para(r, "A<sub>Xu</sub> = \u03c1/2 L\u00b3 X'<sub>u\u0307</sub>, A<sub>Yv</sub> = "
+		   "\u03c1/2 L\u00b3 Y'<sub>v\u0307</sub>, A<sub>Yr</sub> = \u03c1/2 L\u2074 "
+		   "Y'<sub>r\u0307</sub>, A<sub>Nv</sub> = \u03c1/2 L\u2074 N'<sub>v\u0307</sub>, "
+		   "A<sub>Nr</sub> = \u03c1/2 L\u2075 N'<sub>r\u0307</sub>.  X<sub>H</sub>, "
+		   "Y<sub>H</sub>, N<sub>H</sub> are the sums of the terms below: each is its "
+		   "prime coefficient times \u03c1/2 L<sup>2+n<sub>r</sub>+[N]</sup> "
+		   "u<sup>2\u2212n<sub>v</sub>\u2212n<sub>r</sub></sup> and its factors "
+		   "(n<sub>v</sub>, n<sub>r</sub>: how many v and r factors; [N] 1 in the yaw "
+		   "equation), \u03b7 = u<sub>c</sub>/u the commanded speed over the speed, "
+		   "\u03b4 the rudder angle in the model's sign (positive \u03b4 turns to port). "
+		   "Surge adds the thrust-resistance balance (A3.55) of the sets listed.");
+	char b1[64], b2[64], b3[64], b4[64];
+	double mass = m->mass_kg, L = m->L_m, q = 0.5 * m->rho;
+	rp_para(r, "Numbers of condition \"%s\": m = %s t, I<sub>z</sub> = %s t m\u00b2 "
+		   "(about the origin), x<sub>G</sub> = %s m, L = %s m, \u03c1 = %s kg/m\u00b3.",
+		k->src.c->name, fx(b1, sizeof b1, mass / 1000, 0),
+		fx(b2, sizeof b2, m->iz_kg_m2 / 1000, 0), fx(b3, sizeof b3, m->x_cg_m, 3),
+		fx(b4, sizeof b4, L, 2), fx((char[48]){0}, 48, m->rho, 1));
+	(void)q;
+	static const double w[] = {1.1, 0.5, 1.6, 1.2};
+	static const dl_align al[] = {DL_LEFT, DL_LEFT, DL_LEFT, DL_RIGHT};
+	dx_cells c = {0};
+	dx_cell(&c, "Coefficient");
+	dx_cell(&c, "Equation");
+	dx_cell(&c, "Definition: the force or moment per");
+	dx_cell(&c, "Value (prime)");
+	static const char *const eqs[] = {"surge X", "sway Y", "yaw N"};
+	for (int i = 0; i < k->src.c->n_coefs; i++) {
+		const vsl_coef *cf = &k->src.c->coefs[i];
+		hyd_term t;
+		char why[160], fac[160];
+		if (hyd_term_parse(cf->name, &t, why, sizeof why) < 0)
+			continue; /* the model refused it already */
+		if (t.accel != HYD_ACC_NONE)
+			snprintf(fac, sizeof fac, "acceleration %s\u0307 (added mass)",
+				 t.accel == HYD_ACC_U ? "u" : t.accel == HYD_ACC_V ? "v" : "r");
+		else
+			term_factors(&t, fac, sizeof fac);
+		char *e = dl_escape(cf->name);
+		dx_cell(&c, "%s", e);
+		dx_cell(&c, "%s", eqs[t.eq]);
+		dx_cell(&c, "%s", fac);
+		char v[48];
+		snprintf(v, sizeof v, "%.6g", cf->value);
+		dx_cell(&c, "%s", v);
+		free(e);
+	}
+	rp_tab t = {4, 1, w, al, BODY_PT - 0.5};
+	rp_table(r, &t, &c);
+	rp_caption(r, "Table", ++r->tab, "Hydrodynamic coefficients (Appendix 2 style)");
+	if (m->n_tr) {
+		static const double w2[] = {1.3, 1, 1, 1};
+		static const dl_align al2[] = {DL_LEFT, DL_RIGHT, DL_RIGHT, DL_RIGHT};
+		dx_cell(&c, "Set: \u03b7 from");
+		dx_cell(&c, "a");
+		dx_cell(&c, "b");
+		dx_cell(&c, "c");
+		for (int i = 0; i < m->n_tr; i++) {
+			const hyd_tr_set *s = &m->tr[i];
+			if (isfinite(s->eta_min))
+				dx_cell(&c, "%d: %s", i + 1, fx(b1, sizeof b1, s->eta_min, 3));
+			else
+				dx_cell(&c, "%d: below", i + 1);
+			dx_cell(&c, "%.6g", s->a);
+			dx_cell(&c, "%.6g", s->b);
+			dx_cell(&c, "%.6g", s->c);
+		}
+		rp_tab t2 = {4, 1, w2, al2, BODY_PT - 0.5};
+		rp_table(r, &t2, &c);
+		rp_caption(r, "Table", ++r->tab, "Thrust-resistance sets, X'(TR) = a + b \u03b7 + "
+			   "c \u03b7\u00b2 (A3.55)");
+	}
+}
+
+static void mmg_equations(rp *r, const doc_report_cond *k)
+{
+	const hyd_mmg *p = &k->model->mmg;
+	rp_para(r, "The MMG standard method (Yasukawa and Yoshimura 2015), in body axes "
+		   "with the origin at midships:");
+	rp_para_f(r, DL_REGULAR, BODY_PT,
+		  "    (m + m<sub>x</sub>) u\u0307 \u2212 (m + m<sub>y</sub>) v r \u2212 "
+		  "x<sub>G</sub> m r\u00b2 = X<sub>H</sub> + X<sub>R</sub> + X<sub>P</sub>\n"
+		  "    (m + m<sub>y</sub>) v\u0307 + (m + m<sub>x</sub>) u r + x<sub>G</sub> m "
+		  "r\u0307 = Y<sub>H</sub> + Y<sub>R</sub>\n"
+		  "    (I<sub>zG</sub> + x<sub>G</sub>\u00b2 m + J<sub>z</sub>) r\u0307 + "
+		  "x<sub>G</sub> m (v\u0307 + u r) = N<sub>H</sub> + N<sub>R</sub>");
+	rp_para(r, "solved in Cauchy form for (u\u0307, v\u0307, r\u0307) by the inverse of "
+		   "the 3 \u00d7 3 mass matrix.  Hull: X<sub>H</sub> = \u03c1/2 L d U\u00b2 "
+		   "(\u2212R'<sub>0</sub> + X'<sub>vv</sub> v'\u00b2 + X'<sub>vr</sub> v' r' + "
+		   "X'<sub>rr</sub> r'\u00b2 + X'<sub>vvvv</sub> v'\u2074), Y<sub>H</sub> and "
+		   "N<sub>H</sub> likewise to third order (Eqs. 8-10).  Propeller: X<sub>P</sub> "
+		   "= (1 \u2212 t<sub>P</sub>) \u03c1 n\u00b2 D<sub>P</sub>\u2074 K<sub>T</sub>"
+		   "(J<sub>P</sub>), K<sub>T</sub> = k<sub>0</sub> + k<sub>1</sub> J + "
+		   "k<sub>2</sub> J\u00b2, wake by Eq. 16.  Rudder: F<sub>N</sub> = \u03c1/2 "
+		   "A<sub>R</sub> U<sub>R</sub>\u00b2 f<sub>\u03b1</sub> sin \u03b1<sub>R</sub>, "
+		   "X<sub>R</sub> = \u2212(1 \u2212 t<sub>R</sub>) F<sub>N</sub> sin \u03b4, "
+		   "Y<sub>R</sub> = \u2212(1 + a<sub>H</sub>) F<sub>N</sub> cos \u03b4, "
+		   "N<sub>R</sub> = \u2212(x<sub>R</sub> + a<sub>H</sub> x<sub>H</sub>) "
+		   "F<sub>N</sub> cos \u03b4 (Eqs. 17-26).");
+	static const double w[] = {1.4, 3, 1.2};
+	static const dl_align al[] = {DL_LEFT, DL_LEFT, DL_RIGHT};
+	dx_cells c = {0};
+	dx_cell(&c, "Symbol");
+	dx_cell(&c, "Definition");
+	dx_cell(&c, "Value");
+	const struct {
+		const char *sym, *def;
+		double v;
+	} rows[] = {
+		{"R'0", "resistance coefficient in straight running", p->R0},
+		{"X'vv, X'vr, X'rr", "surge hull derivatives", NAN},
+		{"", "X'vv", p->Xvv}, {"", "X'vr", p->Xvr}, {"", "X'rr", p->Xrr},
+		{"", "X'vvvv", p->Xvvvv},
+		{"Y'v ... Y'rrr", "sway hull derivatives", NAN},
+		{"", "Y'v", p->Yv}, {"", "Y'r", p->Yr}, {"", "Y'vvv", p->Yvvv},
+		{"", "Y'vvr", p->Yvvr}, {"", "Y'vrr", p->Yvrr}, {"", "Y'rrr", p->Yrrr},
+		{"N'v ... N'rrr", "yaw hull derivatives", NAN},
+		{"", "N'v", p->Nv}, {"", "N'r", p->Nr}, {"", "N'vvv", p->Nvvv},
+		{"", "N'vvr", p->Nvvr}, {"", "N'vrr", p->Nvrr}, {"", "N'rrr", p->Nrrr},
+		{"m'x, m'y, J'z", "added masses (prime, on \u03c1/2 L\u00b2 d, \u03c1/2 L\u2074 d)", NAN},
+		{"", "m'x", p->mx}, {"", "m'y", p->my}, {"", "J'z", p->jz},
+		{"D_P, m", "propeller diameter", p->D_m},
+		{"t_P", "thrust deduction", p->tP},
+		{"w_P0", "wake fraction in straight running", p->wP0},
+		{"x'_P", "propeller position", p->xP},
+		{"k0, k1, k2", "open-water K_T", NAN},
+		{"", "k0", p->k[0]}, {"", "k1", p->k[1]}, {"", "k2", p->k[2]},
+		{"", "k0 astern", p->k_astern[0]}, {"", "k1 astern", p->k_astern[1]},
+		{"C1, C2+, C2\u2212", "wake in drift (Eq. 16)", NAN},
+		{"", "C1", p->C1}, {"", "C2+", p->C2_plus}, {"", "C2\u2212", p->C2_minus},
+		{"A_R, m\u00b2", "rudder area", p->A_R_m2},
+		{"\u03b7", "D_P over rudder span", p->eta},
+		{"f_\u03b1", "rudder normal-force slope", p->f_alpha},
+		{"t_R", "steering resistance deduction", p->tR},
+		{"a_H", "rudder force increase", p->aH},
+		{"x'_H", "position of the additional lateral force", p->xH},
+		{"x'_R", "rudder position", p->xR},
+		{"\u03b3_R+, \u03b3_R\u2212", "flow straightening", NAN},
+		{"", "\u03b3_R+", p->gammaR_plus}, {"", "\u03b3_R\u2212", p->gammaR_minus},
+		{"l'_R", "effective rudder position", p->lR},
+		{"\u03b5", "wake ratio rudder/propeller", p->epsilon},
+		{"\u03ba", "propeller race coefficient", p->kappa},
+	};
+	for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+		char *s = dl_escape(rows[i].sym), *e = dl_escape(rows[i].def);
+		dx_cell(&c, "%s", s);
+		dx_cell(&c, "%s", e);
+		if (isfinite(rows[i].v))
+			dx_cell(&c, "%.6g", rows[i].v);
+		else
+			dx_cell(&c, "%s", "");
+		free(s);
+		free(e);
+	}
+	rp_tab t = {3, 1, w, al, BODY_PT - 0.5};
+	rp_table(r, &t, &c);
+	rp_caption(r, "Table", ++r->tab, "MMG model parameters (Appendix 2 style)");
+}
+
+static void sec_method(rp *r)
+{
+	const doc_report_src *s = r->src;
+	rp_heading(r, 1, "Description of the prediction method", 80);
+	char *e = dl_escape(hyd_equations(s->v->model));
+	rp_para(r, "<b>Model:</b> %s.  The figures of this report were %s.", e,
+		s->results_from);
+	free(e);
+	for (int i = 0; i < s->n; i++) {
+		const doc_report_cond *k = &s->conds[i];
+		char t[120];
+		snprintf(t, sizeof t, "Equations and coefficients, %s", k->src.c->name);
+		rp_heading(r, 2, t, 120);
+		if (!k->model) {
+			rp_para(r, "The model of this condition is the vessel file's (embedded); "
+				   "its figures were read back, not simulated here.");
+			continue;
+		}
+		if (k->model->kind == HYD_MMG)
+			mmg_equations(r, k);
+		else
+			guide_equations(r, k);
+		char *so = dl_escape(k->src.c->source);
+		rp_para(r, "<b>Data source:</b> %s.  No coefficient of this condition is "
+			   "estimated: every one is given in the vessel file.",
+			so[0] ? so : "not given in the vessel file");
+		free(so);
+	}
+	rp_heading(r, 2, "Integration", 60);
+	char *ie = dl_escape(s->integrator ? s->integrator : "");
+	char *fe = dl_escape(s->frame ? s->frame : "");
+	char b[48];
+	rp_para(r, "<b>Integrator:</b> %s.  Output every %s s of the solver's dense output "
+		   "and at every event.", ie,
+		fx(b, sizeof b, s->v->sim.output_interval_s, 3));
+	rp_para(r, "<b>Frame:</b> %s.", fe);
+	free(ie);
+	free(fe);
+}
+
+static void sec_stability(rp *r)
+{
+	const doc_report_src *s = r->src;
+	rp_heading(r, 1, "Straight-line stability", 80);
+	for (int i = 0; i < s->n; i++) {
+		const doc_report_cond *k = &s->conds[i];
+		const sim_linear *l = &k->lin;
+		char t[120], b[8][48];
+		snprintf(t, sizeof t, "Linear criterion, %s", k->src.c->name);
+		rp_heading(r, 2, t, 120);
+		if (!k->lin_given) {
+			rp_para(r, "No model at hand (figures read back): the linear analysis is "
+				   "in the report of the simulation.");
+			continue;
+		}
+		rp_para(r, "The model linearised about straight running at the test speed "
+			   "(Appendix 3 sections 2-3), prime system, \u03b4 in the model's sign:");
+		dx_cells c = {0};
+		kv(&c, "m', I'z, x'G", "%s, %s, %s", fx(b[0], 48, l->m, 5), fx(b[1], 48, l->iz, 6),
+		   fx(b[2], 48, l->xg, 5));
+		kv(&c, "Y'v\u0307, Y'r\u0307, N'v\u0307, N'r\u0307", "%.5g, %.5g, %.5g, %.5g",
+		   l->yvdot, l->yrdot, l->nvdot, l->nrdot);
+		kv(&c, "Y'v, Y'r, N'v, N'r", "%.5g, %.5g, %.5g, %.5g", l->yv, l->yr, l->nv, l->nr);
+		kv(&c, "Y'\u03b4, N'\u03b4", "%.5g, %.5g", l->yd, l->nd);
+		kv(&c, "a, b, c (A3.46)", "%.5g, %.5g, %.5g", l->a, l->b, l->c);
+		for (int j = 0; j < 2; j++)
+			kv(&c, j ? "\u03bb2 (A3.47), t' = t U/L" : "\u03bb1 (A3.47), t' = t U/L",
+			   "%.5g %s %.5g i  (%.5g 1/s)", l->lambda_re[j],
+			   l->lambda_im[j] < 0 ? "\u2212" : "+", fabs(l->lambda_im[j]),
+			   l->lambda_s[j]);
+		kv(&c, "Straight-line stable (A3.51): c > 0", "%s", yesno(l->stable));
+		if (isfinite(l->radius_L))
+			kv(&c, "Steady turn at 1 deg rudder (A3/2.9)", "radius %.4g L, drift %.4g deg",
+			   l->radius_L, l->drift_deg);
+		rp_kv(r, &c);
+		rp_caption(r, "Table", ++r->tab, "Linear stability analysis");
+		const meas_figures *f = k->src.fig;
+		if (f && f->curve_given)
+			rp_para(r, "Steady-turn curve: %s; instability loop width %s deg, height "
+				   "%s rad/s (the pull-out and the spiral of Section 4 agree).",
+				f->stable ? "straight-line stable, no loop"
+					  : "straight-line unstable, with a loop",
+				fx(b[3], 48, wh_rad2deg(f->loop_width_rad), 3),
+				fx(b[4], 48, f->loop_height_rad_s, 7));
+		if (k->src.n_curve > 0) {
+			snprintf(t, sizeof t, "Steady-turn curve and direct spiral, %s",
+				 k->src.c->name);
+			rp_plot(r, &k->src, "spiral", t);
+		}
+	}
+}
+
+/* The runs of row m with figures, starboard first. */
+static int row_runs(const meas_figures *f, const meas_manoeuvre *m,
+		    const meas_run_fig **out, const char **heads, int max)
+{
+	int n = 0;
+	for (int side = 0; side < 2; side++)
+		for (int i = 0; f && i < f->n_runs && n < max; i++) {
+			const meas_run_fig *x = &f->runs[i];
+			if (x->run.m != m)
+				continue;
+			if (m->over == MEAS_EACH_SIDE && (x->run.side > 0) != (side == 0))
+				continue;
+			if (m->over != MEAS_EACH_SIDE && side == 1)
+				continue;
+			out[n] = x;
+			heads[n] = m->over == MEAS_EACH_SIDE ? (x->run.side > 0 ? "Starboard" : "Port")
+				   : m->over == MEAS_EACH_ORDER ? strchr(x->run.name, '/')
+									? strchr(x->run.name, '/') + 1
+									: x->run.name
+								  : "Value";
+			n++;
+		}
+	return n;
+}
+
+static void sec_manoeuvres(rp *r)
+{
+	const doc_report_src *s = r->src;
+	rp_heading(r, 1, "The manoeuvres of Section 2", 80);
+	rp_para(r, "Every manoeuvre from straight running at the test speed, the rudder "
+		   "for neutral effect held; figures at midships, times from the execute, as "
+		   "results.json (embedded) holds them.  Trajectories in cables "
+		   "(1 cable = 185.2 m), the approach heading up.");
+	for (int i = 0; i < s->n; i++) {
+		const doc_report_cond *k = &s->conds[i];
+		const meas_figures *f = k->src.fig;
+		for (int j = 0; j < meas_n_manoeuvres; j++) {
+			const meas_manoeuvre *m = &meas_manoeuvres[j];
+			const meas_run_fig *runs[24];
+			const char *heads[24];
+			int n = row_runs(f, m, runs, heads, 24);
+			if (!n && m->kind != MEAS_SPIRAL)
+				continue;
+			char t[160], what[200];
+			snprintf(t, sizeof t, "%s%s%s", m->title, s->n > 1 ? ", " : "",
+				 s->n > 1 ? k->src.c->name : "");
+			t[0] = (char)(t[0] >= 'a' && t[0] <= 'z' ? t[0] - 32 : t[0]);
+			if (m->kind == MEAS_SPIRAL) {
+				if (k->src.n_curve > 0 || (f && f->curve_given)) {
+					rp_heading(r, 2, t, 60);
+					rp_para(r, "The direct spiral is drawn with the steady-turn curve in "
+						   "Section 3 (the figure of condition \"%s\").",
+						k->src.c->name);
+				}
+				continue;
+			}
+			rp_heading(r, 2, t, 160);
+			if (m->kind == MEAS_ENVELOPE || m->kind == MEAS_STOPPING) {
+				snprintf(what, sizeof what, "%s, %s", t, "figures");
+				int per = 6, at = 0;
+				while (at < n) {
+					int nn = n - at < per ? n - at : per;
+					rp_figures_table(r, f, runs + at, heads + at, nn, m, what);
+					at += nn;
+				}
+				rp_plot(r, &k->src, m->plot_name, t);
+				continue;
+			}
+			snprintf(what, sizeof what, "%s, figures (as the Guide's Tables 5-10)", t);
+			rp_figures_table(r, f, runs, heads, n, m, what);
+			for (int q = 0; q < n; q++) {
+				char name[200];
+				snprintf(name, sizeof name, "%s%s%s", t,
+					 m->over == MEAS_EACH_SIDE ? ", to " : "",
+					 m->over == MEAS_EACH_SIDE ? (runs[q]->run.side > 0 ? "starboard"
+											   : "port")
+								   : "");
+				rp_plot(r, &k->src, runs[q]->run.name, name);
+				rp_history(r, runs[q], name);
+			}
+		}
+	}
+}
+
+static void table11(rp *r, const doc_report_cond *k, const char *caption)
+{
+	const crit_result *res = &k->res;
+	static const double w[] = {2.6, 0.9, 1.1, 0.7, 2.2, 1.1};
+	static const dl_align al[] = {DL_LEFT, DL_LEFT, DL_RIGHT, DL_RIGHT, DL_LEFT, DL_LEFT};
+	dx_cells c = {0};
+	dx_cell(&c, "Criterion");
+	dx_cell(&c, "Eq.");
+	dx_cell(&c, "Value");
+	dx_cell(&c, "In L");
+	dx_cell(&c, "Required");
+	dx_cell(&c, "Result");
+	for (int i = 0; i < res->n_rows; i++) {
+		const crit_row *row = &res->rows[i];
+		char b[64], bl[64], v[96];
+		/* as assessment.txt prints them */
+		int dec = !strcmp(row->unit, "rad/s") ? 5 : 2;
+		if (isfinite(row->value))
+			snprintf(v, sizeof v, "%s %s", fx(b, sizeof b, row->value, dec), row->unit);
+		else
+			snprintf(v, sizeof v, "n/a");
+		char *lab = dl_escape(row->label), *req = dl_escape(row->required);
+		dx_cell(&c, "%s%s", lab, row->mandatory ? " *" : "");
+		dx_cell(&c, "%s", row->equation);
+		dx_cell(&c, "%s", v);
+		dx_cell(&c, "%s", isfinite(row->value_L) ? fx(bl, sizeof bl, row->value_L, 3) : "\u2013");
+		dx_cell(&c, "%s", req);
+		if (row->kind == CRIT_RATED)
+			dx_cell(&c, "rating %d", row->rating);
+		else if (row->kind == CRIT_PASSFAIL)
+			dx_cell(&c, "%s", row->passed < 0 ? "n/a" : row->passed ? "passed" : "<b>failed</b>");
+		else
+			dx_cell(&c, "reported");
+		free(lab);
+		free(req);
+		if (row->note[0]) {
+			char *nt = dl_escape(row->note);
+			dx_cell(&c, "<i>  %s</i>", nt);
+			for (int q = 0; q < 5; q++)
+				dx_cell(&c, "%s", "");
+			free(nt);
+		}
+	}
+	rp_tab t = {6, 1, w, al, BODY_PT - 1};
+	rp_table(r, &t, &c);
+	rp_caption(r, "Table", ++r->tab, caption);
+	char b[6][48];
+	rp_para(r, "* needed for the notation.  L/V = %s s, Fn = %s, f101 = %s deg, "
+		   "f102 = %s deg, fU = %s deg.", fx(b[0], 48, res->l_over_v_s, 2),
+		fx(b[1], 48, res->froude, 4), fx(b[2], 48, res->f101_deg, 3),
+		fx(b[3], 48, res->f102_deg, 3), fx(b[4], 48, res->fu_deg, 3));
+	rp_para(r, "<b>Ratings:</b> R<sub>td</sub> %d, R<sub>ta10</sub> %d, R<sub>ta20</sub> "
+		   "%d, R<sub>ta</sub> %s (2.12), R<sub>ti</sub> %d, R<sub>ts</sub> %d.  "
+		   "<b>Overall rating (1.1): %s.</b>", res->rtd, res->rta10, res->rta20,
+		fx(b[0], 48, res->rta, 1), res->rti, res->rts, fx(b[1], 48, res->overall, 2));
+	rp_para(r, "<b>Expected notation: %s.</b>  %s  Sister-vessel waiver (Section 1/5): "
+		   "%s.", res->notation,
+		res->mandatory_failed ? "A mandatory criterion is not met." : "Every mandatory "
+									      "criterion is met.",
+		res->waiver);
+}
+
+static void sec_evaluation(rp *r)
+{
+	const doc_report_src *s = r->src;
+	rp_heading(r, 1, "Evaluation (Section 2, the Guide's Table 11)", 80);
+	rp_para(r, "Port and starboard averaged (Section 2/1).  Simulated figures are "
+		   "compared at their printed precision.  The notation is that of the first "
+		   "condition, the full load; the others are for information.");
+	for (int i = 0; i < s->n; i++) {
+		const doc_report_cond *k = &s->conds[i];
+		char t[160];
+		snprintf(t, sizeof t, "Condition \"%s\"%s", k->src.c->name,
+			 i == 0 ? " (full load: the notation's)" : "");
+		rp_heading(r, 2, t, 200);
+		snprintf(t, sizeof t, "Criteria, ratings and notation, %s", k->src.c->name);
+		table11(r, k, t);
+	}
+}
+
+static void sec_early(rp *r)
+{
+	const doc_report_src *s = r->src;
+	rp_heading(r, 1, "Early-design prediction (Appendix 4)", 80);
+	rp_para(r, "The Appendix 4 regressions from the main particulars, beside the "
+		   "simulation (port and starboard averaged).  They are estimates for the "
+		   "early design stage, not a prediction of record.");
+	for (int i = 0; i < s->n; i++) {
+		const doc_report_cond *k = &s->conds[i];
+		const crit_a4_result *a = &k->a4;
+		const crit_result *res = &k->res;
+		char t[160], b1[48], b2[48];
+		snprintf(t, sizeof t, "Condition \"%s\"", k->src.c->name);
+		rp_heading(r, 2, t, 160);
+		double lpp = s->v->lpp_m;
+		double ad = NAN, td = NAN, tr = NAN, hr = NAN;
+		for (int q = 0; q < res->n_rows; q++) {
+			const crit_row *row = &res->rows[q];
+			if (!strcmp(row->id, "advance"))
+				ad = row->value_L;
+			else if (!strcmp(row->id, "tactical_diameter"))
+				td = row->value_L;
+			else if (!strcmp(row->id, "track_reach"))
+				tr = row->value_L;
+			else if (!strcmp(row->id, "head_reach"))
+				hr = row->value_L;
+		}
+		static const double w[] = {2.4, 0.8, 1.2, 1.2};
+		static const dl_align al[] = {DL_LEFT, DL_LEFT, DL_RIGHT, DL_RIGHT};
+		dx_cells c = {0};
+		dx_cell(&c, "Figure");
+		dx_cell(&c, "Eq.");
+		dx_cell(&c, "Appendix 4");
+		dx_cell(&c, "Simulation");
+		dx_cell(&c, "Steady turning diameter, L");
+		dx_cell(&c, "(A4.1)");
+		dx_cell(&c, "%s", fx(b1, sizeof b1, a->std_L, 3));
+		dx_cell(&c, "\u2013");
+		dx_cell(&c, "Tactical diameter, L");
+		dx_cell(&c, "(A4.2)");
+		dx_cell(&c, "%s", fx(b1, sizeof b1, a->td_L, 3));
+		dx_cell(&c, "%s", fx(b2, sizeof b2, td, 3));
+		dx_cell(&c, "Advance, L");
+		dx_cell(&c, "(A4.3)");
+		dx_cell(&c, "%s", fx(b1, sizeof b1, a->ad_L, 3));
+		dx_cell(&c, "%s", fx(b2, sizeof b2, ad, 3));
+		dx_cell(&c, "Track reach, L");
+		dx_cell(&c, "(A4.4)");
+		dx_cell(&c, "%s", fx(b1, sizeof b1, a->tr_L, 3));
+		dx_cell(&c, "%s", fx(b2, sizeof b2, tr, 3));
+		dx_cell(&c, "Head reach, L (range)");
+		dx_cell(&c, "(A4.6-7)");
+		dx_cell(&c, "%s to %s", fx(b1, sizeof b1, a->reach_low_L, 3),
+			fx(b2, sizeof b2, a->reach_high_L, 3));
+		dx_cell(&c, "%s", fx(b2, sizeof b2, hr, 3));
+		dx_cell(&c, "Speed in the turn, kn");
+		dx_cell(&c, "(A4.5)");
+		dx_cell(&c, "%s", fx(b1, sizeof b1, a->vt_kn, 2));
+		dx_cell(&c, "\u2013");
+		rp_tab tt = {4, 1, w, al, BODY_PT};
+		rp_table(r, &tt, &c);
+		rp_caption(r, "Table", ++r->tab, "Appendix 4 estimates beside the simulation");
+		(void)lpp;
+		for (int q = 0; q < a->n_warn; q++)
+			rp_para(r, "<i>Outside the range of Appendix 4 Table 1: %s = %.4g (range "
+				   "%.4g to %.4g); its estimate is an extrapolation.</i>",
+				a->warn[q].parameter, a->warn[q].value, a->warn[q].min, a->warn[q].max);
+	}
+	rp_para(r, "<b>Estimated coefficients:</b> none.  The model's coefficients are all "
+		   "given in the vessel file (Section 2); none is estimated from the "
+		   "particulars.");
+}
+
+static const cJSON *jget(const cJSON *o, const char *k)
+{
+	return cJSON_GetObjectItemCaseSensitive(o, k);
+}
+
+static void sec_trials(rp *r)
+{
+	const doc_report_src *s = r->src;
+	rp_heading(r, 1, "Sea trials and the validation of the prediction", 80);
+	if (!s->trial) {
+		rp_para(r, "No sea-trial results are part of this report.  With the "
+			   "recording imported (wheelhouse import), wheelhouse "
+			   "report --trial DIR/results.json adds the report on sea trials and "
+			   "the validation of this prediction figure by figure.");
+		return;
+	}
+	const cJSON *t = s->trial;
+	char b[8][64];
+	rp_heading(r, 2, "Report on sea trials", 120);
+	dx_cells c = {0};
+	kv(&c, "Trial results file", "%s", s->trial_file);
+	kv(&c, "Condition", "%s", fj(b[0], 64, jget(t, "condition")));
+	kv(&c, "Recording, format", "%s, %s", fj(b[0], 64, jget(t, "recording")),
+	   fj(b[1], 64, jget(t, "format")));
+	kv(&c, "Date, start (UTC), duration", "%s, %s, %s s", fj(b[0], 64, jget(t, "date")),
+	   fj(b[1], 64, jget(t, "start_utc")), fj(b[2], 64, jget(t, "duration_s")));
+	kv(&c, "Place", "%s", fj(b[0], 64, jget(t, "place")));
+	kv(&c, "Epochs, antennas", "%s, %s", fj(b[0], 64, jget(t, "epochs")),
+	   fj(b[1], 64, jget(t, "antennas")));
+	const cJSON *env = jget(t, "conditions");
+	kv(&c, "Water depth, depth/draft", "%s m, %s", fj(b[0], 64, jget(env, "depth_m")),
+	   fj(b[1], 64, jget(env, "depth_over_draft")));
+	kv(&c, "Wind: mean, max, from", "%s kn, %s kn, %s deg (Beaufort %s)",
+	   fj(b[0], 64, jget(env, "wind_mean_kn")), fj(b[1], 64, jget(env, "wind_max_kn")),
+	   fj(b[2], 64, jget(env, "wind_from_deg")), fj(b[3], 64, jget(env, "beaufort")));
+	kv(&c, "Sea state", "%s", fj(b[0], 64, jget(env, "sea_state")));
+	const cJSON *cur = jget(t, "current");
+	kv(&c, "Current (Appendix 6)", "%s kn towards %s deg, RMS %s kn from %s pairs of "
+	   "the %s; corrected: %s", fj(b[0], 64, jget(cur, "speed_kn")),
+	   fj(b[1], 64, jget(cur, "direction_deg")), fj(b[2], 64, jget(cur, "rms_kn")),
+	   fj(b[3], 64, jget(cur, "pairs")), fj(b[4], 64, jget(cur, "from")),
+	   fj(b[5], 64, jget(cur, "corrected")));
+	rp_kv(r, &c);
+	rp_caption(r, "Table", ++r->tab, "The trial and its environmental conditions");
+	static const double w[] = {1.8, 1.1, 1.1, 1, 1, 1};
+	static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_RIGHT};
+	dx_cell(&c, "Run");
+	dx_cell(&c, "Execute (UTC)");
+	dx_cell(&c, "Execute, s");
+	dx_cell(&c, "End, s");
+	dx_cell(&c, "Approach, kn");
+	dx_cell(&c, "Approach rpm");
+	const cJSON *it;
+	cJSON_ArrayForEach(it, jget(t, "manoeuvres"))
+	{
+		dx_cell(&c, "%s", fj(b[0], 64, jget(it, "run")));
+		dx_cell(&c, "%s", fj(b[0], 64, jget(it, "execute_utc")));
+		dx_cell(&c, "%s", fj(b[0], 64, jget(it, "execute_s")));
+		dx_cell(&c, "%s", fj(b[0], 64, jget(it, "end_s")));
+		dx_cell(&c, "%s", fj(b[0], 64, jget(it, "approach_speed_kn")));
+		dx_cell(&c, "%s", fj(b[0], 64, jget(it, "approach_rpm")));
+	}
+	rp_tab tt = {6, 1, w, al, BODY_PT - 0.5};
+	rp_table(r, &tt, &c);
+	rp_caption(r, "Table", ++r->tab, "The manoeuvres found in the recording");
+	if (s->trial_cond) {
+		char cap[160];
+		snprintf(cap, sizeof cap, "Criteria of the trial (condition \"%s\", as measured)",
+			 s->trial_cond->src.c->name);
+		rp_heading(r, 2, "Evaluation of the trial", 200);
+		table11(r, s->trial_cond, cap);
+	}
+	rp_heading(r, 2, "Validation of the prediction", 160);
+	rp_para(r, "Each figure of the trial beside the prediction in the trial condition.  "
+		   "A trial in a condition other than full load gives the full-load estimate "
+		   "of MSC/Circ.1053: R = T F / B, T the trial's figure, F the prediction at "
+		   "full load, B the prediction in the trial condition.");
+	static const double w2[] = {1.6, 1.7, 0.9, 0.9, 0.8, 0.7, 0.9, 0.9};
+	static const dl_align al2[] = {DL_LEFT, DL_LEFT, DL_RIGHT, DL_RIGHT,
+				       DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_RIGHT};
+	dx_cell(&c, "Run");
+	dx_cell(&c, "Figure");
+	dx_cell(&c, "Trial T");
+	dx_cell(&c, "Predicted B");
+	dx_cell(&c, "T \u2212 B");
+	dx_cell(&c, "%%");
+	dx_cell(&c, "Full load F");
+	dx_cell(&c, "R = T F / B");
+	cJSON_ArrayForEach(it, jget(t, "prediction"))
+	{
+		char lab[120];
+		field_label(fj(b[0], 64, jget(it, "figure")), lab, sizeof lab);
+		dx_cell(&c, "%s", fj(b[0], 64, jget(it, "run")));
+		char *e = dl_escape(lab);
+		dx_cell(&c, "%s", e);
+		free(e);
+		dx_cell(&c, "%s", fj(b[0], 64, jget(it, "trial")));
+		dx_cell(&c, "%s", fj(b[0], 64, jget(it, "predicted")));
+		dx_cell(&c, "%s", fj(b[0], 64, jget(it, "difference")));
+		dx_cell(&c, "%s", fj(b[0], 64, jget(it, "difference_pct")));
+		dx_cell(&c, "%s", fj(b[0], 64, jget(it, "full_load_predicted")));
+		dx_cell(&c, "%s", fj(b[0], 64, jget(it, "full_load_estimate")));
+	}
+	rp_tab t2 = {8, 1, w2, al2, BODY_PT - 1.5};
+	rp_table(r, &t2, &c);
+	rp_caption(r, "Table", ++r->tab, "Validation of the prediction, figure by figure");
+}
+
+/* One Appendix 5 form: ship data and the results per manoeuvre. */
+static void form_page(rp *r, int by_shipyard)
+{
+	const doc_report_src *s = r->src;
+	const vsl_vessel *v = s->v;
+	const trl_form *fm = s->form && s->form->by_shipyard == by_shipyard ? s->form : NULL;
+	const doc_report_cond *tc = s->trial_cond;
+	char t[160], b1[48], b2[48];
+	snprintf(t, sizeof t, "Form %d: %s", by_shipyard ? 2 : 1,
+		 by_shipyard ? "the shipyard's report of the trials"
+			     : "the surveyor's report of the trials");
+	rp_heading(r, 2, t, 300);
+	const char *from = fm ? "the Appendix 5 form given (report --form)"
+			  : tc ? "the sea trial imported (report --trial)"
+			       : NULL;
+	if (from)
+		rp_para(r, "Filled from %s; the prediction beside it.", from);
+	else
+		rp_para(r, "No trial results: the prediction is filled in for reference, the "
+			   "measured column is left for the %s to write.",
+			by_shipyard ? "shipyard" : "surveyor");
+	dx_cells c = {0};
+	kv(&c, "Ship name", "%s", v->name);
+	kv(&c, "Type", "%s", vsl_ship_type_name(v->type));
+	kv(&c, "L, B, T", "%s m, %s m, %s m", fx(b1, sizeof b1, v->lpp_m, 2),
+	   fx(b2, sizeof b2, v->breadth_m, 2), fx((char[48]){0}, 48, v->design_draft_m, 2));
+	kv(&c, "Cb, displacement", "%s, %s t", fx(b1, sizeof b1, v->cb, 3),
+	   fx(b2, sizeof b2, v->displacement_kg / 1000, 0));
+	kv(&c, "Rudders, propellers", "%d %s, %d %s", v->rudder.count, v->rudder.type,
+	   v->propellers.count, v->propellers.controllable_pitch ? "CPP" : "FPP");
+	kv(&c, "Engine", "%s", vsl_engine_type_name(v->engine.type));
+	if (fm) {
+		kv(&c, by_shipyard ? "Shipyard, representative" : "Surveyor", "%s%s%s",
+		   by_shipyard ? fm->shipyard : fm->surveyor, by_shipyard ? ", " : "",
+		   by_shipyard ? fm->representative : "");
+		kv(&c, "Trial date", "%s", fm->trial_date);
+	}
+	rp_kv(r, &c);
+	/* measured: the form's, else the trial's criteria figures, else blank */
+	crit_figures pred, meas;
+	crit_figures_of(s->conds[0].src.fig, CRIT_SIDES_BOTH, &pred);
+	int have = 0;
+	if (fm) {
+		meas_figures mf;
+		trl_form_figures(fm, &mf);
+		crit_figures_of(&mf, CRIT_SIDES_BOTH, &meas);
+		meas_figures_free(&mf);
+		have = 1;
+	} else if (tc) {
+		crit_figures_of(tc->src.fig, CRIT_SIDES_BOTH, &meas);
+		have = 1;
+	}
+	double L = v->lpp_m;
+	static const double w[] = {2.2, 1, 1, 1, 1};
+	static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_RIGHT};
+	dx_cell(&c, "Manoeuvre, figure");
+	dx_cell(&c, "Stbd, measured");
+	dx_cell(&c, "Port, measured");
+	dx_cell(&c, "Stbd, predicted");
+	dx_cell(&c, "Port, predicted");
+	const struct {
+		const char *label;
+		const double *m, *p;
+		double scale;
+		int dec;
+	} rows[] = {
+		{"Turning: tactical diameter, L", meas.td_m, pred.td_m, 1 / L, 3},
+		{"Turning: advance, L", meas.ad_m, pred.ad_m, 1 / L, 3},
+		{"10/10 zig-zag: 1st overshoot, deg", meas.os10_1_deg, pred.os10_1_deg, 1, 2},
+		{"10/10 zig-zag: 2nd overshoot, deg", meas.os10_2_deg, pred.os10_2_deg, 1, 2},
+		{"10/10 zig-zag: distance to 10 deg, L", meas.l10_m, pred.l10_m, 1 / L, 3},
+		{"20/20 zig-zag: 1st overshoot, deg", meas.os20_1_deg, pred.os20_1_deg, 1, 2},
+	};
+	for (size_t q = 0; q < sizeof rows / sizeof rows[0]; q++) {
+		dx_cell(&c, "%s", rows[q].label);
+		for (int side = 0; side < 2; side++)
+			if (have && isfinite(rows[q].m[side]))
+				dx_cell(&c, "%s", fx(b1, sizeof b1, rows[q].m[side] * rows[q].scale,
+						     rows[q].dec));
+			else
+				dx_cell(&c, NULL);
+		for (int side = 0; side < 2; side++)
+			dx_cell(&c, "%s", fx(b1, sizeof b1, rows[q].p[side] * rows[q].scale, rows[q].dec));
+	}
+	const struct {
+		const char *label;
+		double m, p, scale;
+		int dec;
+	} one[] = {
+		{"Crash stop: head reach, L", meas.hr_m, pred.hr_m, 1 / L, 3},
+		{"Crash stop: track reach, L", meas.tr_m, pred.tr_m, 1 / L, 3},
+		{"Spiral: loop width, deg", meas.loop_width_deg, pred.loop_width_deg, 1, 2},
+	};
+	for (size_t q = 0; q < sizeof one / sizeof one[0]; q++) {
+		dx_cell(&c, "%s", one[q].label);
+		if (have && isfinite(one[q].m))
+			dx_cell(&c, "%s", fx(b1, sizeof b1, one[q].m * one[q].scale, one[q].dec));
+		else
+			dx_cell(&c, NULL);
+		dx_cell(&c, "%s", "");
+		dx_cell(&c, "%s", fx(b1, sizeof b1, one[q].p * one[q].scale, one[q].dec));
+		dx_cell(&c, "%s", "");
+	}
+	dx_cell(&c, "Pull-out: path stable");
+	dx_cell(&c, "%s", have && meas.stable >= 0 ? yesno(meas.stable) : "");
+	dx_cell(&c, "%s", "");
+	dx_cell(&c, "%s", pred.stable >= 0 ? yesno(pred.stable) : "\u2013");
+	dx_cell(&c, "%s", "");
+	rp_tab tt = {5, 1, w, al, BODY_PT - 0.5};
+	rp_table(r, &tt, &c);
+	rp_caption(r, "Table", ++r->tab, t);
+	dl_font f = font(DL_REGULAR, BODY_PT);
+	rp_room(r, 60);
+	dl_style rule = {.width_pt = 0.5, .stroke = DL_BLACK};
+	r->y += 30;
+	dl_line(r->pg, LEFT, r->y, LEFT + 0.45 * TEXT_W, r->y, &rule);
+	dl_line(r->pg, LEFT + 0.55 * TEXT_W, r->y, LEFT + TEXT_W, r->y, &rule);
+	dl_text(r->pg, LEFT, r->y + 2, 0.45 * TEXT_W, 0, &f,
+		by_shipyard ? "Shipyard's representative, signature" : "Surveyor, signature", NULL);
+	dl_text(r->pg, LEFT + 0.55 * TEXT_W, r->y + 2, 0.45 * TEXT_W, 0, &f, "Place, date", NULL);
+	r->y += 2 * BODY_PT + 4;
+}
+
+static void sec_forms(rp *r)
+{
+	rp_heading(r, 1, "Reporting forms (Appendix 5)", 80);
+	form_page(r, 0);
+	form_page(r, 1);
+}
+
+static void sec_appendix(rp *r)
+{
+	const doc_report_src *s = r->src;
+	rp_heading(r, 1, "Appendix: data files, poster and pilot cards", 80);
+	rp_heading(r, 2, "Embedded files", 100);
+	rp_para(r, "The files below are attached to this PDF (a reader's attachments "
+		   "panel, or pdfdetach -saveall report.pdf).  Fingerprints are "
+		   "64-bit FNV-1a of the bytes, as results.json fingerprints the vessel file.");
+	static const double w[] = {2.3, 0.7, 1.3, 2.7};
+	static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_LEFT, DL_LEFT};
+	dx_cells c = {0};
+	dx_cell(&c, "File");
+	dx_cell(&c, "Bytes");
+	dx_cell(&c, "Fingerprint");
+	dx_cell(&c, "Content");
+	for (int i = 0; i < s->n_files; i++) {
+		char *n = dl_escape(s->files[i].name), *e = dl_escape(s->files[i].description);
+		dx_cell(&c, "%s", n);
+		dx_cell(&c, "%zu", s->files[i].bytes);
+		dx_cell(&c, "%s", s->files[i].fingerprint);
+		dx_cell(&c, "%s", e);
+		free(n);
+		free(e);
+	}
+	rp_tab t = {4, 1, w, al, BODY_PT - 1.5};
+	rp_table(r, &t, &c);
+	rp_caption(r, "Table", ++r->tab, "Embedded files");
+	rp_heading(r, 2, "Layout of the time-history files", 100);
+	rp_para(r, "Each time history is ASCII text, comma-separated, one row per time "
+		   "step: header lines starting with #, one line of column names, then the "
+		   "rows.  Decimal point, no thousands separator; a missing value is empty.  "
+		   "The header of every file states its vessel, condition, manoeuvre, frame, "
+		   "columns with their units and its rows, as here (the first file's):");
+	if (s->csv_header) {
+		char *e = dl_escape(s->csv_header);
+		rp_para_f(r, DL_CONDENSED, SMALL_PT, e);
+		free(e);
+	}
+	rp_para(r, "results.json holds every figure of this report by the names of "
+		   "Section 4's tables (its schema is part of the program's documentation, "
+		   "docs/results-json.md).");
+	if (s->poster && s->poster->n_pages) {
+		rp_heading(r, 2, "The wheelhouse poster, reduced", 100);
+		const dl_page *p = &s->poster->pages[0];
+		double k = TEXT_W / p->w_pt;
+		if (p->h_pt * k > BOTTOM - TOP - 40)
+			k = (BOTTOM - TOP - 40) / p->h_pt;
+		rp_room(r, p->h_pt * k + 20);
+		dl_page_embed(r->pg, p, LEFT, r->y, k);
+		dl_style frame = {.width_pt = 0.4, .stroke = DL_GREY(0.5)};
+		dl_rect(r->pg, LEFT, r->y, p->w_pt * k, p->h_pt * k, &frame);
+		r->y += p->h_pt * k + 3;
+		rp_caption(r, "Figure", ++r->fig, "The wheelhouse poster (IMO A.601(15)), reduced");
+	}
+	for (int i = 0; s->cards && i < s->cards->n_pages; i++) {
+		if (i == 0)
+			rp_heading(r, 2, "The pilot cards, reduced", 100);
+		const dl_page *p = &s->cards->pages[i];
+		double k = 0.62 * TEXT_W / p->w_pt;
+		if (p->h_pt * k > BOTTOM - TOP - 40)
+			k = (BOTTOM - TOP - 40) / p->h_pt;
+		rp_room(r, p->h_pt * k + 20);
+		dl_page_embed(r->pg, p, LEFT, r->y, k);
+		dl_style frame = {.width_pt = 0.4, .stroke = DL_GREY(0.5)};
+		dl_rect(r->pg, LEFT, r->y, p->w_pt * k, p->h_pt * k, &frame);
+		r->y += p->h_pt * k + 3;
+		char cap[120];
+		snprintf(cap, sizeof cap, "Pilot card (blank), page %d, reduced", i + 1);
+		rp_caption(r, "Figure", ++r->fig, cap);
+	}
+}
+
+/* ---- front matter, running heads ------------------------------------------ */
+
+static void report_date(long long epoch, char *out, size_t n)
+{
+	time_t t = (time_t)epoch;
+	struct tm tm;
+	if (!gmtime_r(&t, &tm))
+		memset(&tm, 0, sizeof tm);
+	strftime(out, n, "%Y-%m-%d", &tm);
+}
+
+static void running_heads(dl_doc *body, const vsl_vessel *v, const char *date,
+			  const char *caveat)
+{
+	dl_font f = font(DL_REGULAR, SMALL_PT);
+	dl_style rule = {.width_pt = 0.4, .stroke = DL_BLACK};
+	for (int i = 0; i < body->n_pages; i++) {
+		dl_page *pg = &body->pages[i];
+		char *name = dl_escape(v->name), left[400], right[96], foot[64];
+		snprintf(left, sizeof left, "<b>%s</b> \u2014 manoeuvring submittal report", name);
+		snprintf(right, sizeof right, "%s", date);
+		snprintf(foot, sizeof foot, "page %d of %d", i + 1, body->n_pages);
+		free(name);
+		dl_text(pg, LEFT, 12 * MM, TEXT_W, 0, &f, left, NULL);
+		f.align = DL_RIGHT;
+		dl_text(pg, LEFT, 12 * MM, TEXT_W, 0, &f, right, NULL);
+		dl_line(pg, LEFT, 16 * MM, LEFT + TEXT_W, 16 * MM, &rule);
+		f.align = DL_CENTER;
+		dl_text(pg, LEFT, PAGE_H - 13 * MM, TEXT_W, 0, &f, foot, NULL);
+		f.align = DL_LEFT;
+		if (caveat && caveat[0]) {
+			char *e = dl_escape(caveat);
+			dl_font fb = font(DL_BOLD, SMALL_PT);
+			dl_text(pg, LEFT, PAGE_H - 17 * MM, TEXT_W, 0, &fb, e, NULL);
+			free(e);
+		}
+		snprintf(pg->label, sizeof pg->label, "%d", i + 1);
+	}
+}
+
+/* The title block and the contents on front pages i, ii ... (into doc,
+ * before the body is appended). */
+static void front(dl_doc *doc, const rp *r, const char *date)
+{
+	const vsl_vessel *v = r->src->v;
+	int nfront = 0;
+	dl_page *pg = dl_page_add(doc, PAGE_W, PAGE_H, "i");
+	nfront++;
+	double y = 40 * MM;
+	dl_font f = font(DL_BOLD, 22);
+	char *name = dl_escape(v->name);
+	dl_text(pg, LEFT, y, TEXT_W, 0, &f, "Manoeuvring submittal report", NULL);
+	y += 32;
+	f = font(DL_BOLD, 16);
+	dl_text(pg, LEFT, y, TEXT_W, 0, &f, name, NULL);
+	y += 26;
+	f = font(DL_REGULAR, 10);
+	char *b = dl_escape(v->doc.builder[0] ? v->doc.builder : "builder not given");
+	char *h = dl_escape(v->doc.hull_number);
+	char lines[1200];
+	snprintf(lines, sizeof lines,
+		 "IMO number %s%s%s\n%s%s%s\nReport date %s\n"
+		 "After the ABS <i>Guide for Vessel Maneuverability</i> (Sections 1/3, 2 and "
+		 "3/3.4; Appendices 4 and 5), IMO MSC.137(76) and IMO A.601(15).\n"
+		 "Prepared with wheelhouse " WH_VERSION ".",
+		 v->imo_number[0] ? v->imo_number : "not given",
+		 v->call_sign[0] ? ", call sign " : "", v->call_sign, b,
+		 h[0] ? ", hull number " : "", h, date);
+	dl_extent e;
+	dl_text(pg, LEFT, y, TEXT_W, 0, &f, lines, &e);
+	free(name);
+	free(b);
+	free(h);
+	y += e.h_pt + 24;
+	f = font(DL_BOLD, 13);
+	dl_text(pg, LEFT, y, TEXT_W, 0, &f, "Contents", NULL);
+	dl_dest(pg, "contents");
+	dl_outline(pg, 1, "Contents", "contents");
+	y += 22;
+	for (int i = 0; i < r->n_toc; i++) {
+		const toc_entry *t = &r->toc[i];
+		if (t->level > 2)
+			continue;
+		dl_font ft = font(t->level == 1 ? DL_BOLD : DL_REGULAR, t->level == 1 ? 10 : 9);
+		double lh = ft.size_pt * 1.45 + (t->level == 1 ? 3 : 0);
+		if (y + lh > BOTTOM) {
+			char lab[8];
+			snprintf(lab, sizeof lab, nfront == 1 ? "ii" : nfront == 2 ? "iii" : "iv");
+			pg = dl_page_add(doc, PAGE_W, PAGE_H, lab);
+			nfront++;
+			y = TOP;
+		}
+		char *te = dl_escape(t->title), num[16];
+		double ind = t->level == 1 ? 0 : 14;
+		if (t->level == 1)
+			y += 3;
+		dl_text(pg, LEFT + ind, y, TEXT_W - ind - 40, 0, &ft, te, NULL);
+		snprintf(num, sizeof num, "%d", t->page + 1);
+		ft.align = DL_RIGHT;
+		dl_text(pg, LEFT, y, TEXT_W, 0, &ft, num, NULL);
+		dl_link(pg, LEFT + ind, y, TEXT_W - ind, ft.size_pt * 1.3, t->dest);
+		free(te);
+		y += lh - (t->level == 1 ? 3 : 0);
+	}
+	(void)nfront;
+}
+
+int doc_report(dl_doc *doc, const doc_report_src *src, wh_diag *d)
+{
+	if (src->n < 1) {
+		wh_diag_error(d, NULL, 0, 0, "report: no loading condition to report");
+		return -1;
+	}
+	rp *r = wh_xcalloc(1, sizeof *r);
+	dl_doc body;
+	dl_doc_init(&body, doc->epoch);
+	r->doc = &body;
+	r->src = src;
+	r->d = d;
+	sec_ship(r);
+	sec_method(r);
+	sec_stability(r);
+	sec_manoeuvres(r);
+	sec_evaluation(r);
+	sec_early(r);
+	sec_trials(r);
+	sec_forms(r);
+	sec_appendix(r);
+	char date[32];
+	report_date(doc->epoch, date, sizeof date);
+	running_heads(&body, src->v, date, src->caveat);
+	front(doc, r, date);
+	/* the body's pages after the front's (moved, not copied) */
+	for (int i = 0; i < body.n_pages; i++) {
+		dl_page *p = dl_page_add(doc, PAGE_W, PAGE_H, NULL);
+		*p = body.pages[i];
+	}
+	free(body.pages);
+	body.pages = NULL;
+	body.n_pages = 0;
+	dl_doc_free(&body);
+	snprintf(doc->title, sizeof doc->title, "%s: manoeuvring submittal report",
+		 src->v->name);
+	snprintf(doc->subject, sizeof doc->subject, "Manoeuvrability prediction, "
+		 "evaluation and trials (ABS Guide for Vessel Maneuverability; IMO "
+		 "MSC.137(76))");
+	snprintf(doc->keywords, sizeof doc->keywords, "manoeuvrability, MSC.137(76), "
+		 "A.601(15), turning circle, zig-zag, crash stop, %s",
+		 src->conds[0].res.notation);
+	snprintf(doc->author, sizeof doc->author, "%s",
+		 src->v->doc.builder[0] ? src->v->doc.builder : "wheelhouse " WH_VERSION);
+	free(r);
+	return 0;
+}
