@@ -114,10 +114,15 @@ static cairo_status_t from_buf(void *closure, unsigned char *data,
 	return CAIRO_STATUS_SUCCESS;
 }
 
+cairo_surface_t *dl_png_decode(const unsigned char *png, size_t n)
+{
+	png_src src = {png, n, 0};
+	return cairo_image_surface_create_from_png_stream(from_buf, &src);
+}
+
 static void draw_image(cairo_t *cr, const dl_op *o)
 {
-	png_src src = {o->png, o->png_len, 0};
-	cairo_surface_t *img = cairo_image_surface_create_from_png_stream(from_buf, &src);
+	cairo_surface_t *img = dl_png_decode(o->png, o->png_len);
 	if (cairo_surface_status(img) == CAIRO_STATUS_SUCCESS) {
 		int w = cairo_image_surface_get_width(img);
 		int h = cairo_image_surface_get_height(img);

@@ -53,7 +53,10 @@ char *mkdtemp(char *template); /* POSIX 2008, not in C17's stdlib.h */
 
 /* How far libharu's rounded advances may drift from Pango's before a
  * text piece is started again at Pango's position. */
-#define HARU_DRIFT_PT 0.01
+#define HARU_DRIFT_PT 0.05
+
+/* PDF permission bit 12 (ISO 32000-1 table 22): print at full quality. */
+#define HARU_PRINT_HIGH (1u << 11)
 
 typedef struct haru_font {
 	char *file;
@@ -227,7 +230,6 @@ static void draw_path(haru *c, HPDF_Page pg, const dl_op *o)
 		HPDF_Page_GSave(pg);
 		HPDF_Page_Concat(pg, (HPDF_REAL)(1 / k), 0, 0, (HPDF_REAL)(1 / k), 0, 0);
 	}
-	path_of(c, pg, o, k);
 	if (s->fill)
 		HPDF_Page_SetRGBFill(pg, (HPDF_REAL)s->fill_color.r,
 				     (HPDF_REAL)s->fill_color.g,
@@ -240,6 +242,8 @@ static void draw_path(haru *c, HPDF_Page pg, const dl_op *o)
 		HPDF_Page_SetLineJoin(pg, s->round ? HPDF_ROUND_JOIN : HPDF_MITER_JOIN);
 		HPDF_Page_SetDash(pg, nd ? dash : NULL, (HPDF_UINT)nd, 0);
 	}
+	/* the state first: libharu refuses it inside a path (GMODE) */
+	path_of(c, pg, o, k);
 	if (s->fill && stroke)
 		HPDF_Page_FillStroke(pg);
 	else if (s->fill)
@@ -380,8 +384,20 @@ static int draw_text(haru *c, HPDF_Page pg, const dl_op *o)
 
 /* ---- images, clips, links ----------------------------------------------- */
 
+/* libharu 2.3.0's libpng error handler returns, which libpng answers by
+ * abort(): a PNG is read by cairo first (as the Cairo backend reads it),
+ * and one cairo cannot read is reported without reaching libharu. */
 static int draw_image(haru *c, HPDF_Page pg, const dl_op *o)
 {
+	cairo_surface_t *s = dl_png_decode(o->png, o->png_len);
+	cairo_status_t st = cairo_surface_status(s);
+	cairo_surface_destroy(s);
+	if (st != CAIRO_STATUS_SUCCESS) {
+		wh_diag_error(c->diag, NULL, 0, 0, "an image of %zu bytes is not "
+			      "a PNG that can be read: %s", o->png_len,
+			      cairo_status_to_string(st));
+		return -1;
+	}
 	HPDF_Image img = HPDF_LoadPngImageFromMem(c->pdf, o->png, (HPDF_UINT)o->png_len);
 	if (img)
 		HPDF_Page_DrawImage(pg, img, (HPDF_REAL)o->rect[0],
@@ -502,9 +518,16 @@ static int make_pages(haru *c, const dl_doc *d)
 			const dl_op *o = &p->ops[k];
 			if (o->kind != DL_OP_DEST || dest_named(c, o->target))
 				continue;
-			/* at the page's top left, zoom unchanged (as cairo) */
+			/* at the page's top left, zoom unchanged (as cairo):
+			 * [page /XYZ 0 h 0].  HPDF_Destination_SetXYZ refuses a
+			 * zoom of 0 (HPDF_INVALID_PARAMETER), so it is given 1
+			 * and the array's zoom entry set to 0 afterwards */
 			HPDF_Destination dst = HPDF_Page_CreateDestination(pg);
-			HPDF_Destination_SetXYZ(dst, 0, (HPDF_REAL)p->h_pt, 0);
+			HPDF_Destination_SetXYZ(dst, 0, (HPDF_REAL)p->h_pt, 1);
+			HPDF_Real zoom = dst ? HPDF_Array_GetItem(dst, 4, HPDF_OCLASS_REAL)
+					     : NULL;
+			if (zoom)
+				HPDF_Real_SetValue(zoom, 0);
 			c->dests = wh_xrealloc(c->dests, (size_t)(c->n_dests + 1) *
 							       sizeof *c->dests);
 			c->dests[c->n_dests++] = (haru_dest){o->target, dst};
@@ -801,6 +824,8 @@ static int attach(haru *c, const dl_haru_opts *o)
 			goto out;
 		}
 		HPDF_String_SetValue(key, a[i]->name);
+		/* libharu 2.3.0 types it /F; a file specification is /Filespec */
+		HPDF_Dict_AddName(ef, "Type", "Filespec");
 		HPDF_Dict_Add(ef, "F", HPDF_String_New(mm, a[i]->name, NULL));
 		HPDF_Dict_Add(ef, "UF", HPDF_String_New(mm, a[i]->name, c->utf8));
 		if (a[i]->description)
@@ -864,7 +889,9 @@ static int encrypt(haru *c, const char *password)
 	if (!strcmp(owner, password)) /* libharu refuses owner == user */
 		owner[0] = owner[0] == 'x' ? 'y' : 'x';
 	HPDF_SetPassword(c->pdf, owner, password);
-	HPDF_SetPermission(c->pdf, HPDF_ENABLE_PRINT);
+	/* print at full quality too (bit 12, R3's "faithful" printing;
+	 * libharu has no name for it but passes it on) */
+	HPDF_SetPermission(c->pdf, HPDF_ENABLE_PRINT | HARU_PRINT_HIGH);
 	HPDF_SetEncryptionMode(c->pdf, HPDF_ENCRYPT_R3, 16);
 	return failed(c, "setting the encryption");
 }

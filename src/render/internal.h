@@ -24,6 +24,9 @@ void dl_text_no_kerning(PangoLayout *l);
 int dl_png_encode_grey(const unsigned char *px, int w, int h, int stride,
 		       int rgb24, int grey, double dpi, unsigned char **out,
 		       size_t *n, wh_diag *diag);
+/* An image operation's PNG bytes as cairo reads them (cairo.c; an error
+ * surface when they are not a PNG it can read; caller destroys). */
+cairo_surface_t *dl_png_decode(const unsigned char *png, size_t n);
 /* A new text operation on the page (text.c fills it). */
 dl_op *dl_text_op(dl_page *pg);
 
