@@ -32,6 +32,7 @@
 #include "render/render.h"
 #include "render/internal.h"
 
+#include <cairo.h>
 #include <errno.h>
 #include <fontconfig/fontconfig.h>
 #include <fcntl.h>
@@ -40,6 +41,7 @@
 #include <hpdf_namedict.h>
 #include <hpdf_objects.h>
 #include <math.h>
+#include <pango/pangocairo.h>
 #include <pango/pangofc-font.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -340,6 +342,56 @@ static void show_item(haru *c, HPDF_Page pg, HPDF_Font f, double size,
 	show(c, pg, s, start, it->length, px, y);
 }
 
+/*
+ * libharu 2.3.0 subsets an embedded TrueType font with the components of
+ * its composite glyphs read as signed 16-bit glyph numbers: a component
+ * numbered 32768 or more is left out, and the glyph drawn without it (the
+ * CJK fallback's ideographs: 船 is two components, 38047 and 38062, both
+ * empty in the subset).  The glyphs of a font that large are drawn as
+ * their outlines instead (as Pango/cairo shape them), with the text
+ * shown invisibly over them so that it still searches and copies.
+ */
+#define HARU_MAX_GLYPHS 32768
+
+static int too_many_glyphs(PangoFont *pf)
+{
+	hb_font_t *hb = pango_font_get_hb_font(pf);
+	return hb && hb_face_get_glyph_count(hb_font_get_face(hb)) > HARU_MAX_GLYPHS;
+}
+
+/* The outlines of a run's glyphs with their origin at x, y (list space),
+ * filled (TrueType outlines are non-zero). */
+static void glyph_outlines(haru *c, HPDF_Page pg, PangoLayoutRun *run, double x,
+			   double y)
+{
+	cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1);
+	cairo_t *cr = cairo_create(s);
+	cairo_move_to(cr, x, y);
+	pango_cairo_glyph_string_path(cr, run->item->analysis.font, run->glyphs);
+	cairo_path_t *path = cairo_copy_path(cr);
+	dl_op o = {.kind = DL_OP_PATH};
+	o.verbs = wh_xrealloc(NULL, (size_t)(path->num_data + 1) * sizeof *o.verbs);
+	o.pts = wh_xrealloc(NULL, (size_t)(2 * path->num_data + 1) * sizeof *o.pts);
+	for (int i = 0; i < path->num_data; i += path->data[i].header.length) {
+		const cairo_path_data_t *d = &path->data[i];
+		static const dl_verb verb[] = {DL_MOVE, DL_LINE, DL_CURVE, DL_CLOSE};
+		o.verbs[o.n_verbs++] = verb[d->header.type];
+		for (int k = 1; k < d->header.length; k++) {
+			o.pts[o.n_pts++] = d[k].point.x;
+			o.pts[o.n_pts++] = d[k].point.y;
+		}
+	}
+	cairo_path_destroy(path);
+	cairo_destroy(cr);
+	cairo_surface_destroy(s);
+	if (o.n_verbs > 0) {
+		path_of(c, pg, &o, 1);
+		HPDF_Page_Fill(pg);
+	}
+	free(o.verbs);
+	free(o.pts);
+}
+
 static int draw_text(haru *c, HPDF_Page pg, const dl_op *o)
 {
 	PangoLayout *l = pango_layout_new(c->ctx);
@@ -355,7 +407,6 @@ static int draw_text(haru *c, HPDF_Page pg, const dl_op *o)
 	int rc = 0;
 	HPDF_Page_SetRGBFill(pg, (HPDF_REAL)o->color.r, (HPDF_REAL)o->color.g,
 			     (HPDF_REAL)o->color.b);
-	HPDF_Page_BeginText(pg);
 	PangoLayoutIter *it = pango_layout_get_iter(l);
 	do {
 		PangoLayoutRun *run = pango_layout_iter_get_run_readonly(it);
@@ -365,18 +416,26 @@ static int draw_text(haru *c, HPDF_Page pg, const dl_op *o)
 		pango_layout_iter_get_run_extents(it, NULL, &log);
 		double base = top + pango_layout_iter_get_baseline(it) / (double)PANGO_SCALE -
 			      run->y_offset / (double)PANGO_SCALE;
+		double x = o->x + log.x / (double)PANGO_SCALE;
 		HPDF_Font f = font_of(c, run->item->analysis.font);
 		if (!f) {
 			rc = -1;
 			break;
 		}
+		int outline = too_many_glyphs(run->item->analysis.font);
+		if (outline)
+			glyph_outlines(c, pg, run, x, base);
+		HPDF_Page_BeginText(pg);
 		HPDF_Page_SetFontAndSize(pg, f, (HPDF_REAL)size);
-		show_item(c, pg, f, size, text, run, o->x + log.x / (double)PANGO_SCALE,
-			  base);
+		if (outline)
+			HPDF_Page_SetTextRenderingMode(pg, HPDF_INVISIBLE);
+		show_item(c, pg, f, size, text, run, x, base);
+		if (outline)
+			HPDF_Page_SetTextRenderingMode(pg, HPDF_FILL);
+		HPDF_Page_EndText(pg);
 	} while (pango_layout_iter_next_run(it));
 	pango_layout_iter_free(it);
 	g_object_unref(l);
-	HPDF_Page_EndText(pg);
 	if (rc == 0 && failed(c, "showing the text '%.60s'", o->text) < 0)
 		rc = -1;
 	return rc;

@@ -451,8 +451,8 @@ static void test_structure(void **state)
 	free(out);
 	snprintf(cmd, sizeof cmd, "pdfinfo -f 1 -l 2 '%s'", pdf);
 	out = run(cmd, &st);
-	must_contain(out, "Page    1 size: 360 x 216 pts");
-	must_contain(out, "Page    2 size: 288 x 432 pts");
+	must_contain(out, "Page    1 size:  360 x 216 pts");
+	must_contain(out, "Page    2 size:  288 x 432 pts");
 	free(out);
 	dl_doc_free(&d);
 }
@@ -580,8 +580,8 @@ static void test_encrypted(void **state)
 	dl_doc_free(&d);
 }
 
-/* A bad image, a bad link and a bad font are reported, nothing leaks
- * (the ASan run). */
+/* An image that is not a PNG and a link to no destination are reported,
+ * and nothing leaks (the ASan run). */
 static void test_errors(void **state)
 {
 	dl_doc d;
@@ -609,38 +609,33 @@ static void test_errors(void **state)
 	dl_doc_free(&d);
 }
 
-/* CJK through the fallback face, when there is one. */
+/* CJK through the fallback face, when there is one: drawn as Cairo draws
+ * it (the ideographs' outlines, see haru.c), and the text still there to
+ * search and copy. */
 static void test_cjk(void **state)
 {
 	if (!dl_fonts_cjk_dir()[0]) {
 		print_message("no CJK fallback font: skipped\n");
 		skip();
 	}
+	if (!have("pdftoppm") || !have("pdftotext"))
+		skip();
 	dl_doc d;
 	dl_doc_init(&d, 0);
 	dl_page *pg = dl_page_add(&d, 216, 72, NULL);
 	dl_font f = {.face = DL_REGULAR, .size_pt = 14};
 	dl_text(pg, 10, 20, 0, 0, &f, "Ship 船舶 turning", NULL);
-	unsigned char *p = NULL;
-	size_t n;
-	wh_diag diag;
-	wh_diag_init(&diag);
-	int rc = dl_render_haru(&d, NULL, &p, &n, &diag);
-	if (rc < 0) {
-		/* libharu 2.3.0 refuses Droid Sans Fallback (docs/HACKING.md):
-		 * the failure must say so */
-		must_contain(diag.text, "DroidSansFallback");
-		must_contain(diag.text, "libharu error 0x");
-		print_message("known libharu limitation: %s", diag.text);
-	} else if (have("pdftoppm")) {
-		char pdf[128];
-		snprintf(pdf, sizeof pdf, "%s/cjk.pdf", tmp);
-		write_bytes(pdf, p, n);
-		cmp c = compare_page(&d, pdf, 0, 100, "cjk");
-		assert_true(c.differing <= PAGE_TOL * c.pixels);
-	}
-	free(p);
-	wh_diag_free(&diag);
+	char pdf[128], cmd[256];
+	snprintf(pdf, sizeof pdf, "%s/cjk.pdf", tmp);
+	assert_int_equal(render(&d, NULL, pdf), 0);
+	cmp c = compare_page(&d, pdf, 0, 100, "cjk");
+	print_message("CJK: %ld of %ld cells differ\n", c.differing, c.pixels);
+	assert_true(c.differing <= PAGE_TOL * c.pixels);
+	snprintf(cmd, sizeof cmd, "pdftotext '%s' - 2>/dev/null", pdf);
+	int st;
+	char *out = run(cmd, &st);
+	must_contain(out, "Ship 船舶 turning");
+	free(out);
 	dl_doc_free(&d);
 }
 
