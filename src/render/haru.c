@@ -32,6 +32,7 @@
 #include "render/render.h"
 #include "render/internal.h"
 
+#include <cairo.h>
 #include <errno.h>
 #include <fontconfig/fontconfig.h>
 #include <fcntl.h>
@@ -40,6 +41,7 @@
 #include <hpdf_namedict.h>
 #include <hpdf_objects.h>
 #include <math.h>
+#include <pango/pangocairo.h>
 #include <pango/pangofc-font.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -53,7 +55,10 @@ char *mkdtemp(char *template); /* POSIX 2008, not in C17's stdlib.h */
 
 /* How far libharu's rounded advances may drift from Pango's before a
  * text piece is started again at Pango's position. */
-#define HARU_DRIFT_PT 0.01
+#define HARU_DRIFT_PT 0.05
+
+/* PDF permission bit 12 (ISO 32000-1 table 22): print at full quality. */
+#define HARU_PRINT_HIGH (1u << 11)
 
 typedef struct haru_font {
 	char *file;
@@ -227,7 +232,6 @@ static void draw_path(haru *c, HPDF_Page pg, const dl_op *o)
 		HPDF_Page_GSave(pg);
 		HPDF_Page_Concat(pg, (HPDF_REAL)(1 / k), 0, 0, (HPDF_REAL)(1 / k), 0, 0);
 	}
-	path_of(c, pg, o, k);
 	if (s->fill)
 		HPDF_Page_SetRGBFill(pg, (HPDF_REAL)s->fill_color.r,
 				     (HPDF_REAL)s->fill_color.g,
@@ -240,6 +244,8 @@ static void draw_path(haru *c, HPDF_Page pg, const dl_op *o)
 		HPDF_Page_SetLineJoin(pg, s->round ? HPDF_ROUND_JOIN : HPDF_MITER_JOIN);
 		HPDF_Page_SetDash(pg, nd ? dash : NULL, (HPDF_UINT)nd, 0);
 	}
+	/* the state first: libharu refuses it inside a path (GMODE) */
+	path_of(c, pg, o, k);
 	if (s->fill && stroke)
 		HPDF_Page_FillStroke(pg);
 	else if (s->fill)
@@ -336,6 +342,56 @@ static void show_item(haru *c, HPDF_Page pg, HPDF_Font f, double size,
 	show(c, pg, s, start, it->length, px, y);
 }
 
+/*
+ * libharu 2.3.0 subsets an embedded TrueType font with the components of
+ * its composite glyphs read as signed 16-bit glyph numbers: a component
+ * numbered 32768 or more is left out, and the glyph drawn without it (the
+ * CJK fallback's ideographs: 船 is two components, 38047 and 38062, both
+ * empty in the subset).  The glyphs of a font that large are drawn as
+ * their outlines instead (as Pango/cairo shape them), with the text
+ * shown invisibly over them so that it still searches and copies.
+ */
+#define HARU_MAX_GLYPHS 32768
+
+static int too_many_glyphs(PangoFont *pf)
+{
+	hb_font_t *hb = pango_font_get_hb_font(pf);
+	return hb && hb_face_get_glyph_count(hb_font_get_face(hb)) > HARU_MAX_GLYPHS;
+}
+
+/* The outlines of a run's glyphs with their origin at x, y (list space),
+ * filled (TrueType outlines are non-zero). */
+static void glyph_outlines(haru *c, HPDF_Page pg, PangoLayoutRun *run, double x,
+			   double y)
+{
+	cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1);
+	cairo_t *cr = cairo_create(s);
+	cairo_move_to(cr, x, y);
+	pango_cairo_glyph_string_path(cr, run->item->analysis.font, run->glyphs);
+	cairo_path_t *path = cairo_copy_path(cr);
+	dl_op o = {.kind = DL_OP_PATH};
+	o.verbs = wh_xrealloc(NULL, (size_t)(path->num_data + 1) * sizeof *o.verbs);
+	o.pts = wh_xrealloc(NULL, (size_t)(2 * path->num_data + 1) * sizeof *o.pts);
+	for (int i = 0; i < path->num_data; i += path->data[i].header.length) {
+		const cairo_path_data_t *d = &path->data[i];
+		static const dl_verb verb[] = {DL_MOVE, DL_LINE, DL_CURVE, DL_CLOSE};
+		o.verbs[o.n_verbs++] = verb[d->header.type];
+		for (int k = 1; k < d->header.length; k++) {
+			o.pts[o.n_pts++] = d[k].point.x;
+			o.pts[o.n_pts++] = d[k].point.y;
+		}
+	}
+	cairo_path_destroy(path);
+	cairo_destroy(cr);
+	cairo_surface_destroy(s);
+	if (o.n_verbs > 0) {
+		path_of(c, pg, &o, 1);
+		HPDF_Page_Fill(pg);
+	}
+	free(o.verbs);
+	free(o.pts);
+}
+
 static int draw_text(haru *c, HPDF_Page pg, const dl_op *o)
 {
 	PangoLayout *l = pango_layout_new(c->ctx);
@@ -351,7 +407,6 @@ static int draw_text(haru *c, HPDF_Page pg, const dl_op *o)
 	int rc = 0;
 	HPDF_Page_SetRGBFill(pg, (HPDF_REAL)o->color.r, (HPDF_REAL)o->color.g,
 			     (HPDF_REAL)o->color.b);
-	HPDF_Page_BeginText(pg);
 	PangoLayoutIter *it = pango_layout_get_iter(l);
 	do {
 		PangoLayoutRun *run = pango_layout_iter_get_run_readonly(it);
@@ -361,18 +416,26 @@ static int draw_text(haru *c, HPDF_Page pg, const dl_op *o)
 		pango_layout_iter_get_run_extents(it, NULL, &log);
 		double base = top + pango_layout_iter_get_baseline(it) / (double)PANGO_SCALE -
 			      run->y_offset / (double)PANGO_SCALE;
+		double x = o->x + log.x / (double)PANGO_SCALE;
 		HPDF_Font f = font_of(c, run->item->analysis.font);
 		if (!f) {
 			rc = -1;
 			break;
 		}
+		int outline = too_many_glyphs(run->item->analysis.font);
+		if (outline)
+			glyph_outlines(c, pg, run, x, base);
+		HPDF_Page_BeginText(pg);
 		HPDF_Page_SetFontAndSize(pg, f, (HPDF_REAL)size);
-		show_item(c, pg, f, size, text, run, o->x + log.x / (double)PANGO_SCALE,
-			  base);
+		if (outline)
+			HPDF_Page_SetTextRenderingMode(pg, HPDF_INVISIBLE);
+		show_item(c, pg, f, size, text, run, x, base);
+		if (outline)
+			HPDF_Page_SetTextRenderingMode(pg, HPDF_FILL);
+		HPDF_Page_EndText(pg);
 	} while (pango_layout_iter_next_run(it));
 	pango_layout_iter_free(it);
 	g_object_unref(l);
-	HPDF_Page_EndText(pg);
 	if (rc == 0 && failed(c, "showing the text '%.60s'", o->text) < 0)
 		rc = -1;
 	return rc;
@@ -380,8 +443,20 @@ static int draw_text(haru *c, HPDF_Page pg, const dl_op *o)
 
 /* ---- images, clips, links ----------------------------------------------- */
 
+/* libharu 2.3.0's libpng error handler returns, which libpng answers by
+ * abort(): a PNG is read by cairo first (as the Cairo backend reads it),
+ * and one cairo cannot read is reported without reaching libharu. */
 static int draw_image(haru *c, HPDF_Page pg, const dl_op *o)
 {
+	cairo_surface_t *s = dl_png_decode(o->png, o->png_len);
+	cairo_status_t st = cairo_surface_status(s);
+	cairo_surface_destroy(s);
+	if (st != CAIRO_STATUS_SUCCESS) {
+		wh_diag_error(c->diag, NULL, 0, 0, "an image of %zu bytes is not "
+			      "a PNG that can be read: %s", o->png_len,
+			      cairo_status_to_string(st));
+		return -1;
+	}
 	HPDF_Image img = HPDF_LoadPngImageFromMem(c->pdf, o->png, (HPDF_UINT)o->png_len);
 	if (img)
 		HPDF_Page_DrawImage(pg, img, (HPDF_REAL)o->rect[0],
@@ -502,9 +577,16 @@ static int make_pages(haru *c, const dl_doc *d)
 			const dl_op *o = &p->ops[k];
 			if (o->kind != DL_OP_DEST || dest_named(c, o->target))
 				continue;
-			/* at the page's top left, zoom unchanged (as cairo) */
+			/* at the page's top left, zoom unchanged (as cairo):
+			 * [page /XYZ 0 h 0].  HPDF_Destination_SetXYZ refuses a
+			 * zoom of 0 (HPDF_INVALID_PARAMETER), so it is given 1
+			 * and the array's zoom entry set to 0 afterwards */
 			HPDF_Destination dst = HPDF_Page_CreateDestination(pg);
-			HPDF_Destination_SetXYZ(dst, 0, (HPDF_REAL)p->h_pt, 0);
+			HPDF_Destination_SetXYZ(dst, 0, (HPDF_REAL)p->h_pt, 1);
+			HPDF_Real zoom = dst ? HPDF_Array_GetItem(dst, 4, HPDF_OCLASS_REAL)
+					     : NULL;
+			if (zoom)
+				HPDF_Real_SetValue(zoom, 0);
 			c->dests = wh_xrealloc(c->dests, (size_t)(c->n_dests + 1) *
 							       sizeof *c->dests);
 			c->dests[c->n_dests++] = (haru_dest){o->target, dst};
@@ -801,6 +883,8 @@ static int attach(haru *c, const dl_haru_opts *o)
 			goto out;
 		}
 		HPDF_String_SetValue(key, a[i]->name);
+		/* libharu 2.3.0 types it /F; a file specification is /Filespec */
+		HPDF_Dict_AddName(ef, "Type", "Filespec");
 		HPDF_Dict_Add(ef, "F", HPDF_String_New(mm, a[i]->name, NULL));
 		HPDF_Dict_Add(ef, "UF", HPDF_String_New(mm, a[i]->name, c->utf8));
 		if (a[i]->description)
@@ -864,7 +948,9 @@ static int encrypt(haru *c, const char *password)
 	if (!strcmp(owner, password)) /* libharu refuses owner == user */
 		owner[0] = owner[0] == 'x' ? 'y' : 'x';
 	HPDF_SetPassword(c->pdf, owner, password);
-	HPDF_SetPermission(c->pdf, HPDF_ENABLE_PRINT);
+	/* print at full quality too (bit 12, R3's "faithful" printing;
+	 * libharu has no name for it but passes it on) */
+	HPDF_SetPermission(c->pdf, HPDF_ENABLE_PRINT | HARU_PRINT_HIGH);
 	HPDF_SetEncryptionMode(c->pdf, HPDF_ENCRYPT_R3, 16);
 	return failed(c, "setting the encryption");
 }
