@@ -103,6 +103,12 @@ static void on_error(HPDF_STATUS error, HPDF_STATUS detail, void *user)
 /* H1: 0, or -1 with "libharu error 0xNNNN (detail N) while <what>". */
 static int failed(haru *c, const char *what, ...)
 {
+	/* the dictionary API (hpdf_objects.h) sets the document's error
+	 * without calling the handler */
+	if (!c->err && c->pdf && HPDF_GetError(c->pdf) != HPDF_OK) {
+		c->err = HPDF_GetError(c->pdf);
+		c->detail = HPDF_GetErrorDetail(c->pdf);
+	}
 	if (!c->err)
 		return 0;
 	char buf[512];
@@ -163,8 +169,8 @@ static void save(haru *c, HPDF_Page pg)
 static void restore(haru *c, HPDF_Page pg)
 {
 	if (c->depth == 0)
-		return; /* cairo ignores an unbalanced restore too (as an error
-			 * state of its own); drawing on is the closest */
+		return; /* a RESTORE without its SAVE: ignored (cairo would stop
+			 * drawing the page; the list never holds one) */
 	HPDF_Page_GRestore(pg);
 	memcpy(c->ctm, c->stack[--c->depth], sizeof c->ctm);
 }
@@ -556,8 +562,9 @@ static int draw_page(haru *c, int i, const dl_page *p)
 		if (rc < 0 || failed(c, "drawing operation %d of page %d", k + 1, i + 1) < 0)
 			return -1;
 	}
-	/* an unbalanced SAVE: libharu refuses to write a page left in a
-	 * saved state? it does not check; close them for a clean stream */
+	/* a SAVE without its RESTORE is closed here, so that the page's
+	 * content stream is balanced (cairo.c draws each page inside a
+	 * save/restore of its own) */
 	while (c->depth > 0)
 		restore(c, pg);
 	return failed(c, "ending page %d", i + 1);
@@ -975,6 +982,8 @@ static int save_to(haru *c, unsigned char **out, size_t *n)
 	/* reading to the end "fails" with HPDF_STREAM_EOF; not an error */
 	if (c->err == HPDF_STREAM_EOF)
 		c->err = 0;
+	if (HPDF_GetError(c->pdf) == HPDF_STREAM_EOF)
+		HPDF_ResetError(c->pdf);
 	if (got != size || failed(c, "reading the PDF back") < 0) {
 		if (!c->err)
 			wh_diag_error(c->diag, NULL, 0, 0, "libharu gave %u of the "

@@ -493,6 +493,11 @@ static void test_attachments(void **state)
 	dl_haru_opts o = {.attach = at, .n_attach = 3};
 	char pdf[128], cmd[512], dir[128];
 	snprintf(pdf, sizeof pdf, "%s/att.pdf", tmp);
+	/* the backend's temporary folder in this test's own (other
+	 * programs may be making theirs in /tmp meanwhile) */
+	const char *was = getenv("TMPDIR");
+	char *saved = was ? wh_xstrdup(was) : NULL;
+	setenv("TMPDIR", tmp, 1);
 	assert_int_equal(render(&d, &o, pdf), 0);
 	int st;
 	snprintf(cmd, sizeof cmd, "pdfdetach -list '%s'", pdf);
@@ -523,10 +528,15 @@ static void test_attachments(void **state)
 	must_contain(out, "text/csv");
 	free(out);
 	/* nothing is left in the temporary folder */
-	snprintf(cmd, sizeof cmd, "ls -d \"${TMPDIR:-/tmp}\"/wh-haru-* 2>/dev/null");
+	snprintf(cmd, sizeof cmd, "ls -d '%s'/wh-haru-* 2>/dev/null", tmp);
 	out = run(cmd, &st);
 	assert_string_equal(out, "");
 	free(out);
+	if (saved)
+		setenv("TMPDIR", saved, 1);
+	else
+		unsetenv("TMPDIR");
+	free(saved);
 	/* a name with a folder is refused */
 	dl_attachment bad = {"../x.csv", csv, 3, NULL, NULL};
 	o = (dl_haru_opts){.attach = &bad, .n_attach = 1};
@@ -596,6 +606,19 @@ static void test_errors(void **state)
 	assert_int_equal(dl_render_haru(&d, NULL, &p, &n, &diag), -1);
 	assert_null(p);
 	must_contain(diag.text, "not a PNG that can be read");
+	wh_diag_free(&diag);
+	/* a failure after the attachments were written removes them too */
+	dl_attachment at = {"abs-vlcc.yaml", (const unsigned char *)yaml, 3, NULL, NULL};
+	dl_haru_opts o = {.attach = &at, .n_attach = 1};
+	setenv("TMPDIR", tmp, 1);
+	wh_diag_init(&diag);
+	assert_int_equal(dl_render_haru(&d, &o, &p, &n, &diag), -1);
+	unsetenv("TMPDIR");
+	char cmd[160];
+	snprintf(cmd, sizeof cmd, "ls -d '%s'/wh-haru-* 2>/dev/null", tmp);
+	char *out = run(cmd, NULL);
+	assert_string_equal(out, "");
+	free(out);
 	wh_diag_free(&diag);
 	dl_doc_free(&d);
 	/* a link to a destination no page has */
