@@ -51,7 +51,6 @@
 #include <time.h>
 #include <unistd.h>
 
-char *mkdtemp(char *template); /* POSIX 2008, not in C17's stdlib.h */
 
 /* How far libharu's rounded advances may drift from Pango's before a
  * text piece is started again at Pango's position. */

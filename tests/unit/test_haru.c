@@ -23,7 +23,6 @@
 #include "imgdiff.h"
 #include "render/render.h"
 
-char *mkdtemp(char *template);
 
 static char tmp[64];
 
@@ -437,6 +436,20 @@ static void test_structure(void **state)
 	must_contain(out, "True [0, 0, 0]\n");
 	must_contain(out, "False [0, 0, 0]\n");
 	free(out);
+	/* the GoTo link: its rectangle flipped (12, 170, 100 x 20 on a page
+	 * 216 high), to the top of page 2 (432 high), zoom unchanged */
+	out = qpdf_json(pdf,
+			"o = j[\"qpdf\"][1]\n"
+			"for k, v in o.items():\n"
+			"  v = v.get(\"value\", {})\n"
+			"  if isinstance(v, dict) and \"/Dest\" in v and \"/Rect\" in v:\n"
+			"    d = v[\"/Dest\"]\n"
+			"    if isinstance(d, str):\n"
+			"      d = o[\"obj:\" + d][\"value\"]\n"
+			"    pg = o[\"obj:\" + d[0]][\"value\"][\"/MediaBox\"]\n"
+			"    print([round(x, 3) for x in v[\"/Rect\"]], pg, d[1:])\n");
+	assert_string_equal(out, "[12, 26, 112, 46] [0, 0, 288, 432] ['/XYZ', 0, 432, 0]\n");
+	free(out);
 	/* the information, dates in UTC from the epoch (2023-11-14T22:13:20Z) */
 	snprintf(cmd, sizeof cmd, "pdfinfo -rawdates '%s'", pdf);
 	out = run(cmd, &st);
@@ -453,6 +466,32 @@ static void test_structure(void **state)
 	out = run(cmd, &st);
 	must_contain(out, "Page    1 size:  360 x 216 pts");
 	must_contain(out, "Page    2 size:  288 x 432 pts");
+	free(out);
+	dl_doc_free(&d);
+}
+
+/* Page labels of pages without one and of runs that continue. */
+static void test_labels(void **state)
+{
+	if (!have("qpdf") || !have("python3"))
+		skip();
+	dl_doc d;
+	dl_doc_init(&d, 0);
+	const char *labels[] = {"", "iii", "iv", "", "A-1", "A-2", "A-4",
+				"Cover", "Cover", "IX", "iiii"};
+	for (size_t i = 0; i < sizeof labels / sizeof labels[0]; i++)
+		dl_page_add(&d, 100, 100, labels[i]);
+	char pdf[128];
+	snprintf(pdf, sizeof pdf, "%s/labels.pdf", tmp);
+	assert_int_equal(render(&d, NULL, pdf), 0);
+	char *out = qpdf_json(pdf,
+			      "for l in j[\"pagelabels\"]:\n"
+			      "  d = l[\"label\"]\n"
+			      "  print(l[\"index\"], d.get(\"/S\", \"-\"), d.get(\"/P\", \"-\"), "
+			      "d.get(\"/St\", 1))\n");
+	/* no label: the page's own number; "iiii" is no roman numeral */
+	assert_string_equal(out, "0 /D - 1\n1 /r - 3\n3 /D - 4\n4 /D u:A- 1\n"
+			    "6 /D u:A- 4\n7 - u:Cover 1\n9 /R - 9\n10 - u:iiii 1\n");
 	free(out);
 	dl_doc_free(&d);
 }
@@ -669,6 +708,7 @@ int main(void)
 		cmocka_unit_test(test_shifted_run_fails),
 		cmocka_unit_test(test_text_position_300dpi),
 		cmocka_unit_test(test_structure),
+		cmocka_unit_test(test_labels),
 		cmocka_unit_test(test_deterministic),
 		cmocka_unit_test(test_attachments),
 		cmocka_unit_test(test_encrypted),
