@@ -16,6 +16,8 @@
  * font's /W widths (1/1000 em, rounded by libharu) while Pango advances by
  * the unrounded ones; a piece of text is started again at Pango's own
  * position wherever the two would drift apart by more than HARU_DRIFT_PT.
+ * A font libharu cannot subset whole (over 32768 glyphs: the CJK
+ * fallback) has its glyphs drawn as outlines under invisible text.
  *
  * Invariants:
  *   H1. every libharu call's failure is caught by the error handler,
@@ -24,8 +26,9 @@
  *   H2. every page and destination exists before any page is drawn, so a
  *       link or an outline entry may name a destination on a later page.
  *   H3. the same list and epoch give the same bytes when not encrypted
- *       (libharu writes no /ID then; with encryption it makes the /ID
- *       from time(), so an encrypted file differs from run to run).
+ *       (libharu writes no /ID then).  Encrypted, libharu makes the /ID
+ *       from time() and the owner password is random (encrypt()): every
+ *       encrypted file differs.
  *   H4. attachments live in a private temporary folder only while the
  *       document is made; it is removed on every path.
  */
@@ -50,7 +53,6 @@
 #include <strings.h>
 #include <time.h>
 #include <unistd.h>
-
 
 /* How far libharu's rounded advances may drift from Pango's before a
  * text piece is started again at Pango's position. */
@@ -333,13 +335,12 @@ static void show_item(haru *c, HPDF_Page pg, HPDF_Font f, double size,
 		if (first && cl > start) {
 			HPDF_TextWidth tw = HPDF_Font_TextWidth(
 				f, (const HPDF_BYTE *)s + start, (HPDF_UINT)(cl - start));
+			/* pens, not ink: a glyph's own x_offset moves only it */
 			double haru_x = px + tw.width * size / 1000;
-			double at = pango_x + gs->glyphs[g].geometry.x_offset /
-						      (double)PANGO_SCALE;
-			if (fabs(haru_x - at) > HARU_DRIFT_PT) {
+			if (fabs(haru_x - pango_x) > HARU_DRIFT_PT) {
 				show(c, pg, s, start, cl, px, y);
 				start = cl;
-				px = at;
+				px = pango_x;
 			}
 		}
 		pango_x += gs->glyphs[g].geometry.width / (double)PANGO_SCALE;
