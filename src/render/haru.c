@@ -16,6 +16,8 @@
  * font's /W widths (1/1000 em, rounded by libharu) while Pango advances by
  * the unrounded ones; a piece of text is started again at Pango's own
  * position wherever the two would drift apart by more than HARU_DRIFT_PT.
+ * A font libharu cannot subset whole (over 32768 glyphs: the CJK
+ * fallback) has its glyphs drawn as outlines under invisible text.
  *
  * Invariants:
  *   H1. every libharu call's failure is caught by the error handler,
@@ -24,8 +26,9 @@
  *   H2. every page and destination exists before any page is drawn, so a
  *       link or an outline entry may name a destination on a later page.
  *   H3. the same list and epoch give the same bytes when not encrypted
- *       (libharu writes no /ID then; with encryption it makes the /ID
- *       from time(), so an encrypted file differs from run to run).
+ *       (libharu writes no /ID then).  Encrypted, libharu makes the /ID
+ *       from time() and the owner password is random (encrypt()): every
+ *       encrypted file differs.
  *   H4. attachments live in a private temporary folder only while the
  *       document is made; it is removed on every path.
  */
@@ -50,8 +53,6 @@
 #include <strings.h>
 #include <time.h>
 #include <unistd.h>
-
-char *mkdtemp(char *template); /* POSIX 2008, not in C17's stdlib.h */
 
 /* How far libharu's rounded advances may drift from Pango's before a
  * text piece is started again at Pango's position. */
@@ -103,6 +104,12 @@ static void on_error(HPDF_STATUS error, HPDF_STATUS detail, void *user)
 /* H1: 0, or -1 with "libharu error 0xNNNN (detail N) while <what>". */
 static int failed(haru *c, const char *what, ...)
 {
+	/* the dictionary API (hpdf_objects.h) sets the document's error
+	 * without calling the handler */
+	if (!c->err && c->pdf && HPDF_GetError(c->pdf) != HPDF_OK) {
+		c->err = HPDF_GetError(c->pdf);
+		c->detail = HPDF_GetErrorDetail(c->pdf);
+	}
 	if (!c->err)
 		return 0;
 	char buf[512];
@@ -163,8 +170,8 @@ static void save(haru *c, HPDF_Page pg)
 static void restore(haru *c, HPDF_Page pg)
 {
 	if (c->depth == 0)
-		return; /* cairo ignores an unbalanced restore too (as an error
-			 * state of its own); drawing on is the closest */
+		return; /* a RESTORE without its SAVE: ignored (cairo would stop
+			 * drawing the page; the list never holds one) */
 	HPDF_Page_GRestore(pg);
 	memcpy(c->ctm, c->stack[--c->depth], sizeof c->ctm);
 }
@@ -328,13 +335,12 @@ static void show_item(haru *c, HPDF_Page pg, HPDF_Font f, double size,
 		if (first && cl > start) {
 			HPDF_TextWidth tw = HPDF_Font_TextWidth(
 				f, (const HPDF_BYTE *)s + start, (HPDF_UINT)(cl - start));
+			/* pens, not ink: a glyph's own x_offset moves only it */
 			double haru_x = px + tw.width * size / 1000;
-			double at = pango_x + gs->glyphs[g].geometry.x_offset /
-						      (double)PANGO_SCALE;
-			if (fabs(haru_x - at) > HARU_DRIFT_PT) {
+			if (fabs(haru_x - pango_x) > HARU_DRIFT_PT) {
 				show(c, pg, s, start, cl, px, y);
 				start = cl;
-				px = at;
+				px = pango_x;
 			}
 		}
 		pango_x += gs->glyphs[g].geometry.width / (double)PANGO_SCALE;
@@ -556,8 +562,9 @@ static int draw_page(haru *c, int i, const dl_page *p)
 		if (rc < 0 || failed(c, "drawing operation %d of page %d", k + 1, i + 1) < 0)
 			return -1;
 	}
-	/* an unbalanced SAVE: libharu refuses to write a page left in a
-	 * saved state? it does not check; close them for a clean stream */
+	/* a SAVE without its RESTORE is closed here, so that the page's
+	 * content stream is balanced (cairo.c draws each page inside a
+	 * save/restore of its own) */
 	while (c->depth > 0)
 		restore(c, pg);
 	return failed(c, "ending page %d", i + 1);
@@ -975,6 +982,8 @@ static int save_to(haru *c, unsigned char **out, size_t *n)
 	/* reading to the end "fails" with HPDF_STREAM_EOF; not an error */
 	if (c->err == HPDF_STREAM_EOF)
 		c->err = 0;
+	if (HPDF_GetError(c->pdf) == HPDF_STREAM_EOF)
+		HPDF_ResetError(c->pdf);
 	if (got != size || failed(c, "reading the PDF back") < 0) {
 		if (!c->err)
 			wh_diag_error(c->diag, NULL, 0, 0, "libharu gave %u of the "
