@@ -87,21 +87,6 @@ cJSON *app_assessment_json(const crit_result *r)
 	return o;
 }
 
-static void result_text(const crit_row *w, char *out, size_t n)
-{
-	if (w->kind == CRIT_RATED && !isnan(w->value))
-		snprintf(out, n, "rating %d", w->rating);
-	else if (w->kind == CRIT_PASSFAIL)
-		snprintf(out, n, "%s", w->passed < 0 ? "not measured"
-				       : w->passed ? "passed" : "FAILED");
-	else if (w->kind == CRIT_RATED && isnan(w->value))
-		snprintf(out, n, "rating 0 (not measured)");
-	else if (!strcmp(w->id, "overshoot_rating"))
-		snprintf(out, n, "Rta = %g", w->value);
-	else
-		snprintf(out, n, "%s", w->note);
-}
-
 void app_assessment_text(FILE *f, const char *title, const crit_ship *s,
 			 const crit_result *r)
 {
@@ -119,21 +104,8 @@ void app_assessment_text(FILE *f, const char *title, const crit_ship *s,
 		"required", "result");
 	for (int i = 0; i < r->n_rows; i++) {
 		const crit_row *w = &r->rows[i];
-		char val[32], inl[16], res[160];
-		if (!strcmp(w->id, "overshoot_rating"))
-			snprintf(val, sizeof val, "-");
-		else if (isinf(w->value))
-			snprintf(val, sizeof val, "unbounded");
-		else if (isfinite(w->value))
-			snprintf(val, sizeof val, "%.*f %s",
-				 !strcmp(w->unit, "rad/s") ? 5 : 2, w->value, w->unit);
-		else
-			snprintf(val, sizeof val, "n/a");
-		if (isfinite(w->value_L))
-			snprintf(inl, sizeof inl, "%.3f", w->value_L);
-		else
-			snprintf(inl, sizeof inl, "-");
-		result_text(w, res, sizeof res);
+		char val[CRIT_TEXT_VALUE], inl[CRIT_TEXT_L], res[CRIT_TEXT_RESULT];
+		crit_row_text(w, val, inl, res);
 		fprintf(f, "%-44s %12s %9s  %-34s %s\n", w->label, val, inl,
 			w->required, res);
 	}

@@ -1,8 +1,8 @@
 /*
  * documents.c - what the documents are drawn from, their templates, and
  * the commands that draw them: `poster`, and `run`, the main job
- * (simulate, assess, and write the poster and the blank pilot cards
- * beside the results).
+ * (simulate, assess, and write the poster, the blank pilot cards and the
+ * submittal report beside the results).
  *
  * The poster draws the loaded condition (the file's first, "full load")
  * and, when the file has one, a ballast condition (the first that reads
@@ -217,10 +217,14 @@ int app_poster_cmd(const app_doc_opts *a, int is_run)
 		rc = queue_poster(a, t, &s, is_run ? DL_PDF | DL_PNG : a->formats, b, &d);
 	if (rc == WH_EXIT_OK && is_run)
 		rc = queue_results(a, &s, &o, &criterion, &d);
-	/* the main job: the three pilot cards, blank, on A4 */
+	/* the main job: the three pilot cards, blank, on A4, and the report */
 	if (rc == WH_EXIT_OK && is_run)
 		rc = app_batch_cards(&s, (1 << APP_N_CARDS) - 1, NULL, NULL, NULL,
 				     DL_PDF | DL_PNG, a->dpi, a->dir, b, &d);
+	if (rc == WH_EXIT_OK && is_run) {
+		app_report_opts ro = {.ship = a->ship, .dir = a->dir, .quiet = a->quiet};
+		rc = app_queue_report(&s, &ro, &o, &d);
+	}
 	rc = app_batch_finish(b, rc, &o, &d);
 	rc = app_finish(&o, &d, rc, a->quiet);
 	dl_fonts_done();

@@ -427,3 +427,32 @@ void crit_evaluate(const crit_ship *s, const crit_figures *f, crit_result *r)
 		snprintf(x->note, sizeof x->note, "not measured");
 	}
 }
+
+void crit_row_text(const crit_row *w, char val[CRIT_TEXT_VALUE],
+		   char inl[CRIT_TEXT_L], char res[CRIT_TEXT_RESULT])
+{
+	if (!strcmp(w->id, "overshoot_rating"))
+		snprintf(val, CRIT_TEXT_VALUE, "-");
+	else if (isinf(w->value))
+		snprintf(val, CRIT_TEXT_VALUE, "unbounded");
+	else if (isfinite(w->value))
+		snprintf(val, CRIT_TEXT_VALUE, "%.*f %s",
+			 !strcmp(w->unit, "rad/s") ? 5 : 2, w->value, w->unit);
+	else
+		snprintf(val, CRIT_TEXT_VALUE, "n/a");
+	if (isfinite(w->value_L))
+		snprintf(inl, CRIT_TEXT_L, "%.3f", w->value_L);
+	else
+		snprintf(inl, CRIT_TEXT_L, "-");
+	if (w->kind == CRIT_RATED && !isnan(w->value))
+		snprintf(res, CRIT_TEXT_RESULT, "rating %d", w->rating);
+	else if (w->kind == CRIT_PASSFAIL)
+		snprintf(res, CRIT_TEXT_RESULT, "%s", w->passed < 0 ? "not measured"
+						  : w->passed ? "passed" : "FAILED");
+	else if (w->kind == CRIT_RATED && isnan(w->value))
+		snprintf(res, CRIT_TEXT_RESULT, "rating 0 (not measured)");
+	else if (!strcmp(w->id, "overshoot_rating"))
+		snprintf(res, CRIT_TEXT_RESULT, "Rta = %g", w->value);
+	else
+		snprintf(res, CRIT_TEXT_RESULT, "%s", w->note);
+}

@@ -106,6 +106,16 @@ typedef struct crit_result {
 	double f101_deg, f102_deg, fu_deg;
 } crit_result;
 
+/* A row as the documents print it (assessment.txt, the report): the
+ * value with its unit ("927.42 m", 5 decimals for rad/s, "unbounded",
+ * "n/a", "-" for the overshoot rating), in ship lengths ("2.651", "-")
+ * and the result ("rating 3", "passed", "FAILED", "Rta = 2", a note). */
+#define CRIT_TEXT_VALUE 32
+#define CRIT_TEXT_L 16
+#define CRIT_TEXT_RESULT 160
+void crit_row_text(const crit_row *w, char val[CRIT_TEXT_VALUE],
+		   char inl[CRIT_TEXT_L], char res[CRIT_TEXT_RESULT]);
+
 /* The whole evaluation (Appendix 1 Table 11). */
 void crit_evaluate(const crit_ship *s, const crit_figures *f, crit_result *r);
 

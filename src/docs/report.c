@@ -1003,28 +1003,20 @@ static void table11(rp *r, const doc_report_cond *k, const char *caption)
 	dx_cell(&c, "Result");
 	for (int i = 0; i < res->n_rows; i++) {
 		const crit_row *row = &res->rows[i];
-		char b[64], bl[64], v[96];
-		/* as assessment.txt prints them */
-		int dec = !strcmp(row->unit, "rad/s") ? 5 : 2;
-		if (isfinite(row->value))
-			snprintf(v, sizeof v, "%s %s", fx(b, sizeof b, row->value, dec), row->unit);
-		else
-			snprintf(v, sizeof v, "n/a");
+		char v[CRIT_TEXT_VALUE], inl[CRIT_TEXT_L], rs[CRIT_TEXT_RESULT];
+		crit_row_text(row, v, inl, rs);
 		char *lab = dl_escape(row->label), *req = dl_escape(row->required);
+		char *re = dl_escape(rs);
 		dx_cell(&c, "%s%s", lab, row->mandatory ? " *" : "");
 		dx_cell(&c, "%s", row->equation);
 		dx_cell(&c, "%s", v);
-		dx_cell(&c, "%s", isfinite(row->value_L) ? fx(bl, sizeof bl, row->value_L, 3) : "\u2013");
+		dx_cell(&c, "%s", inl);
 		dx_cell(&c, "%s", req);
-		if (row->kind == CRIT_RATED)
-			dx_cell(&c, "rating %d", row->rating);
-		else if (row->kind == CRIT_PASSFAIL)
-			dx_cell(&c, "%s", row->passed < 0 ? "n/a" : row->passed ? "passed" : "<b>failed</b>");
-		else
-			dx_cell(&c, "reported");
+		dx_cell(&c, !strcmp(rs, "FAILED") ? "<b>%s</b>" : "%s", re);
+		free(re);
 		free(lab);
 		free(req);
-		if (row->note[0]) {
+		if (row->note[0] && strcmp(rs, row->note)) {
 			char *nt = dl_escape(row->note);
 			dx_cell(&c, "<i>  %s</i>", nt);
 			for (int q = 0; q < 5; q++)
