@@ -1,7 +1,8 @@
 /*
  * test_golden.c - a chart of each kind, drawn from the sample's simulation,
  * and the whole wheelhouse poster (landscape; portrait; with a ballast
- * condition, on A3), against the references in tests/golden/:
+ * condition, on A3), the pilot cards and the submittal report, against
+ * the references in tests/golden/:
  *   - the display-list dump must be identical (the machine-independent
  *     golden);
  *   - the PNG (150 dpi) byte-equal, else at most 0.05 % of its pixels
@@ -381,6 +382,29 @@ static void test_mmg_ship(void **state)
 	wh_diag_free(&d);
 }
 
+/* The submittal report of the sample: its display list, page by page
+ * (the whole document), and its first page as PNG and PDF. */
+static void test_report(void **state)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	dl_doc doc;
+	dl_doc_init(&doc, 1700000000);
+	doc.epoch = 1700000000;
+	app_report_opts a = {.ship = "samples/abs-vlcc.yaml", .dir = "build/golden"};
+	void *parts = NULL;
+	dl_attachment *att = NULL;
+	int n_att = 0;
+	assert_int_equal(app_report_doc(&sim, &a, &doc, &parts, &att, &n_att, &d), 0);
+	assert_true(doc.n_pages > 20);
+	assert_true(n_att > 30);
+	compare("report", &doc, 100);
+	free(att);
+	app_report_parts_free(parts);
+	dl_doc_free(&doc);
+	wh_diag_free(&d);
+}
+
 static void test_cards(void **state)
 {
 	vsl_now now;
@@ -403,6 +427,7 @@ int main(void)
 		cmocka_unit_test(test_other_ship),
 		cmocka_unit_test(test_mmg_ship),
 		cmocka_unit_test(test_deterministic),
+		cmocka_unit_test(test_report),
 	};
 	return cmocka_run_group_tests_name("golden", tests, setup, teardown);
 }
