@@ -633,6 +633,28 @@ static void term_factors(const hyd_term *t, char *out, size_t n)
 	wh_buf_free(&b);
 }
 
+/* The mass matrix, its entries in symbols (sym: row-major markup) and as
+ * the integrator uses them (SI). */
+static void mass_matrix(rp *r, const hyd_model *m, const char *const sym[9])
+{
+	static const double w[] = {0.5, 1, 1, 1, 0.3, 1, 1, 1};
+	static const dl_align al[] = {DL_LEFT, DL_CENTER, DL_CENTER, DL_CENTER,
+				      DL_LEFT, DL_RIGHT, DL_RIGHT, DL_RIGHT};
+	dx_cells c = {0};
+	for (int i = 0; i < 3; i++) {
+		dx_cell(&c, "%s", i == 1 ? "M =" : "");
+		for (int j = 0; j < 3; j++)
+			dx_cell(&c, "%s", sym[3 * i + j]);
+		dx_cell(&c, "%s", i == 1 ? "=" : "");
+		for (int j = 0; j < 3; j++)
+			dx_cell(&c, "%.6g", m->mass[i][j]);
+	}
+	rp_tab t = {8, 0, w, al, BODY_PT - 0.5};
+	rp_table(r, &t, &c);
+	rp_para(r, "(the right-hand matrix: the condition's masses and added masses in kg, "
+		   "kg m and kg m\u00b2, as the integrator inverts it).");
+}
+
 static void guide_equations(rp *r, const doc_report_cond *k)
 {
 	const hyd_model *m = k->model;
@@ -646,14 +668,16 @@ static void guide_equations(rp *r, const doc_report_cond *k)
 		   "form solved (A1.10): (u\u0307, v\u0307, r\u0307)<sup>T</sup> = "
 		   "M<sup>\u22121</sup> f(u, v, r, \u03b4, u<sub>c</sub>), with");
 	rp_para_f(r, DL_REGULAR, BODY_PT,
-		  "    M = | m \u2212 A<sub>Xu</sub>   0   0 |\n"
-		  "          | 0   m \u2212 A<sub>Yv</sub>   m x<sub>G</sub> \u2212 A<sub>Yr</sub> |\n"
-		  "          | 0   m x<sub>G</sub> \u2212 A<sub>Nv</sub>   I<sub>z</sub> \u2212 A<sub>Nr</sub> |\n"
 		  "    f<sub>X</sub> = X<sub>H</sub> + m (v r + x<sub>G</sub> r\u00b2),   "
 		  "f<sub>Y</sub> = Y<sub>H</sub> \u2212 m u r,   "
 		  "f<sub>N</sub> = N<sub>H</sub> \u2212 m x<sub>G</sub> u r\n"
 		  "    \u03c8\u0307 = r,   x\u0307 = u cos \u03c8 \u2212 v sin \u03c8,   "
 		  "y\u0307 = u sin \u03c8 + v cos \u03c8   (A1.11), (A1.12)");
+	static const char *const sym[9] = {
+		"m \u2212 A<sub>Xu</sub>", "0", "0",
+		"0", "m \u2212 A<sub>Yv</sub>", "m x<sub>G</sub> \u2212 A<sub>Yr</sub>",
+		"0", "m x<sub>G</sub> \u2212 A<sub>Nv</sub>", "I<sub>z</sub> \u2212 A<sub>Nr</sub>"};
+	mass_matrix(r, k->model, sym);
 	rp_para(r, "A<sub>Xu</sub> = \u03c1/2 L\u00b3 X'<sub>u\u0307</sub>, A<sub>Yv</sub> = "
 		   "\u03c1/2 L\u00b3 Y'<sub>v\u0307</sub>, A<sub>Yr</sub> = \u03c1/2 L\u2074 "
 		   "Y'<sub>r\u0307</sub>, A<sub>Nv</sub> = \u03c1/2 L\u2074 N'<sub>v\u0307</sub>, "
@@ -740,8 +764,13 @@ static void mmg_equations(rp *r, const doc_report_cond *k)
 		  "r\u0307 = Y<sub>H</sub> + Y<sub>R</sub>\n"
 		  "    (I<sub>zG</sub> + x<sub>G</sub>\u00b2 m + J<sub>z</sub>) r\u0307 + "
 		  "x<sub>G</sub> m (v\u0307 + u r) = N<sub>H</sub> + N<sub>R</sub>");
+	static const char *const sym[9] = {
+		"m + m<sub>x</sub>", "0", "0",
+		"0", "m + m<sub>y</sub>", "x<sub>G</sub> m",
+		"0", "x<sub>G</sub> m", "I<sub>zG</sub> + x<sub>G</sub>\u00b2 m + J<sub>z</sub>"};
+	mass_matrix(r, k->model, sym);
 	rp_para(r, "solved in Cauchy form for (u\u0307, v\u0307, r\u0307) by the inverse of "
-		   "the 3 \u00d7 3 mass matrix.  Hull: X<sub>H</sub> = \u03c1/2 L d U\u00b2 "
+		   "the 3 \u00d7 3 mass matrix M.  Hull: X<sub>H</sub> = \u03c1/2 L d U\u00b2 "
 		   "(\u2212R'<sub>0</sub> + X'<sub>vv</sub> v'\u00b2 + X'<sub>vr</sub> v' r' + "
 		   "X'<sub>rr</sub> r'\u00b2 + X'<sub>vvvv</sub> v'\u2074), Y<sub>H</sub> and "
 		   "N<sub>H</sub> likewise to third order (Eqs. 8-10).  Propeller: X<sub>P</sub> "

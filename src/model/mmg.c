@@ -217,6 +217,7 @@ int hyd_mmg_build(const vsl_vessel *v, const vsl_condition *c, hyd_model *m,
 			      c->name, xg, c->k_zz_m);
 		return -1;
 	}
+	memcpy(m->mass, M, sizeof M);
 	memset(m->m_inv, 0, sizeof m->m_inv);
 	m->m_inv[0][0] = 1 / M[0][0];
 	m->m_inv[1][1] = M[2][2] / det;

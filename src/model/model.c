@@ -505,6 +505,7 @@ int hyd_build(const vsl_vessel *v, const vsl_condition *c, hyd_model *m,
 		if (t->accel != HYD_ACC_NONE)
 			M[t->eq][t->accel] -= t->coef * t->scale;
 	}
+	memcpy(m->mass, M, sizeof M);
 	/* M must be positive definite: a body cannot have negative inertia.
 	 * Sylvester's criterion on the leading minors. */
 	double d1 = M[0][0], d2 = M[0][0] * M[1][1] - M[0][1] * M[1][0];

@@ -113,7 +113,9 @@ typedef struct hyd_model {
 	hyd_tr_set *tr;
 	int n_tr;
 	int tr_zero;          /* index of the set holding eta = 0 */
-	double m_inv[3][3];   /* inverse of the (rigid + added) mass matrix */
+	double mass[3][3];    /* the (rigid + added) mass matrix M, SI: what
+				 the Cauchy form divides by (the report prints it) */
+	double m_inv[3][3];   /* its inverse */
 	double rudder_rate_rad_s, max_helm_rad;
 	/* commanded speed from rpm (see hyd_uc_from_rpm) */
 	double ahead_rpm[16], ahead_mps[16];
