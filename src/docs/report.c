@@ -1105,7 +1105,7 @@ static void sec_early(rp *r)
 		snprintf(t, sizeof t, "Condition \"%s\"", k->src.c->name);
 		rp_heading(r, 2, t, 160);
 		double lpp = s->v->lpp_m;
-		double ad = NAN, td = NAN, tr = NAN, hr = NAN;
+		double ad = NAN, td = NAN, tr = NAN;
 		for (int q = 0; q < res->n_rows; q++) {
 			const crit_row *row = &res->rows[q];
 			if (!strcmp(row->id, "advance"))
@@ -1114,9 +1114,23 @@ static void sec_early(rp *r)
 				td = row->value_L;
 			else if (!strcmp(row->id, "track_reach"))
 				tr = row->value_L;
-			else if (!strcmp(row->id, "head_reach"))
-				hr = row->value_L;
 		}
+		/* the turning circles' steady diameter and speed, both sides
+		 * averaged as the criteria are */
+		double std = 0, vt = 0, trf = 0;
+		int nt = 0;
+		for (int q = 0; k->src.fig && q < k->src.fig->n_runs; q++) {
+			const meas_run_fig *x = &k->src.fig->runs[q];
+			if (x->run.m->kind == MEAS_TURNING && x->measured) {
+				std += x->turn.steady_diameter_m / lpp;
+				trf += x->turn.transfer_m / lpp;
+				vt += wh_mps2kn(x->turn.steady_speed_mps);
+				nt++;
+			}
+		}
+		std = nt ? std / nt : NAN;
+		vt = nt ? vt / nt : NAN;
+		trf = nt ? trf / nt : NAN;
 		static const double w[] = {2.4, 0.8, 1.2, 1.2};
 		static const dl_align al[] = {DL_LEFT, DL_LEFT, DL_RIGHT, DL_RIGHT};
 		dx_cells c = {0};
@@ -1127,7 +1141,7 @@ static void sec_early(rp *r)
 		dx_cell(&c, "Steady turning diameter, L");
 		dx_cell(&c, "(A4.1)");
 		dx_cell(&c, "%s", fx(b1, sizeof b1, a->std_L, 3));
-		dx_cell(&c, "\u2013");
+		dx_cell(&c, "%s", fx(b2, sizeof b2, std, 3));
 		dx_cell(&c, "Tactical diameter, L");
 		dx_cell(&c, "(A4.2)");
 		dx_cell(&c, "%s", fx(b1, sizeof b1, a->td_L, 3));
@@ -1136,23 +1150,22 @@ static void sec_early(rp *r)
 		dx_cell(&c, "(A4.3)");
 		dx_cell(&c, "%s", fx(b1, sizeof b1, a->ad_L, 3));
 		dx_cell(&c, "%s", fx(b2, sizeof b2, ad, 3));
-		dx_cell(&c, "Track reach, L");
+		dx_cell(&c, "Transfer, L");
 		dx_cell(&c, "(A4.4)");
 		dx_cell(&c, "%s", fx(b1, sizeof b1, a->tr_L, 3));
-		dx_cell(&c, "%s", fx(b2, sizeof b2, tr, 3));
-		dx_cell(&c, "Head reach, L (range)");
+		dx_cell(&c, "%s", fx(b2, sizeof b2, trf, 3));
+		dx_cell(&c, "Track reach of the crash stop, L (range)");
 		dx_cell(&c, "(A4.6-7)");
 		dx_cell(&c, "%s to %s", fx(b1, sizeof b1, a->reach_low_L, 3),
 			fx(b2, sizeof b2, a->reach_high_L, 3));
-		dx_cell(&c, "%s", fx(b2, sizeof b2, hr, 3));
+		dx_cell(&c, "%s", fx(b2, sizeof b2, tr, 3));
 		dx_cell(&c, "Speed in the turn, kn");
 		dx_cell(&c, "(A4.5)");
 		dx_cell(&c, "%s", fx(b1, sizeof b1, a->vt_kn, 2));
-		dx_cell(&c, "\u2013");
+		dx_cell(&c, "%s", fx(b2, sizeof b2, vt, 2));
 		rp_tab tt = {4, 1, w, al, BODY_PT};
 		rp_table(r, &tt, &c);
 		rp_caption(r, "Table", ++r->tab, "Appendix 4 estimates beside the simulation");
-		(void)lpp;
 		for (int q = 0; q < a->n_warn; q++)
 			rp_para(r, "<i>Outside the range of Appendix 4 Table 1: %s = %.4g (range "
 				   "%.4g to %.4g); its estimate is an extrapolation.</i>",
