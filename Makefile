@@ -7,7 +7,7 @@
 #   make bench      the sample's cost: solver counts and times in process
 #                   (and an MMG turning circle, the KVLCC2's, against it),
 #                   instructions (callgrind), CPU, wall time and memory of
-#                   simulate, run and a poster PNG; also in build/bench.json
+#                   simulate, run, a poster PNG and the report; also in build/bench.json
 #   make man        the COMMANDS section of man/wheelhouse.1 from the
 #                   command table (make test checks it is up to date)
 #   make fuzz       libFuzzer on every loader, FUZZ_SECONDS each (clang;

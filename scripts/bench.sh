@@ -4,8 +4,8 @@
 # and solver counts, the rendering of a figure, the poster and the cards.
 # Per process: instructions (valgrind's callgrind, which counts the same
 # whatever else the machine does; left out where valgrind is missing), CPU
-# and wall time and peak memory (GNU time) of `simulate`, `run` and a
-# poster PNG.  All of it on the terminal and in build/bench.json.
+# and wall time and peak memory (GNU time) of `simulate`, `run`, a
+# poster PNG and the submittal report (target: under 1 s).  All of it on the terminal and in build/bench.json.
 #
 #   sh scripts/bench.sh [WHEELHOUSE [SHIP.yaml [MMG_SHIP.yaml]]]
 #   (the MMG ship, samples/kvlcc2.yaml by default: its turning circle in
@@ -68,6 +68,10 @@ measure simulate "$bin" simulate "$ship" -q -o "$tmp/o"
 measure run "$bin" run "$ship" -q -o "$tmp/o"
 "$bin" simulate "$ship" -q -o "$tmp/r"
 measure poster_png "$bin" poster "$ship" -r "$tmp/r/results.json" --format png -q -o "$tmp/o"
+# the submittal report: the whole command (simulation included), and the
+# document alone from the results (layout, libharu, the attachments)
+measure report "$bin" report "$ship" -q -o "$tmp/o"
+measure report_from_results "$bin" report "$ship" -r "$tmp/r/results.json" -q -o "$tmp/o"
 
 echo "processes (instructions: callgrind; CPU and wall: GNU time, least of 3; memory: peak RSS)"
 awk '{ printf "  %-12s %14s instructions %8s s CPU %8s s wall %8.1f MiB\n",

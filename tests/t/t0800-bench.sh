@@ -13,11 +13,11 @@ BENCH_JSON="$tmp/bench.json" BENCH_NO_VALGRIND=1 sh scripts/bench.sh "$bin" >"$t
 check "scripts/bench.sh runs" test $? -eq 0
 check "it prints each process's CPU time" grep -q '^  run .* s CPU ' "$tmp/out"
 check "it times the import of a 3-hour sea-trial log" grep -q '^  import .* s wall' "$tmp/out"
-check "bench.json is JSON with the three processes" python3 -c "
+check "bench.json is JSON with the five processes" python3 -c "
 import json, sys
 b = json.load(open('$tmp/bench.json'))
 p = b['processes']
-assert set(p) == {'simulate', 'run', 'poster_png'}, p
+assert set(p) == {'simulate', 'run', 'poster_png', 'report', 'report_from_results'}, p
 assert all(v['cpu_s'] >= 0 and v['wall_s'] > 0 and v['peak_kib'] > 0 for v in p.values())
 assert b['in_process_ms']['turning_zigzags_crash_stop'] > 0
 assert b['valgrind'] is False and p['run']['instructions'] is None
