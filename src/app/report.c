@@ -185,9 +185,9 @@ static int read_trial(const app_report_opts *a, report_parts *p, wh_diag *d)
 	if (rc)
 		return rc;
 	rc = app_read_back(p->tv, a->trial, a->force, &p->ts);
+	p->has_ts = 1; /* freed whatever the reading did (as app_sim_get's) */
 	if (rc)
 		return rc;
-	p->has_ts = 1;
 	if (!p->ts.trial || !p->ts.trial_of) {
 		wh_diag_error(d, a->trial, 0, 0, "holds no sea trial (no \"trial\" object): "
 			      "--trial takes the results.json of wheelhouse import");

@@ -769,7 +769,7 @@ static void mmg_equations(rp *r, const doc_report_cond *k)
 		"0", "m + m<sub>y</sub>", "x<sub>G</sub> m",
 		"0", "x<sub>G</sub> m", "I<sub>zG</sub> + x<sub>G</sub>\u00b2 m + J<sub>z</sub>"};
 	mass_matrix(r, k->model, sym);
-	rp_para(r, "solved in Cauchy form for (u\u0307, v\u0307, r\u0307) by the inverse of "
+	rp_para(r, "The equations are solved in Cauchy form for (u\u0307, v\u0307, r\u0307) by the inverse of "
 		   "the 3 \u00d7 3 mass matrix M.  Hull: X<sub>H</sub> = \u03c1/2 L d U\u00b2 "
 		   "(\u2212R'<sub>0</sub> + X'<sub>vv</sub> v'\u00b2 + X'<sub>vr</sub> v' r' + "
 		   "X'<sub>rr</sub> r'\u00b2 + X'<sub>vvvv</sub> v'\u2074), Y<sub>H</sub> and "

@@ -141,6 +141,8 @@ status_is "--trial with a simulation's results.json (no trial) is bad input" 65 
 check "which the message says" grep -q "holds no sea trial" "$tmp/err"
 check "and nothing is written" test ! -e "$tmp/rbad/report.pdf"
 
+status_is "--trial of a file that is not there: 66" 66 "$bin" report samples/abs-vlcc.yaml --trial "$tmp/none.json" -o "$tmp/rbad2"
+
 # an Appendix 5 form
 status_is "report --form (the surveyor's form)" 0 "$bin" report samples/abs-vlcc.yaml --form samples/abs-vlcc-form.yaml -o "$tmp/rf"
 if command -v pdftotext >/dev/null 2>&1; then
