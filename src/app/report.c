@@ -52,42 +52,28 @@ static void rfiles_free(rfiles *fs)
 	memset(fs, 0, sizeof *fs);
 }
 
-/* The vessel file, results.json and a CSV per run with a time history,
- * named CONDITION-RUN.csv (an attachment has no folders). */
-static int collect_files(const app_sim *s, const char *trial_file, rfiles *fs,
-			 char **csv_header, wh_diag *d)
+/* A CSV per run of s with a time history (only condition `only`'s when
+ * not NULL), named PREFIX-CONDITION-RUN.csv; the first one's header
+ * lines into *csv_header. */
+static void add_csvs(const app_sim *s, const vsl_condition *only,
+		     const char *prefix, rfiles *fs, char **csv_header)
 {
-	size_t n = 0;
-	char *text = wh_read_text(s->v->path, &n, d);
-	if (!text)
-		return -1;
-	const char *base = strrchr(s->v->path, '/') ? strrchr(s->v->path, '/') + 1
-						   : s->v->path;
-	rfiles_add(fs, base, "the vessel file (YAML) the figures are of", "text/yaml",
-		   text, n);
-	char *json = app_results_json(s);
-	rfiles_add(fs, "results.json", "every figure, rating and the notation (JSON, "
-		   "docs/results-json.md)", "application/json", json, strlen(json));
-	if (trial_file) {
-		char *t = wh_read_text(trial_file, &n, d);
-		if (!t)
-			return -1;
-		rfiles_add(fs, "trial-results.json", "the sea trial as imported "
-			   "(wheelhouse import)", "application/json", t, n);
-	}
 	for (int i = 0; i < s->n; i++) {
 		const sim_result *r = &s->results[i];
+		if (only && r->cond != only)
+			continue;
 		char sub[128];
 		app_slug(r->cond->name, sub, sizeof sub);
 		for (int k = 0; k < r->n_runs; k++) {
 			const sim_run *run = &r->runs[k];
 			if (run->traj.n < 2)
 				continue;
-			char file[160], name[300], desc[200];
+			char file[160], name[300], desc[240];
 			app_slug(run->name, file, sizeof file - 4);
-			snprintf(name, sizeof name, "%s-%s.csv", sub, file);
-			snprintf(desc, sizeof desc, "time history of %s, condition \"%s\" "
-				 "(CSV)", run->name, r->cond->name);
+			snprintf(name, sizeof name, "%s%s-%s.csv", prefix, sub, file);
+			snprintf(desc, sizeof desc, "%s of %s, condition \"%s\" (CSV)",
+				 only ? "measured time history (sea trial)" : "time history",
+				 run->name, r->cond->name);
 			char *csv = meas_csv_write(&run->traj, s->v->name, r->cond->name,
 						   run->name,
 						   vsl_end_from_cg_m(s->v, r->cond, 1),
@@ -106,6 +92,35 @@ static int collect_files(const app_sim *s, const char *trial_file, rfiles *fs,
 			rfiles_add(fs, name, desc, "text/csv", csv, strlen(csv));
 		}
 	}
+}
+
+/* The vessel file, results.json and a CSV per run with a time history,
+ * named CONDITION-RUN.csv (an attachment has no folders); with a trial,
+ * its results.json and its measured time histories (trial-...). */
+static int collect_files(const app_sim *s, const char *trial_file,
+			 const app_sim *ts, rfiles *fs, char **csv_header,
+			 wh_diag *d)
+{
+	size_t n = 0;
+	char *text = wh_read_text(s->v->path, &n, d);
+	if (!text)
+		return -1;
+	const char *base = strrchr(s->v->path, '/') ? strrchr(s->v->path, '/') + 1
+						   : s->v->path;
+	rfiles_add(fs, base, "the vessel file (YAML) the figures are of", "text/yaml",
+		   text, n);
+	char *json = app_results_json(s);
+	rfiles_add(fs, "results.json", "every figure, rating and the notation (JSON, "
+		   "docs/results-json.md)", "application/json", json, strlen(json));
+	if (trial_file) {
+		char *t = wh_read_text(trial_file, &n, d);
+		if (!t)
+			return -1;
+		rfiles_add(fs, "trial-results.json", "the sea trial as imported "
+			   "(wheelhouse import)", "application/json", t, n);
+		add_csvs(ts, ts->trial_of, "trial-", fs, csv_header);
+	}
+	add_csvs(s, NULL, "", fs, csv_header);
 	return 0;
 }
 
@@ -195,12 +210,13 @@ static int read_trial(const app_report_opts *a, report_parts *p, wh_diag *d)
 	}
 	for (int i = 0; i < p->ts.n; i++)
 		if (p->ts.results[i].cond == p->ts.trial_of) {
-			report_cond(&p->ts, i, &p->tmodel, &p->tcond, d);
+			p->has_tcond = 1; /* freed whatever report_cond did */
+			if (report_cond(&p->ts, i, &p->tmodel, &p->tcond, d) < 0)
+				return WH_EXIT_DATA;
 			p->tcond.ship.from_trials = 1;
 			crit_figures f;
 			crit_figures_of(&p->ts.figs[i], CRIT_SIDES_BOTH, &f);
 			crit_evaluate(&p->tcond.ship, &f, &p->tcond.res);
-			p->has_tcond = 1;
 		}
 	return WH_EXIT_OK;
 }
@@ -227,7 +243,7 @@ int app_report_doc(const app_sim *s, const app_report_opts *a, dl_doc *doc,
 		if (report_cond(s, i, &p->models[i], &p->conds[i], d) < 0)
 			rc = WH_EXIT_DATA;
 	if (rc == WH_EXIT_OK &&
-	    collect_files(s, a->trial, &p->files, &p->csv_header, d) < 0)
+	    collect_files(s, a->trial, &p->ts, &p->files, &p->csv_header, d) < 0)
 		rc = d->unreadable ? WH_EXIT_NOINPUT : WH_EXIT_DATA;
 	if (rc != WH_EXIT_OK)
 		return rc;
@@ -243,24 +259,40 @@ int app_report_doc(const app_sim *s, const app_report_opts *a, dl_doc *doc,
 	/* the poster and the IMO pilot card (blank), to be drawn reduced */
 	dl_doc_init(&p->poster, doc->epoch);
 	dl_doc_init(&p->cards, doc->epoch);
+	/* their warnings (blank fields) are the poster's and the card's
+	 * own, which those commands give; the report says how many */
+	wh_diag pd;
+	wh_diag_init(&pd);
 	doc_template *t = app_template(NULL, "poster.yaml", "poster", doc_poster_blocks,
-				       1, d);
-	if (!t)
-		return d->unreadable ? WH_EXIT_NOINPUT : WH_EXIT_DATA;
-	rc = app_poster_doc(s, t, NULL, 0, 0, &p->poster, d);
+				       1, &pd);
+	rc = !t ? (pd.unreadable ? WH_EXIT_NOINPUT : WH_EXIT_DATA)
+		: app_poster_doc(s, t, NULL, 0, 0, &p->poster, &pd);
 	doc_template_free(t);
 	if (rc == WH_EXIT_OK) {
 		wh_buf warned = {0};
 		doc_card_src cs = {s->v, &p->conds[0].src, NULL, &warned};
-		rc = app_card_doc(s, &cs, 0, NULL, NULL, &p->cards, d);
+		rc = app_card_doc(s, &cs, 0, NULL, NULL, &p->cards, &pd);
 		wh_buf_free(&warned);
 	}
-	if (rc != WH_EXIT_OK)
+	if (rc != WH_EXIT_OK) {
+		wh_diag_take(d, &pd);
 		return rc;
+	}
+	if (pd.warnings)
+		wh_diag_warn(d, NULL, 0, 0, "report: the poster and the pilot card drawn "
+			     "reduced in its appendix leave %d kind%s of value blank that the "
+			     "vessel file does not give (wheelhouse poster names them)",
+			     pd.warnings, pd.warnings == 1 ? "" : "s");
+	wh_diag_free(&pd);
 	char from[700];
-	if (a->results)
-		snprintf(from, sizeof from, "read from %s (made by %s from this vessel file)",
-			 a->results, "wheelhouse");
+	const char *rb = a->results && strrchr(a->results, '/') ? strrchr(a->results, '/') + 1
+								 : a->results;
+	if (a->results && s->caveat[0])
+		snprintf(from, sizeof from, "read from %s, which is NOT of this vessel "
+			 "file (used with --force): %s", rb, s->caveat);
+	else if (a->results)
+		snprintf(from, sizeof from, "read from %s (results of this vessel file: "
+			 "its fingerprint checked)", rb);
 	else
 		snprintf(from, sizeof from, "simulated by wheelhouse " WH_VERSION " for this "
 			 "report");

@@ -215,6 +215,17 @@ void wh_diag_warn(wh_diag *d, const char *file, int line, int col,
 	va_end(ap);
 }
 
+void wh_diag_take(wh_diag *d, wh_diag *from)
+{
+	if (from->len)
+		append(&d->text, &d->len, &d->cap, "%s", from->text);
+	d->errors += from->errors;
+	d->warnings += from->warnings;
+	d->unreadable += from->unreadable;
+	wh_diag_free(from);
+	wh_diag_init(from);
+}
+
 void wh_diag_print(const wh_diag *d, FILE *f)
 {
 	const char *p = d->text;

@@ -74,6 +74,8 @@ void wh_diag_error(wh_diag *d, const char *file, int line, int col,
 		   const char *fmt, ...) __attribute__((format(printf, 5, 6)));
 void wh_diag_warn(wh_diag *d, const char *file, int line, int col,
 		  const char *fmt, ...) __attribute__((format(printf, 5, 6)));
+/* Move every message of `from` to the end of d (from is left empty). */
+void wh_diag_take(wh_diag *d, wh_diag *from);
 /* Print every message as "wheelhouse: <message>" (warnings get "warning: "). */
 void wh_diag_print(const wh_diag *d, FILE *f);
 

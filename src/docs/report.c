@@ -166,6 +166,7 @@ static void rp_heading(rp *r, int level, const char *plain, double keep)
 	if (level == 1) {
 		r->sec++;
 		r->sub = 0;
+		r->fig = r->tab = 0;
 		snprintf(num, sizeof num, "%d", r->sec);
 		if (r->pg)
 			rp_page(r); /* a section starts a page */
@@ -191,9 +192,11 @@ static void rp_heading(rp *r, int level, const char *plain, double keep)
  * outline entry (level 3). */
 static void rp_caption(rp *r, const char *kind, int num, const char *plain)
 {
+	/* numbered within the section ("Table 4.2"), so that no table of the
+	 * report is "Table 11" but the Guide's */
 	char title[200], dest[24];
-	snprintf(title, sizeof title, "%s %d. %s", kind, num, plain);
-	snprintf(dest, sizeof dest, "%c%d", kind[0] == 'F' ? 'f' : 't', num);
+	snprintf(title, sizeof title, "%s %d.%d. %s", kind, r->sec, num, plain);
+	snprintf(dest, sizeof dest, "%c%d.%d", kind[0] == 'F' ? 'f' : 't', r->sec, num);
 	dl_font f = font(DL_ITALIC, SMALL_PT + 0.5);
 	char *m = dl_escape(title);
 	double h = text_h(TEXT_W, &f, m);
@@ -395,6 +398,16 @@ static void field_label(const char *key, char *out, size_t n)
 		const char *suffix, *unit;
 	} units[] = {{"_rad_s", "rad/s"}, {"_deg", "deg"}, {"_kn", "kn"},
 		     {"_rpm", "1/min"}, {"_m", "m"}, {"_s", "s"}};
+	static const struct {
+		const char *key, *label;
+	} named[] = {{"x_m", "Dead in water: ahead of the execute point, m"},
+		     {"y_m", "Dead in water: to starboard of it, m"},
+		     {"rudder_deg", "Rudder angle, deg (+ starboard)"}};
+	for (size_t i = 0; i < sizeof named / sizeof named[0]; i++)
+		if (!strcmp(key, named[i].key)) {
+			snprintf(out, n, "%s", named[i].label);
+			return;
+		}
 	char head[96], tail[48] = "";
 	const char *dot = strchr(key, '.');
 	snprintf(head, sizeof head, "%.*s", dot ? (int)(dot - key) : (int)strlen(key), key);
@@ -480,6 +493,67 @@ static void rp_figures_table(rp *r, const meas_figures *figs,
 	} else {
 		dx_cells_free(&c);
 	}
+}
+
+/* The figures of a row of many runs (the stopping envelope): a row per
+ * run, a column per field. */
+static void rp_runs_table(rp *r, const meas_figures *figs,
+			  const meas_run_fig *const *runs, int nruns,
+			  const meas_manoeuvre *m, const char *caption)
+{
+	const meas_field *cols[8];
+	int nc = 0;
+	for (const meas_field *fd = m->fields; fd->key && nc < 8; fd++)
+		if (fd->conv != MEAS_ERROR && fd->conv != MEAS_EXECUTES &&
+		    fd->conv != MEAS_BOOL)
+			cols[nc++] = fd;
+	if (!nc || !nruns)
+		return;
+	static const dl_align al[] = {DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_RIGHT,
+				      DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_RIGHT};
+	dx_cells c = {0};
+	for (int k = 0; k < nc; k++) {
+		char lab[160];
+		field_label(cols[k]->key, lab, sizeof lab);
+		char *e = dl_escape(lab);
+		dx_cell(&c, "%s", e);
+		free(e);
+	}
+	for (int q = 0; q < nruns; q++)
+		for (int k = 0; k < nc; k++) {
+			char b[64];
+			dx_cell(&c, "%s", field_text(b, sizeof b, figs, runs[q], cols[k]));
+		}
+	rp_tab t = {nc, 1, NULL, al, BODY_PT - 0.5};
+	rp_table(r, &t, &c);
+	rp_caption(r, "Table", ++r->tab, caption);
+}
+
+/* The direct spiral's holds: the steady yaw rate at the end of each. */
+static void rp_spiral_table(rp *r, const meas_figures *f, const char *caption)
+{
+	if (!f || f->n_spiral <= 0)
+		return;
+	static const double w[] = {1, 1.3, 1.3, 1.3, 0.8};
+	static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_LEFT};
+	dx_cells c = {0};
+	dx_cell(&c, "Spiral");
+	dx_cell(&c, "Rudder angle, deg");
+	dx_cell(&c, "Steady yaw rate, rad/s");
+	dx_cell(&c, "Rate of turn, deg/min");
+	dx_cell(&c, "Settled");
+	for (int i = 0; i < f->n_spiral; i++) {
+		const meas_spiral_point *p = &f->spiral[i];
+		char b1[48], b2[48], b3[48];
+		dx_cell(&c, "%s", i < f->n_spiral_stbd ? "from starboard" : "from port");
+		dx_cell(&c, "%s", fx(b1, sizeof b1, wh_rad2deg(p->helm_rad), 1));
+		dx_cell(&c, "%s", fx(b2, sizeof b2, p->r_rad_s, MEAS_DEC_RATE));
+		dx_cell(&c, "%s", fx(b3, sizeof b3, wh_rad2deg(p->r_rad_s) * 60, 2));
+		dx_cell(&c, "%s", p->steady ? "yes" : "no");
+	}
+	rp_tab t = {5, 1, w, al, BODY_PT - 0.5};
+	rp_table(r, &t, &c);
+	rp_caption(r, "Table", ++r->tab, caption);
 }
 
 /* ---- the sections ---------------------------------------------------------- */
@@ -582,16 +656,16 @@ static void sec_ship(rp *r)
 	   len_m((char[48]){0}, 48, v->engine.time_to_full_reverse_s, 0, "s"));
 	rp_kv(r, &c);
 	rp_heading(r, 2, "Loading conditions", 60);
-	static const double w[] = {1.4, 0.9, 0.9, 1.1, 0.8, 0.8, 0.9, 2.4};
+	static const double w[] = {1.3, 0.8, 0.8, 1.3, 0.8, 0.8, 1.1, 2.2};
 	static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_RIGHT, DL_RIGHT,
 				      DL_RIGHT, DL_RIGHT, DL_LEFT, DL_LEFT};
 	dx_cell(&c, "Condition");
 	dx_cell(&c, "T fwd, m");
 	dx_cell(&c, "T aft, m");
-	dx_cell(&c, "Displacement, t");
+	dx_cell(&c, "Displace\u00adment, t");
 	dx_cell(&c, "Test speed, kn");
 	dx_cell(&c, "Test rpm");
-	dx_cell(&c, "Data");
+	dx_cell(&c, "Figures");
 	dx_cell(&c, "Source of the coefficients");
 	for (int i = 0; i < r->src->n; i++) {
 		const doc_report_cond *k = &r->src->conds[i];
@@ -604,7 +678,7 @@ static void sec_ship(rp *r)
 		dx_cell(&c, "%s", fx(b1, sizeof b1, wh_mps2kn(cd->test_speed_mps), 2));
 		dx_cell(&c, "%s", k->model ? fx(b1, sizeof b1, hyd_rpm_for_speed(k->model,
 							       cd->test_speed_mps), 2) : "\u2013");
-		dx_cell(&c, "%s", cd->trial ? "trials" : "estimated");
+		dx_cell(&c, "%s", cd->trial ? "from trials" : "estimated (not from trials)");
 		dx_cell(&c, "%s", so[0] ? so : "not given");
 		free(nm);
 		free(so);
@@ -920,12 +994,22 @@ static void sec_stability(rp *r)
 		rp_caption(r, "Table", ++r->tab, "Linear stability analysis");
 		const meas_figures *f = k->src.fig;
 		if (f && f->curve_given)
-			rp_para(r, "Steady-turn curve: %s; instability loop width %s deg, height "
-				   "%s rad/s (the pull-out and the spiral of Section 4 agree).",
+			rp_para(r, "Steady-turn curve: %s; loop width %s deg, height %s rad/s.",
 				f->stable ? "straight-line stable, no loop"
 					  : "straight-line unstable, with a loop",
 				fx(b[3], 48, wh_rad2deg(f->loop_width_rad), 3),
 				fx(b[4], 48, f->loop_height_rad_s, 7));
+		if (f && f->n_spiral > 0)
+			rp_para(r, "Direct spiral (its %d holds, Section 4): %s; loop width %s deg, "
+				   "height %s rad/s.", f->n_spiral,
+				f->direct_loop.stable ? "no loop" : "a loop",
+				fx(b[5], 48, wh_rad2deg(f->direct_loop.width_rad), 3),
+				fx(b[6], 48, f->direct_loop.height_rad_s, 7));
+		for (int q = 0; f && q < f->n_runs; q++)
+			if (f->runs[q].run.m->kind == MEAS_PULLOUT && f->runs[q].measured)
+				rp_para(r, "Pull-out to %s: residual yaw rate %s rad/s (zero for a "
+					   "stable ship).", f->runs[q].run.side > 0 ? "starboard" : "port",
+					fx(b[7], 48, f->runs[q].residual_yaw_rate_rad_s, 7));
 		if (k->src.n_curve > 0) {
 			snprintf(t, sizeof t, "Steady-turn curve and direct spiral, %s",
 				 k->src.c->name);
@@ -977,28 +1061,39 @@ static void sec_manoeuvres(rp *r)
 			int n = row_runs(f, m, runs, heads, 24);
 			if (!n && m->kind != MEAS_SPIRAL)
 				continue;
-			char t[160], what[200];
+			char t[160], what[320];
 			snprintf(t, sizeof t, "%s%s%s", m->title, s->n > 1 ? ", " : "",
 				 s->n > 1 ? k->src.c->name : "");
 			t[0] = (char)(t[0] >= 'a' && t[0] <= 'z' ? t[0] - 32 : t[0]);
 			if (m->kind == MEAS_SPIRAL) {
-				if (k->src.n_curve > 0 || (f && f->curve_given)) {
-					rp_heading(r, 2, t, 60);
-					rp_para(r, "The direct spiral is drawn with the steady-turn curve in "
-						   "Section 3 (the figure of condition \"%s\").",
-						k->src.c->name);
+				if (!n && !(f && f->n_spiral))
+					continue;
+				rp_heading(r, 2, t, 160);
+				rp_para(r, "Rudder held at each angle of the sequence until the rate of "
+					   "turn is steady, from hard to starboard down to hard to port "
+					   "and back (and the mirror); the steady-turn curve with these "
+					   "holds is Section 3's figure.");
+				snprintf(what, sizeof what, "%s, the steady rate of turn at each hold", t);
+				rp_spiral_table(r, f, what);
+				for (int q = 0; q < n; q++) {
+					char name[200];
+					snprintf(name, sizeof name, "%s, from %s", t,
+						 runs[q]->run.side > 0 ? "starboard" : "port");
+					rp_history(r, runs[q], name);
 				}
 				continue;
 			}
 			rp_heading(r, 2, t, 160);
-			if (m->kind == MEAS_ENVELOPE || m->kind == MEAS_STOPPING) {
-				snprintf(what, sizeof what, "%s, %s", t, "figures");
-				int per = 6, at = 0;
-				while (at < n) {
-					int nn = n - at < per ? n - at : per;
-					rp_figures_table(r, f, runs + at, heads + at, nn, m, what);
-					at += nn;
-				}
+			if (m->kind == MEAS_ENVELOPE) {
+				snprintf(what, sizeof what, "%s: a crash stop with the rudder held "
+					 "at each angle", t);
+				rp_runs_table(r, f, runs, n, m, what);
+				rp_plot(r, &k->src, m->plot_name, t);
+				continue;
+			}
+			if (m->kind == MEAS_STOPPING) {
+				snprintf(what, sizeof what, "%s, figures", t);
+				rp_figures_table(r, f, runs, heads, n, m, what);
 				rp_plot(r, &k->src, m->plot_name, t);
 				continue;
 			}
@@ -1061,6 +1156,23 @@ static void table11(rp *r, const doc_report_cond *k, const char *caption)
 		   "f102 = %s deg, fU = %s deg.", fx(b[0], 48, res->l_over_v_s, 2),
 		fx(b[1], 48, res->froude, 4), fx(b[2], 48, res->f101_deg, 3),
 		fx(b[3], 48, res->f102_deg, 3), fx(b[4], 48, res->fu_deg, 3));
+	/* a mandatory figure not measured (a trial without that test) is no
+	 * failure, and (2.12) and (1.1) cannot be formed without it */
+	wh_buf missing = {0};
+	for (int i = 0; i < res->n_rows; i++)
+		if (res->rows[i].mandatory && isnan(res->rows[i].value))
+			wh_buf_printf(&missing, "%s%s", missing.len ? ", " : "",
+				      res->rows[i].label);
+	if (missing.len) {
+		char *e = dl_escape(missing.data);
+		rp_para(r, "<b>Overall rating (1.1): not determined</b>, nor the notation: "
+			   "not measured: %s.  The single ratings of what was measured: "
+			   "R<sub>td</sub> %d, R<sub>ta10</sub> %d, R<sub>ti</sub> %d, "
+			   "R<sub>ts</sub> %d.", e, res->rtd, res->rta10, res->rti, res->rts);
+		free(e);
+		wh_buf_free(&missing);
+		return;
+	}
 	rp_para(r, "<b>Ratings:</b> R<sub>td</sub> %d, R<sub>ta10</sub> %d, R<sub>ta20</sub> "
 		   "%d, R<sub>ta</sub> %s (2.12), R<sub>ti</sub> %d, R<sub>ts</sub> %d.  "
 		   "<b>Overall rating (1.1): %s.</b>", res->rtd, res->rta10, res->rta20,
@@ -1176,6 +1288,19 @@ static void sec_early(rp *r)
 		   "particulars.");
 }
 
+/* The decimals results.json gives a figure of this name (its unit). */
+static int figure_decimals(const char *key)
+{
+	size_t n = strlen(key);
+	if (n > 6 && !strcmp(key + n - 6, "_rad_s"))
+		return MEAS_DEC_RATE;
+	if (n > 4 && !strcmp(key + n - 4, "_deg"))
+		return MEAS_DEC_DEG;
+	if (n > 3 && !strcmp(key + n - 3, "_kn"))
+		return MEAS_DEC_KN;
+	return MEAS_DEC_M; /* _m and _s: 2 */
+}
+
 static const cJSON *jget(const cJSON *o, const char *k)
 {
 	return cJSON_GetObjectItemCaseSensitive(o, k);
@@ -1196,7 +1321,9 @@ static void sec_trials(rp *r)
 	char b[8][64];
 	rp_heading(r, 2, "Report on sea trials", 120);
 	dx_cells c = {0};
-	kv(&c, "Trial results file", "%s", s->trial_file);
+	const char *tb = strrchr(s->trial_file, '/') ? strrchr(s->trial_file, '/') + 1
+						     : s->trial_file;
+	kv(&c, "Trial results", "%s (embedded as trial-results.json)", tb);
 	kv(&c, "Condition", "%s", fj(b[0], 64, jget(t, "condition")));
 	kv(&c, "Recording, format", "%s, %s", fj(b[0], 64, jget(t, "recording")),
 	   fj(b[1], 64, jget(t, "format")));
@@ -1267,64 +1394,153 @@ static void sec_trials(rp *r)
 	cJSON_ArrayForEach(it, jget(t, "prediction"))
 	{
 		char lab[120];
-		field_label(fj(b[0], 64, jget(it, "figure")), lab, sizeof lab);
+		const char *fig = fj(b[1], 64, jget(it, "figure"));
+		field_label(fig, lab, sizeof lab);
+		int dec = figure_decimals(fig);
 		dx_cell(&c, "%s", fj(b[0], 64, jget(it, "run")));
 		char *e = dl_escape(lab);
 		dx_cell(&c, "%s", e);
 		free(e);
-		dx_cell(&c, "%s", fj(b[0], 64, jget(it, "trial")));
-		dx_cell(&c, "%s", fj(b[0], 64, jget(it, "predicted")));
-		dx_cell(&c, "%s", fj(b[0], 64, jget(it, "difference")));
-		dx_cell(&c, "%s", fj(b[0], 64, jget(it, "difference_pct")));
-		dx_cell(&c, "%s", fj(b[0], 64, jget(it, "full_load_predicted")));
-		dx_cell(&c, "%s", fj(b[0], 64, jget(it, "full_load_estimate")));
+		static const char *const keys[] = {"trial", "predicted", "difference",
+						   "difference_pct", "full_load_predicted",
+						   "full_load_estimate"};
+		for (int q = 0; q < 6; q++) {
+			const cJSON *x = jget(it, keys[q]);
+			dx_cell(&c, "%s", cJSON_IsNumber(x)
+					      ? fx(b[0], 64, x->valuedouble, q == 3 ? 1 : dec)
+					      : "\u2013");
+		}
 	}
 	rp_tab t2 = {8, 1, w2, al2, BODY_PT - 1.5};
 	rp_table(r, &t2, &c);
 	rp_caption(r, "Table", ++r->tab, "Validation of the prediction, figure by figure");
 }
 
-/* One Appendix 5 form: ship data and the results per manoeuvre. */
+/* The condition of the report whose name is `name` (the prediction in a
+ * trial's condition), else the first. */
+static const doc_report_cond *cond_named(const doc_report_src *s, const char *name)
+{
+	for (int i = 0; name && i < s->n; i++)
+		if (!strcmp(s->conds[i].src.c->name, name))
+			return &s->conds[i];
+	return &s->conds[0];
+}
+
+/*
+ * One Appendix 5 form, laid out as the Guide's: the party's names, SHIP
+ * DATA, then TURNING CIRCLE (with the pull-out), the zig-zags, STOPPING
+ * TEST and SPIRAL TEST, port before starboard, and the signature line.
+ * Measured values from --form (the same party's), else from the trial,
+ * else blank rules; the prediction beside them (in the trial's condition).
+ */
 static void form_page(rp *r, int by_shipyard)
 {
 	const doc_report_src *s = r->src;
 	const vsl_vessel *v = s->v;
 	const trl_form *fm = s->form && s->form->by_shipyard == by_shipyard ? s->form : NULL;
 	const doc_report_cond *tc = s->trial_cond;
-	char t[160], b1[48], b2[48];
+	const doc_report_cond *pc = cond_named(s, tc ? tc->src.c->name : NULL);
+	const vsl_condition *c = pc->src.c;
+	char t[160], b[8][48];
 	snprintf(t, sizeof t, "Form %d: %s", by_shipyard ? 2 : 1,
-		 by_shipyard ? "the shipyard's report of the trials"
-			     : "the surveyor's report of the trials");
+		 by_shipyard ? "reporting manoeuvring data to ABS by the shipyard"
+			     : "reporting manoeuvring data by the surveyor");
+	if (by_shipyard)
+		rp_page(r); /* one form a page, as one party fills each */
 	rp_heading(r, 2, t, 300);
 	const char *from = fm ? "the Appendix 5 form given (report --form)"
 			  : tc ? "the sea trial imported (report --trial)"
 			       : NULL;
 	if (from)
-		rp_para(r, "Filled from %s; the prediction beside it.", from);
+		rp_para(r, "Filled from %s; the prediction in condition \"%s\" beside it.",
+			from, c->name);
 	else
-		rp_para(r, "No trial results: the prediction is filled in for reference, the "
-			   "measured column is left for the %s to write.",
+		rp_para(r, "No trial results: the prediction (condition \"%s\") is filled in "
+			   "for reference, the measured columns are left for the %s.", c->name,
 			by_shipyard ? "shipyard" : "surveyor");
-	dx_cells c = {0};
-	kv(&c, "Ship name", "%s", v->name);
-	kv(&c, "Type", "%s", vsl_ship_type_name(v->type));
-	kv(&c, "L, B, T", "%s m, %s m, %s m", fx(b1, sizeof b1, v->lpp_m, 2),
-	   fx(b2, sizeof b2, v->breadth_m, 2), fx((char[48]){0}, 48, v->design_draft_m, 2));
-	kv(&c, "Cb, displacement", "%s, %s t", fx(b1, sizeof b1, v->cb, 3),
-	   fx(b2, sizeof b2, v->displacement_kg / 1000, 0));
-	kv(&c, "Rudders, propellers", "%d %s, %d %s", v->rudder.count, v->rudder.type,
-	   v->propellers.count, v->propellers.controllable_pitch ? "CPP" : "FPP");
-	kv(&c, "Engine", "%s", vsl_engine_type_name(v->engine.type));
-	if (fm) {
-		kv(&c, by_shipyard ? "Shipyard, representative" : "Surveyor", "%s%s%s",
-		   by_shipyard ? fm->shipyard : fm->surveyor, by_shipyard ? ", " : "",
-		   by_shipyard ? fm->representative : "");
-		kv(&c, "Trial date", "%s", fm->trial_date);
+	dx_cells h = {0};
+	if (by_shipyard) {
+		dx_cell(&h, "Shipyard:");
+		if (fm && fm->shipyard[0])
+			dx_cell(&h, "%s", fm->shipyard);
+		else
+			dx_cell(&h, NULL);
+		dx_cell(&h, "Shipyard representative:");
+		if (fm && fm->representative[0])
+			dx_cell(&h, "%s", fm->representative);
+		else
+			dx_cell(&h, NULL);
+	} else {
+		dx_cell(&h, "Surveyor:");
+		if (fm && fm->surveyor[0])
+			dx_cell(&h, "%s", fm->surveyor);
+		else
+			dx_cell(&h, NULL);
+		dx_cell(&h, "%s", "");
+		dx_cell(&h, "%s", "");
 	}
-	rp_kv(r, &c);
-	/* measured: the form's, else the trial's criteria figures, else blank */
+	static const double wh[] = {1, 1.6, 1.4, 1.6};
+	rp_tab th = {4, 0, wh, NULL, BODY_PT};
+	rp_table(r, &th, &h);
+
+	/* SHIP DATA: the form's when given, else the vessel file's and the
+	 * condition's */
+	double L = fm && isfinite(fm->lpp_m) ? fm->lpp_m : v->lpp_m;
+	double B = fm && isfinite(fm->breadth_m) ? fm->breadth_m : v->breadth_m;
+	double T = fm && isfinite(fm->draft_m) ? fm->draft_m
+					       : 0.5 * (c->draft_fwd_m + c->draft_aft_m);
+	double cb = fm && isfinite(fm->cb) ? fm->cb : v->cb;
+	double trim = fm ? fm->trim_m : c->draft_aft_m - c->draft_fwd_m;
+	double V = fm && isfinite(fm->approach_speed_mps) ? fm->approach_speed_mps
+		   : tc ? tc->src.c->test_speed_mps
+			: c->test_speed_mps;
+	double area = fm && isfinite(fm->rudder_area_m2) ? fm->rudder_area_m2
+		      : v->rudder.count * v->rudder.area_m2;
+	int nr = fm && fm->n_rudders ? fm->n_rudders : v->rudder.count;
+	int np = fm && fm->n_propellers ? fm->n_propellers : v->propellers.count;
+	const char *type = fm && fm->ship_type[0] ? fm->ship_type : vsl_ship_type_name(v->type);
+	const char *rtype = fm && fm->rudder_type[0] ? fm->rudder_type : v->rudder.type;
+	const char *ptype = fm && fm->propeller_type[0] ? fm->propeller_type
+			    : v->propellers.controllable_pitch ? "controllable pitch"
+							       : "fixed pitch";
+	const char *etype = fm && fm->engine_type[0] ? fm->engine_type
+			    : vsl_engine_type_name(v->engine.type);
+	dx_cells d = {0};
+	dx_cell(&d, "<b>SHIP DATA</b>");
+	dx_cell(&d, "%s", "");
+	dx_cell(&d, "%s", "");
+	dx_cell(&d, "%s", "");
+	dx_cell(&d, "Ship type");
+	dx_cell(&d, "%s", type);
+	dx_cell(&d, "L/V, s");
+	dx_cell(&d, "%s", fx(b[0], 48, L / V, 2));
+	dx_cell(&d, "L/B");
+	dx_cell(&d, "%s", fx(b[1], 48, L / B, 3));
+	dx_cell(&d, "B/T, C<sub>B</sub>");
+	dx_cell(&d, "%s, %s", fx(b[2], 48, B / T, 3), fx(b[3], 48, cb, 3));
+	dx_cell(&d, "Rudder type");
+	dx_cell(&d, "%s", rtype[0] ? rtype : "not given");
+	dx_cell(&d, "Number of rudders");
+	dx_cell(&d, "%d", nr);
+	dx_cell(&d, "Total rudder area/LT");
+	dx_cell(&d, "%s", fx(b[4], 48, area / (L * T), 4));
+	dx_cell(&d, "Trim, m (+ by the stern)");
+	dx_cell(&d, "%s", fx(b[5], 48, trim, 2));
+	dx_cell(&d, "Propeller type");
+	dx_cell(&d, "%s", ptype);
+	dx_cell(&d, "Number of propellers");
+	dx_cell(&d, "%d", np);
+	dx_cell(&d, "Engine type");
+	dx_cell(&d, "%s", etype);
+	dx_cell(&d, "Approach speed, kn");
+	dx_cell(&d, "%s", fx(b[6], 48, wh_mps2kn(V), 2));
+	static const double wd[] = {1.4, 1.3, 1.4, 1.1};
+	rp_tab td = {4, 1, wd, NULL, BODY_PT};
+	rp_table(r, &td, &d);
+
+	/* the results: measured (the form's, else the trial's) and predicted */
 	crit_figures pred, meas;
-	crit_figures_of(s->conds[0].src.fig, CRIT_SIDES_BOTH, &pred);
+	crit_figures_of(pc->src.fig, CRIT_SIDES_BOTH, &pred);
 	int have = 0;
 	if (fm) {
 		meas_figures mf;
@@ -1336,74 +1552,98 @@ static void form_page(rp *r, int by_shipyard)
 		crit_figures_of(tc->src.fig, CRIT_SIDES_BOTH, &meas);
 		have = 1;
 	}
-	double L = v->lpp_m;
-	static const double w[] = {2.2, 1, 1, 1, 1};
+	static const double w[] = {2.4, 1, 1, 1, 1};
 	static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_RIGHT};
-	dx_cell(&c, "Manoeuvre, figure");
-	dx_cell(&c, "Stbd, measured");
-	dx_cell(&c, "Port, measured");
-	dx_cell(&c, "Stbd, predicted");
-	dx_cell(&c, "Port, predicted");
+	dx_cells c5 = {0};
+	dx_cell(&c5, "%s", "");
+	dx_cell(&c5, "Port, measured");
+	dx_cell(&c5, "Stbd, measured");
+	dx_cell(&c5, "Port, predicted");
+	dx_cell(&c5, "Stbd, predicted");
 	const struct {
 		const char *label;
 		const double *m, *p;
 		double scale;
 		int dec;
 	} rows[] = {
-		{"Turning: tactical diameter, L", meas.td_m, pred.td_m, 1 / L, 3},
-		{"Turning: advance, L", meas.ad_m, pred.ad_m, 1 / L, 3},
-		{"10/10 zig-zag: 1st overshoot, deg", meas.os10_1_deg, pred.os10_1_deg, 1, 2},
-		{"10/10 zig-zag: 2nd overshoot, deg", meas.os10_2_deg, pred.os10_2_deg, 1, 2},
-		{"10/10 zig-zag: distance to 10 deg, L", meas.l10_m, pred.l10_m, 1 / L, 3},
-		{"20/20 zig-zag: 1st overshoot, deg", meas.os20_1_deg, pred.os20_1_deg, 1, 2},
+		{"<b>TURNING CIRCLE</b>  Tactical diameter/L", meas.td_m, pred.td_m, 1 / L, 3},
+		{"Advance/L", meas.ad_m, pred.ad_m, 1 / L, 3},
+		{"<b>10 deg/10 deg zig-zag</b>  1st overshoot angle, deg", meas.os10_1_deg,
+		 pred.os10_1_deg, 1, 2},
+		{"2nd overshoot angle, deg", meas.os10_2_deg, pred.os10_2_deg, 1, 2},
+		{"Distance travelled until course change 10 deg/L", meas.l10_m, pred.l10_m,
+		 1 / L, 3},
+		{"<b>20 deg/20 deg zig-zag</b>  1st overshoot angle, deg", meas.os20_1_deg,
+		 pred.os20_1_deg, 1, 2},
 	};
 	for (size_t q = 0; q < sizeof rows / sizeof rows[0]; q++) {
-		dx_cell(&c, "%s", rows[q].label);
-		for (int side = 0; side < 2; side++)
+		dx_cell(&c5, "%s", rows[q].label);
+		for (int side = 1; side >= 0; side--) /* port first, as the form */
 			if (have && isfinite(rows[q].m[side]))
-				dx_cell(&c, "%s", fx(b1, sizeof b1, rows[q].m[side] * rows[q].scale,
-						     rows[q].dec));
+				dx_cell(&c5, "%s", fx(b[0], 48, rows[q].m[side] * rows[q].scale,
+						      rows[q].dec));
 			else
-				dx_cell(&c, NULL);
-		for (int side = 0; side < 2; side++)
-			dx_cell(&c, "%s", fx(b1, sizeof b1, rows[q].p[side] * rows[q].scale, rows[q].dec));
+				dx_cell(&c5, NULL);
+		for (int side = 1; side >= 0; side--)
+			dx_cell(&c5, "%s", fx(b[0], 48, rows[q].p[side] * rows[q].scale,
+					      rows[q].dec));
 	}
+	rp_tab tt = {5, 1, w, al, BODY_PT - 0.5};
+	rp_table(r, &tt, &c5);
+
+	static const double w2[] = {2.4, 2, 2};
+	static const dl_align al2[] = {DL_LEFT, DL_RIGHT, DL_RIGHT};
+	dx_cells c3 = {0};
+	dx_cell(&c3, "%s", "");
+	dx_cell(&c3, "Measured");
+	dx_cell(&c3, "Predicted");
+	dx_cell(&c3, "<b>Pull-out test</b>  stable/unstable");
+	if (have && meas.stable >= 0)
+		dx_cell(&c3, "%s", meas.stable ? "stable" : "unstable");
+	else
+		dx_cell(&c3, NULL);
+	dx_cell(&c3, "%s", pred.stable < 0 ? "\u2013" : pred.stable ? "stable" : "unstable");
 	const struct {
 		const char *label;
 		double m, p, scale;
 		int dec;
 	} one[] = {
-		{"Crash stop: head reach, L", meas.hr_m, pred.hr_m, 1 / L, 3},
-		{"Crash stop: track reach, L", meas.tr_m, pred.tr_m, 1 / L, 3},
-		{"Spiral: loop width, deg", meas.loop_width_deg, pred.loop_width_deg, 1, 2},
+		{"<b>STOPPING TEST</b>  Head reach/L", meas.hr_m, pred.hr_m, 1 / L, 3},
+		{"Track reach/L", meas.tr_m, pred.tr_m, 1 / L, 3},
+		{"<b>SPIRAL TEST</b>*  Width of instability loop, deg", meas.loop_width_deg,
+		 pred.loop_width_deg, 1, 2},
 	};
 	for (size_t q = 0; q < sizeof one / sizeof one[0]; q++) {
-		dx_cell(&c, "%s", one[q].label);
+		dx_cell(&c3, "%s", one[q].label);
 		if (have && isfinite(one[q].m))
-			dx_cell(&c, "%s", fx(b1, sizeof b1, one[q].m * one[q].scale, one[q].dec));
+			dx_cell(&c3, "%s", fx(b[0], 48, one[q].m * one[q].scale, one[q].dec));
 		else
-			dx_cell(&c, NULL);
-		dx_cell(&c, "%s", "");
-		dx_cell(&c, "%s", fx(b1, sizeof b1, one[q].p * one[q].scale, one[q].dec));
-		dx_cell(&c, "%s", "");
+			dx_cell(&c3, NULL);
+		dx_cell(&c3, "%s", fx(b[0], 48, one[q].p * one[q].scale, one[q].dec));
 	}
-	dx_cell(&c, "Pull-out: path stable");
-	dx_cell(&c, "%s", have && meas.stable >= 0 ? yesno(meas.stable) : "");
-	dx_cell(&c, "%s", "");
-	dx_cell(&c, "%s", pred.stable >= 0 ? yesno(pred.stable) : "\u2013");
-	dx_cell(&c, "%s", "");
-	rp_tab tt = {5, 1, w, al, BODY_PT - 0.5};
-	rp_table(r, &tt, &c);
+	dx_cell(&c3, "Type of spiral test (inverse/simplified/direct)");
+	if (fm && fm->spiral_type[0])
+		dx_cell(&c3, "%s", fm->spiral_type);
+	else
+		dx_cell(&c3, NULL);
+	dx_cell(&c3, "direct (simulated)");
+	rp_tab t3 = {3, 1, w2, al2, BODY_PT - 0.5};
+	rp_table(r, &t3, &c3);
 	rp_caption(r, "Table", ++r->tab, t);
+	rp_para_f(r, DL_ITALIC, SMALL_PT + 0.5, "* To be conducted only if the pull-out "
+		  "test indicated path instability.");
+	/* Signature, Time and Date of Trials */
 	dl_font f = font(DL_REGULAR, BODY_PT);
-	rp_room(r, 60);
+	rp_room(r, 50);
 	dl_style rule = {.width_pt = 0.5, .stroke = DL_BLACK};
 	r->y += 30;
-	dl_line(r->pg, LEFT, r->y, LEFT + 0.45 * TEXT_W, r->y, &rule);
-	dl_line(r->pg, LEFT + 0.55 * TEXT_W, r->y, LEFT + TEXT_W, r->y, &rule);
-	dl_text(r->pg, LEFT, r->y + 2, 0.45 * TEXT_W, 0, &f,
-		by_shipyard ? "Shipyard's representative, signature" : "Surveyor, signature", NULL);
-	dl_text(r->pg, LEFT + 0.55 * TEXT_W, r->y + 2, 0.45 * TEXT_W, 0, &f, "Place, date", NULL);
+	dl_line(r->pg, LEFT, r->y, LEFT + TEXT_W, r->y, &rule);
+	char sig[200];
+	snprintf(sig, sizeof sig, "Signature, time and date of trials%s%s",
+		 fm && fm->trial_date[0] ? ": " : "", fm ? fm->trial_date : "");
+	char *e = dl_escape(sig);
+	dl_text(r->pg, LEFT, r->y + 2, TEXT_W, 0, &f, e, NULL);
+	free(e);
 	r->y += 2 * BODY_PT + 4;
 }
 
@@ -1632,9 +1872,10 @@ int doc_report(dl_doc *doc, const doc_report_src *src, wh_diag *d)
 	snprintf(doc->subject, sizeof doc->subject, "Manoeuvrability prediction, "
 		 "evaluation and trials (ABS Guide for Vessel Maneuverability; IMO "
 		 "MSC.137(76))");
+	const char *nt = src->conds[0].res.notation;
 	snprintf(doc->keywords, sizeof doc->keywords, "manoeuvrability, MSC.137(76), "
-		 "A.601(15), turning circle, zig-zag, crash stop, %s",
-		 src->conds[0].res.notation);
+		 "A.601(15), turning circle, zig-zag, crash stop%s%s",
+		 strcmp(nt, "none") ? ", " : "", strcmp(nt, "none") ? nt : "");
 	snprintf(doc->author, sizeof doc->author, "%s",
 		 src->v->doc.builder[0] ? src->v->doc.builder : "wheelhouse " WH_VERSION);
 	free(r);

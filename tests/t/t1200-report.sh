@@ -43,7 +43,7 @@ def walk(o):
         yield e['title']
         yield from walk(e.get('kids', []))
 t = [x for x in walk(j['outlines']) if x.startswith('Figure ')]
-sys.exit(0 if len(t) >= 20 and 'Figure 1. Steady-turn curve and direct spiral, full load' in t else 1)"
+sys.exit(0 if len(t) >= 20 and 'Figure 3.1. Steady-turn curve and direct spiral, full load' in t else 1)"
 	check "page labels: i for the front, 1 for the first body page" python3 -c "
 import json, sys
 j = json.load(open('$tmp/q.json'))
@@ -76,17 +76,34 @@ fi
 if command -v pdftotext >/dev/null 2>&1; then
 	pdftotext "$pdf" "$tmp/r.txt" 2>/dev/null
 	status_is "assess the sample (Table 11 as text)" 0 "$bin" assess samples/abs-vlcc.yaml -r "$tmp/a/results.json"
-	# every value of the assessment's criteria lines, e.g. "927.42 m", "14.02 deg"
-	grep -oE '[0-9]+\.[0-9]+ (m|deg) ' "$tmp/out" | sed 's/ $//' | sort -u >"$tmp/vals"
+	# every number of the assessment's criteria lines: value, ships L and
+	# the band ("927.42 m", "2.651", "2.214 L < TD <= 3.054 L", ...)
+	sed -n '/^criterion /,/^ratings:/p' "$tmp/out" | sed '1d;$d' >"$tmp/crit"
+	grep -oE '[0-9]+\.[0-9]+' "$tmp/crit" | sort -u >"$tmp/vals"
 	missing=""
 	while read -r v; do
 		grep -qF "$v" "$tmp/r.txt" || missing="$missing [$v]"
 	done <"$tmp/vals"
-	check "every Table 11 value is in the text ($(wc -l <"$tmp/vals") values)$missing" test -z "$missing"
+	check "every Table 11 number is in the text ($(wc -l <"$tmp/vals") numbers)$missing" test -z "$missing"
+	grep -oE 'rating [0-5]|passed|FAILED' "$tmp/crit" | sort | uniq -c >"$tmp/res.want"
+	grep -oE 'rating [0-5]|passed|FAILED' "$tmp/r.txt" | sort | uniq -c >"$tmp/res.got"
+	check "every result (rating N, passed) as often as Table 11 has it" sh -c "
+		while read -r k w; do
+			g=\$(grep \" \$w\\\$\" '$tmp/res.got' | awk '{ print \$1 }')
+			[ \"\${g:-0}\" -ge \"\$k\" ] || exit 1
+		done <'$tmp/res.want'"
+	# every coefficient of the vessel file, by name
+	sed -n '/^    coefficients:/,/^    [a-z_]*:$/p' samples/abs-vlcc.yaml |
+		sed -n 's/^      \([A-Z][A-Za-z]*\): .*/\1/p' >"$tmp/coefs"
+	missing=""
+	while read -r c; do
+		grep -qw "$c" "$tmp/r.txt" || missing="$missing $c"
+	done <"$tmp/coefs"
+	check "all $(wc -l <"$tmp/coefs") coefficients of the vessel file in the coefficient table$missing" sh -c "test -z '$missing' && test $(wc -l <"$tmp/coefs") -gt 20"
+	check "the forms' ship data: L/B of the sample (349.8 / 58.3 = 6.000) and rudder area/LT" sh -c "grep -q 'Total rudder area/LT' '$tmp/r.txt' && grep -q '^6.000\$' '$tmp/r.txt'"
 	check "the overall rating and the notation" sh -c "grep -q 'Overall rating (1.1): 3.75' '$tmp/r.txt' && grep -q 'Expected notation: MAN-A' '$tmp/r.txt'"
 	check "page N of M" grep -q "page 1 of [0-9]" "$tmp/r.txt"
 	check "the equations written out (Cauchy form, A1.10)" grep -q "Cauchy form" "$tmp/r.txt"
-	check "every coefficient of the file in the coefficient table" sh -c "grep -q 'Yvaveta' '$tmp/r.txt' && grep -q 'Nrdot' '$tmp/r.txt'"
 	check "the linear criterion's eigenvalues" grep -q "(A3.47)" "$tmp/r.txt"
 	check "the Appendix 4 estimate beside the simulation" grep -q "(A4.2)" "$tmp/r.txt"
 	check "the Appendix 5 forms, both" sh -c "grep -q 'Form 1' '$tmp/r.txt' && grep -q 'Form 2' '$tmp/r.txt'"
@@ -126,16 +143,29 @@ status_is "report --trial" 0 "$bin" report samples/abs-vlcc.yaml --trial "$tmp/t
 if command -v pdftotext >/dev/null 2>&1; then
 	pdftotext "$tmp/rt/report.pdf" "$tmp/rt.txt" 2>/dev/null
 	check "the report on sea trials and the validation" sh -c "grep -q 'Report on sea trials' '$tmp/rt.txt' && grep -q 'Validation of the prediction' '$tmp/rt.txt'"
-	hr=$(python3 -c "
+	# every trial figure of the validation, as results.json's trial.prediction
+	# gives it, at the decimals of its unit
+	python3 -c "
 import json
 t = json.load(open('$tmp/t/results.json'))['trial']
-print([p for p in t['prediction'] if p['figure'] == 'head_reach_m'][0]['trial'])")
-	check "the trial's head reach ($hr m) beside the prediction" grep -qF "$hr" "$tmp/rt.txt"
+for p in t['prediction']:
+    f = p['figure']
+    d = 7 if f.endswith('_rad_s') else 3 if f.endswith('_deg') or f.endswith('_kn') else 2
+    for k in ('trial', 'predicted', 'full_load_estimate'):
+        if p[k] is not None:
+            print('%.*f' % (d, p[k]))" >"$tmp/tvals"
+	missing=""
+	while read -r v; do
+		grep -qF -- "$v" "$tmp/rt.txt" || missing="$missing [$v]"
+	done <"$tmp/tvals"
+	check "every figure of the validation ($(wc -l <"$tmp/tvals") numbers)$missing" sh -c "test -z '$missing' && test $(wc -l <"$tmp/tvals") -gt 10"
 	check "the MSC/Circ.1053 correction R = T F / B" grep -q "R = T F / B" "$tmp/rt.txt"
 	check "the forms are filled from the trial" grep -q "Filled from the sea trial" "$tmp/rt.txt"
 fi
 if command -v pdfdetach >/dev/null 2>&1; then
 	check "the trial's results.json is embedded too" sh -c "pdfdetach -list '$tmp/rt/report.pdf' 2>/dev/null | grep -q 'trial-results.json'"
+	nt=$(find "$tmp/t/full-load" -name '*.csv' | wc -l)
+	check "and its $nt measured time histories (trial-...csv)" sh -c "test \$(pdfdetach -list '$tmp/rt/report.pdf' 2>/dev/null | grep -c ' trial-.*\\.csv\$') -eq $nt"
 fi
 status_is "--trial with a simulation's results.json (no trial) is bad input" 65 "$bin" report samples/abs-vlcc.yaml --trial "$tmp/a/results.json" -o "$tmp/rbad"
 check "which the message says" grep -q "holds no sea trial" "$tmp/err"
