@@ -209,7 +209,7 @@ static void rp_caption(rp *r, const char *kind, int num, const char *plain)
 
 /*
  * A table of ncols columns, relative widths w[], alignments al[], cells
- * row-major (markup; NULL prints a dash), the first `head` rows bold and
+ * row-major (markup; NULL is a blank field, a rule to write on), the first `head` rows bold and
  * repeated on every page the table runs onto.
  */
 typedef struct rp_tab {
@@ -236,11 +236,14 @@ static void row_draw(rp *r, const rp_tab *t, char *const *cells,
 		     const double *cw, double h, int bold)
 {
 	double x = LEFT;
+	dl_style pen = {.width_pt = 0.4, .stroke = DL_GREY(0.35)};
 	for (int k = 0; k < t->ncols; k++) {
 		dl_font f = font(bold ? DL_BOLD : DL_REGULAR, t->pt);
 		f.align = t->al ? t->al[k] : DL_LEFT;
-		dl_text(r->pg, x + 2, r->y + 1.5, cw[k] - 4, 0, &f,
-			cells[k] ? cells[k] : "\u2013", NULL);
+		if (cells[k])
+			dl_text(r->pg, x + 2, r->y + 1.5, cw[k] - 4, 0, &f, cells[k], NULL);
+		else /* a blank field: a rule to write on */
+			dl_line(r->pg, x + 4, r->y + h - 2.5, x + cw[k] - 4, r->y + h - 2.5, &pen);
 		x += cw[k];
 	}
 	r->y += h;
@@ -1069,10 +1072,11 @@ static void sec_manoeuvres(rp *r)
 				if (!n && !(f && f->n_spiral))
 					continue;
 				rp_heading(r, 2, t, 160);
-				rp_para(r, "Rudder held at each angle of the sequence until the rate of "
-					   "turn is steady, from hard to starboard down to hard to port "
-					   "and back (and the mirror); the steady-turn curve with these "
-					   "holds is Section 3's figure.");
+				rp_para(r, "The rudder held at each angle of the sequence until the rate "
+					   "of turn is steady: one run from a turn to starboard, one from "
+					   "a turn to port, each stepping the rudder across to the other "
+					   "side.  Section 3's figure draws these holds on the steady-turn "
+					   "curve.");
 				snprintf(what, sizeof what, "%s, the steady rate of turn at each hold", t);
 				rp_spiral_table(r, f, what);
 				for (int q = 0; q < n; q++) {
