@@ -29,14 +29,14 @@
  *       (libharu writes no /ID then).  Encrypted, libharu makes the /ID
  *       from time() and the owner password is random (encrypt()): every
  *       encrypted file differs.
- *   H4. attachments live in a private temporary folder only while the
- *       document is made; it is removed on every path.
+ *   H4. an attachment's bytes go from memory into the document: no file
+ *       is written for it, and the EmbeddedFiles tree's keys are the
+ *       names alone, in byte order (attach()).
  */
 #include "render/render.h"
 #include "render/internal.h"
 
 #include <cairo.h>
-#include <errno.h>
 #include <fontconfig/fontconfig.h>
 #include <fcntl.h>
 #include <hpdf.h>
@@ -87,9 +87,6 @@ typedef struct haru {
 	double ctm[6];   /* its user space (list coordinates), for link rects */
 	double (*stack)[6];
 	int depth, cap;
-	char tmpdir[64]; /* attachments; "" none */
-	char **tmpfiles;
-	int n_tmp;
 } haru;
 
 static void on_error(HPDF_STATUS error, HPDF_STATUS detail, void *user)
@@ -808,24 +805,18 @@ static int by_name(const void *a, const void *b)
 	return strcmp(x->name, y->name);
 }
 
-static int write_file(const char *path, const unsigned char *p, size_t n)
-{
-	FILE *f = fopen(path, "wbx");
-	if (!f)
-		return -1;
-	size_t w = n ? fwrite(p, 1, n, f) : 0;
-	int rc = fclose(f);
-	return w == n && rc == 0 ? 0 : -1;
-}
-
 /*
- * HPDF_AttachFile(pdf, path) reads the file when the document is saved
- * and writes `path` itself as the file specification's /F and as its key
- * in the EmbeddedFiles name tree.  Each attachment is written under its
- * own name into a private folder; the /F and the key are then set to the
- * bare name (with /UF, /Desc, the stream's /Subtype and /Params /Size)
- * through the dictionary API.  libharu's name tree insertion sorts wrongly
- * in some orders; attaching in sorted order only ever appends.
+ * Each attachment is a file specification (/Type /Filespec, /F and /UF
+ * the name, /Desc) whose /EF /F is an embedded-file stream (/Subtype the
+ * MIME type, /Params /Size) holding the bytes deflated once.  libharu's
+ * HPDF_AttachFile is not used: it reads a file by its path and writes
+ * that path as the name, and its name tree (HPDF_NameTree_Add) both
+ * compares keys by length before bytes (HPDF_String_Cmp) and, inserting
+ * a key before others, drops the key's value (HPDF_Array_Insert looks the
+ * target up through the new object's class, a proxy, so it is never
+ * found), which left the report's tree with a key without a value and
+ * every later pair shifted.  The EmbeddedFiles tree is one /Names array
+ * written here in byte order (strcmp, as the tree's keys must be).
  */
 static int attach(haru *c, const dl_haru_opts *o)
 {
@@ -851,81 +842,64 @@ static int attach(haru *c, const dl_haru_opts *o)
 				      a[i]->name);
 			goto out;
 		}
-	const char *tmp = getenv("TMPDIR");
-	snprintf(c->tmpdir, sizeof c->tmpdir, "%s/wh-haru-XXXXXX",
-		 tmp && *tmp && strlen(tmp) < 40 ? tmp : "/tmp");
-	if (!mkdtemp(c->tmpdir)) {
-		wh_diag_error(c->diag, NULL, 0, 0, "cannot make a temporary folder "
-			      "for the attachments (%s): %s", c->tmpdir, strerror(errno));
-		c->tmpdir[0] = 0;
+	HPDF_MMgr mm = c->pdf->mmgr;
+	HPDF_Xref xref = c->pdf->xref;
+	HPDF_NameDict names = HPDF_NameDict_New(mm, xref);
+	HPDF_NameTree tree = HPDF_NameTree_New(mm, xref);
+	HPDF_Array items = tree ? HPDF_Dict_GetItem(tree, "Names", HPDF_OCLASS_ARRAY)
+				: NULL;
+	if (names && tree) {
+		HPDF_Catalog_SetNames(c->pdf->catalog, names);
+		HPDF_NameDict_SetNameTree(names, HPDF_NAME_EMBEDDED_FILES, tree);
+	}
+	if (failed(c, "making the EmbeddedFiles name tree") < 0)
+		goto out;
+	if (!items) {
+		wh_diag_error(c->diag, NULL, 0, 0, "libharu's name tree has no /Names");
 		goto out;
 	}
-	c->tmpfiles = wh_xrealloc(NULL, (size_t)o->n_attach * sizeof *c->tmpfiles);
-	HPDF_MMgr mm = c->pdf->mmgr;
 	for (int i = 0; i < o->n_attach; i++) {
-		char path[300];
-		snprintf(path, sizeof path, "%s/%s", c->tmpdir, a[i]->name);
-		if (write_file(path, a[i]->data, a[i]->len) < 0) {
-			wh_diag_error(c->diag, NULL, 0, 0, "cannot write the attachment "
-				      "'%s' to %s: %s", a[i]->name, path, strerror(errno));
-			remove(path);
+		const dl_attachment *at = a[i];
+		HPDF_Dict fs = HPDF_Dict_New(mm);
+		if (fs)
+			HPDF_Xref_Add(xref, fs);
+		HPDF_Dict ef = HPDF_Dict_New(mm);
+		HPDF_Dict stream = HPDF_DictStream_New(mm, xref);
+		if (failed(c, "attaching '%s'", at->name) < 0)
+			goto out;
+		if (!fs || !ef || !stream) {
+			wh_diag_error(c->diag, NULL, 0, 0, "libharu cannot make the "
+				      "attachment '%s'", at->name);
 			goto out;
 		}
-		c->tmpfiles[c->n_tmp++] = wh_xstrdup(path);
-		HPDF_EmbeddedFile ef = HPDF_AttachFile(c->pdf, path);
-		if (failed(c, "attaching '%s'", a[i]->name) < 0)
-			goto out;
-		HPDF_Dict eff = HPDF_Dict_GetItem(ef, "EF", HPDF_OCLASS_DICT);
-		HPDF_Dict stream = eff ? HPDF_Dict_GetItem(eff, "F", HPDF_OCLASS_DICT) : NULL;
-		HPDF_Dict names = HPDF_Catalog_GetNames(c->pdf->catalog);
-		HPDF_NameTree tree = HPDF_NameDict_GetNameTree(names, HPDF_NAME_EMBEDDED_FILES);
-		HPDF_Array items = tree ? HPDF_Dict_GetItem(tree, "Names", HPDF_OCLASS_ARRAY)
-					: NULL;
-		HPDF_String key = items ? HPDF_Array_GetItem(items, HPDF_Array_Items(items) - 2,
-							    HPDF_OCLASS_STRING)
-					: NULL;
-		if (!stream || !key) {
-			wh_diag_error(c->diag, NULL, 0, 0, "libharu's attachment of '%s' "
-				      "is not the dictionaries expected", a[i]->name);
-			goto out;
-		}
-		HPDF_String_SetValue(key, a[i]->name);
-		/* libharu 2.3.0 types it /F; a file specification is /Filespec */
-		HPDF_Dict_AddName(ef, "Type", "Filespec");
-		HPDF_Dict_Add(ef, "F", HPDF_String_New(mm, a[i]->name, NULL));
-		HPDF_Dict_Add(ef, "UF", HPDF_String_New(mm, a[i]->name, c->utf8));
-		if (a[i]->description)
-			HPDF_Dict_Add(ef, "Desc", HPDF_String_New(mm, a[i]->description,
+		HPDF_Dict_AddName(fs, "Type", "Filespec");
+		HPDF_Dict_Add(fs, "F", HPDF_String_New(mm, at->name, NULL));
+		HPDF_Dict_Add(fs, "UF", HPDF_String_New(mm, at->name, c->utf8));
+		if (at->description)
+			HPDF_Dict_Add(fs, "Desc", HPDF_String_New(mm, at->description,
 								  c->utf8));
+		HPDF_Dict_Add(fs, "EF", ef);
+		HPDF_Dict_Add(ef, "F", stream);
 		HPDF_Dict_AddName(stream, "Type", "EmbeddedFile");
-		if (a[i]->mime)
-			HPDF_Dict_AddName(stream, "Subtype", a[i]->mime);
+		if (at->mime)
+			HPDF_Dict_AddName(stream, "Subtype", at->mime);
 		HPDF_Dict params = HPDF_Dict_New(mm);
 		if (params) {
-			HPDF_Dict_AddNumber(params, "Size", (HPDF_INT32)a[i]->len);
+			HPDF_Dict_AddNumber(params, "Size", (HPDF_INT32)at->len);
 			HPDF_Dict_Add(stream, "Params", params);
 		}
-		if (failed(c, "naming the attachment '%s'", a[i]->name) < 0)
+		if (at->len)
+			HPDF_Stream_Write(stream->stream, at->data, (HPDF_UINT)at->len);
+		stream->filter = HPDF_STREAM_FILTER_FLATE_DECODE;
+		HPDF_Array_Add(items, HPDF_String_New(mm, at->name, NULL));
+		HPDF_Array_Add(items, fs);
+		if (failed(c, "attaching '%s'", at->name) < 0)
 			goto out;
 	}
 	rc = 0;
 out:
 	free(a);
 	return rc;
-}
-
-static void remove_tmp(haru *c)
-{
-	for (int i = 0; i < c->n_tmp; i++) {
-		remove(c->tmpfiles[i]);
-		free(c->tmpfiles[i]);
-	}
-	free(c->tmpfiles);
-	c->tmpfiles = NULL;
-	c->n_tmp = 0;
-	if (c->tmpdir[0])
-		rmdir(c->tmpdir);
-	c->tmpdir[0] = 0;
 }
 
 /* ---- encryption --------------------------------------------------------- */
@@ -1032,7 +1006,6 @@ int dl_render_haru(const dl_doc *d, const dl_haru_opts *o, unsigned char **out,
 	rc = save_to(&c, out, n);
 out:
 	HPDF_Free(c.pdf);
-	remove_tmp(&c);
 	g_object_unref(c.ctx);
 	for (int i = 0; i < c.n_fonts; i++)
 		free(c.fonts[i].file);

@@ -532,8 +532,8 @@ static void test_attachments(void **state)
 	dl_haru_opts o = {.attach = at, .n_attach = 3};
 	char pdf[128], cmd[512], dir[128];
 	snprintf(pdf, sizeof pdf, "%s/att.pdf", tmp);
-	/* the backend's temporary folder in this test's own (other
-	 * programs may be making theirs in /tmp meanwhile) */
+	/* no temporary folder is made (H4); were one, it would be in this
+	 * test's own (other programs may be making theirs in /tmp) */
 	const char *was = getenv("TMPDIR");
 	char *saved = was ? wh_xstrdup(was) : NULL;
 	setenv("TMPDIR", tmp, 1);
@@ -566,7 +566,7 @@ static void test_attachments(void **state)
 	must_contain(out, "Time history – turning");
 	must_contain(out, "text/csv");
 	free(out);
-	/* nothing is left in the temporary folder */
+	/* nothing is left in the temporary folder (none is made) */
 	snprintf(cmd, sizeof cmd, "ls -d '%s'/wh-haru-* 2>/dev/null", tmp);
 	out = run(cmd, &st);
 	assert_string_equal(out, "");
@@ -586,6 +586,78 @@ static void test_attachments(void **state)
 	assert_int_equal(dl_render_haru(&d, &o, &p, &n, &diag), -1);
 	must_contain(diag.text, "'../x.csv'");
 	wh_diag_free(&diag);
+	dl_doc_free(&d);
+}
+
+/*
+ * Names whose order libharu's own name tree gets wrong: it compares keys
+ * by length first (HPDF_String_Cmp), and inserting a key before others
+ * (HPDF_Array_Insert of an indirect object) drops its value.  A long name
+ * followed by a short one, as the report's "...zigzag_20_starboard.csv"
+ * and "results.json", is the case.  Every file is listed once under its
+ * own name, in byte order, with no complaint from poppler, and detaches
+ * to its bytes.
+ */
+static void test_attachment_order(void **state)
+{
+	if (!have("pdfdetach") || !have("qpdf"))
+		skip();
+	dl_doc d;
+	make_doc(&d);
+	char longname[160];
+	memset(longname, 'b', 150);
+	snprintf(longname + 150, sizeof longname - 150, ".csv");
+	static const unsigned char big[] = "t_s,psi_deg,r_deg_s\n";
+	dl_attachment at[] = {
+		{"results.json", big, sizeof big - 1, NULL, "application/json"},
+		{longname, csv, sizeof csv, NULL, "text/csv"},
+		{"a.csv", csv, 7, NULL, "text/csv"},
+		{"full-load-zigzag_20_starboard.csv", csv, 9, NULL, "text/csv"},
+		{"c.csv", csv, 3, NULL, NULL},
+		{"B.csv", csv, 4, NULL, NULL},
+	};
+	int na = (int)(sizeof at / sizeof at[0]);
+	dl_haru_opts o = {.attach = at, .n_attach = na};
+	char pdf[128], cmd[512], dir[128];
+	snprintf(pdf, sizeof pdf, "%s/order.pdf", tmp);
+	assert_int_equal(render(&d, &o, pdf), 0);
+	int st;
+	snprintf(cmd, sizeof cmd, "pdfdetach -list '%s' 2>&1", pdf);
+	char *out = run(cmd, &st);
+	char want[1024];
+	snprintf(want, sizeof want, "6 embedded files\n1: B.csv\n2: a.csv\n3: %s\n"
+		 "4: c.csv\n5: full-load-zigzag_20_starboard.csv\n6: results.json\n",
+		 longname);
+	assert_string_equal(out, want);
+	free(out);
+	snprintf(dir, sizeof dir, "%s/order", tmp);
+	mkdir(dir, 0700);
+	snprintf(cmd, sizeof cmd, "pdfdetach -saveall -o '%s' '%s' 2>&1", dir, pdf);
+	out = run(cmd, &st);
+	assert_int_equal(st, 0);
+	assert_string_equal(out, "");
+	free(out);
+	for (int i = 0; i < na; i++) {
+		char path[400];
+		snprintf(path, sizeof path, "%s/%s", dir, at[i].name);
+		size_t n;
+		unsigned char *b = imgdiff_read(path, &n);
+		assert_non_null(b);
+		assert_int_equal(n, at[i].len);
+		assert_memory_equal(b, at[i].data, n);
+		free(b);
+	}
+	/* the tree's keys are the bare names, in byte order */
+	snprintf(cmd, sizeof cmd, "qpdf --list-attachments '%s' 2>&1", pdf);
+	out = run(cmd, &st);
+	assert_int_equal(st, 0);
+	snprintf(want, sizeof want, "B.csv -> ");
+	must_contain(out, want);
+	if (strstr(out, "/wh-haru-")) {
+		print_error("a temporary path is a key: %s\n", out);
+		fail();
+	}
+	free(out);
 	dl_doc_free(&d);
 }
 
@@ -646,7 +718,7 @@ static void test_errors(void **state)
 	assert_null(p);
 	must_contain(diag.text, "not a PNG that can be read");
 	wh_diag_free(&diag);
-	/* a failure after the attachments were written removes them too */
+	/* a failure after the attachments were added leaves no file */
 	dl_attachment at = {"abs-vlcc.yaml", (const unsigned char *)yaml, 3, NULL, NULL};
 	dl_haru_opts o = {.attach = &at, .n_attach = 1};
 	setenv("TMPDIR", tmp, 1);
@@ -711,6 +783,7 @@ int main(void)
 		cmocka_unit_test(test_labels),
 		cmocka_unit_test(test_deterministic),
 		cmocka_unit_test(test_attachments),
+		cmocka_unit_test(test_attachment_order),
 		cmocka_unit_test(test_encrypted),
 		cmocka_unit_test(test_errors),
 		cmocka_unit_test(test_cjk),
