@@ -65,6 +65,7 @@ typedef struct haru_font {
 	char *file;
 	int index;
 	HPDF_Font font;
+	unsigned char used[0x10000 / 8]; /* the BMP codes shown in it */
 } haru_font;
 
 typedef struct haru_dest {
@@ -78,7 +79,7 @@ typedef struct haru {
 	wh_diag *diag;
 	PangoContext *ctx;
 	HPDF_Encoder utf8;
-	haru_font *fonts;
+	haru_font **fonts;
 	int n_fonts;
 	haru_dest *dests;
 	int n_dests;
@@ -97,6 +98,8 @@ static void on_error(HPDF_STATUS error, HPDF_STATUS detail, void *user)
 		c->detail = detail;
 	}
 }
+
+static void mark_used(haru_font *hf, const char *s, size_t n);
 
 /* H1: 0, or -1 with "libharu error 0xNNNN (detail N) while <what>". */
 static int failed(haru *c, const char *what, ...)
@@ -264,7 +267,7 @@ static void draw_path(haru *c, HPDF_Page pg, const dl_op *o)
 
 /* The libharu font of Pango's font: its file (and face index), loaded
  * once per document.  NULL on failure (reported). */
-static HPDF_Font font_of(haru *c, PangoFont *pf)
+static haru_font *font_of(haru *c, PangoFont *pf)
 {
 	FcPattern *pat = pango_fc_font_get_pattern(PANGO_FC_FONT(pf));
 	FcChar8 *file = NULL;
@@ -275,9 +278,9 @@ static HPDF_Font font_of(haru *c, PangoFont *pf)
 	}
 	FcPatternGetInteger(pat, FC_INDEX, 0, &index);
 	for (int i = 0; i < c->n_fonts; i++)
-		if (!strcmp(c->fonts[i].file, (const char *)file) &&
-		    c->fonts[i].index == index)
-			return c->fonts[i].font;
+		if (!strcmp(c->fonts[i]->file, (const char *)file) &&
+		    c->fonts[i]->index == index)
+			return c->fonts[i];
 	size_t len = strlen((const char *)file);
 	const char *name =
 		len > 4 && !strcasecmp((const char *)file + len - 4, ".ttc")
@@ -292,15 +295,18 @@ static HPDF_Font font_of(haru *c, PangoFont *pf)
 			      (const char *)file);
 		return NULL;
 	}
+	haru_font *hf = wh_xrealloc(NULL, sizeof *hf);
+	*hf = (haru_font){.file = wh_xstrdup((const char *)file), .index = index, .font = f};
 	c->fonts = wh_xrealloc(c->fonts, (size_t)(c->n_fonts + 1) * sizeof *c->fonts);
-	c->fonts[c->n_fonts++] = (haru_font){wh_xstrdup((const char *)file), index, f};
-	return f;
+	c->fonts[c->n_fonts++] = hf;
+	return hf;
 }
 
-/* Show bytes [a, b) of s at x, y (list space). */
-static void show(haru *c, HPDF_Page pg, const char *s, int a, int b, double x,
-		 double y)
+/* Show bytes [a, b) of s at x, y (list space) in hf. */
+static void show(haru *c, HPDF_Page pg, haru_font *hf, const char *s, int a,
+		 int b, double x, double y)
 {
+	mark_used(hf, s + a, (size_t)(b - a));
 	char *piece = g_strndup(s + a, (gsize)(b - a));
 	HPDF_Page_TextOut(pg, (HPDF_REAL)x, (HPDF_REAL)fy(c, y), piece);
 	g_free(piece);
@@ -312,7 +318,7 @@ static void show(haru *c, HPDF_Page pg, const char *s, int a, int b, double x,
  * piece wherever libharu's advance (the /W widths) would be more than
  * HARU_DRIFT_PT away from Pango's.  Right-to-left items are shown whole.
  */
-static void show_item(haru *c, HPDF_Page pg, HPDF_Font f, double size,
+static void show_item(haru *c, HPDF_Page pg, haru_font *hf, double size,
 		      const char *text, const PangoGlyphItem *gi, double x,
 		      double y)
 {
@@ -320,7 +326,7 @@ static void show_item(haru *c, HPDF_Page pg, HPDF_Font f, double size,
 	const PangoGlyphString *gs = gi->glyphs;
 	const char *s = text + it->offset;
 	if (it->analysis.level & 1 || gs->num_glyphs == 0) {
-		show(c, pg, s, 0, it->length, x, y);
+		show(c, pg, hf, s, 0, it->length, x, y);
 		return;
 	}
 	int start = 0;        /* byte offset of the piece in the item */
@@ -331,18 +337,18 @@ static void show_item(haru *c, HPDF_Page pg, HPDF_Font f, double size,
 		int first = g == 0 || gs->log_clusters[g - 1] != cl;
 		if (first && cl > start) {
 			HPDF_TextWidth tw = HPDF_Font_TextWidth(
-				f, (const HPDF_BYTE *)s + start, (HPDF_UINT)(cl - start));
+				hf->font, (const HPDF_BYTE *)s + start, (HPDF_UINT)(cl - start));
 			/* pens, not ink: a glyph's own x_offset moves only it */
 			double haru_x = px + tw.width * size / 1000;
 			if (fabs(haru_x - pango_x) > HARU_DRIFT_PT) {
-				show(c, pg, s, start, cl, px, y);
+				show(c, pg, hf, s, start, cl, px, y);
 				start = cl;
 				px = pango_x;
 			}
 		}
 		pango_x += gs->glyphs[g].geometry.width / (double)PANGO_SCALE;
 	}
-	show(c, pg, s, start, it->length, px, y);
+	show(c, pg, hf, s, start, it->length, px, y);
 }
 
 /*
@@ -420,7 +426,7 @@ static int draw_text(haru *c, HPDF_Page pg, const dl_op *o)
 		double base = top + pango_layout_iter_get_baseline(it) / (double)PANGO_SCALE -
 			      run->y_offset / (double)PANGO_SCALE;
 		double x = o->x + log.x / (double)PANGO_SCALE;
-		HPDF_Font f = font_of(c, run->item->analysis.font);
+		haru_font *f = font_of(c, run->item->analysis.font);
 		if (!f) {
 			rc = -1;
 			break;
@@ -429,7 +435,7 @@ static int draw_text(haru *c, HPDF_Page pg, const dl_op *o)
 		if (outline)
 			glyph_outlines(c, pg, run, x, base);
 		HPDF_Page_BeginText(pg);
-		HPDF_Page_SetFontAndSize(pg, f, (HPDF_REAL)size);
+		HPDF_Page_SetFontAndSize(pg, f->font, (HPDF_REAL)size);
 		if (outline)
 			HPDF_Page_SetTextRenderingMode(pg, HPDF_INVISIBLE);
 		show_item(c, pg, f, size, text, run, x, base);
@@ -796,6 +802,89 @@ static int make_info(haru *c, const dl_doc *d)
 	return failed(c, "setting the document information");
 }
 
+/* ---- ToUnicode ---------------------------------------------------------- */
+
+/*
+ * libharu 2.3.0 gives each UTF-8 font a /ToUnicode stream that is not a
+ * ToUnicode CMap: it is its encoding CMap (CMapType 1, "1 begincidrange
+ * <0000> <FFFF> 0", which maps codes to CIDs, not to text) with a
+ * notdefrange of one-byte codes in a two-byte code space.  Poppler warns
+ * "Invalid 'begincidrange' operator in ToUnicode CMap" for every font.
+ * With that encoding a shown code is the character's UTF-16 code unit
+ * (BMP only), so the stream is rewritten as the identity over the codes
+ * the document shows in that font: bfranges of consecutive codes, within
+ * one high byte, at most 100 to a block.
+ */
+static void mark_used(haru_font *hf, const char *s, size_t n)
+{
+	const char *end = s + n;
+	while (s < end) {
+		gunichar u = g_utf8_get_char_validated(s, end - s);
+		if (u == (gunichar)-1 || u == (gunichar)-2)
+			break;
+		if (u < 0x10000)
+			hf->used[u >> 3] |= (unsigned char)(1u << (u & 7));
+		s = g_utf8_next_char(s);
+	}
+}
+
+static int is_used(const haru_font *hf, unsigned u)
+{
+	return hf->used[u >> 3] >> (u & 7) & 1;
+}
+
+static int to_unicode(haru *c, haru_font *hf)
+{
+	HPDF_Dict tu = HPDF_Dict_GetItem(hf->font, "ToUnicode", HPDF_OCLASS_DICT);
+	if (!tu || !tu->stream)
+		return failed(c, "finding the ToUnicode CMap of '%s'", hf->file);
+	wh_buf b = {0};
+	wh_buf_printf(&b, "/CIDInit /ProcSet findresource begin\n12 dict begin\n"
+		    "begincmap\n/CIDSystemInfo << /Registry (Adobe) /Ordering (UCS) "
+		    "/Supplement 0 >> def\n/CMapName /Adobe-Identity-UCS def\n"
+		    "/CMapType 2 def\n1 begincodespacerange\n<0000> <FFFF>\n"
+		    "endcodespacerange\n");
+	unsigned lo[100], hi[100];
+	int n = 0;
+	for (unsigned u = 0; u <= 0x10000; u++) {
+		int in = u < 0x10000 && is_used(hf, u);
+		if (in && (n == 0 || hi[n - 1] != u - 1 || (u & 0xFF) == 0)) {
+			if (n == 100) {
+				wh_buf_printf(&b, "100 beginbfrange\n");
+				for (int i = 0; i < n; i++)
+					wh_buf_printf(&b, "<%04X> <%04X> <%04X>\n", lo[i], hi[i], lo[i]);
+				wh_buf_printf(&b, "endbfrange\n");
+				n = 0;
+			}
+			lo[n] = hi[n] = u;
+			n++;
+		} else if (in) {
+			hi[n - 1] = u;
+		}
+	}
+	if (n > 0) {
+		wh_buf_printf(&b, "%d beginbfrange\n", n);
+		for (int i = 0; i < n; i++)
+			wh_buf_printf(&b, "<%04X> <%04X> <%04X>\n", lo[i], hi[i], lo[i]);
+		wh_buf_printf(&b, "endbfrange\n");
+	}
+	wh_buf_printf(&b, "endcmap\nCMapName currentdict /CMap defineresource pop\n"
+		    "end\nend\n");
+	HPDF_Stream ns = HPDF_MemStream_New(tu->mmgr, (HPDF_UINT)b.len);
+	if (ns && HPDF_Stream_Write(ns, (const HPDF_BYTE *)b.data, (HPDF_UINT)b.len) == HPDF_OK) {
+		HPDF_Stream_Free(tu->stream);
+		tu->stream = ns;
+	} else if (ns) {
+		HPDF_Stream_Free(ns);
+	}
+	wh_buf_free(&b);
+	/* the encoding CMap's own entries; a ToUnicode stream has none */
+	static const char *const keys[] = {"Type", "CMapName", "CIDSystemInfo", "WMode"};
+	for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++)
+		HPDF_Dict_RemoveElement(tu, keys[i]);
+	return failed(c, "writing the ToUnicode CMap of '%s'", hf->file);
+}
+
 /* ---- attachments -------------------------------------------------------- */
 
 static int by_name(const void *a, const void *b)
@@ -1003,12 +1092,17 @@ int dl_render_haru(const dl_doc *d, const dl_haru_opts *o, unsigned char **out,
 	for (int i = 0; i < d->n_pages; i++)
 		if (draw_page(&c, i, &d->pages[i]) < 0)
 			goto out;
+	for (int i = 0; i < c.n_fonts; i++)
+		if (to_unicode(&c, c.fonts[i]) < 0)
+			goto out;
 	rc = save_to(&c, out, n);
 out:
 	HPDF_Free(c.pdf);
 	g_object_unref(c.ctx);
-	for (int i = 0; i < c.n_fonts; i++)
-		free(c.fonts[i].file);
+	for (int i = 0; i < c.n_fonts; i++) {
+		free(c.fonts[i]->file);
+		free(c.fonts[i]);
+	}
 	free(c.fonts);
 	free(c.dests);
 	free(c.pages);

@@ -590,6 +590,57 @@ static void test_attachments(void **state)
 }
 
 /*
+ * Each font's /ToUnicode is a ToUnicode CMap (codes to text: bfranges),
+ * not libharu 2.3.0's encoding CMap (codes to CIDs: a begincidrange that
+ * poppler refuses in a ToUnicode), and maps exactly the characters shown:
+ * the text extracts with no warning.
+ */
+/* Whether the n bytes at p (NULs and all) hold the string s. */
+static int has_bytes(const char *p, size_t n, const char *s)
+{
+	size_t k = strlen(s);
+	for (size_t i = 0; i + k <= n; i++)
+		if (p[i] == s[0] && !memcmp(p + i, s, k))
+			return 1;
+	return 0;
+}
+
+static void test_to_unicode(void **state)
+{
+	if (!have("pdftotext") || !have("qpdf"))
+		skip();
+	dl_doc d;
+	make_doc(&d);
+	char pdf[128], qdf[128], cmd[512];
+	snprintf(pdf, sizeof pdf, "%s/tounicode.pdf", tmp);
+	snprintf(qdf, sizeof qdf, "%s/tounicode.qdf", tmp);
+	assert_int_equal(render(&d, NULL, pdf), 0);
+	int st;
+	snprintf(cmd, sizeof cmd, "pdftotext '%s' - 2>&1", pdf);
+	char *out = run(cmd, &st);
+	assert_int_equal(st, 0);
+	must_contain(out, LONG_RUN);
+	if (strstr(out, "Syntax") || strstr(out, "CMap")) {
+		print_error("pdftotext complains: %s\n", out);
+		fail();
+	}
+	free(out);
+	snprintf(cmd, sizeof cmd, "qpdf --qdf --object-streams=disable '%s' '%s'", pdf, qdf);
+	assert_int_equal(system(cmd), 0);
+	size_t n = 0;
+	char *q = (char *)imgdiff_read(qdf, &n);
+	assert_non_null(q);
+	assert_false(has_bytes(q, n, "begincidrange"));
+	assert_true(has_bytes(q, n, "/CMapType 2 def"));
+	/* "Ü" (U+00DC) is shown, U+00DB and U+00DD are not: a range of its
+	 * own; nothing maps the whole code space */
+	assert_true(has_bytes(q, n, "<00DC> <00DC> <00DC>"));
+	assert_false(has_bytes(q, n, "<0000> <FFFF>\n<"));
+	free(q);
+	dl_doc_free(&d);
+}
+
+/*
  * Names whose order libharu's own name tree gets wrong: it compares keys
  * by length first (HPDF_String_Cmp), and inserting a key before others
  * (HPDF_Array_Insert of an indirect object) drops its value.  A long name
@@ -784,6 +835,7 @@ int main(void)
 		cmocka_unit_test(test_deterministic),
 		cmocka_unit_test(test_attachments),
 		cmocka_unit_test(test_attachment_order),
+		cmocka_unit_test(test_to_unicode),
 		cmocka_unit_test(test_encrypted),
 		cmocka_unit_test(test_errors),
 		cmocka_unit_test(test_cjk),
