@@ -43,6 +43,7 @@
 #include <hpdf_doc.h>
 #include <hpdf_namedict.h>
 #include <hpdf_objects.h>
+#include <libdeflate.h>
 #include <math.h>
 #include <pango/pangocairo.h>
 #include <pango/pangofc-font.h>
@@ -60,6 +61,12 @@
 
 /* PDF permission bit 12 (ISO 32000-1 table 22): print at full quality. */
 #define HARU_PRINT_HIGH (1u << 11)
+
+/* libdeflate's level for every stream.  On the report's 15.4 MB of
+ * streams: 6 gives 4.91 MB in 0.26 s of CPU, 1 gives 5.41 MB in 0.11 s,
+ * 9 gives 4.83 MB in 0.83 s; libharu's zlib at its default level made
+ * a file of the same size with 2.1 times level 6's instructions. */
+#define HARU_DEFLATE_LEVEL 6
 
 typedef struct haru_font {
 	char *file;
@@ -81,6 +88,9 @@ typedef struct haru {
 	HPDF_Encoder utf8;
 	haru_font **fonts;
 	int n_fonts;
+	struct libdeflate_compressor *deflate;
+	HPDF_UINT hooked; /* cross-reference entries seen by hook_streams */
+	HPDF_Dict_BeforeWriteFunc font_before_write; /* libharu's, Type0 */
 	haru_dest *dests;
 	int n_dests;
 	HPDF_Page *pages;
@@ -100,6 +110,7 @@ static void on_error(HPDF_STATUS error, HPDF_STATUS detail, void *user)
 }
 
 static void mark_used(haru_font *hf, const char *s, size_t n);
+static HPDF_STATUS font_before_write(HPDF_Dict d);
 
 /* H1: 0, or -1 with "libharu error 0xNNNN (detail N) while <what>". */
 static int failed(haru *c, const char *what, ...)
@@ -294,6 +305,17 @@ static haru_font *font_of(haru *c, PangoFont *pf)
 		wh_diag_error(c->diag, NULL, 0, 0, "libharu cannot load the font '%s'",
 			      (const char *)file);
 		return NULL;
+	}
+	/* the font file is made while the document is written (see
+	 * font_before_write); every Type0 font has libharu's same hook */
+	if (f->before_write_fn != font_before_write) {
+		if (c->font_before_write && c->font_before_write != f->before_write_fn) {
+			wh_diag_error(c->diag, NULL, 0, 0, "libharu's font '%s' is not "
+				      "the kind expected", (const char *)file);
+			return NULL;
+		}
+		c->font_before_write = f->before_write_fn;
+		f->before_write_fn = font_before_write;
 	}
 	haru_font *hf = wh_xrealloc(NULL, sizeof *hf);
 	*hf = (haru_font){.file = wh_xstrdup((const char *)file), .index = index, .font = f};
@@ -802,6 +824,112 @@ static int make_info(haru *c, const dl_doc *d)
 	return failed(c, "setting the document information");
 }
 
+/* ---- compression ------------------------------------------------------- */
+
+/*
+ * libharu deflates each stream with zlib's default level while the
+ * document is written (HPDF_COMP_ALL); for the report that was most of
+ * the render's time.  Instead each stream is deflated once with
+ * libdeflate, into an already-filtered stream: its dictionary's filter
+ * set to none (libharu then copies the bytes as they are, encrypting them
+ * when the document is, and drops its own /Filter) and its write_fn adding
+ * /Filter /FlateDecode.  A stream is deflated when libharu writes its
+ * dictionary (its before_write_fn), after libharu's own last change to it
+ * (a font's before_write_fn sets the filter of its CMap and CIDToGIDMap
+ * streams again, and makes its font file only then).  Everything a
+ * stream hook needs is reached through the dictionary's error record,
+ * whose user_data is the document's haru (the error handler's).
+ */
+static haru *haru_of(HPDF_Dict d)
+{
+	return d->error ? d->error->user_data : NULL;
+}
+
+static HPDF_STATUS write_flate_key(HPDF_Dict d, HPDF_Stream s)
+{
+	(void)d;
+	return HPDF_Stream_WriteStr(s, "/Filter /FlateDecode\012");
+}
+
+/* The stream d->stream (memory) replaced by the zlib stream of its bytes.
+ * 0, or -1 (the dictionary unchanged). */
+static int deflate_stream(haru *c, HPDF_Dict d)
+{
+	HPDF_Stream s = d->stream;
+	if (!s || s->type != HPDF_STREAM_MEMORY)
+		return -1;
+	size_t n = s->size, got = 0;
+	unsigned char *in = wh_xrealloc(NULL, n ? n : 1);
+	HPDF_UINT bufs = HPDF_MemStream_GetBufCount(s);
+	HPDF_UINT bsz = HPDF_MemStream_GetBufSize(s);
+	for (HPDF_UINT i = 0; i < bufs && got < n; i++) {
+		HPDF_UINT len;
+		HPDF_BYTE *p = HPDF_MemStream_GetBufPtr(s, i, &len);
+		size_t k = n - got < bsz ? n - got : bsz;
+		if (!p)
+			break;
+		memcpy(in + got, p, k);
+		got += k;
+	}
+	int rc = -1;
+	size_t cap = libdeflate_zlib_compress_bound(c->deflate, n);
+	unsigned char *out = wh_xrealloc(NULL, cap);
+	size_t m = got == n ? libdeflate_zlib_compress(c->deflate, in, n, out, cap) : 0;
+	HPDF_Stream ns = m ? HPDF_MemStream_New(d->mmgr, (HPDF_UINT)m) : NULL;
+	if (ns && HPDF_Stream_Write(ns, out, (HPDF_UINT)m) == HPDF_OK) {
+		HPDF_Stream_Free(s);
+		d->stream = ns;
+		d->filter = HPDF_STREAM_FILTER_NONE;
+		d->write_fn = write_flate_key;
+		rc = 0;
+	} else if (ns) {
+		HPDF_Stream_Free(ns);
+	}
+	free(in);
+	free(out);
+	return rc;
+}
+
+/* A stream dictionary's before_write_fn: deflated now if libharu would
+ * (its filter then, not when hooked: a font sets its CMap's and
+ * CIDToGIDMap's while it is written). */
+static HPDF_STATUS deflate_before_write(HPDF_Dict d)
+{
+	haru *c = haru_of(d);
+	d->before_write_fn = NULL;
+	if (c && c->deflate && d->filter == HPDF_STREAM_FILTER_FLATE_DECODE)
+		deflate_stream(c, d); /* on failure libharu deflates it */
+	return HPDF_OK;
+}
+
+/* Every stream dictionary in the document's cross-reference table from
+ * entry c->hooked on gets deflate_before_write (libharu's own
+ * dictionaries with hooks of theirs are left to it). */
+static void hook_streams(haru *c)
+{
+	HPDF_List l = c->pdf->xref->entries;
+	for (; c->hooked < l->count; c->hooked++) {
+		HPDF_XrefEntry e = HPDF_List_ItemAt(l, c->hooked);
+		HPDF_Obj_Header *h = e ? e->obj : NULL;
+		if (!h || (h->obj_class & HPDF_OCLASS_ANY) != HPDF_OCLASS_DICT)
+			continue;
+		HPDF_Dict d = e->obj;
+		if (d->stream && !d->before_write_fn && !d->write_fn && !d->after_write_fn)
+			d->before_write_fn = deflate_before_write;
+	}
+}
+
+/* A Type0 font's before_write_fn: libharu's (which makes the font
+ * descriptor and the subset font file), then the new streams hooked. */
+static HPDF_STATUS font_before_write(HPDF_Dict d)
+{
+	haru *c = haru_of(d);
+	HPDF_STATUS st = c && c->font_before_write ? c->font_before_write(d) : HPDF_OK;
+	if (c && st == HPDF_OK)
+		hook_streams(c);
+	return st;
+}
+
 /* ---- ToUnicode ---------------------------------------------------------- */
 
 /*
@@ -979,7 +1107,7 @@ static int attach(haru *c, const dl_haru_opts *o)
 		}
 		if (at->len)
 			HPDF_Stream_Write(stream->stream, at->data, (HPDF_UINT)at->len);
-		stream->filter = HPDF_STREAM_FILTER_FLATE_DECODE;
+		stream->filter = HPDF_STREAM_FILTER_FLATE_DECODE; /* hook_streams */
 		HPDF_Array_Add(items, HPDF_String_New(mm, at->name, NULL));
 		HPDF_Array_Add(items, fs);
 		if (failed(c, "attaching '%s'", at->name) < 0)
@@ -1081,6 +1209,7 @@ int dl_render_haru(const dl_doc *d, const dl_haru_opts *o, unsigned char **out,
 	c.ctx = pango_font_map_create_context(dl_text_fontmap());
 	dl_text_setup_context(c.ctx);
 	HPDF_SetCompressionMode(c.pdf, HPDF_COMP_ALL);
+	c.deflate = libdeflate_alloc_compressor(HARU_DEFLATE_LEVEL);
 	HPDF_UseUTFEncodings(c.pdf);
 	c.utf8 = HPDF_GetEncoder(c.pdf, "UTF-8");
 	int rc = -1;
@@ -1095,6 +1224,8 @@ int dl_render_haru(const dl_doc *d, const dl_haru_opts *o, unsigned char **out,
 	for (int i = 0; i < c.n_fonts; i++)
 		if (to_unicode(&c, c.fonts[i]) < 0)
 			goto out;
+	if (c.deflate)
+		hook_streams(&c);
 	rc = save_to(&c, out, n);
 out:
 	HPDF_Free(c.pdf);
@@ -1104,6 +1235,8 @@ out:
 		free(c.fonts[i]);
 	}
 	free(c.fonts);
+	if (c.deflate)
+		libdeflate_free_compressor(c.deflate);
 	free(c.dests);
 	free(c.pages);
 	free(c.stack);
