@@ -43,6 +43,8 @@
 #include <hpdf_doc.h>
 #include <hpdf_namedict.h>
 #include <hpdf_objects.h>
+#include <hpdf_pages.h>
+#include <hpdf_utils.h>
 #include <libdeflate.h>
 #include <math.h>
 #include <pango/pangocairo.h>
@@ -189,25 +191,64 @@ static void restore(haru *c, HPDF_Page pg)
 
 /* ---- paths -------------------------------------------------------------- */
 
+/*
+ * A path operator inside a path, written as HPDF_Page_MoveTo, _LineTo
+ * and _CurveTo write it ("x y m", "x y l", "x1 y1 x2 y2 x3 y3 c", each
+ * number by libharu's HPDF_FToA) but straight to the page's stream:
+ * those functions spend two thirds of their time clearing a 512-byte
+ * buffer a byte at a time (HPDF_MemSet) on every call, and the report
+ * has about 180,000 of them.  Outside a path (the first MOVE) libharu's
+ * own function is called, which also checks and changes the mode.
+ */
+static void path_op(HPDF_Page pg, const HPDF_REAL *v, int n, const char *op)
+{
+	HPDF_PageAttr attr = pg->attr;
+	char buf[6 * (HPDF_REAL_LEN + 2) + 4];
+	char *p = buf, *end = buf + sizeof buf - 4;
+	for (int i = 0; i < n; i++) {
+		p = HPDF_FToA(p, v[i], end);
+		*p++ = ' ';
+	}
+	*p++ = op[0];
+	*p++ = '\012';
+	HPDF_Stream_Write(attr->stream, (const HPDF_BYTE *)buf, (HPDF_UINT)(p - buf));
+	attr->cur_pos.x = v[n - 2];
+	attr->cur_pos.y = v[n - 1];
+	if (op[0] == 'm')
+		attr->str_pos = attr->cur_pos;
+}
+
 /* The path with every coordinate times k (k != 1: a dashed stroke drawn
  * in a space scaled by 1/k, see draw_path). */
 static void path_of(haru *c, HPDF_Page pg, const dl_op *o, double k)
 {
 	const double *p = o->pts;
+	HPDF_PageAttr attr = pg->attr;
 #define X(i) (HPDF_REAL)(k * p[i])
 #define Y(i) (HPDF_REAL)(k * fy(c, p[i]))
 	for (int i = 0; i < o->n_verbs; i++) {
+		int in_path = attr->gmode == HPDF_GMODE_PATH_OBJECT;
 		switch (o->verbs[i]) {
 		case DL_MOVE:
-			HPDF_Page_MoveTo(pg, X(0), Y(1));
+			if (in_path)
+				path_op(pg, (HPDF_REAL[]){X(0), Y(1)}, 2, "m");
+			else
+				HPDF_Page_MoveTo(pg, X(0), Y(1));
 			p += 2;
 			break;
 		case DL_LINE:
-			HPDF_Page_LineTo(pg, X(0), Y(1));
+			if (in_path)
+				path_op(pg, (HPDF_REAL[]){X(0), Y(1)}, 2, "l");
+			else
+				HPDF_Page_LineTo(pg, X(0), Y(1));
 			p += 2;
 			break;
 		case DL_CURVE:
-			HPDF_Page_CurveTo(pg, X(0), Y(1), X(2), Y(3), X(4), Y(5));
+			if (in_path)
+				path_op(pg, (HPDF_REAL[]){X(0), Y(1), X(2), Y(3), X(4), Y(5)},
+					6, "c");
+			else
+				HPDF_Page_CurveTo(pg, X(0), Y(1), X(2), Y(3), X(4), Y(5));
 			p += 6;
 			break;
 		case DL_CLOSE:
