@@ -517,6 +517,32 @@ static void test_deterministic(void **state)
 static const char yaml[] = "name: ABS VLCC\nlength_m: 320\n";
 static const unsigned char csv[] = "t_s,psi_deg\n0,0\n1,0.5\n\0binary\xff";
 
+/* pdfdetach saves every attachment of pdf into tmp/sub without a word,
+ * each the bytes given. */
+static void detach_all(const char *pdf, const char *sub, const dl_attachment *at,
+		       int n_at)
+{
+	char dir[128], cmd[512];
+	snprintf(dir, sizeof dir, "%s/%s", tmp, sub);
+	mkdir(dir, 0700);
+	snprintf(cmd, sizeof cmd, "pdfdetach -saveall -o '%s' '%s' 2>&1", dir, pdf);
+	int st;
+	char *out = run(cmd, &st);
+	assert_int_equal(st, 0);
+	assert_string_equal(out, "");
+	free(out);
+	for (int i = 0; i < n_at; i++) {
+		char path[400];
+		snprintf(path, sizeof path, "%s/%s", dir, at[i].name);
+		size_t n;
+		unsigned char *b = imgdiff_read(path, &n);
+		assert_non_null(b);
+		assert_int_equal(n, at[i].len);
+		assert_memory_equal(b, at[i].data, n);
+		free(b);
+	}
+}
+
 static void test_attachments(void **state)
 {
 	if (!have("pdfdetach") || !have("qpdf"))
@@ -530,7 +556,7 @@ static void test_attachments(void **state)
 		{"zigzag-10.csv", csv, 5, NULL, "text/csv"},
 	};
 	dl_haru_opts o = {.attach = at, .n_attach = 3};
-	char pdf[128], cmd[512], dir[128];
+	char pdf[128], cmd[512];
 	snprintf(pdf, sizeof pdf, "%s/att.pdf", tmp);
 	/* no temporary folder is made (H4); were one, it would be in this
 	 * test's own (other programs may be making theirs in /tmp) */
@@ -544,20 +570,7 @@ static void test_attachments(void **state)
 	assert_string_equal(out, "3 embedded files\n1: abs-vlcc.yaml\n"
 			    "2: turning-35-stbd.csv\n3: zigzag-10.csv\n");
 	free(out);
-	snprintf(dir, sizeof dir, "%s/detached", tmp);
-	mkdir(dir, 0700);
-	snprintf(cmd, sizeof cmd, "pdfdetach -saveall -o '%s' '%s'", dir, pdf);
-	assert_int_equal(system(cmd), 0);
-	for (int i = 0; i < 3; i++) {
-		char path[300];
-		snprintf(path, sizeof path, "%s/%s", dir, at[i].name);
-		size_t n;
-		unsigned char *b = imgdiff_read(path, &n);
-		assert_non_null(b);
-		assert_int_equal(n, at[i].len);
-		assert_memory_equal(b, at[i].data, n);
-		free(b);
-	}
+	detach_all(pdf, "detached", at, 3);
 	snprintf(cmd, sizeof cmd, "qpdf --check '%s' >/dev/null 2>&1", pdf);
 	assert_int_equal(system(cmd), 0);
 	/* the description and type are there */
@@ -669,7 +682,7 @@ static void test_attachment_order(void **state)
 	};
 	int na = (int)(sizeof at / sizeof at[0]);
 	dl_haru_opts o = {.attach = at, .n_attach = na};
-	char pdf[128], cmd[512], dir[128];
+	char pdf[128], cmd[512];
 	snprintf(pdf, sizeof pdf, "%s/order.pdf", tmp);
 	assert_int_equal(render(&d, &o, pdf), 0);
 	int st;
@@ -681,23 +694,7 @@ static void test_attachment_order(void **state)
 		 longname);
 	assert_string_equal(out, want);
 	free(out);
-	snprintf(dir, sizeof dir, "%s/order", tmp);
-	mkdir(dir, 0700);
-	snprintf(cmd, sizeof cmd, "pdfdetach -saveall -o '%s' '%s' 2>&1", dir, pdf);
-	out = run(cmd, &st);
-	assert_int_equal(st, 0);
-	assert_string_equal(out, "");
-	free(out);
-	for (int i = 0; i < na; i++) {
-		char path[400];
-		snprintf(path, sizeof path, "%s/%s", dir, at[i].name);
-		size_t n;
-		unsigned char *b = imgdiff_read(path, &n);
-		assert_non_null(b);
-		assert_int_equal(n, at[i].len);
-		assert_memory_equal(b, at[i].data, n);
-		free(b);
-	}
+	detach_all(pdf, "order", at, na);
 	/* the tree's keys are the bare names, in byte order */
 	snprintf(cmd, sizeof cmd, "qpdf --list-attachments '%s' 2>&1", pdf);
 	out = run(cmd, &st);
