@@ -892,6 +892,29 @@ static HPDF_STATUS write_flate_key(HPDF_Dict d, HPDF_Stream s)
 	return HPDF_Stream_WriteStr(s, "/Filter /FlateDecode\012");
 }
 
+/* d's stream replaced by the zlib stream of the n bytes at in, already
+ * filtered.  0, or -1 (the dictionary unchanged). */
+static int set_deflated(haru *c, HPDF_Dict d, const void *in, size_t n)
+{
+	int rc = -1;
+	size_t cap = libdeflate_zlib_compress_bound(c->deflate, n);
+	unsigned char *out = wh_xrealloc(NULL, cap);
+	size_t m = libdeflate_zlib_compress(c->deflate, in, n, out, cap);
+	HPDF_Stream ns = m ? HPDF_MemStream_New(d->mmgr, (HPDF_UINT)m) : NULL;
+	if (ns && HPDF_Stream_Write(ns, out, (HPDF_UINT)m) == HPDF_OK) {
+		if (d->stream)
+			HPDF_Stream_Free(d->stream);
+		d->stream = ns;
+		d->filter = HPDF_STREAM_FILTER_NONE;
+		d->write_fn = write_flate_key;
+		rc = 0;
+	} else if (ns) {
+		HPDF_Stream_Free(ns);
+	}
+	free(out);
+	return rc;
+}
+
 /* The stream d->stream (memory) replaced by the zlib stream of its bytes.
  * 0, or -1 (the dictionary unchanged). */
 static int deflate_stream(haru *c, HPDF_Dict d)
@@ -912,22 +935,8 @@ static int deflate_stream(haru *c, HPDF_Dict d)
 		memcpy(in + got, p, k);
 		got += k;
 	}
-	int rc = -1;
-	size_t cap = libdeflate_zlib_compress_bound(c->deflate, n);
-	unsigned char *out = wh_xrealloc(NULL, cap);
-	size_t m = got == n ? libdeflate_zlib_compress(c->deflate, in, n, out, cap) : 0;
-	HPDF_Stream ns = m ? HPDF_MemStream_New(d->mmgr, (HPDF_UINT)m) : NULL;
-	if (ns && HPDF_Stream_Write(ns, out, (HPDF_UINT)m) == HPDF_OK) {
-		HPDF_Stream_Free(s);
-		d->stream = ns;
-		d->filter = HPDF_STREAM_FILTER_NONE;
-		d->write_fn = write_flate_key;
-		rc = 0;
-	} else if (ns) {
-		HPDF_Stream_Free(ns);
-	}
+	int rc = got == n ? set_deflated(c, d, in, n) : -1;
 	free(in);
-	free(out);
 	return rc;
 }
 
@@ -1146,9 +1155,13 @@ static int attach(haru *c, const dl_haru_opts *o)
 			HPDF_Dict_AddNumber(params, "Size", (HPDF_INT32)at->len);
 			HPDF_Dict_Add(stream, "Params", params);
 		}
-		if (at->len)
-			HPDF_Stream_Write(stream->stream, at->data, (HPDF_UINT)at->len);
-		stream->filter = HPDF_STREAM_FILTER_FLATE_DECODE; /* hook_streams */
+		/* deflated from the caller's bytes (not copied into libharu's
+		 * stream first); failing that, libharu deflates them */
+		if (!c->deflate || set_deflated(c, stream, at->len ? (const void *)at->data : "", at->len) < 0) {
+			if (at->len)
+				HPDF_Stream_Write(stream->stream, at->data, (HPDF_UINT)at->len);
+			stream->filter = HPDF_STREAM_FILTER_FLATE_DECODE;
+		}
 		HPDF_Array_Add(items, HPDF_String_New(mm, at->name, NULL));
 		HPDF_Array_Add(items, fs);
 		if (failed(c, "attaching '%s'", at->name) < 0)
