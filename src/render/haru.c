@@ -49,6 +49,8 @@
 #include <math.h>
 #include <pango/pangocairo.h>
 #include <pango/pangofc-font.h>
+#include <pthread.h>
+#include <stdatomic.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -77,6 +79,17 @@ typedef struct haru_font {
 	unsigned char used[0x10000 / 8]; /* the BMP codes shown in it */
 } haru_font;
 
+/* A stream to deflate before the document is written (run_jobs). */
+typedef struct haru_zjob {
+	HPDF_Dict d;
+	const unsigned char *in;
+	size_t n;
+	unsigned char *own; /* in, when gathered here; else the caller's */
+	int fill;           /* d's stream is empty: on failure, the bytes go in */
+	unsigned char *out;
+	size_t m;
+} haru_zjob;
+
 typedef struct haru_dest {
 	const char *name;
 	HPDF_Destination dst;
@@ -93,6 +106,8 @@ typedef struct haru {
 	struct libdeflate_compressor *deflate;
 	HPDF_UINT hooked; /* cross-reference entries seen by hook_streams */
 	HPDF_Dict_BeforeWriteFunc font_before_write; /* libharu's, Type0 */
+	haru_zjob *jobs;
+	int n_jobs;
 	haru_dest *dests;
 	int n_dests;
 	HPDF_Page *pages;
@@ -892,25 +907,33 @@ static HPDF_STATUS write_flate_key(HPDF_Dict d, HPDF_Stream s)
 	return HPDF_Stream_WriteStr(s, "/Filter /FlateDecode\012");
 }
 
-/* d's stream replaced by the zlib stream of the n bytes at in, already
- * filtered.  0, or -1 (the dictionary unchanged). */
+/* d's stream replaced by the m > 0 zlib bytes at z, already filtered.
+ * 0, or -1 (the dictionary unchanged). */
+static int put_deflated(HPDF_Dict d, const unsigned char *z, size_t m)
+{
+	HPDF_Stream ns = m ? HPDF_MemStream_New(d->mmgr, (HPDF_UINT)m) : NULL;
+	if (!ns)
+		return -1;
+	if (HPDF_Stream_Write(ns, z, (HPDF_UINT)m) != HPDF_OK) {
+		HPDF_Stream_Free(ns);
+		return -1;
+	}
+	if (d->stream)
+		HPDF_Stream_Free(d->stream);
+	d->stream = ns;
+	d->filter = HPDF_STREAM_FILTER_NONE;
+	d->write_fn = write_flate_key;
+	return 0;
+}
+
+/* d's stream replaced by the zlib stream of the n bytes at in.  0, or -1
+ * (the dictionary unchanged). */
 static int set_deflated(haru *c, HPDF_Dict d, const void *in, size_t n)
 {
-	int rc = -1;
 	size_t cap = libdeflate_zlib_compress_bound(c->deflate, n);
 	unsigned char *out = wh_xrealloc(NULL, cap);
 	size_t m = libdeflate_zlib_compress(c->deflate, in, n, out, cap);
-	HPDF_Stream ns = m ? HPDF_MemStream_New(d->mmgr, (HPDF_UINT)m) : NULL;
-	if (ns && HPDF_Stream_Write(ns, out, (HPDF_UINT)m) == HPDF_OK) {
-		if (d->stream)
-			HPDF_Stream_Free(d->stream);
-		d->stream = ns;
-		d->filter = HPDF_STREAM_FILTER_NONE;
-		d->write_fn = write_flate_key;
-		rc = 0;
-	} else if (ns) {
-		HPDF_Stream_Free(ns);
-	}
+	int rc = put_deflated(d, out, m);
 	free(out);
 	return rc;
 }
@@ -978,6 +1001,108 @@ static HPDF_STATUS font_before_write(HPDF_Dict d)
 	if (c && st == HPDF_OK)
 		hook_streams(c);
 	return st;
+}
+
+/*
+ * The big streams, known before the document is written (the attachments,
+ * and the page contents, which libharu adds nothing to when a page ends
+ * outside a path or text object with no graphics state saved), are
+ * deflated together before it, on dl_jobs() threads with a compressor
+ * each: a stream's bytes depend only on its own input and the level, so
+ * the file is the same whatever the threads and their order.  The
+ * threads touch no libharu object; the streams are swapped in afterwards
+ * on this thread.  A job that fails is left to deflate_before_write.
+ */
+static void queue_deflate(haru *c, HPDF_Dict d, const unsigned char *in, size_t n,
+			  unsigned char *own, int fill)
+{
+	c->jobs = wh_xrealloc(c->jobs, (size_t)(c->n_jobs + 1) * sizeof *c->jobs);
+	c->jobs[c->n_jobs++] = (haru_zjob){d, in, n, own, fill, NULL, 0};
+}
+
+typedef struct zqueue {
+	haru_zjob *jobs;
+	int n;
+	atomic_int next;
+} zqueue;
+
+static void *zworker(void *arg)
+{
+	zqueue *q = arg;
+	struct libdeflate_compressor *z = libdeflate_alloc_compressor(HARU_DEFLATE_LEVEL);
+	if (!z)
+		return NULL; /* the other workers take its jobs */
+	for (int i; (i = atomic_fetch_add(&q->next, 1)) < q->n;) {
+		haru_zjob *j = &q->jobs[i];
+		size_t cap = libdeflate_zlib_compress_bound(z, j->n);
+		j->out = malloc(cap);
+		j->m = j->out ? libdeflate_zlib_compress(z, j->n ? j->in : (const unsigned char *)"",
+							 j->n, j->out, cap)
+			      : 0;
+	}
+	libdeflate_free_compressor(z);
+	return NULL;
+}
+
+static int larger_first(const void *a, const void *b)
+{
+	const haru_zjob *x = a, *y = b;
+	return x->n < y->n ? 1 : x->n > y->n ? -1 : 0;
+}
+
+/* The page contents queued (see above), then every job run. */
+static void run_jobs(haru *c)
+{
+	for (HPDF_UINT i = 0; i < c->pdf->page_list->count; i++) {
+		HPDF_Page pg = HPDF_List_ItemAt(c->pdf->page_list, i);
+		HPDF_PageAttr attr = pg ? pg->attr : NULL;
+		HPDF_Dict d = attr ? attr->contents : NULL;
+		if (!d || !d->stream || d->stream->type != HPDF_STREAM_MEMORY ||
+		    d->filter != HPDF_STREAM_FILTER_FLATE_DECODE || d->write_fn ||
+		    attr->gmode != HPDF_GMODE_PAGE_DESCRIPTION ||
+		    (attr->gstate && attr->gstate->prev))
+			continue;
+		size_t n = d->stream->size, got = 0;
+		unsigned char *in = wh_xrealloc(NULL, n ? n : 1);
+		HPDF_UINT bsz = HPDF_MemStream_GetBufSize(d->stream);
+		for (HPDF_UINT b = 0; got < n; b++) {
+			HPDF_UINT len;
+			HPDF_BYTE *p = HPDF_MemStream_GetBufPtr(d->stream, b, &len);
+			if (!p)
+				break;
+			size_t k = n - got < bsz ? n - got : bsz;
+			memcpy(in + got, p, k);
+			got += k;
+		}
+		if (got == n)
+			queue_deflate(c, d, in, n, in, 0);
+		else
+			free(in);
+	}
+	if (c->n_jobs == 0)
+		return;
+	qsort(c->jobs, (size_t)c->n_jobs, sizeof *c->jobs, larger_first);
+	zqueue q = {c->jobs, c->n_jobs, 0};
+	int nt = dl_jobs() - 1;
+	if (nt > c->n_jobs - 1)
+		nt = c->n_jobs - 1;
+	pthread_t t[64];
+	int started = 0;
+	while (started < nt && pthread_create(&t[started], NULL, zworker, &q) == 0)
+		started++;
+	zworker(&q);
+	for (int i = 0; i < started; i++)
+		pthread_join(t[i], NULL);
+	for (int i = 0; i < c->n_jobs; i++) {
+		haru_zjob *j = &c->jobs[i];
+		if ((!j->out || put_deflated(j->d, j->out, j->m) < 0) && j->fill && j->n)
+			HPDF_Stream_Write(j->d->stream, j->in, (HPDF_UINT)j->n);
+		free(j->out);
+		free(j->own);
+	}
+	free(c->jobs);
+	c->jobs = NULL;
+	c->n_jobs = 0;
 }
 
 /* ---- ToUnicode ---------------------------------------------------------- */
@@ -1156,12 +1281,10 @@ static int attach(haru *c, const dl_haru_opts *o)
 			HPDF_Dict_Add(stream, "Params", params);
 		}
 		/* deflated from the caller's bytes (not copied into libharu's
-		 * stream first); failing that, libharu deflates them */
-		if (!c->deflate || set_deflated(c, stream, at->len ? (const void *)at->data : "", at->len) < 0) {
-			if (at->len)
-				HPDF_Stream_Write(stream->stream, at->data, (HPDF_UINT)at->len);
-			stream->filter = HPDF_STREAM_FILTER_FLATE_DECODE;
-		}
+		 * stream first) by run_jobs; failing that, they are copied in
+		 * and deflate_before_write or libharu deflates them */
+		stream->filter = HPDF_STREAM_FILTER_FLATE_DECODE;
+		queue_deflate(c, stream, at->data, at->len, NULL, 1);
 		HPDF_Array_Add(items, HPDF_String_New(mm, at->name, NULL));
 		HPDF_Array_Add(items, fs);
 		if (failed(c, "attaching '%s'", at->name) < 0)
@@ -1278,6 +1401,7 @@ int dl_render_haru(const dl_doc *d, const dl_haru_opts *o, unsigned char **out,
 	for (int i = 0; i < c.n_fonts; i++)
 		if (to_unicode(&c, c.fonts[i]) < 0)
 			goto out;
+	run_jobs(&c);
 	if (c.deflate)
 		hook_streams(&c);
 	rc = save_to(&c, out, n);
@@ -1291,6 +1415,9 @@ out:
 	free(c.fonts);
 	if (c.deflate)
 		libdeflate_free_compressor(c.deflate);
+	for (int i = 0; i < c.n_jobs; i++)
+		free(c.jobs[i].own);
+	free(c.jobs);
 	free(c.dests);
 	free(c.pages);
 	free(c.stack);

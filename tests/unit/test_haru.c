@@ -496,6 +496,12 @@ static void test_labels(void **state)
 	dl_doc_free(&d);
 }
 
+static const char yaml[] = "name: ABS VLCC\nlength_m: 320\n";
+static const unsigned char csv[] = "t_s,psi_deg\n0,0\n1,0.5\n\0binary\xff";
+
+/* The same list gives the same bytes: twice, and with attachments
+ * deflated on one thread or on several (the streams deflated together
+ * before the document is written, see haru.c). */
 static void test_deterministic(void **state)
 {
 	dl_doc d;
@@ -510,12 +516,28 @@ static void test_deterministic(void **state)
 	assert_memory_equal(a, b, na);
 	free(a);
 	free(b);
+	static unsigned char big[200000];
+	for (size_t i = 0; i < sizeof big; i++)
+		big[i] = (unsigned char)("0123456789,.\n"[(i * 7 + i / 13) % 13]);
+	dl_attachment at[] = {
+		{"a.csv", big, sizeof big, NULL, "text/csv"},
+		{"b.csv", big + 1000, sizeof big - 1000, NULL, "text/csv"},
+		{"c.csv", csv, sizeof csv, NULL, NULL},
+		{"d.yaml", (const unsigned char *)yaml, sizeof yaml - 1, NULL, NULL},
+	};
+	dl_haru_opts o = {.attach = at, .n_attach = 4};
+	setenv("WHEELHOUSE_JOBS", "1", 1);
+	assert_int_equal(dl_render_haru(&d, &o, &a, &na, &diag), 0);
+	unsetenv("WHEELHOUSE_JOBS");
+	assert_int_equal(dl_render_haru(&d, &o, &b, &nb, &diag), 0);
+	assert_int_equal(na, nb);
+	assert_memory_equal(a, b, na);
+	free(a);
+	free(b);
 	wh_diag_free(&diag);
 	dl_doc_free(&d);
 }
 
-static const char yaml[] = "name: ABS VLCC\nlength_m: 320\n";
-static const unsigned char csv[] = "t_s,psi_deg\n0,0\n1,0.5\n\0binary\xff";
 
 /* pdfdetach saves every attachment of pdf into tmp/sub without a word,
  * each the bytes given. */
