@@ -938,27 +938,38 @@ static int set_deflated(haru *c, HPDF_Dict d, const void *in, size_t n)
 	return rc;
 }
 
+/* The bytes of the memory stream s, contiguous (caller frees), their
+ * count in *n; NULL if s is not a memory stream or cannot be read. */
+static unsigned char *gather(HPDF_Stream s, size_t *n)
+{
+	if (!s || s->type != HPDF_STREAM_MEMORY)
+		return NULL;
+	size_t got = 0;
+	*n = s->size;
+	unsigned char *in = wh_xrealloc(NULL, *n ? *n : 1);
+	HPDF_UINT bsz = HPDF_MemStream_GetBufSize(s);
+	for (HPDF_UINT i = 0; got < *n; i++) {
+		HPDF_UINT len;
+		HPDF_BYTE *p = HPDF_MemStream_GetBufPtr(s, i, &len);
+		if (!p)
+			break;
+		size_t k = *n - got < bsz ? *n - got : bsz;
+		memcpy(in + got, p, k);
+		got += k;
+	}
+	if (got == *n)
+		return in;
+	free(in);
+	return NULL;
+}
+
 /* The stream d->stream (memory) replaced by the zlib stream of its bytes.
  * 0, or -1 (the dictionary unchanged). */
 static int deflate_stream(haru *c, HPDF_Dict d)
 {
-	HPDF_Stream s = d->stream;
-	if (!s || s->type != HPDF_STREAM_MEMORY)
-		return -1;
-	size_t n = s->size, got = 0;
-	unsigned char *in = wh_xrealloc(NULL, n ? n : 1);
-	HPDF_UINT bufs = HPDF_MemStream_GetBufCount(s);
-	HPDF_UINT bsz = HPDF_MemStream_GetBufSize(s);
-	for (HPDF_UINT i = 0; i < bufs && got < n; i++) {
-		HPDF_UINT len;
-		HPDF_BYTE *p = HPDF_MemStream_GetBufPtr(s, i, &len);
-		size_t k = n - got < bsz ? n - got : bsz;
-		if (!p)
-			break;
-		memcpy(in + got, p, k);
-		got += k;
-	}
-	int rc = got == n ? set_deflated(c, d, in, n) : -1;
+	size_t n;
+	unsigned char *in = gather(d->stream, &n);
+	int rc = in ? set_deflated(c, d, in, n) : -1;
 	free(in);
 	return rc;
 }
@@ -1057,27 +1068,14 @@ static void run_jobs(haru *c)
 		HPDF_Page pg = HPDF_List_ItemAt(c->pdf->page_list, i);
 		HPDF_PageAttr attr = pg ? pg->attr : NULL;
 		HPDF_Dict d = attr ? attr->contents : NULL;
-		if (!d || !d->stream || d->stream->type != HPDF_STREAM_MEMORY ||
-		    d->filter != HPDF_STREAM_FILTER_FLATE_DECODE || d->write_fn ||
+		if (!d || d->filter != HPDF_STREAM_FILTER_FLATE_DECODE || d->write_fn ||
 		    attr->gmode != HPDF_GMODE_PAGE_DESCRIPTION ||
 		    (attr->gstate && attr->gstate->prev))
 			continue;
-		size_t n = d->stream->size, got = 0;
-		unsigned char *in = wh_xrealloc(NULL, n ? n : 1);
-		HPDF_UINT bsz = HPDF_MemStream_GetBufSize(d->stream);
-		for (HPDF_UINT b = 0; got < n; b++) {
-			HPDF_UINT len;
-			HPDF_BYTE *p = HPDF_MemStream_GetBufPtr(d->stream, b, &len);
-			if (!p)
-				break;
-			size_t k = n - got < bsz ? n - got : bsz;
-			memcpy(in + got, p, k);
-			got += k;
-		}
-		if (got == n)
+		size_t n;
+		unsigned char *in = gather(d->stream, &n);
+		if (in)
 			queue_deflate(c, d, in, n, in, 0);
-		else
-			free(in);
 	}
 	if (c->n_jobs == 0)
 		return;
