@@ -29,23 +29,28 @@
  *       (libharu writes no /ID then).  Encrypted, libharu makes the /ID
  *       from time() and the owner password is random (encrypt()): every
  *       encrypted file differs.
- *   H4. attachments live in a private temporary folder only while the
- *       document is made; it is removed on every path.
+ *   H4. an attachment's bytes go from memory into the document: no file
+ *       is written for it, and the EmbeddedFiles tree's keys are the
+ *       names alone, in byte order (attach()).
  */
 #include "render/render.h"
 #include "render/internal.h"
 
 #include <cairo.h>
-#include <errno.h>
 #include <fontconfig/fontconfig.h>
 #include <fcntl.h>
 #include <hpdf.h>
 #include <hpdf_doc.h>
 #include <hpdf_namedict.h>
 #include <hpdf_objects.h>
+#include <hpdf_pages.h>
+#include <hpdf_utils.h>
+#include <libdeflate.h>
 #include <math.h>
 #include <pango/pangocairo.h>
 #include <pango/pangofc-font.h>
+#include <pthread.h>
+#include <stdatomic.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -61,11 +66,29 @@
 /* PDF permission bit 12 (ISO 32000-1 table 22): print at full quality. */
 #define HARU_PRINT_HIGH (1u << 11)
 
+/* libdeflate's level for every stream.  On the report's 15.4 MB of
+ * streams: 6 gives 4.91 MB in 0.26 s of CPU, 1 gives 5.41 MB in 0.11 s,
+ * 9 gives 4.83 MB in 0.83 s; libharu's zlib at its default level made
+ * a file of the same size with 2.1 times level 6's instructions. */
+#define HARU_DEFLATE_LEVEL 6
+
 typedef struct haru_font {
 	char *file;
 	int index;
 	HPDF_Font font;
+	unsigned char used[0x10000 / 8]; /* the BMP codes shown in it */
 } haru_font;
+
+/* A stream to deflate before the document is written (run_jobs). */
+typedef struct haru_zjob {
+	HPDF_Dict d;
+	const unsigned char *in;
+	size_t n;
+	unsigned char *own; /* in, when gathered here; else the caller's */
+	int fill;           /* d's stream is empty: on failure, the bytes go in */
+	unsigned char *out;
+	size_t m;
+} haru_zjob;
 
 typedef struct haru_dest {
 	const char *name;
@@ -78,8 +101,13 @@ typedef struct haru {
 	wh_diag *diag;
 	PangoContext *ctx;
 	HPDF_Encoder utf8;
-	haru_font *fonts;
+	haru_font **fonts;
 	int n_fonts;
+	struct libdeflate_compressor *deflate;
+	HPDF_UINT hooked; /* cross-reference entries seen by hook_streams */
+	HPDF_Dict_BeforeWriteFunc font_before_write; /* libharu's, Type0 */
+	haru_zjob *jobs;
+	int n_jobs;
 	haru_dest *dests;
 	int n_dests;
 	HPDF_Page *pages;
@@ -87,9 +115,6 @@ typedef struct haru {
 	double ctm[6];   /* its user space (list coordinates), for link rects */
 	double (*stack)[6];
 	int depth, cap;
-	char tmpdir[64]; /* attachments; "" none */
-	char **tmpfiles;
-	int n_tmp;
 } haru;
 
 static void on_error(HPDF_STATUS error, HPDF_STATUS detail, void *user)
@@ -100,6 +125,9 @@ static void on_error(HPDF_STATUS error, HPDF_STATUS detail, void *user)
 		c->detail = detail;
 	}
 }
+
+static void mark_used(haru_font *hf, const char *s, size_t n);
+static HPDF_STATUS font_before_write(HPDF_Dict d);
 
 /* H1: 0, or -1 with "libharu error 0xNNNN (detail N) while <what>". */
 static int failed(haru *c, const char *what, ...)
@@ -178,25 +206,64 @@ static void restore(haru *c, HPDF_Page pg)
 
 /* ---- paths -------------------------------------------------------------- */
 
+/*
+ * A path operator inside a path, written as HPDF_Page_MoveTo, _LineTo
+ * and _CurveTo write it ("x y m", "x y l", "x1 y1 x2 y2 x3 y3 c", each
+ * number by libharu's HPDF_FToA) but straight to the page's stream:
+ * those functions spend two thirds of their time clearing a 512-byte
+ * buffer a byte at a time (HPDF_MemSet) on every call, and the report
+ * has about 180,000 of them.  Outside a path (the first MOVE) libharu's
+ * own function is called, which also checks and changes the mode.
+ */
+static void path_op(HPDF_Page pg, const HPDF_REAL *v, int n, const char *op)
+{
+	HPDF_PageAttr attr = pg->attr;
+	char buf[6 * (HPDF_REAL_LEN + 2) + 4];
+	char *p = buf, *end = buf + sizeof buf - 4;
+	for (int i = 0; i < n; i++) {
+		p = HPDF_FToA(p, v[i], end);
+		*p++ = ' ';
+	}
+	*p++ = op[0];
+	*p++ = '\012';
+	HPDF_Stream_Write(attr->stream, (const HPDF_BYTE *)buf, (HPDF_UINT)(p - buf));
+	attr->cur_pos.x = v[n - 2];
+	attr->cur_pos.y = v[n - 1];
+	if (op[0] == 'm')
+		attr->str_pos = attr->cur_pos;
+}
+
 /* The path with every coordinate times k (k != 1: a dashed stroke drawn
  * in a space scaled by 1/k, see draw_path). */
 static void path_of(haru *c, HPDF_Page pg, const dl_op *o, double k)
 {
 	const double *p = o->pts;
+	HPDF_PageAttr attr = pg->attr;
 #define X(i) (HPDF_REAL)(k * p[i])
 #define Y(i) (HPDF_REAL)(k * fy(c, p[i]))
 	for (int i = 0; i < o->n_verbs; i++) {
+		int in_path = attr->gmode == HPDF_GMODE_PATH_OBJECT;
 		switch (o->verbs[i]) {
 		case DL_MOVE:
-			HPDF_Page_MoveTo(pg, X(0), Y(1));
+			if (in_path)
+				path_op(pg, (HPDF_REAL[]){X(0), Y(1)}, 2, "m");
+			else
+				HPDF_Page_MoveTo(pg, X(0), Y(1));
 			p += 2;
 			break;
 		case DL_LINE:
-			HPDF_Page_LineTo(pg, X(0), Y(1));
+			if (in_path)
+				path_op(pg, (HPDF_REAL[]){X(0), Y(1)}, 2, "l");
+			else
+				HPDF_Page_LineTo(pg, X(0), Y(1));
 			p += 2;
 			break;
 		case DL_CURVE:
-			HPDF_Page_CurveTo(pg, X(0), Y(1), X(2), Y(3), X(4), Y(5));
+			if (in_path)
+				path_op(pg, (HPDF_REAL[]){X(0), Y(1), X(2), Y(3), X(4), Y(5)},
+					6, "c");
+			else
+				HPDF_Page_CurveTo(pg, X(0), Y(1), X(2), Y(3), X(4), Y(5));
 			p += 6;
 			break;
 		case DL_CLOSE:
@@ -267,7 +334,7 @@ static void draw_path(haru *c, HPDF_Page pg, const dl_op *o)
 
 /* The libharu font of Pango's font: its file (and face index), loaded
  * once per document.  NULL on failure (reported). */
-static HPDF_Font font_of(haru *c, PangoFont *pf)
+static haru_font *font_of(haru *c, PangoFont *pf)
 {
 	FcPattern *pat = pango_fc_font_get_pattern(PANGO_FC_FONT(pf));
 	FcChar8 *file = NULL;
@@ -278,9 +345,9 @@ static HPDF_Font font_of(haru *c, PangoFont *pf)
 	}
 	FcPatternGetInteger(pat, FC_INDEX, 0, &index);
 	for (int i = 0; i < c->n_fonts; i++)
-		if (!strcmp(c->fonts[i].file, (const char *)file) &&
-		    c->fonts[i].index == index)
-			return c->fonts[i].font;
+		if (!strcmp(c->fonts[i]->file, (const char *)file) &&
+		    c->fonts[i]->index == index)
+			return c->fonts[i];
 	size_t len = strlen((const char *)file);
 	const char *name =
 		len > 4 && !strcasecmp((const char *)file + len - 4, ".ttc")
@@ -295,15 +362,29 @@ static HPDF_Font font_of(haru *c, PangoFont *pf)
 			      (const char *)file);
 		return NULL;
 	}
+	/* the font file is made while the document is written (see
+	 * font_before_write); every Type0 font has libharu's same hook */
+	if (f->before_write_fn != font_before_write) {
+		if (c->font_before_write && c->font_before_write != f->before_write_fn) {
+			wh_diag_error(c->diag, NULL, 0, 0, "libharu's font '%s' is not "
+				      "the kind expected", (const char *)file);
+			return NULL;
+		}
+		c->font_before_write = f->before_write_fn;
+		f->before_write_fn = font_before_write;
+	}
+	haru_font *hf = wh_xrealloc(NULL, sizeof *hf);
+	*hf = (haru_font){.file = wh_xstrdup((const char *)file), .index = index, .font = f};
 	c->fonts = wh_xrealloc(c->fonts, (size_t)(c->n_fonts + 1) * sizeof *c->fonts);
-	c->fonts[c->n_fonts++] = (haru_font){wh_xstrdup((const char *)file), index, f};
-	return f;
+	c->fonts[c->n_fonts++] = hf;
+	return hf;
 }
 
-/* Show bytes [a, b) of s at x, y (list space). */
-static void show(haru *c, HPDF_Page pg, const char *s, int a, int b, double x,
-		 double y)
+/* Show bytes [a, b) of s at x, y (list space) in hf. */
+static void show(haru *c, HPDF_Page pg, haru_font *hf, const char *s, int a,
+		 int b, double x, double y)
 {
+	mark_used(hf, s + a, (size_t)(b - a));
 	char *piece = g_strndup(s + a, (gsize)(b - a));
 	HPDF_Page_TextOut(pg, (HPDF_REAL)x, (HPDF_REAL)fy(c, y), piece);
 	g_free(piece);
@@ -315,7 +396,7 @@ static void show(haru *c, HPDF_Page pg, const char *s, int a, int b, double x,
  * piece wherever libharu's advance (the /W widths) would be more than
  * HARU_DRIFT_PT away from Pango's.  Right-to-left items are shown whole.
  */
-static void show_item(haru *c, HPDF_Page pg, HPDF_Font f, double size,
+static void show_item(haru *c, HPDF_Page pg, haru_font *hf, double size,
 		      const char *text, const PangoGlyphItem *gi, double x,
 		      double y)
 {
@@ -323,7 +404,7 @@ static void show_item(haru *c, HPDF_Page pg, HPDF_Font f, double size,
 	const PangoGlyphString *gs = gi->glyphs;
 	const char *s = text + it->offset;
 	if (it->analysis.level & 1 || gs->num_glyphs == 0) {
-		show(c, pg, s, 0, it->length, x, y);
+		show(c, pg, hf, s, 0, it->length, x, y);
 		return;
 	}
 	int start = 0;        /* byte offset of the piece in the item */
@@ -334,18 +415,18 @@ static void show_item(haru *c, HPDF_Page pg, HPDF_Font f, double size,
 		int first = g == 0 || gs->log_clusters[g - 1] != cl;
 		if (first && cl > start) {
 			HPDF_TextWidth tw = HPDF_Font_TextWidth(
-				f, (const HPDF_BYTE *)s + start, (HPDF_UINT)(cl - start));
+				hf->font, (const HPDF_BYTE *)s + start, (HPDF_UINT)(cl - start));
 			/* pens, not ink: a glyph's own x_offset moves only it */
 			double haru_x = px + tw.width * size / 1000;
 			if (fabs(haru_x - pango_x) > HARU_DRIFT_PT) {
-				show(c, pg, s, start, cl, px, y);
+				show(c, pg, hf, s, start, cl, px, y);
 				start = cl;
 				px = pango_x;
 			}
 		}
 		pango_x += gs->glyphs[g].geometry.width / (double)PANGO_SCALE;
 	}
-	show(c, pg, s, start, it->length, px, y);
+	show(c, pg, hf, s, start, it->length, px, y);
 }
 
 /*
@@ -423,7 +504,7 @@ static int draw_text(haru *c, HPDF_Page pg, const dl_op *o)
 		double base = top + pango_layout_iter_get_baseline(it) / (double)PANGO_SCALE -
 			      run->y_offset / (double)PANGO_SCALE;
 		double x = o->x + log.x / (double)PANGO_SCALE;
-		HPDF_Font f = font_of(c, run->item->analysis.font);
+		haru_font *f = font_of(c, run->item->analysis.font);
 		if (!f) {
 			rc = -1;
 			break;
@@ -432,7 +513,7 @@ static int draw_text(haru *c, HPDF_Page pg, const dl_op *o)
 		if (outline)
 			glyph_outlines(c, pg, run, x, base);
 		HPDF_Page_BeginText(pg);
-		HPDF_Page_SetFontAndSize(pg, f, (HPDF_REAL)size);
+		HPDF_Page_SetFontAndSize(pg, f->font, (HPDF_REAL)size);
 		if (outline)
 			HPDF_Page_SetTextRenderingMode(pg, HPDF_INVISIBLE);
 		show_item(c, pg, f, size, text, run, x, base);
@@ -799,6 +880,312 @@ static int make_info(haru *c, const dl_doc *d)
 	return failed(c, "setting the document information");
 }
 
+/* ---- compression ------------------------------------------------------- */
+
+/*
+ * libharu deflates each stream with zlib's default level while the
+ * document is written (HPDF_COMP_ALL); for the report that was most of
+ * the render's time.  Instead each stream is deflated once with
+ * libdeflate, into an already-filtered stream: its dictionary's filter
+ * set to none (libharu then copies the bytes as they are, encrypting them
+ * when the document is, and drops its own /Filter) and its write_fn adding
+ * /Filter /FlateDecode.  A stream is deflated when libharu writes its
+ * dictionary (its before_write_fn), after libharu's own last change to it
+ * (a font's before_write_fn sets the filter of its CMap and CIDToGIDMap
+ * streams again, and makes its font file only then).  Everything a
+ * stream hook needs is reached through the dictionary's error record,
+ * whose user_data is the document's haru (the error handler's).
+ */
+static haru *haru_of(HPDF_Dict d)
+{
+	return d->error ? d->error->user_data : NULL;
+}
+
+static HPDF_STATUS write_flate_key(HPDF_Dict d, HPDF_Stream s)
+{
+	(void)d;
+	return HPDF_Stream_WriteStr(s, "/Filter /FlateDecode\012");
+}
+
+/* d's stream replaced by the m > 0 zlib bytes at z, already filtered.
+ * 0, or -1 (the dictionary unchanged). */
+static int put_deflated(HPDF_Dict d, const unsigned char *z, size_t m)
+{
+	HPDF_Stream ns = m ? HPDF_MemStream_New(d->mmgr, (HPDF_UINT)m) : NULL;
+	if (!ns)
+		return -1;
+	if (HPDF_Stream_Write(ns, z, (HPDF_UINT)m) != HPDF_OK) {
+		HPDF_Stream_Free(ns);
+		return -1;
+	}
+	if (d->stream)
+		HPDF_Stream_Free(d->stream);
+	d->stream = ns;
+	d->filter = HPDF_STREAM_FILTER_NONE;
+	d->write_fn = write_flate_key;
+	return 0;
+}
+
+/* d's stream replaced by the zlib stream of the n bytes at in.  0, or -1
+ * (the dictionary unchanged). */
+static int set_deflated(haru *c, HPDF_Dict d, const void *in, size_t n)
+{
+	size_t cap = libdeflate_zlib_compress_bound(c->deflate, n);
+	unsigned char *out = wh_xrealloc(NULL, cap);
+	size_t m = libdeflate_zlib_compress(c->deflate, in, n, out, cap);
+	int rc = put_deflated(d, out, m);
+	free(out);
+	return rc;
+}
+
+/* The bytes of the memory stream s, contiguous (caller frees), their
+ * count in *n; NULL if s is not a memory stream or cannot be read. */
+static unsigned char *gather(HPDF_Stream s, size_t *n)
+{
+	if (!s || s->type != HPDF_STREAM_MEMORY)
+		return NULL;
+	size_t got = 0;
+	*n = s->size;
+	unsigned char *in = wh_xrealloc(NULL, *n ? *n : 1);
+	HPDF_UINT bsz = HPDF_MemStream_GetBufSize(s);
+	for (HPDF_UINT i = 0; got < *n; i++) {
+		HPDF_UINT len;
+		HPDF_BYTE *p = HPDF_MemStream_GetBufPtr(s, i, &len);
+		if (!p)
+			break;
+		size_t k = *n - got < bsz ? *n - got : bsz;
+		memcpy(in + got, p, k);
+		got += k;
+	}
+	if (got == *n)
+		return in;
+	free(in);
+	return NULL;
+}
+
+/* The stream d->stream (memory) replaced by the zlib stream of its bytes.
+ * 0, or -1 (the dictionary unchanged). */
+static int deflate_stream(haru *c, HPDF_Dict d)
+{
+	size_t n;
+	unsigned char *in = gather(d->stream, &n);
+	int rc = in ? set_deflated(c, d, in, n) : -1;
+	free(in);
+	return rc;
+}
+
+/* A stream dictionary's before_write_fn: deflated now if libharu would
+ * (its filter then, not when hooked: a font sets its CMap's and
+ * CIDToGIDMap's while it is written). */
+static HPDF_STATUS deflate_before_write(HPDF_Dict d)
+{
+	haru *c = haru_of(d);
+	d->before_write_fn = NULL;
+	if (c && c->deflate && d->filter == HPDF_STREAM_FILTER_FLATE_DECODE)
+		deflate_stream(c, d); /* on failure libharu deflates it */
+	return HPDF_OK;
+}
+
+/* Every stream dictionary in the document's cross-reference table from
+ * entry c->hooked on gets deflate_before_write (libharu's own
+ * dictionaries with hooks of theirs are left to it). */
+static void hook_streams(haru *c)
+{
+	HPDF_List l = c->pdf->xref->entries;
+	for (; c->hooked < l->count; c->hooked++) {
+		HPDF_XrefEntry e = HPDF_List_ItemAt(l, c->hooked);
+		HPDF_Obj_Header *h = e ? e->obj : NULL;
+		if (!h || (h->obj_class & HPDF_OCLASS_ANY) != HPDF_OCLASS_DICT)
+			continue;
+		HPDF_Dict d = e->obj;
+		if (d->stream && !d->before_write_fn && !d->write_fn && !d->after_write_fn)
+			d->before_write_fn = deflate_before_write;
+	}
+}
+
+/* A Type0 font's before_write_fn: libharu's (which makes the font
+ * descriptor and the subset font file), then the new streams hooked. */
+static HPDF_STATUS font_before_write(HPDF_Dict d)
+{
+	haru *c = haru_of(d);
+	HPDF_STATUS st = c && c->font_before_write ? c->font_before_write(d) : HPDF_OK;
+	if (c && st == HPDF_OK)
+		hook_streams(c);
+	return st;
+}
+
+/*
+ * The big streams, known before the document is written (the attachments,
+ * and the page contents, which libharu adds nothing to when a page ends
+ * outside a path or text object with no graphics state saved), are
+ * deflated together before it, on dl_jobs() threads with a compressor
+ * each: a stream's bytes depend only on its own input and the level, so
+ * the file is the same whatever the threads and their order.  The
+ * threads touch no libharu object; the streams are swapped in afterwards
+ * on this thread.  A job that fails is left to deflate_before_write.
+ */
+static void queue_deflate(haru *c, HPDF_Dict d, const unsigned char *in, size_t n,
+			  unsigned char *own, int fill)
+{
+	c->jobs = wh_xrealloc(c->jobs, (size_t)(c->n_jobs + 1) * sizeof *c->jobs);
+	c->jobs[c->n_jobs++] = (haru_zjob){d, in, n, own, fill, NULL, 0};
+}
+
+typedef struct zqueue {
+	haru_zjob *jobs;
+	int n;
+	atomic_int next;
+} zqueue;
+
+static void *zworker(void *arg)
+{
+	zqueue *q = arg;
+	struct libdeflate_compressor *z = libdeflate_alloc_compressor(HARU_DEFLATE_LEVEL);
+	if (!z)
+		return NULL; /* the other workers take its jobs */
+	for (int i; (i = atomic_fetch_add(&q->next, 1)) < q->n;) {
+		haru_zjob *j = &q->jobs[i];
+		size_t cap = libdeflate_zlib_compress_bound(z, j->n);
+		j->out = malloc(cap);
+		j->m = j->out ? libdeflate_zlib_compress(z, j->n ? j->in : (const unsigned char *)"",
+							 j->n, j->out, cap)
+			      : 0;
+	}
+	libdeflate_free_compressor(z);
+	return NULL;
+}
+
+static int larger_first(const void *a, const void *b)
+{
+	const haru_zjob *x = a, *y = b;
+	return x->n < y->n ? 1 : x->n > y->n ? -1 : 0;
+}
+
+/* The page contents queued (see above), then every job run. */
+static void run_jobs(haru *c)
+{
+	for (HPDF_UINT i = 0; i < c->pdf->page_list->count; i++) {
+		HPDF_Page pg = HPDF_List_ItemAt(c->pdf->page_list, i);
+		HPDF_PageAttr attr = pg ? pg->attr : NULL;
+		HPDF_Dict d = attr ? attr->contents : NULL;
+		if (!d || d->filter != HPDF_STREAM_FILTER_FLATE_DECODE || d->write_fn ||
+		    attr->gmode != HPDF_GMODE_PAGE_DESCRIPTION ||
+		    (attr->gstate && attr->gstate->prev))
+			continue;
+		size_t n;
+		unsigned char *in = gather(d->stream, &n);
+		if (in)
+			queue_deflate(c, d, in, n, in, 0);
+	}
+	if (c->n_jobs == 0)
+		return;
+	qsort(c->jobs, (size_t)c->n_jobs, sizeof *c->jobs, larger_first);
+	zqueue q = {c->jobs, c->n_jobs, 0};
+	int nt = dl_jobs() - 1;
+	if (nt > c->n_jobs - 1)
+		nt = c->n_jobs - 1;
+	pthread_t t[64];
+	int started = 0;
+	while (started < nt && pthread_create(&t[started], NULL, zworker, &q) == 0)
+		started++;
+	zworker(&q);
+	for (int i = 0; i < started; i++)
+		pthread_join(t[i], NULL);
+	for (int i = 0; i < c->n_jobs; i++) {
+		haru_zjob *j = &c->jobs[i];
+		if ((!j->out || put_deflated(j->d, j->out, j->m) < 0) && j->fill && j->n)
+			HPDF_Stream_Write(j->d->stream, j->in, (HPDF_UINT)j->n);
+		free(j->out);
+		free(j->own);
+	}
+	free(c->jobs);
+	c->jobs = NULL;
+	c->n_jobs = 0;
+}
+
+/* ---- ToUnicode ---------------------------------------------------------- */
+
+/*
+ * libharu 2.3.0 gives each UTF-8 font a /ToUnicode stream that is not a
+ * ToUnicode CMap: it is its encoding CMap (CMapType 1, "1 begincidrange
+ * <0000> <FFFF> 0", which maps codes to CIDs, not to text) with a
+ * notdefrange of one-byte codes in a two-byte code space.  Poppler warns
+ * "Invalid 'begincidrange' operator in ToUnicode CMap" for every font.
+ * With that encoding a shown code is the character's UTF-16 code unit
+ * (BMP only), so the stream is rewritten as the identity over the codes
+ * the document shows in that font: bfranges of consecutive codes, within
+ * one high byte, at most 100 to a block.
+ */
+static void mark_used(haru_font *hf, const char *s, size_t n)
+{
+	const char *end = s + n;
+	while (s < end) {
+		gunichar u = g_utf8_get_char_validated(s, end - s);
+		if (u == (gunichar)-1 || u == (gunichar)-2)
+			break;
+		if (u < 0x10000)
+			hf->used[u >> 3] |= (unsigned char)(1u << (u & 7));
+		s = g_utf8_next_char(s);
+	}
+}
+
+static int is_used(const haru_font *hf, unsigned u)
+{
+	return hf->used[u >> 3] >> (u & 7) & 1;
+}
+
+static int to_unicode(haru *c, haru_font *hf)
+{
+	HPDF_Dict tu = HPDF_Dict_GetItem(hf->font, "ToUnicode", HPDF_OCLASS_DICT);
+	if (!tu || !tu->stream)
+		return failed(c, "finding the ToUnicode CMap of '%s'", hf->file);
+	wh_buf b = {0};
+	wh_buf_printf(&b, "/CIDInit /ProcSet findresource begin\n12 dict begin\n"
+		    "begincmap\n/CIDSystemInfo << /Registry (Adobe) /Ordering (UCS) "
+		    "/Supplement 0 >> def\n/CMapName /Adobe-Identity-UCS def\n"
+		    "/CMapType 2 def\n1 begincodespacerange\n<0000> <FFFF>\n"
+		    "endcodespacerange\n");
+	unsigned lo[100], hi[100];
+	int n = 0;
+	for (unsigned u = 0; u <= 0x10000; u++) {
+		int in = u < 0x10000 && is_used(hf, u);
+		if (in && (n == 0 || hi[n - 1] != u - 1 || (u & 0xFF) == 0)) {
+			if (n == 100) {
+				wh_buf_printf(&b, "100 beginbfrange\n");
+				for (int i = 0; i < n; i++)
+					wh_buf_printf(&b, "<%04X> <%04X> <%04X>\n", lo[i], hi[i], lo[i]);
+				wh_buf_printf(&b, "endbfrange\n");
+				n = 0;
+			}
+			lo[n] = hi[n] = u;
+			n++;
+		} else if (in) {
+			hi[n - 1] = u;
+		}
+	}
+	if (n > 0) {
+		wh_buf_printf(&b, "%d beginbfrange\n", n);
+		for (int i = 0; i < n; i++)
+			wh_buf_printf(&b, "<%04X> <%04X> <%04X>\n", lo[i], hi[i], lo[i]);
+		wh_buf_printf(&b, "endbfrange\n");
+	}
+	wh_buf_printf(&b, "endcmap\nCMapName currentdict /CMap defineresource pop\n"
+		    "end\nend\n");
+	HPDF_Stream ns = HPDF_MemStream_New(tu->mmgr, (HPDF_UINT)b.len);
+	if (ns && HPDF_Stream_Write(ns, (const HPDF_BYTE *)b.data, (HPDF_UINT)b.len) == HPDF_OK) {
+		HPDF_Stream_Free(tu->stream);
+		tu->stream = ns;
+	} else if (ns) {
+		HPDF_Stream_Free(ns);
+	}
+	wh_buf_free(&b);
+	/* the encoding CMap's own entries; a ToUnicode stream has none */
+	static const char *const keys[] = {"Type", "CMapName", "CIDSystemInfo", "WMode"};
+	for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++)
+		HPDF_Dict_RemoveElement(tu, keys[i]);
+	return failed(c, "writing the ToUnicode CMap of '%s'", hf->file);
+}
+
 /* ---- attachments -------------------------------------------------------- */
 
 static int by_name(const void *a, const void *b)
@@ -808,24 +1195,18 @@ static int by_name(const void *a, const void *b)
 	return strcmp(x->name, y->name);
 }
 
-static int write_file(const char *path, const unsigned char *p, size_t n)
-{
-	FILE *f = fopen(path, "wbx");
-	if (!f)
-		return -1;
-	size_t w = n ? fwrite(p, 1, n, f) : 0;
-	int rc = fclose(f);
-	return w == n && rc == 0 ? 0 : -1;
-}
-
 /*
- * HPDF_AttachFile(pdf, path) reads the file when the document is saved
- * and writes `path` itself as the file specification's /F and as its key
- * in the EmbeddedFiles name tree.  Each attachment is written under its
- * own name into a private folder; the /F and the key are then set to the
- * bare name (with /UF, /Desc, the stream's /Subtype and /Params /Size)
- * through the dictionary API.  libharu's name tree insertion sorts wrongly
- * in some orders; attaching in sorted order only ever appends.
+ * Each attachment is a file specification (/Type /Filespec, /F and /UF
+ * the name, /Desc) whose /EF /F is an embedded-file stream (/Subtype the
+ * MIME type, /Params /Size) holding the bytes deflated once.  libharu's
+ * HPDF_AttachFile is not used: it reads a file by its path and writes
+ * that path as the name, and its name tree (HPDF_NameTree_Add) both
+ * compares keys by length before bytes (HPDF_String_Cmp) and, inserting
+ * a key before others, drops the key's value (HPDF_Array_Insert looks the
+ * target up through the new object's class, a proxy, so it is never
+ * found), which left the report's tree with a key without a value and
+ * every later pair shifted.  The EmbeddedFiles tree is one /Names array
+ * written here in byte order (strcmp, as the tree's keys must be).
  */
 static int attach(haru *c, const dl_haru_opts *o)
 {
@@ -851,81 +1232,66 @@ static int attach(haru *c, const dl_haru_opts *o)
 				      a[i]->name);
 			goto out;
 		}
-	const char *tmp = getenv("TMPDIR");
-	snprintf(c->tmpdir, sizeof c->tmpdir, "%s/wh-haru-XXXXXX",
-		 tmp && *tmp && strlen(tmp) < 40 ? tmp : "/tmp");
-	if (!mkdtemp(c->tmpdir)) {
-		wh_diag_error(c->diag, NULL, 0, 0, "cannot make a temporary folder "
-			      "for the attachments (%s): %s", c->tmpdir, strerror(errno));
-		c->tmpdir[0] = 0;
+	HPDF_MMgr mm = c->pdf->mmgr;
+	HPDF_Xref xref = c->pdf->xref;
+	HPDF_NameDict names = HPDF_NameDict_New(mm, xref);
+	HPDF_NameTree tree = HPDF_NameTree_New(mm, xref);
+	HPDF_Array items = tree ? HPDF_Dict_GetItem(tree, "Names", HPDF_OCLASS_ARRAY)
+				: NULL;
+	if (names && tree) {
+		HPDF_Catalog_SetNames(c->pdf->catalog, names);
+		HPDF_NameDict_SetNameTree(names, HPDF_NAME_EMBEDDED_FILES, tree);
+	}
+	if (failed(c, "making the EmbeddedFiles name tree") < 0)
+		goto out;
+	if (!items) {
+		wh_diag_error(c->diag, NULL, 0, 0, "libharu's name tree has no /Names");
 		goto out;
 	}
-	c->tmpfiles = wh_xrealloc(NULL, (size_t)o->n_attach * sizeof *c->tmpfiles);
-	HPDF_MMgr mm = c->pdf->mmgr;
 	for (int i = 0; i < o->n_attach; i++) {
-		char path[300];
-		snprintf(path, sizeof path, "%s/%s", c->tmpdir, a[i]->name);
-		if (write_file(path, a[i]->data, a[i]->len) < 0) {
-			wh_diag_error(c->diag, NULL, 0, 0, "cannot write the attachment "
-				      "'%s' to %s: %s", a[i]->name, path, strerror(errno));
-			remove(path);
+		const dl_attachment *at = a[i];
+		HPDF_Dict fs = HPDF_Dict_New(mm);
+		if (fs)
+			HPDF_Xref_Add(xref, fs);
+		HPDF_Dict ef = HPDF_Dict_New(mm);
+		HPDF_Dict stream = HPDF_DictStream_New(mm, xref);
+		if (failed(c, "attaching '%s'", at->name) < 0)
+			goto out;
+		if (!fs || !ef || !stream) {
+			wh_diag_error(c->diag, NULL, 0, 0, "libharu cannot make the "
+				      "attachment '%s'", at->name);
 			goto out;
 		}
-		c->tmpfiles[c->n_tmp++] = wh_xstrdup(path);
-		HPDF_EmbeddedFile ef = HPDF_AttachFile(c->pdf, path);
-		if (failed(c, "attaching '%s'", a[i]->name) < 0)
-			goto out;
-		HPDF_Dict eff = HPDF_Dict_GetItem(ef, "EF", HPDF_OCLASS_DICT);
-		HPDF_Dict stream = eff ? HPDF_Dict_GetItem(eff, "F", HPDF_OCLASS_DICT) : NULL;
-		HPDF_Dict names = HPDF_Catalog_GetNames(c->pdf->catalog);
-		HPDF_NameTree tree = HPDF_NameDict_GetNameTree(names, HPDF_NAME_EMBEDDED_FILES);
-		HPDF_Array items = tree ? HPDF_Dict_GetItem(tree, "Names", HPDF_OCLASS_ARRAY)
-					: NULL;
-		HPDF_String key = items ? HPDF_Array_GetItem(items, HPDF_Array_Items(items) - 2,
-							    HPDF_OCLASS_STRING)
-					: NULL;
-		if (!stream || !key) {
-			wh_diag_error(c->diag, NULL, 0, 0, "libharu's attachment of '%s' "
-				      "is not the dictionaries expected", a[i]->name);
-			goto out;
-		}
-		HPDF_String_SetValue(key, a[i]->name);
-		/* libharu 2.3.0 types it /F; a file specification is /Filespec */
-		HPDF_Dict_AddName(ef, "Type", "Filespec");
-		HPDF_Dict_Add(ef, "F", HPDF_String_New(mm, a[i]->name, NULL));
-		HPDF_Dict_Add(ef, "UF", HPDF_String_New(mm, a[i]->name, c->utf8));
-		if (a[i]->description)
-			HPDF_Dict_Add(ef, "Desc", HPDF_String_New(mm, a[i]->description,
+		HPDF_Dict_AddName(fs, "Type", "Filespec");
+		HPDF_Dict_Add(fs, "F", HPDF_String_New(mm, at->name, NULL));
+		HPDF_Dict_Add(fs, "UF", HPDF_String_New(mm, at->name, c->utf8));
+		if (at->description)
+			HPDF_Dict_Add(fs, "Desc", HPDF_String_New(mm, at->description,
 								  c->utf8));
+		HPDF_Dict_Add(fs, "EF", ef);
+		HPDF_Dict_Add(ef, "F", stream);
 		HPDF_Dict_AddName(stream, "Type", "EmbeddedFile");
-		if (a[i]->mime)
-			HPDF_Dict_AddName(stream, "Subtype", a[i]->mime);
+		if (at->mime)
+			HPDF_Dict_AddName(stream, "Subtype", at->mime);
 		HPDF_Dict params = HPDF_Dict_New(mm);
 		if (params) {
-			HPDF_Dict_AddNumber(params, "Size", (HPDF_INT32)a[i]->len);
+			HPDF_Dict_AddNumber(params, "Size", (HPDF_INT32)at->len);
 			HPDF_Dict_Add(stream, "Params", params);
 		}
-		if (failed(c, "naming the attachment '%s'", a[i]->name) < 0)
+		/* deflated from the caller's bytes (not copied into libharu's
+		 * stream first) by run_jobs; failing that, they are copied in
+		 * and deflate_before_write or libharu deflates them */
+		stream->filter = HPDF_STREAM_FILTER_FLATE_DECODE;
+		queue_deflate(c, stream, at->data, at->len, NULL, 1);
+		HPDF_Array_Add(items, HPDF_String_New(mm, at->name, NULL));
+		HPDF_Array_Add(items, fs);
+		if (failed(c, "attaching '%s'", at->name) < 0)
 			goto out;
 	}
 	rc = 0;
 out:
 	free(a);
 	return rc;
-}
-
-static void remove_tmp(haru *c)
-{
-	for (int i = 0; i < c->n_tmp; i++) {
-		remove(c->tmpfiles[i]);
-		free(c->tmpfiles[i]);
-	}
-	free(c->tmpfiles);
-	c->tmpfiles = NULL;
-	c->n_tmp = 0;
-	if (c->tmpdir[0])
-		rmdir(c->tmpdir);
-	c->tmpdir[0] = 0;
 }
 
 /* ---- encryption --------------------------------------------------------- */
@@ -1018,6 +1384,7 @@ int dl_render_haru(const dl_doc *d, const dl_haru_opts *o, unsigned char **out,
 	c.ctx = pango_font_map_create_context(dl_text_fontmap());
 	dl_text_setup_context(c.ctx);
 	HPDF_SetCompressionMode(c.pdf, HPDF_COMP_ALL);
+	c.deflate = libdeflate_alloc_compressor(HARU_DEFLATE_LEVEL);
 	HPDF_UseUTFEncodings(c.pdf);
 	c.utf8 = HPDF_GetEncoder(c.pdf, "UTF-8");
 	int rc = -1;
@@ -1029,14 +1396,26 @@ int dl_render_haru(const dl_doc *d, const dl_haru_opts *o, unsigned char **out,
 	for (int i = 0; i < d->n_pages; i++)
 		if (draw_page(&c, i, &d->pages[i]) < 0)
 			goto out;
+	for (int i = 0; i < c.n_fonts; i++)
+		if (to_unicode(&c, c.fonts[i]) < 0)
+			goto out;
+	run_jobs(&c);
+	if (c.deflate)
+		hook_streams(&c);
 	rc = save_to(&c, out, n);
 out:
 	HPDF_Free(c.pdf);
-	remove_tmp(&c);
 	g_object_unref(c.ctx);
-	for (int i = 0; i < c.n_fonts; i++)
-		free(c.fonts[i].file);
+	for (int i = 0; i < c.n_fonts; i++) {
+		free(c.fonts[i]->file);
+		free(c.fonts[i]);
+	}
 	free(c.fonts);
+	if (c.deflate)
+		libdeflate_free_compressor(c.deflate);
+	for (int i = 0; i < c.n_jobs; i++)
+		free(c.jobs[i].own);
+	free(c.jobs);
 	free(c.dests);
 	free(c.pages);
 	free(c.stack);

@@ -496,6 +496,12 @@ static void test_labels(void **state)
 	dl_doc_free(&d);
 }
 
+static const char yaml[] = "name: ABS VLCC\nlength_m: 320\n";
+static const unsigned char csv[] = "t_s,psi_deg\n0,0\n1,0.5\n\0binary\xff";
+
+/* The same list gives the same bytes: twice, and with attachments
+ * deflated on one thread or on several (the streams deflated together
+ * before the document is written, see haru.c). */
 static void test_deterministic(void **state)
 {
 	dl_doc d;
@@ -510,12 +516,54 @@ static void test_deterministic(void **state)
 	assert_memory_equal(a, b, na);
 	free(a);
 	free(b);
+	static unsigned char big[200000];
+	for (size_t i = 0; i < sizeof big; i++)
+		big[i] = (unsigned char)("0123456789,.\n"[(i * 7 + i / 13) % 13]);
+	dl_attachment at[] = {
+		{"a.csv", big, sizeof big, NULL, "text/csv"},
+		{"b.csv", big + 1000, sizeof big - 1000, NULL, "text/csv"},
+		{"c.csv", csv, sizeof csv, NULL, NULL},
+		{"d.yaml", (const unsigned char *)yaml, sizeof yaml - 1, NULL, NULL},
+	};
+	dl_haru_opts o = {.attach = at, .n_attach = 4};
+	setenv("WHEELHOUSE_JOBS", "1", 1);
+	assert_int_equal(dl_render_haru(&d, &o, &a, &na, &diag), 0);
+	unsetenv("WHEELHOUSE_JOBS");
+	assert_int_equal(dl_render_haru(&d, &o, &b, &nb, &diag), 0);
+	assert_int_equal(na, nb);
+	assert_memory_equal(a, b, na);
+	free(a);
+	free(b);
 	wh_diag_free(&diag);
 	dl_doc_free(&d);
 }
 
-static const char yaml[] = "name: ABS VLCC\nlength_m: 320\n";
-static const unsigned char csv[] = "t_s,psi_deg\n0,0\n1,0.5\n\0binary\xff";
+
+/* pdfdetach saves every attachment of pdf into tmp/sub without a word,
+ * each the bytes given. */
+static void detach_all(const char *pdf, const char *sub, const dl_attachment *at,
+		       int n_at)
+{
+	char dir[128], cmd[512];
+	snprintf(dir, sizeof dir, "%s/%s", tmp, sub);
+	mkdir(dir, 0700);
+	snprintf(cmd, sizeof cmd, "pdfdetach -saveall -o '%s' '%s' 2>&1", dir, pdf);
+	int st;
+	char *out = run(cmd, &st);
+	assert_int_equal(st, 0);
+	assert_string_equal(out, "");
+	free(out);
+	for (int i = 0; i < n_at; i++) {
+		char path[400];
+		snprintf(path, sizeof path, "%s/%s", dir, at[i].name);
+		size_t n;
+		unsigned char *b = imgdiff_read(path, &n);
+		assert_non_null(b);
+		assert_int_equal(n, at[i].len);
+		assert_memory_equal(b, at[i].data, n);
+		free(b);
+	}
+}
 
 static void test_attachments(void **state)
 {
@@ -530,10 +578,10 @@ static void test_attachments(void **state)
 		{"zigzag-10.csv", csv, 5, NULL, "text/csv"},
 	};
 	dl_haru_opts o = {.attach = at, .n_attach = 3};
-	char pdf[128], cmd[512], dir[128];
+	char pdf[128], cmd[512];
 	snprintf(pdf, sizeof pdf, "%s/att.pdf", tmp);
-	/* the backend's temporary folder in this test's own (other
-	 * programs may be making theirs in /tmp meanwhile) */
+	/* no temporary folder is made (H4); were one, it would be in this
+	 * test's own (other programs may be making theirs in /tmp) */
 	const char *was = getenv("TMPDIR");
 	char *saved = was ? wh_xstrdup(was) : NULL;
 	setenv("TMPDIR", tmp, 1);
@@ -544,20 +592,7 @@ static void test_attachments(void **state)
 	assert_string_equal(out, "3 embedded files\n1: abs-vlcc.yaml\n"
 			    "2: turning-35-stbd.csv\n3: zigzag-10.csv\n");
 	free(out);
-	snprintf(dir, sizeof dir, "%s/detached", tmp);
-	mkdir(dir, 0700);
-	snprintf(cmd, sizeof cmd, "pdfdetach -saveall -o '%s' '%s'", dir, pdf);
-	assert_int_equal(system(cmd), 0);
-	for (int i = 0; i < 3; i++) {
-		char path[300];
-		snprintf(path, sizeof path, "%s/%s", dir, at[i].name);
-		size_t n;
-		unsigned char *b = imgdiff_read(path, &n);
-		assert_non_null(b);
-		assert_int_equal(n, at[i].len);
-		assert_memory_equal(b, at[i].data, n);
-		free(b);
-	}
+	detach_all(pdf, "detached", at, 3);
 	snprintf(cmd, sizeof cmd, "qpdf --check '%s' >/dev/null 2>&1", pdf);
 	assert_int_equal(system(cmd), 0);
 	/* the description and type are there */
@@ -566,7 +601,7 @@ static void test_attachments(void **state)
 	must_contain(out, "Time history – turning");
 	must_contain(out, "text/csv");
 	free(out);
-	/* nothing is left in the temporary folder */
+	/* nothing is left in the temporary folder (none is made) */
 	snprintf(cmd, sizeof cmd, "ls -d '%s'/wh-haru-* 2>/dev/null", tmp);
 	out = run(cmd, &st);
 	assert_string_equal(out, "");
@@ -586,6 +621,113 @@ static void test_attachments(void **state)
 	assert_int_equal(dl_render_haru(&d, &o, &p, &n, &diag), -1);
 	must_contain(diag.text, "'../x.csv'");
 	wh_diag_free(&diag);
+	dl_doc_free(&d);
+}
+
+/*
+ * Each font's /ToUnicode is a ToUnicode CMap (codes to text: bfranges),
+ * not libharu 2.3.0's encoding CMap (codes to CIDs: a begincidrange that
+ * poppler refuses in a ToUnicode), and maps exactly the characters shown:
+ * the text extracts with no warning.
+ */
+/* Whether the n bytes at p (NULs and all) hold the string s. */
+static int has_bytes(const char *p, size_t n, const char *s)
+{
+	size_t k = strlen(s);
+	for (size_t i = 0; i + k <= n; i++)
+		if (p[i] == s[0] && !memcmp(p + i, s, k))
+			return 1;
+	return 0;
+}
+
+static void test_to_unicode(void **state)
+{
+	if (!have("pdftotext") || !have("qpdf"))
+		skip();
+	dl_doc d;
+	make_doc(&d);
+	char pdf[128], qdf[128], cmd[512];
+	snprintf(pdf, sizeof pdf, "%s/tounicode.pdf", tmp);
+	snprintf(qdf, sizeof qdf, "%s/tounicode.qdf", tmp);
+	assert_int_equal(render(&d, NULL, pdf), 0);
+	int st;
+	snprintf(cmd, sizeof cmd, "pdftotext '%s' - 2>&1", pdf);
+	char *out = run(cmd, &st);
+	assert_int_equal(st, 0);
+	must_contain(out, LONG_RUN);
+	if (strstr(out, "Syntax") || strstr(out, "CMap")) {
+		print_error("pdftotext complains: %s\n", out);
+		fail();
+	}
+	free(out);
+	snprintf(cmd, sizeof cmd, "qpdf --qdf --object-streams=disable '%s' '%s'", pdf, qdf);
+	assert_int_equal(system(cmd), 0);
+	size_t n = 0;
+	char *q = (char *)imgdiff_read(qdf, &n);
+	assert_non_null(q);
+	assert_false(has_bytes(q, n, "begincidrange"));
+	assert_true(has_bytes(q, n, "/CMapType 2 def"));
+	/* "Ü" (U+00DC) is shown, U+00DB and U+00DD are not: a range of its
+	 * own; nothing maps the whole code space */
+	assert_true(has_bytes(q, n, "<00DC> <00DC> <00DC>"));
+	assert_false(has_bytes(q, n, "<0000> <FFFF>\n<"));
+	free(q);
+	dl_doc_free(&d);
+}
+
+/*
+ * Names whose order libharu's own name tree gets wrong: it compares keys
+ * by length first (HPDF_String_Cmp), and inserting a key before others
+ * (HPDF_Array_Insert of an indirect object) drops its value.  A long name
+ * followed by a short one, as the report's "...zigzag_20_starboard.csv"
+ * and "results.json", is the case.  Every file is listed once under its
+ * own name, in byte order, with no complaint from poppler, and detaches
+ * to its bytes.
+ */
+static void test_attachment_order(void **state)
+{
+	if (!have("pdfdetach") || !have("qpdf"))
+		skip();
+	dl_doc d;
+	make_doc(&d);
+	char longname[160];
+	memset(longname, 'b', 150);
+	snprintf(longname + 150, sizeof longname - 150, ".csv");
+	static const unsigned char big[] = "t_s,psi_deg,r_deg_s\n";
+	dl_attachment at[] = {
+		{"results.json", big, sizeof big - 1, NULL, "application/json"},
+		{longname, csv, sizeof csv, NULL, "text/csv"},
+		{"a.csv", csv, 7, NULL, "text/csv"},
+		{"full-load-zigzag_20_starboard.csv", csv, 9, NULL, "text/csv"},
+		{"c.csv", csv, 3, NULL, NULL},
+		{"B.csv", csv, 4, NULL, NULL},
+	};
+	int na = (int)(sizeof at / sizeof at[0]);
+	dl_haru_opts o = {.attach = at, .n_attach = na};
+	char pdf[128], cmd[512];
+	snprintf(pdf, sizeof pdf, "%s/order.pdf", tmp);
+	assert_int_equal(render(&d, &o, pdf), 0);
+	int st;
+	snprintf(cmd, sizeof cmd, "pdfdetach -list '%s' 2>&1", pdf);
+	char *out = run(cmd, &st);
+	char want[1024];
+	snprintf(want, sizeof want, "6 embedded files\n1: B.csv\n2: a.csv\n3: %s\n"
+		 "4: c.csv\n5: full-load-zigzag_20_starboard.csv\n6: results.json\n",
+		 longname);
+	assert_string_equal(out, want);
+	free(out);
+	detach_all(pdf, "order", at, na);
+	/* the tree's keys are the bare names, in byte order */
+	snprintf(cmd, sizeof cmd, "qpdf --list-attachments '%s' 2>&1", pdf);
+	out = run(cmd, &st);
+	assert_int_equal(st, 0);
+	snprintf(want, sizeof want, "B.csv -> ");
+	must_contain(out, want);
+	if (strstr(out, "/wh-haru-")) {
+		print_error("a temporary path is a key: %s\n", out);
+		fail();
+	}
+	free(out);
 	dl_doc_free(&d);
 }
 
@@ -646,7 +788,7 @@ static void test_errors(void **state)
 	assert_null(p);
 	must_contain(diag.text, "not a PNG that can be read");
 	wh_diag_free(&diag);
-	/* a failure after the attachments were written removes them too */
+	/* a failure after the attachments were added leaves no file */
 	dl_attachment at = {"abs-vlcc.yaml", (const unsigned char *)yaml, 3, NULL, NULL};
 	dl_haru_opts o = {.attach = &at, .n_attach = 1};
 	setenv("TMPDIR", tmp, 1);
@@ -711,6 +853,8 @@ int main(void)
 		cmocka_unit_test(test_labels),
 		cmocka_unit_test(test_deterministic),
 		cmocka_unit_test(test_attachments),
+		cmocka_unit_test(test_attachment_order),
+		cmocka_unit_test(test_to_unicode),
 		cmocka_unit_test(test_encrypted),
 		cmocka_unit_test(test_errors),
 		cmocka_unit_test(test_cjk),
