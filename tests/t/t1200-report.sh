@@ -66,6 +66,8 @@ if command -v pdfdetach >/dev/null 2>&1; then
 	pdfdetach -list "$pdf" >"$tmp/list" 2>/dev/null
 	ncsv=$(find "$tmp/a/full-load" -name '*.csv' | wc -l)
 	check "pdfdetach lists the vessel file, results.json and the $ncsv CSVs" sh -c "grep -q ' abs-vlcc.yaml\$' '$tmp/list' && grep -q ' results.json\$' '$tmp/list' && test \$(grep -c '\\.csv\$' '$tmp/list') -eq $ncsv"
+	check "pdfdetach reads it silently" sh -c "pdfdetach -list '$pdf' 2>&1 >/dev/null | grep -q . && exit 1 || exit 0"
+	check "no attachment name has a folder in it" sh -c "! sed -n 's/^[0-9]*: //p' '$tmp/list' | grep -q /"
 	mkdir "$tmp/att"
 	pdfdetach -saveall -o "$tmp/att" "$pdf" 2>/dev/null
 	check "the embedded vessel file is the file, byte for byte" cmp samples/abs-vlcc.yaml "$tmp/att/abs-vlcc.yaml"
@@ -74,7 +76,8 @@ if command -v pdfdetach >/dev/null 2>&1; then
 fi
 
 if command -v pdftotext >/dev/null 2>&1; then
-	pdftotext "$pdf" "$tmp/r.txt" 2>/dev/null
+	pdftotext "$pdf" "$tmp/r.txt" 2>"$tmp/r.err"
+	check "pdftotext reads it silently (no syntax error or warning)" test ! -s "$tmp/r.err"
 	status_is "assess the sample (Table 11 as text)" 0 "$bin" assess samples/abs-vlcc.yaml -r "$tmp/a/results.json"
 	# every number of the assessment's criteria lines: value, ships L and
 	# the band ("927.42 m", "2.651", "2.214 L < TD <= 3.054 L", ...)
