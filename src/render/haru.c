@@ -233,14 +233,13 @@ static void path_op(HPDF_Page pg, const HPDF_REAL *v, int n, const char *op)
 		attr->str_pos = attr->cur_pos;
 }
 
-/* The path with every coordinate times k (k != 1: a dashed stroke drawn
- * in a space scaled by 1/k, see draw_path). */
-static void path_of(haru *c, HPDF_Page pg, const dl_op *o, double k)
+/* The path, in the current user space (list coordinates, flipped). */
+static void path_of(haru *c, HPDF_Page pg, const dl_op *o)
 {
 	const double *p = o->pts;
 	HPDF_PageAttr attr = pg->attr;
-#define X(i) (HPDF_REAL)(k * p[i])
-#define Y(i) (HPDF_REAL)(k * fy(c, p[i]))
+#define X(i) (HPDF_REAL)p[i]
+#define Y(i) (HPDF_REAL)fy(c, p[i])
 	for (int i = 0; i < o->n_verbs; i++) {
 		int in_path = attr->gmode == HPDF_GMODE_PATH_OBJECT;
 		switch (o->verbs[i]) {
@@ -276,12 +275,38 @@ static void path_of(haru *c, HPDF_Page pg, const dl_op *o, double k)
 }
 
 /*
- * libharu 2.3.0 takes a dash pattern as whole numbers of 1 to
- * HPDF_MAX_DASH_PATTERN (100) user units: a pattern in points (0.01 pt
- * dots, 1.5 pt grids) is drawn in a space scaled by 1/k, k chosen so the
- * longest entry is 100 units, with the path and width times k.  Rounding
- * moves an entry by at most 0.5 / k pt.
+ * The dash pattern: the n entries (points, > 0) at dash with phase 0,
+ * written as "[a b ...] 0 d" (libharu's HPDF_FToA numbers) straight to
+ * the page's stream, as path_op writes path points.  HPDF_Page_SetDash
+ * takes only whole numbers of 1 to HPDF_MAX_DASH_PATTERN (100) units;
+ * drawing in a space scaled to fit them made the path's coordinates up to
+ * 200 times larger, past the +-32767 (HPDF_LIMIT_MAX_REAL) HPDF_FToA
+ * clamps every number to, and the report's grid lines vanished.  Written
+ * here, an entry is exact to HPDF_FToA's 5 decimals (an entry under
+ * 0.00001 pt is written as 0.00001, so the pattern is never all zero) and
+ * nothing else changes.  libharu's own record of the dash (the graphics
+ * state's dash_mode, read only by HPDF_Page_GetDash) is left as it was.
+ * No pattern, or outside the page description (where libharu refuses
+ * it and reports the error, H1): libharu's function.
  */
+static void set_dash(HPDF_Page pg, const double *dash, int n)
+{
+	HPDF_PageAttr attr = pg->attr;
+	if (n == 0 || attr->gmode != HPDF_GMODE_PAGE_DESCRIPTION) {
+		HPDF_Page_SetDash(pg, NULL, 0, 0);
+		return;
+	}
+	char buf[4 * (HPDF_REAL_LEN + 2) + 8];
+	char *p = buf, *end = buf + sizeof buf - 8;
+	*p++ = '[';
+	for (int i = 0; i < n; i++) {
+		p = HPDF_FToA(p, (HPDF_REAL)fmax(dash[i], 0.00001), end);
+		*p++ = ' ';
+	}
+	memcpy(p, "] 0 d\012", 6);
+	HPDF_Stream_Write(attr->stream, (const HPDF_BYTE *)buf, (HPDF_UINT)(p + 6 - buf));
+}
+
 static void draw_path(haru *c, HPDF_Page pg, const dl_op *o)
 {
 	const dl_style *s = &o->style;
@@ -292,20 +317,6 @@ static void draw_path(haru *c, HPDF_Page pg, const dl_op *o)
 	int stroke = s->width_pt > 0;
 	if (!stroke && !s->fill)
 		return;
-	double k = 1;
-	HPDF_UINT16 dash[4];
-	if (stroke && nd) {
-		double mx = 0;
-		for (int i = 0; i < nd; i++)
-			mx = fmax(mx, s->dash_pt[i]);
-		k = HPDF_MAX_DASH_PATTERN / mx;
-		for (int i = 0; i < nd; i++) {
-			long v = lround(s->dash_pt[i] * k);
-			dash[i] = (HPDF_UINT16)(v < 1 ? 1 : v > 100 ? 100 : v);
-		}
-		HPDF_Page_GSave(pg);
-		HPDF_Page_Concat(pg, (HPDF_REAL)(1 / k), 0, 0, (HPDF_REAL)(1 / k), 0, 0);
-	}
 	if (s->fill)
 		HPDF_Page_SetRGBFill(pg, (HPDF_REAL)s->fill_color.r,
 				     (HPDF_REAL)s->fill_color.g,
@@ -313,21 +324,19 @@ static void draw_path(haru *c, HPDF_Page pg, const dl_op *o)
 	if (stroke) {
 		HPDF_Page_SetRGBStroke(pg, (HPDF_REAL)s->stroke.r,
 				       (HPDF_REAL)s->stroke.g, (HPDF_REAL)s->stroke.b);
-		HPDF_Page_SetLineWidth(pg, (HPDF_REAL)(s->width_pt * k));
+		HPDF_Page_SetLineWidth(pg, (HPDF_REAL)s->width_pt);
 		HPDF_Page_SetLineCap(pg, s->round ? HPDF_ROUND_END : HPDF_BUTT_END);
 		HPDF_Page_SetLineJoin(pg, s->round ? HPDF_ROUND_JOIN : HPDF_MITER_JOIN);
-		HPDF_Page_SetDash(pg, nd ? dash : NULL, (HPDF_UINT)nd, 0);
+		set_dash(pg, s->dash_pt, nd);
 	}
 	/* the state first: libharu refuses it inside a path (GMODE) */
-	path_of(c, pg, o, k);
+	path_of(c, pg, o);
 	if (s->fill && stroke)
 		HPDF_Page_FillStroke(pg);
 	else if (s->fill)
 		HPDF_Page_Fill(pg);
 	else
 		HPDF_Page_Stroke(pg);
-	if (k != 1)
-		HPDF_Page_GRestore(pg);
 }
 
 /* ---- text --------------------------------------------------------------- */
@@ -472,7 +481,7 @@ static void glyph_outlines(haru *c, HPDF_Page pg, PangoLayoutRun *run, double x,
 	cairo_destroy(cr);
 	cairo_surface_destroy(s);
 	if (o.n_verbs > 0) {
-		path_of(c, pg, &o, 1);
+		path_of(c, pg, &o);
 		HPDF_Page_Fill(pg);
 	}
 	free(o.verbs);

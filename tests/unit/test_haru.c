@@ -277,6 +277,108 @@ static void test_pages_match_cairo(void **state)
 	dl_doc_free(&d);
 }
 
+/*
+ * A dashed grid over an A0 landscape page (3370 x 2384 pt): dashes of
+ * 0.5, 1.5, 4 and 12 pt (and one pattern of all four), lines along all
+ * four edges out to the far corners and across the middle, 3 pt wide so
+ * that a line missing or moved shows in the 4 x 4 cells.  libharu clamps
+ * every number it writes to +-32767 (HPDF_LIMIT_MAX_REAL); a dash drawn
+ * in a space scaled to libharu's whole-number dashes took the grid's
+ * coordinates past it.  The page matches cairo's, and no number in its
+ * content stream is at the limit.
+ */
+#define A0_W 3370
+#define A0_H 2384
+
+static void make_grid(dl_doc *d)
+{
+	dl_doc_init(d, 1700000000);
+	dl_page *pg = dl_page_add(d, A0_W, A0_H, NULL);
+	static const double dashes[][4] = {
+		{0.5, 0.5}, {1.5, 1.5}, {4, 4}, {12, 12}, {12, 1.5, 0.5, 4}};
+	for (int i = 0; i < 5; i++) {
+		dl_style s = {.width_pt = 3, .stroke = DL_BLACK};
+		memcpy(s.dash_pt, dashes[i], sizeof s.dash_pt);
+		double e = 12 + 10 * i; /* from the edges */
+		dl_line(pg, 6, e, A0_W - 6, e, &s);
+		dl_line(pg, 6, A0_H - e, A0_W - 6, A0_H - e, &s);
+		dl_line(pg, e, 6, e, A0_H - 6, &s);
+		dl_line(pg, A0_W - e, 6, A0_W - e, A0_H - 6, &s);
+		/* a chart's grid: lines across the page */
+		dl_line(pg, 6, 300 + 400 * i, A0_W - 6, 300 + 400 * i, &s);
+		dl_line(pg, 400 + 600 * i, 6, 400 + 600 * i, A0_H - 6, &s);
+		/* one path from corner to corner */
+		dl_path p = {0};
+		dl_path_move(&p, 80 + 20 * i, 80);
+		dl_path_line(&p, A0_W - 80, A0_H - 80 - 20 * i);
+		dl_path_curve(&p, A0_W - 400, 200, 400, A0_H - 200, 80 + 20 * i, 120);
+		dl_draw(pg, &p, &s);
+		free(p.verbs);
+		free(p.pts);
+	}
+}
+
+/* How many numbers in page 1's content stream of pdf are at libharu's
+ * limit, +-32767 or beyond (the stream uncompressed by qpdf --qdf). */
+static int numbers_at_limit(const char *pdf)
+{
+	char qdf[256], cmd[600];
+	snprintf(qdf, sizeof qdf, "%s.qdf", pdf);
+	snprintf(cmd, sizeof cmd, "qpdf --qdf --object-streams=disable '%s' '%s'",
+		 pdf, qdf);
+	assert_int_equal(system(cmd), 0);
+	size_t n = 0;
+	char *q = (char *)imgdiff_read(qdf, &n);
+	assert_non_null(q);
+	q = wh_xrealloc(q, n + 1);
+	q[n] = 0;
+	char *a = strstr(q, "%% Contents for page 1");
+	assert_non_null(a);
+	a = strstr(a, "stream\n");
+	assert_non_null(a);
+	char *end = strstr(a, "endstream");
+	assert_non_null(end);
+	int at = 0, numbers = 0;
+	for (char *p = a + 7; p < end;) {
+		char *e;
+		double v = strtod(p, &e);
+		int token = e > p && (p == a + 7 || p[-1] == ' ' || p[-1] == '\n' ||
+				      p[-1] == '[') &&
+			    (*e == ' ' || *e == '\n' || *e == ']');
+		if (token) {
+			numbers++;
+			at += fabs(v) >= 32767;
+			p = e;
+		} else {
+			p++;
+		}
+	}
+	print_message("%d of the content stream's %d numbers at +-32767\n", at,
+		      numbers);
+	assert_true(numbers > 50);
+	free(q);
+	return at;
+}
+
+static void test_dashed_grid_a0(void **state)
+{
+	if (!have("pdftoppm") || !have("qpdf"))
+		skip();
+	dl_doc d;
+	make_grid(&d);
+	char pdf[128];
+	snprintf(pdf, sizeof pdf, "%s/grid.pdf", tmp);
+	assert_int_equal(render(&d, NULL, pdf), 0);
+	int at = numbers_at_limit(pdf);
+	cmp c = compare_page(&d, pdf, 0, 100, "grid");
+	print_message("A0 dashed grid: %ld of %ld cells differ\n", c.differing,
+		      c.pixels);
+	assert_int_equal(at, 0);
+	assert_false(c.size_mismatch);
+	assert_true(c.differing <= PAGE_TOL * c.pixels);
+	dl_doc_free(&d);
+}
+
 /* The comparison is not blind: one run moved by 3 pt fails it. */
 static void test_shifted_run_fails(void **state)
 {
@@ -848,6 +950,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_pages_match_cairo),
 		cmocka_unit_test(test_shifted_run_fails),
+		cmocka_unit_test(test_dashed_grid_a0),
 		cmocka_unit_test(test_text_position_300dpi),
 		cmocka_unit_test(test_structure),
 		cmocka_unit_test(test_labels),
