@@ -405,6 +405,128 @@ static void test_report(void **state)
 	wh_diag_free(&d);
 }
 
+/*
+ * The report through the libharu backend: a figure page (the trajectory
+ * and time histories of the turning circle, with dashed grids and
+ * curves) and a table page (the evaluation, the Guide's Table 11), each
+ * rasterised by pdftoppm at 100 dpi, against dl_render_png of the same
+ * page, within test_haru's tolerance for two rasterisers: 4 x 4 cell
+ * means, a cell counting beyond 64 levels, 0.2 % of the cells.  That
+ * tolerance does not see the charts' 0.5 pt dotted grid at 100 dpi (the
+ * grid missing and a stray line drawn: 3 cells of 60152 differed; drawn
+ * right: 2), so the page's content stream is also read (qpdf --qdf) for
+ * libharu's clamped numbers: every real it writes is cut to +-32767, and
+ * a grid drawn in a space scaled for libharu's whole-number dashes had
+ * 57 of them on the figure page.
+ */
+#define HARU_BLOCK 4
+#define HARU_TOL 64
+#define HARU_MAX_FRAC 0.002
+
+/* The first page with a text (or, outline) op holding `text` and, if
+ * dashed, a dashed stroke; -1 if none. */
+static int page_with(const dl_doc *doc, const char *text, int outline, int dashed)
+{
+	for (int i = 0; i < doc->n_pages; i++) {
+		int has_text = 0, has_dash = 0;
+		for (int k = 0; k < doc->pages[i].n_ops; k++) {
+			const dl_op *o = &doc->pages[i].ops[k];
+			if (o->kind == (outline ? DL_OP_OUTLINE : DL_OP_TEXT) &&
+			    strstr(o->text, text))
+				has_text = 1;
+			if (o->kind == DL_OP_PATH && o->style.width_pt > 0 &&
+			    o->style.dash_pt[0] > 0)
+				has_dash = 1;
+		}
+		if (has_text && (!dashed || has_dash))
+			return i;
+	}
+	return -1;
+}
+
+/* The lines of page pg's content stream in pdf holding a number at
+ * libharu's limit, -32767 or 32767. */
+static int clamped_lines(const char *pdf, int pg)
+{
+	char cmd[700];
+	snprintf(cmd, sizeof cmd, "qpdf --qdf --object-streams=disable %s %s.qdf && "
+		 "awk '/^%%%% Contents for page %d$/ {f = 1} f && /^endstream/ {exit} "
+		 "f' %s.qdf | grep -Ec '(^|[][ ])-?32767([][ ]|$)'", pdf, pdf, pg + 1,
+		 pdf);
+	FILE *p = popen(cmd, "r");
+	assert_non_null(p);
+	int n = -1;
+	if (fscanf(p, "%d", &n) != 1)
+		n = -1;
+	pclose(p);
+	return n;
+}
+
+static void test_report_haru(void **state)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	dl_doc doc;
+	dl_doc_init(&doc, 1700000000);
+	doc.epoch = 1700000000;
+	app_report_opts a = {.ship = "samples/abs-vlcc.yaml", .dir = "build/golden"};
+	void *parts = NULL;
+	dl_attachment *att = NULL;
+	int n_att = 0;
+	assert_int_equal(app_report_doc(&sim, &a, &doc, &parts, &att, &n_att, &d), 0);
+	unsigned char *pdf;
+	size_t npdf;
+	if (dl_render_haru(&doc, NULL, &pdf, &npdf, &d) != 0) {
+		wh_diag_print(&d, stderr);
+		fail();
+	}
+	const char *pdfpath = "build/golden/report-haru.pdf";
+	spit(pdfpath, pdf, npdf);
+	free(pdf);
+	const struct {
+		const char *name;
+		int page;
+	} pages[] = {
+		{"report-haru-figure", page_with(&doc, "turning circle, to starboard", 0, 1)},
+		{"report-haru-table", page_with(&doc, "Evaluation", 1, 0)},
+	};
+	for (size_t i = 0; i < sizeof pages / sizeof pages[0]; i++) {
+		int pg = pages[i].page;
+		assert_true(pg >= 0);
+		char png[256], ras[256], raspng[300], diff[300], cmd[700];
+		snprintf(png, sizeof png, "build/golden/%s.png", pages[i].name);
+		snprintf(ras, sizeof ras, "build/golden/%s-pdf", pages[i].name);
+		snprintf(raspng, sizeof raspng, "%s.png", ras);
+		snprintf(diff, sizeof diff, "%s-diff.png", ras);
+		unsigned char *p;
+		size_t np;
+		assert_int_equal(dl_render_png(&doc, pg, 100, &p, &np, &d), 0);
+		spit(png, p, np);
+		free(p);
+		snprintf(cmd, sizeof cmd, "pdftoppm -r 100 -png -f %d -l %d -singlefile "
+			 "%s %s", pg + 1, pg + 1, pdfpath, ras);
+		assert_int_equal(system(cmd), 0);
+		imgdiff r;
+		assert_int_equal(imgdiff_compare_blocks(png, raspng, HARU_BLOCK, HARU_TOL,
+							diff, &r), 0);
+		int clamped = clamped_lines(pdfpath, pg);
+		print_message("%s (page %d): %ld of %ld cells differ, %d lines of its "
+			      "content at +-32767\n", pages[i].name, pg + 1, r.differing,
+			      r.pixels, clamped);
+		assert_int_equal(clamped, 0);
+		if (r.size_mismatch || r.differing > HARU_MAX_FRAC * r.pixels) {
+			print_error("%s: the libharu PDF's page %d rasterised differs "
+				    "from the PNG in %ld of %ld cells; see %s\n",
+				    pages[i].name, pg + 1, r.differing, r.pixels, diff);
+			fail();
+		}
+	}
+	free(att);
+	app_report_parts_free(parts);
+	dl_doc_free(&doc);
+	wh_diag_free(&d);
+}
+
 static void test_cards(void **state)
 {
 	vsl_now now;
@@ -428,6 +550,7 @@ int main(void)
 		cmocka_unit_test(test_mmg_ship),
 		cmocka_unit_test(test_deterministic),
 		cmocka_unit_test(test_report),
+		cmocka_unit_test(test_report_haru),
 	};
 	return cmocka_run_group_tests_name("golden", tests, setup, teardown);
 }
