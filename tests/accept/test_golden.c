@@ -473,7 +473,9 @@ static void test_report_haru(void **state)
 	void *parts = NULL;
 	dl_attachment *att = NULL;
 	int n_att = 0;
-	assert_int_equal(app_report_doc(&sim, &a, &doc, &parts, &att, &n_att, &d), 0);
+	int rc = app_report_doc(&sim, &a, &doc, &parts, &att, &n_att, &d);
+	wh_diag_print(&d, stderr);
+	assert_int_equal(rc, 0);
 	unsigned char *pdf;
 	size_t npdf;
 	if (dl_render_haru(&doc, NULL, &pdf, &npdf, &d) != 0) {
