@@ -912,13 +912,14 @@ int wh_data_dir(const char *env, const char *sub, const char *probe,
 	if (!slash)
 		return -1;
 	*slash = 0;
-	/* build/wheelhouse, build/tests/unit/x, build/asan/tests/unit/x */
-	static const char *const rel[] = {"/..", "/../..", "/../../..",
+	/* build/wheelhouse, build/asan/wheelhouse, build/tests/unit/x,
+	 * build/asan/tests/unit/x */
+	static const char *const rel[] = {"/..", "/../..", "/../../..", "/../../../..",
 					  "/../share/wheelhouse"};
 	for (size_t i = 0; i < sizeof rel / sizeof rel[0]; i++) {
 		snprintf(out, n, "%.*s%s/%s", PATH_MAX - 64, exe, rel[i], sub);
 		if (has_file(out, probe)) {
-			if (i < 3 && exe_dir)
+			if (i < 4 && exe_dir)
 				snprintf(exe_dir, en, "%s", exe);
 			return 0;
 		}

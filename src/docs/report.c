@@ -93,6 +93,16 @@ static const char *fj(char *buf, size_t n, const cJSON *j)
 	return buf;
 }
 
+/* Cells of plain literal text, ended by NULL (a head row). */
+static void rp_heads(dx_cells *c, ...)
+{
+	va_list ap;
+	va_start(ap, c);
+	for (const char *t; (t = va_arg(ap, const char *));)
+		dx_cell(c, "%s", t);
+	va_end(ap);
+}
+
 /* ---- flow layout ------------------------------------------------------ */
 
 static dl_font font(dl_face face, double pt)
@@ -540,11 +550,8 @@ static void rp_spiral_table(rp *r, const meas_figures *f, const char *caption)
 	static const double w[] = {1, 1.3, 1.3, 1.3, 0.8};
 	static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_LEFT};
 	dx_cells c = {0};
-	dx_cell(&c, "Spiral");
-	dx_cell(&c, "Rudder angle, deg");
-	dx_cell(&c, "Steady yaw rate, rad/s");
-	dx_cell(&c, "Rate of turn, deg/min");
-	dx_cell(&c, "Settled");
+	rp_heads(&c, "Spiral", "Rudder angle, deg", "Steady yaw rate, rad/s",
+		 "Rate of turn, deg/min", "Settled", NULL);
 	for (int i = 0; i < f->n_spiral; i++) {
 		const meas_spiral_point *p = &f->spiral[i];
 		char b1[48], b2[48], b3[48];
@@ -662,14 +669,9 @@ static void sec_ship(rp *r)
 	static const double w[] = {1.3, 0.8, 0.8, 1.3, 0.8, 0.8, 1.1, 2.2};
 	static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_RIGHT, DL_RIGHT,
 				      DL_RIGHT, DL_RIGHT, DL_LEFT, DL_LEFT};
-	dx_cell(&c, "Condition");
-	dx_cell(&c, "T fwd, m");
-	dx_cell(&c, "T aft, m");
-	dx_cell(&c, "Displace\u00adment, t");
-	dx_cell(&c, "Test speed, kn");
-	dx_cell(&c, "Test rpm");
-	dx_cell(&c, "Figures");
-	dx_cell(&c, "Source of the coefficients");
+	rp_heads(&c, "Condition", "T fwd, m", "T aft, m", "Displace\u00adment, t",
+		 "Test speed, kn", "Test rpm", "Figures", "Source of the coefficients",
+		 NULL);
 	for (int i = 0; i < r->src->n; i++) {
 		const doc_report_cond *k = &r->src->conds[i];
 		const vsl_condition *cd = k->src.c;
@@ -777,10 +779,8 @@ static void guide_equations(rp *r, const doc_report_cond *k)
 	static const double w[] = {1.1, 0.5, 1.6, 1.2};
 	static const dl_align al[] = {DL_LEFT, DL_LEFT, DL_LEFT, DL_RIGHT};
 	dx_cells c = {0};
-	dx_cell(&c, "Coefficient");
-	dx_cell(&c, "Equation");
-	dx_cell(&c, "Definition: the force or moment per");
-	dx_cell(&c, "Value (prime)");
+	rp_heads(&c, "Coefficient", "Equation", "Definition: the force or moment per",
+		 "Value (prime)", NULL);
 	static const char *const eqs[] = {"surge X", "sway Y", "yaw N"};
 	for (int i = 0; i < k->src.c->n_coefs; i++) {
 		const vsl_coef *cf = &k->src.c->coefs[i];
@@ -808,10 +808,7 @@ static void guide_equations(rp *r, const doc_report_cond *k)
 	if (m->n_tr) {
 		static const double w2[] = {1.3, 1, 1, 1};
 		static const dl_align al2[] = {DL_LEFT, DL_RIGHT, DL_RIGHT, DL_RIGHT};
-		dx_cell(&c, "Set: \u03b7 from");
-		dx_cell(&c, "a");
-		dx_cell(&c, "b");
-		dx_cell(&c, "c");
+		rp_heads(&c, "Set: \u03b7 from", "a", "b", "c", NULL);
 		for (int i = 0; i < m->n_tr; i++) {
 			const hyd_tr_set *s = &m->tr[i];
 			if (isfinite(s->eta_min))
@@ -862,9 +859,7 @@ static void mmg_equations(rp *r, const doc_report_cond *k)
 	static const double w[] = {1.4, 3, 1.2};
 	static const dl_align al[] = {DL_LEFT, DL_LEFT, DL_RIGHT};
 	dx_cells c = {0};
-	dx_cell(&c, "Symbol");
-	dx_cell(&c, "Definition");
-	dx_cell(&c, "Value");
+	rp_heads(&c, "Symbol", "Definition", "Value", NULL);
 	const struct {
 		const char *sym, *def;
 		double v;
@@ -1123,12 +1118,7 @@ static void table11(rp *r, const doc_report_cond *k, const char *caption)
 	static const double w[] = {2.6, 0.9, 1.1, 0.7, 2.2, 1.1};
 	static const dl_align al[] = {DL_LEFT, DL_LEFT, DL_RIGHT, DL_RIGHT, DL_LEFT, DL_LEFT};
 	dx_cells c = {0};
-	dx_cell(&c, "Criterion");
-	dx_cell(&c, "Eq.");
-	dx_cell(&c, "Value");
-	dx_cell(&c, "In L");
-	dx_cell(&c, "Required");
-	dx_cell(&c, "Result");
+	rp_heads(&c, "Criterion", "Eq.", "Value", "In L", "Required", "Result", NULL);
 	for (int i = 0; i < res->n_rows; i++) {
 		const crit_row *row = &res->rows[i];
 		char v[CRIT_TEXT_VALUE], inl[CRIT_TEXT_L], rs[CRIT_TEXT_RESULT];
@@ -1250,35 +1240,29 @@ static void sec_early(rp *r)
 		static const double w[] = {2.4, 0.8, 1.2, 1.2};
 		static const dl_align al[] = {DL_LEFT, DL_LEFT, DL_RIGHT, DL_RIGHT};
 		dx_cells c = {0};
-		dx_cell(&c, "Figure");
-		dx_cell(&c, "Eq.");
-		dx_cell(&c, "Appendix 4");
-		dx_cell(&c, "Simulation");
-		dx_cell(&c, "Steady turning diameter, L");
-		dx_cell(&c, "(A4.1)");
-		dx_cell(&c, "%s", fx(b1, sizeof b1, a->std_L, 3));
-		dx_cell(&c, "%s", fx(b2, sizeof b2, std, 3));
-		dx_cell(&c, "Tactical diameter, L");
-		dx_cell(&c, "(A4.2)");
-		dx_cell(&c, "%s", fx(b1, sizeof b1, a->td_L, 3));
-		dx_cell(&c, "%s", fx(b2, sizeof b2, td, 3));
-		dx_cell(&c, "Advance, L");
-		dx_cell(&c, "(A4.3)");
-		dx_cell(&c, "%s", fx(b1, sizeof b1, a->ad_L, 3));
-		dx_cell(&c, "%s", fx(b2, sizeof b2, ad, 3));
-		dx_cell(&c, "Transfer, L");
-		dx_cell(&c, "(A4.4)");
-		dx_cell(&c, "%s", fx(b1, sizeof b1, a->tr_L, 3));
-		dx_cell(&c, "%s", fx(b2, sizeof b2, trf, 3));
+		rp_heads(&c, "Figure", "Eq.", "Appendix 4", "Simulation", NULL);
+		const struct {
+			const char *label, *eq;
+			double a4, sim;
+			int dec;
+		} rows[] = {
+			{"Steady turning diameter, L", "(A4.1)", a->std_L, std, 3},
+			{"Tactical diameter, L", "(A4.2)", a->td_L, td, 3},
+			{"Advance, L", "(A4.3)", a->ad_L, ad, 3},
+			{"Transfer, L", "(A4.4)", a->tr_L, trf, 3},
+			{"Speed in the turn, kn", "(A4.5)", a->vt_kn, vt, 2},
+		};
+		for (size_t q = 0; q < sizeof rows / sizeof rows[0]; q++) {
+			dx_cell(&c, "%s", rows[q].label);
+			dx_cell(&c, "%s", rows[q].eq);
+			dx_cell(&c, "%s", fx(b1, sizeof b1, rows[q].a4, rows[q].dec));
+			dx_cell(&c, "%s", fx(b2, sizeof b2, rows[q].sim, rows[q].dec));
+		}
 		dx_cell(&c, "Track reach of the crash stop, L (range)");
 		dx_cell(&c, "(A4.6-7)");
 		dx_cell(&c, "%s to %s", fx(b1, sizeof b1, a->reach_low_L, 3),
 			fx(b2, sizeof b2, a->reach_high_L, 3));
 		dx_cell(&c, "%s", fx(b2, sizeof b2, tr, 3));
-		dx_cell(&c, "Speed in the turn, kn");
-		dx_cell(&c, "(A4.5)");
-		dx_cell(&c, "%s", fx(b1, sizeof b1, a->vt_kn, 2));
-		dx_cell(&c, "%s", fx(b2, sizeof b2, vt, 2));
 		rp_tab tt = {4, 1, w, al, BODY_PT};
 		rp_table(r, &tt, &c);
 		rp_caption(r, "Table", ++r->tab, "Appendix 4 estimates beside the simulation");
@@ -1353,12 +1337,8 @@ static void sec_trials(rp *r)
 	rp_caption(r, "Table", ++r->tab, "The trial and its environmental conditions");
 	static const double w[] = {1.8, 1.1, 1.1, 1, 1, 1};
 	static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_RIGHT};
-	dx_cell(&c, "Run");
-	dx_cell(&c, "Execute (UTC)");
-	dx_cell(&c, "Execute, s");
-	dx_cell(&c, "End, s");
-	dx_cell(&c, "Approach, kn");
-	dx_cell(&c, "Approach rpm");
+	rp_heads(&c, "Run", "Execute (UTC)", "Execute, s", "End, s", "Approach, kn",
+		 "Approach rpm", NULL);
 	const cJSON *it;
 	cJSON_ArrayForEach(it, jget(t, "manoeuvres"))
 	{
@@ -1387,14 +1367,8 @@ static void sec_trials(rp *r)
 	static const double w2[] = {1.6, 1.7, 0.9, 0.9, 0.8, 0.7, 0.9, 0.9};
 	static const dl_align al2[] = {DL_LEFT, DL_LEFT, DL_RIGHT, DL_RIGHT,
 				       DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_RIGHT};
-	dx_cell(&c, "Run");
-	dx_cell(&c, "Figure");
-	dx_cell(&c, "Trial T");
-	dx_cell(&c, "Predicted B");
-	dx_cell(&c, "T \u2212 B");
-	dx_cell(&c, "%%");
-	dx_cell(&c, "Full load F");
-	dx_cell(&c, "R = T F / B");
+	rp_heads(&c, "Run", "Figure", "Trial T", "Predicted B", "T \u2212 B", "%",
+		 "Full load F", "R = T F / B", NULL);
 	cJSON_ArrayForEach(it, jget(t, "prediction"))
 	{
 		char lab[120];
@@ -1560,10 +1534,8 @@ static void form_page(rp *r, int by_shipyard)
 	static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_RIGHT, DL_RIGHT, DL_RIGHT};
 	dx_cells c5 = {0};
 	dx_cell(&c5, "%s", "");
-	dx_cell(&c5, "Port, measured");
-	dx_cell(&c5, "Stbd, measured");
-	dx_cell(&c5, "Port, predicted");
-	dx_cell(&c5, "Stbd, predicted");
+	rp_heads(&c5, "Port, measured", "Stbd, measured", "Port, predicted",
+		 "Stbd, predicted", NULL);
 	const struct {
 		const char *label;
 		const double *m, *p;
@@ -1599,9 +1571,8 @@ static void form_page(rp *r, int by_shipyard)
 	static const dl_align al2[] = {DL_LEFT, DL_RIGHT, DL_RIGHT};
 	dx_cells c3 = {0};
 	dx_cell(&c3, "%s", "");
-	dx_cell(&c3, "Measured");
-	dx_cell(&c3, "Predicted");
-	dx_cell(&c3, "<b>Pull-out test</b>  stable/unstable");
+	rp_heads(&c3, "Measured", "Predicted", "<b>Pull-out test</b>  stable/unstable",
+		 NULL);
 	if (have && meas.stable >= 0)
 		dx_cell(&c3, "%s", meas.stable ? "stable" : "unstable");
 	else
@@ -1669,10 +1640,7 @@ static void sec_appendix(rp *r)
 	static const double w[] = {2.3, 0.7, 1.3, 2.7};
 	static const dl_align al[] = {DL_LEFT, DL_RIGHT, DL_LEFT, DL_LEFT};
 	dx_cells c = {0};
-	dx_cell(&c, "File");
-	dx_cell(&c, "Bytes");
-	dx_cell(&c, "Fingerprint");
-	dx_cell(&c, "Content");
+	rp_heads(&c, "File", "Bytes", "Fingerprint", "Content", NULL);
 	for (int i = 0; i < s->n_files; i++) {
 		char *n = dl_escape(s->files[i].name), *e = dl_escape(s->files[i].description);
 		dx_cell(&c, "%s", n);

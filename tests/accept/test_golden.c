@@ -382,28 +382,6 @@ static void test_mmg_ship(void **state)
 	wh_diag_free(&d);
 }
 
-/* The submittal report of the sample: its display list, page by page
- * (the whole document), and its first page as PNG and PDF. */
-static void test_report(void **state)
-{
-	wh_diag d;
-	wh_diag_init(&d);
-	dl_doc doc;
-	dl_doc_init(&doc, 1700000000);
-	doc.epoch = 1700000000;
-	app_report_opts a = {.ship = "samples/abs-vlcc.yaml", .dir = "build/golden"};
-	void *parts = NULL;
-	dl_attachment *att = NULL;
-	int n_att = 0;
-	assert_int_equal(app_report_doc(&sim, &a, &doc, &parts, &att, &n_att, &d), 0);
-	assert_true(doc.n_pages > 20);
-	assert_true(n_att > 30);
-	compare("report", &doc, 100);
-	free(att);
-	app_report_parts_free(parts);
-	dl_doc_free(&doc);
-	wh_diag_free(&d);
-}
 
 /*
  * The report through the libharu backend: a figure page (the trajectory
@@ -462,24 +440,15 @@ static int clamped_lines(const char *pdf, int pg)
 	return n;
 }
 
-static void test_report_haru(void **state)
+/* The report (built by test_report) through libharu: two of its pages,
+ * rasterised by pdftoppm, against Cairo's PNG of the same page, and no
+ * coordinate of theirs at libharu's limit. */
+static void report_haru_pages(dl_doc *doc, wh_diag *d)
 {
-	wh_diag d;
-	wh_diag_init(&d);
-	dl_doc doc;
-	dl_doc_init(&doc, 1700000000);
-	doc.epoch = 1700000000;
-	app_report_opts a = {.ship = "samples/abs-vlcc.yaml", .dir = "build/golden"};
-	void *parts = NULL;
-	dl_attachment *att = NULL;
-	int n_att = 0;
-	int rc = app_report_doc(&sim, &a, &doc, &parts, &att, &n_att, &d);
-	wh_diag_print(&d, stderr);
-	assert_int_equal(rc, 0);
 	unsigned char *pdf;
 	size_t npdf;
-	if (dl_render_haru(&doc, NULL, &pdf, &npdf, &d) != 0) {
-		wh_diag_print(&d, stderr);
+	if (dl_render_haru(doc, NULL, &pdf, &npdf, d) != 0) {
+		wh_diag_print(d, stderr);
 		fail();
 	}
 	const char *pdfpath = "build/golden/report-haru.pdf";
@@ -489,8 +458,8 @@ static void test_report_haru(void **state)
 		const char *name;
 		int page;
 	} pages[] = {
-		{"report-haru-figure", page_with(&doc, "turning circle, to starboard", 0, 1)},
-		{"report-haru-table", page_with(&doc, "Evaluation", 1, 0)},
+		{"report-haru-figure", page_with(doc, "turning circle, to starboard", 0, 1)},
+		{"report-haru-table", page_with(doc, "Evaluation", 1, 0)},
 	};
 	for (size_t i = 0; i < sizeof pages / sizeof pages[0]; i++) {
 		int pg = pages[i].page;
@@ -502,7 +471,7 @@ static void test_report_haru(void **state)
 		snprintf(diff, sizeof diff, "%s-diff.png", ras);
 		unsigned char *p;
 		size_t np;
-		assert_int_equal(dl_render_png(&doc, pg, 100, &p, &np, &d), 0);
+		assert_int_equal(dl_render_png(doc, pg, 100, &p, &np, d), 0);
 		spit(png, p, np);
 		free(p);
 		snprintf(cmd, sizeof cmd, "pdftoppm -r 100 -png -f %d -l %d -singlefile "
@@ -523,6 +492,28 @@ static void test_report_haru(void **state)
 			fail();
 		}
 	}
+}
+
+/* The submittal report of the sample: its display list, page by page
+ * (the whole document), and its first page as PNG and PDF. */
+static void test_report(void **state)
+{
+	wh_diag d;
+	wh_diag_init(&d);
+	dl_doc doc;
+	dl_doc_init(&doc, 1700000000);
+	doc.epoch = 1700000000;
+	app_report_opts a = {.ship = "samples/abs-vlcc.yaml", .dir = "build/golden"};
+	void *parts = NULL;
+	dl_attachment *att = NULL;
+	int n_att = 0;
+	int rc = app_report_doc(&sim, &a, &doc, &parts, &att, &n_att, &d);
+	wh_diag_print(&d, stderr);
+	assert_int_equal(rc, 0);
+	assert_true(doc.n_pages > 20);
+	assert_true(n_att > 30);
+	compare("report", &doc, 100);
+	report_haru_pages(&doc, &d);
 	free(att);
 	app_report_parts_free(parts);
 	dl_doc_free(&doc);
@@ -552,7 +543,6 @@ int main(void)
 		cmocka_unit_test(test_mmg_ship),
 		cmocka_unit_test(test_deterministic),
 		cmocka_unit_test(test_report),
-		cmocka_unit_test(test_report_haru),
 	};
 	return cmocka_run_group_tests_name("golden", tests, setup, teardown);
 }
