@@ -163,6 +163,7 @@ typedef struct report_parts {
 	hyd_model tmodel;
 	int has_tcond;
 	trl_form *form;
+	meas_figures form_figs; /* the form's values as Figures */
 } report_parts;
 
 static void parts_free(report_parts *p)
@@ -186,8 +187,10 @@ static void parts_free(report_parts *p)
 		app_sim_free(&p->ts);
 	if (p->tv)
 		vsl_free(p->tv);
-	if (p->form)
+	if (p->form) {
+		meas_figures_free(&p->form_figs);
 		trl_form_free(p->form);
+	}
 	memset(p, 0, sizeof *p);
 }
 
@@ -233,6 +236,8 @@ int app_report_doc(const app_sim *s, const app_report_opts *a, dl_doc *doc,
 		p->form = trl_form_load(a->form, d);
 		if (!p->form)
 			rc = d->unreadable ? WH_EXIT_NOINPUT : WH_EXIT_DATA;
+		else
+			trl_form_figures(p->form, &p->form_figs);
 	}
 	if (rc != WH_EXIT_OK)
 		return rc;
@@ -306,7 +311,7 @@ int app_report_doc(const app_sim *s, const app_report_opts *a, dl_doc *doc,
 		.trial = p->has_ts ? p->ts.trial : NULL,
 		.trial_cond = p->has_tcond ? &p->tcond : NULL,
 		.trial_file = a->trial,
-		.form = p->form,
+		.form = p->form, .form_figs = p->form ? &p->form_figs : NULL,
 		.files = p->list, .n_files = p->files.n,
 		.csv_header = p->csv_header,
 		.poster = &p->poster, .cards = &p->cards,

@@ -216,8 +216,10 @@ typedef struct doc_report_src {
 	const struct cJSON *trial;
 	const doc_report_cond *trial_cond;
 	const char *trial_file;
-	/* a surveyor's or shipyard's Appendix 5 form (report --form); NULL */
+	/* a surveyor's or shipyard's Appendix 5 form (report --form), and its
+	 * reported values as Figures (trl_form_figures); NULL */
 	const trl_form *form;
+	const meas_figures *form_figs;
 	const doc_report_file *files;
 	int n_files;
 	const char *csv_header;         /* the header lines of a time history */

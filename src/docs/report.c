@@ -1520,11 +1520,8 @@ static void form_page(rp *r, int by_shipyard)
 	crit_figures pred, meas;
 	crit_figures_of(pc->src.fig, CRIT_SIDES_BOTH, &pred);
 	int have = 0;
-	if (fm) {
-		meas_figures mf;
-		trl_form_figures(fm, &mf);
-		crit_figures_of(&mf, CRIT_SIDES_BOTH, &meas);
-		meas_figures_free(&mf);
+	if (fm && s->form_figs) {
+		crit_figures_of(s->form_figs, CRIT_SIDES_BOTH, &meas);
 		have = 1;
 	} else if (tc) {
 		crit_figures_of(tc->src.fig, CRIT_SIDES_BOTH, &meas);

@@ -180,6 +180,8 @@ status_is "--trial of a file that is not there: 66" 66 "$bin" report samples/abs
 status_is "report --form (the surveyor's form)" 0 "$bin" report samples/abs-vlcc.yaml --form samples/abs-vlcc-form.yaml -o "$tmp/rf"
 if command -v pdftotext >/dev/null 2>&1; then
 	check "the form's source is named" sh -c "pdftotext '$tmp/rf/report.pdf' - 2>/dev/null | grep -q 'Filled from the Appendix 5 form'"
+	# the form's own TD/L (2.79) in both measured columns of form 1
+	check "form 1 prints the form's measured values (TD/L 2.790)" sh -c "pdftotext -layout '$tmp/rf/report.pdf' - 2>/dev/null | grep 'Tactical diameter/L' | head -1 | grep -q '2\.790 *2\.790'"
 fi
 
 status_is "run writes the report beside the poster" 0 "$bin" run samples/abs-vlcc.yaml -o "$tmp/run" -q
