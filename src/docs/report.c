@@ -373,18 +373,28 @@ static void rp_history(rp *r, const meas_run_fig *run, const char *what)
 	hist h;
 	/* a turning circle's first full turn, as its trajectory is drawn */
 	hist_of(tr, run->run.m->kind == MEAS_TURNING ? doc_turn_end_s(run) : INFINITY, &h);
-	double ch = 165;
-	rp_room(r, 2 * ch + 3 * SMALL_PT);
+	/* the heading beside the rudder where they share a scale (a zig-zag's
+	 * heading swings about as far as its rudder); else a chart of its own,
+	 * so that a turn's 360 deg does not flatten the rudder to a line */
+	double rud = 0, head = 0;
+	for (int i = 0; i < h.n; i++) {
+		rud = fmax(rud, fabs(h.y[0][i]));
+		head = fmax(head, fabs(h.y[1][i]));
+	}
+	int apart = head > 3 * fmax(rud, 1);
+	double ch = apart ? 100 : 165;
+	rp_room(r, (apart ? 3 : 2) * (ch + 4) + 2 * SMALL_PT);
 	dl_chart c = {.x = LEFT, .y = r->y, .w = TEXT_W, .h = ch, .legend = 1,
-		      .title = "Control inputs and heading",
+		      .title = apart ? "Control inputs" : "Control inputs and heading",
 		      .x_title = "Time from the execute, s",
-		      .y_title = "Rudder angle and heading change, deg (+ starboard)",
+		      .y_title = apart ? "Rudder angle, deg (+ starboard)"
+				       : "Rudder angle and heading change, deg (+ starboard)",
 		      .y2_title = "Shaft speed, 1/min"};
 	c.font = font(DL_REGULAR, 6.5);
 	dl_series s1[] = {{"Rudder angle", h.t, h.y[0], h.n, DL_DASHED, 0, 0},
 			  {"Heading change", h.t, h.y[1], h.n, DL_SOLID, 0, 0}};
 	dl_series s2[] = {{"Shaft speed (right axis)", h.t, h.y[2], h.n, DL_DOTTED, 0, 0}};
-	dl_chart_time(r->pg, &c, s1, 2, s2, 1);
+	dl_chart_time(r->pg, &c, s1, apart ? 1 : 2, s2, 1);
 	r->y += ch + 4;
 	c.y = r->y;
 	c.title = "Responses";
@@ -394,7 +404,16 @@ static void rp_history(rp *r, const meas_run_fig *run, const char *what)
 			  {"Sway v", h.t, h.y[4], h.n, DL_DASHED, 0, 0}};
 	dl_series s4[] = {{"Yaw rate r (right axis)", h.t, h.y[5], h.n, DL_DOTTED, 0, 0}};
 	dl_chart_time(r->pg, &c, s3, 2, s4, 1);
-	r->y += ch + 2;
+	r->y += ch + 4;
+	if (apart) {
+		c.y = r->y;
+		c.title = "Heading";
+		c.y_title = "Heading change, deg (+ starboard)";
+		c.y2_title = NULL;
+		dl_chart_time(r->pg, &c, s1 + 1, 1, NULL, 0);
+		r->y += ch + 4;
+	}
+	r->y -= 2;
 	hist_free(&h);
 	char cap[320];
 	snprintf(cap, sizeof cap, "%s: time histories of the control inputs and "
