@@ -13,6 +13,7 @@
 #include "app/app.h"
 
 #include <cjson/cJSON.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -124,6 +125,40 @@ static int collect_files(const app_sim *s, const char *trial_file,
 	return 0;
 }
 
+/* The simulation's figures in Appendix 4's terms: the criteria's (both
+ * sides averaged, Section 2/1) where they have them, the turning
+ * circles' steady diameter, transfer and speed averaged likewise. */
+static void a4_measured(const app_sim *s, int i, doc_report_cond *k)
+{
+	const crit_result *res = &k->res;
+	double lpp = s->v->lpp_m;
+	k->a4_sim.td_L = k->a4_sim.ad_L = k->a4_sim.track_reach_L = NAN;
+	for (int q = 0; q < res->n_rows; q++) {
+		const crit_row *row = &res->rows[q];
+		if (!strcmp(row->id, "advance"))
+			k->a4_sim.ad_L = row->value_L;
+		else if (!strcmp(row->id, "tactical_diameter"))
+			k->a4_sim.td_L = row->value_L;
+		else if (!strcmp(row->id, "track_reach"))
+			k->a4_sim.track_reach_L = row->value_L;
+	}
+	double std = 0, vt = 0, trf = 0;
+	int nt = 0;
+	const meas_figures *f = &s->figs[i];
+	for (int q = 0; q < f->n_runs; q++) {
+		const meas_run_fig *x = &f->runs[q];
+		if (x->run.m->kind == MEAS_TURNING && x->measured) {
+			std += x->turn.steady_diameter_m / lpp;
+			trf += x->turn.transfer_m / lpp;
+			vt += wh_mps2kn(x->turn.steady_speed_mps);
+			nt++;
+		}
+	}
+	k->a4_sim.std_L = nt ? std / nt : NAN;
+	k->a4_sim.transfer_L = nt ? trf / nt : NAN;
+	k->a4_sim.vt_kn = nt ? vt / nt : NAN;
+}
+
 /* Condition i of s as the report prints it (its model built into m). */
 static int report_cond(const app_sim *s, int i, hyd_model *m,
 		       doc_report_cond *k, wh_diag *d)
@@ -134,6 +169,7 @@ static int report_cond(const app_sim *s, int i, hyd_model *m,
 	app_assess(s, i, CRIT_SIDES_BOTH, &k->ship, &k->res);
 	app_a4_input(s->v, c, &k->a4_in);
 	crit_appendix4(&k->a4_in, &k->a4);
+	a4_measured(s, i, k);
 	if (c->trial && s->trial_of == c)
 		return 0; /* a trial's figures: no model of it */
 	if (hyd_build(s->v, c, m, d) < 0)

@@ -193,6 +193,11 @@ typedef struct doc_report_cond {
 	crit_result res;                /* both sides averaged (Section 2/1) */
 	crit_a4_result a4;              /* Appendix 4 */
 	crit_a4_input a4_in;
+	/* the same figures measured (both sides averaged, in L; the speed in
+	 * kn; NAN when not measured), to print beside a4 */
+	struct {
+		double std_L, td_L, ad_L, transfer_L, vt_kn, track_reach_L;
+	} a4_sim;
 	sim_linear lin;
 	int lin_given;                  /* lin holds (a model was at hand) */
 } doc_report_cond;

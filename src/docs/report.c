@@ -1225,37 +1225,9 @@ static void sec_early(rp *r)
 	for (int i = 0; i < s->n; i++) {
 		const doc_report_cond *k = &s->conds[i];
 		const crit_a4_result *a = &k->a4;
-		const crit_result *res = &k->res;
 		char t[160], b1[48], b2[48];
 		snprintf(t, sizeof t, "Condition \"%s\"", k->src.c->name);
 		rp_heading(r, 2, t, 160);
-		double lpp = s->v->lpp_m;
-		double ad = NAN, td = NAN, tr = NAN;
-		for (int q = 0; q < res->n_rows; q++) {
-			const crit_row *row = &res->rows[q];
-			if (!strcmp(row->id, "advance"))
-				ad = row->value_L;
-			else if (!strcmp(row->id, "tactical_diameter"))
-				td = row->value_L;
-			else if (!strcmp(row->id, "track_reach"))
-				tr = row->value_L;
-		}
-		/* the turning circles' steady diameter and speed, both sides
-		 * averaged as the criteria are */
-		double std = 0, vt = 0, trf = 0;
-		int nt = 0;
-		for (int q = 0; k->src.fig && q < k->src.fig->n_runs; q++) {
-			const meas_run_fig *x = &k->src.fig->runs[q];
-			if (x->run.m->kind == MEAS_TURNING && x->measured) {
-				std += x->turn.steady_diameter_m / lpp;
-				trf += x->turn.transfer_m / lpp;
-				vt += wh_mps2kn(x->turn.steady_speed_mps);
-				nt++;
-			}
-		}
-		std = nt ? std / nt : NAN;
-		vt = nt ? vt / nt : NAN;
-		trf = nt ? trf / nt : NAN;
 		static const double w[] = {2.4, 0.8, 1.2, 1.2};
 		static const dl_align al[] = {DL_LEFT, DL_LEFT, DL_RIGHT, DL_RIGHT};
 		dx_cells c = {0};
@@ -1265,11 +1237,11 @@ static void sec_early(rp *r)
 			double a4, sim;
 			int dec;
 		} rows[] = {
-			{"Steady turning diameter, L", "(A4.1)", a->std_L, std, 3},
-			{"Tactical diameter, L", "(A4.2)", a->td_L, td, 3},
-			{"Advance, L", "(A4.3)", a->ad_L, ad, 3},
-			{"Transfer, L", "(A4.4)", a->tr_L, trf, 3},
-			{"Speed in the turn, kn", "(A4.5)", a->vt_kn, vt, 2},
+			{"Steady turning diameter, L", "(A4.1)", a->std_L, k->a4_sim.std_L, 3},
+			{"Tactical diameter, L", "(A4.2)", a->td_L, k->a4_sim.td_L, 3},
+			{"Advance, L", "(A4.3)", a->ad_L, k->a4_sim.ad_L, 3},
+			{"Transfer, L", "(A4.4)", a->tr_L, k->a4_sim.transfer_L, 3},
+			{"Speed in the turn, kn", "(A4.5)", a->vt_kn, k->a4_sim.vt_kn, 2},
 		};
 		for (size_t q = 0; q < sizeof rows / sizeof rows[0]; q++) {
 			dx_cell(&c, "%s", rows[q].label);
@@ -1281,7 +1253,7 @@ static void sec_early(rp *r)
 		dx_cell(&c, "(A4.6-7)");
 		dx_cell(&c, "%s to %s", fx(b1, sizeof b1, a->reach_low_L, 3),
 			fx(b2, sizeof b2, a->reach_high_L, 3));
-		dx_cell(&c, "%s", fx(b2, sizeof b2, tr, 3));
+		dx_cell(&c, "%s", fx(b2, sizeof b2, k->a4_sim.track_reach_L, 3));
 		rp_tab tt = {4, 1, w, al, BODY_PT};
 		rp_table(r, &tt, &c);
 		rp_caption(r, "Table", ++r->tab, "Appendix 4 estimates beside the simulation");
