@@ -98,6 +98,11 @@ void app_slug(const char *in, char *out, size_t n);
  * outputs would be one file). */
 int app_queue_text(wh_out *o, const char *dir, const char *sub,
 		   const char *file, char *text, wh_diag *d);
+/* The time history of run k of entry i as CSV (caller frees), with the
+ * folder (the condition's slug) and file name it is written under
+ * ("turning_starboard.csv"); NULL for a run without one (not run). */
+char *app_run_csv(const app_sim *s, int i, int k, char *sub, size_t nsub,
+		  char *file, size_t nfile);
 /* Queue simulate's files (a CSV per run, results.json last). */
 int app_queue_simulation(const app_sim *s, const char *dir, wh_out *o,
 			 wh_diag *d);

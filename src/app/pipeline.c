@@ -542,29 +542,34 @@ int app_queue_text(wh_out *o, const char *dir, const char *sub,
 	return rc;
 }
 
+char *app_run_csv(const app_sim *s, int i, int k, char *sub, size_t nsub,
+		  char *file, size_t nfile)
+{
+	const sim_result *r = &s->results[i];
+	const sim_run *run = &r->runs[k];
+	if (run->traj.n < 2)
+		return NULL; /* not run (a zig-zag the rudder cannot make):
+				results.json says so; no empty file */
+	assert(nfile > 4);
+	app_slug(r->cond->name, sub, nsub);
+	app_slug(run->name, file, nfile - 4);
+	strcat(file, ".csv");
+	return meas_csv_write(&run->traj, s->v->name, r->cond->name, run->name,
+			      vsl_end_from_cg_m(s->v, r->cond, 1),
+			      vsl_end_from_cg_m(s->v, r->cond, -1));
+}
+
 int app_queue_simulation(const app_sim *s, const char *dir, wh_out *o,
 			 wh_diag *d)
 {
 	int bad = 0;
-	for (int i = 0; i < s->n && !bad; i++) {
-		const sim_result *r = &s->results[i];
-		char sub[128];
-		app_slug(r->cond->name, sub, sizeof sub);
-		for (int k = 0; k < r->n_runs && !bad; k++) {
-			const sim_run *run = &r->runs[k];
-			if (run->traj.n < 2)
-				continue; /* not run (a zig-zag the rudder cannot make):
-					     results.json says so; no empty file */
-			char file[160];
-			app_slug(run->name, file, sizeof file - 4);
-			strcat(file, ".csv");
-			char *csv = meas_csv_write(&run->traj, s->v->name, r->cond->name,
-						   run->name,
-						   vsl_end_from_cg_m(s->v, r->cond, 1),
-						   vsl_end_from_cg_m(s->v, r->cond, -1));
-			bad = app_queue_text(o, dir, sub, file, csv, d);
+	for (int i = 0; i < s->n && !bad; i++)
+		for (int k = 0; k < s->results[i].n_runs && !bad; k++) {
+			char sub[128], file[160];
+			char *csv = app_run_csv(s, i, k, sub, sizeof sub, file, sizeof file);
+			if (csv)
+				bad = app_queue_text(o, dir, sub, file, csv, d);
 		}
-	}
 	/* results.json last: a reader that sees it sees the CSVs too */
 	if (!bad)
 		bad = app_queue_text(o, dir, NULL, "results.json", app_results_json(s), d);

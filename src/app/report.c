@@ -63,22 +63,15 @@ static void add_csvs(const app_sim *s, const vsl_condition *only,
 		const sim_result *r = &s->results[i];
 		if (only && r->cond != only)
 			continue;
-		char sub[128];
-		app_slug(r->cond->name, sub, sizeof sub);
 		for (int k = 0; k < r->n_runs; k++) {
-			const sim_run *run = &r->runs[k];
-			if (run->traj.n < 2)
+			char sub[128], file[160], name[300], desc[240];
+			char *csv = app_run_csv(s, i, k, sub, sizeof sub, file, sizeof file);
+			if (!csv)
 				continue;
-			char file[160], name[300], desc[240];
-			app_slug(run->name, file, sizeof file - 4);
-			snprintf(name, sizeof name, "%s%s-%s.csv", prefix, sub, file);
+			snprintf(name, sizeof name, "%s%s-%s", prefix, sub, file);
 			snprintf(desc, sizeof desc, "%s of %s, condition \"%s\" (CSV)",
 				 only ? "measured time history (sea trial)" : "time history",
-				 run->name, r->cond->name);
-			char *csv = meas_csv_write(&run->traj, s->v->name, r->cond->name,
-						   run->name,
-						   vsl_end_from_cg_m(s->v, r->cond, 1),
-						   vsl_end_from_cg_m(s->v, r->cond, -1));
+				 r->runs[k].name, r->cond->name);
 			if (!*csv_header) { /* the first file's header lines */
 				wh_buf h = {0};
 				for (const char *p = csv; *p == '#';) {
