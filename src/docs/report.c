@@ -1688,12 +1688,10 @@ static void sec_appendix(rp *r)
 
 /* ---- front matter, running heads ------------------------------------------ */
 
-static void report_date(long long epoch, char *out, size_t n)
+static void report_date(const dl_doc *doc, char *out, size_t n)
 {
-	time_t t = (time_t)epoch;
 	struct tm tm;
-	if (!gmtime_r(&t, &tm))
-		memset(&tm, 0, sizeof tm);
+	dl_doc_time(doc, &tm);
 	strftime(out, n, "%Y-%m-%d", &tm);
 }
 
@@ -1815,7 +1813,7 @@ int doc_report(dl_doc *doc, const doc_report_src *src, wh_diag *d)
 	sec_forms(r);
 	sec_appendix(r);
 	char date[32];
-	report_date(doc->epoch, date, sizeof date);
+	report_date(doc, date, sizeof date);
 	running_heads(&body, src->v, date, src->caveat);
 	front(doc, r, date);
 	/* the body's pages after the front's (moved, not copied) */

@@ -285,13 +285,8 @@ int dl_render_png(const dl_doc *d, int page, double dpi, unsigned char **out,
 static void pdf_metadata(cairo_surface_t *s, const dl_doc *d)
 {
 	char date[32];
-	time_t t = (time_t)d->epoch;
 	struct tm tm;
-	/* dl_doc_init keeps the epoch within 0 .. DL_EPOCH_MAX, a date
-	 * gmtime can always give */
-	assert(d->epoch >= 0 && d->epoch <= DL_EPOCH_MAX);
-	if (!gmtime_r(&t, &tm))
-		memset(&tm, 0, sizeof tm);
+	dl_doc_time(d, &tm);
 	strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &tm);
 	cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, date);
 	cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_MOD_DATE, date);

@@ -10,6 +10,8 @@
 #include "render/render.h"
 #include "render/internal.h"
 
+#include <assert.h>
+#include <time.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -45,6 +47,16 @@ void dl_doc_init(dl_doc *d, long long fallback)
 	if (d->epoch < 0 || d->epoch > DL_EPOCH_MAX)
 		d->epoch = 0;
 	snprintf(d->creator, sizeof d->creator, "wheelhouse %s", WH_VERSION);
+}
+
+void dl_doc_time(const dl_doc *d, struct tm *tm)
+{
+	time_t t = (time_t)d->epoch;
+	/* dl_doc_init keeps the epoch within 0 .. DL_EPOCH_MAX, a date
+	 * gmtime can always give */
+	assert(d->epoch >= 0 && d->epoch <= DL_EPOCH_MAX);
+	if (!gmtime_r(&t, tm))
+		memset(tm, 0, sizeof *tm);
 }
 
 static void op_free(dl_op *o)

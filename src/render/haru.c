@@ -878,10 +878,8 @@ static int make_info(haru *c, const dl_doc *d)
 	for (size_t i = 0; i < sizeof info / sizeof info[0]; i++)
 		if (info[i].v[0])
 			HPDF_SetInfoAttr(c->pdf, info[i].t, info[i].v);
-	time_t t = (time_t)d->epoch;
 	struct tm tm;
-	if (!gmtime_r(&t, &tm))
-		memset(&tm, 0, sizeof tm);
+	dl_doc_time(d, &tm);
 	HPDF_Date date = {tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday, tm.tm_hour,
 			  tm.tm_min, tm.tm_sec, 'Z', 0, 0};
 	HPDF_SetInfoDateAttr(c->pdf, HPDF_INFO_CREATION_DATE, date);

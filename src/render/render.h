@@ -102,6 +102,10 @@ void dl_doc_init(dl_doc *d, long long fallback_epoch);
  * why when anything else (a sign, garbage, out of range). */
 int dl_source_date_epoch(long long *epoch, char *why, size_t n);
 void dl_doc_free(dl_doc *d);
+/* The document's epoch as a UTC calendar time (what every backend writes
+ * as the creation date, and a document prints as its date). */
+struct tm;
+void dl_doc_time(const dl_doc *d, struct tm *tm);
 dl_page *dl_page_add(dl_doc *d, double w_pt, double h_pt, const char *label);
 /* Drop the operations added after the page had n_ops (a layout that did
  * not fit, to be drawn again smaller). */
