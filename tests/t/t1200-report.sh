@@ -20,30 +20,33 @@ check "and lists it on stdout" grep -q "report.pdf" "$tmp/out"
 if command -v qpdf >/dev/null 2>&1; then
 	status_is "qpdf --check: no error, no warning" 0 qpdf --check "$pdf"
 	qpdf --json --json-key=outlines --json-key=pagelabels "$pdf" >"$tmp/q.json" 2>/dev/null
-	check "outlines: the nine sections" python3 -c "
-import json, sys
-j = json.load(open('$tmp/q.json'))
+	# every outline title, one a line
+	python3 -c "
+import json
 def walk(o):
     for e in o:
-        yield e['title']
-        yield from walk(e.get('kids', []))
-t = list(walk(j['outlines']))
-need = ['Contents', '1 General ship data', '2 Description of the prediction method',
-        '3 Straight-line stability', '4 The manoeuvres of Section 2',
-        '5 Evaluation (Section 2, the Guide\\'s Table 11)',
-        '6 Early-design prediction (Appendix 4)',
-        '7 Sea trials and the validation of the prediction',
-        '8 Reporting forms (Appendix 5)']
-sys.exit(0 if all(n in t for n in need) else 1)"
-	check "outlines: every figure (Figure N. ...)" python3 -c "
-import json, sys
-j = json.load(open('$tmp/q.json'))
-def walk(o):
-    for e in o:
-        yield e['title']
-        yield from walk(e.get('kids', []))
-t = [x for x in walk(j['outlines']) if x.startswith('Figure ')]
-sys.exit(0 if len(t) >= 20 and 'Figure 3.1. Steady-turn curve and direct spiral, full load' in t else 1)"
+        print(e['title'])
+        walk(e.get('kids', []))
+walk(json.load(open('$tmp/q.json'))['outlines'])" >"$tmp/titles"
+	missing=""
+	for t in "Contents" "1 General ship data" "2 Description of the prediction method" \
+		"3 Straight-line stability" "4 The manoeuvres of Section 2" \
+		"5 Evaluation (Section 2, the Guide's Table 11)" \
+		"6 Early-design prediction (Appendix 4)" \
+		"7 Sea trials and the validation of the prediction" \
+		"8 Reporting forms (Appendix 5)" "9 Appendix: data files, poster and pilot cards"; do
+		grep -qFx "$t" "$tmp/titles" || missing="$missing [$t]"
+	done
+	check "outlines: the nine sections and the contents$missing" test -z "$missing"
+	if command -v pdftotext >/dev/null 2>&1; then
+		# every caption on the pages ("Figure 4.2. ...", "Table 5.1. ...") is an entry
+		pdftotext "$pdf" - 2>/dev/null | grep -E '^(Figure|Table) [0-9]+\.[0-9]+\. ' | sort -u >"$tmp/captions"
+		missing=""
+		while read -r t; do
+			grep -qFx "$t" "$tmp/titles" || missing="$missing [$t]"
+		done <"$tmp/captions"
+		check "outlines: every figure and table ($(wc -l <"$tmp/captions") captions)$missing" sh -c "test -z '$missing' && test $(grep -c '^Figure' "$tmp/captions") -gt 20"
+	fi
 	check "page labels: i for the front, 1 for the first body page" python3 -c "
 import json, sys
 j = json.load(open('$tmp/q.json'))
